@@ -1,0 +1,37 @@
+# CAN-DYN backseat navigation: the four entry points a new user needs.
+#   make deps   install the Debian packages (idempotent, quiet when present)
+#   make build  catkin_make the workspace (Release, -Wall -Wextra)
+#   make test   every gtest and rostest plus lint; ends with "N passed, N failed"
+#   make demo   navigate the bundled dive with every estimator variant; table + figures
+SHELL := /bin/bash
+# catkin needs Debian's python3 (with catkin_pkg), not whatever python3 is first on PATH.
+export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
+
+WS       ?= catkin_ws
+DATASETS ?= $(abspath ../shared/datasets)
+DIVE     ?= $(DATASETS)/lawnmower_a
+OUT      ?= out/demo
+JOBS     ?= $(shell nproc)
+
+.PHONY: deps build test demo lint format clean
+
+deps:
+	@scripts/install_deps.sh
+
+build: deps
+	@scripts/build.sh $(WS) $(JOBS)
+
+test: build
+	@scripts/run_tests.sh $(WS)
+
+demo: build
+	@scripts/demo.sh $(WS) "$(DIVE)" "$(OUT)"
+
+lint:
+	@scripts/lint.sh
+
+format:
+	@find $(WS)/src -regex '.*\.\(h\|cpp\)' | xargs clang-format -i
+
+clean:
+	rm -rf $(WS)/build $(WS)/devel $(WS)/install
