@@ -7,7 +7,7 @@ JOBS=${2:-2}
 export PATH=/usr/bin:/bin:$PATH
 cd "$WS"
 log=build.log
-if ! catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON \
+if ! catkin_make -DCMAKE_BUILD_TYPE=Release -DCATKIN_ENABLE_TESTING=ON -DCATKIN_WHITELIST_PACKAGES="${CAN_PACKAGES:-}" \
      -DCMAKE_CXX_FLAGS="-Wall -Wextra" -j"$JOBS" tests all >"$log" 2>&1; then
   grep -E -B2 -A6 'error|Error' "$log" | head -80 >&2
   echo "[build] FAILED (full log: $WS/$log)" >&2

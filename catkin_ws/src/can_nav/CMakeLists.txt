@@ -1,0 +1,58 @@
+cmake_minimum_required(VERSION 3.10)
+project(can_nav)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED)
+find_package(Eigen3 REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(yaml-cpp REQUIRED)
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES can_nav_core can_nav_config
+  DEPENDS CERES EIGEN3 GeographicLib YAML_CPP
+)
+
+# The ROS-free estimator core: standard library, Eigen, Ceres (Jets), GeographicLib only.
+add_library(can_nav_core
+  src/core/navigator.cpp
+  src/core/observations.cpp
+  src/core/params.cpp
+  src/core/process_model.cpp
+  src/core/vehicle_model.cpp
+)
+target_include_directories(can_nav_core PUBLIC include ${EIGEN3_INCLUDE_DIR}
+  ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(can_nav_core PUBLIC Ceres::ceres ${GeographicLib_LIBRARIES})
+target_compile_options(can_nav_core PRIVATE -Wall -Wextra)
+
+# YAML files of the estimator (model and parameters); ROS-free as well.
+add_library(can_nav_config src/config/config_io.cpp)
+target_link_libraries(can_nav_config PUBLIC can_nav_core yaml-cpp)
+target_compile_options(can_nav_config PRIVATE -Wall -Wextra)
+
+install(TARGETS can_nav_core can_nav_config
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_can_nav_core
+    test/test_geometry.cpp
+    test/test_vehicle_model.cpp
+    test/test_process_model.cpp
+    test/test_observations.cpp
+    test/test_navigator.cpp
+    test/test_config_io.cpp
+    test/test_main.cpp
+  )
+  target_link_libraries(test_can_nav_core can_nav_core can_nav_config)
+  target_compile_definitions(test_can_nav_core PRIVATE
+    CAN_NAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+endif()

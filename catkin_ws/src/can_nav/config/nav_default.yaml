@@ -1,0 +1,68 @@
+# can_nav filter parameters: every key of can_nav::core::NavParams, with units.
+# Load order: these defaults, then an overlay (evaluate --config FILE, or a launch overlay).
+# An unknown key is an error, so a typo cannot fall back to a default silently.
+
+estimator: can_dyn          # can_dyn | can_kin | can_kin_dvl | can_dyn_dvl | dr; sets the flags below
+# The variant sets these; uncomment to override.
+# dynamic_model: true       # dynamic (CAN-DYN) or constant-velocity (CAN-KIN) process model
+# use_dvl: false            # fuse DVL bottom-track velocity
+# use_ranges: true          # fuse OWTT ranges
+# use_range_rate: true      # fuse the modem's Doppler range-rate with each range
+# estimate_heading_bias: true  # constant compass bias state (rad)
+# estimate_current: true    # 2-D water current state (m/s); needs the dynamic model or a DVL + model
+ship_position_source: ship_gps  # ship_gps (post-processing) | packet (onboard: position in the CAN packet)
+
+rk4_step: 0.1               # internal RK4 step (s)
+
+# Process noise, continuous white-noise standard deviations (paper §3.3-3.5 as a start).
+q_accel_linear: 0.05        # body linear acceleration (m/s^2/sqrt(Hz))
+q_accel_angular: 0.0873     # body angular acceleration (rad/s^2/sqrt(Hz)), 5 deg/s^2
+q_position: 0.01            # position random walk (m/sqrt(s))
+q_attitude: 0.0005          # attitude random walk (rad/sqrt(s))
+q_ship_accel: 0.1           # ship acceleration (m/s^2/sqrt(Hz))
+q_ship_position: 0.05       # ship position random walk (m/sqrt(s))
+q_heading_bias: 2.0e-5      # compass bias random walk (rad/sqrt(s))
+q_current: 3.0e-4           # water current random walk (m/s/sqrt(s))
+
+# Measurement standard deviations (paper Table 1).
+sigma_range: 1.0            # (m)
+sigma_range_rate: 0.1       # (m/s)
+sigma_depth: 0.1            # (m)
+sigma_attitude: 0.01745     # roll, pitch, heading (rad), 1 deg
+sigma_dvl: 0.014            # per axis (m/s)
+sigma_ship_gps: 1.5         # per axis (m)
+sigma_vehicle_gps: 2.0      # per axis (m)
+
+# Chi-square gates on the normalized innovation squared (unitless).
+gate_range: 9.0             # 1 dof, 3 sigma: multipath late arrivals fail it
+gate_range_rate: 9.0        # 1 dof
+gate_attitude: 30.0         # 3 dof
+gate_dvl: 30.0              # 3 dof
+gate_depth: 25.0            # 1 dof
+gate_gps: 25.0              # 2 dof, vehicle and ship GPS
+range_reject_reopen: 4      # consecutive rejected ranges before the filter widens its position
+
+# Initialization (paper §5.1.2): last GPS fix, surge from DVL or the commanded speed.
+init_sigma_position: 3.0    # (m)
+init_sigma_depth: 0.3       # (m)
+init_sigma_attitude: 0.035  # (rad)
+init_sigma_surge: 0.3       # (m/s)
+init_sigma_sway_heave: 0.1  # (m/s)
+init_sigma_rate: 0.05       # (rad/s)
+init_sigma_heading_bias: 0.1  # (rad)
+init_sigma_current: 0.2     # (m/s)
+init_sigma_ship_position: 3.0  # (m)
+init_sigma_ship_velocity: 1.0  # (m/s)
+init_surge: -1.0            # (m/s); negative = the model's steady speed at the propeller command
+
+# Acoustics and TDMA (paper Table 2).
+tdma_cycle: 30.0            # (s), cycles start at UTC :00 and :30
+tol_slots: [5.0, 10.0, 15.0]  # ship CAN launch offsets within the cycle (s)
+clone_max_age: 20.0         # ship clones older than this are marginalized (s)
+clone_match_tolerance: 0.005  # |TOL - clone time| to use a clone (s)
+default_ship_depth: 1.0     # ship transducer depth when the packet has none (m)
+
+surface_depth: 0.5          # vehicle GPS fixes are used only shallower than this (m)
+reorder_window: 0.5         # online reorder buffer (s)
+nis_window: 20              # ranges in the divergence monitor
+nis_diverged: 4.0           # mean range NIS above this flags divergence

@@ -1,0 +1,30 @@
+#ifndef CAN_NAV_CONFIG_IO_H
+#define CAN_NAV_CONFIG_IO_H
+
+/// @file
+/// YAML files of the estimator: the vehicle model (written by `identify`, read by `evaluate` and
+/// the nodelet) and the filter parameters. Not part of the ROS-free core's dependency set
+/// (it needs yaml-cpp), and not ROS either, so offline tools can use it.
+
+#include <string>
+
+#include "can_nav/core/params.h"
+#include "can_nav/core/vehicle_model.h"
+
+namespace can_nav {
+
+/// Reads a model file. Every coefficient is required; a missing or malformed key fails with
+/// its name in *error. @return false on failure, *model unchanged.
+bool loadVehicleModel(const std::string& path, core::VehicleModel* model, std::string* error);
+
+/// Writes a model file, with units on every key. @param comment a header line (e.g. provenance).
+bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
+                      const std::string& comment, std::string* error);
+
+/// Overlays the keys of a parameter file on *params (keys are NavParams field names, plus
+/// `estimator`). An unknown key is an error, so a typo cannot silently fall back to a default.
+bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error);
+
+}  // namespace can_nav
+
+#endif  // CAN_NAV_CONFIG_IO_H

@@ -1,0 +1,80 @@
+#ifndef CAN_NAV_CORE_GEOMETRY_H
+#define CAN_NAV_CORE_GEOMETRY_H
+
+/// @file
+/// Rotations and angle helpers shared by the process and observation models.
+/// World frame: local NED. Body frame: FRD (x forward, y starboard, z down).
+/// Euler angles are ZYX: yaw psi, pitch theta, roll phi (radians). All functions are templated
+/// so that Ceres Jets flow through them for automatic differentiation.
+
+#include <cmath>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace can_nav {
+namespace core {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegToRad = kPi / 180.0;
+constexpr double kRadToDeg = 180.0 / kPi;
+
+/// Wrap an angle to (-pi, pi]. @param a angle (rad).
+inline double wrapAngle(double a) {
+  if (!std::isfinite(a)) return a;
+  a = std::fmod(a + kPi, 2.0 * kPi);
+  if (a <= 0.0) a += 2.0 * kPi;
+  return a - kPi;
+}
+
+/// Skew-symmetric matrix S(a) with S(a) b = a x b.
+template <typename T>
+Eigen::Matrix<T, 3, 3> skew(const Eigen::Matrix<T, 3, 1>& a) {
+  Eigen::Matrix<T, 3, 3> s;
+  s << T(0), -a(2), a(1), a(2), T(0), -a(0), -a(1), a(0), T(0);
+  return s;
+}
+
+/// Body (FRD) to world (NED) rotation R(phi) = Rz(psi)^T Ry(theta)^T Rx(phi)^T, eq. (9)-(10)
+/// with the paper's passive elementary matrices. World velocity = R * body velocity.
+/// @param roll, pitch, yaw Euler angles (rad).
+template <typename T>
+Eigen::Matrix<T, 3, 3> bodyToWorld(const T& roll, const T& pitch, const T& yaw) {
+  using std::cos;
+  using std::sin;
+  const T cr = cos(roll), sr = sin(roll);
+  const T cp = cos(pitch), sp = sin(pitch);
+  const T cy = cos(yaw), sy = sin(yaw);
+  Eigen::Matrix<T, 3, 3> r;
+  r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
+      sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
+      -sp, cp * sr, cp * cr;
+  return r;
+}
+
+/// Minimum |cos(pitch)| used in L(phi): eq. (13) is singular at pitch = +-90 deg.
+constexpr double kMinCosPitch = 1e-3;
+
+/// Body rates [p q r] to Euler-angle rates, L(phi) of eq. (13), guarded near pitch = +-90 deg.
+/// @param roll, pitch Euler angles (rad).
+template <typename T>
+Eigen::Matrix<T, 3, 3> bodyRatesToEulerRates(const T& roll, const T& pitch) {
+  using std::cos;
+  using std::sin;
+  const T cr = cos(roll), sr = sin(roll);
+  T cp = cos(pitch);
+  if (cp < T(kMinCosPitch) && cp > T(-kMinCosPitch))
+    cp = cp < T(0) ? T(-kMinCosPitch) : T(kMinCosPitch);
+  const T sp = sin(pitch);
+  const T tp = sp / cp;
+  Eigen::Matrix<T, 3, 3> l;
+  l << T(1), sr * tp, cr * tp,  //
+      T(0), cr, -sr,            //
+      T(0), sr / cp, cr / cp;
+  return l;
+}
+
+}  // namespace core
+}  // namespace can_nav
+
+#endif  // CAN_NAV_CORE_GEOMETRY_H

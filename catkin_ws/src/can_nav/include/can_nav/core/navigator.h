@@ -1,0 +1,184 @@
+#ifndef CAN_NAV_CORE_NAVIGATOR_H
+#define CAN_NAV_CORE_NAVIGATOR_H
+
+/// @file
+/// The CAN delayed-state centralized EKF (Harris & Whitcomb 2021, §3) with a reorder buffer.
+/// Feed it time-stamped measurements in any order within `reorder_window`; it processes them in
+/// time order, predicting with the selected process model between them. All inputs are NED/FRD,
+/// SI units, UTC epoch seconds. Bad inputs are rejected and counted by reason, never thrown.
+
+#include <cstdint>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "can_nav/core/observations.h"
+#include "can_nav/core/params.h"
+#include "can_nav/core/process_model.h"
+#include "can_nav/core/state.h"
+#include "can_nav/core/vehicle_model.h"
+
+namespace can_nav {
+namespace core {
+
+/// One OWTT measurement: ship at TOL, vehicle at TOA.
+struct RangeMeasurement {
+  double toa = 0.0;             ///< time of arrival (s, UTC)
+  double tol = 0.0;             ///< time of launch (s, UTC)
+  double range = 0.0;           ///< slant range (m)
+  double range_variance = 0.0;  ///< (m^2); 0 = NavParams::sigma_range^2
+  bool has_range_rate = false;
+  double range_rate = 0.0;           ///< positive when opening (m/s)
+  double range_rate_variance = 0.0;  ///< (m^2/s^2); 0 = NavParams::sigma_range_rate^2
+  bool has_ship_position = false;
+  double ship_n = 0.0;       ///< ship transducer at TOL, local NED (m)
+  double ship_e = 0.0;       ///< (m)
+  double ship_depth = -1.0;  ///< transducer depth, positive down (m); < 0 = default_ship_depth
+};
+
+/// A snapshot of the estimate.
+struct Estimate {
+  double time = 0.0;                                            ///< (s, UTC)
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();           ///< vehicle n, e, d (m, NED)
+  Eigen::Matrix3d position_cov = Eigen::Matrix3d::Zero();       ///< (m^2)
+  Eigen::Vector3d attitude = Eigen::Vector3d::Zero();           ///< roll, pitch, yaw (rad)
+  Eigen::Vector3d velocity_ground = Eigen::Vector3d::Zero();    ///< over ground, body FRD (m/s)
+  Eigen::Vector3d velocity_water = Eigen::Vector3d::Zero();     ///< through water, FRD (m/s)
+  Eigen::Vector3d rates = Eigen::Vector3d::Zero();              ///< p, q, r (rad/s)
+  Eigen::Vector4d ship = Eigen::Vector4d::Zero();               ///< ship n, e, v_n, v_e (m, m/s)
+  Eigen::Matrix2d ship_position_cov = Eigen::Matrix2d::Zero();  ///< (m^2)
+  double heading_bias = 0.0;        ///< measured - true heading (rad); 0 when not estimated
+  double heading_bias_sigma = 0.0;  ///< (rad)
+  Eigen::Vector2d current = Eigen::Vector2d::Zero();      ///< water current n, e (m/s)
+  Eigen::Matrix2d current_cov = Eigen::Matrix2d::Zero();  ///< (m^2/s^2)
+};
+
+/// What one measurement update did, for innovation topics and tuning.
+struct UpdateRecord {
+  double time = 0.0;
+  std::string sensor;
+  Eigen::VectorXd innovation;
+  Eigen::VectorXd innovation_variance;  ///< diagonal of S
+  double nis = 0.0;
+  double gate = 0.0;
+  bool accepted = false;
+  std::string reason;
+};
+
+class Navigator {
+ public:
+  /// @param model used only by the dynamic variants; validated there.
+  Navigator(const NavParams& params, const VehicleModel& model);
+
+  /// Empty when the parameters and the model are usable. A Navigator with a configuration
+  /// error stays uninitialized and rejects everything with reason "config".
+  const std::string& configError() const { return config_error_; }
+
+  // Inputs. Each returns false when the input is rejected on entry (NaN, out of order, ...),
+  // and counts the reason. Accepted inputs are buffered until processed.
+  bool addActuators(double t, const VehicleInput& in);
+  /// @param roll, pitch, heading compass/AHRS angles (rad, heading clockwise from north).
+  bool addAttitude(double t, double roll, double pitch, double heading);
+  /// @param depth positive down (m).
+  bool addDepth(double t, double depth);
+  /// @param velocity_b bottom-track velocity over ground, FRD (m/s).
+  bool addDvl(double t, const Eigen::Vector3d& velocity_b);
+  /// @param n, e local NED (m).
+  bool addVehicleGps(double t, double n, double e);
+  bool addShipGps(double t, double n, double e);
+  bool addRange(const RangeMeasurement& m);
+
+  /// Processes every buffered input with a time <= t, in time order.
+  void processUntil(double t);
+  /// Online use: processes inputs older than the newest input minus reorder_window.
+  void processReady();
+  /// Predicts the filter forward to t (no-op when t is not after time()).
+  void predictTo(double t);
+
+  bool initialized() const { return initialized_; }
+  double time() const { return time_; }
+  Estimate estimate() const;
+  const Eigen::VectorXd& state() const { return x_; }
+  const Eigen::MatrixXd& covariance() const { return P_; }
+  const StateLayout& layout() const { return layout_; }
+  int numClones() const { return static_cast<int>(clones_.size()); }
+  const NavParams& params() const { return params_; }
+
+  uint64_t rangesUsed() const { return ranges_used_; }
+  uint64_t rangesRejected() const { return ranges_rejected_; }
+  /// Counts of every rejected input, keyed "reason:sensor".
+  const std::map<std::string, uint64_t>& rejections() const { return rejections_; }
+  /// Mean NIS of the last nis_window ranges (1 when consistent), and the divergence flag.
+  double rangeNisMean() const;
+  bool diverged() const;
+
+  void setUpdateCallback(std::function<void(const UpdateRecord&)> cb) {
+    on_update_ = std::move(cb);
+  }
+
+ private:
+  enum class Type { kActuators, kAttitude, kDepth, kDvl, kVehicleGps, kShipGps, kRange };
+  struct Event {
+    Type type;
+    double t;
+    Eigen::Vector3d v;
+    VehicleInput input;
+    RangeMeasurement range;
+  };
+
+  bool push(Event e, const char* sensor);
+  void process(const Event& e);
+  void tryInitialize(double t);
+  void propagate(double dt);
+  void addClone(double t);
+  void addExtrapolatedClone(double tol);
+  void removeClone(size_t i);
+  void marginalizeOldClones();
+  int findClone(double tol) const;
+  void processRange(const RangeMeasurement& m);
+  bool update(const std::string& sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
+              const Eigen::MatrixXd& R, double gate, const std::vector<int>& angle_rows);
+  void reject(const std::string& reason, const std::string& sensor);
+  void repairCovariance();
+
+  NavParams params_;
+  VehicleModel model_;
+  std::string config_error_;
+  std::unique_ptr<ProcessModel> process_;
+  StateLayout layout_;
+
+  std::multimap<double, Event> buffer_;
+  double newest_input_ = -1e300;
+  double processed_until_ = -1e300;
+
+  bool initialized_ = false;
+  bool ship_initialized_ = false;
+  double time_ = 0.0;
+  Eigen::VectorXd x_;
+  Eigen::MatrixXd P_;
+  std::vector<CloneInfo> clones_;
+  VehicleInput input_;
+
+  // Latest raw inputs, for initialization and the surface test.
+  bool have_attitude_ = false, have_depth_ = false, have_gps_ = false, have_dvl_ = false;
+  Eigen::Vector3d last_attitude_ = Eigen::Vector3d::Zero();
+  double last_depth_ = 0.0, last_gps_time_ = 0.0, last_dvl_time_ = -1e300;
+  Eigen::Vector2d last_gps_ = Eigen::Vector2d::Zero();
+  Eigen::Vector3d last_dvl_ = Eigen::Vector3d::Zero();
+
+  uint64_t ranges_used_ = 0, ranges_rejected_ = 0;
+  int consecutive_range_rejects_ = 0;
+  std::deque<double> range_nis_;
+  std::map<std::string, uint64_t> rejections_;
+  std::function<void(const UpdateRecord&)> on_update_;
+};
+
+}  // namespace core
+}  // namespace can_nav
+
+#endif  // CAN_NAV_CORE_NAVIGATOR_H

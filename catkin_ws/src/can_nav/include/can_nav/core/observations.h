@@ -1,0 +1,55 @@
+#ifndef CAN_NAV_CORE_OBSERVATIONS_H
+#define CAN_NAV_CORE_OBSERVATIONS_H
+
+/// @file
+/// Observation models h(x) and their Jacobians H = dh/dx over the full state (see state.h).
+/// Frames: world NED, body FRD; units m, rad, m/s. Jacobians come from automatic
+/// differentiation over the few states each model touches; tests compare them with numerical
+/// differences.
+
+#include <Eigen/Core>
+
+#include "can_nav/core/state.h"
+
+namespace can_nav {
+namespace core {
+
+/// A predicted measurement and its Jacobian.
+struct Prediction {
+  Eigen::VectorXd h;  ///< predicted measurement
+  Eigen::MatrixXd H;  ///< dh/dx, rows = measurement size, cols = state size
+};
+
+/// OWTT range, eq. (37)-(41): the 3-D distance between the vehicle now (TOA) and the ship clone
+/// taken at TOL. @param clone_index index of the clone's first state (StateLayout::clone).
+/// @param ship_depth ship transducer depth, positive down (m).
+Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
+                        double ship_depth);
+
+/// Range-rate, eq. (42)-(46): d(range)/dt = (dp . dv) / |dp|, positive when opening. dv is the
+/// vehicle's world velocity over ground (R nu + current) minus the ship clone's velocity.
+Prediction predictRangeRate(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
+                            double ship_depth);
+
+/// Depth, positive down (m).
+Prediction predictDepth(const Eigen::VectorXd& x, const StateLayout& layout);
+
+/// Attitude sensor [roll, pitch, heading] (rad). heading = yaw + bias when the bias is estimated.
+Prediction predictAttitude(const Eigen::VectorXd& x, const StateLayout& layout);
+
+/// DVL bottom-track velocity over ground, body FRD (m/s): nu + R^T [c_n c_e 0].
+Prediction predictDvl(const Eigen::VectorXd& x, const StateLayout& layout);
+
+/// Horizontal position [n e] (m) of the vehicle.
+Prediction predictVehiclePosition(const Eigen::VectorXd& x, const StateLayout& layout);
+
+/// Horizontal position [n e] (m) of the ship block starting at ship_index (current or a clone).
+Prediction predictShipPosition(const Eigen::VectorXd& x, const StateLayout& layout, int ship_index);
+
+/// Body-frame velocity over ground (m/s, FRD) of the vehicle: nu + R^T [c_n c_e 0].
+Eigen::Vector3d groundVelocityBody(const Eigen::VectorXd& x, const StateLayout& layout);
+
+}  // namespace core
+}  // namespace can_nav
+
+#endif  // CAN_NAV_CORE_OBSERVATIONS_H

@@ -1,0 +1,112 @@
+#ifndef CAN_NAV_CORE_PARAMS_H
+#define CAN_NAV_CORE_PARAMS_H
+
+/// @file
+/// Plain parameter struct of the navigation filter. Defaults start from the paper (§3.3-3.5,
+/// Table 1) and are overridden from YAML by the glue (can_nav/config_io.h).
+
+#include <string>
+#include <vector>
+
+namespace can_nav {
+namespace core {
+
+/// Estimator variants (DESIGN.md).
+enum class Variant {
+  kCanDyn,     ///< dynamic model, ranges, no DVL
+  kCanKin,     ///< constant-velocity model, ranges, no DVL
+  kCanKinDvl,  ///< constant-velocity model, ranges and DVL
+  kCanDynDvl,  ///< dynamic model, ranges and DVL
+  kDr,         ///< DVL + compass dead reckoning, no acoustics
+};
+
+/// Parses "can_dyn", "can_kin", ... @return false when the name is unknown.
+bool parseVariant(const std::string& name, Variant* v);
+std::string variantName(Variant v);
+
+/// Where the ship position at TOL comes from.
+enum class ShipPositionSource {
+  kShipGps,  ///< ship GPS fixes (post-processing; the packet's position is not used again)
+  kPacket,   ///< the position encoded in the CAN packet (onboard)
+};
+
+struct NavParams {
+  Variant variant = Variant::kCanDyn;
+  // What the variant uses; set by applyVariant() and overridable.
+  bool dynamic_model = true;
+  bool use_dvl = false;
+  bool use_ranges = true;
+  bool use_range_rate = true;
+  bool estimate_heading_bias = true;
+  bool estimate_current = true;
+  ShipPositionSource ship_position_source = ShipPositionSource::kShipGps;
+
+  double rk4_step = 0.1;  ///< internal RK4 step (s)
+
+  // Process noise, as continuous white-noise standard deviations.
+  double q_accel_linear = 0.05;     ///< body linear acceleration (m/s^2 / sqrt(Hz)), §3.4-3.5
+  double q_accel_angular = 0.0873;  ///< body angular acceleration (rad/s^2 / sqrt(Hz)), 5 deg/s^2
+  double q_position = 0.01;         ///< position random walk (m / sqrt(s)); keeps P well posed
+  double q_attitude = 0.0005;       ///< attitude random walk (rad / sqrt(s))
+  double q_ship_accel = 0.1;        ///< ship acceleration (m/s^2 / sqrt(Hz)), §3.3
+  double q_ship_position = 0.05;    ///< ship position random walk (m / sqrt(s))
+  double q_heading_bias = 2e-5;     ///< compass bias random walk (rad / sqrt(s))
+  double q_current = 3e-4;          ///< water current random walk (m/s / sqrt(s))
+
+  // Measurement standard deviations, Table 1 unless noted.
+  double sigma_range = 1.0;         ///< (m)
+  double sigma_range_rate = 0.1;    ///< (m/s)
+  double sigma_depth = 0.1;         ///< (m)
+  double sigma_attitude = 0.01745;  ///< roll, pitch, heading (rad), 1 deg
+  double sigma_dvl = 0.014;         ///< per axis (m/s)
+  double sigma_ship_gps = 1.5;      ///< per axis (m)
+  double sigma_vehicle_gps = 2.0;   ///< per axis (m)
+
+  // Innovation gates: chi-square thresholds on the NIS.
+  double gate_range = 9.0;       ///< 1 dof; 9 = 3 sigma
+  double gate_range_rate = 9.0;  ///< 1 dof
+  double gate_attitude = 30.0;   ///< 3 dof
+  double gate_dvl = 30.0;        ///< 3 dof
+  double gate_depth = 25.0;      ///< 1 dof
+  double gate_gps = 25.0;        ///< 2 dof, vehicle and ship GPS
+  /// After this many consecutive rejected ranges the filter doubts itself, not the ranges: it
+  /// inflates the vehicle's position covariance and takes the next range.
+  int range_reject_reopen = 4;
+
+  // Initialization, §5.1.2.
+  double init_sigma_position = 3.0;       ///< (m)
+  double init_sigma_depth = 0.3;          ///< (m)
+  double init_sigma_attitude = 0.035;     ///< roll/pitch/yaw (rad)
+  double init_sigma_surge = 0.3;          ///< (m/s)
+  double init_sigma_sway_heave = 0.1;     ///< (m/s)
+  double init_sigma_rate = 0.05;          ///< (rad/s)
+  double init_sigma_heading_bias = 0.1;   ///< (rad), about 6 deg
+  double init_sigma_current = 0.2;        ///< (m/s)
+  double init_sigma_ship_position = 3.0;  ///< (m)
+  double init_sigma_ship_velocity = 1.0;  ///< (m/s)
+  /// Surge at initialization without a DVL (m/s); negative = the model's steady speed for the
+  /// current propeller command (the Iver3's commanded speed, §5.1.2).
+  double init_surge = -1.0;
+
+  // Acoustics and TDMA.
+  double tdma_cycle = 30.0;                           ///< (s), aligned to UTC :00 and :30
+  std::vector<double> tol_slots = {5.0, 10.0, 15.0};  ///< ship CAN launch offsets (s)
+  double clone_max_age = 20.0;                        ///< marginalize clones older than this (s)
+  double clone_match_tolerance = 0.005;               ///< |TOL - clone time| to use a clone (s)
+  double default_ship_depth = 1.0;                    ///< transducer depth when unknown (m)
+
+  double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
+  double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately
+  int nis_window = 20;          ///< ranges in the divergence monitor window
+  double nis_diverged = 4.0;    ///< mean range NIS above this flags divergence
+
+  /// Sets the use_* and estimate_* flags for a variant.
+  void applyVariant(Variant v);
+  /// Empty when valid; otherwise what is wrong.
+  std::string validate() const;
+};
+
+}  // namespace core
+}  // namespace can_nav
+
+#endif  // CAN_NAV_CORE_PARAMS_H

@@ -1,0 +1,48 @@
+#ifndef CAN_NAV_CORE_STATE_H
+#define CAN_NAV_CORE_STATE_H
+
+/// @file
+/// Layout of the filter state, eq. (1), with this project's optional states:
+///   [ vehicle (12) | current c_n c_e (2, optional) | heading bias (1, optional) |
+///     ship n e v_n v_e (4) | ship clone 1 (4) | ... | ship clone k (4) ]
+/// Units: m, rad, m/s, rad/s; world NED, body FRD. The vehicle's delayed state at TOA is the
+/// current state, because measurements are processed in time order (TOA = now); only the ship
+/// needs clones at TOL (delayed-state augmentation, Webster et al. 2012).
+
+#include <vector>
+
+#include "can_nav/core/process_model.h"
+
+namespace can_nav {
+namespace core {
+
+/// Ship block offsets.
+enum ShipIndex : int { kShipN = 0, kShipE, kShipVn, kShipVe, kShipDim };
+
+/// Index bookkeeping for the state vector.
+struct StateLayout {
+  bool has_current = false;
+  bool has_bias = false;
+  /// Size of the vehicle block that the process model propagates (12 or 14 with current).
+  int vehicleBlock() const { return has_current ? kVehicleWithCurrentDim : kVehicleDim; }
+  /// Index of c_n (c_e follows), or -1.
+  int current() const { return has_current ? kCurrentN : -1; }
+  /// Index of the heading bias, or -1.
+  int bias() const { return has_bias ? vehicleBlock() : -1; }
+  /// Index of the ship block.
+  int ship() const { return vehicleBlock() + (has_bias ? 1 : 0); }
+  /// Size of the state without clones.
+  int base() const { return ship() + kShipDim; }
+  /// Index of clone i (0-based, in creation order).
+  int clone(int i) const { return base() + kShipDim * i; }
+};
+
+/// A ship clone: the ship block copied at a time of launch.
+struct CloneInfo {
+  double time = 0.0;  ///< the TOL it was taken at (s, UTC)
+};
+
+}  // namespace core
+}  // namespace can_nav
+
+#endif  // CAN_NAV_CORE_STATE_H

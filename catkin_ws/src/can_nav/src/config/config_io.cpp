@@ -1,0 +1,290 @@
+#include "can_nav/config_io.h"
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "can_nav/core/geometry.h"
+
+namespace can_nav {
+namespace {
+
+constexpr double kRpmPerRadS = 60.0 / (2.0 * core::kPi);
+
+bool readDouble(const YAML::Node& node, const std::string& key, double* out, std::string* error) {
+  const YAML::Node v = node[key];
+  if (!v) {
+    *error = "missing key '" + key + "'";
+    return false;
+  }
+  try {
+    *out = v.as<double>();
+  } catch (const YAML::Exception&) {
+    *error = "key '" + key + "' is not a number";
+    return false;
+  }
+  if (!std::isfinite(*out)) {
+    *error = "key '" + key + "' is not finite";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+bool loadVehicleModel(const std::string& path, core::VehicleModel* model, std::string* error) {
+  std::string err;
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    core::VehicleModel m;
+    const YAML::Node geo = root["geometry"];
+    const YAML::Node co = root["coefficients"];
+    if (!geo || !co) {
+      *error = path + ": needs 'geometry' and 'coefficients' sections";
+      return false;
+    }
+    double stall_deg = 0.0;
+    if (!readDouble(geo, "rho_kg_m3", &m.geometry.rho, &err) ||
+        !readDouble(geo, "fin_area_m2", &m.geometry.fin_area, &err) ||
+        !readDouble(geo, "fin_stall_angle_deg", &stall_deg, &err)) {
+      *error = path + ": geometry: " + err;
+      return false;
+    }
+    m.geometry.fin_stall_angle = stall_deg * core::kDegToRad;
+    const YAML::Node fins = geo["fins"];
+    if (!fins || !fins.IsSequence()) {
+      *error = path + ": geometry: 'fins' must be a list";
+      return false;
+    }
+    for (const auto& f : fins) {
+      core::FinGeometry fin;
+      fin.name = f["name"] ? f["name"].as<std::string>() : "fin";
+      const YAML::Node pos = f["position_m"];
+      if (!pos || !pos.IsSequence() || pos.size() != 3) {
+        *error = path + ": fin " + fin.name + ": position_m must be [x, y, z]";
+        return false;
+      }
+      for (int i = 0; i < 3; ++i) fin.position_b(i) = pos[i].as<double>();
+      double roll_deg = 0.0;
+      if (!readDouble(f, "roll_position_deg", &roll_deg, &err) ||
+          !readDouble(f, "sign", &fin.sign, &err)) {
+        *error = path + ": fin " + fin.name + ": " + err;
+        return false;
+      }
+      fin.roll_position = roll_deg * core::kDegToRad;
+      m.geometry.fins.push_back(fin);
+    }
+    const auto& names = core::coeffNames();
+    for (int i = 0; i < core::kNumCoeffs; ++i) {
+      if (!readDouble(co, names[i], &m.coeffs[i], &err)) {
+        *error = path + ": coefficients: " + err;
+        return false;
+      }
+    }
+    const std::string unit =
+        root["propeller_speed_unit"] ? root["propeller_speed_unit"].as<std::string>() : "";
+    if (unit == "rpm") {
+      m.coeffs[core::kThrust] *= kRpmPerRadS * kRpmPerRadS;
+      m.coeffs[core::kThrustAdvance] *= kRpmPerRadS;
+    } else if (unit != "rad_s") {
+      *error = path + ": propeller_speed_unit must be 'rpm' or 'rad_s'";
+      return false;
+    }
+    const std::string why = m.validate();
+    if (!why.empty()) {
+      *error = path + ": " + why;
+      return false;
+    }
+    *model = m;
+    return true;
+  } catch (const YAML::Exception& e) {
+    *error = path + ": " + e.what();
+    return false;
+  }
+}
+
+bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
+                      const std::string& comment, std::string* error) {
+  std::ofstream out(path);
+  if (!out) {
+    *error = "cannot write " + path;
+    return false;
+  }
+  out << std::setprecision(10);
+  out << "# CAN-DYN vehicle model (can_nav). " << comment << "\n";
+  out << "# Body frame FRD, origin at the reference point of cg/cb/fin positions. Sign\n"
+         "# convention: M nu_dot + C nu + D nu + g = tau, so drag coefficients are >= 0.\n";
+  out << "format_version: 1\n";
+  out << "propeller_speed_unit: rad_s   # thrust_coeff in N/(rad/s)^2, advance in "
+         "N/((rad/s)(m/s))\n";
+  out << "geometry:\n";
+  out << "  rho_kg_m3: " << model.geometry.rho << "\n";
+  out << "  fin_area_m2: " << model.geometry.fin_area << "\n";
+  out << "  fin_stall_angle_deg: " << model.geometry.fin_stall_angle * core::kRadToDeg
+      << "   # smooth saturation of the angle of attack\n";
+  out << "  # roll_position_deg: span axis (0 stbd, 90 bottom, 180 port, -90 top); sign maps the\n"
+         "  # command so that +rudder turns to starboard and +elevator pitches nose down.\n";
+  out << "  fins:\n";
+  for (const auto& f : model.geometry.fins) {
+    out << "    - {name: " << f.name << ", position_m: [" << f.position_b(0) << ", "
+        << f.position_b(1) << ", " << f.position_b(2)
+        << "], roll_position_deg: " << f.roll_position * core::kRadToDeg << ", sign: " << f.sign
+        << "}\n";
+  }
+  out << "coefficients:\n";
+  const auto& names = core::coeffNames();
+  const char* notes[core::kNumCoeffs] = {"kg",
+                                         "kg",
+                                         "kg",
+                                         "kg m^2",
+                                         "kg m^2",
+                                         "kg m^2",
+                                         "kg/m",
+                                         "kg/m",
+                                         "kg/m",
+                                         "kg m^2/rad^2",
+                                         "kg m^2/rad^2",
+                                         "kg m^2/rad^2",
+                                         "kg/s",
+                                         "kg/s",
+                                         "kg/s",
+                                         "kg m^2/(s rad)",
+                                         "kg m^2/(s rad)",
+                                         "kg m^2/(s rad)",
+                                         "fin C_L per rad",
+                                         "fin C_D at alpha = 0",
+                                         "fin C_D growth per rad^2",
+                                         "N/(rad/s)^2: thrust = beta w|w|",
+                                         "N/((rad/s)(m/s)): thrust loss - k u |w|",
+                                         "N, W = m g",
+                                         "N, B = rho g V",
+                                         "m",
+                                         "m",
+                                         "m",
+                                         "m",
+                                         "m",
+                                         "m"};
+  for (int i = 0; i < core::kNumCoeffs; ++i) {
+    out << "  " << names[i] << ": " << model.coeffs[i] << "   # " << notes[i] << "\n";
+  }
+  if (!out) {
+    *error = "write failed: " + path;
+    return false;
+  }
+  return true;
+}
+
+bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error) {
+  core::NavParams p = *params;
+  std::map<std::string, double*> doubles = {
+      {"rk4_step", &p.rk4_step},
+      {"q_accel_linear", &p.q_accel_linear},
+      {"q_accel_angular", &p.q_accel_angular},
+      {"q_position", &p.q_position},
+      {"q_attitude", &p.q_attitude},
+      {"q_ship_accel", &p.q_ship_accel},
+      {"q_ship_position", &p.q_ship_position},
+      {"q_heading_bias", &p.q_heading_bias},
+      {"q_current", &p.q_current},
+      {"sigma_range", &p.sigma_range},
+      {"sigma_range_rate", &p.sigma_range_rate},
+      {"sigma_depth", &p.sigma_depth},
+      {"sigma_attitude", &p.sigma_attitude},
+      {"sigma_dvl", &p.sigma_dvl},
+      {"sigma_ship_gps", &p.sigma_ship_gps},
+      {"sigma_vehicle_gps", &p.sigma_vehicle_gps},
+      {"gate_range", &p.gate_range},
+      {"gate_range_rate", &p.gate_range_rate},
+      {"gate_attitude", &p.gate_attitude},
+      {"gate_dvl", &p.gate_dvl},
+      {"gate_depth", &p.gate_depth},
+      {"gate_gps", &p.gate_gps},
+      {"init_sigma_position", &p.init_sigma_position},
+      {"init_sigma_depth", &p.init_sigma_depth},
+      {"init_sigma_attitude", &p.init_sigma_attitude},
+      {"init_sigma_surge", &p.init_sigma_surge},
+      {"init_sigma_sway_heave", &p.init_sigma_sway_heave},
+      {"init_sigma_rate", &p.init_sigma_rate},
+      {"init_sigma_heading_bias", &p.init_sigma_heading_bias},
+      {"init_sigma_current", &p.init_sigma_current},
+      {"init_sigma_ship_position", &p.init_sigma_ship_position},
+      {"init_sigma_ship_velocity", &p.init_sigma_ship_velocity},
+      {"init_surge", &p.init_surge},
+      {"tdma_cycle", &p.tdma_cycle},
+      {"clone_max_age", &p.clone_max_age},
+      {"clone_match_tolerance", &p.clone_match_tolerance},
+      {"default_ship_depth", &p.default_ship_depth},
+      {"surface_depth", &p.surface_depth},
+      {"reorder_window", &p.reorder_window},
+      {"nis_diverged", &p.nis_diverged},
+  };
+  std::map<std::string, bool*> bools = {
+      {"dynamic_model", &p.dynamic_model},
+      {"use_dvl", &p.use_dvl},
+      {"use_ranges", &p.use_ranges},
+      {"use_range_rate", &p.use_range_rate},
+      {"estimate_heading_bias", &p.estimate_heading_bias},
+      {"estimate_current", &p.estimate_current},
+  };
+  std::map<std::string, int*> ints = {{"range_reject_reopen", &p.range_reject_reopen},
+                                      {"nis_window", &p.nis_window}};
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    if (!root.IsMap()) {
+      *error = path + ": expected a map of parameter names to values";
+      return false;
+    }
+    // The variant goes first: it sets the use_* flags that explicit keys may then override.
+    if (root["estimator"]) {
+      core::Variant v;
+      if (!core::parseVariant(root["estimator"].as<std::string>(), &v)) {
+        *error = path + ": unknown estimator '" + root["estimator"].as<std::string>() + "'";
+        return false;
+      }
+      p.applyVariant(v);
+    }
+    for (const auto& kv : root) {
+      const std::string key = kv.first.as<std::string>();
+      if (key == "estimator") continue;
+      if (doubles.count(key)) {
+        *doubles[key] = kv.second.as<double>();
+      } else if (bools.count(key)) {
+        *bools[key] = kv.second.as<bool>();
+      } else if (ints.count(key)) {
+        *ints[key] = kv.second.as<int>();
+      } else if (key == "tol_slots") {
+        p.tol_slots = kv.second.as<std::vector<double>>();
+      } else if (key == "ship_position_source") {
+        const std::string s = kv.second.as<std::string>();
+        if (s == "ship_gps") {
+          p.ship_position_source = core::ShipPositionSource::kShipGps;
+        } else if (s == "packet") {
+          p.ship_position_source = core::ShipPositionSource::kPacket;
+        } else {
+          *error = path + ": ship_position_source must be 'ship_gps' or 'packet'";
+          return false;
+        }
+      } else {
+        *error = path + ": unknown parameter '" + key + "'";
+        return false;
+      }
+    }
+  } catch (const YAML::Exception& e) {
+    *error = path + ": " + e.what();
+    return false;
+  }
+  const std::string why = p.validate();
+  if (!why.empty()) {
+    *error = path + ": " + why;
+    return false;
+  }
+  *params = p;
+  return true;
+}
+
+}  // namespace can_nav

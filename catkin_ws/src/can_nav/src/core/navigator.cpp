@@ -1,0 +1,572 @@
+#include "can_nav/core/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "can_nav/core/geometry.h"
+
+namespace can_nav {
+namespace core {
+namespace {
+
+bool finite(double v) {
+  return std::isfinite(v);
+}
+
+// Next TDMA launch time strictly after t, or +inf when there are no slots.
+double nextSlot(double t, double cycle, const std::vector<double>& slots) {
+  double best = std::numeric_limits<double>::infinity();
+  const double start = std::floor(t / cycle) * cycle;
+  for (int k = 0; k < 2; ++k) {
+    for (double s : slots) {
+      const double ts = start + k * cycle + s;
+      if (ts > t + 1e-9 && ts < best) best = ts;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+Navigator::Navigator(const NavParams& params, const VehicleModel& model)
+    : params_(params), model_(model) {
+  config_error_ = params_.validate();
+  if (params_.dynamic_model) config_error_ += model_.validate();
+  layout_.has_current = params_.estimate_current;
+  layout_.has_bias = params_.estimate_heading_bias;
+  if (params_.dynamic_model) {
+    process_ = makeDynamicModel(model_, layout_.has_current, params_.rk4_step);
+  } else {
+    process_ = makeKinematicModel(layout_.has_current, params_.rk4_step);
+  }
+}
+
+void Navigator::reject(const std::string& reason, const std::string& sensor) {
+  ++rejections_[reason + ":" + sensor];
+}
+
+bool Navigator::push(Event e, const char* sensor) {
+  if (!config_error_.empty()) {
+    reject("config", sensor);
+    return false;
+  }
+  if (!finite(e.t)) {
+    reject("nan", sensor);
+    return false;
+  }
+  if (e.t < processed_until_) {
+    reject("out_of_order", sensor);
+    return false;
+  }
+  newest_input_ = std::max(newest_input_, e.t);
+  buffer_.emplace(e.t, std::move(e));
+  return true;
+}
+
+bool Navigator::addActuators(double t, const VehicleInput& in) {
+  bool ok = finite(in.prop_speed);
+  for (double f : in.fin) ok = ok && finite(f);
+  if (!ok) {
+    reject("nan", "actuators");
+    return false;
+  }
+  Event e{Type::kActuators, t, Eigen::Vector3d::Zero(), in, {}};
+  return push(e, "actuators");
+}
+
+bool Navigator::addAttitude(double t, double roll, double pitch, double heading) {
+  if (!finite(roll) || !finite(pitch) || !finite(heading)) {
+    reject("nan", "attitude");
+    return false;
+  }
+  if (std::abs(pitch) >= 0.5 * kPi) {
+    reject("out_of_range", "attitude");
+    return false;
+  }
+  return push({Type::kAttitude, t, Eigen::Vector3d(roll, pitch, heading), {}, {}}, "attitude");
+}
+
+bool Navigator::addDepth(double t, double depth) {
+  if (!finite(depth)) {
+    reject("nan", "depth");
+    return false;
+  }
+  return push({Type::kDepth, t, Eigen::Vector3d(depth, 0, 0), {}, {}}, "depth");
+}
+
+bool Navigator::addDvl(double t, const Eigen::Vector3d& v) {
+  if (!v.allFinite()) {
+    reject("nan", "dvl");
+    return false;
+  }
+  if (!params_.use_dvl) {
+    reject("unused", "dvl");
+    return false;
+  }
+  return push({Type::kDvl, t, v, {}, {}}, "dvl");
+}
+
+bool Navigator::addVehicleGps(double t, double n, double e) {
+  if (!finite(n) || !finite(e)) {
+    reject("nan", "vehicle_gps");
+    return false;
+  }
+  return push({Type::kVehicleGps, t, Eigen::Vector3d(n, e, 0), {}, {}}, "vehicle_gps");
+}
+
+bool Navigator::addShipGps(double t, double n, double e) {
+  if (!finite(n) || !finite(e)) {
+    reject("nan", "ship_gps");
+    return false;
+  }
+  return push({Type::kShipGps, t, Eigen::Vector3d(n, e, 0), {}, {}}, "ship_gps");
+}
+
+bool Navigator::addRange(const RangeMeasurement& m) {
+  if (!params_.use_ranges) {
+    reject("unused", "range");
+    return false;
+  }
+  if (!finite(m.toa) || !finite(m.tol) || !finite(m.range)) {
+    reject("nan", "range");
+    return false;
+  }
+  if (!(m.range > 0.0) || !(m.toa >= m.tol) || m.toa - m.tol > params_.clone_max_age) {
+    reject("out_of_range", "range");
+    return false;
+  }
+  Event e{Type::kRange, m.toa, Eigen::Vector3d::Zero(), {}, m};
+  return push(e, "range");
+}
+
+void Navigator::processUntil(double t) {
+  while (!buffer_.empty() && buffer_.begin()->first <= t) {
+    const Event e = buffer_.begin()->second;
+    buffer_.erase(buffer_.begin());
+    processed_until_ = std::max(processed_until_, e.t);
+    process(e);
+  }
+}
+
+void Navigator::processReady() {
+  processUntil(newest_input_ - params_.reorder_window);
+}
+
+void Navigator::process(const Event& e) {
+  if (!initialized_) {
+    // Gather what initialization needs (§5.1.2); measurements before it are not fused.
+    switch (e.type) {
+      case Type::kActuators:
+        input_ = e.input;
+        break;
+      case Type::kAttitude:
+        have_attitude_ = true;
+        last_attitude_ = e.v;
+        break;
+      case Type::kDepth:
+        have_depth_ = true;
+        last_depth_ = e.v(0);
+        break;
+      case Type::kVehicleGps:
+        have_gps_ = true;
+        last_gps_ = e.v.head<2>();
+        last_gps_time_ = e.t;
+        break;
+      case Type::kDvl:
+        have_dvl_ = true;
+        last_dvl_ = e.v;
+        last_dvl_time_ = e.t;
+        break;
+      default:
+        reject("not_initialized", e.type == Type::kRange ? "range" : "ship_gps");
+        break;
+    }
+    tryInitialize(e.t);
+    if (!initialized_ || e.type == Type::kActuators) return;
+  }
+
+  predictTo(e.t);
+  const StateLayout& L = layout_;
+  const double s_att = params_.sigma_attitude;
+  switch (e.type) {
+    case Type::kActuators:
+      input_ = e.input;
+      break;
+    case Type::kAttitude: {
+      last_attitude_ = e.v;
+      const Eigen::Matrix3d R = Eigen::Vector3d::Constant(s_att * s_att).asDiagonal();
+      update("attitude", e.t, predictAttitude(x_, L), e.v, R, params_.gate_attitude, {0, 1, 2});
+      break;
+    }
+    case Type::kDepth: {
+      last_depth_ = e.v(0);
+      const Eigen::Matrix<double, 1, 1> R(params_.sigma_depth * params_.sigma_depth);
+      update("depth", e.t, predictDepth(x_, L), e.v.head<1>(), R, params_.gate_depth, {});
+      break;
+    }
+    case Type::kDvl: {
+      const double s = params_.sigma_dvl;
+      const Eigen::Matrix3d R = Eigen::Vector3d::Constant(s * s).asDiagonal();
+      update("dvl", e.t, predictDvl(x_, L), e.v, R, params_.gate_dvl, {});
+      break;
+    }
+    case Type::kVehicleGps: {
+      // GPS only reaches an antenna at the surface.
+      if (last_depth_ > params_.surface_depth) {
+        reject("submerged", "vehicle_gps");
+        break;
+      }
+      const double s = params_.sigma_vehicle_gps;
+      const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
+      update("vehicle_gps", e.t, predictVehiclePosition(x_, L), e.v.head<2>(), R, params_.gate_gps,
+             {});
+      break;
+    }
+    case Type::kShipGps: {
+      const int s_idx = L.ship();
+      if (!ship_initialized_) {
+        x_.segment<2>(s_idx) = e.v.head<2>();
+        ship_initialized_ = true;
+      }
+      const double s = params_.sigma_ship_gps;
+      const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
+      update("ship_gps", e.t, predictShipPosition(x_, L, s_idx), e.v.head<2>(), R, params_.gate_gps,
+             {});
+      break;
+    }
+    case Type::kRange:
+      processRange(e.range);
+      break;
+  }
+}
+
+void Navigator::tryInitialize(double t) {
+  if (!(have_attitude_ && have_depth_ && have_gps_) || t - last_gps_time_ > 5.0) return;
+  const StateLayout& L = layout_;
+  const int n = L.base();
+  x_ = Eigen::VectorXd::Zero(n);
+  P_ = Eigen::MatrixXd::Zero(n, n);
+  x_(kPosN) = last_gps_(0);
+  x_(kPosE) = last_gps_(1);
+  x_(kPosD) = last_depth_;
+  x_(kRoll) = last_attitude_(0);
+  x_(kPitch) = last_attitude_(1);
+  x_(kYaw) = wrapAngle(last_attitude_(2));
+  // Surge from the DVL at that time, else the commanded speed (§5.1.2); sway and heave zero.
+  if (params_.use_dvl && have_dvl_ && t - last_dvl_time_ < 1.0) {
+    x_(kVelU) = last_dvl_(0);
+  } else if (params_.init_surge >= 0.0) {
+    x_(kVelU) = params_.init_surge;
+  } else {
+    x_(kVelU) = steadySurgeSpeed(model_, input_.prop_speed);
+  }
+  auto var = [&](int i, double sigma) { P_(i, i) = sigma * sigma; };
+  var(kPosN, params_.init_sigma_position);
+  var(kPosE, params_.init_sigma_position);
+  var(kPosD, params_.init_sigma_depth);
+  for (int i = kRoll; i <= kYaw; ++i) var(i, params_.init_sigma_attitude);
+  var(kVelU, params_.init_sigma_surge);
+  var(kVelV, params_.init_sigma_sway_heave);
+  var(kVelW, params_.init_sigma_sway_heave);
+  for (int i = kRateP; i <= kRateR; ++i) var(i, params_.init_sigma_rate);
+  if (L.has_current) {
+    var(kCurrentN, params_.init_sigma_current);
+    var(kCurrentE, params_.init_sigma_current);
+  }
+  if (L.has_bias) var(L.bias(), params_.init_sigma_heading_bias);
+  // The ship is unknown until its first fix: start it on the vehicle with a wide prior.
+  const int s = L.ship();
+  x_(s + kShipN) = x_(kPosN);
+  x_(s + kShipE) = x_(kPosE);
+  var(s + kShipN, 1000.0);
+  var(s + kShipE, 1000.0);
+  var(s + kShipVn, params_.init_sigma_ship_velocity);
+  var(s + kShipVe, params_.init_sigma_ship_velocity);
+  clones_.clear();
+  time_ = t;
+  initialized_ = true;
+}
+
+void Navigator::predictTo(double t) {
+  if (!initialized_ || !(t > time_)) return;
+  const bool clones = params_.use_ranges && !params_.tol_slots.empty();
+  while (time_ < t) {
+    const double slot = clones ? nextSlot(time_, params_.tdma_cycle, params_.tol_slots)
+                               : std::numeric_limits<double>::infinity();
+    const double stop = std::min(t, slot);
+    propagate(stop - time_);
+    time_ = stop;
+    if (stop == slot) addClone(slot);
+  }
+  marginalizeOldClones();
+}
+
+void Navigator::propagate(double dt) {
+  if (!(dt > 0.0)) return;
+  const int nv = layout_.vehicleBlock();
+  const int n = static_cast<int>(x_.size());
+  Eigen::MatrixXd F;
+  process_->propagate(input_, dt, x_.head(nv), &F);
+  // P <- F P F' with F = blockdiag(F_v, I, F_ship, I): only touched rows and columns change.
+  P_.topRows(nv) = F * P_.topRows(nv);
+  P_.leftCols(nv) = P_.leftCols(nv) * F.transpose();
+  const int s = layout_.ship();
+  x_.segment<2>(s) += dt * x_.segment<2>(s + 2);
+  P_.middleRows(s, 2) += dt * P_.middleRows(s + 2, 2);
+  P_.middleCols(s, 2) += dt * P_.middleCols(s + 2, 2);
+
+  auto addQ = [&](int i, double q) { P_(i, i) += q * q * dt; };
+  for (int i = kPosN; i <= kPosD; ++i) addQ(i, params_.q_position);
+  for (int i = kRoll; i <= kYaw; ++i) addQ(i, params_.q_attitude);
+  for (int i = kVelU; i <= kVelW; ++i) addQ(i, params_.q_accel_linear);
+  for (int i = kRateP; i <= kRateR; ++i) addQ(i, params_.q_accel_angular);
+  if (layout_.has_current) {
+    addQ(kCurrentN, params_.q_current);
+    addQ(kCurrentE, params_.q_current);
+  }
+  if (layout_.has_bias) addQ(layout_.bias(), params_.q_heading_bias);
+  addQ(s + kShipN, params_.q_ship_position);
+  addQ(s + kShipE, params_.q_ship_position);
+  addQ(s + kShipVn, params_.q_ship_accel);
+  addQ(s + kShipVe, params_.q_ship_accel);
+  (void)n;
+}
+
+void Navigator::addClone(double t) {
+  const int n = static_cast<int>(x_.size());
+  const int s = layout_.ship();
+  x_.conservativeResize(n + kShipDim);
+  x_.tail<kShipDim>() = x_.segment<kShipDim>(s);
+  Eigen::MatrixXd P(n + kShipDim, n + kShipDim);
+  P.topLeftCorner(n, n) = P_;
+  P.topRightCorner(n, kShipDim) = P_.middleCols(s, kShipDim);
+  P.bottomLeftCorner(kShipDim, n) = P_.middleRows(s, kShipDim);
+  P.bottomRightCorner<kShipDim, kShipDim>() = P_.block<kShipDim, kShipDim>(s, s);
+  P_.swap(P);
+  clones_.push_back({t});
+}
+
+void Navigator::addExtrapolatedClone(double tol) {
+  // No clone was taken at this TOL (an off-schedule launch): reconstruct the ship at TOL from
+  // the constant-velocity model run backwards, with the process noise of that interval.
+  addClone(tol);
+  const int c = layout_.clone(static_cast<int>(clones_.size()) - 1);
+  const double dt = time_ - tol;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Identity(x_.size(), x_.size());
+  J(c + kShipN, c + kShipVn) = -dt;
+  J(c + kShipE, c + kShipVe) = -dt;
+  x_(c + kShipN) -= dt * x_(c + kShipVn);
+  x_(c + kShipE) -= dt * x_(c + kShipVe);
+  P_ = J * P_ * J.transpose();
+  const double q = params_.q_ship_accel * params_.q_ship_accel * dt * dt * dt / 3.0 +
+                   params_.q_ship_position * params_.q_ship_position * dt;
+  P_(c + kShipN, c + kShipN) += q;
+  P_(c + kShipE, c + kShipE) += q;
+}
+
+void Navigator::removeClone(size_t i) {
+  const int c = layout_.clone(static_cast<int>(i));
+  const int n = static_cast<int>(x_.size());
+  const int tail = n - c - kShipDim;
+  Eigen::VectorXd x(n - kShipDim);
+  x << x_.head(c), x_.tail(tail);
+  Eigen::MatrixXd P(n - kShipDim, n - kShipDim);
+  P.topLeftCorner(c, c) = P_.topLeftCorner(c, c);
+  P.topRightCorner(c, tail) = P_.topRightCorner(c, tail);
+  P.bottomLeftCorner(tail, c) = P_.bottomLeftCorner(tail, c);
+  P.bottomRightCorner(tail, tail) = P_.bottomRightCorner(tail, tail);
+  x_.swap(x);
+  P_.swap(P);
+  clones_.erase(clones_.begin() + static_cast<long>(i));
+}
+
+void Navigator::marginalizeOldClones() {
+  // Marginalizing a Gaussian is dropping its rows and columns; no pending range can use a
+  // clone older than the longest travel time we accept.
+  for (size_t i = 0; i < clones_.size();) {
+    if (time_ - clones_[i].time > params_.clone_max_age) {
+      removeClone(i);
+    } else {
+      ++i;
+    }
+  }
+}
+
+int Navigator::findClone(double tol) const {
+  for (size_t i = 0; i < clones_.size(); ++i) {
+    if (std::abs(clones_[i].time - tol) <= params_.clone_match_tolerance)
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
+void Navigator::processRange(const RangeMeasurement& m) {
+  if (!ship_initialized_ &&
+      !(m.has_ship_position && params_.ship_position_source == ShipPositionSource::kPacket)) {
+    reject("no_ship", "range");
+    ++ranges_rejected_;
+    return;
+  }
+  int ci = findClone(m.tol);
+  if (ci < 0) {
+    reject("no_clone", "range");  // counted, but the range is still used
+    addExtrapolatedClone(m.tol);
+    ci = static_cast<int>(clones_.size()) - 1;
+  }
+  const int c = layout_.clone(ci);
+  const double ship_depth = m.ship_depth >= 0.0 ? m.ship_depth : params_.default_ship_depth;
+
+  if (params_.ship_position_source == ShipPositionSource::kPacket && m.has_ship_position) {
+    if (!ship_initialized_) {
+      x_.segment<2>(layout_.ship()) = Eigen::Vector2d(m.ship_n, m.ship_e);
+      x_.segment<2>(c) = Eigen::Vector2d(m.ship_n, m.ship_e);
+      ship_initialized_ = true;
+    }
+    const double s = params_.sigma_ship_gps;
+    const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
+    update("ship_packet", m.toa, predictShipPosition(x_, layout_, c),
+           Eigen::Vector2d(m.ship_n, m.ship_e), R, params_.gate_gps, {});
+  }
+
+  const double r_var =
+      m.range_variance > 0.0 ? m.range_variance : params_.sigma_range * params_.sigma_range;
+  const Eigen::Matrix<double, 1, 1> R(r_var);
+  const Eigen::Matrix<double, 1, 1> z(m.range);
+  Prediction pred = predictRange(x_, layout_, c, ship_depth);
+  bool ok = update("range", m.toa, pred, z, R, params_.gate_range, {});
+  if (!ok && consecutive_range_rejects_ + 1 >= params_.range_reject_reopen) {
+    // Several ranges in a row disagree with the filter: the filter is more likely wrong than
+    // they are. Widen the horizontal position by the innovation and try again.
+    const double y = m.range - pred.h(0);
+    P_(kPosN, kPosN) += y * y;
+    P_(kPosE, kPosE) += y * y;
+    reject("gate_reopen", "range");
+    pred = predictRange(x_, layout_, c, ship_depth);
+    ok = update("range", m.toa, pred, z, R, params_.gate_range, {});
+  }
+  if (ok) {
+    ++ranges_used_;
+    consecutive_range_rejects_ = 0;
+  } else {
+    ++ranges_rejected_;
+    ++consecutive_range_rejects_;
+  }
+
+  if (ok && params_.use_range_rate && m.has_range_rate && finite(m.range_rate)) {
+    const double rr_var = m.range_rate_variance > 0.0
+                              ? m.range_rate_variance
+                              : params_.sigma_range_rate * params_.sigma_range_rate;
+    update("range_rate", m.toa, predictRangeRate(x_, layout_, c, ship_depth),
+           Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
+           params_.gate_range_rate, {});
+  }
+}
+
+bool Navigator::update(const std::string& sensor, double t, const Prediction& pred,
+                       const Eigen::VectorXd& z, const Eigen::MatrixXd& R, double gate,
+                       const std::vector<int>& angle_rows) {
+  Eigen::VectorXd y = z - pred.h;
+  for (int r : angle_rows) y(r) = wrapAngle(y(r));
+  const Eigen::MatrixXd PHt = P_ * pred.H.transpose();
+  const Eigen::MatrixXd S = pred.H * PHt + R;
+  Eigen::LLT<Eigen::MatrixXd> llt(S);
+  UpdateRecord rec;
+  rec.time = t;
+  rec.sensor = sensor;
+  rec.innovation = y;
+  rec.innovation_variance = S.diagonal();
+  rec.gate = gate;
+  const bool is_range = (sensor == "range");
+  if (llt.info() != Eigen::Success || !y.allFinite()) {
+    rec.reason = "numerical";
+    reject("numerical", sensor);
+    if (on_update_) on_update_(rec);
+    return false;
+  }
+  rec.nis = y.dot(llt.solve(y));
+  if (is_range) {
+    range_nis_.push_back(rec.nis);
+    while (static_cast<int>(range_nis_.size()) > params_.nis_window) range_nis_.pop_front();
+  }
+  if (!(rec.nis <= gate)) {
+    rec.reason = "gate";
+    reject("gate", sensor);
+    if (on_update_) on_update_(rec);
+    return false;
+  }
+  const Eigen::MatrixXd K = llt.solve(PHt.transpose()).transpose();
+  const Eigen::VectorXd x_before = x_;
+  const Eigen::MatrixXd P_before = P_;
+  x_ += K * y;
+  P_ -= K * PHt.transpose();
+  P_ = 0.5 * (P_ + P_.transpose());
+  x_(kRoll) = wrapAngle(x_(kRoll));
+  x_(kYaw) = wrapAngle(x_(kYaw));
+  if (layout_.has_bias) x_(layout_.bias()) = wrapAngle(x_(layout_.bias()));
+  if (!x_.allFinite() || !P_.allFinite() || (P_.diagonal().array() <= 0.0).any()) {
+    x_ = x_before;
+    P_ = P_before;
+    rec.reason = "numerical";
+    reject("numerical", sensor);
+    if (on_update_) on_update_(rec);
+    return false;
+  }
+  if (is_range) repairCovariance();
+  rec.accepted = true;
+  if (on_update_) on_update_(rec);
+  return true;
+}
+
+void Navigator::repairCovariance() {
+  // The short-form update can lose positive-definiteness to rounding; check at each range
+  // (the largest update) and clamp eigenvalues when it happened.
+  Eigen::LLT<Eigen::MatrixXd> llt(P_);
+  if (llt.info() == Eigen::Success) return;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P_);
+  Eigen::VectorXd ev = es.eigenvalues().cwiseMax(1e-12);
+  P_ = es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+  reject("covariance_repair", "filter");
+}
+
+double Navigator::rangeNisMean() const {
+  if (range_nis_.empty()) return 0.0;
+  double s = 0.0;
+  for (double v : range_nis_) s += v;
+  return s / static_cast<double>(range_nis_.size());
+}
+
+bool Navigator::diverged() const {
+  return static_cast<int>(range_nis_.size()) >= params_.nis_window &&
+         rangeNisMean() > params_.nis_diverged;
+}
+
+Estimate Navigator::estimate() const {
+  Estimate e;
+  e.time = time_;
+  if (!initialized_) return e;
+  const StateLayout& L = layout_;
+  e.position = x_.segment<3>(kPosN);
+  e.position_cov = P_.block<3, 3>(kPosN, kPosN);
+  e.attitude = x_.segment<3>(kRoll);
+  e.velocity_water = x_.segment<3>(kVelU);
+  e.velocity_ground = groundVelocityBody(x_, L);
+  e.rates = x_.segment<3>(kRateP);
+  e.ship = x_.segment<4>(L.ship());
+  e.ship_position_cov = P_.block<2, 2>(L.ship(), L.ship());
+  if (L.has_bias) {
+    e.heading_bias = x_(L.bias());
+    e.heading_bias_sigma = std::sqrt(P_(L.bias(), L.bias()));
+  }
+  if (L.has_current) {
+    e.current = x_.segment<2>(kCurrentN);
+    e.current_cov = P_.block<2, 2>(kCurrentN, kCurrentN);
+  }
+  return e;
+}
+
+}  // namespace core
+}  // namespace can_nav

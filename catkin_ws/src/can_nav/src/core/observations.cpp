@@ -1,0 +1,132 @@
+#include "can_nav/core/observations.h"
+
+#include <array>
+#include <cmath>
+
+#include <ceres/jet.h>
+
+#include "can_nav/core/geometry.h"
+
+namespace can_nav {
+namespace core {
+namespace {
+
+constexpr int kMaxLocal = 20;
+using Jet = ceres::Jet<double, kMaxLocal>;
+
+// Evaluates f over the listed state indices with Jets and scatters the derivatives into H.
+// f(const Jet* local, Jet* out) reads local[k] = x[idx[k]].
+template <int M, typename F>
+Prediction evaluate(const Eigen::VectorXd& x, const std::vector<int>& idx, F f) {
+  std::array<Jet, kMaxLocal> local;
+  for (size_t k = 0; k < idx.size(); ++k) local[k] = Jet(x[idx[k]], static_cast<int>(k));
+  std::array<Jet, M> out;
+  f(local.data(), out.data());
+  Prediction p;
+  p.h.resize(M);
+  p.H = Eigen::MatrixXd::Zero(M, x.size());
+  for (int r = 0; r < M; ++r) {
+    p.h[r] = out[r].a;
+    for (size_t k = 0; k < idx.size(); ++k) p.H(r, idx[k]) += out[r].v[k];
+  }
+  return p;
+}
+
+// Local layout shared by the range and range-rate models:
+// [n e d roll pitch yaw u v w | ship n e vn ve | c_n c_e (optional)].
+std::vector<int> relativeIndices(const StateLayout& layout, int clone_index) {
+  std::vector<int> idx = {kPosN, kPosE, kPosD, kRoll, kPitch, kYaw, kVelU, kVelV, kVelW};
+  for (int i = 0; i < kShipDim; ++i) idx.push_back(clone_index + i);
+  if (layout.has_current) {
+    idx.push_back(kCurrentN);
+    idx.push_back(kCurrentE);
+  }
+  return idx;
+}
+
+template <typename T>
+Eigen::Matrix<T, 3, 1> worldVelocity(const T* l, bool has_current) {
+  Eigen::Matrix<T, 3, 1> v =
+      bodyToWorld(l[3], l[4], l[5]) * Eigen::Matrix<T, 3, 1>(l[6], l[7], l[8]);
+  if (has_current) {
+    v(0) += l[13];
+    v(1) += l[14];
+  }
+  return v;
+}
+
+}  // namespace
+
+Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
+                        double ship_depth) {
+  return evaluate<1>(x, relativeIndices(layout, clone_index), [&](const Jet* l, Jet* out) {
+    const Jet dn = l[0] - l[9], de = l[1] - l[10], dd = l[2] - Jet(ship_depth);
+    out[0] = sqrt(dn * dn + de * de + dd * dd);
+  });
+}
+
+Prediction predictRangeRate(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
+                            double ship_depth) {
+  const bool cur = layout.has_current;
+  return evaluate<1>(x, relativeIndices(layout, clone_index), [&](const Jet* l, Jet* out) {
+    const Eigen::Matrix<Jet, 3, 1> dp(l[0] - l[9], l[1] - l[10], l[2] - Jet(ship_depth));
+    Eigen::Matrix<Jet, 3, 1> dv = worldVelocity(l, cur);
+    dv(0) -= l[11];
+    dv(1) -= l[12];
+    // A tiny floor keeps the model finite when the vehicle sits right under the ship.
+    const Jet r = sqrt(dp.squaredNorm() + Jet(1e-6));
+    out[0] = dp.dot(dv) / r;
+  });
+}
+
+Prediction predictDepth(const Eigen::VectorXd& x, const StateLayout&) {
+  return evaluate<1>(x, {kPosD}, [](const Jet* l, Jet* out) { out[0] = l[0]; });
+}
+
+Prediction predictAttitude(const Eigen::VectorXd& x, const StateLayout& layout) {
+  std::vector<int> idx = {kRoll, kPitch, kYaw};
+  if (layout.has_bias) idx.push_back(layout.bias());
+  const bool bias = layout.has_bias;
+  return evaluate<3>(x, idx, [bias](const Jet* l, Jet* out) {
+    out[0] = l[0];
+    out[1] = l[1];
+    out[2] = bias ? l[2] + l[3] : l[2];
+  });
+}
+
+Prediction predictDvl(const Eigen::VectorXd& x, const StateLayout& layout) {
+  std::vector<int> idx = {kRoll, kPitch, kYaw, kVelU, kVelV, kVelW};
+  if (layout.has_current) {
+    idx.push_back(kCurrentN);
+    idx.push_back(kCurrentE);
+  }
+  const bool cur = layout.has_current;
+  return evaluate<3>(x, idx, [cur](const Jet* l, Jet* out) {
+    Eigen::Matrix<Jet, 3, 1> v(l[3], l[4], l[5]);
+    if (cur) {
+      v += bodyToWorld(l[0], l[1], l[2]).transpose() * Eigen::Matrix<Jet, 3, 1>(l[6], l[7], Jet(0));
+    }
+    for (int i = 0; i < 3; ++i) out[i] = v(i);
+  });
+}
+
+Prediction predictVehiclePosition(const Eigen::VectorXd& x, const StateLayout&) {
+  return evaluate<2>(x, {kPosN, kPosE}, [](const Jet* l, Jet* out) {
+    out[0] = l[0];
+    out[1] = l[1];
+  });
+}
+
+Prediction predictShipPosition(const Eigen::VectorXd& x, const StateLayout&, int ship_index) {
+  return evaluate<2>(x, {ship_index + kShipN, ship_index + kShipE}, [](const Jet* l, Jet* out) {
+    out[0] = l[0];
+    out[1] = l[1];
+  });
+}
+
+Eigen::Vector3d groundVelocityBody(const Eigen::VectorXd& x, const StateLayout& layout) {
+  return predictDvl(x, layout).h;
+}
+
+}  // namespace core
+}  // namespace can_nav

@@ -1,0 +1,106 @@
+#include "can_nav/core/params.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace can_nav {
+namespace core {
+
+bool parseVariant(const std::string& name, Variant* v) {
+  if (name == "can_dyn")
+    *v = Variant::kCanDyn;
+  else if (name == "can_kin")
+    *v = Variant::kCanKin;
+  else if (name == "can_kin_dvl")
+    *v = Variant::kCanKinDvl;
+  else if (name == "can_dyn_dvl")
+    *v = Variant::kCanDynDvl;
+  else if (name == "dr")
+    *v = Variant::kDr;
+  else
+    return false;
+  return true;
+}
+
+std::string variantName(Variant v) {
+  switch (v) {
+    case Variant::kCanDyn:
+      return "can_dyn";
+    case Variant::kCanKin:
+      return "can_kin";
+    case Variant::kCanKinDvl:
+      return "can_kin_dvl";
+    case Variant::kCanDynDvl:
+      return "can_dyn_dvl";
+    case Variant::kDr:
+      return "dr";
+  }
+  return "unknown";
+}
+
+void NavParams::applyVariant(Variant v) {
+  variant = v;
+  dynamic_model = (v == Variant::kCanDyn || v == Variant::kCanDynDvl);
+  use_dvl = (v == Variant::kCanKinDvl || v == Variant::kCanDynDvl || v == Variant::kDr);
+  use_ranges = (v != Variant::kDr);
+  use_range_rate = use_ranges;
+  // Dead reckoning has nothing that could observe a bias or a current.
+  estimate_heading_bias = (v != Variant::kDr);
+  // A constant-velocity model cannot tell the current from the velocity through the water.
+  estimate_current = dynamic_model;
+}
+
+std::string NavParams::validate() const {
+  std::ostringstream why;
+  auto positive = [&](double value, const char* name) {
+    if (!(value > 0.0) || !std::isfinite(value)) why << name << " must be > 0; ";
+  };
+  auto non_negative = [&](double value, const char* name) {
+    if (!(value >= 0.0) || !std::isfinite(value)) why << name << " must be >= 0; ";
+  };
+  positive(rk4_step, "rk4_step");
+  non_negative(q_accel_linear, "q_accel_linear");
+  non_negative(q_accel_angular, "q_accel_angular");
+  positive(q_position, "q_position");
+  positive(q_attitude, "q_attitude");
+  non_negative(q_ship_accel, "q_ship_accel");
+  positive(q_ship_position, "q_ship_position");
+  non_negative(q_heading_bias, "q_heading_bias");
+  non_negative(q_current, "q_current");
+  positive(sigma_range, "sigma_range");
+  positive(sigma_range_rate, "sigma_range_rate");
+  positive(sigma_depth, "sigma_depth");
+  positive(sigma_attitude, "sigma_attitude");
+  positive(sigma_dvl, "sigma_dvl");
+  positive(sigma_ship_gps, "sigma_ship_gps");
+  positive(sigma_vehicle_gps, "sigma_vehicle_gps");
+  positive(gate_range, "gate_range");
+  positive(gate_range_rate, "gate_range_rate");
+  positive(gate_attitude, "gate_attitude");
+  positive(gate_dvl, "gate_dvl");
+  positive(gate_depth, "gate_depth");
+  positive(gate_gps, "gate_gps");
+  positive(init_sigma_position, "init_sigma_position");
+  positive(init_sigma_depth, "init_sigma_depth");
+  positive(init_sigma_attitude, "init_sigma_attitude");
+  positive(init_sigma_surge, "init_sigma_surge");
+  positive(init_sigma_sway_heave, "init_sigma_sway_heave");
+  positive(init_sigma_rate, "init_sigma_rate");
+  positive(init_sigma_heading_bias, "init_sigma_heading_bias");
+  positive(init_sigma_current, "init_sigma_current");
+  positive(init_sigma_ship_position, "init_sigma_ship_position");
+  positive(init_sigma_ship_velocity, "init_sigma_ship_velocity");
+  positive(tdma_cycle, "tdma_cycle");
+  positive(clone_max_age, "clone_max_age");
+  positive(clone_match_tolerance, "clone_match_tolerance");
+  non_negative(reorder_window, "reorder_window");
+  for (double s : tol_slots) {
+    if (!(s >= 0.0 && s < tdma_cycle)) why << "tol_slots must lie in [0, tdma_cycle); ";
+  }
+  if (nis_window < 1) why << "nis_window must be >= 1; ";
+  if (range_reject_reopen < 1) why << "range_reject_reopen must be >= 1; ";
+  return why.str();
+}
+
+}  // namespace core
+}  // namespace can_nav

@@ -1,0 +1,90 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "can_nav/config_io.h"
+
+using namespace can_nav;
+
+namespace {
+std::string tmpPath(const std::string& name) {
+  return std::string(::testing::TempDir()) + "/" + name;
+}
+}  // namespace
+
+TEST(ConfigIo, ShippedModelFileLoads) {
+  core::VehicleModel m;
+  std::string err;
+  ASSERT_TRUE(
+      loadVehicleModel(std::string(CAN_NAV_CONFIG_DIR) + "/remus_prior_model.yaml", &m, &err))
+      << err;
+  EXPECT_EQ(m.geometry.fins.size(), 4u);
+  EXPECT_EQ(m.validate(), "");
+}
+
+TEST(ConfigIo, ModelRoundTrip) {
+  const core::VehicleModel m = core::defaultRemusModel();
+  std::string err;
+  const std::string path = tmpPath("model_roundtrip.yaml");
+  ASSERT_TRUE(saveVehicleModel(path, m, "test", &err)) << err;
+  core::VehicleModel back;
+  ASSERT_TRUE(loadVehicleModel(path, &back, &err)) << err;
+  for (int i = 0; i < core::kNumCoeffs; ++i)
+    EXPECT_NEAR(back.coeffs[i], m.coeffs[i], 1e-9 * (1 + std::abs(m.coeffs[i])));
+  ASSERT_EQ(back.geometry.fins.size(), m.geometry.fins.size());
+  EXPECT_NEAR(back.geometry.fins[0].roll_position, m.geometry.fins[0].roll_position, 1e-9);
+}
+
+TEST(ConfigIo, RpmUnitIsConverted) {
+  std::string err;
+  const std::string path = tmpPath("model_rpm.yaml");
+  ASSERT_TRUE(saveVehicleModel(path, core::defaultRemusModel(), "t", &err));
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "propeller_speed_unit: rad_s";
+  text.replace(text.find(from), from.size(), "propeller_speed_unit: rpm");
+  std::ofstream(path) << text;
+  core::VehicleModel m;
+  ASSERT_TRUE(loadVehicleModel(path, &m, &err)) << err;
+  const double k = 60.0 / (2.0 * core::kPi);
+  EXPECT_NEAR(m.coeffs[core::kThrust], core::defaultRemusModel().coeffs[core::kThrust] * k * k,
+              1e-9 * m.coeffs[core::kThrust]);
+}
+
+TEST(ConfigIo, MissingCoefficientFailsWithItsName) {
+  const std::string path = tmpPath("model_missing.yaml");
+  std::ofstream(path)
+      << "propeller_speed_unit: rad_s\ngeometry: {rho_kg_m3: 1025, fin_area_m2: 0.1, "
+         "fin_stall_angle_deg: 20, fins: []}\ncoefficients: {m_11: 1}\n";
+  core::VehicleModel m;
+  std::string err;
+  EXPECT_FALSE(loadVehicleModel(path, &m, &err));
+  EXPECT_NE(err.find("m_22"), std::string::npos) << err;
+  EXPECT_FALSE(loadVehicleModel(tmpPath("does_not_exist.yaml"), &m, &err));
+}
+
+TEST(ConfigIo, NavParamsOverlayAndTypos) {
+  const std::string path = tmpPath("nav.yaml");
+  std::ofstream(path) << "estimator: can_kin_dvl\nsigma_range: 2.5\ntol_slots: [5, 10]\n";
+  core::NavParams p;
+  std::string err;
+  ASSERT_TRUE(loadNavParams(path, &p, &err)) << err;
+  EXPECT_EQ(p.variant, core::Variant::kCanKinDvl);
+  EXPECT_TRUE(p.use_dvl);
+  EXPECT_FALSE(p.dynamic_model);
+  EXPECT_DOUBLE_EQ(p.sigma_range, 2.5);
+  EXPECT_EQ(p.tol_slots.size(), 2u);
+  std::ofstream(path) << "sigma_rnage: 2.5\n";
+  EXPECT_FALSE(loadNavParams(path, &p, &err));
+  EXPECT_NE(err.find("sigma_rnage"), std::string::npos);
+  std::ofstream(path) << "sigma_range: -1\n";
+  EXPECT_FALSE(loadNavParams(path, &p, &err));
+}
+
+TEST(ConfigIo, ShippedDefaultParamsLoad) {
+  core::NavParams p;
+  std::string err;
+  EXPECT_TRUE(loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/nav_default.yaml", &p, &err))
+      << err;
+}

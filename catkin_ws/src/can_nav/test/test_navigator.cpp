@@ -1,0 +1,250 @@
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+
+#include "can_nav/core/geometry.h"
+#include "can_nav/core/navigator.h"
+
+using namespace can_nav::core;
+
+namespace {
+
+constexpr double kT0 = 1513004400.0;  // a UTC :00, so TDMA slots fall at kT0 + 5, 10, 15
+
+NavParams kinParams() {
+  NavParams p;
+  p.applyVariant(Variant::kCanKin);
+  p.init_surge = 0.0;
+  p.use_range_rate = false;
+  return p;
+}
+
+// Initializes a still vehicle at the origin, 10 m deep, heading north.
+void initStill(Navigator* nav, double t) {
+  nav->addAttitude(t, 0.0, 0.0, 0.0);
+  nav->addDepth(t, 0.0);
+  nav->addVehicleGps(t, 0.0, 0.0);
+  nav->processUntil(t);
+}
+
+bool isSymmetricPositiveDefinite(const Eigen::MatrixXd& P) {
+  if ((P - P.transpose()).cwiseAbs().maxCoeff() > 1e-9) return false;
+  Eigen::LLT<Eigen::MatrixXd> llt(P);
+  return llt.info() == Eigen::Success;
+}
+
+}  // namespace
+
+TEST(Navigator, InitializesFromGpsAttitudeDepth) {
+  Navigator nav(kinParams(), defaultRemusModel());
+  EXPECT_FALSE(nav.initialized());
+  initStill(&nav, kT0);
+  ASSERT_TRUE(nav.initialized());
+  EXPECT_NEAR(nav.estimate().position.norm(), 0.0, 1e-12);
+  EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
+}
+
+TEST(Navigator, ClonesAtTolSlotsAndMarginalizes) {
+  NavParams p = kinParams();
+  p.clone_max_age = 12.0;
+  Navigator nav(p, defaultRemusModel());
+  initStill(&nav, kT0);
+  const int base = nav.layout().base();
+  nav.predictTo(kT0 + 5.5);
+  EXPECT_EQ(nav.numClones(), 1);
+  nav.predictTo(kT0 + 15.5);
+  EXPECT_EQ(nav.numClones(), 3);
+  EXPECT_EQ(nav.state().size(), base + 3 * kShipDim);
+  nav.predictTo(kT0 + 25.0);  // the 5 s and 10 s clones are older than 12 s now
+  EXPECT_EQ(nav.numClones(), 1);
+  nav.predictTo(kT0 + 600.0);
+  EXPECT_LE(nav.numClones(), 3);  // bounded over a long run
+  EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
+}
+
+TEST(Navigator, RangeUsesShipAtTolNotAtToa) {
+  // A ship 3 km east steaming away at 5 m/s; a 2 s travel time means the ship moves 10 m
+  // between launch and arrival. The range must be modelled from the ship at TOL.
+  NavParams p = kinParams();
+  p.q_position = 1e-4;
+  p.init_sigma_position = 0.5;
+  Navigator nav(p, defaultRemusModel());
+  std::vector<UpdateRecord> ranges;
+  nav.setUpdateCallback([&](const UpdateRecord& r) {
+    if (r.sensor == "range") ranges.push_back(r);
+  });
+  auto ship_at = [](double t) { return Eigen::Vector2d(200.0, 3000.0 + 5.0 * (t - kT0)); };
+  initStill(&nav, kT0);
+  for (double t = kT0 + 1; t <= kT0 + 8; t += 1.0) {
+    const Eigen::Vector2d s = ship_at(t);
+    nav.addShipGps(t, s(0), s(1));
+    nav.addAttitude(t, 0, 0, 0);
+    nav.addDepth(t, 0.0);
+  }
+  const double tol = kT0 + 5.0, ship_depth = 1.0;
+  const Eigen::Vector2d s_tol = ship_at(tol);
+  const double range = std::hypot(std::hypot(s_tol(0), s_tol(1)), ship_depth);
+  const double travel = range / 1500.0;
+  RangeMeasurement m;
+  m.tol = tol;
+  m.toa = tol + travel;
+  m.range = range;
+  m.ship_depth = ship_depth;
+  nav.addRange(m);
+  nav.processUntil(kT0 + 8);
+  ASSERT_EQ(ranges.size(), 1u);
+  EXPECT_TRUE(ranges[0].accepted);
+  EXPECT_LT(std::abs(ranges[0].innovation(0)), 1.0);
+  // The shortcut "ship where it is at TOA" would be off by metres here.
+  const Eigen::Vector2d s_toa = ship_at(m.toa);
+  const double wrong = std::hypot(std::hypot(s_toa(0), s_toa(1)), ship_depth);
+  EXPECT_GT(std::abs(wrong - range), 1.0);
+  EXPECT_EQ(nav.rejections().count("no_clone:range"), 0u);
+}
+
+TEST(Navigator, OffScheduleLaunchUsesExtrapolatedClone) {
+  Navigator nav(kinParams(), defaultRemusModel());
+  initStill(&nav, kT0);
+  for (double t = kT0 + 1; t <= kT0 + 4; t += 1.0) nav.addShipGps(t, 500.0, 0.0);
+  RangeMeasurement m;
+  m.tol = kT0 + 3.2;  // no slot there
+  m.toa = m.tol + 0.33;
+  m.range = std::hypot(500.0, 1.0);
+  nav.addRange(m);
+  nav.processUntil(kT0 + 4.0);
+  EXPECT_EQ(nav.rejections().at("no_clone:range"), 1u);
+  EXPECT_EQ(nav.rangesUsed(), 1u);
+}
+
+TEST(Navigator, GateRejectsMultipathOutlierAndCountsIt) {
+  NavParams p = kinParams();
+  p.init_sigma_position = 1.0;
+  Navigator nav(p, defaultRemusModel());
+  initStill(&nav, kT0);
+  for (double t = kT0 + 1; t <= kT0 + 6; t += 1.0) nav.addShipGps(t, 400.0, 300.0);
+  RangeMeasurement m;
+  m.tol = kT0 + 5.0;
+  m.range = std::hypot(500.0, 1.0) + 60.0;  // a late arrival off a reflector
+  m.toa = m.tol + m.range / 1500.0;
+  nav.addRange(m);
+  nav.processUntil(kT0 + 6.0);
+  const Eigen::Vector3d before = nav.estimate().position;
+  EXPECT_EQ(nav.rangesRejected(), 1u);
+  EXPECT_EQ(nav.rejections().at("gate:range"), 1u);
+  EXPECT_LT(before.head<2>().norm(), 3.0);
+}
+
+TEST(Navigator, GateReopensAfterConsecutiveRejections) {
+  // The filter, not the ranges, is wrong: after range_reject_reopen rejections it recovers.
+  NavParams p = kinParams();
+  p.init_sigma_position = 0.5;
+  p.q_position = 1e-4;
+  p.range_reject_reopen = 3;
+  Navigator nav(p, defaultRemusModel());
+  initStill(&nav, kT0);  // believes it is at the origin; it is really 40 m north
+  for (int k = 0; k < 6; ++k) {
+    const double tol = kT0 + 5.0 + 30.0 * (k / 3) + 5.0 * (k % 3);
+    for (double t = tol - 4; t <= tol + 1; t += 1.0) {
+      nav.addShipGps(t, -300.0, (k % 2) ? 300.0 : -300.0);
+      nav.addAttitude(t, 0, 0, 0);
+      nav.addDepth(t, 0.0);
+    }
+    RangeMeasurement m;
+    m.tol = tol;
+    m.range = std::hypot(std::hypot(340.0, 300.0), 1.0);
+    m.toa = tol + m.range / 1500.0;
+    nav.addRange(m);
+    nav.processUntil(tol + 1.0);
+  }
+  EXPECT_GE(nav.rejections().at("gate_reopen:range"), 1u);
+  EXPECT_GT(nav.rangesUsed(), 0u);
+}
+
+TEST(Navigator, HeadingNear360DoesNotAverageTo180) {
+  NavParams p = kinParams();
+  Navigator nav(p, defaultRemusModel());
+  nav.addAttitude(kT0, 0, 0, 359.5 * kDegToRad);
+  nav.addDepth(kT0, 0.0);
+  nav.addVehicleGps(kT0, 0, 0);
+  for (int k = 1; k < 40; ++k) {
+    const double h = (k % 2 ? 0.5 : 359.5) * kDegToRad;
+    nav.addAttitude(kT0 + 0.25 * k, 0, 0, h);
+  }
+  nav.processUntil(kT0 + 10);
+  const double yaw = nav.estimate().attitude(2);
+  const double bias = nav.estimate().heading_bias;
+  EXPECT_LT(std::abs(wrapAngle(yaw + bias)), 1.0 * kDegToRad);
+}
+
+TEST(Navigator, BadInputIsRejectedAndCounted) {
+  Navigator nav(kinParams(), defaultRemusModel());
+  initStill(&nav, kT0);
+  EXPECT_FALSE(nav.addAttitude(kT0 + 1, std::nan(""), 0, 0));
+  EXPECT_FALSE(nav.addDepth(kT0 + 1, std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(nav.addShipGps(std::nan(""), 1, 1));
+  RangeMeasurement bad;
+  bad.tol = kT0 + 5;
+  bad.toa = kT0 + 4;  // arrives before it left
+  bad.range = 10;
+  EXPECT_FALSE(nav.addRange(bad));
+  nav.addDepth(kT0 + 2, 0.0);
+  nav.processUntil(kT0 + 2);
+  EXPECT_FALSE(nav.addDepth(kT0 + 1.5, 0.0));  // time went backwards
+  EXPECT_EQ(nav.rejections().at("nan:attitude"), 1u);
+  EXPECT_EQ(nav.rejections().at("nan:depth"), 1u);
+  EXPECT_EQ(nav.rejections().at("nan:ship_gps"), 1u);
+  EXPECT_EQ(nav.rejections().at("out_of_range:range"), 1u);
+  EXPECT_EQ(nav.rejections().at("out_of_order:depth"), 1u);
+  EXPECT_TRUE(nav.state().allFinite());
+  EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
+}
+
+TEST(Navigator, ReorderBufferGivesTheInOrderResult) {
+  auto run = [](bool shuffled) {
+    NavParams p = kinParams();
+    Navigator nav(p, defaultRemusModel());
+    initStill(&nav, kT0);
+    std::vector<std::pair<double, double>> depths;
+    for (int k = 1; k <= 20; ++k) depths.push_back({kT0 + 0.25 * k, 0.1 * std::sin(k)});
+    if (shuffled) {
+      for (size_t i = 0; i + 1 < depths.size(); i += 2) std::swap(depths[i], depths[i + 1]);
+    }
+    for (const auto& d : depths) nav.addDepth(d.first, d.second);
+    nav.processUntil(kT0 + 10);
+    return nav.estimate().position(2);
+  };
+  EXPECT_DOUBLE_EQ(run(false), run(true));
+}
+
+TEST(Navigator, ConfigErrorRejectsEverything) {
+  NavParams p = kinParams();
+  p.sigma_range = -1.0;
+  Navigator nav(p, defaultRemusModel());
+  EXPECT_NE(nav.configError(), "");
+  EXPECT_FALSE(nav.addDepth(kT0, 1.0));
+  EXPECT_EQ(nav.rejections().at("config:depth"), 1u);
+}
+
+TEST(Navigator, DynamicVariantStaysFiniteWithoutAnyRanges) {
+  NavParams p;
+  p.applyVariant(Variant::kCanDyn);
+  Navigator nav(p, defaultRemusModel());
+  VehicleInput in;
+  in.prop_speed = 81.7;
+  nav.addActuators(kT0, in);
+  initStill(&nav, kT0);
+  for (int k = 1; k <= 600; ++k) {
+    const double t = kT0 + 0.1 * k;
+    nav.addActuators(t, in);
+    if (k % 4 == 0) {
+      nav.addAttitude(t, 0, 0, 0);
+      nav.addDepth(t, 0.0);
+    }
+  }
+  nav.processUntil(kT0 + 60.0);
+  const Estimate e = nav.estimate();
+  EXPECT_TRUE(nav.state().allFinite());
+  EXPECT_NEAR(e.velocity_water(0), steadySurgeSpeed(defaultRemusModel(), 81.7), 0.1);
+  EXPECT_GT(e.position(0), 50.0);  // it drove north
+  EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
+}

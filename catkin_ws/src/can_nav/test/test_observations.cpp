@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include "can_nav/core/geometry.h"
+#include "can_nav/core/observations.h"
+#include "test_util.h"
+
+using namespace can_nav::core;
+
+namespace {
+
+struct Fixture {
+  StateLayout layout;
+  Eigen::VectorXd x;
+  Fixture(bool current, bool bias) {
+    layout.has_current = current;
+    layout.has_bias = bias;
+    x = Eigen::VectorXd::Zero(layout.clone(2));  // two clones
+    x.head<12>() << 120.0, -40.0, 2.5, 0.03, -0.05, 2.9, 1.3, 0.04, -0.02, 0.0, 0.01, 0.03;
+    if (current) x.segment<2>(kCurrentN) << 0.1, -0.12;
+    if (bias) x(layout.bias()) = 0.05;
+    x.segment<4>(layout.ship()) << 300.0, 200.0, 1.0, -0.5;
+    x.segment<4>(layout.clone(0)) << 290.0, 205.0, 1.1, -0.4;
+    x.segment<4>(layout.clone(1)) << 295.0, 202.0, 1.0, -0.45;
+  }
+};
+
+void expectJacobian(const std::function<Prediction(const Eigen::VectorXd&)>& pred,
+                    const Eigen::VectorXd& x) {
+  const Prediction p = pred(x);
+  const Eigen::MatrixXd Hn =
+      numericalJacobian([&](const Eigen::VectorXd& xi) { return pred(xi).h; }, x);
+  EXPECT_LT((p.H - Hn).cwiseAbs().maxCoeff(), 1e-6) << "analytic\n" << p.H << "\nnumeric\n" << Hn;
+}
+
+}  // namespace
+
+TEST(Observations, JacobiansMatchNumeric) {
+  for (bool current : {false, true}) {
+    for (bool bias : {false, true}) {
+      Fixture f(current, bias);
+      const StateLayout L = f.layout;
+      const int c1 = L.clone(1);
+      expectJacobian([&](const Eigen::VectorXd& x) { return predictRange(x, L, c1, 1.0); }, f.x);
+      expectJacobian([&](const Eigen::VectorXd& x) { return predictRangeRate(x, L, c1, 1.0); },
+                     f.x);
+      expectJacobian([&](const Eigen::VectorXd& x) { return predictDepth(x, L); }, f.x);
+      expectJacobian([&](const Eigen::VectorXd& x) { return predictAttitude(x, L); }, f.x);
+      expectJacobian([&](const Eigen::VectorXd& x) { return predictDvl(x, L); }, f.x);
+      expectJacobian([&](const Eigen::VectorXd& x) { return predictVehiclePosition(x, L); }, f.x);
+      expectJacobian([&](const Eigen::VectorXd& x) { return predictShipPosition(x, L, L.ship()); },
+                     f.x);
+    }
+  }
+}
+
+TEST(Observations, RangeIsBetweenVehicleAndTheChosenClone) {
+  Fixture f(false, false);
+  const double ship_depth = 1.0;
+  const Eigen::Vector3d dp(120.0 - 290.0, -40.0 - 205.0, 2.5 - ship_depth);
+  EXPECT_NEAR(predictRange(f.x, f.layout, f.layout.clone(0), ship_depth).h(0), dp.norm(), 1e-9);
+  // Only the vehicle position and that clone's position enter the Jacobian.
+  const Prediction p = predictRange(f.x, f.layout, f.layout.clone(0), ship_depth);
+  EXPECT_EQ(p.H.block(0, f.layout.ship(), 1, 4).norm(), 0.0);
+  EXPECT_EQ(p.H.block(0, f.layout.clone(1), 1, 4).norm(), 0.0);
+  EXPECT_GT(p.H.block(0, f.layout.clone(0), 1, 2).norm(), 0.0);
+}
+
+TEST(Observations, RangeRateSignOpening) {
+  // Vehicle north of a still ship, moving north at 1 m/s: the range opens at 1 m/s.
+  Fixture f(false, false);
+  f.x.head<12>().setZero();
+  f.x(kPosN) = 100.0;
+  f.x(kVelU) = 1.0;
+  f.x.segment<4>(f.layout.clone(0)) << 0.0, 0.0, 0.0, 0.0;
+  EXPECT_NEAR(predictRangeRate(f.x, f.layout, f.layout.clone(0), 0.0).h(0), 1.0, 1e-6);
+  f.x(kYaw) = kPi;  // now heading south: closing
+  EXPECT_NEAR(predictRangeRate(f.x, f.layout, f.layout.clone(0), 0.0).h(0), -1.0, 1e-6);
+}
+
+TEST(Observations, HeadingIncludesBias) {
+  Fixture f(false, true);
+  EXPECT_NEAR(predictAttitude(f.x, f.layout).h(2), 2.9 + 0.05, 1e-12);
+}
+
+TEST(Observations, DvlMeasuresOverGround) {
+  Fixture f(true, false);
+  f.x.segment<3>(kRoll).setZero();
+  f.x.segment<3>(kVelU) << 1.0, 0.0, 0.0;
+  f.x.segment<2>(kCurrentN) << 0.2, 0.1;  // heading north: +0.2 surge, +0.1 sway
+  const Eigen::Vector3d v = predictDvl(f.x, f.layout).h;
+  EXPECT_NEAR(v(0), 1.2, 1e-12);
+  EXPECT_NEAR(v(1), 0.1, 1e-12);
+}

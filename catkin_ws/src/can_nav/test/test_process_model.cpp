@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include "can_nav/core/geometry.h"
+#include "can_nav/core/process_model.h"
+#include "test_util.h"
+
+using namespace can_nav::core;
+
+namespace {
+
+Eigen::VectorXd typicalState(int n) {
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  x << 10.0, -5.0, 2.5, 0.05, -0.1, 0.7, 1.25, 0.05, -0.02, 0.01, -0.02, 0.05,
+      Eigen::VectorXd::Zero(n - 12);
+  if (n == 14) x.tail<2>() << 0.12, -0.08;
+  return x;
+}
+
+VehicleInput typicalInput() {
+  VehicleInput in;
+  in.fin = {{0.08, 0.08, -0.05, -0.04}};
+  in.prop_speed = 81.7;
+  return in;
+}
+
+void expectJacobianMatchesNumeric(const ProcessModel& model, double dt) {
+  const Eigen::VectorXd x0 = typicalState(model.dim());
+  const VehicleInput in = typicalInput();
+  Eigen::VectorXd x = x0;
+  Eigen::MatrixXd F;
+  model.propagate(in, dt, x, &F);
+  auto f = [&](const Eigen::VectorXd& xi) {
+    Eigen::VectorXd y = xi;
+    model.propagate(in, dt, y, nullptr);
+    return y;
+  };
+  const Eigen::MatrixXd Fn = numericalJacobian(f, x0);
+  EXPECT_LT((F - Fn).cwiseAbs().maxCoeff(), 1e-6) << "analytic\n" << F << "\nnumeric\n" << Fn;
+  // The value path with and without the Jacobian is the same computation.
+  EXPECT_LT((x - f(x0)).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+}  // namespace
+
+TEST(ProcessModel, KinematicJacobianMatchesNumeric) {
+  expectJacobianMatchesNumeric(*makeKinematicModel(false, 0.1), 0.25);
+  expectJacobianMatchesNumeric(*makeKinematicModel(true, 0.1), 0.25);
+}
+
+TEST(ProcessModel, DynamicJacobianMatchesNumeric) {
+  expectJacobianMatchesNumeric(*makeDynamicModel(defaultRemusModel(), false, 0.1), 0.25);
+  expectJacobianMatchesNumeric(*makeDynamicModel(defaultRemusModel(), true, 0.05), 0.2);
+}
+
+TEST(ProcessModel, KinematicStraightLineIsExact) {
+  auto model = makeKinematicModel(true, 0.1);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(14);
+  x(kYaw) = kPi / 2;  // east
+  x(kVelU) = 1.0;
+  x(kCurrentN) = 0.2;
+  model->propagate({}, 10.0, x, nullptr);
+  EXPECT_NEAR(x(kPosE), 10.0, 1e-9);
+  EXPECT_NEAR(x(kPosN), 2.0, 1e-9);  // the current carries it north, over ground
+  EXPECT_NEAR(x(kVelU), 1.0, 1e-12);
+}
+
+TEST(ProcessModel, YawWrapsAcrossPi) {
+  auto model = makeKinematicModel(false, 0.1);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(12);
+  x(kYaw) = kPi - 0.01;
+  x(kRateR) = 0.1;
+  model->propagate({}, 1.0, x, nullptr);
+  EXPECT_NEAR(x(kYaw), -kPi + 0.09, 1e-9);
+}
+
+TEST(ProcessModel, DynamicModelReachesSteadySpeed) {
+  // Neutral buoyancy, so the full 6-DOF run stays level and matches the surge-only balance.
+  VehicleModel vm = defaultRemusModel();
+  vm.coeffs[kBuoyancy] = vm.coeffs[kWeight];
+  auto model = makeDynamicModel(vm, false, 0.1);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(12);
+  x(kVelU) = 0.3;
+  VehicleInput in;
+  in.prop_speed = 780.0 * 2 * kPi / 60.0;
+  model->propagate(in, 200.0, x, nullptr);
+  EXPECT_NEAR(x(kVelU), steadySurgeSpeed(vm, in.prop_speed), 0.01);
+  EXPECT_NEAR(x(kVelU), 1.3, 0.05);
+  EXPECT_TRUE(x.allFinite());
+}
+
+TEST(ProcessModel, RudderTurnsToStarboard) {
+  auto model = makeDynamicModel(defaultRemusModel(), false, 0.1);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(12);
+  x(kVelU) = 1.3;
+  VehicleInput in = typicalInput();
+  in.fin = {{0.15, 0.15, 0.0, 0.0}};
+  model->propagate(in, 5.0, x, nullptr);
+  EXPECT_GT(x(kRateR), 0.0);
+  EXPECT_GT(x(kYaw), 0.0);
+}
