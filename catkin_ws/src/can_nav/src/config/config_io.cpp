@@ -179,7 +179,8 @@ bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
   return true;
 }
 
-bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error) {
+bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error,
+                   bool apply_estimator_key) {
   core::NavParams p = *params;
   std::map<std::string, double*> doubles = {
       {"rk4_step", &p.rk4_step},
@@ -240,7 +241,7 @@ bool loadNavParams(const std::string& path, core::NavParams* params, std::string
       return false;
     }
     // The variant goes first: it sets the use_* flags that explicit keys may then override.
-    if (root["estimator"]) {
+    if (apply_estimator_key && root["estimator"]) {
       core::Variant v;
       if (!core::parseVariant(root["estimator"].as<std::string>(), &v)) {
         *error = path + ": unknown estimator '" + root["estimator"].as<std::string>() + "'";

@@ -1,0 +1,34 @@
+#ifndef CAN_TOOLS_FIGURES_H
+#define CAN_TOOLS_FIGURES_H
+
+/// @file
+/// The paper's figures as PNG: XY track with 3-sigma ellipses, XY error against time, and
+/// velocity against the DVL. Truth and DVL are read here, after the run, for plotting only.
+
+#include <string>
+#include <vector>
+
+#include "can_tools/evaluation.h"
+
+namespace can_tools {
+
+/// XY track (east right, north up): truth, estimate, 3-sigma ellipses at acoustic updates,
+/// the ship, and the vehicle's own DR when the dive has it.
+bool trackFigure(const Dive& dive, const RunResult& run, const std::string& path,
+                 std::string* error);
+
+/// One XY error curve per run, against time since the first sample (min).
+struct ErrorSeries {
+  std::string label;
+  std::vector<double> t, err;
+};
+bool errorFigure(const std::vector<ErrorSeries>& series, const std::string& title,
+                 const std::string& path, std::string* error);
+
+/// Estimated surge and sway over ground against the DVL (skipped when the dive has no DVL).
+bool velocityFigure(const Dive& dive, const RunResult& run, const std::string& path,
+                    std::string* error);
+
+}  // namespace can_tools
+
+#endif  // CAN_TOOLS_FIGURES_H

@@ -1,0 +1,80 @@
+// rosrun can_tools compare --out DIR RUN_DIR [RUN_DIR ...]
+// Reads the metrics.json and error.csv that evaluate wrote in each RUN_DIR, prints a Markdown
+// comparison table, and writes DIR/comparison.md and DIR/error_comparison.png.
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <yaml-cpp/yaml.h>
+
+#include "can_tools/dataset.h"
+#include "can_tools/figures.h"
+
+int main(int argc, char** argv) {
+  std::string out;
+  std::vector<std::string> runs;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--out" && i + 1 < argc) {
+      out = argv[++i];
+    } else {
+      runs.push_back(a);
+    }
+  }
+  if (out.empty() || runs.empty()) {
+    std::cerr << "usage: compare --out DIR RUN_DIR [RUN_DIR ...]\n";
+    return 2;
+  }
+  std::ostringstream md;
+  md << std::fixed;
+  md << "| estimator | XY RMSE (m) | XY max (m) | XY final (m) | surge RMSE (m/s) | inside 3σ | "
+        "ranges used/received | wall (s) | real-time factor |\n";
+  md << "|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<can_tools::ErrorSeries> series;
+  std::string dive_name;
+  for (const auto& dir : runs) {
+    YAML::Node m;
+    try {
+      m = YAML::LoadFile(dir + "/metrics.json");
+    } catch (const YAML::Exception& e) {
+      std::cerr << "compare: " << dir << "/metrics.json: " << e.what() << "\n";
+      return 1;
+    }
+    dive_name = m["dive"].as<std::string>();
+    auto num = [&](const char* k, int prec) {
+      std::ostringstream s;
+      if (m[k]) s << std::fixed << std::setprecision(prec) << m[k].as<double>();
+      else s << "n/a";
+      return s.str();
+    };
+    const std::string inside =
+        m["inside_3sigma"] ? num("inside_3sigma", 3) : std::string("n/a");
+    std::ostringstream in3;
+    if (m["inside_3sigma"]) in3 << std::fixed << std::setprecision(1) << 100.0 * m["inside_3sigma"].as<double>() << " %";
+    md << "| " << m["estimator"].as<std::string>() << " | " << num("xy_rmse_m", 2) << " | "
+       << num("xy_max_m", 2) << " | " << num("xy_final_m", 2) << " | "
+       << num("surge_rmse_mps", 3) << " | " << (m["inside_3sigma"] ? in3.str() : "n/a") << " | "
+       << m["ranges_used"].as<int>() << "/" << m["ranges_total"].as<int>() << " | "
+       << num("wall_time_s", 3) << " | " << num("real_time_factor", 0) << " |\n";
+    if (m["vehicle_dr_xy_rmse_m"] && m["estimator"].as<std::string>() == "dr") {
+      md << "| (vehicle's own DR) | " << num("vehicle_dr_xy_rmse_m", 2)
+         << " | | | | | | | |\n";
+    }
+    can_tools::Table err;
+    std::string e;
+    if (can_tools::readCsv(dir + "/error.csv", {"t", "xy_error_m"}, &err, &e)) {
+      series.push_back({m["estimator"].as<std::string>(), err.col("t"), err.col("xy_error_m")});
+    }
+  }
+  std::ofstream(out + "/comparison.md") << "# Estimators on " << dive_name << "\n\n" << md.str();
+  std::cout << md.str();
+  std::string e;
+  if (!series.empty() &&
+      !can_tools::errorFigure(series, "XY error on " + dive_name, out + "/error_comparison.png", &e)) {
+    std::cerr << "compare: " << e << "\n";
+    return 1;
+  }
+  return 0;
+}

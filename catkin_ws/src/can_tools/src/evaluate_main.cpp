@@ -1,0 +1,156 @@
+// rosrun can_tools evaluate --dataset DIR --estimator VARIANT [--model MODEL.yaml]
+//                           [--config NAV.yaml] --out OUTDIR [--no-figures]
+// Runs one estimator over a dive as fast as the CPU allows; scores it when truth.csv exists.
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "can_nav/config_io.h"
+#include "can_tools/evaluation.h"
+#include "can_tools/figures.h"
+
+namespace {
+
+int usage(const char* why) {
+  if (why) std::cerr << "evaluate: " << why << "\n";
+  std::cerr << "usage: evaluate --dataset DIR --estimator can_dyn|can_kin|can_kin_dvl|"
+               "can_dyn_dvl|dr [--model MODEL.yaml] [--config NAV.yaml] --out OUTDIR "
+               "[--no-figures]\n";
+  return 2;
+}
+
+bool makeDirs(const std::string& path) {
+  std::string cur;
+  for (size_t i = 0; i <= path.size(); ++i) {
+    if (i == path.size() || path[i] == '/') {
+      if (!cur.empty()) ::mkdir(cur.c_str(), 0755);
+    }
+    if (i < path.size()) cur += path[i];
+  }
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dataset, estimator, model_path, config_path, out;
+  bool figures = true;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string* dst) {
+      if (i + 1 >= argc) return false;
+      *dst = argv[++i];
+      return true;
+    };
+    if (a == "--dataset") {
+      if (!value(&dataset)) return usage("--dataset needs a value");
+    } else if (a == "--estimator") {
+      if (!value(&estimator)) return usage("--estimator needs a value");
+    } else if (a == "--model") {
+      if (!value(&model_path)) return usage("--model needs a value");
+    } else if (a == "--config") {
+      if (!value(&config_path)) return usage("--config needs a value");
+    } else if (a == "--out") {
+      if (!value(&out)) return usage("--out needs a value");
+    } else if (a == "--no-figures") {
+      figures = false;
+    } else if (a == "-h" || a == "--help") {
+      return usage(nullptr);
+    } else {
+      return usage(("unknown argument " + a).c_str());
+    }
+  }
+  if (dataset.empty() || estimator.empty() || out.empty())
+    return usage("--dataset, --estimator and --out are required");
+
+  namespace nc = can_nav::core;
+  nc::NavParams params;
+  nc::Variant variant;
+  if (!nc::parseVariant(estimator, &variant)) return usage(("unknown estimator " + estimator).c_str());
+  params.applyVariant(variant);
+  std::string err;
+  if (!config_path.empty()) {
+    // The command line names the variant; the file only tunes it.
+    if (!can_nav::loadNavParams(config_path, &params, &err, /*apply_estimator_key=*/false)) {
+      std::cerr << "evaluate: " << err << "\n";
+      return 1;
+    }
+  }
+  nc::VehicleModel model = nc::defaultRemusModel();
+  if (!model_path.empty() && !can_nav::loadVehicleModel(model_path, &model, &err)) {
+    std::cerr << "evaluate: " << err << "\n";
+    return 1;
+  }
+  if (model_path.empty() && params.dynamic_model) {
+    std::cerr << "evaluate: no --model given; using the built-in REMUS-class prior\n";
+  }
+
+  can_tools::Dive dive;
+  if (!can_tools::readDive(dataset, params.use_dvl, &dive, &err)) {
+    std::cerr << "evaluate: " << err << "\n";
+    return 1;
+  }
+  if (!dive.meta.can_slots_s.empty()) {
+    params.tol_slots = dive.meta.can_slots_s;
+    params.tdma_cycle = dive.meta.cycle_s;
+  }
+  params.default_ship_depth = dive.meta.ship_transducer_depth_m;
+
+  can_tools::RunResult run;
+  if (!can_tools::runDive(dive, params, model, 1.0, &run, &err)) {
+    std::cerr << "evaluate: " << err << "\n";
+    return 1;
+  }
+  if (!makeDirs(out)) {
+    std::cerr << "evaluate: cannot create " << out << "\n";
+    return 1;
+  }
+  if (!can_tools::writeEstimateCsv(out + "/estimate.csv", run, &err)) {
+    std::cerr << "evaluate: " << err << "\n";
+    return 1;
+  }
+  can_tools::Metrics metrics;
+  const bool has_truth = can_tools::fileExists(dataset + "/truth.csv");
+  if (has_truth && !can_tools::scoreRun(dive, run, params.surface_depth, &metrics, &err)) {
+    std::cerr << "evaluate: scoring failed: " << err << "\n";
+    return 1;
+  }
+  if (!can_tools::writeMetrics(out, dive, run, has_truth ? &metrics : nullptr, &err)) {
+    std::cerr << "evaluate: " << err << "\n";
+    return 1;
+  }
+  if (has_truth) {
+    std::ofstream e(out + "/error.csv");
+    e << "t,xy_error_m\n";
+    for (size_t i = 0; i < metrics.t.size(); ++i)
+      e << std::fixed << metrics.t[i] << ',' << metrics.err[i] << '\n';
+  }
+  if (figures) {
+    bool ok = can_tools::trackFigure(dive, run, out + "/track.png", &err) &&
+              can_tools::velocityFigure(dive, run, out + "/velocity.png", &err);
+    if (ok && has_truth) {
+      ok = can_tools::errorFigure({{run.estimator, metrics.t, metrics.err}},
+                                  run.estimator + " on " + dive.meta.name + ": XY error",
+                                  out + "/error.png", &err);
+    }
+    if (!ok) {
+      std::cerr << "evaluate: figures: " << err << "\n";
+      return 1;
+    }
+  }
+  std::printf("%s on %s: ", run.estimator.c_str(), dive.meta.name.c_str());
+  if (has_truth) {
+    std::printf("XY RMSE %.2f m, max %.2f m, final %.2f m, inside 3-sigma %.1f %%, ",
+                metrics.xy_rmse, metrics.xy_max, metrics.xy_final, 100.0 * metrics.inside_3sigma);
+  }
+  std::printf("ranges %llu/%llu used, wall %.3f s (x%.0f real time) -> %s\n",
+              static_cast<unsigned long long>(run.ranges_used),
+              static_cast<unsigned long long>(run.ranges_total), run.wall_s,
+              run.wall_s > 0 ? run.data_s / run.wall_s : 0.0, out.c_str());
+  return 0;
+}

@@ -1,0 +1,357 @@
+#include "can_tools/evaluation.h"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+
+#include "can_nav/core/geometry.h"
+#include "can_nav/core/local_frame.h"
+
+namespace can_tools {
+
+namespace nc = can_nav::core;
+
+namespace {
+
+// A time-ordered stream over one table, fed to the navigator in chunks.
+struct Stream {
+  const Table* table = nullptr;
+  const std::vector<double>* time = nullptr;
+  size_t next = 0;
+  bool done() const { return !table || next >= table->rows(); }
+  double nextTime() const {
+    return done() ? std::numeric_limits<double>::infinity() : (*time)[next];
+  }
+};
+
+}  // namespace
+
+bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
+             double output_period, RunResult* result, std::string* error) {
+  nc::Navigator nav(params, model);
+  if (!nav.configError().empty()) {
+    *error = "configuration: " + nav.configError();
+    return false;
+  }
+  if (params.use_dvl && !dive.has_dvl()) {
+    *error = nc::variantName(params.variant) + " needs vehicle_dvl.csv";
+    return false;
+  }
+  RunResult r;
+  r.estimator = nc::variantName(params.variant);
+  const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
+
+  nav.setUpdateCallback([&](const nc::UpdateRecord& rec) {
+    if (rec.sensor != "range" || !rec.accepted) return;
+    const nc::Estimate e = nav.estimate();
+    AcousticFix f;
+    f.t = rec.time;
+    f.north_m = e.position(0);
+    f.east_m = e.position(1);
+    f.cov = e.position_cov.topLeftCorner<2, 2>();
+    f.ship_n = e.ship(0);
+    f.ship_e = e.ship(1);
+    r.fixes.push_back(f);
+  });
+
+  // Precompute columns once; the loop below only indexes them.
+  const auto& a = dive.actuators;
+  const auto &a_t = a.col("t"), &a_top = a.col("fin_top_deg"), &a_bot = a.col("fin_bottom_deg"),
+             &a_port = a.col("fin_port_deg"), &a_stbd = a.col("fin_stbd_deg"),
+             &a_prop = a.col("prop_rpm");
+  const auto &h_t = dive.ahrs.col("t"), &h_roll = dive.ahrs.col("roll_deg"),
+             &h_pitch = dive.ahrs.col("pitch_deg"), &h_head = dive.ahrs.col("heading_deg");
+  const auto &d_t = dive.depth.col("t"), &d_d = dive.depth.col("depth_m");
+  const auto &g_t = dive.vehicle_gps.col("t"), &g_lat = dive.vehicle_gps.col("lat_deg"),
+             &g_lon = dive.vehicle_gps.col("lon_deg");
+  const auto &s_t = dive.ship_gps.col("t"), &s_lat = dive.ship_gps.col("lat_deg"),
+             &s_lon = dive.ship_gps.col("lon_deg");
+  const auto& o = dive.owtt;
+  const auto &o_toa = o.col("toa"), &o_tol = o.col("tol"), &o_tt = o.col("travel_time_s"),
+             &o_lat = o.col("ship_lat_deg"), &o_lon = o.col("ship_lon_deg"),
+             &o_dep = o.col("ship_depth_m"), &o_rr = o.col("range_rate_mps");
+
+  Stream act{&a, &a_t}, ahrs{&dive.ahrs, &h_t}, dep{&dive.depth, &d_t},
+      gps{&dive.vehicle_gps, &g_t}, ship{&dive.ship_gps, &s_t}, owtt{&o, &o_toa}, dvl;
+  const std::vector<double>* v_t = nullptr;
+  if (params.use_dvl) {
+    v_t = &dive.dvl.col("t");
+    dvl = Stream{&dive.dvl, v_t};
+  }
+
+  double t_begin = std::numeric_limits<double>::infinity(), t_end = -t_begin;
+  for (const Stream* s : {&act, &ahrs, &dep, &gps}) {
+    if (s->done()) continue;
+    t_begin = std::min(t_begin, s->time->front());
+    t_end = std::max(t_end, s->time->back());
+  }
+  const auto start = std::chrono::steady_clock::now();
+  double t_out = std::ceil(t_begin / output_period) * output_period;
+  while (t_out <= t_end + 1e-9) {
+    for (; act.nextTime() <= t_out; ++act.next) {
+      nc::VehicleInput in;
+      in.fin = {{a_top[act.next], a_bot[act.next], a_port[act.next], a_stbd[act.next]}};
+      in.prop_speed = a_prop[act.next];
+      nav.addActuators(a_t[act.next], in);
+    }
+    for (; ahrs.nextTime() <= t_out; ++ahrs.next) {
+      const size_t i = ahrs.next;
+      nav.addAttitude(h_t[i], h_roll[i], h_pitch[i], h_head[i]);
+    }
+    for (; dep.nextTime() <= t_out; ++dep.next) nav.addDepth(d_t[dep.next], d_d[dep.next]);
+    for (; gps.nextTime() <= t_out; ++gps.next) {
+      const Eigen::Vector3d p = frame.toNed(g_lat[gps.next], g_lon[gps.next]);
+      nav.addVehicleGps(g_t[gps.next], p(0), p(1));
+    }
+    for (; ship.nextTime() <= t_out; ++ship.next) {
+      const Eigen::Vector3d p = frame.toNed(s_lat[ship.next], s_lon[ship.next]);
+      nav.addShipGps(s_t[ship.next], p(0), p(1));
+    }
+    for (; owtt.nextTime() <= t_out; ++owtt.next) {
+      const size_t i = owtt.next;
+      nc::RangeMeasurement m;
+      m.toa = o_toa[i];
+      m.tol = o_tol[i];
+      m.range = o_tt[i] * dive.meta.sound_speed_mps;
+      m.has_range_rate = true;
+      m.range_rate = o_rr[i];
+      const Eigen::Vector3d p = frame.toNed(o_lat[i], o_lon[i]);
+      m.has_ship_position = true;
+      m.ship_n = p(0);
+      m.ship_e = p(1);
+      m.ship_depth = o_dep[i];
+      ++r.ranges_total;
+      nav.addRange(m);
+    }
+    if (params.use_dvl) {
+      const auto &du = dive.dvl.col("u_mps"), &dv = dive.dvl.col("v_mps"),
+                 &dw = dive.dvl.col("w_mps");
+      for (; dvl.nextTime() <= t_out; ++dvl.next) {
+        const size_t i = dvl.next;
+        nav.addDvl((*v_t)[i], Eigen::Vector3d(du[i], dv[i], dw[i]));
+      }
+    }
+    nav.processUntil(t_out);
+    nav.predictTo(t_out);
+    if (nav.initialized()) {
+      const nc::Estimate e = nav.estimate();
+      EstimateRow row;
+      row.t = t_out;
+      row.north_m = e.position(0);
+      row.east_m = e.position(1);
+      row.depth_m = e.position(2);
+      double depth_unused;
+      frame.toGeodetic(Eigen::Vector3d(row.north_m, row.east_m, 0.0), &row.lat_deg, &row.lon_deg,
+                       &depth_unused);
+      row.var_n = e.position_cov(0, 0);
+      row.var_e = e.position_cov(1, 1);
+      row.cov_ne = e.position_cov(0, 1);
+      row.u = e.velocity_ground(0);
+      row.v = e.velocity_ground(1);
+      row.w = e.velocity_ground(2);
+      row.ship_n = e.ship(0);
+      row.ship_e = e.ship(1);
+      row.heading_bias = e.heading_bias;
+      row.current_n = e.current(0);
+      row.current_e = e.current(1);
+      r.rows.push_back(row);
+    }
+    t_out += output_period;
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (r.rows.empty()) {
+    *error = "the filter never initialized (needs a vehicle GPS fix, attitude and depth)";
+    return false;
+  }
+  r.data_s = r.rows.back().t - r.rows.front().t;
+  r.rejections = nav.rejections();
+  r.ranges_used = nav.rangesUsed();
+  r.ranges_rejected = nav.rangesRejected();
+  r.diverged = nav.diverged();
+  const nc::Estimate e = nav.estimate();
+  r.final_heading_bias = e.heading_bias;
+  r.final_heading_bias_sigma = e.heading_bias_sigma;
+  r.final_current = e.current;
+  *result = std::move(r);
+  return true;
+}
+
+bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metrics* m,
+              std::string* error) {
+  Table truth;
+  if (!readTruth(dive.dir, &truth, error)) return false;
+  Metrics out;
+  double se = 0.0, su = 0.0, sv = 0.0, nees = 0.0;
+  int inside = 0;
+  for (const auto& row : run.rows) {
+    double tn, te, td, tyaw, tu, tv;
+    if (!interpolate(truth, "north_m", row.t, &tn) || !interpolate(truth, "east_m", row.t, &te) ||
+        !interpolate(truth, "depth_m", row.t, &td) || !interpolate(truth, "u_mps", row.t, &tu) ||
+        !interpolate(truth, "v_mps", row.t, &tv) || !interpolate(truth, "yaw_deg", row.t, &tyaw))
+      continue;
+    if (td < surface_depth) continue;
+    const Eigen::Vector2d d(row.north_m - tn, row.east_m - te);
+    const double e = d.norm();
+    Eigen::Matrix2d c;
+    c << row.var_n, row.cov_ne, row.cov_ne, row.var_e;
+    const double d2 = d.dot(c.ldlt().solve(d));
+    if (d2 <= 9.0) ++inside;
+    nees += d2;
+    se += e * e;
+    su += (row.u - tu) * (row.u - tu);
+    sv += (row.v - tv) * (row.v - tv);
+    out.xy_max = std::max(out.xy_max, e);
+    out.xy_final = e;
+    out.t.push_back(row.t);
+    out.err.push_back(e);
+    ++out.samples;
+  }
+  if (out.samples == 0) {
+    *error = "no submerged samples overlap the truth";
+    return false;
+  }
+  const double n = out.samples;
+  out.xy_rmse = std::sqrt(se / n);
+  out.surge_rmse = std::sqrt(su / n);
+  out.sway_rmse = std::sqrt(sv / n);
+  out.inside_3sigma = inside / n;
+  out.nees_mean = nees / n;
+  out.heading_bias_deg = run.final_heading_bias * nc::kRadToDeg;
+  double cn, ce;
+  const double t_last = run.rows.back().t;
+  if (run.estimator == "can_dyn" || run.estimator == "can_dyn_dvl") {
+    if (interpolate(truth, "current_n_mps", t_last, &cn) &&
+        interpolate(truth, "current_e_mps", t_last, &ce)) {
+      out.current_error_final = (run.final_current - Eigen::Vector2d(cn, ce)).norm();
+    }
+  }
+  // The vehicle's own dead reckoning, when the dive has it: the DR baseline.
+  Table dr;
+  std::string dr_err;
+  if (fileExists(dive.dir + "/vehicle_dr.csv") &&
+      readCsv(dive.dir + "/vehicle_dr.csv", {"t", "lat_deg", "lon_deg"}, &dr, &dr_err)) {
+    const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
+    double s_dr = 0.0, s_diff = 0.0;
+    int k = 0, kd = 0;
+    for (size_t i = 0; i < dr.rows(); ++i) {
+      const double t = dr.data[0][i];
+      double tn, te, td;
+      if (!interpolate(truth, "north_m", t, &tn) || !interpolate(truth, "east_m", t, &te) ||
+          !interpolate(truth, "depth_m", t, &td) || td < surface_depth)
+        continue;
+      const Eigen::Vector3d p = frame.toNed(dr.col("lat_deg")[i], dr.col("lon_deg")[i]);
+      s_dr += (p.head<2>() - Eigen::Vector2d(tn, te)).squaredNorm();
+      ++k;
+      // Nearest estimate row (rows are at a fixed period).
+      auto it = std::lower_bound(run.rows.begin(), run.rows.end(), t,
+                                 [](const EstimateRow& r, double tt) { return r.t < tt; });
+      if (it != run.rows.end() && std::abs(it->t - t) < 0.51) {
+        s_diff += (p.head<2>() - Eigen::Vector2d(it->north_m, it->east_m)).squaredNorm();
+        ++kd;
+      }
+    }
+    if (k > 0) {
+      out.has_vehicle_dr = true;
+      out.vehicle_dr_xy_rmse = std::sqrt(s_dr / k);
+      out.diff_to_vehicle_dr_rms = kd > 0 ? std::sqrt(s_diff / kd) : -1.0;
+    }
+  }
+  *m = std::move(out);
+  return true;
+}
+
+bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string* error) {
+  std::ofstream out(path);
+  if (!out) {
+    *error = "cannot write " + path;
+    return false;
+  }
+  out << "t,lat_deg,lon_deg,depth_m,north_m,east_m,var_north_m2,var_east_m2,cov_north_east_m2,"
+         "u_mps,v_mps,w_mps\n";
+  out << std::fixed;
+  for (const auto& r : run.rows) {
+    out << std::setprecision(3) << r.t << ',' << std::setprecision(8) << r.lat_deg << ','
+        << r.lon_deg << ',' << std::setprecision(3) << r.depth_m << ',' << r.north_m << ','
+        << r.east_m << ',' << std::setprecision(5) << r.var_n << ',' << r.var_e << ','
+        << r.cov_ne << ',' << std::setprecision(4) << r.u << ',' << r.v << ',' << r.w << '\n';
+  }
+  return static_cast<bool>(out);
+}
+
+bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run,
+                  const Metrics* m, std::string* error) {
+  std::ofstream js(dir + "/metrics.json");
+  if (!js) {
+    *error = "cannot write " + dir + "/metrics.json";
+    return false;
+  }
+  const double rtf = run.wall_s > 0 ? run.data_s / run.wall_s : 0.0;
+  js << std::setprecision(6) << "{\n";
+  js << "  \"dive\": \"" << dive.meta.name << "\",\n";
+  js << "  \"estimator\": \"" << run.estimator << "\",\n";
+  if (m) {
+    js << "  \"samples\": " << m->samples << ",\n";
+    js << "  \"xy_rmse_m\": " << m->xy_rmse << ",\n";
+    js << "  \"xy_max_m\": " << m->xy_max << ",\n";
+    js << "  \"xy_final_m\": " << m->xy_final << ",\n";
+    js << "  \"surge_rmse_mps\": " << m->surge_rmse << ",\n";
+    js << "  \"sway_rmse_mps\": " << m->sway_rmse << ",\n";
+    js << "  \"inside_3sigma\": " << m->inside_3sigma << ",\n";
+    js << "  \"nees_xy_mean\": " << m->nees_mean << ",\n";
+    if (m->current_error_final >= 0)
+      js << "  \"current_error_final_mps\": " << m->current_error_final << ",\n";
+    if (m->has_vehicle_dr) {
+      js << "  \"vehicle_dr_xy_rmse_m\": " << m->vehicle_dr_xy_rmse << ",\n";
+      js << "  \"rms_distance_to_vehicle_dr_m\": " << m->diff_to_vehicle_dr_rms << ",\n";
+    }
+  }
+  js << "  \"heading_bias_deg\": " << run.final_heading_bias * nc::kRadToDeg << ",\n";
+  js << "  \"heading_bias_sigma_deg\": " << run.final_heading_bias_sigma * nc::kRadToDeg << ",\n";
+  js << "  \"current_n_mps\": " << run.final_current(0) << ",\n";
+  js << "  \"current_e_mps\": " << run.final_current(1) << ",\n";
+  js << "  \"ranges_total\": " << run.ranges_total << ",\n";
+  js << "  \"ranges_used\": " << run.ranges_used << ",\n";
+  js << "  \"ranges_rejected\": " << run.ranges_rejected << ",\n";
+  js << "  \"diverged\": " << (run.diverged ? "true" : "false") << ",\n";
+  js << "  \"rejections\": {";
+  bool first = true;
+  for (const auto& kv : run.rejections) {
+    js << (first ? "" : ", ") << "\"" << kv.first << "\": " << kv.second;
+    first = false;
+  }
+  js << "},\n";
+  js << "  \"wall_time_s\": " << run.wall_s << ",\n";
+  js << "  \"data_duration_s\": " << run.data_s << ",\n";
+  js << "  \"real_time_factor\": " << rtf << "\n";
+  js << "}\n";
+
+  std::ofstream md(dir + "/summary.md");
+  md << std::fixed << std::setprecision(2);
+  md << "# " << run.estimator << " on " << dive.meta.name << "\n\n";
+  md << "| metric | value |\n|---|---|\n";
+  if (m) {
+    md << "| XY RMSE (m) | " << m->xy_rmse << " |\n";
+    md << "| XY max (m) | " << m->xy_max << " |\n";
+    md << "| XY final (m) | " << m->xy_final << " |\n";
+    md << "| surge RMSE (m/s) | " << std::setprecision(3) << m->surge_rmse << " |\n";
+    md << "| sway RMSE (m/s) | " << m->sway_rmse << " |\n";
+    md << "| truth inside 3σ | " << std::setprecision(1) << 100.0 * m->inside_3sigma << " % |\n";
+    if (m->current_error_final >= 0)
+      md << "| current error at end (m/s) | " << std::setprecision(3) << m->current_error_final
+         << " |\n";
+    if (m->has_vehicle_dr)
+      md << "| vehicle DR XY RMSE (m) | " << std::setprecision(2) << m->vehicle_dr_xy_rmse
+         << " |\n";
+  }
+  md << "| heading bias (deg) | " << std::setprecision(2)
+     << run.final_heading_bias * nc::kRadToDeg << " |\n";
+  md << "| ranges used / rejected / received | " << run.ranges_used << " / "
+     << run.ranges_rejected << " / " << run.ranges_total << " |\n";
+  md << "| wall time (s) | " << std::setprecision(3) << run.wall_s << " |\n";
+  md << "| real-time factor | " << std::setprecision(0) << rtf << " |\n";
+  return static_cast<bool>(js) && static_cast<bool>(md);
+}
+
+}  // namespace can_tools

@@ -1,0 +1,81 @@
+// Accuracy regression on the benchmark dive lawnmower_a (read from ../shared/datasets, or
+// $CAN_DATASETS). Bounds are the acceptance figures, not fitted to this dive.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "can_nav/config_io.h"
+#include "can_tools/evaluation.h"
+
+using namespace can_tools;
+namespace nc = can_nav::core;
+
+namespace {
+
+std::string datasetDir(const std::string& name) {
+  const char* env = std::getenv("CAN_DATASETS");
+  const std::string root = env ? env : std::string(CAN_TOOLS_TEST_DATA) + "/../../../../../../shared/datasets";
+  return root + "/" + name;
+}
+
+struct Outcome {
+  RunResult run;
+  Metrics metrics;
+};
+
+Outcome evaluate(const std::string& dive_name, nc::Variant v) {
+  Outcome o;
+  Dive dive;
+  std::string err;
+  nc::NavParams p;
+  p.applyVariant(v);
+  const std::string dir = datasetDir(dive_name);
+  EXPECT_TRUE(readDive(dir, p.use_dvl, &dive, &err)) << err << " (set CAN_DATASETS?)";
+  if (!err.empty()) return o;
+  p.tol_slots = dive.meta.can_slots_s;
+  nc::VehicleModel model;
+  EXPECT_TRUE(can_nav::loadVehicleModel(std::string(CAN_NAV_CONFIG_DIR) + "/remus_prior_model.yaml",
+                                        &model, &err))
+      << err;
+  EXPECT_TRUE(runDive(dive, p, model, 1.0, &o.run, &err)) << err;
+  EXPECT_TRUE(scoreRun(dive, o.run, p.surface_depth, &o.metrics, &err)) << err;
+  return o;
+}
+
+bool allFinite(const RunResult& r) {
+  for (const auto& row : r.rows) {
+    const double vals[] = {row.north_m, row.east_m, row.var_n, row.var_e, row.cov_ne, row.u, row.v};
+    for (double v : vals)
+      if (!std::isfinite(v)) return false;
+  }
+  return !r.rows.empty();
+}
+
+}  // namespace
+
+TEST(Regression, CanKinDvlIsWithinTwoMetres) {
+  const Outcome o = evaluate("lawnmower_a", nc::Variant::kCanKinDvl);
+  EXPECT_LE(o.metrics.xy_rmse, 2.0);
+  EXPECT_TRUE(allFinite(o.run));
+}
+
+TEST(Regression, CanDynWithoutDvlIsStableWithinFiveMetres) {
+  const Outcome o = evaluate("lawnmower_a", nc::Variant::kCanDyn);
+  EXPECT_LE(o.metrics.xy_rmse, 5.0);
+  EXPECT_TRUE(allFinite(o.run));
+  EXPECT_FALSE(o.run.diverged);
+  EXPECT_GT(o.run.ranges_used, 0.9 * o.run.ranges_total);
+}
+
+TEST(Regression, CanKinWithoutDvlRunsToTheEndWithoutNan) {
+  const Outcome o = evaluate("lawnmower_a", nc::Variant::kCanKin);
+  EXPECT_TRUE(allFinite(o.run));
+  EXPECT_GT(o.metrics.samples, 1500);
+}
+
+TEST(Regression, DeadReckoningMatchesTheVehicleDr) {
+  const Outcome o = evaluate("lawnmower_a", nc::Variant::kDr);
+  ASSERT_TRUE(o.metrics.has_vehicle_dr);
+  EXPECT_NEAR(o.metrics.xy_rmse, o.metrics.vehicle_dr_xy_rmse, 0.2 * o.metrics.vehicle_dr_xy_rmse);
+}
