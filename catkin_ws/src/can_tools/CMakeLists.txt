@@ -22,6 +22,7 @@ add_library(can_tools_lib
   src/dataset.cpp
   src/evaluation.cpp
   src/figures.cpp
+  src/model_check.cpp
   src/plot.cpp
 )
 target_include_directories(can_tools_lib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
@@ -30,10 +31,12 @@ target_compile_options(can_tools_lib PRIVATE -Wall -Wextra)
 
 add_executable(evaluate src/evaluate_main.cpp)
 target_link_libraries(evaluate can_tools_lib ${catkin_LIBRARIES})
+add_executable(model_check src/model_check_main.cpp)
+target_link_libraries(model_check can_tools_lib ${catkin_LIBRARIES})
 add_executable(compare src/compare_main.cpp)
 target_link_libraries(compare can_tools_lib ${catkin_LIBRARIES} yaml-cpp)
 
-install(TARGETS can_tools_lib evaluate compare
+install(TARGETS can_tools_lib evaluate compare model_check
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -41,6 +41,7 @@ gate_dvl: 30.0              # 3 dof
 gate_depth: 25.0            # 1 dof
 gate_gps: 25.0              # 2 dof, vehicle and ship GPS
 range_reject_reopen: 4      # consecutive rejected ranges before the filter widens its position
+gate_reopen: 3              # the same for attitude, depth, DVL and GPS
 
 # Initialization (paper §5.1.2): last GPS fix, surge from DVL or the commanded speed.
 init_sigma_position: 3.0    # (m)

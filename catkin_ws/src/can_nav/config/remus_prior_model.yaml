@@ -36,10 +36,10 @@ coefficients:
   fin_lift_slope: 3   # fin C_L per rad
   fin_drag0: 0.03   # fin C_D at alpha = 0
   fin_drag_alpha2: 0.5   # fin C_D growth per rad^2
-  thrust_coeff: 0.0006102004959   # N/(rad/s)^2: thrust = beta w|w|
-  thrust_advance_coeff: 0   # N/((rad/s)(m/s)): thrust loss - k u |w|
+  thrust_coeff: 0.002948381657   # N/(rad/s)^2: thrust = beta w|w|
+  thrust_advance_coeff: 0.1469122552   # N/((rad/s)(m/s)): thrust loss - k u |w|
   weight: 362.97   # N, W = m g
-  buoyancy: 364.97   # N, B = rho g V
+  buoyancy: 362.97   # N, B = rho g V
   cg_x: 0   # m
   cg_y: 0   # m
   cg_z: 0.02   # m

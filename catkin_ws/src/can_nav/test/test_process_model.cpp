@@ -23,7 +23,10 @@ VehicleInput typicalInput() {
   return in;
 }
 
-void expectJacobianMatchesNumeric(const ProcessModel& model, double dt) {
+// exact: the RK4-map Jacobian must match to rounding; otherwise the linearized one must match
+// to a tolerance far below what the filter's process noise covers.
+void expectJacobianMatchesNumeric(ProcessModel& model, double dt, bool exact = true) {
+  model.setExactJacobian(exact);
   const Eigen::VectorXd x0 = typicalState(model.dim());
   const VehicleInput in = typicalInput();
   Eigen::VectorXd x = x0;
@@ -35,7 +38,9 @@ void expectJacobianMatchesNumeric(const ProcessModel& model, double dt) {
     return y;
   };
   const Eigen::MatrixXd Fn = numericalJacobian(f, x0);
-  EXPECT_LT((F - Fn).cwiseAbs().maxCoeff(), 1e-6) << "analytic\n" << F << "\nnumeric\n" << Fn;
+  EXPECT_LT((F - Fn).cwiseAbs().maxCoeff(), exact ? 1e-6 : 2e-3) << "analytic\n"
+                                                                 << F << "\nnumeric\n"
+                                                                 << Fn;
   // The value path with and without the Jacobian is the same computation.
   EXPECT_LT((x - f(x0)).cwiseAbs().maxCoeff(), 1e-12);
 }
@@ -50,6 +55,12 @@ TEST(ProcessModel, KinematicJacobianMatchesNumeric) {
 TEST(ProcessModel, DynamicJacobianMatchesNumeric) {
   expectJacobianMatchesNumeric(*makeDynamicModel(defaultRemusModel(), false, 0.1), 0.25);
   expectJacobianMatchesNumeric(*makeDynamicModel(defaultRemusModel(), true, 0.05), 0.2);
+}
+
+TEST(ProcessModel, LinearizedJacobianIsCloseToTheExactOne) {
+  expectJacobianMatchesNumeric(*makeKinematicModel(true, 0.1), 0.25, false);
+  expectJacobianMatchesNumeric(*makeDynamicModel(defaultRemusModel(), false, 0.1), 0.1, false);
+  expectJacobianMatchesNumeric(*makeDynamicModel(defaultRemusModel(), true, 0.1), 0.1, false);
 }
 
 TEST(ProcessModel, KinematicStraightLineIsExact) {

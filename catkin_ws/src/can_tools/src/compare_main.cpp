@@ -45,22 +45,23 @@ int main(int argc, char** argv) {
     dive_name = m["dive"].as<std::string>();
     auto num = [&](const char* k, int prec) {
       std::ostringstream s;
-      if (m[k]) s << std::fixed << std::setprecision(prec) << m[k].as<double>();
-      else s << "n/a";
+      if (m[k])
+        s << std::fixed << std::setprecision(prec) << m[k].as<double>();
+      else
+        s << "n/a";
       return s.str();
     };
-    const std::string inside =
-        m["inside_3sigma"] ? num("inside_3sigma", 3) : std::string("n/a");
+    const std::string inside = m["inside_3sigma"] ? num("inside_3sigma", 3) : std::string("n/a");
     std::ostringstream in3;
-    if (m["inside_3sigma"]) in3 << std::fixed << std::setprecision(1) << 100.0 * m["inside_3sigma"].as<double>() << " %";
+    if (m["inside_3sigma"])
+      in3 << std::fixed << std::setprecision(1) << 100.0 * m["inside_3sigma"].as<double>() << " %";
     md << "| " << m["estimator"].as<std::string>() << " | " << num("xy_rmse_m", 2) << " | "
-       << num("xy_max_m", 2) << " | " << num("xy_final_m", 2) << " | "
-       << num("surge_rmse_mps", 3) << " | " << (m["inside_3sigma"] ? in3.str() : "n/a") << " | "
-       << m["ranges_used"].as<int>() << "/" << m["ranges_total"].as<int>() << " | "
-       << num("wall_time_s", 3) << " | " << num("real_time_factor", 0) << " |\n";
+       << num("xy_max_m", 2) << " | " << num("xy_final_m", 2) << " | " << num("surge_rmse_mps", 3)
+       << " | " << (m["inside_3sigma"] ? in3.str() : "n/a") << " | " << m["ranges_used"].as<int>()
+       << "/" << m["ranges_total"].as<int>() << " | " << num("wall_time_s", 3) << " | "
+       << num("real_time_factor", 0) << " |\n";
     if (m["vehicle_dr_xy_rmse_m"] && m["estimator"].as<std::string>() == "dr") {
-      md << "| (vehicle's own DR) | " << num("vehicle_dr_xy_rmse_m", 2)
-         << " | | | | | | | |\n";
+      md << "| (vehicle's own DR) | " << num("vehicle_dr_xy_rmse_m", 2) << " | | | | | | | |\n";
     }
     can_tools::Table err;
     std::string e;
@@ -71,8 +72,8 @@ int main(int argc, char** argv) {
   std::ofstream(out + "/comparison.md") << "# Estimators on " << dive_name << "\n\n" << md.str();
   std::cout << md.str();
   std::string e;
-  if (!series.empty() &&
-      !can_tools::errorFigure(series, "XY error on " + dive_name, out + "/error_comparison.png", &e)) {
+  if (!series.empty() && !can_tools::errorFigure(series, "XY error on " + dive_name,
+                                                 out + "/error_comparison.png", &e)) {
     std::cerr << "compare: " << e << "\n";
     return 1;
   }

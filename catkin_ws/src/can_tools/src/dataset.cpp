@@ -1,12 +1,12 @@
 #include "can_tools/dataset.h"
 
+#include <sys/stat.h>
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <sys/stat.h>
 
 #include <yaml-cpp/yaml.h>
 
@@ -70,8 +70,9 @@ bool readCsv(const std::string& path, const std::vector<std::string>& required, 
   t.data.assign(t.columns.size(), {});
   size_t line_no = 1;
   const size_t time_col =
-      required.empty() ? 0 : std::find(t.columns.begin(), t.columns.end(), required[0]) -
-                                 t.columns.begin();
+      required.empty()
+          ? 0
+          : std::find(t.columns.begin(), t.columns.end(), required[0]) - t.columns.begin();
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line == "\r") continue;
@@ -159,13 +160,16 @@ bool readDive(const std::string& dir, bool with_dvl, Dive* dive, std::string* er
     bool allow_equal;
   };
   std::vector<Spec> specs = {
-      {"vehicle_actuators.csv", &d.actuators,
-       {"t", "fin_top_deg", "fin_bottom_deg", "fin_port_deg", "fin_stbd_deg", "prop_rpm"}, false},
+      {"vehicle_actuators.csv",
+       &d.actuators,
+       {"t", "fin_top_deg", "fin_bottom_deg", "fin_port_deg", "fin_stbd_deg", "prop_rpm"},
+       false},
       {"vehicle_ahrs.csv", &d.ahrs, {"t", "heading_deg", "pitch_deg", "roll_deg"}, false},
       {"vehicle_depth.csv", &d.depth, {"t", "depth_m"}, false},
       {"vehicle_gps.csv", &d.vehicle_gps, {"t", "lat_deg", "lon_deg"}, false},
       {"ship_gps.csv", &d.ship_gps, {"t", "lat_deg", "lon_deg"}, false},
-      {"owtt.csv", &d.owtt,
+      {"owtt.csv",
+       &d.owtt,
        {"toa", "tol", "src", "dest", "travel_time_s", "ship_lat_deg", "ship_lon_deg",
         "ship_depth_m", "range_rate_mps"},
        true},

@@ -71,7 +71,8 @@ int main(int argc, char** argv) {
   namespace nc = can_nav::core;
   nc::NavParams params;
   nc::Variant variant;
-  if (!nc::parseVariant(estimator, &variant)) return usage(("unknown estimator " + estimator).c_str());
+  if (!nc::parseVariant(estimator, &variant))
+    return usage(("unknown estimator " + estimator).c_str());
   params.applyVariant(variant);
   std::string err;
   if (!config_path.empty()) {

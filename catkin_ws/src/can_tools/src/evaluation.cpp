@@ -274,14 +274,14 @@ bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string
   for (const auto& r : run.rows) {
     out << std::setprecision(3) << r.t << ',' << std::setprecision(8) << r.lat_deg << ','
         << r.lon_deg << ',' << std::setprecision(3) << r.depth_m << ',' << r.north_m << ','
-        << r.east_m << ',' << std::setprecision(5) << r.var_n << ',' << r.var_e << ','
-        << r.cov_ne << ',' << std::setprecision(4) << r.u << ',' << r.v << ',' << r.w << '\n';
+        << r.east_m << ',' << std::setprecision(5) << r.var_n << ',' << r.var_e << ',' << r.cov_ne
+        << ',' << std::setprecision(4) << r.u << ',' << r.v << ',' << r.w << '\n';
   }
   return static_cast<bool>(out);
 }
 
-bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run,
-                  const Metrics* m, std::string* error) {
+bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run, const Metrics* m,
+                  std::string* error) {
   std::ofstream js(dir + "/metrics.json");
   if (!js) {
     *error = "cannot write " + dir + "/metrics.json";
@@ -345,10 +345,10 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
       md << "| vehicle DR XY RMSE (m) | " << std::setprecision(2) << m->vehicle_dr_xy_rmse
          << " |\n";
   }
-  md << "| heading bias (deg) | " << std::setprecision(2)
-     << run.final_heading_bias * nc::kRadToDeg << " |\n";
-  md << "| ranges used / rejected / received | " << run.ranges_used << " / "
-     << run.ranges_rejected << " / " << run.ranges_total << " |\n";
+  md << "| heading bias (deg) | " << std::setprecision(2) << run.final_heading_bias * nc::kRadToDeg
+     << " |\n";
+  md << "| ranges used / rejected / received | " << run.ranges_used << " / " << run.ranges_rejected
+     << " / " << run.ranges_total << " |\n";
   md << "| wall time (s) | " << std::setprecision(3) << run.wall_s << " |\n";
   md << "| real-time factor | " << std::setprecision(0) << rtf << " |\n";
   return static_cast<bool>(js) && static_cast<bool>(md);

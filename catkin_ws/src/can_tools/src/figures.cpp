@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "can_nav/core/local_frame.h"
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include "can_nav/core/local_frame.h"
 
 #include "can_tools/plot.h"
 
@@ -15,7 +15,7 @@ namespace {
 // Colours are BGR.
 const cv::Scalar kTruth(30, 30, 30), kEst(200, 90, 20), kEllipse(180, 60, 230),
     kShip(150, 150, 150), kDr(0, 140, 255), kDvl(60, 60, 60);
-const std::vector<cv::Scalar> kPalette = {{200, 90, 20}, {40, 40, 220}, {60, 160, 60},
+const std::vector<cv::Scalar> kPalette = {{200, 90, 20}, {40, 40, 220},  {60, 160, 60},
                                           {0, 140, 255}, {160, 60, 160}, {120, 120, 0}};
 
 }  // namespace

@@ -97,8 +97,8 @@ void Plot::drawAxes() {
     rot.copyTo(img_(cv::Rect(4, ry, rot.cols, rot.rows)));
 }
 
-void Plot::line(const std::vector<double>& x, const std::vector<double>& y,
-                const cv::Scalar& color, int thickness) {
+void Plot::line(const std::vector<double>& x, const std::vector<double>& y, const cv::Scalar& color,
+                int thickness) {
   std::vector<cv::Point> pts;
   pts.reserve(x.size());
   for (size_t i = 0; i < x.size() && i < y.size(); ++i) {
@@ -125,7 +125,7 @@ void Plot::ellipse(double cx, double cy, const Eigen::Matrix2d& cov, double n_si
   for (int k = 0; k <= 48; ++k) {
     const double a = 2.0 * 3.14159265358979 * k / 48.0;
     const Eigen::Vector2d p = vec * Eigen::Vector2d(n_sigma * std::sqrt(ev(0)) * std::cos(a),
-                                                     n_sigma * std::sqrt(ev(1)) * std::sin(a));
+                                                    n_sigma * std::sqrt(ev(1)) * std::sin(a));
     pts.push_back(toPixel(cx + p(0), cy + p(1)));
   }
   cv::polylines(img_, pts, true, color, thickness, cv::LINE_AA);
@@ -134,7 +134,8 @@ void Plot::ellipse(double cx, double cy, const Eigen::Matrix2d& cov, double n_si
 void Plot::legend(const std::vector<std::pair<std::string, cv::Scalar>>& items) {
   int y = top_ + 18;
   const int x = img_.cols - right_ - 250;
-  cv::rectangle(img_, {x - 8, top_ + 4}, {img_.cols - right_ - 4, y + 20 * static_cast<int>(items.size()) - 10},
+  cv::rectangle(img_, {x - 8, top_ + 4},
+                {img_.cols - right_ - 4, y + 20 * static_cast<int>(items.size()) - 10},
                 cv::Scalar(255, 255, 255), cv::FILLED);
   for (const auto& it : items) {
     cv::line(img_, {x, y - 5}, {x + 26, y - 5}, it.second, 3, cv::LINE_AA);
@@ -149,7 +150,9 @@ void Plot::text(const std::string& s, int line) {
               cv::Scalar(30, 30, 30), 1, cv::LINE_AA);
 }
 
-bool Plot::save(const std::string& path) const { return cv::imwrite(path, img_); }
+bool Plot::save(const std::string& path) const {
+  return cv::imwrite(path, img_);
+}
 
 std::pair<double, double> span(const std::vector<std::vector<double>>& series, double pad) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;

@@ -15,7 +15,8 @@ namespace {
 
 std::string datasetDir(const std::string& name) {
   const char* env = std::getenv("CAN_DATASETS");
-  const std::string root = env ? env : std::string(CAN_TOOLS_TEST_DATA) + "/../../../../../../shared/datasets";
+  const std::string root =
+      env ? env : std::string(CAN_TOOLS_TEST_DATA) + "/../../../../../../shared/datasets";
   return root + "/" + name;
 }
 

@@ -233,6 +233,7 @@ bool loadNavParams(const std::string& path, core::NavParams* params, std::string
       {"estimate_current", &p.estimate_current},
   };
   std::map<std::string, int*> ints = {{"range_reject_reopen", &p.range_reject_reopen},
+                                      {"gate_reopen", &p.gate_reopen},
                                       {"nis_window", &p.nis_window}};
   try {
     const YAML::Node root = YAML::LoadFile(path);

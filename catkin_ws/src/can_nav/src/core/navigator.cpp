@@ -43,6 +43,7 @@ Navigator::Navigator(const NavParams& params, const VehicleModel& model)
   } else {
     process_ = makeKinematicModel(layout_.has_current, params_.rk4_step);
   }
+  fallback_ = makeKinematicModel(layout_.has_current, params_.rk4_step);
 }
 
 void Navigator::reject(const std::string& reason, const std::string& sensor) {
@@ -310,7 +311,16 @@ void Navigator::propagate(double dt) {
   const int nv = layout_.vehicleBlock();
   const int n = static_cast<int>(x_.size());
   Eigen::MatrixXd F;
+  const Eigen::VectorXd x_before = x_.head(nv);
   process_->propagate(input_, dt, x_.head(nv), &F);
+  if (!x_.head(nv).allFinite() || !F.allFinite()) {
+    // The model left its domain (a wild state after bad data): keep the filter alive with a
+    // constant-velocity step from the last good state, zero the body rates and say so.
+    x_.head(nv) = x_before;
+    x_.segment<3>(kRateP).setZero();
+    fallback_->propagate(input_, dt, x_.head(nv), &F);
+    reject("numerical", "propagation");
+  }
   // P <- F P F' with F = blockdiag(F_v, I, F_ship, I): only touched rows and columns change.
   P_.topRows(nv) = F * P_.topRows(nv);
   P_.leftCols(nv) = P_.leftCols(nv) * F.transpose();
@@ -436,24 +446,13 @@ void Navigator::processRange(const RangeMeasurement& m) {
       m.range_variance > 0.0 ? m.range_variance : params_.sigma_range * params_.sigma_range;
   const Eigen::Matrix<double, 1, 1> R(r_var);
   const Eigen::Matrix<double, 1, 1> z(m.range);
-  Prediction pred = predictRange(x_, layout_, c, ship_depth);
-  bool ok = update("range", m.toa, pred, z, R, params_.gate_range, {});
-  if (!ok && consecutive_range_rejects_ + 1 >= params_.range_reject_reopen) {
-    // Several ranges in a row disagree with the filter: the filter is more likely wrong than
-    // they are. Widen the horizontal position by the innovation and try again.
-    const double y = m.range - pred.h(0);
-    P_(kPosN, kPosN) += y * y;
-    P_(kPosE, kPosE) += y * y;
-    reject("gate_reopen", "range");
-    pred = predictRange(x_, layout_, c, ship_depth);
-    ok = update("range", m.toa, pred, z, R, params_.gate_range, {});
-  }
+  const Prediction pred = predictRange(x_, layout_, c, ship_depth);
+  const bool ok =
+      update("range", m.toa, pred, z, R, params_.gate_range, {}, params_.range_reject_reopen);
   if (ok) {
     ++ranges_used_;
-    consecutive_range_rejects_ = 0;
   } else {
     ++ranges_rejected_;
-    ++consecutive_range_rejects_;
   }
 
   if (ok && params_.use_range_rate && m.has_range_rate && finite(m.range_rate)) {
@@ -468,41 +467,59 @@ void Navigator::processRange(const RangeMeasurement& m) {
 
 bool Navigator::update(const std::string& sensor, double t, const Prediction& pred,
                        const Eigen::VectorXd& z, const Eigen::MatrixXd& R, double gate,
-                       const std::vector<int>& angle_rows) {
+                       const std::vector<int>& angle_rows, int reopen_after) {
   Eigen::VectorXd y = z - pred.h;
   for (int r : angle_rows) y(r) = wrapAngle(y(r));
-  const Eigen::MatrixXd PHt = P_ * pred.H.transpose();
-  const Eigen::MatrixXd S = pred.H * PHt + R;
-  Eigen::LLT<Eigen::MatrixXd> llt(S);
   UpdateRecord rec;
   rec.time = t;
   rec.sensor = sensor;
   rec.innovation = y;
-  rec.innovation_variance = S.diagonal();
   rec.gate = gate;
-  const bool is_range = (sensor == "range");
-  if (llt.info() != Eigen::Success || !y.allFinite()) {
-    rec.reason = "numerical";
-    reject("numerical", sensor);
+  auto finish = [&](const char* reason) {
+    rec.reason = reason;
+    if (*reason) reject(reason, sensor);
+    rec.accepted = !*reason;
     if (on_update_) on_update_(rec);
-    return false;
+    return rec.accepted;
+  };
+  if (!y.allFinite()) return finish("numerical");
+  if (reopen_after <= 0) reopen_after = params_.gate_reopen;
+  int& rejected_in_a_row = consecutive_rejects_[sensor];
+  Eigen::MatrixXd PHt, S;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  // H touches only a few states: work on those columns alone.
+  const Eigen::MatrixXd Hs = pred.H(Eigen::all, pred.cols);
+  for (int attempt = 0;; ++attempt) {
+    PHt = P_(Eigen::all, pred.cols) * Hs.transpose();
+    S = Hs * PHt(pred.cols, Eigen::all) + R;
+    llt.compute(S);
+    if (llt.info() != Eigen::Success) return finish("numerical");
+    rec.nis = y.dot(llt.solve(y));
+    rec.innovation_variance = S.diagonal();
+    if (attempt == 0 && sensor == "range") {
+      range_nis_.push_back(rec.nis);
+      while (static_cast<int>(range_nis_.size()) > params_.nis_window) range_nis_.pop_front();
+    }
+    if (rec.nis <= gate) break;
+    if (attempt > 0 || rejected_in_a_row + 1 < reopen_after) {
+      ++rejected_in_a_row;
+      return finish("gate");
+    }
+    // This sensor has disagreed several times in a row: the filter is more likely wrong than
+    // the sensor. Widen the states it observes by the innovation and take it.
+    reject("gate_reopen", sensor);
+    const double y2 = y.squaredNorm();
+    for (int i : pred.cols) {
+      const double h2 = pred.H.col(i).squaredNorm();
+      if (h2 > 1e-12) P_(i, i) += y2 / h2;
+    }
   }
-  rec.nis = y.dot(llt.solve(y));
-  if (is_range) {
-    range_nis_.push_back(rec.nis);
-    while (static_cast<int>(range_nis_.size()) > params_.nis_window) range_nis_.pop_front();
-  }
-  if (!(rec.nis <= gate)) {
-    rec.reason = "gate";
-    reject("gate", sensor);
-    if (on_update_) on_update_(rec);
-    return false;
-  }
+  rejected_in_a_row = 0;
   const Eigen::MatrixXd K = llt.solve(PHt.transpose()).transpose();
   const Eigen::VectorXd x_before = x_;
   const Eigen::MatrixXd P_before = P_;
   x_ += K * y;
-  P_ -= K * PHt.transpose();
+  P_.noalias() -= K * PHt.transpose();
   P_ = 0.5 * (P_ + P_.transpose());
   x_(kRoll) = wrapAngle(x_(kRoll));
   x_(kYaw) = wrapAngle(x_(kYaw));
@@ -510,15 +527,10 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
   if (!x_.allFinite() || !P_.allFinite() || (P_.diagonal().array() <= 0.0).any()) {
     x_ = x_before;
     P_ = P_before;
-    rec.reason = "numerical";
-    reject("numerical", sensor);
-    if (on_update_) on_update_(rec);
-    return false;
+    return finish("numerical");
   }
-  if (is_range) repairCovariance();
-  rec.accepted = true;
-  if (on_update_) on_update_(rec);
-  return true;
+  if (sensor == "range") repairCovariance();
+  return finish("");
 }
 
 void Navigator::repairCovariance() {

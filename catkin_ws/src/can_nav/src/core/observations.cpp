@@ -1,5 +1,6 @@
 #include "can_nav/core/observations.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -29,6 +30,9 @@ Prediction evaluate(const Eigen::VectorXd& x, const std::vector<int>& idx, F f) 
     p.h[r] = out[r].a;
     for (size_t k = 0; k < idx.size(); ++k) p.H(r, idx[k]) += out[r].v[k];
   }
+  p.cols = idx;
+  std::sort(p.cols.begin(), p.cols.end());
+  p.cols.erase(std::unique(p.cols.begin(), p.cols.end()), p.cols.end());
   return p;
 }
 

@@ -99,6 +99,7 @@ std::string NavParams::validate() const {
   }
   if (nis_window < 1) why << "nis_window must be >= 1; ";
   if (range_reject_reopen < 1) why << "range_reject_reopen must be >= 1; ";
+  if (gate_reopen < 1) why << "gate_reopen must be >= 1; ";
   return why.str();
 }
 

@@ -54,7 +54,7 @@ class Rk4Model : public ProcessModel {
     }
     const int steps = std::max(1, static_cast<int>(std::ceil(dt / max_step_ - 1e-9)));
     const double h = dt / steps;
-    if (jacobian) {
+    if (jacobian && exact_jacobian_) {
       using J = ceres::Jet<double, N>;
       J xj[N];
       for (int i = 0; i < N; ++i) xj[i] = J(x[i], i);
@@ -65,14 +65,29 @@ class Rk4Model : public ProcessModel {
         jacobian->row(i) = xj[i].v.transpose();
       }
     } else {
+      Eigen::Matrix<double, N, N> F = Eigen::Matrix<double, N, N>::Identity();
       double xd[N];
       for (int i = 0; i < N; ++i) xd[i] = x[i];
-      for (int s = 0; s < steps; ++s) rk4Step(xd, in, h);
+      for (int s = 0; s < steps; ++s) {
+        // RK4 applied to the linearization at the step's midpoint: F = sum (A h)^k / k!,
+        // k <= 4. One Jet evaluation instead of four; linearizing at the midpoint keeps the
+        // difference to the exact RK4 Jacobian at third order in h.
+        if (jacobian) {
+          double k1[N], xm[N];
+          static_cast<const Derived*>(this)->eval(xd, in, k1);
+          for (int i = 0; i < N; ++i) xm[i] = xd[i] + 0.5 * h * k1[i];
+          F = s == 0 ? taylorJacobian(xm, in, h) : taylorJacobian(xm, in, h) * F;
+        }
+        rk4Step(xd, in, h);
+      }
       for (int i = 0; i < N; ++i) x[i] = xd[i];
+      if (jacobian) *jacobian = F;
     }
     x[kRoll] = wrapAngle(x[kRoll]);
     x[kYaw] = wrapAngle(x[kYaw]);
   }
+
+  void setExactJacobian(bool exact) override { exact_jacobian_ = exact; }
 
  private:
   template <typename T>
@@ -90,7 +105,25 @@ class Rk4Model : public ProcessModel {
       x[i] = x[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * (h / 6.0);
   }
 
+  Eigen::Matrix<double, N, N> taylorJacobian(const double* x, const VehicleInput& in,
+                                             double h) const {
+    using J = ceres::Jet<double, N>;
+    J xj[N], dj[N];
+    for (int i = 0; i < N; ++i) xj[i] = J(x[i], i);
+    static_cast<const Derived*>(this)->eval(xj, in, dj);
+    Eigen::Matrix<double, N, N> ah;
+    for (int i = 0; i < N; ++i) ah.row(i) = dj[i].v.transpose() * h;
+    // Horner form of I + Ah + (Ah)^2/2 + (Ah)^3/6 + (Ah)^4/24: three products.
+    const Eigen::Matrix<double, N, N> eye = Eigen::Matrix<double, N, N>::Identity();
+    Eigen::Matrix<double, N, N> f = eye + ah * 0.25;
+    f = eye + (ah * f) * (1.0 / 3.0);
+    f = eye + (ah * f) * 0.5;
+    f = eye + ah * f;
+    return f;
+  }
+
   double max_step_;
+  bool exact_jacobian_ = false;
 };
 
 template <int N>

@@ -87,8 +87,8 @@ double steadySurgeSpeed(const VehicleModel& model, double prop_speed) {
 
 VehicleModel defaultRemusModel() {
   // Prestero (2001) REMUS 100 values scaled to the 1.6 m, 0.19 m benchmark hull
-  // (reference/modeling_notes.md §1.1); the thrust coefficient balances the axial drag at
-  // 1.3 m/s and 780 rpm. A prior, not an identification.
+  // (reference/modeling_notes.md §1.1); the thrust balances the axial drag at 1.3 m/s and
+  // 780 rpm. A prior from physics, not an identification.
   VehicleModel m;
   auto& c = m.coeffs;
   const double mass = 37.0, g = 9.81;
@@ -103,12 +103,17 @@ VehicleModel defaultRemusModel() {
   c[kFinLiftSlope] = 3.0;
   c[kFinDrag0] = 0.03;
   c[kFinDragAlpha2] = 0.5;
-  const double w_cruise = 780.0 * 2.0 * kPi / 60.0;
-  c[kThrust] =
-      (quad[0] * 1.3 * 1.3 + 4 * 0.5 * 1025.0 * 0.00665 * 0.03 * 1.3 * 1.3) / (w_cruise * w_cruise);
-  c[kThrustAdvance] = 0.0;
+  // Thrust = beta w|w| - k u |w|: a propeller near its zero-thrust advance ratio
+  // (J = u/(nD) ~ 0.7 of J0 ~ 0.9 for a 0.14 m prop at 780 rpm, 1.3 m/s) loses thrust quickly
+  // with speed, about 12 N per m/s at cruise. That is what keeps the speed up in turns.
+  const double w_cruise = 780.0 * 2.0 * kPi / 60.0, u_cruise = 1.3;
+  c[kThrustAdvance] = 12.0 / w_cruise;
+  const double drag_cruise =
+      quad[0] * u_cruise * u_cruise + 4 * 0.5 * 1025.0 * 0.00665 * 0.03 * u_cruise * u_cruise;
+  c[kThrust] = (drag_cruise + c[kThrustAdvance] * u_cruise * w_cruise) / (w_cruise * w_cruise);
   c[kWeight] = mass * g;
-  c[kBuoyancy] = mass * g + 2.0;
+  // Neutral: trimmed vehicles fly level with the elevators near zero; identification refines it.
+  c[kBuoyancy] = mass * g;
   c[kCg] = 0.0;
   c[kCg + 1] = 0.0;
   c[kCg + 2] = 0.02;

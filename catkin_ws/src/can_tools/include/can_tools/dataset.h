@@ -40,17 +40,17 @@ struct DiveMeta {
   double duration_s = 0.0;
   std::vector<double> can_slots_s;  ///< ship->AUV CAN slots within the TDMA cycle (s)
   double cycle_s = 30.0;
-  double prop_rpm = 0.0;             ///< mission propeller command (rpm)
+  double prop_rpm = 0.0;  ///< mission propeller command (rpm)
 };
 
 /// What a dive folder holds. Optional files that are absent leave their table empty.
 struct Dive {
   std::string dir;
   DiveMeta meta;
-  Table actuators;  ///< t, fin_top/bottom/port/stbd (rad), prop (rad/s)
-  Table ahrs;       ///< t, roll, pitch, heading (rad)
-  Table depth;      ///< t, depth_m
-  Table dvl;        ///< t, u, v, w (m/s), altitude_m; empty unless requested
+  Table actuators;    ///< t, fin_top/bottom/port/stbd (rad), prop (rad/s)
+  Table ahrs;         ///< t, roll, pitch, heading (rad)
+  Table depth;        ///< t, depth_m
+  Table dvl;          ///< t, u, v, w (m/s), altitude_m; empty unless requested
   Table vehicle_gps;  ///< t, lat_deg, lon_deg
   Table ship_gps;     ///< t, lat_deg, lon_deg
   Table owtt;         ///< toa, tol, src, dest, travel_time_s, ship_*, range_rate_mps

@@ -18,7 +18,7 @@ namespace can_tools {
 
 /// One row of estimate.csv (1 Hz). Local NED of the dive origin; velocity over ground, FRD.
 struct EstimateRow {
-  double t = 0.0;                   ///< (s, UTC)
+  double t = 0.0;  ///< (s, UTC)
   double lat_deg = 0.0, lon_deg = 0.0, depth_m = 0.0;
   double north_m = 0.0, east_m = 0.0;
   double var_n = 0.0, var_e = 0.0, cov_ne = 0.0;  ///< (m^2)
@@ -42,11 +42,11 @@ struct RunResult {
   std::vector<AcousticFix> fixes;
   std::map<std::string, uint64_t> rejections;
   uint64_t ranges_used = 0, ranges_rejected = 0, ranges_total = 0;
-  double wall_s = 0.0;      ///< wall time of the run alone (s)
-  double data_s = 0.0;      ///< span of the dive that was navigated (s)
-  bool diverged = false;    ///< the divergence monitor's flag at the end
+  double wall_s = 0.0;    ///< wall time of the run alone (s)
+  double data_s = 0.0;    ///< span of the dive that was navigated (s)
+  bool diverged = false;  ///< the divergence monitor's flag at the end
   double final_heading_bias = 0.0, final_heading_bias_sigma = 0.0;  ///< (rad)
-  Eigen::Vector2d final_current = Eigen::Vector2d::Zero();           ///< (m/s)
+  Eigen::Vector2d final_current = Eigen::Vector2d::Zero();          ///< (m/s)
 };
 
 /// Runs the navigator over a dive. Feeds every input the variant uses, in time order.
@@ -57,18 +57,18 @@ bool runDive(const Dive& dive, const can_nav::core::NavParams& params,
 
 /// Accuracy against truth.
 struct Metrics {
-  int samples = 0;               ///< submerged samples scored
+  int samples = 0;                                     ///< submerged samples scored
   double xy_rmse = 0.0, xy_max = 0.0, xy_final = 0.0;  ///< (m)
   double surge_rmse = 0.0, sway_rmse = 0.0;            ///< over ground (m/s)
-  double inside_3sigma = 0.0;    ///< share of samples with truth inside the 3-sigma ellipse
-  double nees_mean = 0.0;        ///< mean XY NEES (2 when consistent)
+  double inside_3sigma = 0.0;         ///< share of samples with truth inside the 3-sigma ellipse
+  double nees_mean = 0.0;             ///< mean XY NEES (2 when consistent)
   double current_error_final = -1.0;  ///< |estimated - true| current at the end (m/s); -1 n/a
   double heading_bias_deg = 0.0;      ///< final estimated compass bias (deg)
   // The vehicle's own DR (vehicle_dr.csv), when present.
   bool has_vehicle_dr = false;
-  double vehicle_dr_xy_rmse = 0.0;    ///< vehicle DR against truth (m)
+  double vehicle_dr_xy_rmse = 0.0;      ///< vehicle DR against truth (m)
   double diff_to_vehicle_dr_rms = 0.0;  ///< RMS distance of this estimate to the vehicle DR (m)
-  std::vector<double> t, err;         ///< XY error against time, for the figure
+  std::vector<double> t, err;           ///< XY error against time, for the figure
 };
 
 /// Scores a run against truth.csv. @param surface_depth samples shallower than this are not
@@ -80,8 +80,8 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
 bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string* error);
 
 /// Writes metrics.json (and summary.md) for one run. Metrics may be null (no truth).
-bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run,
-                  const Metrics* m, std::string* error);
+bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run, const Metrics* m,
+                  std::string* error);
 
 }  // namespace can_tools
 

@@ -22,8 +22,8 @@ class Plot {
   void setRange(double xmin, double xmax, double ymin, double ymax, bool equal_aspect = false);
   void line(const std::vector<double>& x, const std::vector<double>& y, const cv::Scalar& color,
             int thickness = 2);
-  void markers(const std::vector<double>& x, const std::vector<double>& y,
-               const cv::Scalar& color, int radius = 2);
+  void markers(const std::vector<double>& x, const std::vector<double>& y, const cv::Scalar& color,
+               int radius = 2);
   /// The n-sigma ellipse of a 2x2 covariance given in (x, y) plot coordinates.
   void ellipse(double cx, double cy, const Eigen::Matrix2d& cov_xy, double n_sigma,
                const cv::Scalar& color, int thickness = 1);

@@ -142,7 +142,8 @@ class Navigator {
   int findClone(double tol) const;
   void processRange(const RangeMeasurement& m);
   bool update(const std::string& sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
-              const Eigen::MatrixXd& R, double gate, const std::vector<int>& angle_rows);
+              const Eigen::MatrixXd& R, double gate, const std::vector<int>& angle_rows,
+              int reopen_after = 0);
   void reject(const std::string& reason, const std::string& sensor);
   void repairCovariance();
 
@@ -150,6 +151,7 @@ class Navigator {
   VehicleModel model_;
   std::string config_error_;
   std::unique_ptr<ProcessModel> process_;
+  std::unique_ptr<ProcessModel> fallback_;  ///< kinematic, for a step the model cannot take
   StateLayout layout_;
 
   std::multimap<double, Event> buffer_;
@@ -172,7 +174,7 @@ class Navigator {
   Eigen::Vector3d last_dvl_ = Eigen::Vector3d::Zero();
 
   uint64_t ranges_used_ = 0, ranges_rejected_ = 0;
-  int consecutive_range_rejects_ = 0;
+  std::map<std::string, int> consecutive_rejects_;  ///< gate rejections in a row, per sensor
   std::deque<double> range_nis_;
   std::map<std::string, uint64_t> rejections_;
   std::function<void(const UpdateRecord&)> on_update_;

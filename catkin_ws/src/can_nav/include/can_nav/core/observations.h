@@ -7,6 +7,8 @@
 /// differentiation over the few states each model touches; tests compare them with numerical
 /// differences.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "can_nav/core/state.h"
@@ -16,8 +18,9 @@ namespace core {
 
 /// A predicted measurement and its Jacobian.
 struct Prediction {
-  Eigen::VectorXd h;  ///< predicted measurement
-  Eigen::MatrixXd H;  ///< dh/dx, rows = measurement size, cols = state size
+  Eigen::VectorXd h;      ///< predicted measurement
+  Eigen::MatrixXd H;      ///< dh/dx, rows = measurement size, cols = state size
+  std::vector<int> cols;  ///< the only columns of H that can be non-zero (ascending, unique)
 };
 
 /// OWTT range, eq. (37)-(41): the 3-D distance between the vehicle now (TOA) and the ship clone

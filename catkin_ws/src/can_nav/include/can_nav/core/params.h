@@ -72,6 +72,8 @@ struct NavParams {
   /// After this many consecutive rejected ranges the filter doubts itself, not the ranges: it
   /// inflates the vehicle's position covariance and takes the next range.
   int range_reject_reopen = 4;
+  /// The same for every other sensor (attitude, depth, DVL, GPS).
+  int gate_reopen = 3;
 
   // Initialization, §5.1.2.
   double init_sigma_position = 3.0;       ///< (m)

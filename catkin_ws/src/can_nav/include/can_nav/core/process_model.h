@@ -10,8 +10,9 @@
 /// NED). With the current, nu is the velocity relative to the water and position integrates
 /// R(phi) nu + current, i.e. velocity over ground.
 ///
-/// Both models are discretized with fixed-step RK4. The Jacobian of the discrete step is exact:
-/// it is the derivative of the RK4 map itself, computed with Ceres Jets.
+/// Both models are discretized with fixed-step RK4. The Jacobian of the discrete step comes from
+/// Ceres Jets: by default RK4 applied to the linearized model (fast), or optionally the exact
+/// derivative of the RK4 map. Tests compare both with numerical differences.
 
 #include <memory>
 
@@ -58,6 +59,9 @@ class ProcessModel {
   virtual void derivative(const Eigen::VectorXd& x, const VehicleInput& in,
                           Eigen::VectorXd* xdot) const = 0;
   virtual double maxStep() const = 0;
+  /// Exact: the Jacobian of the RK4 map itself (four Jet evaluations per step). Default,
+  /// false: RK4 of the linearization at each step's start, one Jet evaluation per step.
+  virtual void setExactJacobian(bool exact) = 0;
 };
 
 /// Builds the kinematic model, eq. (14). @param max_step internal RK4 step (s).

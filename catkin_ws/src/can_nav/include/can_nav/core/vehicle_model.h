@@ -87,82 +87,84 @@ void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const 
                       const VehicleInput& in, T* nu_dot) {
   using std::abs;
   using std::atan2;
-  using std::cos;
-  using std::sin;
   using std::sqrt;
   using std::tanh;
   using V3 = Eigen::Matrix<T, 3, 1>;
+  // Coefficients enter the arithmetic as they are (double or Jet): wrapping a double in a Jet
+  // would turn every product into a Jet-Jet product, several times slower in the filter.
   const V3 nu1(nu[0], nu[1], nu[2]);
   const V3 nu2(nu[3], nu[4], nu[5]);
-  T m[6], tau[6], rhs[6];
-  for (int i = 0; i < 6; ++i) {
-    m[i] = T(c[kInertia + i]);
-    tau[i] = T(0);
-  }
+  T tau[6];
+  for (int i = 0; i < 6; ++i) tau[i] = T(0);
 
   // Coriolis and centripetal terms from the blocks of the diagonal M, eq. (20).
-  const V3 a1(m[0] * nu1(0), m[1] * nu1(1), m[2] * nu1(2));
-  const V3 a2(m[3] * nu2(0), m[4] * nu2(1), m[5] * nu2(2));
+  const V3 a1(c[kInertia + 0] * nu1(0), c[kInertia + 1] * nu1(1), c[kInertia + 2] * nu1(2));
+  const V3 a2(c[kInertia + 3] * nu2(0), c[kInertia + 4] * nu2(1), c[kInertia + 5] * nu2(2));
   const V3 c_lin = -a1.cross(nu2);
   const V3 c_ang = -a1.cross(nu1) - a2.cross(nu2);
 
   // Restoring forces, eq. (21) in its standard form: g = -[f_g + f_b; r_g x f_g + r_b x f_b].
+  // down_b is the world down axis in body coordinates, the last row of R(phi).
   const Eigen::Matrix<T, 3, 3> r_wb = bodyToWorld(att[0], att[1], att[2]);
-  const V3 down_b = r_wb.transpose() * V3(T(0), T(0), T(1));
-  const V3 f_g = down_b * T(c[kWeight]);
-  const V3 f_b = -down_b * T(c[kBuoyancy]);
+  const V3 down_b = r_wb.row(2).transpose();
+  const V3 f_net = down_b * (c[kWeight] - c[kBuoyancy]);
   const V3 r_g = V3(T(c[kCg]), T(c[kCg + 1]), T(c[kCg + 2]));
   const V3 r_b = V3(T(c[kCb]), T(c[kCb + 1]), T(c[kCb + 2]));
-  const V3 g_lin = -(f_g + f_b);
-  const V3 g_ang = -(r_g.cross(f_g) + r_b.cross(f_b));
+  const V3 g_lin = -f_net;
+  const V3 g_ang = -(r_g * c[kWeight] - r_b * c[kBuoyancy]).cross(down_b);
 
   // Fins, eq. (22)-(34): lift and drag from the angle of attack at each centre of pressure.
-  const T half_rho_a = T(0.5 * geo.rho * geo.fin_area);
-  const T stall = T(geo.fin_stall_angle);
+  const double half_rho_a = 0.5 * geo.rho * geo.fin_area;
+  const double stall = geo.fin_stall_angle;
   const size_t n_fins = std::min<size_t>(geo.fins.size(), VehicleInput::kMaxFins);
   for (size_t i = 0; i < n_fins; ++i) {
     const FinGeometry& fin = geo.fins[i];
-    const V3 p = fin.position_b.cast<T>();
-    const V3 vf = nu1 + nu2.cross(p);  // eq. (27): fin velocity through the water
+    const Eigen::Vector3d& p = fin.position_b;
+    // eq. (27): fin velocity through the water, nu1 + omega x p.
+    const V3 vf(nu1(0) + nu2(1) * p(2) - nu2(2) * p(1), nu1(1) + nu2(2) * p(0) - nu2(0) * p(2),
+                nu1(2) + nu2(0) * p(1) - nu2(1) * p(0));
     const double cphi = std::cos(fin.roll_position), sphi = std::sin(fin.roll_position);
-    const V3 k(T(0), T(-fin.sign * sphi), T(fin.sign * cphi));
-    const T delta = T(in.fin[i]);
-    const V3 chord = V3(T(1), T(0), T(0)) * cos(delta) + k * sin(delta);
-    const V3 normal = V3(T(1), T(0), T(0)) * (-sin(delta)) + k * cos(delta);
+    const Eigen::Vector3d k(0.0, -fin.sign * sphi, fin.sign * cphi);
+    const double cd_ = std::cos(in.fin[i]), sd_ = std::sin(in.fin[i]);
+    const Eigen::Vector3d chord = Eigen::Vector3d::UnitX() * cd_ + k * sd_;
+    const Eigen::Vector3d normal = Eigen::Vector3d::UnitX() * (-sd_) + k * cd_;
     // eq. (28)-(29): components along the chord and the fin normal; span-wise flow dropped.
-    const T vx = vf.dot(chord);
-    const T vz = vf.dot(normal);
+    const T vx = vf(0) * chord(0) + vf(1) * chord(1) + vf(2) * chord(2);
+    const T vz = vf(0) * normal(0) + vf(1) * normal(1) + vf(2) * normal(2);
     const T speed2 = vx * vx + vz * vz;
     if (!(speed2 > T(1e-8))) continue;  // no flow, no force; keeps atan2 differentiable
     const T speed = sqrt(speed2);
     const T alpha = atan2(vz, vx);                    // eq. (30)
     const T alpha_eff = stall * tanh(alpha / stall);  // smooth stall instead of a hard clamp
-    const T cl = T(c[kFinLiftSlope]) * alpha_eff;
-    const T cd = T(c[kFinDrag0]) + T(c[kFinDragAlpha2]) * alpha_eff * alpha_eff;
-    // f = -(D w_x + L w_z), w_x along the flow, w_z normal to it (eq. 31-33); |v| w_x = vx c + vz
-    // n.
-    const V3 along = chord * vx + normal * vz;
-    const V3 across = chord * (-vz) + normal * vx;
-    const V3 f = -(along * cd + across * cl) * (half_rho_a * speed);
-    const V3 mom = p.cross(f);  // eq. (34), about the body origin
-    for (int j = 0; j < 3; ++j) {
-      tau[j] += f(j);
-      tau[3 + j] += mom(j);
-    }
+    const T cl = c[kFinLiftSlope] * alpha_eff;
+    const T cd = c[kFinDrag0] + c[kFinDragAlpha2] * alpha_eff * alpha_eff;
+    // f = -(D w_x + L w_z), w_x along the flow, w_z normal to it (eq. 31-33), with
+    // |v| w_x = vx chord + vz normal and |v| w_z = -vz chord + vx normal.
+    const T q = half_rho_a * speed;
+    const T a_chord = -(cd * vx - cl * vz) * q;
+    const T a_normal = -(cd * vz + cl * vx) * q;
+    const V3 f(a_chord * chord(0) + a_normal * normal(0), a_chord * chord(1) + a_normal * normal(1),
+               a_chord * chord(2) + a_normal * normal(2));
+    // eq. (34): moment p x f about the body origin.
+    tau[0] += f(0);
+    tau[1] += f(1);
+    tau[2] += f(2);
+    tau[3] += p(1) * f(2) - p(2) * f(1);
+    tau[4] += p(2) * f(0) - p(0) * f(2);
+    tau[5] += p(0) * f(1) - p(1) * f(0);
   }
 
   // Propeller, eq. (35)-(36), with an optional advance-speed loss.
-  const T w_p = T(in.prop_speed);
-  const T abs_w = abs(w_p);
-  tau[0] += T(c[kThrust]) * w_p * abs_w - T(c[kThrustAdvance]) * nu[0] * abs_w;
+  const double w_p = in.prop_speed;
+  const double abs_w = std::abs(w_p);
+  tau[0] += c[kThrust] * (w_p * abs_w) - c[kThrustAdvance] * abs_w * nu[0];
 
   for (int i = 0; i < 3; ++i) {
-    const T d_lin = (T(c[kQuadDrag + i]) * abs(nu[i]) + T(c[kLinDrag + i])) * nu[i];
-    const T d_ang = (T(c[kQuadDrag + 3 + i]) * abs(nu[3 + i]) + T(c[kLinDrag + 3 + i])) * nu[3 + i];
-    rhs[i] = tau[i] - c_lin(i) - d_lin - g_lin(i);
-    rhs[3 + i] = tau[3 + i] - c_ang(i) - d_ang - g_ang(i);
+    const T d_lin = (c[kQuadDrag + i] * abs(nu[i]) + c[kLinDrag + i]) * nu[i];
+    const T d_ang = (c[kQuadDrag + 3 + i] * abs(nu[3 + i]) + c[kLinDrag + 3 + i]) * nu[3 + i];
+    nu_dot[i] = (tau[i] - c_lin(i) - d_lin - g_lin(i)) / c[kInertia + i];
+    nu_dot[3 + i] = (tau[3 + i] - c_ang(i) - d_ang - g_ang(i)) / c[kInertia + 3 + i];
   }
-  for (int i = 0; i < 6; ++i) nu_dot[i] = rhs[i] / m[i];
 }
 
 /// Steady surge speed (m/s) for a propeller speed (rad/s) with the fins neutral, found by
