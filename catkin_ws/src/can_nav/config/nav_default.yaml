@@ -13,9 +13,11 @@ estimator: can_dyn          # can_dyn | can_kin | can_kin_dvl | can_dyn_dvl | dr
 ship_position_source: ship_gps  # ship_gps (post-processing) | packet (onboard: position in the CAN packet)
 
 rk4_step: 0.1               # internal RK4 step (s)
+exact_jacobian: false       # true: Jacobian of the RK4 map itself (4x the model evaluations)
 
 # Process noise, continuous white-noise standard deviations (paper §3.3-3.5 as a start).
 q_accel_linear: 0.05        # body linear acceleration (m/s^2/sqrt(Hz))
+q_accel_lateral: -1.0       # sway and heave acceleration (m/s^2/sqrt(Hz)); negative = q_accel_linear
 q_accel_angular: 0.0873     # body angular acceleration (rad/s^2/sqrt(Hz)), 5 deg/s^2
 q_position: 0.01            # position random walk (m/sqrt(s))
 q_attitude: 0.0005          # attitude random walk (rad/sqrt(s))
@@ -36,7 +38,7 @@ sigma_vehicle_gps: 2.0      # per axis (m)
 # Chi-square gates on the normalized innovation squared (unitless).
 gate_range: 9.0             # 1 dof, 3 sigma: multipath late arrivals fail it
 gate_range_rate: 9.0        # 1 dof
-gate_attitude: 30.0         # 3 dof
+gate_attitude: 100.0        # 3 dof; loose: the AHRS is the attitude reference
 gate_dvl: 30.0              # 3 dof
 gate_depth: 25.0            # 1 dof
 gate_gps: 25.0              # 2 dof, vehicle and ship GPS
@@ -63,6 +65,7 @@ clone_max_age: 20.0         # ship clones older than this are marginalized (s)
 clone_match_tolerance: 0.005  # |TOL - clone time| to use a clone (s)
 default_ship_depth: 1.0     # ship transducer depth when the packet has none (m)
 
+gps_resets_position: false  # true (dr): each surface fix replaces the position instead of being fused
 surface_depth: 0.5          # vehicle GPS fixes are used only shallower than this (m)
 reorder_window: 0.5         # online reorder buffer (s)
 nis_window: 20              # ranges in the divergence monitor

@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
     std::cerr << "evaluate: cannot create " << out << "\n";
     return 1;
   }
-  if (!can_tools::writeEstimateCsv(out + "/estimate.csv", run, &err)) {
+  if (!can_tools::writeEstimateCsv(out + "/estimate.csv", run, &err) ||
+      !can_tools::writeStateCsv(out + "/state.csv", run, &err)) {
     std::cerr << "evaluate: " << err << "\n";
     return 1;
   }

@@ -233,7 +233,8 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
   if (fileExists(dive.dir + "/vehicle_dr.csv") &&
       readCsv(dive.dir + "/vehicle_dr.csv", {"t", "lat_deg", "lon_deg"}, &dr, &dr_err)) {
     const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
-    double s_dr = 0.0, s_diff = 0.0;
+    double s_dr = 0.0, s_diff = 0.0, s_aligned = 0.0;
+    Eigen::Vector2d offset0 = Eigen::Vector2d::Zero();
     int k = 0, kd = 0;
     for (size_t i = 0; i < dr.rows(); ++i) {
       const double t = dr.data[0][i];
@@ -248,7 +249,10 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
       auto it = std::lower_bound(run.rows.begin(), run.rows.end(), t,
                                  [](const EstimateRow& r, double tt) { return r.t < tt; });
       if (it != run.rows.end() && std::abs(it->t - t) < 0.51) {
-        s_diff += (p.head<2>() - Eigen::Vector2d(it->north_m, it->east_m)).squaredNorm();
+        const Eigen::Vector2d diff = p.head<2>() - Eigen::Vector2d(it->north_m, it->east_m);
+        if (kd == 0) offset0 = diff;
+        s_diff += diff.squaredNorm();
+        s_aligned += (diff - offset0).squaredNorm();
         ++kd;
       }
     }
@@ -256,6 +260,7 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
       out.has_vehicle_dr = true;
       out.vehicle_dr_xy_rmse = std::sqrt(s_dr / k);
       out.diff_to_vehicle_dr_rms = kd > 0 ? std::sqrt(s_diff / kd) : -1.0;
+      out.diff_to_vehicle_dr_aligned_rms = kd > 0 ? std::sqrt(s_aligned / kd) : -1.0;
     }
   }
   *m = std::move(out);
@@ -276,6 +281,21 @@ bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string
         << r.lon_deg << ',' << std::setprecision(3) << r.depth_m << ',' << r.north_m << ','
         << r.east_m << ',' << std::setprecision(5) << r.var_n << ',' << r.var_e << ',' << r.cov_ne
         << ',' << std::setprecision(4) << r.u << ',' << r.v << ',' << r.w << '\n';
+  }
+  return static_cast<bool>(out);
+}
+
+bool writeStateCsv(const std::string& path, const RunResult& run, std::string* error) {
+  std::ofstream out(path);
+  if (!out) {
+    *error = "cannot write " + path;
+    return false;
+  }
+  out << "t,heading_bias_deg,current_n_mps,current_e_mps,ship_north_m,ship_east_m\n" << std::fixed;
+  for (const auto& r : run.rows) {
+    out << std::setprecision(3) << r.t << ',' << r.heading_bias * nc::kRadToDeg << ','
+        << std::setprecision(4) << r.current_n << ',' << r.current_e << ',' << std::setprecision(2)
+        << r.ship_n << ',' << r.ship_e << '\n';
   }
   return static_cast<bool>(out);
 }
@@ -305,6 +325,8 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
     if (m->has_vehicle_dr) {
       js << "  \"vehicle_dr_xy_rmse_m\": " << m->vehicle_dr_xy_rmse << ",\n";
       js << "  \"rms_distance_to_vehicle_dr_m\": " << m->diff_to_vehicle_dr_rms << ",\n";
+      js << "  \"rms_distance_to_vehicle_dr_start_aligned_m\": "
+         << m->diff_to_vehicle_dr_aligned_rms << ",\n";
     }
   }
   js << "  \"heading_bias_deg\": " << run.final_heading_bias * nc::kRadToDeg << ",\n";

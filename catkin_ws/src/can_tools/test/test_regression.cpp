@@ -78,5 +78,9 @@ TEST(Regression, CanKinWithoutDvlRunsToTheEndWithoutNan) {
 TEST(Regression, DeadReckoningMatchesTheVehicleDr) {
   const Outcome o = evaluate("lawnmower_a", nc::Variant::kDr);
   ASSERT_TRUE(o.metrics.has_vehicle_dr);
-  EXPECT_NEAR(o.metrics.xy_rmse, o.metrics.vehicle_dr_xy_rmse, 0.2 * o.metrics.vehicle_dr_xy_rmse);
+  // The two drift alike: once their starting offsets are removed, the tracks differ by less
+  // than 20 % of the vehicle DR's own RMS error.
+  EXPECT_LT(o.metrics.diff_to_vehicle_dr_aligned_rms, 0.2 * o.metrics.vehicle_dr_xy_rmse);
+  // And the error itself is of the same size (the start offsets differ by a GPS fix or two).
+  EXPECT_NEAR(o.metrics.xy_rmse, o.metrics.vehicle_dr_xy_rmse, 0.35 * o.metrics.vehicle_dr_xy_rmse);
 }

@@ -185,6 +185,7 @@ bool loadNavParams(const std::string& path, core::NavParams* params, std::string
   std::map<std::string, double*> doubles = {
       {"rk4_step", &p.rk4_step},
       {"q_accel_linear", &p.q_accel_linear},
+      {"q_accel_lateral", &p.q_accel_lateral},
       {"q_accel_angular", &p.q_accel_angular},
       {"q_position", &p.q_position},
       {"q_attitude", &p.q_attitude},
@@ -226,6 +227,8 @@ bool loadNavParams(const std::string& path, core::NavParams* params, std::string
   };
   std::map<std::string, bool*> bools = {
       {"dynamic_model", &p.dynamic_model},
+      {"exact_jacobian", &p.exact_jacobian},
+      {"gps_resets_position", &p.gps_resets_position},
       {"use_dvl", &p.use_dvl},
       {"use_ranges", &p.use_ranges},
       {"use_range_rate", &p.use_range_rate},

@@ -43,6 +43,7 @@ Navigator::Navigator(const NavParams& params, const VehicleModel& model)
   } else {
     process_ = makeKinematicModel(layout_.has_current, params_.rk4_step);
   }
+  process_->setExactJacobian(params_.exact_jacobian);
   fallback_ = makeKinematicModel(layout_.has_current, params_.rk4_step);
 }
 
@@ -223,6 +224,14 @@ void Navigator::process(const Event& e) {
       }
       const double s = params_.sigma_vehicle_gps;
       const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
+      if (params_.gps_resets_position) {
+        // Forget the horizontal position (and its correlations) so the fix replaces it.
+        P_.row(kPosN).setZero();
+        P_.col(kPosN).setZero();
+        P_.row(kPosE).setZero();
+        P_.col(kPosE).setZero();
+        P_(kPosN, kPosN) = P_(kPosE, kPosE) = 1e6;
+      }
       update("vehicle_gps", e.t, predictVehiclePosition(x_, L), e.v.head<2>(), R, params_.gate_gps,
              {});
       break;
@@ -332,7 +341,11 @@ void Navigator::propagate(double dt) {
   auto addQ = [&](int i, double q) { P_(i, i) += q * q * dt; };
   for (int i = kPosN; i <= kPosD; ++i) addQ(i, params_.q_position);
   for (int i = kRoll; i <= kYaw; ++i) addQ(i, params_.q_attitude);
-  for (int i = kVelU; i <= kVelW; ++i) addQ(i, params_.q_accel_linear);
+  addQ(kVelU, params_.q_accel_linear);
+  const double q_lat =
+      params_.q_accel_lateral >= 0.0 ? params_.q_accel_lateral : params_.q_accel_linear;
+  addQ(kVelV, q_lat);
+  addQ(kVelW, q_lat);
   for (int i = kRateP; i <= kRateR; ++i) addQ(i, params_.q_accel_angular);
   if (layout_.has_current) {
     addQ(kCurrentN, params_.q_current);
@@ -444,7 +457,23 @@ void Navigator::processRange(const RangeMeasurement& m) {
 
   const double r_var =
       m.range_variance > 0.0 ? m.range_variance : params_.sigma_range * params_.sigma_range;
-  const Eigen::Matrix<double, 1, 1> R(r_var);
+  // Covariance of the relative position vehicle - ship clone (m^2).
+  const std::vector<int> rel = {kPosN, kPosE, kPosD, c + kShipN, c + kShipE};
+  Eigen::Matrix<double, 3, 5> D = Eigen::Matrix<double, 3, 5>::Zero();
+  D.leftCols<3>().setIdentity();
+  D(0, 3) = D(1, 4) = -1.0;
+  const Eigen::Matrix3d P_rel = D * P_(rel, rel) * D.transpose();
+  const Eigen::Vector3d d_rel(x_(kPosN) - x_(c + kShipN), x_(kPosE) - x_(c + kShipE),
+                              x_(kPosD) - ship_depth);
+  const double r_pred = std::max(d_rel.norm(), 1.0);
+  // Second-order term of the range's expectation: with Hessian (I - u u')/r, the linearization
+  // misses 1/2 tr((Hess P)^2) of variance. It matters only when the ship is close compared with
+  // the position uncertainty, where a plain EKF would trust a range's bearing it does not have.
+  const Eigen::Vector3d u = d_rel / r_pred;
+  const Eigen::Matrix3d hess = (Eigen::Matrix3d::Identity() - u * u.transpose()) / r_pred;
+  const Eigen::Matrix3d hp = hess * P_rel;
+  const double r_lin = 0.5 * (hp * hp).trace();
+  const Eigen::Matrix<double, 1, 1> R(r_var + r_lin);
   const Eigen::Matrix<double, 1, 1> z(m.range);
   const Prediction pred = predictRange(x_, layout_, c, ship_depth);
   const bool ok =
@@ -455,7 +484,13 @@ void Navigator::processRange(const RangeMeasurement& m) {
     ++ranges_rejected_;
   }
 
-  if (ok && params_.use_range_rate && m.has_range_rate && finite(m.range_rate)) {
+  // Range-rate is the velocity along the line of sight; when the ship is so close that the
+  // bearing is unknown within the position uncertainty, its Jacobian points anywhere.
+  const double sigma_xy = std::sqrt(P_(kPosN, kPosN) + P_(kPosE, kPosE));
+  const bool bearing_known = d_rel.head<2>().norm() > 3.0 * sigma_xy + 5.0;
+  if (ok && params_.use_range_rate && m.has_range_rate && finite(m.range_rate) && !bearing_known) {
+    reject("geometry", "range_rate");
+  } else if (ok && params_.use_range_rate && m.has_range_rate && finite(m.range_rate)) {
     const double rr_var = m.range_rate_variance > 0.0
                               ? m.range_rate_variance
                               : params_.sigma_range_rate * params_.sigma_range_rate;
@@ -506,10 +541,14 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
       return finish("gate");
     }
     // This sensor has disagreed several times in a row: the filter is more likely wrong than
-    // the sensor. Widen the states it observes by the innovation and take it.
+    // the sensor. Widen the states it observes by the innovation and take it. The slow states
+    // (compass bias, water current) are left alone: widening them on a transient would let one
+    // burst of innovations rewrite what the whole dive has taught them.
     reject("gate_reopen", sensor);
     const double y2 = y.squaredNorm();
     for (int i : pred.cols) {
+      if (i == layout_.bias() || (layout_.has_current && (i == kCurrentN || i == kCurrentE)))
+        continue;
       const double h2 = pred.H.col(i).squaredNorm();
       if (h2 > 1e-12) P_(i, i) += y2 / h2;
     }

@@ -68,7 +68,10 @@ struct Metrics {
   bool has_vehicle_dr = false;
   double vehicle_dr_xy_rmse = 0.0;      ///< vehicle DR against truth (m)
   double diff_to_vehicle_dr_rms = 0.0;  ///< RMS distance of this estimate to the vehicle DR (m)
-  std::vector<double> t, err;           ///< XY error against time, for the figure
+  /// The same after removing the offset at the first common sample: how differently the two
+  /// drift, independent of where each started (m).
+  double diff_to_vehicle_dr_aligned_rms = 0.0;
+  std::vector<double> t, err;  ///< XY error against time, for the figure
 };
 
 /// Scores a run against truth.csv. @param surface_depth samples shallower than this are not
@@ -78,6 +81,9 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
 
 /// Writes estimate.csv in the documented column order.
 bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string* error);
+
+/// Writes state.csv: the estimate's extra states (heading bias, water current, ship) at 1 Hz.
+bool writeStateCsv(const std::string& path, const RunResult& run, std::string* error);
 
 /// Writes metrics.json (and summary.md) for one run. Metrics may be null (no truth).
 bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run, const Metrics* m,

@@ -42,9 +42,15 @@ struct NavParams {
   ShipPositionSource ship_position_source = ShipPositionSource::kShipGps;
 
   double rk4_step = 0.1;  ///< internal RK4 step (s)
+  /// Jacobian of the exact RK4 map (4 Jet evaluations per step) instead of RK4 of the
+  /// linearization (1 evaluation); see ProcessModel::setExactJacobian.
+  bool exact_jacobian = false;
 
   // Process noise, as continuous white-noise standard deviations.
-  double q_accel_linear = 0.05;     ///< body linear acceleration (m/s^2 / sqrt(Hz)), §3.4-3.5
+  double q_accel_linear = 0.05;  ///< body linear acceleration (m/s^2 / sqrt(Hz)), §3.4-3.5
+  /// Sway and heave acceleration (m/s^2 / sqrt(Hz)); negative = q_accel_linear. The model
+  /// predicts sway and heave better than surge, and they are the poorly observed directions.
+  double q_accel_lateral = -1.0;
   double q_accel_angular = 0.0873;  ///< body angular acceleration (rad/s^2 / sqrt(Hz)), 5 deg/s^2
   double q_position = 0.01;         ///< position random walk (m / sqrt(s)); keeps P well posed
   double q_attitude = 0.0005;       ///< attitude random walk (rad / sqrt(s))
@@ -65,7 +71,7 @@ struct NavParams {
   // Innovation gates: chi-square thresholds on the NIS.
   double gate_range = 9.0;       ///< 1 dof; 9 = 3 sigma
   double gate_range_rate = 9.0;  ///< 1 dof
-  double gate_attitude = 30.0;   ///< 3 dof
+  double gate_attitude = 100.0;  ///< 3 dof; loose: the AHRS is the attitude reference
   double gate_dvl = 30.0;        ///< 3 dof
   double gate_depth = 25.0;      ///< 1 dof
   double gate_gps = 25.0;        ///< 2 dof, vehicle and ship GPS
@@ -97,6 +103,10 @@ struct NavParams {
   double clone_match_tolerance = 0.005;               ///< |TOL - clone time| to use a clone (s)
   double default_ship_depth = 1.0;                    ///< transducer depth when unknown (m)
 
+  /// Each surface GPS fix replaces the horizontal position instead of being fused: the
+  /// conventional dead-reckoning reset, so dr starts from the last fix before the dive (§5.1.2).
+  /// Off by default, dr included: fusing the surface fixes gives the better start.
+  bool gps_resets_position = false;
   double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
   double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately
   int nis_window = 20;          ///< ranges in the divergence monitor window
