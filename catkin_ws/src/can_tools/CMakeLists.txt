@@ -22,6 +22,7 @@ add_library(can_tools_lib
   src/dataset.cpp
   src/evaluation.cpp
   src/figures.cpp
+  src/identification.cpp
   src/model_check.cpp
   src/plot.cpp
 )
@@ -33,10 +34,12 @@ add_executable(evaluate src/evaluate_main.cpp)
 target_link_libraries(evaluate can_tools_lib ${catkin_LIBRARIES})
 add_executable(model_check src/model_check_main.cpp)
 target_link_libraries(model_check can_tools_lib ${catkin_LIBRARIES})
+add_executable(identify src/identify_main.cpp)
+target_link_libraries(identify can_tools_lib ${catkin_LIBRARIES})
 add_executable(compare src/compare_main.cpp)
 target_link_libraries(compare can_tools_lib ${catkin_LIBRARIES} yaml-cpp)
 
-install(TARGETS can_tools_lib evaluate compare model_check
+install(TARGETS can_tools_lib evaluate compare model_check identify
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

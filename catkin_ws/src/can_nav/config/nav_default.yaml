@@ -16,12 +16,14 @@ rk4_step: 0.1               # internal RK4 step (s)
 exact_jacobian: false       # true: Jacobian of the RK4 map itself (4x the model evaluations)
 
 # Process noise, continuous white-noise standard deviations (paper §3.3-3.5 as a start).
-q_accel_linear: 0.05        # body linear acceleration (m/s^2/sqrt(Hz))
-q_accel_lateral: -1.0       # sway and heave acceleration (m/s^2/sqrt(Hz)); negative = q_accel_linear
+# The variant sets the body linear acceleration noise: can_dyn 0.01 surge / 0.005 sway-heave
+# (the model is the velocity sensor), every other variant the paper's 0.05 for all three.
+# q_accel_linear: 0.01      # surge, or all three when q_accel_lateral < 0 (m/s^2/sqrt(Hz))
+# q_accel_lateral: 0.005    # sway and heave (m/s^2/sqrt(Hz)); negative = q_accel_linear
 q_accel_angular: 0.0873     # body angular acceleration (rad/s^2/sqrt(Hz)), 5 deg/s^2
 q_position: 0.01            # position random walk (m/sqrt(s))
 q_attitude: 0.0005          # attitude random walk (rad/sqrt(s))
-q_ship_accel: 0.1           # ship acceleration (m/s^2/sqrt(Hz))
+q_ship_accel: 0.3           # ship acceleration (m/s^2/sqrt(Hz)); the paper 0.1 lags ship manoeuvres
 q_ship_position: 0.05       # ship position random walk (m/sqrt(s))
 q_heading_bias: 2.0e-5      # compass bias random walk (rad/sqrt(s))
 q_current: 3.0e-4           # water current random walk (m/s/sqrt(s))
@@ -65,6 +67,7 @@ clone_max_age: 20.0         # ship clones older than this are marginalized (s)
 clone_match_tolerance: 0.005  # |TOL - clone time| to use a clone (s)
 default_ship_depth: 1.0     # ship transducer depth when the packet has none (m)
 
+surface_reinit: true        # restart the vehicle from each surface fix (dive starts at the last one)
 gps_resets_position: false  # true (dr): each surface fix replaces the position instead of being fused
 surface_depth: 0.5          # vehicle GPS fixes are used only shallower than this (m)
 reorder_window: 0.5         # online reorder buffer (s)

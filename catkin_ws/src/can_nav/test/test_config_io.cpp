@@ -82,9 +82,16 @@ TEST(ConfigIo, NavParamsOverlayAndTypos) {
   EXPECT_FALSE(loadNavParams(path, &p, &err));
 }
 
-TEST(ConfigIo, ShippedDefaultParamsLoad) {
-  core::NavParams p;
+TEST(ConfigIo, ShippedDefaultsFileMatchesTheCodeDefaults) {
+  // The commented defaults file is documentation users copy; it must say what the code does.
+  core::NavParams from_file;
   std::string err;
-  EXPECT_TRUE(loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/nav_default.yaml", &p, &err))
+  ASSERT_TRUE(
+      loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/nav_default.yaml", &from_file, &err))
       << err;
+  core::NavParams code;
+  code.applyVariant(core::Variant::kCanDyn);
+  EXPECT_EQ(diffNavParams(from_file, code), "");
+  code.sigma_range = 3.0;
+  EXPECT_NE(diffNavParams(from_file, code).find("sigma_range"), std::string::npos);
 }

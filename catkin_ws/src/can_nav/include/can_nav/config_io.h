@@ -28,6 +28,9 @@ bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
 bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error,
                    bool apply_estimator_key = true);
 
+/// Names and values of every parameter that differs between a and b; empty when equal.
+std::string diffNavParams(const core::NavParams& a, const core::NavParams& b);
+
 }  // namespace can_nav
 
 #endif  // CAN_NAV_CONFIG_IO_H

@@ -179,10 +179,18 @@ bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
   return true;
 }
 
-bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error,
-                   bool apply_estimator_key) {
-  core::NavParams p = *params;
-  std::map<std::string, double*> doubles = {
+namespace {
+
+struct ParamFields {
+  std::map<std::string, double*> doubles;
+  std::map<std::string, bool*> bools;
+  std::map<std::string, int*> ints;
+};
+
+// Every NavParams key a file may set, bound to the fields of p.
+ParamFields paramFields(core::NavParams& p) {
+  ParamFields f;
+  f.doubles = {
       {"rk4_step", &p.rk4_step},
       {"q_accel_linear", &p.q_accel_linear},
       {"q_accel_lateral", &p.q_accel_lateral},
@@ -225,19 +233,32 @@ bool loadNavParams(const std::string& path, core::NavParams* params, std::string
       {"reorder_window", &p.reorder_window},
       {"nis_diverged", &p.nis_diverged},
   };
-  std::map<std::string, bool*> bools = {
+  f.bools = {
       {"dynamic_model", &p.dynamic_model},
       {"exact_jacobian", &p.exact_jacobian},
       {"gps_resets_position", &p.gps_resets_position},
+      {"surface_reinit", &p.surface_reinit},
       {"use_dvl", &p.use_dvl},
       {"use_ranges", &p.use_ranges},
       {"use_range_rate", &p.use_range_rate},
       {"estimate_heading_bias", &p.estimate_heading_bias},
       {"estimate_current", &p.estimate_current},
   };
-  std::map<std::string, int*> ints = {{"range_reject_reopen", &p.range_reject_reopen},
-                                      {"gate_reopen", &p.gate_reopen},
-                                      {"nis_window", &p.nis_window}};
+  f.ints = {{"range_reject_reopen", &p.range_reject_reopen},
+            {"gate_reopen", &p.gate_reopen},
+            {"nis_window", &p.nis_window}};
+  return f;
+}
+
+}  // namespace
+
+bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error,
+                   bool apply_estimator_key) {
+  core::NavParams p = *params;
+  ParamFields fields = paramFields(p);
+  auto& doubles = fields.doubles;
+  auto& bools = fields.bools;
+  auto& ints = fields.ints;
   try {
     const YAML::Node root = YAML::LoadFile(path);
     if (!root.IsMap()) {
@@ -290,6 +311,28 @@ bool loadNavParams(const std::string& path, core::NavParams* params, std::string
   }
   *params = p;
   return true;
+}
+
+std::string diffNavParams(const core::NavParams& a, const core::NavParams& b) {
+  core::NavParams ca = a, cb = b;
+  const ParamFields fa = paramFields(ca), fb = paramFields(cb);
+  std::ostringstream d;
+  for (const auto& kv : fa.doubles) {
+    if (*kv.second != *fb.doubles.at(kv.first))
+      d << kv.first << ": " << *kv.second << " vs " << *fb.doubles.at(kv.first) << "; ";
+  }
+  for (const auto& kv : fa.bools) {
+    if (*kv.second != *fb.bools.at(kv.first))
+      d << kv.first << ": " << *kv.second << " vs " << *fb.bools.at(kv.first) << "; ";
+  }
+  for (const auto& kv : fa.ints) {
+    if (*kv.second != *fb.ints.at(kv.first))
+      d << kv.first << ": " << *kv.second << " vs " << *fb.ints.at(kv.first) << "; ";
+  }
+  if (a.tol_slots != b.tol_slots) d << "tol_slots differ; ";
+  if (a.ship_position_source != b.ship_position_source) d << "ship_position_source differs; ";
+  if (a.variant != b.variant) d << "estimator differs; ";
+  return d.str();
 }
 
 }  // namespace can_nav

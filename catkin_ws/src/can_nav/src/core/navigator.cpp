@@ -224,6 +224,19 @@ void Navigator::process(const Event& e) {
       }
       const double s = params_.sigma_vehicle_gps;
       const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
+      if (params_.surface_reinit) {
+        // At the surface the vehicle is not the submerged vehicle the model describes (waves,
+        // half a hull out of the water, speeding up): restart it from each fix, so the dive
+        // starts from the last fix before submerging (§5.1.2) and surface transients do not
+        // leak into the current and bias estimates.
+        last_gps_ = e.v.head<2>();
+        last_gps_time_ = e.t;
+        initializeVehicle(e.t);
+        x_(kPosN) = e.v(0);
+        x_(kPosE) = e.v(1);
+        P_(kPosN, kPosN) = P_(kPosE, kPosE) = s * s;
+        break;
+      }
       if (params_.gps_resets_position) {
         // Forget the horizontal position (and its correlations) so the fix replaces it.
         P_.row(kPosN).setZero();
@@ -260,13 +273,40 @@ void Navigator::tryInitialize(double t) {
   const int n = L.base();
   x_ = Eigen::VectorXd::Zero(n);
   P_ = Eigen::MatrixXd::Zero(n, n);
+  auto var = [&](int i, double sigma) { P_(i, i) = sigma * sigma; };
+  if (L.has_current) {
+    var(kCurrentN, params_.init_sigma_current);
+    var(kCurrentE, params_.init_sigma_current);
+  }
+  if (L.has_bias) var(L.bias(), params_.init_sigma_heading_bias);
+  // The ship is unknown until its first fix: start it on the vehicle with a wide prior.
+  const int s = L.ship();
+  x_(s + kShipN) = last_gps_(0);
+  x_(s + kShipE) = last_gps_(1);
+  var(s + kShipN, 1000.0);
+  var(s + kShipE, 1000.0);
+  var(s + kShipVn, params_.init_sigma_ship_velocity);
+  var(s + kShipVe, params_.init_sigma_ship_velocity);
+  clones_.clear();
+  time_ = t;
+  initialized_ = true;
+  initializeVehicle(t);
+}
+
+void Navigator::initializeVehicle(double t) {
+  // §5.1.2: the vehicle starts at the GPS fix with the measured attitude and depth, surge from
+  // the DVL at that time or else the commanded speed, sway and heave zero. Its correlations with
+  // the rest of the state (ship, bias, current, clones) are dropped with the old vehicle state.
+  const int nv = kVehicleDim;
+  x_.head(nv).setZero();
+  P_.topRows(nv).setZero();
+  P_.leftCols(nv).setZero();
   x_(kPosN) = last_gps_(0);
   x_(kPosE) = last_gps_(1);
   x_(kPosD) = last_depth_;
   x_(kRoll) = last_attitude_(0);
   x_(kPitch) = last_attitude_(1);
-  x_(kYaw) = wrapAngle(last_attitude_(2));
-  // Surge from the DVL at that time, else the commanded speed (§5.1.2); sway and heave zero.
+  x_(kYaw) = wrapAngle(last_attitude_(2) - (layout_.has_bias ? x_(layout_.bias()) : 0.0));
   if (params_.use_dvl && have_dvl_ && t - last_dvl_time_ < 1.0) {
     x_(kVelU) = last_dvl_(0);
   } else if (params_.init_surge >= 0.0) {
@@ -283,22 +323,6 @@ void Navigator::tryInitialize(double t) {
   var(kVelV, params_.init_sigma_sway_heave);
   var(kVelW, params_.init_sigma_sway_heave);
   for (int i = kRateP; i <= kRateR; ++i) var(i, params_.init_sigma_rate);
-  if (L.has_current) {
-    var(kCurrentN, params_.init_sigma_current);
-    var(kCurrentE, params_.init_sigma_current);
-  }
-  if (L.has_bias) var(L.bias(), params_.init_sigma_heading_bias);
-  // The ship is unknown until its first fix: start it on the vehicle with a wide prior.
-  const int s = L.ship();
-  x_(s + kShipN) = x_(kPosN);
-  x_(s + kShipE) = x_(kPosE);
-  var(s + kShipN, 1000.0);
-  var(s + kShipE, 1000.0);
-  var(s + kShipVn, params_.init_sigma_ship_velocity);
-  var(s + kShipVe, params_.init_sigma_ship_velocity);
-  clones_.clear();
-  time_ = t;
-  initialized_ = true;
 }
 
 void Navigator::predictTo(double t) {

@@ -134,6 +134,7 @@ class Navigator {
   bool push(Event e, const char* sensor);
   void process(const Event& e);
   void tryInitialize(double t);
+  void initializeVehicle(double t);
   void propagate(double dt);
   void addClone(double t);
   void addExtrapolatedClone(double tol);

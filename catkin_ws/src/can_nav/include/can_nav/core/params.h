@@ -54,10 +54,12 @@ struct NavParams {
   double q_accel_angular = 0.0873;  ///< body angular acceleration (rad/s^2 / sqrt(Hz)), 5 deg/s^2
   double q_position = 0.01;         ///< position random walk (m / sqrt(s)); keeps P well posed
   double q_attitude = 0.0005;       ///< attitude random walk (rad / sqrt(s))
-  double q_ship_accel = 0.1;        ///< ship acceleration (m/s^2 / sqrt(Hz)), §3.3
-  double q_ship_position = 0.05;    ///< ship position random walk (m / sqrt(s))
-  double q_heading_bias = 2e-5;     ///< compass bias random walk (rad / sqrt(s))
-  double q_current = 3e-4;          ///< water current random walk (m/s / sqrt(s))
+  /// Ship acceleration (m/s^2 / sqrt(Hz)). §3.3 used 0.1; a ship that starts and turns between
+  /// 1 Hz fixes lags behind that, and the lag leaks into the vehicle through the ranges.
+  double q_ship_accel = 0.3;
+  double q_ship_position = 0.05;  ///< ship position random walk (m / sqrt(s))
+  double q_heading_bias = 2e-5;   ///< compass bias random walk (rad / sqrt(s))
+  double q_current = 3e-4;        ///< water current random walk (m/s / sqrt(s))
 
   // Measurement standard deviations, Table 1 unless noted.
   double sigma_range = 1.0;         ///< (m)
@@ -107,6 +109,9 @@ struct NavParams {
   /// conventional dead-reckoning reset, so dr starts from the last fix before the dive (§5.1.2).
   /// Off by default, dr included: fusing the surface fixes gives the better start.
   bool gps_resets_position = false;
+  /// Restart the vehicle block (not ship, bias, current) from each surface GPS fix; the dive
+  /// then starts from the last fix before submerging, as in §5.1.2.
+  bool surface_reinit = true;
   double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
   double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately
   int nis_window = 20;          ///< ranges in the divergence monitor window

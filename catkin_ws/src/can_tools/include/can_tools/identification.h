@@ -1,0 +1,86 @@
+#ifndef CAN_TOOLS_IDENTIFICATION_H
+#define CAN_TOOLS_IDENTIFICATION_H
+
+/// @file
+/// Identification of the CAN-DYN model parameters from DVL data (Ceres).
+///
+/// Cost: multiple shooting. The submerged DVL record is cut into short segments; each segment
+/// gets its own free initial body velocity, and the model (the filter's own bodyAcceleration)
+/// is integrated with RK4 from it, driven by the logged actuators and the measured attitude.
+/// Residuals are the predicted body velocity over ground minus the DVL (no numerical
+/// differentiation of the DVL), plus body rates against AHRS-derived rates, under a Huber loss.
+/// A constant water current is estimated alongside, because the DVL measures over ground and the
+/// model needs the velocity through the water. Known quantities stay fixed, physical ones are
+/// bounded, and weakly identifiable ones carry priors (reference/modeling_notes.md §3).
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "can_nav/core/vehicle_model.h"
+#include "can_tools/dataset.h"
+
+namespace can_tools {
+
+/// Time series the identification needs, from a dive folder (or, later, a bag). SI, FRD/NED.
+struct IdentificationData {
+  std::vector<double> dvl_t;         ///< (s, UTC)
+  std::vector<Eigen::Vector3d> dvl;  ///< over ground, body FRD (m/s)
+  std::vector<double> ahrs_t;
+  std::vector<Eigen::Vector3d> attitude;  ///< roll, pitch, heading (rad)
+  std::vector<double> act_t;
+  std::vector<can_nav::core::VehicleInput> inputs;
+  std::vector<double> depth_t, depth;  ///< (s), (m, down)
+};
+
+/// Builds the data from a dive read with its DVL. @return false (with why) on unusable data.
+bool identificationDataFromDive(const Dive& dive, IdentificationData* data, std::string* error);
+
+struct IdentifyOptions {
+  double segment_s = 10.0;       ///< multiple-shooting segment length (s)
+  double step_s = 0.1;           ///< RK4 step inside a segment (s)
+  double fit_fraction = 0.75;    ///< first part of the dive used to fit; the rest is held out
+  double min_depth_m = 1.0;      ///< segments only while this deep (m)
+  double max_gap_s = 1.0;        ///< a DVL gap longer than this ends a segment (s)
+  double sigma_dvl = 0.014;      ///< (m/s)
+  double sigma_rate = 0.02;      ///< AHRS-derived body rates (rad/s)
+  double huber_sigmas = 2.5;     ///< robust loss scale, in units of sigma
+  bool linear_drag = true;       ///< identify sway/heave/yaw/pitch linear drag
+  bool thrust_advance = true;    ///< identify the speed-dependent thrust term
+  bool estimate_current = true;  ///< a constant water current (n, e)
+  int max_iterations = 30;
+  double max_solver_s = 45.0;  ///< stop the solver after this long (s)
+  int threads = 2;
+  bool verbose = true;  ///< progress on stderr
+};
+
+struct ParameterReport {
+  std::string name;
+  bool free = false;
+  double prior = 0.0, value = 0.0, sigma = 0.0;  ///< sigma < 0 when not available
+  double lower = 0.0, upper = 0.0;
+};
+
+struct IdentifyResult {
+  can_nav::core::VehicleModel model;
+  Eigen::Vector2d current = Eigen::Vector2d::Zero();  ///< (m/s, n e)
+  std::vector<ParameterReport> params;
+  std::vector<std::string> correlated;  ///< "a ~ b (rho = 0.97)" for |rho| > 0.95
+  int segments = 0, iterations = 0;
+  double fit_end_t = 0.0;  ///< fit data before, held-out after (s, UTC)
+  double initial_cost = 0.0, final_cost = 0.0;
+  double fit_dvl_rmse = 0.0;  ///< in-sample velocity RMSE (m/s)
+  double wall_s = 0.0;
+  std::string solver_report;
+};
+
+/// Runs the identification. @param prior starting point and prior (geometry, masses).
+bool identify(const IdentificationData& data, const can_nav::core::VehicleModel& prior,
+              const IdentifyOptions& opt, IdentifyResult* result, std::string* error);
+
+}  // namespace can_tools
+
+#endif  // CAN_TOOLS_IDENTIFICATION_H

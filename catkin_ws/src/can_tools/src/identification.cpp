@@ -1,0 +1,441 @@
+#include "can_tools/identification.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include <ceres/ceres.h>
+
+#include "can_nav/core/geometry.h"
+
+namespace can_tools {
+
+namespace nc = can_nav::core;
+
+namespace {
+
+size_t holdIndex(const std::vector<double>& t, double at) {
+  auto it = std::upper_bound(t.begin(), t.end(), at);
+  return it == t.begin() ? 0 : static_cast<size_t>(it - t.begin()) - 1;
+}
+
+// Attitude at a time, heading interpolated on the circle.
+Eigen::Vector3d attitudeAt(const IdentificationData& d, double t) {
+  const size_t i = holdIndex(d.ahrs_t, t);
+  const size_t j = std::min(i + 1, d.ahrs_t.size() - 1);
+  double a = 0.0;
+  if (j > i && d.ahrs_t[j] > d.ahrs_t[i])
+    a = std::clamp((t - d.ahrs_t[i]) / (d.ahrs_t[j] - d.ahrs_t[i]), 0.0, 1.0);
+  const Eigen::Vector3d& p = d.attitude[i];
+  const Eigen::Vector3d& q = d.attitude[j];
+  return Eigen::Vector3d(p(0) + a * (q(0) - p(0)), p(1) + a * (q(1) - p(1)),
+                         nc::wrapAngle(p(2) + a * nc::wrapAngle(q(2) - p(2))));
+}
+
+// Body rates from AHRS central differences over +-half_window (rad/s).
+Eigen::Vector3d bodyRatesAt(const IdentificationData& d, double t, double half_window = 0.5) {
+  const Eigen::Vector3d a0 = attitudeAt(d, t - half_window), a1 = attitudeAt(d, t + half_window);
+  const Eigen::Vector3d euler_rate(nc::wrapAngle(a1(0) - a0(0)), a1(1) - a0(1),
+                                   nc::wrapAngle(a1(2) - a0(2)));
+  const Eigen::Vector3d att = attitudeAt(d, t);
+  return nc::bodyRatesToEulerRates(att(0), att(1)).inverse() * (euler_rate / (2 * half_window));
+}
+
+// One RK4 sub-step with the attitude given at its start, middle and end.
+struct SubStep {
+  double h;
+  Eigen::Vector3d att0, attm, att1;
+  nc::VehicleInput input;
+};
+
+// One DVL sample inside a segment: after `steps` sub-steps from the segment start.
+struct Sample {
+  int steps;
+  Eigen::Vector3d dvl;
+  Eigen::Vector3d rates;
+  Eigen::Matrix<double, 3, 2> current_to_body;  // R^T restricted to the horizontal current
+};
+
+struct Segment {
+  double t0 = 0.0;
+  std::vector<SubStep> steps;
+  std::vector<Sample> samples;  // samples[0] is at t0
+};
+
+struct SegmentCost {
+  SegmentCost(const nc::ModelGeometry* geo, const Segment* seg, const IdentifyOptions& opt)
+      : geo_(geo), seg_(seg), w_dvl_(1.0 / opt.sigma_dvl), w_rate_(1.0 / opt.sigma_rate) {}
+
+  int numResiduals() const { return 6 * static_cast<int>(seg_->samples.size()); }
+
+  template <typename T>
+  bool operator()(const T* theta, const T* nu0, const T* cur, T* res) const {
+    T nu[6], k1[6], k2[6], k3[6], k4[6], tmp[6];
+    for (int i = 0; i < 6; ++i) nu[i] = nu0[i];
+    int done = 0;
+    int r = 0;
+    for (const Sample& s : seg_->samples) {
+      for (; done < s.steps; ++done) {
+        const SubStep& st = seg_->steps[done];
+        const T att0[3] = {T(st.att0(0)), T(st.att0(1)), T(st.att0(2))};
+        const T attm[3] = {T(st.attm(0)), T(st.attm(1)), T(st.attm(2))};
+        const T att1[3] = {T(st.att1(0)), T(st.att1(1)), T(st.att1(2))};
+        const double h = st.h;
+        nc::bodyAcceleration(*geo_, theta, att0, nu, st.input, k1);
+        for (int i = 0; i < 6; ++i) tmp[i] = nu[i] + k1[i] * (0.5 * h);
+        nc::bodyAcceleration(*geo_, theta, attm, tmp, st.input, k2);
+        for (int i = 0; i < 6; ++i) tmp[i] = nu[i] + k2[i] * (0.5 * h);
+        nc::bodyAcceleration(*geo_, theta, attm, tmp, st.input, k3);
+        for (int i = 0; i < 6; ++i) tmp[i] = nu[i] + k3[i] * h;
+        nc::bodyAcceleration(*geo_, theta, att1, tmp, st.input, k4);
+        for (int i = 0; i < 6; ++i)
+          nu[i] = nu[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * (h / 6.0);
+      }
+      for (int i = 0; i < 3; ++i) {
+        const T c_b = s.current_to_body(i, 0) * cur[0] + s.current_to_body(i, 1) * cur[1];
+        res[r++] = (nu[i] + c_b - s.dvl(i)) * w_dvl_;
+      }
+      for (int i = 0; i < 3; ++i) res[r++] = (nu[3 + i] - s.rates(i)) * w_rate_;
+    }
+    return true;
+  }
+
+  const nc::ModelGeometry* geo_;
+  const Segment* seg_;
+  double w_dvl_, w_rate_;
+};
+
+struct PriorCost {
+  std::vector<int> idx;
+  std::vector<double> mean, inv_sigma;
+  template <typename T>
+  bool operator()(const T* theta, T* res) const {
+    for (size_t k = 0; k < idx.size(); ++k) res[k] = (theta[idx[k]] - mean[k]) * inv_sigma[k];
+    return true;
+  }
+};
+
+class Progress : public ceres::IterationCallback {
+ public:
+  explicit Progress(bool verbose) : verbose_(verbose), start_(std::chrono::steady_clock::now()) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
+    if (verbose_) {
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+      std::fprintf(stderr, "[identify] iteration %3d  cost %.6e  step %s  %.1f s\n", s.iteration,
+                   s.cost, s.step_is_successful ? "ok  " : "back", el);
+    }
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  bool verbose_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// Which coefficients are identified, with prior sigma and bounds.
+struct FreeSpec {
+  int index;
+  double sigma;         // prior standard deviation (coefficient units)
+  double lower, upper;  // bounds
+};
+
+std::vector<FreeSpec> freeParameters(const nc::VehicleModel& prior, const IdentifyOptions& opt) {
+  const auto& c = prior.coeffs;
+  auto rel = [&](int i, double frac, double floor) {
+    return std::max(std::abs(c[i]) * frac, floor);
+  };
+  std::vector<FreeSpec> f;
+  // Added mass in sway/heave and pitch/yaw inertia: moderately known (Lamb k-factors).
+  for (int i : {1, 2})
+    f.push_back({nc::kInertia + i, rel(nc::kInertia + i, 0.3, 1.0), 0.5 * c[nc::kInertia + i],
+                 3.0 * c[nc::kInertia + i]});
+  for (int i : {4, 5})
+    f.push_back({nc::kInertia + i, rel(nc::kInertia + i, 0.5, 0.5), 0.2 * c[nc::kInertia + i],
+                 5.0 * c[nc::kInertia + i]});
+  // Quadratic drag: surge well excited, the others weakly.
+  f.push_back({nc::kQuadDrag + 0, rel(nc::kQuadDrag + 0, 0.5, 0.5), 0.0, 50.0});
+  for (int i : {1, 2, 4, 5})
+    f.push_back({nc::kQuadDrag + i, rel(nc::kQuadDrag + i, 1.0, 1.0), 0.0,
+                 20.0 * std::max(1.0, c[nc::kQuadDrag + i])});
+  if (opt.linear_drag) {
+    for (int i : {0, 1, 2, 4, 5})
+      f.push_back({nc::kLinDrag + i, rel(nc::kLinDrag + i, 1.0, 2.0), 0.0,
+                   20.0 * std::max(5.0, c[nc::kLinDrag + i])});
+  }
+  f.push_back({nc::kFinLiftSlope, rel(nc::kFinLiftSlope, 0.5, 0.5), 0.1, 8.0});
+  f.push_back({nc::kFinDrag0, 0.05, 0.0, 0.5});
+  f.push_back({nc::kFinDragAlpha2, 0.5, 0.0, 5.0});
+  f.push_back({nc::kThrust, rel(nc::kThrust, 0.5, 1e-6), 0.0, 10.0 * c[nc::kThrust] + 1e-3});
+  if (opt.thrust_advance)
+    f.push_back({nc::kThrustAdvance, rel(nc::kThrustAdvance, 1.0, 0.05), 0.0,
+                 10.0 * c[nc::kThrustAdvance] + 1.0});
+  // Net buoyancy and the CG position relative to the CB (the weight stays fixed: it is weighed).
+  const double w = c[nc::kWeight];
+  f.push_back({nc::kBuoyancy, 5.0, 0.9 * w, 1.1 * w});
+  f.push_back({nc::kCg + 0, 0.02, c[nc::kCg + 0] - 0.2, c[nc::kCg + 0] + 0.2});
+  f.push_back({nc::kCg + 2, 0.02, c[nc::kCg + 2] - 0.1, c[nc::kCg + 2] + 0.1});
+  return f;
+}
+
+}  // namespace
+
+bool identificationDataFromDive(const Dive& dive, IdentificationData* d, std::string* error) {
+  if (!dive.has_dvl()) {
+    *error = "identification needs vehicle_dvl.csv";
+    return false;
+  }
+  IdentificationData out;
+  const auto &vt = dive.dvl.col("t"), &vu = dive.dvl.col("u_mps"), &vv = dive.dvl.col("v_mps"),
+             &vw = dive.dvl.col("w_mps");
+  for (size_t i = 0; i < vt.size(); ++i) {
+    out.dvl_t.push_back(vt[i]);
+    out.dvl.emplace_back(vu[i], vv[i], vw[i]);
+  }
+  const auto &ht = dive.ahrs.col("t"), &hr = dive.ahrs.col("roll_deg"),
+             &hp = dive.ahrs.col("pitch_deg"), &hh = dive.ahrs.col("heading_deg");
+  for (size_t i = 0; i < ht.size(); ++i) {
+    out.ahrs_t.push_back(ht[i]);
+    out.attitude.emplace_back(hr[i], hp[i], hh[i]);
+  }
+  const auto& a = dive.actuators;
+  const auto &at = a.col("t"), &top = a.col("fin_top_deg"), &bot = a.col("fin_bottom_deg"),
+             &port = a.col("fin_port_deg"), &stbd = a.col("fin_stbd_deg"),
+             &prop = a.col("prop_rpm");
+  double rudder_max = 0.0, prop_max = 0.0;
+  for (size_t i = 0; i < at.size(); ++i) {
+    nc::VehicleInput in;
+    in.fin = {{top[i], bot[i], port[i], stbd[i]}};
+    in.prop_speed = prop[i];
+    out.act_t.push_back(at[i]);
+    out.inputs.push_back(in);
+    rudder_max = std::max(rudder_max, std::abs(top[i]));
+    prop_max = std::max(prop_max, std::abs(prop[i]));
+  }
+  out.depth_t = dive.depth.col("t");
+  out.depth = dive.depth.col("depth_m");
+  if (out.dvl.size() < 100) {
+    *error = "too little DVL data (" + std::to_string(out.dvl.size()) + " samples)";
+    return false;
+  }
+  if (prop_max < 1.0 || rudder_max < 2.0 * nc::kDegToRad) {
+    *error = "no excitation: the dive has no propeller or no turns (max rudder " +
+             std::to_string(rudder_max * nc::kRadToDeg) +
+             " deg); identification needs turns and a running propeller";
+    return false;
+  }
+  *d = std::move(out);
+  return true;
+}
+
+bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
+              const IdentifyOptions& opt, IdentifyResult* result, std::string* error) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string why = prior.validate();
+  if (!why.empty()) {
+    *error = "prior model: " + why;
+    return false;
+  }
+  const double t_first = data.dvl_t.front(), t_last = data.dvl_t.back();
+  const double fit_end = t_first + opt.fit_fraction * (t_last - t_first);
+
+  // Cut the fit part of the record into segments.
+  std::vector<std::unique_ptr<Segment>> segments;
+  size_t k = 0;
+  const size_t n = data.dvl_t.size();
+  while (k < n && data.dvl_t[k] < fit_end) {
+    const double t0 = data.dvl_t[k];
+    if (data.depth[holdIndex(data.depth_t, t0)] < opt.min_depth_m) {
+      ++k;
+      continue;
+    }
+    auto seg = std::make_unique<Segment>();
+    seg->t0 = t0;
+    double t = t0;
+    size_t j = k;
+    while (j < n && data.dvl_t[j] <= t0 + opt.segment_s && data.dvl_t[j] < fit_end) {
+      if (j > k && data.dvl_t[j] - data.dvl_t[j - 1] > opt.max_gap_s) break;
+      if (data.depth[holdIndex(data.depth_t, data.dvl_t[j])] < opt.min_depth_m) break;
+      while (t < data.dvl_t[j] - 1e-9) {
+        SubStep st;
+        st.h = std::min(opt.step_s, data.dvl_t[j] - t);
+        st.att0 = attitudeAt(data, t);
+        st.attm = attitudeAt(data, t + 0.5 * st.h);
+        st.att1 = attitudeAt(data, t + st.h);
+        st.input = data.inputs[holdIndex(data.act_t, t)];
+        seg->steps.push_back(st);
+        t += st.h;
+      }
+      Sample s;
+      s.steps = static_cast<int>(seg->steps.size());
+      s.dvl = data.dvl[j];
+      s.rates = bodyRatesAt(data, data.dvl_t[j]);
+      const Eigen::Vector3d att = attitudeAt(data, data.dvl_t[j]);
+      s.current_to_body = nc::bodyToWorld(att(0), att(1), att(2)).transpose().leftCols<2>();
+      seg->samples.push_back(s);
+      ++j;
+    }
+    if (seg->samples.size() >= 10 && seg->steps.size() >= 10) segments.push_back(std::move(seg));
+    k = std::max(j, k + 1);
+  }
+  if (segments.size() < 10) {
+    *error = "only " + std::to_string(segments.size()) +
+             " usable segments (need 10): too short, too shallow, or too many DVL dropouts";
+    return false;
+  }
+
+  IdentifyResult r;
+  r.model = prior;
+  r.fit_end_t = fit_end;
+  r.segments = static_cast<int>(segments.size());
+  std::array<double, nc::kNumCoeffs>& theta = r.model.coeffs;
+  double current[2] = {0.0, 0.0};
+  std::vector<std::array<double, 6>> nu0(segments.size());
+
+  ceres::Problem problem;
+  const std::vector<FreeSpec> free = freeParameters(prior, opt);
+  std::vector<int> fixed;
+  for (int i = 0; i < nc::kNumCoeffs; ++i) {
+    if (std::none_of(free.begin(), free.end(), [i](const FreeSpec& f) { return f.index == i; }))
+      fixed.push_back(i);
+  }
+  ceres::LossFunction* loss = new ceres::HuberLoss(opt.huber_sigmas);
+  for (size_t s = 0; s < segments.size(); ++s) {
+    const Segment& seg = *segments[s];
+    const Eigen::Vector3d v = seg.samples[0].dvl;
+    const Eigen::Vector3d w = seg.samples[0].rates;
+    nu0[s] = {v(0), v(1), v(2), w(0), w(1), w(2)};
+    auto* functor = new SegmentCost(&r.model.geometry, &seg, opt);
+    auto* cost = new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, nc::kNumCoeffs, 6, 2>(
+        functor, functor->numResiduals());
+    problem.AddResidualBlock(cost, loss, theta.data(), nu0[s].data(), current);
+  }
+  // Priors: a Gaussian on every identified coefficient, centred on the prior model.
+  auto* prior_cost = new PriorCost;
+  for (const auto& f : free) {
+    prior_cost->idx.push_back(f.index);
+    prior_cost->mean.push_back(prior.coeffs[f.index]);
+    prior_cost->inv_sigma.push_back(1.0 / f.sigma);
+  }
+  problem.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<PriorCost, ceres::DYNAMIC, nc::kNumCoeffs>(
+          prior_cost, static_cast<int>(free.size())),
+      nullptr, theta.data());
+  problem.SetManifold(theta.data(), new ceres::SubsetManifold(nc::kNumCoeffs, fixed));
+  for (const auto& f : free) {
+    problem.SetParameterLowerBound(theta.data(), f.index, f.lower);
+    problem.SetParameterUpperBound(theta.data(), f.index, f.upper);
+  }
+  if (!opt.estimate_current) problem.SetParameterBlockConstant(current);
+
+  ceres::Solver::Options so;
+  so.linear_solver_type = ceres::DENSE_SCHUR;
+  auto* ordering = new ceres::ParameterBlockOrdering;
+  for (auto& v : nu0) ordering->AddElementToGroup(v.data(), 0);
+  ordering->AddElementToGroup(theta.data(), 1);
+  ordering->AddElementToGroup(current, 1);
+  so.linear_solver_ordering.reset(ordering);
+  so.max_num_iterations = opt.max_iterations;
+  so.num_threads = opt.threads;
+  // The cost is a sum over thousands of DVL samples; a 0.2 % change is noise, not progress.
+  so.function_tolerance = 2e-3;
+  so.max_solver_time_in_seconds = opt.max_solver_s;
+  so.minimizer_progress_to_stdout = false;
+  Progress progress(opt.verbose);
+  so.callbacks.push_back(&progress);
+  if (opt.verbose) {
+    std::fprintf(stderr,
+                 "[identify] %d segments of %.0f s, %zu free parameters, fit until %.0f s\n",
+                 r.segments, opt.segment_s, free.size(), fit_end - t_first);
+  }
+  ceres::Solver::Summary summary;
+  ceres::Solve(so, &problem, &summary);
+  r.solver_report = summary.BriefReport();
+  r.iterations = static_cast<int>(summary.iterations.size());
+  r.initial_cost = summary.initial_cost;
+  r.final_cost = summary.final_cost;
+  if (!summary.IsSolutionUsable()) {
+    *error = "the solver failed: " + summary.message;
+    return false;
+  }
+  const std::string model_why = r.model.validate();
+  if (!model_why.empty()) {
+    *error = "the identified model is not physical: " + model_why;
+    return false;
+  }
+  r.current = Eigen::Vector2d(current[0], current[1]);
+
+  // In-sample DVL velocity RMSE at the solution.
+  double se = 0.0;
+  int cnt = 0;
+  for (size_t s = 0; s < segments.size(); ++s) {
+    SegmentCost c(&r.model.geometry, segments[s].get(), opt);
+    std::vector<double> res(c.numResiduals());
+    c(theta.data(), nu0[s].data(), current, res.data());
+    for (size_t i = 0; i < res.size(); i += 6) {
+      for (int a = 0; a < 3; ++a) se += std::pow(res[i + a] * opt.sigma_dvl, 2);
+      cnt += 3;
+    }
+  }
+  r.fit_dvl_rmse = std::sqrt(se / std::max(1, cnt));
+
+  // Parameter uncertainty and correlations from the Jacobian at the solution.
+  ceres::Covariance::Options co;
+  co.algorithm_type = ceres::DENSE_SVD;
+  co.null_space_rank = -1;
+  co.num_threads = opt.threads;
+  ceres::Covariance cov(co);
+  std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
+  const int nt = static_cast<int>(free.size());
+  Eigen::MatrixXd ct(nt, nt);
+  const bool have_cov = cov.Compute(blocks, &problem) &&
+                        cov.GetCovarianceBlockInTangentSpace(theta.data(), theta.data(), ct.data());
+  // Tangent-space order is the free indices in ascending order.
+  std::vector<int> free_sorted;
+  for (const auto& f : free) free_sorted.push_back(f.index);
+  std::sort(free_sorted.begin(), free_sorted.end());
+  const auto& names = nc::coeffNames();
+  for (int i = 0; i < nc::kNumCoeffs; ++i) {
+    ParameterReport p;
+    p.name = names[i];
+    p.prior = prior.coeffs[i];
+    p.value = theta[i];
+    p.sigma = -1.0;
+    auto it =
+        std::find_if(free.begin(), free.end(), [i](const FreeSpec& f) { return f.index == i; });
+    if (it != free.end()) {
+      p.free = true;
+      p.lower = it->lower;
+      p.upper = it->upper;
+      const int ti = static_cast<int>(std::find(free_sorted.begin(), free_sorted.end(), i) -
+                                      free_sorted.begin());
+      if (have_cov) p.sigma = std::sqrt(std::max(0.0, ct(ti, ti)));
+    }
+    r.params.push_back(p);
+  }
+  if (have_cov) {
+    for (int a = 0; a < nt; ++a) {
+      for (int b = a + 1; b < nt; ++b) {
+        const double d = std::sqrt(ct(a, a) * ct(b, b));
+        if (d <= 0.0) continue;
+        const double rho = ct(a, b) / d;
+        if (std::abs(rho) > 0.95) {
+          char buf[128];
+          std::snprintf(buf, sizeof(buf), "%s ~ %s (rho = %+.3f)", names[free_sorted[a]].c_str(),
+                        names[free_sorted[b]].c_str(), rho);
+          r.correlated.push_back(buf);
+        }
+      }
+    }
+  } else {
+    r.correlated.push_back("(covariance not available: the Jacobian is rank deficient)");
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  *result = std::move(r);
+  return true;
+}
+
+}  // namespace can_tools

@@ -1,0 +1,230 @@
+// rosrun can_tools identify --dataset DIR --out MODEL.yaml [--report REPORT_DIR]
+//                           [--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag]
+//                           [--no-thrust-advance] [--quiet]
+// Identifies the CAN-DYN model from a dive's DVL data with Ceres and reports how well it did
+// on a held-out stretch of the same dive.
+
+#include <sys/stat.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "can_nav/config_io.h"
+#include "can_tools/identification.h"
+#include "can_tools/model_check.h"
+#include "can_tools/plot.h"
+
+namespace {
+
+int usage(const std::string& why) {
+  if (!why.empty()) std::cerr << "identify: " << why << "\n";
+  std::cerr << "usage: identify --dataset DIR --out MODEL.yaml [--report REPORT_DIR] "
+               "[--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag] "
+               "[--no-thrust-advance] [--quiet]\n"
+               "  --vehicle: a model file whose geometry and masses are the known, fixed part\n"
+               "             and whose coefficients are the prior (default: the built-in\n"
+               "             REMUS-class prior, fin area from meta.json)\n"
+               "  --bag FILE: not available yet (needs can_tools import); use --dataset\n";
+  return 2;
+}
+
+bool makeDirs(const std::string& path) {
+  std::string cur;
+  for (size_t i = 0; i <= path.size(); ++i) {
+    if (i == path.size() || path[i] == '/') {
+      if (!cur.empty()) ::mkdir(cur.c_str(), 0755);
+    }
+    if (i < path.size()) cur += path[i];
+  }
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+// Predicted against measured velocity on the held-out stretch, identified and prior.
+void plotHeldOut(const can_tools::OpenLoopResult& id, const can_tools::OpenLoopResult& pr,
+                 const std::string& path) {
+  if (id.t.empty()) return;
+  const double t0 = id.t.front();
+  auto minutes = [&](const std::vector<double>& t) {
+    std::vector<double> m;
+    for (double v : t) m.push_back((v - t0) / 60.0);
+    return m;
+  };
+  const auto ti = minutes(id.t), tp = minutes(pr.t);
+  const cv::Scalar dvl(60, 60, 60), idc(200, 90, 20), prc(40, 40, 220);
+  auto panel = [&](const std::string& title, const std::string& yl, const std::vector<double>& m,
+                   const std::vector<double>& a, const std::vector<double>& b) {
+    can_tools::Plot p(1100, 420, title, "time on the held-out stretch (min)", yl);
+    const auto xr = can_tools::span({ti}, 0.0);
+    const auto yr = can_tools::span({m, a, b});
+    p.setRange(xr.first, xr.second, yr.first, yr.second);
+    p.markers(ti, m, dvl, 1);
+    p.line(tp, b, prc, 1);
+    p.line(ti, a, idc, 2);
+    p.legend({{"DVL", dvl}, {"identified model", idc}, {"prior model", prc}});
+    return p.image().clone();
+  };
+  cv::Mat u =
+      panel("open-loop surge prediction, 60 s windows", "u (m/s)", id.u_dvl, id.u_pred, pr.u_pred);
+  cv::Mat v =
+      panel("open-loop sway prediction, 60 s windows", "v (m/s)", id.v_dvl, id.v_pred, pr.v_pred);
+  cv::Mat both;
+  cv::vconcat(u, v, both);
+  cv::imwrite(path, both);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dataset, out, report, vehicle;
+  can_tools::IdentifyOptions opt;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&](std::string* dst) {
+      if (i + 1 >= argc) return false;
+      *dst = argv[++i];
+      return true;
+    };
+    if (a == "--dataset") {
+      if (!value(&dataset)) return usage("--dataset needs a value");
+    } else if (a == "--out") {
+      if (!value(&out)) return usage("--out needs a value");
+    } else if (a == "--report") {
+      if (!value(&report)) return usage("--report needs a value");
+    } else if (a == "--vehicle") {
+      if (!value(&vehicle)) return usage("--vehicle needs a value");
+    } else if (a == "--segment") {
+      std::string s;
+      if (!value(&s)) return usage("--segment needs a value");
+      opt.segment_s = std::atof(s.c_str());
+      if (!(opt.segment_s >= 2.0 && opt.segment_s <= 120.0))
+        return usage("--segment must be within 2..120 s");
+    } else if (a == "--no-linear-drag") {
+      opt.linear_drag = false;
+    } else if (a == "--no-thrust-advance") {
+      opt.thrust_advance = false;
+    } else if (a == "--quiet") {
+      opt.verbose = false;
+    } else if (a == "--bag") {
+      return usage(
+          "--bag is not available yet: convert the bag's topics with can_tools import "
+          "once it exists, or pass a dive folder with --dataset");
+    } else if (a == "-h" || a == "--help") {
+      return usage("");
+    } else {
+      return usage("unknown argument " + a);
+    }
+  }
+  if (dataset.empty() || out.empty()) return usage("--dataset and --out are required");
+
+  // Fail before a minute of work, not after it, when the output cannot be written.
+  const size_t slash = out.find_last_of('/');
+  if (slash != std::string::npos && slash > 0 && !makeDirs(out.substr(0, slash))) {
+    std::cerr << "identify: cannot create the folder of " << out << "\n";
+    return 1;
+  }
+  if (!std::ofstream(out, std::ios::app)) {
+    std::cerr << "identify: cannot write " << out << "\n";
+    return 1;
+  }
+  std::string err;
+  can_nav::core::VehicleModel prior = can_nav::core::defaultRemusModel();
+  if (!vehicle.empty() && !can_nav::loadVehicleModel(vehicle, &prior, &err)) {
+    std::cerr << "identify: " << err << "\n";
+    return 1;
+  }
+  can_tools::Dive dive;
+  if (!can_tools::readDive(dataset, true, &dive, &err)) {
+    std::cerr << "identify: " << err << "\n";
+    return 1;
+  }
+  can_tools::IdentificationData data;
+  if (!can_tools::identificationDataFromDive(dive, &data, &err)) {
+    std::cerr << "identify: " << dataset << ": " << err << "\n";
+    return 1;
+  }
+  can_tools::IdentifyResult res;
+  if (!can_tools::identify(data, prior, opt, &res, &err)) {
+    std::cerr << "identify: " << err << "\n";
+    return 1;
+  }
+  std::ostringstream comment;
+  comment << std::fixed << std::setprecision(4) << "Identified by can_tools identify from "
+          << dive.meta.name << " (" << res.segments << " segments, in-sample DVL RMSE "
+          << res.fit_dvl_rmse << " m/s).";
+  if (!can_nav::saveVehicleModel(out, res.model, comment.str(), &err)) {
+    std::cerr << "identify: " << err << "\n";
+    return 1;
+  }
+
+  // Held-out check: open-loop 60 s windows after the fit stretch, identified against prior.
+  can_tools::OpenLoopOptions ol;
+  ol.t_begin = res.fit_end_t;
+  ol.current = res.current;
+  can_tools::OpenLoopResult ol_id, ol_prior;
+  const bool ok_id = can_tools::openLoopPrediction(dive, res.model, ol, &ol_id, &err);
+  const bool ok_prior = ok_id && can_tools::openLoopPrediction(dive, prior, ol, &ol_prior, &err);
+  std::printf("identify: %s: %d segments, %d iterations, %.1f s; current (%.3f, %.3f) m/s\n",
+              dive.meta.name.c_str(), res.segments, res.iterations, res.wall_s, res.current(0),
+              res.current(1));
+  if (ok_id && ok_prior) {
+    std::printf(
+        "identify: held-out open-loop 60 s RMSE surge %.4f m/s (prior %.4f), sway %.4f "
+        "(prior %.4f), heave %.4f (prior %.4f)\n",
+        ol_id.surge_rmse, ol_prior.surge_rmse, ol_id.sway_rmse, ol_prior.sway_rmse,
+        ol_id.heave_rmse, ol_prior.heave_rmse);
+  } else {
+    std::printf("identify: no held-out check: %s\n", err.c_str());
+  }
+  std::printf("identify: wrote %s\n", out.c_str());
+
+  if (!report.empty()) {
+    if (!makeDirs(report)) {
+      std::cerr << "identify: cannot create " << report << "\n";
+      return 1;
+    }
+    std::ofstream md(report + "/report.md");
+    md << "# Model identification: " << dive.meta.name << "\n\n";
+    md << "- segments: " << res.segments << " of " << opt.segment_s << " s, fit on the first "
+       << 100.0 * opt.fit_fraction << " % of the dive, held out after\n";
+    md << "- solver: " << res.solver_report << "\n";
+    md << std::fixed << std::setprecision(4);
+    md << "- in-sample DVL velocity RMSE: " << res.fit_dvl_rmse << " m/s\n";
+    md << "- water current: n " << res.current(0) << ", e " << res.current(1) << " m/s\n";
+    md << "- wall time: " << std::setprecision(1) << res.wall_s << " s\n\n";
+    if (ok_id && ok_prior) {
+      md << std::setprecision(4);
+      md << "## Held-out open-loop prediction (60 s windows)\n\n";
+      md << "| model | surge RMSE (m/s) | sway RMSE (m/s) | heave RMSE (m/s) | windows |\n";
+      md << "|---|---|---|---|---|\n";
+      md << "| identified | " << ol_id.surge_rmse << " | " << ol_id.sway_rmse << " | "
+         << ol_id.heave_rmse << " | " << ol_id.windows << " |\n";
+      md << "| prior | " << ol_prior.surge_rmse << " | " << ol_prior.sway_rmse << " | "
+         << ol_prior.heave_rmse << " | " << ol_prior.windows << " |\n\n";
+      plotHeldOut(ol_id, ol_prior, report + "/velocity_prediction.png");
+      md << "![held-out prediction](velocity_prediction.png)\n\n";
+    }
+    md << "## Parameters\n\n| name | free | prior | identified | sigma | bounds |\n";
+    md << "|---|---|---|---|---|---|\n";
+    md << std::setprecision(6);
+    for (const auto& p : res.params) {
+      md << "| " << p.name << " | " << (p.free ? "yes" : "fixed") << " | " << p.prior << " | "
+         << p.value << " | ";
+      if (p.free && p.sigma >= 0) md << p.sigma;
+      md << " | ";
+      if (p.free) md << "[" << p.lower << ", " << p.upper << "]";
+      md << " |\n";
+    }
+    md << "\n## Strongly correlated pairs (|rho| > 0.95)\n\n";
+    if (res.correlated.empty()) md << "none\n";
+    for (const auto& c : res.correlated) md << "- " << c << "\n";
+    std::printf("identify: report in %s/report.md\n", report.c_str());
+  }
+  return 0;
+}
