@@ -49,6 +49,9 @@ void NavParams::applyVariant(Variant v) {
   estimate_heading_bias = (v != Variant::kDr);
   // A constant-velocity model cannot tell the current from the velocity through the water.
   estimate_current = dynamic_model;
+  // Without a DVL nothing measures the surface transient (speeding up, half out of the
+  // water), so restart the vehicle at each surface fix; with a DVL, fusing the fixes is better.
+  surface_reinit = !use_dvl;
   // Process noise on the body velocity. The paper's 0.05 m/s^2 suits the constant-velocity
   // model. Without a DVL the dynamic model is the velocity sensor, and on the benchmark dives
   // it navigates best when trusted more: 0.01 m/s^2 surge, 0.005 sway and heave (measured on

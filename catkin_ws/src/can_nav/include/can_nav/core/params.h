@@ -110,7 +110,8 @@ struct NavParams {
   /// Off by default, dr included: fusing the surface fixes gives the better start.
   bool gps_resets_position = false;
   /// Restart the vehicle block (not ship, bias, current) from each surface GPS fix; the dive
-  /// then starts from the last fix before submerging, as in §5.1.2.
+  /// then starts from the last fix before submerging, as in §5.1.2. Set by the variant: on
+  /// without a DVL.
   bool surface_reinit = true;
   double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
   double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately

@@ -1,0 +1,107 @@
+/**
+ * @file frontseat_driver.h
+ * @brief The backseat driver without ROS: a worker thread that owns the transport, reconnects,
+ *        frames and parses input and runs the FrontseatLink protocol state.
+ *
+ * Callbacks run on the worker thread, never while the internal lock is held, so they may call
+ * back into the driver (submit, sendCommand).
+ */
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+
+#include "iver3_interface/driver/transport.h"
+#include "iver3_interface/protocol/frontseat_link.h"
+#include "iver3_interface/protocol/sentence.h"
+
+namespace iver3_interface {
+namespace driver {
+
+/** Driver configuration. Times in seconds. */
+struct DriverConfig {
+  protocol::LinkConfig link;
+  double reconnect_period_s = 1.0;    ///< wait between reopen attempts (s)
+  double silence_reconnect_s = 10.0;  ///< reopen when no good line for this long (s); 0 = never
+  double io_period_s = 0.01;          ///< read timeout = protocol tick period (s)
+};
+
+/** Snapshot for diagnostics. */
+struct DriverStatus {
+  bool connected = false;
+  bool finished = false;  ///< replay ended
+  std::string transport;
+  std::string last_error;
+  uint64_t reconnects = 0;
+  uint64_t framer_garbage_bytes = 0;
+  uint64_t framer_overflow_lines = 0;
+  uint64_t tx_lines = 0;
+  uint64_t write_failures = 0;
+  protocol::LinkCounters link;
+  bool commanding = false;
+  std::string last_release_reason;
+  std::optional<double> seconds_since_rx;
+  std::map<std::string, uint64_t> rx_errors;  ///< parse/framing error reason -> count
+};
+
+/** Threaded backseat driver. */
+class FrontseatDriver {
+ public:
+  struct Callbacks {
+    /** Every received line, parsed (ok or not), with its stamp (data clock, s). */
+    std::function<void(const protocol::ParseResult&, const std::string& line, double stamp_sec)>
+        on_rx;
+    /** Every line written, with its stamp. */
+    std::function<void(const std::string& line, double stamp_sec)> on_tx;
+    /** Link events (refusals, ACK errors, watchdog, reconnects). */
+    std::function<void(const protocol::LinkEvent&)> on_event;
+  };
+
+  FrontseatDriver(const DriverConfig& cfg, std::unique_ptr<Transport> transport,
+                  protocol::FrontseatLink::OmpEncoder encoder, Callbacks callbacks);
+  /** Stops and joins the worker. */
+  ~FrontseatDriver();
+
+  /** @brief Start the worker thread (returns at once; opening happens on the worker). */
+  void start();
+  /** @brief Stop and join; idempotent. */
+  void stop();
+
+  /** @brief Offer a helm request (see FrontseatLink::submit), stamped on the data clock. */
+  protocol::HelmDecision submit(const protocol::HelmRequest& req);
+  /**
+   * @brief Queue a one-shot command line, ACK tracked.
+   * @return "ok", or why it was not queued ("not_connected", "transport_read_only").
+   */
+  std::string sendCommand(protocol::SentenceType type, const std::string& framed_line);
+  /** @brief Stop forwarding the active set-point. */
+  void release(const std::string& why);
+  /** @return the data clock (s). */
+  double now() const;
+  DriverStatus status() const;
+  /** Latest $OSI, if any. */
+  std::optional<protocol::Osi> lastOsi() const;
+
+ private:
+  void run();
+  void emitEvents();
+
+  DriverConfig cfg_;
+  std::unique_ptr<Transport> transport_;
+  Callbacks cb_;
+  mutable std::mutex mu_;  // guards link_ and status_
+  protocol::FrontseatLink link_;
+  DriverStatus status_;
+  protocol::LineFramer framer_;
+  std::atomic<bool> running_{false};
+  std::thread worker_;
+};
+
+}  // namespace driver
+}  // namespace iver3_interface

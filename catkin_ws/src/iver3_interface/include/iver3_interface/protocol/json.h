@@ -1,0 +1,54 @@
+/**
+ * @file json.h
+ * @brief One-line JSON rendering of parsed sentences (decode_log output format).
+ *
+ * Field names carry their unit (`depth_m`, `heading_deg`, `speed_mps`). Angles are printed in
+ * degrees for people; everything else is SI. Absent optional fields are printed as null, and
+ * no NaN or infinity is ever printed.
+ */
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "iver3_interface/protocol/messages.h"
+#include "iver3_interface/protocol/uvc_log.h"
+
+namespace iver3_interface {
+namespace protocol {
+
+/** Minimal JSON object builder (keys in insertion order). */
+class JsonObject {
+ public:
+  JsonObject& add(const std::string& key, const std::string& value);
+  JsonObject& add(const std::string& key, const char* value);
+  JsonObject& add(const std::string& key, bool value);
+  JsonObject& add(const std::string& key, int value);
+  /** Non-finite values are printed as null. */
+  JsonObject& add(const std::string& key, double value);
+  JsonObject& add(const std::string& key, const std::optional<double>& value);
+  /** Insert pre-rendered JSON (array or object). */
+  JsonObject& addRaw(const std::string& key, const std::string& json);
+  /** @return "{...}" */
+  std::string str() const { return "{" + body_ + "}"; }
+
+  /** @return @p s as a quoted, escaped JSON string. */
+  static std::string quote(const std::string& s);
+
+ private:
+  void key(const std::string& k);
+  std::string body_;
+};
+
+/**
+ * @brief Render a parse result as decode_log prints it.
+ * @param r parse result (ok or not).
+ * @param stamp_sec receive time when the input line was timestamped (s), printed as "t".
+ */
+std::string toJson(const ParseResult& r, const std::optional<double>& stamp_sec);
+
+/** @brief Render one UVC log sample ("sentence": "UVCLOG"). */
+std::string toJson(const UvcLogSample& s);
+
+}  // namespace protocol
+}  // namespace iver3_interface

@@ -1,0 +1,511 @@
+#include "iver3_interface/ros/iver3_driver_ros.h"
+
+#include <can_msgs/ActuatorState.h>
+#include <can_msgs/Depth.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
+#include <std_msgs/Empty.h>
+#include <std_msgs/String.h>
+#include <std_msgs/UInt16.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "iver3_interface/FrontseatStatus.h"
+#include "iver3_interface/RawSentence.h"
+#include "iver3_interface/protocol/messages.h"
+#include "iver3_interface/protocol/sentence.h"
+
+namespace iver3_interface {
+
+namespace {
+
+template <typename T>
+T optional(const ros::NodeHandle& pnh, const std::string& log_name, const std::string& key,
+           const T& def) {
+  T v;
+  if (!pnh.getParam(key, v)) {
+    v = def;
+    ROS_INFO_STREAM_NAMED(log_name, pnh.resolveName(key) << " not set, using " << v);
+  } else {
+    ROS_DEBUG_STREAM_NAMED(log_name, pnh.resolveName(key) << " = " << v);
+  }
+  return v;
+}
+
+template <typename T>
+T required(const ros::NodeHandle& pnh, const std::string& key) {
+  T v;
+  if (!pnh.getParam(key, v)) {
+    throw std::runtime_error("required parameter " + pnh.resolveName(key) + " is not set");
+  }
+  return v;
+}
+
+void check(bool ok, const ros::NodeHandle& pnh, const std::string& key, const std::string& why) {
+  if (!ok) throw std::runtime_error("parameter " + pnh.resolveName(key) + ": " + why);
+}
+
+bool finite(std::initializer_list<double> v) {
+  for (double x : v) {
+    if (!std::isfinite(x)) return false;
+  }
+  return true;
+}
+
+const char* modeDescription(const std::string& m) {
+  if (m == "N") return "normal (backseat set-points)";
+  if (m == "S") return "stopped";
+  if (m == "P") return "parking";
+  if (m == "M") return "manual override";
+  if (m == "mP" || m == "Mp") return "manual parking";
+  if (m == "A") return "servo";
+  if (m == "W") return "mission";
+  return "unknown";
+}
+
+}  // namespace
+
+GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
+  GlueParams p;
+  auto& link = p.driver.link;
+  auto& lim = link.limits;
+  p.transport = optional<std::string>(pnh, n, "transport", "serial");
+  check(p.transport == "serial" || p.transport == "replay", pnh, "transport",
+        "must be serial or replay");
+  if (p.transport == "serial") {
+    p.port = required<std::string>(pnh, "port");
+    p.baud = optional<int>(pnh, n, "baud", 19200);
+    check(driver::SerialTransport::validBaud(p.baud), pnh, "baud", "unsupported rate");
+  } else {
+    p.replay_file = required<std::string>(pnh, "replay_file");
+    p.replay_rate = optional<double>(pnh, n, "replay_rate", 1.0);
+    check(p.replay_rate >= 0, pnh, "replay_rate", "must be >= 0");
+    p.replay_start_delay_s = optional<double>(pnh, n, "replay_start_delay_s", 1.0);
+    check(p.replay_start_delay_s >= 0, pnh, "replay_start_delay_s", "must be >= 0");
+  }
+  // Which Remote Helm version decides units on the wire; guessing it wrong mis-scales depth
+  // set-points by 3.28, so it has no default.
+  link.proto.remote_helm_version = required<int>(pnh, "remote_helm_version");
+  check(link.proto.remote_helm_version >= 1 && link.proto.remote_helm_version <= 20, pnh,
+        "remote_helm_version", "must be a major version number (e.g. 4 or 5)");
+  link.proto.osi_altitude_unit_m = optional<double>(
+      pnh, n, "osi_altitude_unit_m", protocol::ProtocolOptions().osi_altitude_unit_m);
+  link.proto.osi_depth_unit_m =
+      optional<double>(pnh, n, "osi_depth_unit_m", protocol::ProtocolOptions().osi_depth_unit_m);
+  link.proto.compass_depth_unit_m = optional<double>(
+      pnh, n, "compass_depth_unit_m", protocol::ProtocolOptions().compass_depth_unit_m);
+  const double omw = optional<double>(pnh, n, "omw_depth_unit_m", -1.0);
+  if (omw > 0) link.proto.omw_depth_unit_m = omw;
+  link.proto.require_checksum = optional<bool>(pnh, n, "require_checksum", false);
+  check(link.proto.osi_altitude_unit_m > 0, pnh, "osi_altitude_unit_m", "must be > 0");
+  check(link.proto.osi_depth_unit_m > 0, pnh, "osi_depth_unit_m", "must be > 0");
+  check(link.proto.compass_depth_unit_m > 0, pnh, "compass_depth_unit_m", "must be > 0");
+
+  const double poll_hz = optional<double>(pnh, n, "poll_rate_hz", 10.0);
+  check(poll_hz > 0 && poll_hz <= 50, pnh, "poll_rate_hz", "must be in (0, 50]");
+  link.poll_period_s = 1.0 / poll_hz;
+  link.osd.gps = optional<bool>(pnh, n, "poll_gps", true);
+  link.osd.compass = optional<bool>(pnh, n, "poll_compass", true);
+  link.osd.state = optional<bool>(pnh, n, "poll_state", true);
+  link.osd.power = optional<bool>(pnh, n, "poll_power", true);
+  link.resend_period_s = optional<double>(pnh, n, "resend_period_s", 1.0);
+  link.min_command_interval_s = optional<double>(pnh, n, "min_command_interval_s", 0.2);
+  link.ack_timeout_s = optional<double>(pnh, n, "ack_timeout_s", 2.0);
+  link.max_retries = optional<int>(pnh, n, "max_retries", 2);
+  link.oms_timeout_s = optional<int>(pnh, n, "oms_timeout_s", 5);
+  link.omp_timeout_s = optional<int>(pnh, n, "omp_timeout_s", 2);
+  link.silence_timeout_s = optional<double>(pnh, n, "silence_timeout_s", 3.0);
+  check(link.oms_timeout_s >= 1 && link.oms_timeout_s <= 120, pnh, "oms_timeout_s", "1-120 s");
+  check(link.omp_timeout_s >= 1 && link.omp_timeout_s <= 120, pnh, "omp_timeout_s", "1-120 s");
+  check(link.resend_period_s > 0 && link.resend_period_s < link.oms_timeout_s, pnh,
+        "resend_period_s", "must be > 0 and below oms_timeout_s, or the UVC times out");
+  check(link.ack_timeout_s > 0, pnh, "ack_timeout_s", "must be > 0");
+  check(link.max_retries >= 0, pnh, "max_retries", "must be >= 0");
+  p.driver.reconnect_period_s = optional<double>(pnh, n, "reconnect_period_s", 1.0);
+  p.driver.silence_reconnect_s = optional<double>(pnh, n, "silence_reconnect_s", 10.0);
+
+  lim.min_depth_m = optional<double>(pnh, n, "limits/min_depth_m", lim.min_depth_m);
+  lim.max_depth_m = optional<double>(pnh, n, "limits/max_depth_m", lim.max_depth_m);
+  lim.min_altitude_m = optional<double>(pnh, n, "limits/min_altitude_m", lim.min_altitude_m);
+  lim.max_pitch_rad =
+      optional<double>(pnh, n, "limits/max_pitch_deg", lim.max_pitch_rad * kRadToDeg) * kDegToRad;
+  lim.default_pitch_rad =
+      optional<double>(pnh, n, "limits/default_pitch_deg", lim.default_pitch_rad * kRadToDeg) *
+      kDegToRad;
+  lim.min_speed_mps = optional<double>(pnh, n, "limits/min_speed_mps", lim.min_speed_mps);
+  lim.max_speed_mps = optional<double>(pnh, n, "limits/max_speed_mps", lim.max_speed_mps);
+  lim.max_fin_rad =
+      optional<double>(pnh, n, "limits/max_fin_deg", lim.max_fin_rad * kRadToDeg) * kDegToRad;
+  lim.max_prop_rad_s = optional<double>(pnh, n, "limits/max_prop_rad_s", lim.max_prop_rad_s);
+  lim.command_timeout_s =
+      optional<double>(pnh, n, "limits/command_timeout_s", lim.command_timeout_s);
+  lim.max_future_s = optional<double>(pnh, n, "limits/max_future_s", lim.max_future_s);
+  lim.nav_timeout_s = optional<double>(pnh, n, "limits/nav_timeout_s", lim.nav_timeout_s);
+  lim.require_nav = optional<bool>(pnh, n, "limits/require_nav", lim.require_nav);
+  check(lim.min_depth_m >= 0 && lim.max_depth_m > lim.min_depth_m, pnh, "limits/max_depth_m",
+        "need 0 <= min_depth_m < max_depth_m");
+  check(lim.min_altitude_m >= 0, pnh, "limits/min_altitude_m", "must be >= 0");
+  check(lim.default_pitch_rad > 0 && lim.default_pitch_rad <= lim.max_pitch_rad, pnh,
+        "limits/default_pitch_deg", "must be in (0, max_pitch_deg]");
+  check(lim.max_speed_mps > lim.min_speed_mps, pnh, "limits/max_speed_mps", "must exceed min");
+  check(lim.command_timeout_s > 0 && lim.nav_timeout_s > 0, pnh, "limits/command_timeout_s",
+        "timeouts must be > 0");
+
+  p.calibration_file = required<std::string>(pnh, "calibration_file");
+  p.frame_id = optional<std::string>(pnh, n, "frame_id", p.frame_id);
+  p.imu_frame_id = optional<std::string>(pnh, n, "imu_frame_id", p.imu_frame_id);
+  p.depth_frame_id = optional<std::string>(pnh, n, "depth_frame_id", p.depth_frame_id);
+  p.gps_frame_id = optional<std::string>(pnh, n, "gps_frame_id", p.gps_frame_id);
+  const std::string hs = optional<std::string>(pnh, n, "heading_source", "osi");
+  check(hs == "osi" || hs == "compass", pnh, "heading_source", "must be osi or compass");
+  p.heading_from_osi = hs == "osi";
+  p.roll_pitch_stddev_rad = optional<double>(pnh, n, "roll_pitch_stddev_deg", 0.5) * kDegToRad;
+  p.yaw_stddev_rad = optional<double>(pnh, n, "yaw_stddev_deg", 2.0) * kDegToRad;
+  p.depth_variance_m2 = optional<double>(pnh, n, "depth_variance_m2", 0.01);
+  p.gps_stddev_m = optional<double>(pnh, n, "gps_stddev_m", 3.0);
+  p.surface_depth_m = optional<double>(pnh, n, "surface_depth_m", 0.5);
+  p.diagnostics_period_s = optional<double>(pnh, n, "diagnostics_period_s", 1.0);
+  check(p.roll_pitch_stddev_rad > 0 && p.yaw_stddev_rad > 0 && p.gps_stddev_m > 0, pnh,
+        "yaw_stddev_deg", "noise parameters must be > 0");
+  check(p.diagnostics_period_s > 0, pnh, "diagnostics_period_s", "must be > 0");
+  return p;
+}
+
+Iver3DriverRos::Iver3DriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& log_name)
+    : name_(log_name), p_(loadGlueParams(pnh, log_name)), nh_(nh) {
+  std::string err;
+  if (!loadCalibrationFile(p_.calibration_file, &cal_, &err)) {
+    throw std::runtime_error("calibration: " + err);
+  }
+  p_.driver.link.limits.max_fin_rad = std::min(p_.driver.link.limits.max_fin_rad, cal_.max_fin_rad);
+
+  pub_actuators_ = nh_.advertise<can_msgs::ActuatorState>("actuators", 20);
+  pub_imu_ = nh_.advertise<sensor_msgs::Imu>("imu/data", 20);
+  pub_depth_ = nh_.advertise<can_msgs::Depth>("depth", 20);
+  pub_gps_ = nh_.advertise<sensor_msgs::NavSatFix>("gps/fix", 10);
+  pub_dr_ = nh_.advertise<sensor_msgs::NavSatFix>("frontseat/fix", 10);
+  pub_status_ = nh_.advertise<FrontseatStatus>("frontseat/status", 10);
+  pub_raw_ = nh_.advertise<RawSentence>("raw", 100);
+  pub_diag_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 5);
+
+  std::unique_ptr<driver::Transport> transport;
+  if (p_.transport == "serial") {
+    transport = std::make_unique<driver::SerialTransport>(p_.port, p_.baud);
+  } else {
+    transport = std::make_unique<driver::ReplayTransport>(p_.replay_file, p_.replay_rate,
+                                                          p_.replay_start_delay_s);
+  }
+  const Calibration cal = cal_;
+  auto encoder = [cal](const protocol::HelmRequest& r) {
+    protocol::OmpCommand c;
+    for (int i = 0; i < 4; ++i) c.fins_raw[i] = finRadToCounts(cal, i, r.fins_rad[i], nullptr);
+    c.motor_raw = motorRadPerSecToCounts(cal, r.prop_rad_s, nullptr);
+    return c;
+  };
+  driver::FrontseatDriver::Callbacks cb;
+  cb.on_rx = [this](const protocol::ParseResult& r, const std::string& l, double t) {
+    onRx(r, l, t);
+  };
+  cb.on_tx = [this](const std::string& l, double t) { onTx(l, t); };
+  cb.on_event = [this](const protocol::LinkEvent& e) { onEvent(e); };
+  driver_ = std::make_unique<driver::FrontseatDriver>(p_.driver, std::move(transport), encoder, cb);
+  // Subscribe only now: nodelet callbacks may run as soon as subscribe() returns.
+  sub_helm_ = nh_.subscribe("helm/command", 10, &Iver3DriverRos::onHelm, this);
+  sub_release_ = nh_.subscribe<std_msgs::Empty>(
+      "helm/release", 1, [this](const std_msgs::Empty::ConstPtr&) { onRelease(); });
+  sub_mission_start_ = nh_.subscribe<std_msgs::String>(
+      "helm/mission_start", 1, [this](const std_msgs::String::ConstPtr& m) {
+        protocol::OmstartCommand c;
+        c.mission_name = m->data;
+        if (c.mission_name.empty() ||
+            c.mission_name.find_first_of(",*$\r\n") != std::string::npos) {
+          ROS_WARN_STREAM_NAMED(name_, "refused mission start: bad mission name");
+          return;
+        }
+        sendOneShot(protocol::SentenceType::kOmstart, protocol::serialize(c, p_.driver.link.proto));
+      });
+  sub_mission_stop_ = nh_.subscribe<std_msgs::Empty>(
+      "helm/mission_stop", 1, [this](const std_msgs::Empty::ConstPtr&) {
+        sendOneShot(protocol::SentenceType::kOmstop,
+                    protocol::serialize(protocol::OmstopCommand{}, p_.driver.link.proto));
+      });
+  sub_jump_ = nh_.subscribe<std_msgs::UInt16>(
+      "helm/jump_to_waypoint", 1, [this](const std_msgs::UInt16::ConstPtr& m) {
+        if (m->data > 999) {
+          ROS_WARN_STREAM_NAMED(name_, "refused waypoint jump: " << m->data << " > 999");
+          return;
+        }
+        sendOneShot(protocol::SentenceType::kOjw,
+                    protocol::serialize(protocol::OjwCommand{m->data}, p_.driver.link.proto));
+      });
+  diag_timer_ = nh_.createWallTimer(ros::WallDuration(p_.diagnostics_period_s),
+                                    [this](const ros::WallTimerEvent&) { publishDiagnostics(); });
+  driver_->start();
+  ROS_INFO_STREAM_NAMED(name_, "Iver3 frontseat driver on "
+                                   << p_.transport << " "
+                                   << (p_.port.empty() ? p_.replay_file : p_.port)
+                                   << ", Remote Helm " << p_.driver.link.proto.remote_helm_version);
+}
+
+Iver3DriverRos::~Iver3DriverRos() {
+  // Members die in reverse order, driver_ first: no callback may reach it after that.
+  sub_helm_.shutdown();
+  sub_release_.shutdown();
+  sub_mission_start_.shutdown();
+  sub_mission_stop_.shutdown();
+  sub_jump_.shutdown();
+  diag_timer_.stop();
+  // The driver thread calls into the publishers: stop it while they still exist.
+  if (driver_) driver_->stop();
+}
+
+void Iver3DriverRos::publishRaw(const std::string& line, bool outgoing, const ros::Time& stamp) {
+  RawSentence::Ptr m(new RawSentence);
+  m->header.stamp = stamp;
+  m->header.frame_id = p_.frame_id;
+  m->outgoing = outgoing;
+  m->sentence = line;
+  pub_raw_.publish(m);
+}
+
+void Iver3DriverRos::onTx(const std::string& line, double t) {
+  publishRaw(line, true, ros::Time(t));
+}
+
+void Iver3DriverRos::onRx(const protocol::ParseResult& r, const std::string& line, double t) {
+  const ros::Time stamp(t);
+  publishRaw(line, false, stamp);
+  if (!r.ok) {
+    ROS_DEBUG_STREAM_NAMED(name_, "bad line (" << r.error << "): " << line);
+    return;
+  }
+  if (const auto* o = std::get_if<protocol::Osi>(&r.data)) {
+    publishOsi(*o, stamp);
+  } else if (const auto* c = std::get_if<protocol::Compass>(&r.data)) {
+    publishCompass(*c, stamp);
+  } else if (const auto* g = std::get_if<protocol::Gprmc>(&r.data)) {
+    publishGps(*g, stamp);
+  }
+}
+
+void Iver3DriverRos::publishOsi(const protocol::Osi& o, const ros::Time& stamp) {
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    last_osi_ = o;
+    last_osi_sec_ = stamp.toSec();
+  }
+  can_msgs::ActuatorState::Ptr a(new can_msgs::ActuatorState);
+  a->header.stamp = stamp;
+  a->header.frame_id = p_.frame_id;
+  a->fin_top = finCountsToRad(cal_, kFinTop, o.fins_raw[0]);
+  a->fin_bottom = finCountsToRad(cal_, kFinBottom, o.fins_raw[1]);
+  a->fin_port = finCountsToRad(cal_, kFinPort, o.fins_raw[2]);
+  a->fin_starboard = finCountsToRad(cal_, kFinStarboard, o.fins_raw[3]);
+  a->prop_speed = motorCountsToRadPerSec(cal_, o.motor_raw);
+  // $OSI reports what the UVC is commanding to the servos, not measured deflections.
+  a->commanded = true;
+  pub_actuators_.publish(a);
+
+  can_msgs::Depth::Ptr d(new can_msgs::Depth);
+  d->header.stamp = stamp;
+  d->header.frame_id = p_.depth_frame_id;
+  d->depth = o.depth_m;
+  d->variance = p_.depth_variance_m2;
+  pub_depth_.publish(d);
+
+  sensor_msgs::NavSatFix::Ptr f(new sensor_msgs::NavSatFix);
+  f->header.stamp = stamp;
+  f->header.frame_id = p_.frame_id;
+  // STATUS_NO_FIX flags this as the UVC's own dead reckoning, not a satellite fix; the GPS fix
+  // at the surface is on gps/fix with STATUS_FIX.
+  f->status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
+  f->status.service = 0;
+  f->latitude = o.lat_deg;
+  f->longitude = o.lon_deg;
+  f->altitude = -o.depth_m;
+  f->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+  pub_dr_.publish(f);
+
+  FrontseatStatus::Ptr s(new FrontseatStatus);
+  s->header.stamp = stamp;
+  s->mode = o.mode;
+  s->mode_description = modeDescription(o.mode);
+  s->error = o.error;
+  s->error_description = protocol::safetyErrorName(o.error);
+  s->next_waypoint = o.next_wp;
+  s->mission = o.mission;
+  s->battery_percent = o.battery_pct ? *o.battery_pct : -1.0;
+  const auto st = driver_->status();
+  s->backseat_commanding = st.commanding;
+  s->last_release_reason = st.last_release_reason;
+  pub_status_.publish(s);
+  if (o.error != "N" && !o.error.empty()) {
+    ROS_WARN_STREAM_THROTTLE_NAMED(
+        10.0, name_, "UVC safety state " << o.error << " (" << s->error_description << ")");
+  }
+}
+
+void Iver3DriverRos::publishCompass(const protocol::Compass& c, const ros::Time& stamp) {
+  double heading = c.heading_rad;
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    // The $OSI true heading is what goby uses; the $C heading is magnetic. Fall back to
+    // $C + declination when $OSI is older than a second.
+    if (p_.heading_from_osi && last_osi_ && stamp.toSec() - last_osi_sec_ < 1.0) {
+      heading = last_osi_->heading_rad;
+    } else if (last_osi_ && last_osi_->magdec_rad) {
+      heading = c.heading_rad + *last_osi_->magdec_rad;
+    }
+  }
+  const Quaternion q = attitudeNedFrdToEnuFlu(c.roll_rad, c.pitch_rad, heading);
+  if (!finite({q.w, q.x, q.y, q.z})) {
+    std::lock_guard<std::mutex> l(mu_);
+    ++nan_suppressed_;
+    return;
+  }
+  sensor_msgs::Imu::Ptr m(new sensor_msgs::Imu);
+  m->header.stamp = stamp;
+  m->header.frame_id = p_.imu_frame_id;
+  m->orientation.w = q.w;
+  m->orientation.x = q.x;
+  m->orientation.y = q.y;
+  m->orientation.z = q.z;
+  const double rp = p_.roll_pitch_stddev_rad * p_.roll_pitch_stddev_rad;
+  m->orientation_covariance = {rp, 0, 0, 0, rp, 0, 0, 0, p_.yaw_stddev_rad * p_.yaw_stddev_rad};
+  m->angular_velocity_covariance[0] = -1.0;  // not provided by the UVC
+  m->linear_acceleration_covariance[0] = -1.0;
+  pub_imu_.publish(m);
+}
+
+void Iver3DriverRos::publishGps(const protocol::Gprmc& g, const ros::Time& stamp) {
+  if (!g.valid || !g.lat_deg || !g.lon_deg) return;
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    // Below the surface the UVC's RMC is stale or dead reckoned: only surface fixes are GPS.
+    if (last_osi_ && last_osi_->depth_m > p_.surface_depth_m) return;
+  }
+  sensor_msgs::NavSatFix::Ptr f(new sensor_msgs::NavSatFix);
+  f->header.stamp = stamp;
+  f->header.frame_id = p_.gps_frame_id;
+  f->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  f->status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
+  f->latitude = *g.lat_deg;
+  f->longitude = *g.lon_deg;
+  f->altitude = 0.0;
+  const double v = p_.gps_stddev_m * p_.gps_stddev_m;
+  f->position_covariance = {v, 0, 0, 0, v, 0, 0, 0, 4 * v};
+  f->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_APPROXIMATED;
+  pub_gps_.publish(f);
+}
+
+void Iver3DriverRos::onEvent(const protocol::LinkEvent& e) {
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    last_event_ = e.text;
+  }
+  switch (e.level) {
+    case protocol::LinkEvent::Level::kInfo:
+      ROS_INFO_STREAM_NAMED(name_, e.text);
+      break;
+    case protocol::LinkEvent::Level::kWarn:
+      ROS_WARN_STREAM_NAMED(name_, e.text);
+      break;
+    case protocol::LinkEvent::Level::kError:
+      ROS_ERROR_STREAM_NAMED(name_, e.text);
+      break;
+  }
+}
+
+void Iver3DriverRos::onHelm(const HelmCommand::ConstPtr& msg) {
+  protocol::HelmRequest r;
+  r.stamp_sec = msg->header.stamp.toSec();
+  if (msg->mode == HelmCommand::HEADING_DEPTH_SPEED) {
+    r.kind = protocol::HelmRequest::Kind::kHeadingDepthSpeed;
+    r.heading_rad = std::isfinite(msg->yaw) ? yawEnuToHeadingNed(msg->yaw) : msg->yaw;
+    r.depth_m = msg->depth;
+    r.speed_mps = msg->speed;
+    r.max_pitch_rad = msg->max_pitch;
+  } else if (msg->mode == HelmCommand::FINS_PROP) {
+    r.kind = protocol::HelmRequest::Kind::kFinsProp;
+    r.fins_rad = {{msg->fin_top, msg->fin_bottom, msg->fin_port, msg->fin_starboard}};
+    r.prop_rad_s = msg->prop_speed;
+  } else {
+    ROS_WARN_STREAM_NAMED(name_, "refused helm command: unknown mode " << int(msg->mode));
+    return;
+  }
+  // Refusals are logged by the driver's event callback, with their reason.
+  driver_->submit(r);
+}
+
+void Iver3DriverRos::sendOneShot(protocol::SentenceType type, const std::string& line) {
+  const std::string r = driver_->sendCommand(type, line);
+  if (r != "ok") {
+    ROS_WARN_STREAM_NAMED(name_, "refused " << protocol::sentenceTypeName(type) << ": " << r);
+  } else {
+    ROS_INFO_STREAM_NAMED(name_, "sending " << protocol::trim(line));
+  }
+}
+
+void Iver3DriverRos::onRelease() {
+  driver_->release("released by helm/release");
+}
+
+void Iver3DriverRos::publishDiagnostics() {
+  const auto st = driver_->status();
+  diagnostic_msgs::DiagnosticArray::Ptr arr(new diagnostic_msgs::DiagnosticArray);
+  arr->header.stamp = ros::Time::now();
+  diagnostic_msgs::DiagnosticStatus s;
+  s.name = name_ + ": frontseat link";
+  s.hardware_id = st.transport;
+  const bool silent =
+      !st.seconds_since_rx || *st.seconds_since_rx > p_.driver.link.silence_timeout_s;
+  if (!st.connected) {
+    s.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    s.message = "not connected: " + st.last_error;
+  } else if (silent && !st.finished) {
+    s.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    s.message = "connected, but the UVC is silent";
+  } else {
+    s.level = diagnostic_msgs::DiagnosticStatus::OK;
+    s.message = st.commanding ? "backseat commanding" : "monitoring";
+  }
+  auto kv = [&s](const std::string& k, const std::string& v) {
+    diagnostic_msgs::KeyValue x;
+    x.key = k;
+    x.value = v;
+    s.values.push_back(x);
+  };
+  auto num = [&kv](const std::string& k, uint64_t v) { kv(k, std::to_string(v)); };
+  kv("connected", st.connected ? "true" : "false");
+  kv("seconds_since_rx", st.seconds_since_rx ? std::to_string(*st.seconds_since_rx) : "never");
+  num("reconnects", st.reconnects);
+  num("rx_lines", st.link.rx_lines);
+  num("rx_bad", st.link.rx_bad);
+  num("tx_lines", st.tx_lines);
+  num("write_failures", st.write_failures);
+  num("garbage_bytes", st.framer_garbage_bytes);
+  num("overflow_lines", st.framer_overflow_lines);
+  num("polls_sent", st.link.polls_sent);
+  num("commands_accepted", st.link.commands_accepted);
+  num("commands_refused", st.link.commands_refused);
+  num("commands_sent", st.link.commands_sent);
+  num("acks_ok", st.link.acks_ok);
+  num("acks_error", st.link.acks_error);
+  num("ack_timeouts", st.link.ack_timeouts);
+  num("retries", st.link.retries);
+  num("watchdog_trips", st.link.watchdog_trips);
+  kv("commanding", st.commanding ? "true" : "false");
+  kv("last_release_reason", st.last_release_reason);
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    num("nan_suppressed", nan_suppressed_);
+    kv("last_event", last_event_);
+  }
+  for (const auto& e : st.rx_errors) num("rx_error/" + e.first, e.second);
+  arr->status.push_back(s);
+  pub_diag_.publish(arr);
+}
+
+}  // namespace iver3_interface

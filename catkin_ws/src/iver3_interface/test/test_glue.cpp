@@ -1,0 +1,173 @@
+// rostest: the glue class in-process. Parameter validation fails loudly, and a timestamped
+// replay goes through the real publishing path with known values (protocols.md examples).
+#include <can_msgs/ActuatorState.h>
+#include <can_msgs/Depth.h>
+#include <gtest/gtest.h>
+#include <iver3_interface/FrontseatStatus.h>
+#include <iver3_interface/RawSentence.h>
+#include <ros/ros.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include <cmath>
+#include <functional>
+#include <mutex>
+#include <stdexcept>
+
+#include "iver3_interface/ros/iver3_driver_ros.h"
+
+using iver3_interface::Iver3DriverRos;
+
+namespace {
+void baseParams(ros::NodeHandle& p) {
+  p.setParam("remote_helm_version", 5);
+  p.setParam("calibration_file", std::string(CONFIG_DIR "/calibration_default.yaml"));
+  p.setParam("port", std::string("/nonexistent/tty"));
+}
+
+std::string constructError(ros::NodeHandle& p) {
+  try {
+    Iver3DriverRos glue(ros::NodeHandle(), p, "test");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+bool waitFor(const std::function<bool()>& cond, double timeout_s) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+  while (ros::WallTime::now() < end) {
+    if (cond()) return true;
+    ros::WallDuration(0.02).sleep();
+  }
+  return cond();
+}
+}  // namespace
+
+TEST(GlueParams, RequiredKeysAndRangesFailLoudly) {
+  ros::NodeHandle p("~missing_rh");
+  p.setParam("calibration_file", std::string(CONFIG_DIR "/calibration_default.yaml"));
+  p.setParam("port", std::string("/nonexistent/tty"));
+  EXPECT_NE(constructError(p).find("remote_helm_version"), std::string::npos);
+
+  ros::NodeHandle q("~missing_port");
+  q.setParam("remote_helm_version", 5);
+  q.setParam("calibration_file", std::string(CONFIG_DIR "/calibration_default.yaml"));
+  EXPECT_NE(constructError(q).find("port"), std::string::npos);
+
+  ros::NodeHandle r("~bad_cal");
+  baseParams(r);
+  r.setParam("calibration_file", std::string("/nonexistent/cal.yaml"));
+  EXPECT_NE(constructError(r).find("calibration"), std::string::npos);
+
+  ros::NodeHandle s("~bad_range");
+  baseParams(s);
+  s.setParam("resend_period_s", 9.0);  // beyond oms_timeout_s = 5: the UVC would time out
+  EXPECT_NE(constructError(s).find("resend_period_s"), std::string::npos);
+
+  ros::NodeHandle t("~bad_transport");
+  baseParams(t);
+  t.setParam("transport", std::string("carrier_pigeon"));
+  EXPECT_NE(constructError(t).find("transport"), std::string::npos);
+
+  ros::NodeHandle ok("~ok");
+  baseParams(ok);
+  EXPECT_EQ(constructError(ok), "");  // a missing device is retried, not fatal
+}
+
+TEST(GlueReplay, PublishesKnownValues) {
+  ros::NodeHandle nh("replay");
+  ros::NodeHandle p("~replay");
+  p.setParam("remote_helm_version", 5);
+  p.setParam("calibration_file", std::string(CONFIG_DIR "/calibration_default.yaml"));
+  p.setParam("transport", std::string("replay"));
+  p.setParam("replay_file", std::string(TEST_DATA_DIR "/replay_sample.txt"));
+  p.setParam("replay_rate", 0.0);
+  p.setParam("replay_start_delay_s", 1.0);  // lets the subscribers connect first
+  std::mutex mu;
+  sensor_msgs::Imu::ConstPtr imu;
+  can_msgs::Depth::ConstPtr depth;
+  can_msgs::ActuatorState::ConstPtr act;
+  sensor_msgs::NavSatFix::ConstPtr dr;
+  iver3_interface::FrontseatStatus::ConstPtr status;
+  int raw = 0;
+  auto s1 = nh.subscribe<sensor_msgs::Imu>("imu/data", 10,
+                                           boost::function<void(const sensor_msgs::Imu::ConstPtr&)>(
+                                               [&](const sensor_msgs::Imu::ConstPtr& m) {
+                                                 std::lock_guard<std::mutex> l(mu);
+                                                 if (!imu) imu = m;
+                                               }));
+  auto s2 = nh.subscribe<can_msgs::Depth>("depth", 10,
+                                          boost::function<void(const can_msgs::Depth::ConstPtr&)>(
+                                              [&](const can_msgs::Depth::ConstPtr& m) {
+                                                std::lock_guard<std::mutex> l(mu);
+                                                depth = m;
+                                              }));
+  auto s3 = nh.subscribe<can_msgs::ActuatorState>(
+      "actuators", 10,
+      boost::function<void(const can_msgs::ActuatorState::ConstPtr&)>(
+          [&](const can_msgs::ActuatorState::ConstPtr& m) {
+            std::lock_guard<std::mutex> l(mu);
+            act = m;
+          }));
+  auto s4 = nh.subscribe<sensor_msgs::NavSatFix>(
+      "frontseat/fix", 10,
+      boost::function<void(const sensor_msgs::NavSatFix::ConstPtr&)>(
+          [&](const sensor_msgs::NavSatFix::ConstPtr& m) {
+            std::lock_guard<std::mutex> l(mu);
+            dr = m;
+          }));
+  auto s5 = nh.subscribe<iver3_interface::FrontseatStatus>(
+      "frontseat/status", 10,
+      boost::function<void(const iver3_interface::FrontseatStatus::ConstPtr&)>(
+          [&](const iver3_interface::FrontseatStatus::ConstPtr& m) {
+            std::lock_guard<std::mutex> l(mu);
+            status = m;
+          }));
+  auto s6 = nh.subscribe<iver3_interface::RawSentence>(
+      "raw", 100,
+      boost::function<void(const iver3_interface::RawSentence::ConstPtr&)>(
+          [&](const iver3_interface::RawSentence::ConstPtr&) {
+            std::lock_guard<std::mutex> l(mu);
+            ++raw;
+          }));
+  Iver3DriverRos glue(nh, p, "replay");
+  ASSERT_TRUE(waitFor(
+      [&] {
+        std::lock_guard<std::mutex> l(mu);
+        return imu && depth && act && dr && status && raw >= 8;
+      },
+      10.0));
+  std::lock_guard<std::mutex> l(mu);
+  // $OSI depth 10.00 ft; stamp from the file.
+  EXPECT_NEAR(depth->depth, 3.048, 1e-9);
+  EXPECT_NEAR(depth->header.stamp.toSec(), 1559743387.00, 1e-3);
+  // $C pitch -3.89, roll -2.63 with the $OSI true heading 271.3 deg:
+  // ENU yaw = 90 - 271.3 = -181.3 -> 178.7 deg; FLU pitch = +3.89 deg; roll = -2.63 deg.
+  const auto& q = imu->orientation;
+  const double roll = std::atan2(2 * (q.w * q.x + q.y * q.z), 1 - 2 * (q.x * q.x + q.y * q.y));
+  const double pitch = std::asin(2 * (q.w * q.y - q.z * q.x));
+  const double yaw = std::atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z));
+  EXPECT_NEAR(roll * 180 / M_PI, -2.63, 1e-6);
+  EXPECT_NEAR(pitch * 180 / M_PI, 3.89, 1e-6);
+  EXPECT_NEAR(yaw * 180 / M_PI, 178.7, 1e-6);
+  EXPECT_NEAR(imu->header.stamp.toSec(), 1559743387.02, 1e-3);
+  EXPECT_NEAR(act->fin_top, 0.0, 1e-12);  // 0x80 counts = neutral
+  EXPECT_NEAR(dr->latitude, 41.123456, 1e-9);
+  EXPECT_NEAR(dr->longitude, -70.654321, 1e-9);
+  EXPECT_NEAR(dr->altitude, -3.048, 1e-9);
+  EXPECT_EQ(status->mode, "N");
+  EXPECT_EQ(status->error, "N");
+  EXPECT_DOUBLE_EQ(status->battery_percent, 87.0);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_glue");
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  spinner.stop();
+  ros::shutdown();
+  return rc;
+}

@@ -1,0 +1,55 @@
+/**
+ * @file conversions.h
+ * @brief The one place where ROS messages and protocol types meet (REP-103 notes inline).
+ */
+#pragma once
+
+#include <can_msgs/OwttRange.h>
+#include <diagnostic_msgs/DiagnosticStatus.h>
+#include <ros/time.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include <string>
+
+#include "micromodem_driver/protocol/modem_engine.h"
+#include "micromodem_driver/protocol/tdma.h"
+#include "micromodem_driver/transport/line_transport.h"
+
+namespace micromodem_driver {
+
+/// UTC epoch seconds to ros::Time; negative or non-finite input gives ros::Time(0).
+ros::Time toRosTime(double sec);
+
+/// ros::Time to UTC epoch seconds.
+double toSec(const ros::Time& t);
+
+/// OwttResult to message. Modem broadcast id 0 becomes the message's broadcast 255.
+/// @param frame_id frame of the receiving modem's transducer
+can_msgs::OwttRange toMsg(const protocol::OwttResult& r, const std::string& frame_id);
+
+/// True when every floating-point field of @p m is finite (we never publish NaN).
+bool allFinite(const can_msgs::OwttRange& m);
+
+/**
+ * @brief NavSatFix to the ship fix the CAN packet carries.
+ * @param receive_sec host UTC (s), used as the stamp when the message stamp is zero
+ * @return fix flagged invalid for STATUS_NO_FIX or non-finite lat/lon
+ */
+protocol::ShipFix fromNavSatFix(const sensor_msgs::NavSatFix& f, double receive_sec);
+
+/// Everything the diagnostics need, gathered under the driver's lock.
+struct DiagInput {
+  std::string name;
+  bool vehicle = true;
+  protocol::EngineStats engine;
+  transport::TransportStats link;
+  protocol::SchedulerStats tdma;
+  double now_sec = 0.0;           ///< host UTC (s)
+  double toa_age_warn_sec = 120;  ///< vehicle: warn when the last TOA is older (s)
+  double sound_speed_mps = 0.0;
+};
+
+/// Diagnostic status: ERROR when the link is down, WARN on a stale TOA, else OK; all counters.
+diagnostic_msgs::DiagnosticStatus toDiagnostic(const DiagInput& in);
+
+}  // namespace micromodem_driver

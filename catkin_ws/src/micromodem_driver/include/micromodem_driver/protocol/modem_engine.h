@@ -1,0 +1,193 @@
+/**
+ * @file modem_engine.h
+ * @brief Protocol state of one modem, ship or vehicle role (ROS-free).
+ *
+ * Lines from the modem go in through onLine(); slot starts through onSlot(). Everything the
+ * engine wants done comes out through the Output callbacks, on the caller's thread. The engine
+ * is not thread-safe; the glue serialises calls with a mutex.
+ */
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "micromodem_driver/protocol/can_packet.h"
+#include "micromodem_driver/protocol/nmea.h"
+#include "micromodem_driver/protocol/owtt.h"
+#include "micromodem_driver/protocol/sentences.h"
+#include "micromodem_driver/protocol/tdma.h"
+
+namespace micromodem_driver {
+namespace protocol {
+
+/// Which end of the link this modem is.
+enum class Role { kShip, kVehicle };
+
+/// Engine parameters (the glue fills these from ROS parameters).
+struct EngineParams {
+  Role role = Role::kVehicle;
+  int modem_id = 2;                    ///< own acoustic id (NVRAM SRC)
+  bool require_checksum = true;        ///< reject lines without `*hh`
+  std::size_t max_line_length = 1024;  ///< bytes
+  ClockModeFormat clock_format = ClockModeFormat::kLegacy;
+  bool mm2 = false;  ///< MM2: $CCTMS/$CCTMQ instead of $CCCLK/$CCCFQ
+  std::vector<std::pair<std::string, std::string>> nvram;  ///< $CCCFG sent at start-up
+
+  // Ship role.
+  double snv_launch_delay_sec = 1.0;      ///< TOL = floor(time $CCCYC sent) + this (s) [uncertain]
+  double tol_offset_sec = 0.0;            ///< fixed extra launch latency (s) [uncertain]
+  double tol_check_tolerance_sec = 0.01;  ///< $CAXST vs predicted TOL before counting a mismatch
+  double transducer_depth_m = 1.0;        ///< ship transducer depth, positive down (m)
+  double max_fix_age_sec = 2.0;           ///< older GPS fixes are sent flagged invalid (s)
+
+  // Vehicle role.
+  std::set<int> accepted_src;  ///< CAN packets from other ids are dropped; empty = none
+  OwttParams owtt;
+  bool require_sender_sync = false;      ///< drop packets whose sender flags lack PPS sync
+  bool doppler_positive_closing = true;  ///< sign of the modem's Doppler, see README
+  double max_abs_doppler_mps = 3.0;      ///< |dop| above this marks range-rate invalid (m/s)
+  double range_sigma_m = 0.0;            ///< published range SD (m); 0 = estimator default
+  double range_rate_sigma_mps = 0.0;     ///< published range-rate SD (m/s); 0 = estimator default
+  double pair_timeout_sec = 3.0;         ///< max gap between $CARXD and its $CACST (s)
+  double sound_speed_mps = 1500.0;       ///< initial sound speed (m/s)
+};
+
+/// One OWTT range ready to publish.
+struct OwttResult {
+  double tol_sec = 0.0;  ///< UTC epoch (s)
+  double toa_sec = 0.0;  ///< UTC epoch (s)
+  int src = 0;
+  int dest = 0;
+  double travel_time_sec = 0.0;
+  double sound_speed_mps = 0.0;
+  double range_m = 0.0;
+  double range_variance = 0.0;  ///< m^2
+  double range_rate_mps = 0.0;  ///< positive opening
+  double range_rate_variance = 0.0;
+  bool range_rate_valid = false;
+  double ship_lat_deg = 0.0;
+  double ship_lon_deg = 0.0;
+  double ship_depth_m = 0.0;
+  bool ship_position_valid = false;
+  int clock_mode = 0;  ///< raw receiver clock mode
+  uint16_t seq = 0;
+};
+
+/// Latest ship GPS fix, from the glue.
+struct ShipFix {
+  bool valid = false;
+  double stamp_sec = 0.0;  ///< UTC epoch (s)
+  double lat_deg = 0.0;
+  double lon_deg = 0.0;
+};
+
+/// Everything counted; published as diagnostics.
+struct EngineStats {
+  uint64_t rx_lines = 0;
+  uint64_t tx_lines = 0;
+  uint64_t frame_errors = 0;  ///< non-checksum framing failures
+  uint64_t checksum_errors = 0;
+  uint64_t parse_errors = 0;  ///< typed parse failures
+  uint64_t unknown_sentences = 0;
+  uint64_t can_tx = 0;
+  uint64_t can_rx = 0;  ///< valid CAN packets decoded
+  uint64_t can_crc_errors = 0;
+  uint64_t can_other_errors = 0;  ///< size/magic/version/range
+  uint64_t can_wrong_src = 0;
+  uint64_t modem_bad_crc = 0;  ///< $CAMSG,BAD_CRC and $CACST mode 1
+  uint64_t packet_timeouts = 0;
+  uint64_t ranges = 0;
+  uint64_t rejected_clock = 0;  ///< pings rejected for clock mode
+  uint64_t rejected_other = 0;  ///< ambiguous / out of range / unpaired
+  uint64_t tol_mismatch = 0;    ///< ship: $CAXST time != predicted TOL
+  uint64_t modem_errors = 0;    ///< $CAERR
+  uint64_t reboots = 0;         ///< $CAREV,INIT
+  int last_clock_mode = -1;
+  double last_toa_host_sec = 0.0;  ///< host time of the last TOA used (0 = never)
+  double last_xst_tol_error_sec = 0.0;
+  double modem_clock_skew_sec = 0.0;  ///< modem minus host, from the last clock reply
+  std::string firmware;
+};
+
+/// Callbacks the engine uses.
+struct EngineOutput {
+  std::function<void(const std::string&)> send;  ///< write one line (no CR/LF) to the modem
+  std::function<void(const OwttResult&)> range;  ///< publish a range
+  std::function<void(const std::string& level, const std::string&)> status;  ///< log/status
+};
+
+/// The protocol state machine of one modem.
+class ModemEngine {
+ public:
+  ModemEngine(EngineParams p, EngineOutput out);
+
+  /// Lines to send once the port is open: NVRAM config and a keep-alive query.
+  std::vector<std::string> startupLines() const;
+
+  /// Clock-set line carrying @p next_second_sec (a whole UTC second).
+  std::string clockSetLine(double next_second_sec) const;
+
+  /// Keep-alive query line.
+  std::string keepAliveLine() const;
+
+  /**
+   * @brief Handle one raw line from the modem.
+   * @param line text without CR/LF
+   * @param host_sec host UTC epoch (s) when the line was read (log time in replay)
+   */
+  void onLine(const std::string& line, double host_sec);
+
+  /// Handle a slot start; @p host_sec is the current host UTC time (s).
+  void onSlot(const Slot& slot, const SlotEvent& ev, double host_sec);
+
+  /// Update the ship GPS fix.
+  void setShipFix(const ShipFix& f) { fix_ = f; }
+
+  /// Update the sound speed (m/s); non-finite or implausible values are ignored.
+  bool setSoundSpeed(double c_mps);
+  double soundSpeed() const { return sound_speed_; }
+
+  /// Account for framer-level drops (counted by the transport's LineFramer).
+  void addFramerDrops(uint64_t n) { stats_.frame_errors += n; }
+
+  const EngineStats& stats() const { return stats_; }
+  const EngineParams& params() const { return p_; }
+
+ private:
+  void send(const std::string& line);
+  void handle(const Sentence& s, double host_sec);
+  void onRxd(const Rxd& r, double host_sec);
+  void onCst(const Cst& c, double host_sec);
+  void tryPair();
+  void onDrq(const Drq& d, double host_sec);
+
+  struct PendingPacket {
+    CanPacket pkt;
+    int dest = 0;
+    double host_sec = 0.0;
+  };
+  struct PendingCst {
+    Cst cst;
+    double host_sec = 0.0;
+  };
+
+  EngineParams p_;
+  EngineOutput out_;
+  double sound_speed_;
+  ShipFix fix_;
+  EngineStats stats_;
+  uint16_t seq_ = 0;
+  std::optional<PendingPacket> pending_pkt_;
+  std::optional<PendingCst> pending_cst_;
+  std::optional<double> predicted_tol_;  // ship: TOL of the packet in flight
+  int own_clock_mode_ = -1;              // ship: clock mode from the last $CAXST
+  double last_cyc_host_sec_ = 0.0;
+};
+
+}  // namespace protocol
+}  // namespace micromodem_driver

@@ -1,0 +1,95 @@
+/**
+ * @file owtt.h
+ * @brief Clock modes, one-way travel time with whole-second ambiguity resolution, sound speed
+ * and Doppler to range-rate (ROS-free). protocols.md B.2, B.8; modeling_notes.md section 5.
+ */
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace micromodem_driver {
+namespace protocol {
+
+/// How to read the clock-mode field (`toa_mode`) of `$CACST`/`$CAXST`/`$CATOA`.
+enum class ClockModeFormat {
+  kLegacy,    ///< MM1 and MM2 before 2.0.26038: 0..3 (bit 1 = PPS synced, bit 0 = clock good)
+  kBitfield,  ///< MM2 >= 2.0.26038: bits 0-1 RTC source, bits 2-4 PPS source
+};
+
+/// Interpreted clock mode.
+struct ClockStatus {
+  bool pps_synced = false;  ///< fractional second of the modem clock is on the PPS grid
+  bool utc_good = false;    ///< whole seconds of the modem clock are UTC
+};
+
+/// Decode a raw clock-mode value; goby's mapping is used for the bit field (PPS source 3 = EXT).
+ClockStatus decodeClockMode(int raw, ClockModeFormat fmt);
+
+/// Parameters for travel-time resolution.
+struct OwttParams {
+  double min_travel_time_sec = 0.0;  ///< reject below this (s)
+  double max_travel_time_sec = 7.0;  ///< reject above this (s); ~10 km at 1500 m/s
+  bool require_pps = true;           ///< reject when the receiver clock is not PPS-synced
+  bool require_utc_good = false;     ///< reject when the receiver clock's whole second is bad
+  double host_rx_latency_sec = 0.1;  ///< typical delay from TOA to the host reading $CACST (s)
+  double max_host_error_sec = 0.45;  ///< reject when host and modem disagree by more than this
+};
+
+/// Why a TOA/TOL pair did not give a travel time.
+enum class OwttError {
+  kNone = 0,
+  kNotPpsSynced,  ///< receiver clock mode says no PPS
+  kUtcBad,        ///< require_utc_good and the receiver's UTC is not good
+  kAmbiguous,     ///< the host-clock estimate is too far from a whole-second candidate
+  kOutOfRange,    ///< travel time outside [min, max]
+  kNotFinite,     ///< NaN or Inf input
+};
+
+/// Stable name of an OwttError.
+const char* owttErrorName(OwttError e);
+
+/**
+ * @brief Travel time from TOL and TOA, resolving the whole-second ambiguity (protocols.md B.8).
+ *
+ * The fractional second of (TOA - TOL) is trusted whenever the receiver is PPS-synced. The
+ * whole second comes from the modem TOA when its UTC is good; otherwise from the host receive
+ * time minus the expected reporting latency, which only has to be right to within half a
+ * second.
+ *
+ * @param tol_sec time of launch, UTC epoch (s), from the CAN packet
+ * @param toa_modem_sec TOA as printed by the receiving modem, epoch (s) on the modem clock
+ * @param host_rx_sec host UTC time (s) when the line carrying the TOA was read
+ * @param clock receiver clock status at TOA
+ * @param p limits
+ * @param travel_time_sec result (s)
+ */
+OwttError resolveTravelTime(double tol_sec, double toa_modem_sec, double host_rx_sec,
+                            const ClockStatus& clock, const OwttParams& p, double* travel_time_sec);
+
+/// Mackenzie (1981) nine-term sound speed (m/s). @param t_c temperature degC, @param s_psu
+/// salinity, @param depth_m depth in metres, positive down. Valid 2-30 degC, 25-40, 0-8000 m.
+double soundSpeedMackenzie(double t_c, double s_psu, double depth_m);
+
+/// UNESCO (Chen & Millero 1977, Fofonoff & Millard 1983) sound speed (m/s).
+/// @param s_psu salinity, @param t68_c temperature IPTS-68 degC, @param p_dbar pressure in dbar
+double soundSpeedUnesco(double s_psu, double t68_c, double p_dbar);
+
+/// Saunders (1981) depth (m, positive down) to pressure (dbar) at latitude @p lat_deg.
+double depthToPressureDbar(double depth_m, double lat_deg);
+
+/// UNESCO sound speed from ITS-90 temperature (degC), salinity and depth (m) at @p lat_deg.
+double soundSpeedUnescoDepth(double t90_c, double s_psu, double depth_m, double lat_deg);
+
+/**
+ * @brief Modem Doppler (m/s) to range-rate (m/s, positive when the range is opening).
+ *
+ * The modem's sign is undocumented (protocols.md B.8 item 7). The default assumption
+ * `doppler_positive_closing = true` follows the acoustic convention: a positive Doppler shift
+ * (higher received frequency) means the source and receiver approach, so the range shrinks.
+ * @param doppler_mps `dop` field of `$CACST` (m/s)
+ */
+double dopplerToRangeRate(double doppler_mps, bool doppler_positive_closing);
+
+}  // namespace protocol
+}  // namespace micromodem_driver

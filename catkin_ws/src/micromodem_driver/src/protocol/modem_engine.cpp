@@ -1,0 +1,281 @@
+#include "micromodem_driver/protocol/modem_engine.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "micromodem_driver/protocol/time_util.h"
+
+namespace micromodem_driver {
+namespace protocol {
+
+namespace {
+constexpr double kMinSoundSpeed = 1300.0;  // m/s; fresh cold water is ~1400, nothing is below
+constexpr double kMaxSoundSpeed = 1700.0;
+
+std::string fmt(const char* f, double a, double b = 0.0) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf), f, a, b);
+  return buf;
+}
+}  // namespace
+
+ModemEngine::ModemEngine(EngineParams p, EngineOutput out)
+    : p_(std::move(p)), out_(std::move(out)), sound_speed_(p_.sound_speed_mps) {
+  if (!setSoundSpeed(p_.sound_speed_mps)) sound_speed_ = 1500.0;
+}
+
+bool ModemEngine::setSoundSpeed(double c) {
+  if (!std::isfinite(c) || c < kMinSoundSpeed || c > kMaxSoundSpeed) return false;
+  sound_speed_ = c;
+  return true;
+}
+
+std::vector<std::string> ModemEngine::startupLines() const {
+  std::vector<std::string> lines;
+  for (const auto& kv : p_.nvram) lines.push_back(serialize(Cfg{false, kv.first, kv.second}));
+  lines.push_back(keepAliveLine());
+  return lines;
+}
+
+std::string ModemEngine::clockSetLine(double next_second_sec) const {
+  if (p_.mm2) return serialize(Tms{next_second_sec, 0});
+  return serialize(Clk{false, next_second_sec});
+}
+
+std::string ModemEngine::keepAliveLine() const {
+  if (p_.mm2) return serialize(Tmq{0});
+  return serialize(Cfq{"SRC"});
+}
+
+void ModemEngine::send(const std::string& line) {
+  ++stats_.tx_lines;
+  if (out_.send) out_.send(line);
+}
+
+void ModemEngine::onLine(const std::string& line, double host_sec) {
+  ++stats_.rx_lines;
+  NmeaSentence ns;
+  const FrameError fe = parseNmea(line, &ns, p_.require_checksum);
+  if (fe == FrameError::kEmpty) return;
+  if (fe == FrameError::kBadChecksum) {
+    ++stats_.checksum_errors;
+    return;
+  }
+  if (fe != FrameError::kNone) {
+    ++stats_.frame_errors;
+    return;
+  }
+  Sentence s;
+  std::string err;
+  if (!parseSentence(ns, &s, &err)) {
+    ++stats_.parse_errors;
+    if (out_.status) out_.status("warn", "parse error: " + err);
+    return;
+  }
+  handle(s, host_sec);
+}
+
+void ModemEngine::handle(const Sentence& s, double host_sec) {
+  if (const auto* r = std::get_if<Rxd>(&s)) {
+    onRxd(*r, host_sec);
+  } else if (const auto* c = std::get_if<Cst>(&s)) {
+    onCst(*c, host_sec);
+  } else if (const auto* d = std::get_if<Drq>(&s)) {
+    onDrq(*d, host_sec);
+  } else if (const auto* x = std::get_if<Xst>(&s)) {
+    if (x->src == p_.modem_id) {
+      own_clock_mode_ = x->toa_mode;
+      stats_.last_clock_mode = x->toa_mode;
+      if (predicted_tol_ && p_.role == Role::kShip) {
+        stats_.last_xst_tol_error_sec = x->time - *predicted_tol_;
+        if (std::fabs(stats_.last_xst_tol_error_sec) > p_.tol_check_tolerance_sec) {
+          ++stats_.tol_mismatch;
+          if (out_.status) {
+            out_.status("warn", fmt("CAXST time differs from the TOL sent by %.6f s",
+                                    stats_.last_xst_tol_error_sec));
+          }
+        }
+        predicted_tol_.reset();
+      }
+    }
+  } else if (const auto* m = std::get_if<Msg>(&s)) {
+    if (m->msg_type == "BAD_CRC" || m->msg_type == "Bad CRC") ++stats_.modem_bad_crc;
+    if (m->msg_type == "PACKET_TIMEOUT") ++stats_.packet_timeouts;
+  } else if (std::get_if<Err>(&s)) {
+    ++stats_.modem_errors;
+  } else if (const auto* v = std::get_if<Rev>(&s)) {
+    if (v->ident == "INIT") {
+      ++stats_.reboots;
+      if (out_.status) out_.status("warn", "modem rebooted ($CAREV,INIT)");
+    } else if (v->ident == "AUV") {
+      stats_.firmware = v->version;
+    }
+  } else if (const auto* k = std::get_if<Clk>(&s)) {
+    if (k->from_modem) stats_.modem_clock_skew_sec = k->time - std::floor(host_sec);
+  } else if (const auto* q = std::get_if<TmqReply>(&s)) {
+    // goby: the MM2 answers about half a second after the second it reports.
+    stats_.modem_clock_skew_sec = q->time + 0.5 - host_sec;
+  } else if (const auto* t = std::get_if<Toa>(&s)) {
+    stats_.last_clock_mode = t->toa_mode;
+  } else if (std::get_if<Unknown>(&s)) {
+    ++stats_.unknown_sentences;
+  }
+}
+
+void ModemEngine::onSlot(const Slot& slot, const SlotEvent& ev, double host_sec) {
+  if (slot.src != p_.modem_id) return;
+  if (slot.type == SlotType::kCanDownlink && p_.role == Role::kShip) {
+    Cyc c;
+    c.src = p_.modem_id;
+    c.dest = slot.dest;
+    c.rate_num = slot.rate;
+    c.num_frames = 1;
+    // SNV=1 launches on a PPS edge after the cycle init; which edge is configurable (B.8 item 2).
+    // max() guards the scheduler's microsecond tolerance just before a whole-second start.
+    predicted_tol_ =
+        std::floor(std::max(host_sec, ev.start_sec)) + p_.snv_launch_delay_sec + p_.tol_offset_sec;
+    last_cyc_host_sec_ = host_sec;
+    send(serialize(c));
+  } else if (slot.type == SlotType::kAuvStatus && p_.role == Role::kVehicle) {
+    Cyc c;
+    c.src = p_.modem_id;
+    c.dest = slot.dest;
+    c.rate_num = slot.rate;
+    c.num_frames = 1;
+    last_cyc_host_sec_ = host_sec;
+    send(serialize(c));
+  } else if (slot.type == SlotType::kTwttPing) {
+    send(serialize(Mpc{Mpc::Kind::kCommand, p_.modem_id, slot.dest}));
+  }
+}
+
+void ModemEngine::onDrq(const Drq& d, double host_sec) {
+  if (d.src != p_.modem_id) return;
+  Txd t;
+  t.src = d.src;
+  t.dest = d.dest;
+  t.ack = 0;
+  if (p_.role == Role::kShip && predicted_tol_) {
+    uint8_t flags = kFlagDepthValid;
+    const bool fix_ok = fix_.valid && std::fabs(host_sec - fix_.stamp_sec) <= p_.max_fix_age_sec;
+    if (fix_ok) flags |= kFlagPositionValid;
+    const ClockStatus cs = decodeClockMode(own_clock_mode_, p_.clock_format);
+    if (cs.pps_synced) flags |= kFlagPpsSynced;
+    if (cs.utc_good) flags |= kFlagUtcGood;
+    const CanPacket pkt = makeCanPacket(
+        static_cast<uint8_t>(p_.modem_id), seq_++, *predicted_tol_, fix_ok ? fix_.lat_deg : 0.0,
+        fix_ok ? fix_.lon_deg : 0.0, p_.transducer_depth_m, flags,
+        static_cast<uint8_t>(own_clock_mode_ < 0 ? 0 : own_clock_mode_));
+    t.data = encodeCanPacket(pkt);
+    if (static_cast<int>(t.data.size()) > d.num_bytes && d.num_bytes > 0) {
+      if (out_.status)
+        out_.status("error", "modem frame too small for a CAN packet; use rate >= 1");
+      t.data.clear();
+    } else {
+      ++stats_.can_tx;
+    }
+  }
+  // The vehicle's status uplink carries nothing the ship needs yet; an empty TXD answers the DRQ.
+  send(serialize(t));
+}
+
+void ModemEngine::onRxd(const Rxd& r, double host_sec) {
+  if (p_.role != Role::kVehicle) return;
+  if (r.dest != p_.modem_id && r.dest != 0) return;
+  if (p_.accepted_src.count(r.src) == 0) {
+    ++stats_.can_wrong_src;
+    return;
+  }
+  CanPacket pkt;
+  const CanError e = decodeCanPacket(r.data, &pkt);
+  if (e == CanError::kCrc) {
+    ++stats_.can_crc_errors;
+    return;
+  }
+  if (e != CanError::kNone) {
+    ++stats_.can_other_errors;
+    if (out_.status) out_.status("warn", std::string("CAN packet rejected: ") + canErrorName(e));
+    return;
+  }
+  if (pkt.src != r.src) {
+    ++stats_.can_wrong_src;
+    return;
+  }
+  if (p_.require_sender_sync && (pkt.flags & kFlagPpsSynced) == 0) {
+    ++stats_.rejected_clock;
+    return;
+  }
+  ++stats_.can_rx;
+  pending_pkt_ = PendingPacket{pkt, r.dest, host_sec};
+  tryPair();
+}
+
+void ModemEngine::onCst(const Cst& c, double host_sec) {
+  stats_.last_clock_mode = c.toa_mode;
+  if (c.mode == 1) ++stats_.modem_bad_crc;
+  if (c.mode == 2) ++stats_.packet_timeouts;
+  if (p_.role != Role::kVehicle || c.mode != 0) return;
+  pending_cst_ = PendingCst{c, host_sec};
+  tryPair();
+}
+
+void ModemEngine::tryPair() {
+  if (!pending_pkt_ || !pending_cst_) return;
+  const PendingPacket pp = *pending_pkt_;
+  const PendingCst pc = *pending_cst_;
+  if (pc.cst.src != pp.pkt.src) return;
+  if (std::fabs(pc.host_sec - pp.host_sec) > p_.pair_timeout_sec) {
+    // Keep whichever is newer; the older one has lost its partner.
+    ++stats_.rejected_other;
+    if (pc.host_sec > pp.host_sec) {
+      pending_pkt_.reset();
+    } else {
+      pending_cst_.reset();
+    }
+    return;
+  }
+  pending_pkt_.reset();
+  pending_cst_.reset();
+  const double toa_modem =
+      pc.cst.toa_has_date ? pc.cst.toa : resolveTimeOfDay(pc.cst.toa, pc.host_sec);
+  const ClockStatus clock = decodeClockMode(pc.cst.toa_mode, p_.clock_format);
+  double tt = 0.0;
+  const OwttError oe =
+      resolveTravelTime(pp.pkt.tolSec(), toa_modem, pc.host_sec, clock, p_.owtt, &tt);
+  if (oe != OwttError::kNone) {
+    if (oe == OwttError::kNotPpsSynced || oe == OwttError::kUtcBad) {
+      ++stats_.rejected_clock;
+    } else {
+      ++stats_.rejected_other;
+    }
+    if (out_.status) out_.status("warn", std::string("ping rejected: ") + owttErrorName(oe));
+    return;
+  }
+  OwttResult r;
+  r.tol_sec = pp.pkt.tolSec();
+  r.toa_sec = r.tol_sec + tt;
+  r.src = pp.pkt.src;
+  r.dest = pp.dest;
+  r.travel_time_sec = tt;
+  r.sound_speed_mps = sound_speed_;
+  r.range_m = tt * sound_speed_;
+  r.range_variance = p_.range_sigma_m * p_.range_sigma_m;
+  r.range_rate_valid = pc.cst.dop_valid && std::fabs(pc.cst.dop) <= p_.max_abs_doppler_mps;
+  // "+ 0.0" turns a -0.0 from negating a zero Doppler into +0.0.
+  r.range_rate_mps =
+      r.range_rate_valid ? dopplerToRangeRate(pc.cst.dop, p_.doppler_positive_closing) + 0.0 : 0.0;
+  r.range_rate_variance = p_.range_rate_sigma_mps * p_.range_rate_sigma_mps;
+  r.ship_position_valid = (pp.pkt.flags & kFlagPositionValid) != 0;
+  r.ship_lat_deg = pp.pkt.latDeg();
+  r.ship_lon_deg = pp.pkt.lonDeg();
+  r.ship_depth_m = pp.pkt.depthM();
+  r.clock_mode = pc.cst.toa_mode;
+  r.seq = pp.pkt.seq;
+  ++stats_.ranges;
+  stats_.last_toa_host_sec = pc.host_sec;
+  if (out_.range) out_.range(r);
+}
+
+}  // namespace protocol
+}  // namespace micromodem_driver

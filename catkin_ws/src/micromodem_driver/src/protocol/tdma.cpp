@@ -1,0 +1,210 @@
+#include "micromodem_driver/protocol/tdma.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "micromodem_driver/protocol/time_util.h"
+
+namespace micromodem_driver {
+namespace protocol {
+
+namespace {
+// Epoch doubles carry ~0.2 us; compare slot boundaries with a margin well above that.
+constexpr double kEps = 1e-6;
+}  // namespace
+
+const char* slotTypeName(SlotType t) {
+  switch (t) {
+    case SlotType::kCanDownlink:
+      return "can";
+    case SlotType::kAuvStatus:
+      return "status";
+    case SlotType::kTwttPing:
+      return "ping";
+    case SlotType::kReserved:
+      return "reserved";
+  }
+  return "reserved";
+}
+
+bool slotTypeFromName(const std::string& n, SlotType* t) {
+  if (n == "can") {
+    *t = SlotType::kCanDownlink;
+  } else if (n == "status") {
+    *t = SlotType::kAuvStatus;
+  } else if (n == "ping") {
+    *t = SlotType::kTwttPing;
+  } else if (n == "reserved") {
+    *t = SlotType::kReserved;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+TdmaConfig paperTable2(int ship_id, int auv_id) {
+  TdmaConfig c;
+  c.cycle_sec = 30.0;
+  c.max_skew_sec = 2.0;
+  c.slots = {
+      {0.0, 5.0, SlotType::kAuvStatus, auv_id, ship_id, 1},
+      {5.0, 5.0, SlotType::kCanDownlink, ship_id, 0, 1},
+      {10.0, 5.0, SlotType::kCanDownlink, ship_id, 0, 1},
+      {15.0, 5.0, SlotType::kCanDownlink, ship_id, 0, 1},
+      {20.0, 5.0, SlotType::kTwttPing, auv_id, ship_id, 1},
+      {25.0, 5.0, SlotType::kReserved, ship_id, auv_id, 1},
+  };
+  return c;
+}
+
+bool validateTdma(const TdmaConfig& c, std::string* error) {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
+  if (!(c.cycle_sec >= 1.0 && c.cycle_sec <= kSecondsPerDay)) return fail("cycle_sec out of range");
+  if (!(c.max_skew_sec > 0.0 && c.max_skew_sec < c.cycle_sec))
+    return fail("max_skew_sec out of range");
+  if (c.slots.empty()) return fail("no slots");
+  double prev_end = 0.0;
+  for (std::size_t i = 0; i < c.slots.size(); ++i) {
+    const Slot& s = c.slots[i];
+    const std::string tag = "slot " + std::to_string(i) + ": ";
+    if (!(s.offset_sec >= 0.0) || !(s.duration_sec > 0.0)) return fail(tag + "bad offset/duration");
+    if (s.offset_sec + kEps < prev_end) return fail(tag + "overlaps the previous slot");
+    if (s.offset_sec + s.duration_sec > c.cycle_sec + kEps)
+      return fail(tag + "ends after the cycle");
+    if (s.src < 0 || s.src > 127 || s.dest < 0 || s.dest > 127) return fail(tag + "bad src/dest");
+    if (s.rate < 0 || s.rate > 6) return fail(tag + "bad rate");
+    prev_end = s.offset_sec + s.duration_sec;
+  }
+  return true;
+}
+
+double TdmaSchedule::cycleStart(double t) const {
+  const double day0 = startOfDay(t);
+  return day0 + std::floor((t - day0 + kEps) / c_.cycle_sec) * c_.cycle_sec;
+}
+
+SlotEvent TdmaSchedule::nextSlotAtOrAfter(double t) const {
+  double day0 = startOfDay(t);
+  double k = std::floor((t - day0 + kEps) / c_.cycle_sec);
+  // Two days of cycles is more than enough to find a slot in any valid config.
+  for (int guard = 0; guard < 200000; ++guard) {
+    const double cs = day0 + k * c_.cycle_sec;
+    if (cs >= day0 + kSecondsPerDay - kEps) {
+      day0 += kSecondsPerDay;
+      k = 0;
+      continue;
+    }
+    for (std::size_t i = 0; i < c_.slots.size(); ++i) {
+      const double st = cs + c_.slots[i].offset_sec;
+      if (st >= day0 + kSecondsPerDay - kEps) break;  // cut by midnight
+      if (st + kEps >= t) {
+        SlotEvent e;
+        e.index = i;
+        e.start_sec = st;
+        e.end_sec = std::fmin(st + c_.slots[i].duration_sec, day0 + kSecondsPerDay);
+        e.cycle_start_sec = cs;
+        return e;
+      }
+    }
+    k += 1;
+  }
+  return SlotEvent{};
+}
+
+std::optional<SlotEvent> TdmaSchedule::slotAt(double t) const {
+  const double cs = cycleStart(t);
+  const double day_end = startOfDay(t + kEps) + kSecondsPerDay;
+  for (std::size_t i = 0; i < c_.slots.size(); ++i) {
+    const double st = cs + c_.slots[i].offset_sec;
+    const double en = std::fmin(st + c_.slots[i].duration_sec, day_end);
+    if (t + kEps >= st && t < en - kEps) return SlotEvent{i, st, en, cs};
+  }
+  return std::nullopt;
+}
+
+std::optional<SlotEvent> TdmaScheduler::poll(double now) {
+  if (!std::isfinite(now)) return std::nullopt;
+  const double skew = s_.config().max_skew_sec;
+  if (!next_) {
+    next_ = s_.nextSlotAtOrAfter(now);
+    // Join mid-cycle, but only at a slot we can still start on time.
+    if (now - next_->start_sec > skew) next_ = s_.nextSlotAtOrAfter(now + kEps);
+  }
+  // A backwards jump larger than the guard: the pending slot is far in the future.
+  if (next_->start_sec - now > s_.config().cycle_sec + skew) {
+    ++stats_.resyncs;
+    next_ = s_.nextSlotAtOrAfter(now);
+    return std::nullopt;
+  }
+  if (now + kEps < next_->start_sec) return std::nullopt;
+  if (now - next_->start_sec > skew) {
+    ++stats_.resyncs;
+    next_ = s_.nextSlotAtOrAfter(now);
+    return std::nullopt;
+  }
+  const SlotEvent fire = *next_;
+  next_ = s_.nextSlotAtOrAfter(fire.start_sec + 10 * kEps);
+  ++stats_.fired;
+  return fire;
+}
+
+double TdmaScheduler::nextStart() const {
+  return next_ ? next_->start_sec : std::numeric_limits<double>::quiet_NaN();
+}
+
+double systemNowSec() {
+  using namespace std::chrono;
+  return duration_cast<duration<double>>(system_clock::now().time_since_epoch()).count();
+}
+
+TdmaRunner::TdmaRunner(TdmaSchedule s, Clock clock, Callback cb)
+    : sched_(std::move(s)), clock_(std::move(clock)), cb_(std::move(cb)) {}
+
+TdmaRunner::~TdmaRunner() {
+  stop();
+}
+
+void TdmaRunner::start() {
+  if (running_.exchange(true)) return;
+  thread_ = std::thread(&TdmaRunner::loop, this);
+}
+
+void TdmaRunner::stop() {
+  {
+    std::lock_guard<std::mutex> lk(mtx_);
+    running_ = false;
+  }
+  cv_.notify_all();
+  if (thread_.joinable()) thread_.join();
+}
+
+SchedulerStats TdmaRunner::stats() const {
+  std::lock_guard<std::mutex> lk(mtx_);
+  return sched_.stats();
+}
+
+void TdmaRunner::loop() {
+  std::unique_lock<std::mutex> lk(mtx_);
+  while (running_) {
+    const double now = clock_();
+    std::optional<SlotEvent> ev = sched_.poll(now);
+    if (ev) {
+      lk.unlock();
+      cb_(*ev);
+      lk.lock();
+      continue;
+    }
+    double wait = sched_.nextStart() - clock_();
+    // Wake at most every 100 ms so clock jumps and stop() are noticed promptly.
+    if (!std::isfinite(wait) || wait > 0.1) wait = 0.1;
+    if (wait < 0.0) wait = 0.0;
+    cv_.wait_for(lk, std::chrono::duration<double>(wait), [this] { return !running_; });
+  }
+}
+
+}  // namespace protocol
+}  // namespace micromodem_driver

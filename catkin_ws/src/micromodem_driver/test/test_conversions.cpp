@@ -1,0 +1,99 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "micromodem_driver/conversions.h"
+
+using namespace micromodem_driver;
+
+TEST(Conversions, TimeRoundTripAndGuards) {
+  const ros::Time t = toRosTime(1797076806.666667);
+  EXPECT_EQ(1797076806u, t.sec);
+  EXPECT_NEAR(666667000u, t.nsec, 1000u);
+  EXPECT_NEAR(1797076806.666667, toSec(t), 1e-6);
+  EXPECT_TRUE(toRosTime(std::nan("")).isZero());
+  EXPECT_TRUE(toRosTime(-5.0).isZero());
+}
+
+TEST(Conversions, OwttResultToMsg) {
+  protocol::OwttResult r;
+  r.tol_sec = 1797076806.0;
+  r.toa_sec = 1797076806.5;
+  r.src = 1;
+  r.dest = 0;
+  r.travel_time_sec = 0.5;
+  r.sound_speed_mps = 1500.0;
+  r.range_m = 750.0;
+  r.range_variance = 1.0;
+  r.range_rate_mps = -0.5;
+  r.range_rate_valid = true;
+  r.ship_lat_deg = 39.25;
+  r.ship_lon_deg = -76.5;
+  r.ship_depth_m = 1.5;
+  r.ship_position_valid = true;
+  r.clock_mode = 3;
+  const can_msgs::OwttRange m = toMsg(r, "vehicle_modem");
+  EXPECT_EQ("vehicle_modem", m.header.frame_id);
+  EXPECT_NEAR(1797076806.5, m.header.stamp.toSec(), 1e-6);
+  EXPECT_EQ(m.header.stamp, m.toa);
+  EXPECT_EQ(1797076806u, m.tol.sec);
+  EXPECT_EQ(255, m.dest);  // modem broadcast 0 -> message broadcast 255
+  EXPECT_DOUBLE_EQ(750.0, m.range);
+  EXPECT_DOUBLE_EQ(-0.5, m.range_rate);
+  EXPECT_DOUBLE_EQ(1.5, m.ship_depth);  // positive down in both
+  EXPECT_EQ(3, m.clock_mode);
+  EXPECT_TRUE(allFinite(m));
+  r.dest = 2;
+  EXPECT_EQ(2, toMsg(r, "x").dest);
+  r.range_m = std::nan("");
+  EXPECT_FALSE(allFinite(toMsg(r, "x")));
+}
+
+TEST(Conversions, NavSatFixToShipFix) {
+  sensor_msgs::NavSatFix f;
+  f.header.stamp = ros::Time(1797076805, 0);
+  f.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  f.latitude = 39.25;
+  f.longitude = -76.5;
+  protocol::ShipFix s = fromNavSatFix(f, 1.0);
+  EXPECT_TRUE(s.valid);
+  EXPECT_DOUBLE_EQ(1797076805.0, s.stamp_sec);
+  EXPECT_DOUBLE_EQ(39.25, s.lat_deg);
+  f.status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
+  EXPECT_FALSE(fromNavSatFix(f, 1.0).valid);
+  f.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  f.latitude = std::nan("");
+  EXPECT_FALSE(fromNavSatFix(f, 1.0).valid);
+  f.latitude = 39.0;
+  f.header.stamp = ros::Time(0);
+  EXPECT_DOUBLE_EQ(42.0, fromNavSatFix(f, 42.0).stamp_sec);
+}
+
+TEST(Conversions, DiagnosticLevels) {
+  DiagInput in;
+  in.name = "m";
+  in.vehicle = true;
+  in.now_sec = 1000.0;
+  in.link.connected = false;
+  EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::ERROR, toDiagnostic(in).level);
+  in.link.connected = true;
+  EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::WARN, toDiagnostic(in).level);  // no TOA yet
+  in.engine.last_toa_host_sec = 990.0;
+  in.engine.checksum_errors = 4;
+  const auto d = toDiagnostic(in);
+  EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::OK, d.level);
+  bool found = false;
+  for (const auto& kv : d.values) {
+    if (kv.key == "checksum_errors") {
+      EXPECT_EQ("4", kv.value);
+      found = true;
+    }
+    if (kv.key == "last_toa_age_sec") {
+      EXPECT_EQ("10", kv.value);
+    }
+  }
+  EXPECT_TRUE(found);
+  in.vehicle = false;
+  in.engine.last_toa_host_sec = 0.0;
+  EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::OK, toDiagnostic(in).level);  // ship: no TOA needed
+}

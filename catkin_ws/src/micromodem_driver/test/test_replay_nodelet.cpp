@@ -1,0 +1,172 @@
+// L2: the vehicle nodelet, loaded in a manager, replays a recorded log (test/data) through the
+// same path as the serial port; ranges, rejections and diagnostics are checked.
+#include <can_msgs/OwttRange.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
+
+#include <map>
+#include <mutex>
+#include <set>
+
+#include "micromodem_driver/modem_driver.h"
+#include "rostest_main.h"
+
+namespace {
+
+std::mutex g_m;
+std::vector<can_msgs::OwttRange> g_ranges;
+std::map<std::string, std::string> g_diag;
+
+bool waitFor(const std::function<bool()>& f, double sec) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(sec);
+  while (ros::ok() && ros::WallTime::now() < end) {
+    {
+      std::lock_guard<std::mutex> lk(g_m);
+      if (f()) return true;
+    }
+    ros::WallDuration(0.05).sleep();
+  }
+  std::lock_guard<std::mutex> lk(g_m);
+  return f();
+}
+
+long diagValue(const std::string& k) {
+  auto it = g_diag.find(k);
+  return it == g_diag.end() ? -1 : std::stol(it->second);
+}
+
+}  // namespace
+
+void checkRanges();
+void checkDiagnostics();
+
+TEST(ReplayNodelet, RangesAndCountersFromRecordedLog) {
+  ros::NodeHandle nh;
+  ros::Subscriber s =
+      nh.subscribe<can_msgs::OwttRange>("owtt", 10,
+                                        boost::function<void(const can_msgs::OwttRange::ConstPtr&)>(
+                                            [](const can_msgs::OwttRange::ConstPtr& m) {
+                                              std::lock_guard<std::mutex> lk(g_m);
+                                              g_ranges.push_back(*m);
+                                            }));
+  ros::Subscriber d = nh.subscribe<diagnostic_msgs::DiagnosticArray>(
+      "/diagnostics", 10,
+      boost::function<void(const diagnostic_msgs::DiagnosticArray::ConstPtr&)>(
+          [](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
+            std::lock_guard<std::mutex> lk(g_m);
+            for (const auto& st : m->status) {
+              if (st.name.find("replay_modem") == std::string::npos) continue;
+              for (const auto& kv : st.values) g_diag[kv.key] = kv.value;
+            }
+          }));
+  ASSERT_TRUE(waitFor([] { return g_ranges.size() >= 2; }, 20.0)) << "no ranges from the nodelet";
+  // Let any extra (wrong) range arrive before counting.
+  ros::WallDuration(0.5).sleep();
+  checkRanges();
+  // Bad input is counted in the diagnostics, not fatal.
+  checkDiagnostics();
+}
+
+void checkRanges() {
+  std::lock_guard<std::mutex> lk(g_m);
+  ASSERT_EQ(2u, g_ranges.size());
+  // Sound speed from T/S/depth (Mackenzie 25 degC, 35, 1000 m = 1550.744 m/s).
+  const double c = 1550.744;
+  const auto& r1 = g_ranges[0];
+  EXPECT_NEAR(c, r1.sound_speed, 0.001);
+  EXPECT_NEAR(0.666667, r1.travel_time, 1e-6);
+  EXPECT_NEAR(0.666667 * c, r1.range, 2e-3);
+  EXPECT_EQ(1797076806u, r1.tol.sec);
+  EXPECT_EQ(0u, r1.tol.nsec);
+  EXPECT_NEAR(1797076806.666667, r1.header.stamp.toSec(), 1e-6);
+  EXPECT_EQ("vehicle_modem", r1.header.frame_id);
+  EXPECT_EQ(1, r1.src);
+  EXPECT_EQ(255, r1.dest);
+  EXPECT_TRUE(r1.range_rate_valid);
+  EXPECT_DOUBLE_EQ(-0.5, r1.range_rate);  // modem Doppler +0.5 = closing
+  EXPECT_NEAR(39.25, r1.ship_latitude, 1e-7);
+  EXPECT_NEAR(-76.5, r1.ship_longitude, 1e-7);
+  EXPECT_NEAR(1.5, r1.ship_depth, 1e-9);
+  EXPECT_TRUE(r1.ship_position_valid);
+  EXPECT_EQ(3, r1.clock_mode);
+  EXPECT_DOUBLE_EQ(1.0, r1.range_variance);  // range_sigma 1 m in the test params
+  // Second: v0 CST, clock mode 2 with the modem 17 s off, 1.2 s travel time.
+  const auto& r2 = g_ranges[1];
+  EXPECT_NEAR(1.2, r2.travel_time, 1e-6);
+  EXPECT_NEAR(1.2 * c, r2.range, 2e-3);
+  EXPECT_DOUBLE_EQ(1.2, r2.range_rate);
+  EXPECT_EQ(2, r2.clock_mode);
+}
+
+void checkDiagnostics() {
+  ASSERT_TRUE(waitFor([] { return diagValue("ranges") == 2; }, 10.0));
+  std::lock_guard<std::mutex> lk(g_m);
+  EXPECT_EQ(1, diagValue("checksum_errors"));
+  EXPECT_GE(diagValue("frame_errors"), 2);  // binary garbage + oversize line
+  EXPECT_EQ(1, diagValue("parse_errors"));
+  EXPECT_EQ(1, diagValue("can_crc_errors"));
+  EXPECT_EQ(1, diagValue("can_wrong_src"));
+  EXPECT_EQ(1, diagValue("rejected_clock_mode"));
+  EXPECT_EQ(1, diagValue("connected"));
+}
+
+// Parameter loading against a live parameter server: YAML slots, required keys, range checks.
+TEST(LoadParams, SlotsRequiredKeysAndRanges) {
+  using micromodem_driver::DriverOptions;
+  using micromodem_driver::loadParams;
+  namespace mp = micromodem_driver::protocol;
+  ros::NodeHandle pnh("/load_params_test");
+  mp::EngineParams e;
+  mp::TdmaConfig t;
+  DriverOptions o;
+  std::string err;
+  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_NE(std::string::npos, err.find("role")) << err;
+  pnh.setParam("role", "vehicle");
+  pnh.setParam("modem_id", 2);
+  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
+  EXPECT_EQ(6u, t.slots.size());  // paper Table 2 default
+  EXPECT_EQ(std::set<int>{1}, e.accepted_src);
+  XmlRpc::XmlRpcValue slots;
+  slots.setSize(2);
+  slots[0]["offset"] = 0.0;
+  slots[0]["duration"] = 2;
+  slots[0]["type"] = std::string("can");
+  slots[0]["src"] = 3;
+  slots[0]["rate"] = 1;
+  slots[1]["offset"] = 2.0;
+  slots[1]["duration"] = 2.0;
+  slots[1]["type"] = std::string("ping");
+  slots[1]["src"] = 2;
+  slots[1]["dest"] = 3;
+  pnh.setParam("tdma/slots", slots);
+  pnh.setParam("tdma/cycle", 4.0);
+  pnh.setParam("sound_speed/source", "ts");
+  pnh.setParam("sound_speed/formula", "unesco");
+  pnh.setParam("sound_speed/temperature", 15.0);
+  pnh.setParam("sound_speed/depth", 0.0);
+  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
+  ASSERT_EQ(2u, t.slots.size());
+  EXPECT_EQ(mp::SlotType::kCanDownlink, t.slots[0].type);
+  EXPECT_EQ(3, t.slots[0].src);
+  EXPECT_EQ(mp::SlotType::kTwttPing, t.slots[1].type);
+  EXPECT_EQ(3, t.slots[1].dest);
+  EXPECT_DOUBLE_EQ(4.0, t.cycle_sec);
+  EXPECT_NEAR(1506.675, e.sound_speed_mps, 0.002);  // UNESCO, 15 degC, 35, surface
+  slots[1]["offset"] = 1.0;                         // overlaps slot 0
+  pnh.setParam("tdma/slots", slots);
+  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_NE(std::string::npos, err.find("overlaps")) << err;
+  slots[1]["offset"] = 2.0;
+  slots[1]["type"] = std::string("bogus");
+  pnh.setParam("tdma/slots", slots);
+  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  pnh.deleteParam("tdma/slots");
+  pnh.setParam("vehicle/max_host_error", 0.7);  // must be < 0.5 s
+  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  pnh.setParam("vehicle/max_host_error", 0.45);
+  pnh.setParam("baud", 12345);
+  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  pnh.deleteParam("/load_params_test");
+}
+
+MM_ROSTEST_MAIN("test_replay_nodelet")
