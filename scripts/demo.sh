@@ -26,6 +26,35 @@ for est in can_dyn can_kin can_kin_dvl can_dyn_dvl dr; do
   runs+=("$OUT/$est")
 done
 echo
+echo "## Every estimator on $(basename "$DIVE"), shipped prior model"
 rosrun can_tools compare --out "$OUT" "${runs[@]}"
+
+# The paper's workflow: identify the model from this dive's DVL, then navigate without it.
+if [ -f "$DIVE/vehicle_dvl.csv" ] && [ "${IDENTIFY:-1}" = "1" ]; then
+  echo
+  echo "[demo] identifying the vehicle model from $(basename "$DIVE")'s DVL data (about a minute)"
+  rosrun can_tools identify --dataset "$DIVE" --out "$OUT/identified_model.yaml" \
+    --report "$OUT/identification"
+  id_runs=("$OUT/can_dyn")
+  rosrun can_tools evaluate --dataset "$DIVE" --estimator can_dyn \
+    --model "$OUT/identified_model.yaml" --out "$OUT/can_dyn_identified"
+  id_runs+=("$OUT/can_dyn_identified")
+  # Any other dive next to it, navigated with the model identified here (never fitted on).
+  for other in "$(dirname "$DIVE")"/*/; do
+    other=${other%/}
+    [ "$other" = "$DIVE" ] || [ ! -f "$other/meta.json" ] && continue
+    name=$(basename "$other")
+    rosrun can_tools evaluate --dataset "$other" --estimator can_dyn --model "$MODEL" \
+      --out "$OUT/unseen/$name/can_dyn_prior" --no-figures
+    rosrun can_tools evaluate --dataset "$other" --estimator can_dyn \
+      --model "$OUT/identified_model.yaml" --out "$OUT/unseen/$name/can_dyn_identified"
+    id_runs+=("$OUT/unseen/$name/can_dyn_prior" "$OUT/unseen/$name/can_dyn_identified")
+  done
+  echo
+  echo "## can_dyn without a DVL: shipped prior against the model identified on $(basename "$DIVE")"
+  mkdir -p "$OUT/identified_comparison"
+  rosrun can_tools compare --label-dirs --out "$OUT/identified_comparison" "${id_runs[@]}"
+fi
 echo
-echo "[demo] figures: $OUT/error_comparison.png and $OUT/<estimator>/{track,error,velocity}.png"
+echo "[demo] figures: $OUT/error_comparison.png, $OUT/<estimator>/{track,error,velocity}.png"
+echo "[demo] identification report: $OUT/identification/report.md"

@@ -15,23 +15,26 @@
 int main(int argc, char** argv) {
   std::string out;
   std::vector<std::string> runs;
+  bool label_dirs = false;  // label rows "dive/run folder" instead of the estimator name
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) {
       out = argv[++i];
+    } else if (a == "--label-dirs") {
+      label_dirs = true;
     } else {
       runs.push_back(a);
     }
   }
   if (out.empty() || runs.empty()) {
-    std::cerr << "usage: compare --out DIR RUN_DIR [RUN_DIR ...]\n";
+    std::cerr << "usage: compare [--label-dirs] --out DIR RUN_DIR [RUN_DIR ...]\n";
     return 2;
   }
   std::ostringstream md;
   md << std::fixed;
-  md << "| estimator | XY RMSE (m) | XY max (m) | XY final (m) | surge RMSE (m/s) | inside 3σ | "
-        "ranges used/received | wall (s) | real-time factor |\n";
-  md << "|---|---|---|---|---|---|---|---|---|\n";
+  md << "| run | XY RMSE (m) | XY max (m) | XY final (m) | surge RMSE (m/s) | inside 3σ | "
+        "ranges used/received | wall (s) | real-time factor | current error at end (m/s) |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<can_tools::ErrorSeries> series;
   std::string dive_name;
   for (const auto& dir : runs) {
@@ -55,18 +58,23 @@ int main(int argc, char** argv) {
     std::ostringstream in3;
     if (m["inside_3sigma"])
       in3 << std::fixed << std::setprecision(1) << 100.0 * m["inside_3sigma"].as<double>() << " %";
-    md << "| " << m["estimator"].as<std::string>() << " | " << num("xy_rmse_m", 2) << " | "
+    std::string label = m["estimator"].as<std::string>();
+    if (label_dirs) {
+      const std::string d = dir.back() == '/' ? dir.substr(0, dir.size() - 1) : dir;
+      label = m["dive"].as<std::string>() + ": " + d.substr(d.find_last_of('/') + 1);
+    }
+    md << "| " << label << " | " << num("xy_rmse_m", 2) << " | "
        << num("xy_max_m", 2) << " | " << num("xy_final_m", 2) << " | " << num("surge_rmse_mps", 3)
        << " | " << (m["inside_3sigma"] ? in3.str() : "n/a") << " | " << m["ranges_used"].as<int>()
        << "/" << m["ranges_total"].as<int>() << " | " << num("wall_time_s", 3) << " | "
-       << num("real_time_factor", 0) << " |\n";
+       << num("real_time_factor", 0) << " | " << num("current_error_final_mps", 3) << " |\n";
     if (m["vehicle_dr_xy_rmse_m"] && m["estimator"].as<std::string>() == "dr") {
-      md << "| (vehicle's own DR) | " << num("vehicle_dr_xy_rmse_m", 2) << " | | | | | | | |\n";
+      md << "| (vehicle's own DR) | " << num("vehicle_dr_xy_rmse_m", 2) << " | | | | | | | | |\n";
     }
     can_tools::Table err;
     std::string e;
     if (can_tools::readCsv(dir + "/error.csv", {"t", "xy_error_m"}, &err, &e)) {
-      series.push_back({m["estimator"].as<std::string>(), err.col("t"), err.col("xy_error_m")});
+      series.push_back({label, err.col("t"), err.col("xy_error_m")});
     }
   }
   std::ofstream(out + "/comparison.md") << "# Estimators on " << dive_name << "\n\n" << md.str();
