@@ -63,10 +63,10 @@ int main(int argc, char** argv) {
       const std::string d = dir.back() == '/' ? dir.substr(0, dir.size() - 1) : dir;
       label = m["dive"].as<std::string>() + ": " + d.substr(d.find_last_of('/') + 1);
     }
-    md << "| " << label << " | " << num("xy_rmse_m", 2) << " | "
-       << num("xy_max_m", 2) << " | " << num("xy_final_m", 2) << " | " << num("surge_rmse_mps", 3)
-       << " | " << (m["inside_3sigma"] ? in3.str() : "n/a") << " | " << m["ranges_used"].as<int>()
-       << "/" << m["ranges_total"].as<int>() << " | " << num("wall_time_s", 3) << " | "
+    md << "| " << label << " | " << num("xy_rmse_m", 2) << " | " << num("xy_max_m", 2) << " | "
+       << num("xy_final_m", 2) << " | " << num("surge_rmse_mps", 3) << " | "
+       << (m["inside_3sigma"] ? in3.str() : "n/a") << " | " << m["ranges_used"].as<int>() << "/"
+       << m["ranges_total"].as<int>() << " | " << num("wall_time_s", 3) << " | "
        << num("real_time_factor", 0) << " | " << num("current_error_final_mps", 3) << " |\n";
     if (m["vehicle_dr_xy_rmse_m"] && m["estimator"].as<std::string>() == "dr") {
       md << "| (vehicle's own DR) | " << num("vehicle_dr_xy_rmse_m", 2) << " | | | | | | | | |\n";
