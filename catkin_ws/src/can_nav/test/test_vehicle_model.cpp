@@ -148,3 +148,23 @@ TEST(VehicleModel, ValidateRejectsBadModels) {
   m.coeffs[kQuadDrag + 1] = std::nan("");
   EXPECT_NE(m.validate(), "");
 }
+
+TEST(VehicleModel, ThrustInflowOverGroundUsesTheCurrent) {
+  // Heading east, current 0.2 m/s east: the inflow over ground is u + 0.2.
+  VehicleModel m = bareModel();
+  m.geometry.fins.clear();
+  m.coeffs[kThrust] = 5e-4;
+  m.coeffs[kThrustAdvance] = 0.15;
+  VehicleInput in;
+  in.prop_speed = 80.0;
+  Eigen::Matrix<double, 6, 1> nu = Eigen::Matrix<double, 6, 1>::Zero();
+  nu(0) = 1.0;
+  const Eigen::Vector3d att(0.0, 0.0, kPi / 2);
+  const double current[2] = {0.0, 0.2};
+  Eigen::Matrix<double, 6, 1> a;
+  bodyAcceleration(m.geometry, m.coeffs.data(), att.data(), nu.data(), in, a.data(), current);
+  EXPECT_NEAR(a(0) * m.coeffs[kInertia], 5e-4 * 6400.0 - 0.15 * 80.0 * 1.0, 1e-9);  // water
+  m.geometry.thrust_inflow_over_ground = true;
+  bodyAcceleration(m.geometry, m.coeffs.data(), att.data(), nu.data(), in, a.data(), current);
+  EXPECT_NEAR(a(0) * m.coeffs[kInertia], 5e-4 * 6400.0 - 0.15 * 80.0 * 1.2, 1e-9);  // ground
+}

@@ -84,13 +84,13 @@ struct SegmentCost {
         const T attm[3] = {T(st.attm(0)), T(st.attm(1)), T(st.attm(2))};
         const T att1[3] = {T(st.att1(0)), T(st.att1(1)), T(st.att1(2))};
         const double h = st.h;
-        nc::bodyAcceleration(*geo_, theta, att0, nu, st.input, k1);
+        nc::bodyAcceleration(*geo_, theta, att0, nu, st.input, k1, cur);
         for (int i = 0; i < 6; ++i) tmp[i] = nu[i] + k1[i] * (0.5 * h);
-        nc::bodyAcceleration(*geo_, theta, attm, tmp, st.input, k2);
+        nc::bodyAcceleration(*geo_, theta, attm, tmp, st.input, k2, cur);
         for (int i = 0; i < 6; ++i) tmp[i] = nu[i] + k2[i] * (0.5 * h);
-        nc::bodyAcceleration(*geo_, theta, attm, tmp, st.input, k3);
+        nc::bodyAcceleration(*geo_, theta, attm, tmp, st.input, k3, cur);
         for (int i = 0; i < 6; ++i) tmp[i] = nu[i] + k3[i] * h;
-        nc::bodyAcceleration(*geo_, theta, att1, tmp, st.input, k4);
+        nc::bodyAcceleration(*geo_, theta, att1, tmp, st.input, k4, cur);
         for (int i = 0; i < 6; ++i)
           nu[i] = nu[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * (h / 6.0);
       }

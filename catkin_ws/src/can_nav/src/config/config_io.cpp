@@ -56,6 +56,14 @@ bool loadVehicleModel(const std::string& path, core::VehicleModel* model, std::s
       return false;
     }
     m.geometry.fin_stall_angle = stall_deg * core::kDegToRad;
+    if (geo["thrust_inflow"]) {
+      const std::string inflow = geo["thrust_inflow"].as<std::string>();
+      if (inflow != "water" && inflow != "ground") {
+        *error = path + ": geometry: thrust_inflow must be 'water' or 'ground'";
+        return false;
+      }
+      m.geometry.thrust_inflow_over_ground = (inflow == "ground");
+    }
     const YAML::Node fins = geo["fins"];
     if (!fins || !fins.IsSequence()) {
       *error = path + ": geometry: 'fins' must be a list";
@@ -127,6 +135,8 @@ bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
   out << "  fin_area_m2: " << model.geometry.fin_area << "\n";
   out << "  fin_stall_angle_deg: " << model.geometry.fin_stall_angle * core::kRadToDeg
       << "   # smooth saturation of the angle of attack\n";
+  out << "  thrust_inflow: " << (model.geometry.thrust_inflow_over_ground ? "ground" : "water")
+      << "   # advance speed of the thrust-loss term: water (physics) or ground\n";
   out << "  # roll_position_deg: span axis (0 stbd, 90 bottom, 180 port, -90 top); sign maps the\n"
          "  # command so that +rudder turns to starboard and +elevator pitches nose down.\n";
   out << "  fins:\n";

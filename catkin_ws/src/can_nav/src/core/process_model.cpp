@@ -145,7 +145,8 @@ class DynamicModel : public Rk4Model<DynamicModel<N>, N> {
   template <typename T>
   void eval(const T* x, const VehicleInput& in, T* xdot) const {
     kinematics(x, N == kVehicleWithCurrentDim, xdot);
-    bodyAcceleration(model_.geometry, model_.coeffs.data(), x + kRoll, x + kVelU, in, xdot + kVelU);
+    bodyAcceleration(model_.geometry, model_.coeffs.data(), x + kRoll, x + kVelU, in, xdot + kVelU,
+                     N == kVehicleWithCurrentDim ? x + kCurrentN : nullptr);
   }
 
  private:

@@ -60,6 +60,10 @@ struct ModelGeometry {
   double rho = 1025.0;            ///< water density (kg/m^3)
   double fin_area = 0.00665;      ///< planform area of one fin (m^2)
   double fin_stall_angle = 0.35;  ///< smooth saturation of the angle of attack (rad)
+  /// The propeller's advance speed in the thrust-loss term: false (physics) the surge through
+  /// the water; true the surge over ground. Some simulators compute the inflow over ground; in
+  /// a current that makes the speed through the water depend on the heading.
+  bool thrust_inflow_over_ground = false;
   std::vector<FinGeometry> fins;  ///< in the order of VehicleInput::fin
 };
 
@@ -82,9 +86,11 @@ struct VehicleInput {
 /// @param geo fixed geometry; @param c coefficients (type C: double or a Jet)
 /// @param att roll, pitch, yaw (rad); @param nu body velocity relative to water [u v w p q r]
 ///        (m/s, rad/s, FRD); @param in control inputs; @param nu_dot output (m/s^2, rad/s^2).
+/// @param current_ne water current [c_n c_e] (m/s, NED), or null; used only when
+///        geo.thrust_inflow_over_ground.
 template <typename T, typename C>
 void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const T* nu,
-                      const VehicleInput& in, T* nu_dot) {
+                      const VehicleInput& in, T* nu_dot, const T* current_ne = nullptr) {
   using std::abs;
   using std::atan2;
   using std::sqrt;
@@ -157,7 +163,10 @@ void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const 
   // Propeller, eq. (35)-(36), with an optional advance-speed loss.
   const double w_p = in.prop_speed;
   const double abs_w = std::abs(w_p);
-  tau[0] += c[kThrust] * (w_p * abs_w) - c[kThrustAdvance] * abs_w * nu[0];
+  T inflow = nu[0];
+  if (geo.thrust_inflow_over_ground && current_ne)
+    inflow += r_wb(0, 0) * current_ne[0] + r_wb(1, 0) * current_ne[1];
+  tau[0] += c[kThrust] * (w_p * abs_w) - c[kThrustAdvance] * abs_w * inflow;
 
   for (int i = 0; i < 3; ++i) {
     const T d_lin = (c[kQuadDrag + i] * abs(nu[i]) + c[kLinDrag + i]) * nu[i];
