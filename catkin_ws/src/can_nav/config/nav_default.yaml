@@ -55,7 +55,7 @@ init_sigma_surge: 0.3       # (m/s)
 init_sigma_sway_heave: 0.1  # (m/s)
 init_sigma_rate: 0.05       # (rad/s)
 init_sigma_heading_bias: 0.1  # (rad)
-init_sigma_current: 0.2     # (m/s)
+init_sigma_current: 0.1     # (m/s); wider lets the first ranges invent a current on the first leg
 init_sigma_ship_position: 3.0  # (m)
 init_sigma_ship_velocity: 1.0  # (m/s)
 init_surge: -1.0            # (m/s); negative = the model's steady speed at the propeller command

@@ -234,7 +234,10 @@ void Navigator::process(const Event& e) {
         initializeVehicle(e.t);
         x_(kPosN) = e.v(0);
         x_(kPosE) = e.v(1);
-        P_(kPosN, kPosN) = P_(kPosE, kPosE) = s * s;
+        // The fix is good to sigma_vehicle_gps, but the dive starts a few seconds later from a
+        // surface transient the model does not describe: keep at least init_sigma_position.
+        P_(kPosN, kPosN) = P_(kPosE, kPosE) =
+            std::max(s * s, params_.init_sigma_position * params_.init_sigma_position);
         break;
       }
       if (params_.gps_resets_position) {

@@ -84,14 +84,16 @@ struct NavParams {
   int gate_reopen = 3;
 
   // Initialization, §5.1.2.
-  double init_sigma_position = 3.0;       ///< (m)
-  double init_sigma_depth = 0.3;          ///< (m)
-  double init_sigma_attitude = 0.035;     ///< roll/pitch/yaw (rad)
-  double init_sigma_surge = 0.3;          ///< (m/s)
-  double init_sigma_sway_heave = 0.1;     ///< (m/s)
-  double init_sigma_rate = 0.05;          ///< (rad/s)
-  double init_sigma_heading_bias = 0.1;   ///< (rad), about 6 deg
-  double init_sigma_current = 0.2;        ///< (m/s)
+  double init_sigma_position = 3.0;      ///< (m)
+  double init_sigma_depth = 0.3;         ///< (m)
+  double init_sigma_attitude = 0.035;    ///< roll/pitch/yaw (rad)
+  double init_sigma_surge = 0.3;         ///< (m/s)
+  double init_sigma_sway_heave = 0.1;    ///< (m/s)
+  double init_sigma_rate = 0.05;         ///< (rad/s)
+  double init_sigma_heading_bias = 0.1;  ///< (rad), about 6 deg
+  /// Water current (m/s). 0.1: a wide prior let the first ranges, on a straight first leg,
+  /// set a current that then lingered (measured on both shared dives).
+  double init_sigma_current = 0.1;
   double init_sigma_ship_position = 3.0;  ///< (m)
   double init_sigma_ship_velocity = 1.0;  ///< (m/s)
   /// Surge at initialization without a DVL (m/s); negative = the model's steady speed for the
