@@ -56,17 +56,21 @@ bool allFinite(const RunResult& r) {
 }  // namespace
 
 TEST(Regression, CanKinDvlIsWithinTwoMetres) {
-  const Outcome o = evaluate("lawnmower_a", nc::Variant::kCanKinDvl);
-  EXPECT_LE(o.metrics.xy_rmse, 2.0);
-  EXPECT_TRUE(allFinite(o.run));
+  for (const char* dive : {"lawnmower_a", "lawnmower_current_a"}) {
+    const Outcome o = evaluate(dive, nc::Variant::kCanKinDvl);
+    EXPECT_LE(o.metrics.xy_rmse, 2.0) << dive;
+    EXPECT_TRUE(allFinite(o.run)) << dive;
+  }
 }
 
 TEST(Regression, CanDynWithoutDvlIsStableWithinFiveMetres) {
-  const Outcome o = evaluate("lawnmower_a", nc::Variant::kCanDyn);
-  EXPECT_LE(o.metrics.xy_rmse, 5.0);
-  EXPECT_TRUE(allFinite(o.run));
-  EXPECT_FALSE(o.run.diverged);
-  EXPECT_GT(o.run.ranges_used, 0.9 * o.run.ranges_total);
+  for (const char* dive : {"lawnmower_a", "lawnmower_current_a"}) {
+    const Outcome o = evaluate(dive, nc::Variant::kCanDyn);
+    EXPECT_LE(o.metrics.xy_rmse, 5.0) << dive;
+    EXPECT_TRUE(allFinite(o.run)) << dive;
+    EXPECT_FALSE(o.run.diverged) << dive;
+    EXPECT_GT(o.run.ranges_used, 0.9 * o.run.ranges_total) << dive;
+  }
 }
 
 TEST(Regression, CanKinWithoutDvlRunsToTheEndWithoutNan) {
