@@ -571,13 +571,22 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
     // the sensor. Widen the states it observes by the innovation and take it. The slow states
     // (compass bias, water current) are left alone: widening them on a transient would let one
     // burst of innovations rewrite what the whole dive has taught them.
+    // Each row gets variance only along the direction it observes, and only as much as makes
+    // its innovation a one-sigma one: P += (y^2 - S) h h' / |h|^4 (h: that row of H without
+    // the slow states). Widening every touched state by y^2 / h_i^2 instead would blow up the
+    // directions a range barely sees.
     reject("gate_reopen", sensor);
-    const double y2 = y.squaredNorm();
-    for (int i : pred.cols) {
-      if (i == layout_.bias() || (layout_.has_current && (i == kCurrentN || i == kCurrentE)))
-        continue;
-      const double h2 = pred.H.col(i).squaredNorm();
-      if (h2 > 1e-12) P_(i, i) += y2 / h2;
+    for (int r = 0; r < Hs.rows(); ++r) {
+      Eigen::VectorXd h = Hs.row(r).transpose();
+      for (size_t k = 0; k < pred.cols.size(); ++k) {
+        const int i = pred.cols[k];
+        if (i == layout_.bias() || (layout_.has_current && (i == kCurrentN || i == kCurrentE)))
+          h(k) = 0.0;
+      }
+      const double h2 = h.squaredNorm();
+      const double excess = y(r) * y(r) - S(r, r);
+      if (h2 > 1e-12 && excess > 0.0)
+        P_(pred.cols, pred.cols) += (excess / (h2 * h2)) * h * h.transpose();
     }
   }
   rejected_in_a_row = 0;
