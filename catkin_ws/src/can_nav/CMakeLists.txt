@@ -4,7 +4,17 @@ project(can_nav)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED)
+find_package(catkin REQUIRED COMPONENTS
+  can_msgs
+  diagnostic_msgs
+  geometry_msgs
+  nav_msgs
+  nodelet
+  pluginlib
+  roscpp
+  sensor_msgs
+  tf2_ros
+)
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -13,7 +23,9 @@ find_package(GeographicLib REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_config
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_config ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS can_msgs diagnostic_msgs geometry_msgs nav_msgs nodelet pluginlib roscpp
+    sensor_msgs tf2_ros
   DEPENDS CERES EIGEN3 GeographicLib YAML_CPP
 )
 
@@ -35,12 +47,36 @@ add_library(${PROJECT_NAME}_config src/config/config_io.cpp)
 target_link_libraries(${PROJECT_NAME}_config PUBLIC ${PROJECT_NAME}_core yaml-cpp)
 target_compile_options(${PROJECT_NAME}_config PRIVATE -Wall -Wextra)
 
-install(TARGETS ${PROJECT_NAME}_config ${PROJECT_NAME}_core
+# ROS glue: conversions + NavNode, wrapped by the nodelet and the node. Only these targets see
+# the catkin include dirs; the two libraries above stay ROS-free.
+add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/nav_node.cpp)
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_config ${PROJECT_NAME}_core
+  ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE -Wall -Wextra)
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+add_library(${PROJECT_NAME}_nodelet src/ros/nav_nodelet.cpp)
+target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_nodelet PRIVATE -Wall -Wextra)
+
+# Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
+add_executable(${PROJECT_NAME}_node_exe src/ros/can_nav_node.cpp)
+set_target_properties(${PROJECT_NAME}_node_exe PROPERTIES OUTPUT_NAME ${PROJECT_NAME}_node)
+target_include_directories(${PROJECT_NAME}_node_exe SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_node_exe ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_node_exe PRIVATE -Wall -Wextra)
+
+install(TARGETS ${PROJECT_NAME}_config ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet
+  ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_node_exe RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}_core
@@ -55,4 +91,23 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core ${PROJECT_NAME}_config)
   target_compile_definitions(test_${PROJECT_NAME}_core PRIVATE
     CAN_NAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
+
+  find_package(roslaunch REQUIRED)
+  find_package(rostest REQUIRED)
+  roslaunch_add_file_check(launch)
+
+  catkin_add_gtest(${PROJECT_NAME}_test_conversions test/ros/test_conversions.cpp)
+  target_include_directories(${PROJECT_NAME}_test_conversions SYSTEM PRIVATE
+    ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+
+  # One gtest binary, run against the real launch file as a nodelet and as a node.
+  add_rostest_gtest(${PROJECT_NAME}_test_nav_nodelet test/ros/nav_nodelet.test
+    test/ros/test_nav_nodelet.cpp)
+  add_rostest(test/ros/nav_node.test DEPENDENCIES ${PROJECT_NAME}_test_nav_nodelet
+    ${PROJECT_NAME}_node_exe)
+  target_include_directories(${PROJECT_NAME}_test_nav_nodelet SYSTEM PRIVATE
+    ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_nav_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_nav_nodelet ${PROJECT_NAME}_nodelet)
 endif()

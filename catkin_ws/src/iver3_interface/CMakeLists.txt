@@ -5,7 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  can_msgs diagnostic_msgs message_generation nodelet pluginlib roscpp sensor_msgs std_msgs)
+  can_msgs can_nav diagnostic_msgs message_generation nodelet pluginlib roscpp roslib sensor_msgs
+  std_msgs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -14,9 +15,9 @@ generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS can_msgs diagnostic_msgs message_runtime nodelet pluginlib roscpp sensor_msgs
-                 std_msgs
+  LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_can_nav_model
+  CATKIN_DEPENDS can_msgs can_nav diagnostic_msgs message_runtime nodelet pluginlib roscpp roslib
+                 sensor_msgs std_msgs
   DEPENDS YAML_CPP
 )
 
@@ -36,10 +37,14 @@ add_library(${PROJECT_NAME}_core
   src/protocol/uvc_log.cpp
   src/sim/frontseat_sim.cpp
   src/sim/pty_server.cpp
-  src/sim/vehicle_model.cpp
 )
 target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES} Threads::Threads)
+
+# The simulator's vehicle: can_nav's dynamic model. A library of its own so that the driver
+# (core, ros, nodelet) does not link can_nav and Ceres.
+add_library(${PROJECT_NAME}_can_nav_model src/sim/can_nav_vehicle_model.cpp)
+target_link_libraries(${PROJECT_NAME}_can_nav_model ${PROJECT_NAME}_core ${can_nav_LIBRARIES})
 
 # ROS glue shared by the nodelet and the node.
 add_library(${PROJECT_NAME}_ros src/ros/iver3_driver_ros.cpp)
@@ -58,9 +63,10 @@ set_target_properties(${PROJECT_NAME}_decode_log PROPERTIES OUTPUT_NAME decode_l
 target_link_libraries(${PROJECT_NAME}_decode_log ${PROJECT_NAME}_core)
 
 add_executable(frontseat_sim src/tools/frontseat_sim_main.cpp)
-target_link_libraries(frontseat_sim ${PROJECT_NAME}_core)
+target_link_libraries(frontseat_sim ${PROJECT_NAME}_can_nav_model ${catkin_LIBRARIES})
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
+install(TARGETS ${PROJECT_NAME}_can_nav_model ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet
+  ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
@@ -78,6 +84,9 @@ if(CATKIN_ENABLE_TESTING)
   foreach(t conversions helm pty_sim sentence sim uvc_log)
     catkin_add_gtest(test_${t} test/test_${t}.cpp test/gtest_main.cpp)
     target_link_libraries(test_${t} ${PROJECT_NAME}_core)
+    if(t STREQUAL "pty_sim" OR t STREQUAL "sim")
+      target_link_libraries(test_${t} ${PROJECT_NAME}_can_nav_model)
+    endif()
     target_compile_definitions(test_${t} PRIVATE
       TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
       CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
@@ -89,6 +98,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_decode_log PRIVATE
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     DECODE_LOG_BIN="$<TARGET_FILE:${PROJECT_NAME}_decode_log>")
+
+  catkin_add_gtest(${PROJECT_NAME}_test_can_nav_model test/test_can_nav_model.cpp
+    test/gtest_main.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_can_nav_model ${PROJECT_NAME}_can_nav_model
+    ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_can_nav_model frontseat_sim)
+  target_compile_definitions(${PROJECT_NAME}_test_can_nav_model PRIVATE
+    FRONTSEAT_SIM_BIN="$<TARGET_FILE:frontseat_sim>")
 
   add_rostest_gtest(test_nodelet_interface test/nodelet_interface.test
     test/test_nodelet_interface.cpp)

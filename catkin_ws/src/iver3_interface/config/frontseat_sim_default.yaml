@@ -2,7 +2,9 @@
 remote_helm_version: 5        # Remote Helm major version spoken by the simulated UVC
 origin_lat_deg: 41.5          # (deg) where the vehicle starts (north = east = 0)
 origin_lon_deg: -70.6         # (deg)
-water_depth_m: 30.0           # (m) flat seabed of the simple vehicle model
+water_depth_m: 30.0           # (m) flat seabed under the can_nav vehicle model
+current_n_mps: 0.0            # (m/s) constant water current toward north (NED)
+current_e_mps: 0.0            # (m/s) constant water current toward east (NED)
 max_depth_m: 20.0             # (m) UVC safety: deeper $OMS set-points are NACKed (error 20)
 waypoint_radius_m: 8.0        # (m) a waypoint counts as reached inside this radius
 magdec_deg: -14.5             # (deg) magnetic declination reported in $OSI

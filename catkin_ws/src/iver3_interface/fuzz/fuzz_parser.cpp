@@ -1,6 +1,7 @@
 // libFuzzer target for everything that reads untrusted bytes: the line framer, every sentence
 // parser (both Remote Helm versions), the JSON renderer, the backseat link state, the
-// simulator's command handling and the UVC log reader. Built outside catkin: fuzz/build.sh.
+// simulator's command handling (flying the can_nav model) and the UVC log reader. Built outside
+// catkin: fuzz/build.sh.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -10,11 +11,13 @@
 #include <string>
 #include <vector>
 
+#include "can_nav/core/vehicle_model.h"
 #include "iver3_interface/protocol/frontseat_link.h"
 #include "iver3_interface/protocol/json.h"
 #include "iver3_interface/protocol/messages.h"
 #include "iver3_interface/protocol/sentence.h"
 #include "iver3_interface/protocol/uvc_log.h"
+#include "iver3_interface/sim/can_nav_vehicle_model.h"
 #include "iver3_interface/sim/frontseat_sim.h"
 
 using namespace iver3_interface;
@@ -74,8 +77,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   LinkConfig lc;
   lc.limits.require_nav = false;
   FrontseatLink link(lc, [](const HelmRequest&) { return OmpCommand{}; });
-  static sim::FrontseatSim* simulator =
-      new sim::FrontseatSim(sim::SimConfig(), std::make_unique<sim::SimpleVehicleModel>());
+  // The real vehicle model, so that any command the handler accepts is also flown.
+  static sim::FrontseatSim* simulator = [] {
+    std::string err;
+    auto model = sim::CanNavVehicleModel::create(can_nav::core::defaultRemusModel(),
+                                                 sim::CanNavModelOptions(), &err);
+    if (!model) abort();
+    return new sim::FrontseatSim(sim::SimConfig(), std::move(model));
+  }();
   double t = 1000.0;
   for (const auto& line : lines) {
     for (const auto* o : {&rh4, &rh5}) {
@@ -86,6 +95,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     (void)simulator->handleLine(line, t);
     simulator->step(0.01, t);
+    checkFinite(simulator->state().depth_m);
+    checkFinite(simulator->state().heading_rad);
+    checkFinite(simulator->state().u_mps);
     (void)link.tick(t);
     t += 0.05;
   }

@@ -9,7 +9,9 @@
 #include <mutex>
 #include <thread>
 
+#include "can_nav/core/vehicle_model.h"
 #include "iver3_interface/driver/frontseat_driver.h"
+#include "iver3_interface/sim/can_nav_vehicle_model.h"
 #include "iver3_interface/sim/pty_server.h"
 
 using namespace iver3_interface;
@@ -34,9 +36,12 @@ class PtySimTest : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name();
     SimConfig sc;
     sc.max_depth_m = 20.0;  // shallower than the 30 m seabed, to test UVC-side refusals
-    server_ = std::make_unique<PtySimServer>(
-        std::make_unique<FrontseatSim>(sc, std::make_unique<SimpleVehicleModel>()), link_);
     std::string err;
+    auto model =
+        CanNavVehicleModel::create(can_nav::core::defaultRemusModel(), CanNavModelOptions(), &err);
+    ASSERT_TRUE(model) << err;
+    server_ =
+        std::make_unique<PtySimServer>(std::make_unique<FrontseatSim>(sc, std::move(model)), link_);
     ASSERT_TRUE(server_->start(&err)) << err;
   }
   void TearDown() override {

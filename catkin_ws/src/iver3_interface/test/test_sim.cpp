@@ -4,8 +4,10 @@
 
 #include <cmath>
 
+#include "can_nav/core/vehicle_model.h"
 #include "iver3_interface/protocol/messages.h"
 #include "iver3_interface/protocol/sentence.h"
+#include "iver3_interface/sim/can_nav_vehicle_model.h"
 #include "iver3_interface/sim/frontseat_sim.h"
 
 using namespace iver3_interface;
@@ -14,7 +16,11 @@ using namespace iver3_interface::sim;
 
 namespace {
 std::unique_ptr<FrontseatSim> makeSim(SimConfig cfg = SimConfig()) {
-  return std::make_unique<FrontseatSim>(cfg, std::make_unique<SimpleVehicleModel>());
+  std::string err;
+  auto model =
+      CanNavVehicleModel::create(can_nav::core::defaultRemusModel(), CanNavModelOptions(), &err);
+  EXPECT_TRUE(model) << err;
+  return std::make_unique<FrontseatSim>(cfg, std::move(model));
 }
 std::string oms(double heading_deg, double depth_m, double speed_mps, int timeout) {
   OmsCommand c;
@@ -126,10 +132,18 @@ TEST(Sim, WaypointMissionAndJump) {
   run(s.get(), &t, 100.0);
   EXPECT_GE(s->waypointIndex(), 1u);
   EXPECT_EQ(ackOf(s->handleLine(serialize(OjwCommand{5}, ProtocolOptions()), t)[0]).err_num, 19);
-  run(s.get(), &t, 120.0);
+  // Where the mission ends, not where the vehicle is later: with the prop stopped the dynamic
+  // model glides on for tens of metres.
+  double end_north = 0.0;
+  for (double end = t + 120.0; t < end && s->missionRunning(); t += 0.05) {
+    s->step(0.05, t);
+    end_north = s->state().north_m;
+  }
   EXPECT_FALSE(s->missionRunning());
   EXPECT_EQ(s->mode(), "S");
-  EXPECT_NEAR(s->state().north_m, 200.0, 15.0);
+  EXPECT_NEAR(end_north, 200.0, cfg.waypoint_radius_m + 1.0);
+  run(s.get(), &t, 5.0);
+  EXPECT_EQ(s->actuators().prop_radps, 0.0);
   // $OMW adds waypoints, $OMSTOP stops.
   OmwCommand w;
   w.clear = true;
@@ -156,21 +170,4 @@ TEST(Sim, OsiReportsStateInWireUnits) {
   EXPECT_NEAR(*o.altitude_m, 30.0 - 3.048, 0.05);
   EXPECT_EQ(o.mode, "S");
   EXPECT_EQ(o.fins_raw[0], 128);
-}
-
-TEST(SimModel, FinSignsFollowFormatMd) {
-  SimpleVehicleModel m;
-  VehicleState st;
-  st.u_mps = 1.5;
-  m.reset(st);
-  ActuatorInput in;
-  in.prop_radps = 125.0;
-  in.fins_rad = {{0.1, 0.1, 0, 0}};  // positive rudder: starboard turn
-  for (int i = 0; i < 20; ++i) m.step(in, 0.1);
-  EXPECT_GT(m.state().r_radps, 0.0);
-  m.reset(st);
-  in.fins_rad = {{0, 0, 0.1, 0.1}};  // positive elevator: nose down, so deeper
-  for (int i = 0; i < 20; ++i) m.step(in, 0.1);
-  EXPECT_LT(m.state().pitch_rad, 0.0);
-  EXPECT_GT(m.state().depth_m, 0.0);
 }

@@ -203,7 +203,7 @@ std::vector<std::string> FrontseatSim::handleLine(const std::string& line, doubl
   return out;
 }
 
-ActuatorInput FrontseatSim::autopilot(const Goal& g) const {
+ActuatorInput FrontseatSim::autopilot(const Goal& g, double dt) {
   const auto& s = model_->state();
   const double fin_max = cfg_.calibration.max_fin_rad;
   ActuatorInput a;
@@ -218,8 +218,14 @@ ActuatorInput FrontseatSim::autopilot(const Goal& g) const {
   const double elevator = std::clamp(
       cfg_.pitch_kp * (s.pitch_rad - pitch_sp) + cfg_.pitch_kd * s.q_radps, -fin_max, fin_max);
   a.fins_rad = {{rudder, rudder, elevator, elevator}};
-  a.prop_radps =
-      std::max(0.0, cfg_.speed_ff * g.speed_mps + cfg_.speed_kp * (g.speed_mps - s.u_mps));
+  const double e_u = g.speed_mps - s.u_mps;
+  speed_integral_radps_ = std::clamp(speed_integral_radps_ + cfg_.speed_ki * e_u * dt,
+                                     -cfg_.speed_i_max_radps, cfg_.speed_i_max_radps);
+  // The motor saturates where its calibration table ends; an absurd $OMS speed (the parser
+  // accepts any non-negative value) must not spin the modelled propeller beyond it.
+  const double max_prop = std::max(0.0, motorCountsToRadPerSec(cfg_.calibration, 255));
+  a.prop_radps = std::clamp(
+      cfg_.speed_ff * g.speed_mps + cfg_.speed_kp * e_u + speed_integral_radps_, 0.0, max_prop);
   return a;
 }
 
@@ -235,8 +241,11 @@ void FrontseatSim::step(double dt, double now) {
     mission_running_ = false;
     mode_ = "S";
   }
+  const bool flying = mode_ == "N" || (mode_ == "W" && mission_running_);
+  // A stale integral would kick the next set-point after a stop or direct control.
+  if (!flying) speed_integral_radps_ = 0.0;
   if (mode_ == "N") {
-    act_ = autopilot(oms_goal_);
+    act_ = autopilot(oms_goal_, dt);
   } else if (mode_ == "A") {
     act_ = omp_input_;
   } else if (mode_ == "W" && mission_running_ && wp_ < waypoints_.size()) {
@@ -256,7 +265,7 @@ void FrontseatSim::step(double dt, double now) {
     g.depth_m = w.depth_m;
     g.speed_mps = w.speed_mps;
     g.max_pitch_rad = cfg_.default_max_pitch_rad;
-    act_ = mode_ == "W" ? autopilot(g) : ActuatorInput();
+    act_ = mode_ == "W" ? autopilot(g, dt) : ActuatorInput();
   } else {
     act_ = ActuatorInput();
   }

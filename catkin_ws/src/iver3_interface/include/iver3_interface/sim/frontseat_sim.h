@@ -41,14 +41,20 @@ struct SimConfig {
                                    ///< depth stops the vehicle ("Sed")
   double magdec_deg = -14.5;       ///< magnetic declination reported in $OSI (deg)
   Calibration calibration;         ///< counts <-> angles, same file as the driver
-  // Autopilot gains.
-  double heading_kp = 1.0;              ///< rudder per heading error (rad/rad)
-  double heading_kd = 1.5;              ///< rudder per yaw rate (rad/(rad/s))
-  double depth_kp = 0.15;               ///< pitch set-point per depth error (rad/m)
-  double pitch_kp = 1.5;                ///< elevator per pitch error (rad/rad)
-  double pitch_kd = 0.8;                ///< elevator per pitch rate (rad/(rad/s))
-  double speed_ff = 125.66 / 1.5;       ///< prop per speed set-point ((rad/s)/(m/s))
-  double speed_kp = 40.0;               ///< prop per speed error ((rad/s)/(m/s))
+  // Autopilot gains, checked against can_nav's shipped REMUS prior (test_can_nav_model.cpp).
+  double heading_kp = 1.0;  ///< rudder per heading error (rad/rad)
+  double heading_kd = 1.5;  ///< rudder per yaw rate (rad/(rad/s))
+  double depth_kp = 0.15;   ///< pitch set-point per depth error (rad/m)
+  double pitch_kp = 1.5;    ///< elevator per pitch error (rad/rad)
+  double pitch_kd = 0.8;    ///< elevator per pitch rate (rad/(rad/s))
+  /** Prop per speed set-point ((rad/s)/(m/s)): the steady map of can_nav's shipped REMUS prior
+   * (thrust and drag are both quadratic, so prop = 62.8 u exactly for that model). */
+  double speed_ff = 62.8;
+  double speed_kp = 40.0;  ///< prop per speed error ((rad/s)/(m/s))
+  /** Prop per integrated speed error ((rad/s)/m): removes the offset when a model file's thrust
+   * or drag differs from the feed-forward. */
+  double speed_ki = 10.0;
+  double speed_i_max_radps = 40.0;      ///< bound of the integral's contribution (rad/s)
   double default_max_pitch_rad = 0.35;  ///< mission max pitch (rad)
 };
 
@@ -101,7 +107,7 @@ class FrontseatSim {
     double max_pitch_rad = 0.35;
   };
   std::string ack(int type, int status, int err);
-  ActuatorInput autopilot(const Goal& g) const;
+  ActuatorInput autopilot(const Goal& g, double dt_s);
   void toNorthEast(double lat, double lon, double* n, double* e) const;
   protocol::Osi makeOsi() const;
 
@@ -116,6 +122,7 @@ class FrontseatSim {
   double backseat_until_sec_ = 0.0;  // OMS/OMP timeout
   ActuatorInput omp_input_;
   ActuatorInput act_;
+  double speed_integral_radps_ = 0.0;  // speed loop integral, already scaled by speed_ki
   double now_sec_ = 0.0;
   SimCounters counters_;
 };

@@ -1,0 +1,29 @@
+# can_nav node / nodelet parameters (private namespace). The filter parameters go under `nav`
+# (launch/can_nav.launch loads config/nav_default.yaml there); every `nav` key is checked by the
+# same parser as the offline tools, so an unknown key stops the node.
+
+# Vehicle model file written by `can_tools identify` (absolute path). Required by the dynamic
+# variants (can_dyn, can_dyn_dvl); launch/can_nav.launch sets it from its `model` argument.
+model_file: ""
+
+# Frames (REP-105). Odometry and tf are map -> base_link; the ship odometry's child frame is
+# taken parallel to map (the filter estimates no ship attitude).
+map_frame_id: map
+base_frame_id: base_link
+ship_frame_id: ship
+publish_tf: true            # broadcast map -> base_link with every odometry message
+
+# Geodetic origin of `map` (local NED/ENU tangent plane, GeographicLib LocalCartesian).
+origin:
+  from_first_fix: true      # true: the first valid vehicle or ship GPS fix; false: the keys below
+  # latitude: 41.5          # (deg, WGS-84); required when from_first_fix is false
+  # longitude: -70.6        # (deg, WGS-84); required when from_first_fix is false
+  # height: 0.0             # ellipsoid height of the origin (m)
+
+output_period: 0.1          # minimum message time between outputs (s); 0 = every filter step
+time_jump_threshold: 10.0   # an input stamped this far behind the newest one resets the filter (s)
+idle_flush_timeout: 2.0     # wall time without any input before the reorder buffer is flushed (s)
+diagnostics_period: 1.0     # wall time between /diagnostics and ~status messages (s)
+input_timeout: 5.0          # wall age after which a required input is reported stale (s)
+queue_size: 100             # subscriber queue per input topic (messages)
+max_queue: 10000            # messages waiting for the filter thread; the oldest are dropped beyond

@@ -1,0 +1,143 @@
+#ifndef CAN_NAV_ROS_CONVERSIONS_H
+#define CAN_NAV_ROS_CONVERSIONS_H
+
+/// @file
+/// The one place where ROS messages meet the estimator core (DESIGN.md, layering rule 2).
+/// ROS side: REP-103, world ENU (x east, y north, z up), body FLU (x forward, y port, z up),
+/// time as ros::Time. Core side: world NED, body FRD, heading clockwise from north, depth
+/// positive down, time as double UTC seconds. Every function is pure.
+///
+/// Euler angles on both sides are Z-Y-X (yaw, pitch, roll). Going NED/FRD -> ENU/FLU maps
+/// roll -> roll, pitch -> -pitch, heading -> pi/2 - heading, so small attitude errors map through
+/// diag(1, -1, -1); position errors through the NED<->ENU axis swap.
+
+#include <string>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <can_msgs/ActuatorState.h>
+#include <can_msgs/Depth.h>
+#include <can_msgs/Dvl.h>
+#include <can_msgs/Innovation.h>
+#include <can_msgs/OwttRange.h>
+#include <nav_msgs/Odometry.h>
+#include <ros/time.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include "can_nav/core/local_frame.h"
+#include "can_nav/core/navigator.h"
+
+namespace can_nav {
+/// ROS glue of can_nav. Not `can_nav::ros`: that name would hide `::ros` in this package.
+namespace ros_glue {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+/// Variance (m^2 or rad^2) published for a quantity the filter does not estimate.
+constexpr double kUnknownVariance = 1e6;
+
+// ---- time ----
+
+/// @return t as UTC seconds (s).
+double toSec(const ::ros::Time& t);
+/// @param sec UTC seconds (s). @return false when sec is not finite or outside ros::Time's range
+///        (negative or beyond 2106), *t unchanged.
+bool toRosTime(double sec, ::ros::Time* t);
+
+// ---- frames ----
+
+/// Swaps a world vector between NED and ENU (the map is its own inverse). (any unit)
+Eigen::Vector3d nedToEnu(const Eigen::Vector3d& v_ned);
+Eigen::Vector3d enuToNed(const Eigen::Vector3d& v_enu);
+/// Swaps a body vector between FRD and FLU (its own inverse). (any unit)
+Eigen::Vector3d frdToFlu(const Eigen::Vector3d& v_frd);
+Eigen::Vector3d fluToFrd(const Eigen::Vector3d& v_flu);
+/// Rotates a 3x3 world covariance from NED to ENU (units squared, unchanged).
+Eigen::Matrix3d nedToEnuCovariance(const Eigen::Matrix3d& cov_ned);
+
+/// Orientation of the FLU body in ENU from NED/FRD Euler angles.
+/// @param roll, pitch (rad, FRD, positive starboard-down and nose-up); @param heading (rad,
+///        clockwise from north). @return unit quaternion q_enu_flu.
+Eigen::Quaterniond rpyNedToQuaternionEnu(double roll, double pitch, double heading);
+/// Inverse of rpyNedToQuaternionEnu. @param q_enu_flu any non-zero quaternion (normalized here).
+/// @param roll, pitch (rad); @param heading (rad, in (-pi, pi], clockwise from north).
+void quaternionEnuToRpyNed(const Eigen::Quaterniond& q_enu_flu, double* roll, double* pitch,
+                           double* heading);
+
+/// Pose covariance [n e d roll pitch yaw] (m^2, rad^2, NED/FRD Euler) to ROS Odometry order
+/// [x y z rot_x rot_y rot_z] (ENU/FLU Euler).
+Matrix6d poseCovarianceNedToEnu(const Matrix6d& cov_ned);
+/// Twist covariance [u v w p q r] (body FRD) to [vx vy vz wx wy wz] (body FLU).
+Matrix6d twistCovarianceFrdToFlu(const Matrix6d& cov_frd);
+
+/// Covariance of [n e d roll pitch yaw] from the filter state (m^2, rad^2).
+Matrix6d poseCovarianceNed(const Eigen::MatrixXd& P);
+/// Covariance of [velocity over ground u v w, rates p q r] (body FRD; m^2/s^2, rad^2/s^2),
+/// propagated through the ground-velocity model (water velocity plus current).
+Matrix6d twistCovarianceFrd(const Eigen::VectorXd& x, const Eigen::MatrixXd& P,
+                            const core::StateLayout& layout);
+
+// ---- inputs: ROS -> core ----
+
+/// Fin angles (rad) and propeller speed (rad/s), fins in the model's order: top, bottom, port,
+/// starboard. @return false when a value is not finite.
+bool fromActuatorState(const can_msgs::ActuatorState& msg, core::VehicleInput* in);
+/// Attitude from Imu.orientation (FLU body in ENU). @param roll, pitch, heading NED/FRD (rad).
+/// @return false when the orientation is flagged unavailable (covariance[0] == -1), zero or not
+///         finite. The core uses its configured sigma_attitude, not the message covariance.
+bool fromImu(const sensor_msgs::Imu& msg, double* roll, double* pitch, double* heading);
+/// @param depth (m, positive down). @return false when not finite.
+bool fromDepth(const can_msgs::Depth& msg, double* depth);
+/// @param velocity_frd bottom-track velocity over ground, body FRD (m/s). @return false without
+///         bottom lock or when not finite.
+bool fromDvl(const can_msgs::Dvl& msg, Eigen::Vector3d* velocity_frd);
+/// @return true when msg is a satellite fix (status >= STATUS_FIX) with finite latitude and
+///         longitude. iver3_interface flags its dead-reckoned frontseat/fix with STATUS_NO_FIX.
+bool isUsableFix(const sensor_msgs::NavSatFix& msg);
+/// @param ned position in the local frame (m, NED, depth 0 = on the surface). @return false when
+///        !isUsableFix(msg).
+bool fromNavSatFix(const sensor_msgs::NavSatFix& msg, const core::LocalFrame& frame,
+                   Eigen::Vector3d* ned);
+/// OWTT range: TOA from msg.toa (msg.header.stamp when toa is zero), TOL from msg.tol.
+/// @param frame local frame for the ship position; nullptr (no origin yet) drops the position.
+/// @return false when the times or the range are not finite or the range is not positive.
+bool fromOwttRange(const can_msgs::OwttRange& msg, const core::LocalFrame* frame,
+                   core::RangeMeasurement* m);
+
+// ---- outputs: core -> ROS ----
+
+/// Frame ids of the outputs.
+struct Frames {
+  std::string map = "map";
+  std::string base = "base_link";
+  std::string ship = "ship";
+};
+
+/// Vehicle odometry: pose of `frames.base` in `frames.map` (ENU), twist in `frames.base` (FLU).
+/// @param pose_cov_ned from poseCovarianceNed; @param twist_cov_frd from twistCovarianceFrd.
+/// @return false when the time cannot be a ros::Time.
+bool toOdometry(const core::Estimate& est, const Matrix6d& pose_cov_ned,
+                const Matrix6d& twist_cov_frd, const Frames& frames, nav_msgs::Odometry* msg);
+/// Ship odometry. The filter has no ship attitude: the child frame `frames.ship` is taken
+/// parallel to `frames.map`, so the orientation is identity with kUnknownVariance, the twist is
+/// the ENU velocity, and z = 0 (sea surface) with kUnknownVariance.
+/// @param ship_cov covariance of the ship block [n e v_n v_e] (m^2, m^2/s^2).
+bool toShipOdometry(const core::Estimate& est, const Eigen::Matrix4d& ship_cov,
+                    const Frames& frames, nav_msgs::Odometry* msg);
+/// Geodetic vehicle position, stamped with the estimate's time; altitude = -depth relative to
+/// the origin's ellipsoid height (m); position_covariance ENU (m^2), COVARIANCE_TYPE_KNOWN.
+bool toNavSatFix(const core::Estimate& est, const core::LocalFrame& frame,
+                 const std::string& frame_id, sensor_msgs::NavSatFix* msg);
+/// One filter update record.
+bool toInnovation(const core::UpdateRecord& rec, can_msgs::Innovation* msg);
+
+/// @return true when every number in msg is finite.
+bool isFinite(const nav_msgs::Odometry& msg);
+bool isFinite(const sensor_msgs::NavSatFix& msg);
+
+}  // namespace ros_glue
+}  // namespace can_nav
+
+#endif  // CAN_NAV_ROS_CONVERSIONS_H

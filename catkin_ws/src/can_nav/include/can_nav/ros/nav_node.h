@@ -1,0 +1,134 @@
+#ifndef CAN_NAV_ROS_NAV_NODE_H
+#define CAN_NAV_ROS_NAV_NODE_H
+
+/// @file
+/// ROS glue around core::Navigator, shared by the can_nav/NavNodelet nodelet and can_nav_node.
+/// Subscriber callbacks only queue the message; one worker thread owned by this class converts,
+/// runs the filter and publishes. Topics, parameters and failure behaviour: README.md.
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <boost/shared_ptr.hpp>
+
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include "can_nav/core/local_frame.h"
+#include "can_nav/core/navigator.h"
+#include "can_nav/core/params.h"
+#include "can_nav/core/vehicle_model.h"
+#include "can_nav/ros/conversions.h"
+
+namespace can_nav {
+namespace ros_glue {
+
+/// Node parameters beyond the filter's NavParams (private namespace; units in
+/// config/can_nav_node_default.yaml).
+struct NodeParams {
+  Frames frames;                      ///< output frame ids
+  bool publish_tf = true;             ///< broadcast map -> base_link with each odometry
+  bool origin_from_first_fix = true;  ///< else the origin_* values below
+  double origin_latitude = 0.0;       ///< (deg, WGS-84)
+  double origin_longitude = 0.0;      ///< (deg, WGS-84)
+  double origin_height = 0.0;         ///< (m, ellipsoid)
+  double output_period = 0.1;         ///< minimum message time between outputs (s); 0 = every step
+  double time_jump_threshold = 10.0;  ///< a stamp this far behind the newest resets (s)
+  double idle_flush_timeout = 2.0;    ///< wall time without input before the buffer is flushed (s)
+  double diagnostics_period = 1.0;    ///< wall time between /diagnostics and status (s)
+  double input_timeout = 5.0;         ///< wall age after which a required input is stale (s)
+  int queue_size = 100;               ///< per subscriber
+  int max_queue = 10000;  ///< messages waiting for the worker; the oldest are dropped beyond
+};
+
+class NavNode {
+ public:
+  /// Reads parameters and, when they are valid, subscribes and starts the worker. Never waits.
+  /// @param nh inputs are subscribed relative to it; @param pnh parameters and outputs;
+  /// @param name the nodelet's (or node's) name, for logging.
+  NavNode(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh, const std::string& name);
+  /// Stops and joins the worker; publishes nothing.
+  ~NavNode();
+  NavNode(const NavNode&) = delete;
+  NavNode& operator=(const NavNode&) = delete;
+
+  /// False when the parameters were unusable; the node then does nothing.
+  bool ok() const { return ok_; }
+  /// For the NODELET_* logging macros.
+  const std::string& getName() const { return name_; }
+
+ private:
+  enum Input : int { kActuators, kImu, kDepth, kDvl, kGps, kShipGps, kRange, kNumInputs };
+  struct Item {
+    Input type;
+    boost::shared_ptr<const void> msg;
+    std::chrono::steady_clock::time_point received;
+  };
+  struct InputStats {
+    std::string topic;
+    uint64_t count = 0;
+    uint64_t count_at_last_report = 0;
+    bool seen = false;
+    std::chrono::steady_clock::time_point last_received;
+    double last_stamp = 0.0;
+  };
+
+  bool loadParams();
+  void subscribe();
+  template <class M>
+  void enqueue(Input type, const boost::shared_ptr<const M>& msg);
+
+  void run();
+  void handle(const Item& item);
+  double stampOf(const Item& item) const;
+  bool ensureOrigin(const sensor_msgs::NavSatFix& fix);
+  void resetFilter(const std::string& why);
+  void onUpdate(const core::UpdateRecord& rec);
+  void publishEstimate();
+  void publishStatusAndDiagnostics(std::chrono::steady_clock::time_point now);
+  void glueReject(const std::string& reason, const std::string& sensor);
+
+  const std::string name_;
+  ::ros::NodeHandle nh_, pnh_;
+  bool ok_ = false;
+
+  NodeParams node_params_;
+  core::NavParams nav_params_;
+  core::VehicleModel model_;
+
+  // Worker-thread state: touched only by run() and what it calls.
+  std::unique_ptr<core::Navigator> nav_;
+  std::unique_ptr<core::LocalFrame> frame_;
+  double newest_stamp_ = -1e300;
+  double last_output_time_ = -1e300;
+  bool flushed_ = true;
+  uint64_t resets_ = 0, nan_outputs_ = 0, dropped_ = 0;
+  std::map<std::string, uint64_t> glue_rejections_;
+  InputStats stats_[kNumInputs];
+  std::chrono::steady_clock::time_point last_report_;
+
+  ::ros::Publisher odom_pub_, ship_odom_pub_, fix_pub_, innovation_pub_, status_pub_, diag_pub_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
+  std::vector<::ros::Subscriber> subs_;
+
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::deque<Item> queue_;
+  uint64_t dropped_in_queue_ = 0;  ///< guarded by mutex_
+  std::atomic<bool> running_{false};
+  std::thread worker_;
+};
+
+}  // namespace ros_glue
+}  // namespace can_nav
+
+#endif  // CAN_NAV_ROS_NAV_NODE_H

@@ -1,0 +1,296 @@
+#include "can_nav/ros/conversions.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "can_nav/core/observations.h"
+#include "can_nav/core/process_model.h"
+
+namespace can_nav {
+namespace ros_glue {
+namespace {
+
+// R_enu_ned and R_frd_flu: axis permutations, each its own inverse.
+Eigen::Matrix3d enuFromNed() {
+  Eigen::Matrix3d m;
+  m << 0, 1, 0, 1, 0, 0, 0, 0, -1;
+  return m;
+}
+Eigen::Matrix3d frdFromFlu() {
+  return Eigen::Vector3d(1, -1, -1).asDiagonal();
+}
+
+Matrix6d poseJacobianNedToEnu() {
+  Matrix6d j = Matrix6d::Zero();
+  j.topLeftCorner<3, 3>() = enuFromNed();
+  j.bottomRightCorner<3, 3>() = frdFromFlu();  // roll, -pitch, pi/2 - yaw
+  return j;
+}
+
+bool finite(double v) {
+  return std::isfinite(v);
+}
+
+template <size_t N>
+bool allFinite(const boost::array<double, N>& a) {
+  return std::all_of(a.begin(), a.end(), finite);
+}
+
+void copyCovariance(const Matrix6d& c, boost::array<double, 36>* out) {
+  // Symmetrize: rounding in the rotations must not hand consumers an asymmetric matrix.
+  const Matrix6d s = 0.5 * (c + c.transpose());
+  for (int r = 0; r < 6; ++r)
+    for (int k = 0; k < 6; ++k) (*out)[6 * r + k] = s(r, k);
+}
+
+}  // namespace
+
+double toSec(const ::ros::Time& t) {
+  return t.toSec();
+}
+
+bool toRosTime(double sec, ::ros::Time* t) {
+  if (!finite(sec) || sec < 0.0 || sec >= static_cast<double>(std::numeric_limits<uint32_t>::max()))
+    return false;
+  *t = ::ros::Time(sec);
+  return true;
+}
+
+Eigen::Vector3d nedToEnu(const Eigen::Vector3d& v_ned) {
+  return enuFromNed() * v_ned;
+}
+Eigen::Vector3d enuToNed(const Eigen::Vector3d& v_enu) {
+  return enuFromNed() * v_enu;
+}
+Eigen::Vector3d frdToFlu(const Eigen::Vector3d& v_frd) {
+  return frdFromFlu() * v_frd;
+}
+Eigen::Vector3d fluToFrd(const Eigen::Vector3d& v_flu) {
+  return frdFromFlu() * v_flu;
+}
+
+Eigen::Matrix3d nedToEnuCovariance(const Eigen::Matrix3d& cov_ned) {
+  const Eigen::Matrix3d m = enuFromNed();
+  return m * cov_ned * m.transpose();
+}
+
+Eigen::Quaterniond rpyNedToQuaternionEnu(double roll, double pitch, double heading) {
+  const Eigen::Matrix3d r_ned_frd = (Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()) *
+                                     Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                     Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                        .toRotationMatrix();
+  const Eigen::Matrix3d r_enu_flu = enuFromNed() * r_ned_frd * frdFromFlu();
+  return Eigen::Quaterniond(r_enu_flu).normalized();
+}
+
+void quaternionEnuToRpyNed(const Eigen::Quaterniond& q_enu_flu, double* roll, double* pitch,
+                           double* heading) {
+  const Eigen::Matrix3d r = enuFromNed() * q_enu_flu.normalized().toRotationMatrix() * frdFromFlu();
+  *heading = std::atan2(r(1, 0), r(0, 0));
+  *pitch = std::asin(std::max(-1.0, std::min(1.0, -r(2, 0))));
+  *roll = std::atan2(r(2, 1), r(2, 2));
+}
+
+Matrix6d poseCovarianceNedToEnu(const Matrix6d& cov_ned) {
+  const Matrix6d j = poseJacobianNedToEnu();
+  return j * cov_ned * j.transpose();
+}
+
+Matrix6d twistCovarianceFrdToFlu(const Matrix6d& cov_frd) {
+  Matrix6d j = Matrix6d::Zero();
+  j.topLeftCorner<3, 3>() = frdFromFlu();
+  j.bottomRightCorner<3, 3>() = frdFromFlu();
+  return j * cov_frd * j.transpose();
+}
+
+Matrix6d poseCovarianceNed(const Eigen::MatrixXd& P) {
+  return P.block<6, 6>(core::kPosN, core::kPosN);
+}
+
+Matrix6d twistCovarianceFrd(const Eigen::VectorXd& x, const Eigen::MatrixXd& P,
+                            const core::StateLayout& layout) {
+  // Linear rows: the DVL observation model is exactly "velocity over ground in FRD".
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, x.size());
+  j.topRows<3>() = core::predictDvl(x, layout).H;
+  j.block<3, 3>(3, core::kRateP).setIdentity();
+  return j * P * j.transpose();
+}
+
+bool fromActuatorState(const can_msgs::ActuatorState& msg, core::VehicleInput* in) {
+  core::VehicleInput v;
+  v.fin = {{msg.fin_top, msg.fin_bottom, msg.fin_port, msg.fin_starboard}};
+  v.prop_speed = msg.prop_speed;
+  if (!std::all_of(v.fin.begin(), v.fin.end(), finite) || !finite(v.prop_speed)) return false;
+  *in = v;
+  return true;
+}
+
+bool fromImu(const sensor_msgs::Imu& msg, double* roll, double* pitch, double* heading) {
+  const auto& o = msg.orientation;
+  if (msg.orientation_covariance[0] == -1.0) return false;
+  if (!finite(o.w) || !finite(o.x) || !finite(o.y) || !finite(o.z)) return false;
+  const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
+  if (q.norm() < 1e-6) return false;
+  quaternionEnuToRpyNed(q, roll, pitch, heading);
+  return finite(*roll) && finite(*pitch) && finite(*heading);
+}
+
+bool fromDepth(const can_msgs::Depth& msg, double* depth) {
+  if (!finite(msg.depth)) return false;
+  *depth = msg.depth;
+  return true;
+}
+
+bool fromDvl(const can_msgs::Dvl& msg, Eigen::Vector3d* velocity_frd) {
+  const Eigen::Vector3d v_flu(msg.velocity.x, msg.velocity.y, msg.velocity.z);
+  if (!msg.valid || !v_flu.allFinite()) return false;
+  *velocity_frd = fluToFrd(v_flu);
+  return true;
+}
+
+bool isUsableFix(const sensor_msgs::NavSatFix& msg) {
+  return msg.status.status >= sensor_msgs::NavSatStatus::STATUS_FIX && finite(msg.latitude) &&
+         finite(msg.longitude) && std::abs(msg.latitude) <= 90.0 &&
+         std::abs(msg.longitude) <= 360.0;
+}
+
+bool fromNavSatFix(const sensor_msgs::NavSatFix& msg, const core::LocalFrame& frame,
+                   Eigen::Vector3d* ned) {
+  if (!isUsableFix(msg)) return false;
+  const Eigen::Vector3d p = frame.toNed(msg.latitude, msg.longitude, 0.0);
+  if (!p.allFinite()) return false;
+  *ned = p;
+  return true;
+}
+
+bool fromOwttRange(const can_msgs::OwttRange& msg, const core::LocalFrame* frame,
+                   core::RangeMeasurement* m) {
+  core::RangeMeasurement r;
+  r.toa = msg.toa.isZero() ? msg.header.stamp.toSec() : msg.toa.toSec();
+  r.tol = msg.tol.toSec();
+  r.range = msg.range;
+  r.range_variance = msg.range_variance > 0.0 ? msg.range_variance : 0.0;
+  if (!finite(r.range) || r.range <= 0.0 || !(r.tol > 0.0) || r.tol > r.toa) return false;
+  if (msg.range_rate_valid && finite(msg.range_rate)) {
+    r.has_range_rate = true;
+    r.range_rate = msg.range_rate;
+    r.range_rate_variance = msg.range_rate_variance > 0.0 ? msg.range_rate_variance : 0.0;
+  }
+  if (msg.ship_position_valid && frame && finite(msg.ship_latitude) && finite(msg.ship_longitude)) {
+    const Eigen::Vector3d p = frame->toNed(msg.ship_latitude, msg.ship_longitude, 0.0);
+    if (p.allFinite()) {
+      r.has_ship_position = true;
+      r.ship_n = p(0);
+      r.ship_e = p(1);
+      r.ship_depth = finite(msg.ship_depth) && msg.ship_depth >= 0.0 ? msg.ship_depth : -1.0;
+    }
+  }
+  *m = r;
+  return true;
+}
+
+bool toOdometry(const core::Estimate& est, const Matrix6d& pose_cov_ned,
+                const Matrix6d& twist_cov_frd, const Frames& frames, nav_msgs::Odometry* msg) {
+  if (!toRosTime(est.time, &msg->header.stamp)) return false;
+  msg->header.frame_id = frames.map;
+  msg->child_frame_id = frames.base;
+  const Eigen::Vector3d p = nedToEnu(est.position);
+  msg->pose.pose.position.x = p.x();
+  msg->pose.pose.position.y = p.y();
+  msg->pose.pose.position.z = p.z();
+  const Eigen::Quaterniond q =
+      rpyNedToQuaternionEnu(est.attitude(0), est.attitude(1), est.attitude(2));
+  msg->pose.pose.orientation.w = q.w();
+  msg->pose.pose.orientation.x = q.x();
+  msg->pose.pose.orientation.y = q.y();
+  msg->pose.pose.orientation.z = q.z();
+  copyCovariance(poseCovarianceNedToEnu(pose_cov_ned), &msg->pose.covariance);
+  const Eigen::Vector3d v = frdToFlu(est.velocity_ground);
+  const Eigen::Vector3d w = frdToFlu(est.rates);
+  msg->twist.twist.linear.x = v.x();
+  msg->twist.twist.linear.y = v.y();
+  msg->twist.twist.linear.z = v.z();
+  msg->twist.twist.angular.x = w.x();
+  msg->twist.twist.angular.y = w.y();
+  msg->twist.twist.angular.z = w.z();
+  copyCovariance(twistCovarianceFrdToFlu(twist_cov_frd), &msg->twist.covariance);
+  return true;
+}
+
+bool toShipOdometry(const core::Estimate& est, const Eigen::Matrix4d& ship_cov,
+                    const Frames& frames, nav_msgs::Odometry* msg) {
+  if (!toRosTime(est.time, &msg->header.stamp)) return false;
+  msg->header.frame_id = frames.map;
+  msg->child_frame_id = frames.ship;
+  msg->pose.pose.position.x = est.ship(1);
+  msg->pose.pose.position.y = est.ship(0);
+  msg->pose.pose.position.z = 0.0;
+  msg->pose.pose.orientation.w = 1.0;
+  msg->pose.pose.orientation.x = msg->pose.pose.orientation.y = msg->pose.pose.orientation.z = 0.0;
+  // [n e] -> [x y] = [e n]: the same swap for the position and the velocity blocks.
+  Eigen::Matrix4d swap = Eigen::Matrix4d::Zero();
+  swap(0, 1) = swap(1, 0) = swap(2, 3) = swap(3, 2) = 1.0;
+  const Eigen::Matrix4d c = swap * ship_cov * swap.transpose();
+  Matrix6d pose = Matrix6d::Identity() * kUnknownVariance;
+  Matrix6d twist = Matrix6d::Identity() * kUnknownVariance;
+  pose.topLeftCorner<2, 2>() = c.topLeftCorner<2, 2>();
+  twist.topLeftCorner<2, 2>() = c.bottomRightCorner<2, 2>();
+  copyCovariance(pose, &msg->pose.covariance);
+  copyCovariance(twist, &msg->twist.covariance);
+  msg->twist.twist.linear.x = est.ship(3);
+  msg->twist.twist.linear.y = est.ship(2);
+  msg->twist.twist.linear.z = 0.0;
+  msg->twist.twist.angular.x = msg->twist.twist.angular.y = msg->twist.twist.angular.z = 0.0;
+  return true;
+}
+
+bool toNavSatFix(const core::Estimate& est, const core::LocalFrame& frame,
+                 const std::string& frame_id, sensor_msgs::NavSatFix* msg) {
+  if (!toRosTime(est.time, &msg->header.stamp)) return false;
+  msg->header.frame_id = frame_id;
+  double lat = 0.0, lon = 0.0, depth = 0.0;
+  frame.toGeodetic(est.position, &lat, &lon, &depth);
+  msg->latitude = lat;
+  msg->longitude = lon;
+  msg->altitude = -depth;
+  msg->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  msg->status.service = 0;  // not from a satellite receiver: an acoustic/inertial estimate
+  const Eigen::Matrix3d c = nedToEnuCovariance(est.position_cov);
+  for (int r = 0; r < 3; ++r)
+    for (int k = 0; k < 3; ++k) msg->position_covariance[3 * r + k] = 0.5 * (c(r, k) + c(k, r));
+  msg->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_KNOWN;
+  return true;
+}
+
+bool toInnovation(const core::UpdateRecord& rec, can_msgs::Innovation* msg) {
+  if (!toRosTime(rec.time, &msg->header.stamp)) return false;
+  msg->sensor = rec.sensor;
+  msg->innovation.assign(rec.innovation.data(), rec.innovation.data() + rec.innovation.size());
+  msg->innovation_variance.assign(rec.innovation_variance.data(),
+                                  rec.innovation_variance.data() + rec.innovation_variance.size());
+  msg->nis = rec.nis;
+  msg->gate = rec.gate;
+  msg->accepted = rec.accepted;
+  msg->reason = rec.reason;
+  return true;
+}
+
+bool isFinite(const nav_msgs::Odometry& msg) {
+  const auto& p = msg.pose.pose;
+  const auto& t = msg.twist.twist;
+  const double v[] = {p.position.x,    p.position.y,    p.position.z,    p.orientation.w,
+                      p.orientation.x, p.orientation.y, p.orientation.z, t.linear.x,
+                      t.linear.y,      t.linear.z,      t.angular.x,     t.angular.y,
+                      t.angular.z};
+  return std::all_of(std::begin(v), std::end(v), finite) && allFinite(msg.pose.covariance) &&
+         allFinite(msg.twist.covariance);
+}
+
+bool isFinite(const sensor_msgs::NavSatFix& msg) {
+  return finite(msg.latitude) && finite(msg.longitude) && finite(msg.altitude) &&
+         allFinite(msg.position_covariance);
+}
+
+}  // namespace ros_glue
+}  // namespace can_nav

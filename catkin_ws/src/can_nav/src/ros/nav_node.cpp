@@ -1,0 +1,612 @@
+#include "can_nav/ros/nav_node.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include <can_msgs/ActuatorState.h>
+#include <can_msgs/Depth.h>
+#include <can_msgs/Dvl.h>
+#include <can_msgs/Innovation.h>
+#include <can_msgs/NavStatus.h>
+#include <can_msgs/OwttRange.h>
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <nodelet/nodelet.h>  // NODELET_* macros, named by getName()
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include "can_nav/config_io.h"
+
+namespace can_nav {
+namespace ros_glue {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+const char* const kInputNames[] = {"actuators", "imu", "depth", "dvl", "gps", "ship_gps", "range"};
+
+double secondsBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+
+// The filter parameters live on the parameter server as a map; loadNavParams() reads a file.
+// Writing the map back out as YAML keeps one parser, so a typo'd key fails here exactly as it
+// does for the offline evaluator.
+bool xmlRpcToYaml(const XmlRpc::XmlRpcValue& v, std::ostringstream* out) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      *out << (static_cast<bool>(v) ? "true" : "false");
+      return true;
+    case XmlRpc::XmlRpcValue::TypeInt:
+      *out << static_cast<int>(v);
+      return true;
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      *out << std::setprecision(17) << static_cast<double>(v);
+      return true;
+    case XmlRpc::XmlRpcValue::TypeString: {
+      *out << '"';
+      for (char c : static_cast<std::string>(v)) {
+        if (c == '"' || c == '\\') *out << '\\';
+        *out << c;
+      }
+      *out << '"';
+      return true;
+    }
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      *out << '[';
+      for (int i = 0; i < v.size(); ++i) {
+        if (i) *out << ", ";
+        if (!xmlRpcToYaml(v[i], out)) return false;
+      }
+      *out << ']';
+      return true;
+    }
+    case XmlRpc::XmlRpcValue::TypeStruct: {
+      *out << '{';
+      bool first = true;
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        if (!first) *out << ", ";
+        first = false;
+        *out << '"' << it->first << "\": ";
+        if (!xmlRpcToYaml(it->second, out)) return false;
+      }
+      *out << '}';
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+bool navParamsFromXmlRpc(const XmlRpc::XmlRpcValue& v, core::NavParams* params,
+                         std::string* error) {
+  std::ostringstream yaml;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct || !xmlRpcToYaml(v, &yaml)) {
+    *error = "~nav must be a map of filter parameters";
+    return false;
+  }
+  char path[] = "/tmp/can_nav_params_XXXXXX";
+  const int fd = mkstemp(path);
+  if (fd < 0) {
+    *error = "cannot create a temporary file for ~nav";
+    return false;
+  }
+  close(fd);
+  {
+    std::ofstream f(path);
+    f << yaml.str() << '\n';
+  }
+  const bool ok = loadNavParams(path, params, error);
+  std::remove(path);
+  if (!ok) {
+    // The temporary file's name means nothing to the user; the parameter namespace does.
+    const std::string prefix = std::string(path) + ": ";
+    if (error->compare(0, prefix.size(), prefix) == 0) error->erase(0, prefix.size());
+    *error = "~nav: " + *error;
+  }
+  return ok;
+}
+
+template <class T>
+T optionalParam(const ::ros::NodeHandle& pnh, const std::string& name, const std::string& key,
+                const T& fallback) {
+  T value = fallback;
+  const bool found = pnh.getParam(key, value);
+  std::ostringstream s;
+  s << value;
+  ROS_INFO_NAMED(name, "param %s = %s%s", pnh.resolveName(key).c_str(), s.str().c_str(),
+                 found ? "" : " (default)");
+  return value;
+}
+
+}  // namespace
+
+NavNode::NavNode(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh, const std::string& name)
+    : name_(name), nh_(nh), pnh_(pnh) {
+  if (!loadParams()) return;
+  nav_.reset(new core::Navigator(nav_params_, model_));
+  if (!nav_->configError().empty()) {
+    NODELET_FATAL("filter configuration: %s", nav_->configError().c_str());
+    return;
+  }
+  nav_->setUpdateCallback([this](const core::UpdateRecord& r) { onUpdate(r); });
+  if (!node_params_.origin_from_first_fix) {
+    frame_.reset(new core::LocalFrame(node_params_.origin_latitude, node_params_.origin_longitude,
+                                      node_params_.origin_height));
+  }
+
+  odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("odom", 10);
+  ship_odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("ship/odom", 10);
+  fix_pub_ = pnh_.advertise<sensor_msgs::NavSatFix>("fix", 10);
+  innovation_pub_ = pnh_.advertise<can_msgs::Innovation>("innovation", 50);
+  status_pub_ = pnh_.advertise<can_msgs::NavStatus>("status", 1, true);
+  diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 1);
+  if (node_params_.publish_tf) tf_.reset(new tf2_ros::TransformBroadcaster());
+
+  subscribe();  // before the worker starts: it reads the topic names
+  last_report_ = Clock::now();
+  running_ = true;
+  worker_ = std::thread(&NavNode::run, this);
+  ok_ = true;
+  NODELET_INFO("can_nav running: estimator %s, origin %s",
+               core::variantName(nav_params_.variant).c_str(),
+               frame_ ? "from parameters" : "from the first GPS fix");
+}
+
+NavNode::~NavNode() {
+  // Subscribers first, so no callback can queue while the worker winds down.
+  for (auto& s : subs_) s.shutdown();
+  running_ = false;
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+bool NavNode::loadParams() {
+  NodeParams& p = node_params_;
+  p.frames.map = optionalParam<std::string>(pnh_, name_, "map_frame_id", p.frames.map);
+  p.frames.base = optionalParam<std::string>(pnh_, name_, "base_frame_id", p.frames.base);
+  p.frames.ship = optionalParam<std::string>(pnh_, name_, "ship_frame_id", p.frames.ship);
+  p.publish_tf = optionalParam(pnh_, name_, "publish_tf", p.publish_tf);
+  p.origin_from_first_fix =
+      optionalParam(pnh_, name_, "origin/from_first_fix", p.origin_from_first_fix);
+  if (!p.origin_from_first_fix) {
+    if (!pnh_.getParam("origin/latitude", p.origin_latitude) ||
+        !pnh_.getParam("origin/longitude", p.origin_longitude)) {
+      NODELET_FATAL("%s and %s are required when origin/from_first_fix is false",
+                    pnh_.resolveName("origin/latitude").c_str(),
+                    pnh_.resolveName("origin/longitude").c_str());
+      return false;
+    }
+    p.origin_height = optionalParam(pnh_, name_, "origin/height", p.origin_height);
+    if (!(std::abs(p.origin_latitude) < 90.0) || !(std::abs(p.origin_longitude) <= 360.0) ||
+        !std::isfinite(p.origin_height)) {
+      NODELET_FATAL("origin out of range: %f, %f, %f", p.origin_latitude, p.origin_longitude,
+                    p.origin_height);
+      return false;
+    }
+    NODELET_INFO("origin %.8f, %.8f, %.2f m", p.origin_latitude, p.origin_longitude,
+                 p.origin_height);
+  }
+  p.output_period = optionalParam(pnh_, name_, "output_period", p.output_period);
+  p.time_jump_threshold = optionalParam(pnh_, name_, "time_jump_threshold", p.time_jump_threshold);
+  p.idle_flush_timeout = optionalParam(pnh_, name_, "idle_flush_timeout", p.idle_flush_timeout);
+  p.diagnostics_period = optionalParam(pnh_, name_, "diagnostics_period", p.diagnostics_period);
+  p.input_timeout = optionalParam(pnh_, name_, "input_timeout", p.input_timeout);
+  p.queue_size = optionalParam(pnh_, name_, "queue_size", p.queue_size);
+  p.max_queue = optionalParam(pnh_, name_, "max_queue", p.max_queue);
+  if (!(p.output_period >= 0.0) || !(p.time_jump_threshold > 0.0) ||
+      !(p.idle_flush_timeout > 0.0) || !(p.diagnostics_period > 0.0) || !(p.input_timeout > 0.0) ||
+      p.queue_size < 1 || p.max_queue < 1) {
+    NODELET_FATAL(
+        "output_period must be >= 0; time_jump_threshold, idle_flush_timeout, "
+        "diagnostics_period, input_timeout > 0; queue_size, max_queue >= 1");
+    return false;
+  }
+
+  XmlRpc::XmlRpcValue nav;
+  if (!pnh_.getParam("nav", nav)) {
+    NODELET_FATAL("%s is required (load config/nav_default.yaml into it)",
+                  pnh_.resolveName("nav").c_str());
+    return false;
+  }
+  std::string error;
+  if (!navParamsFromXmlRpc(nav, &nav_params_, &error)) {
+    NODELET_FATAL("%s", error.c_str());
+    return false;
+  }
+  const std::string diff = diffNavParams(nav_params_, core::NavParams());
+  NODELET_INFO("estimator %s; differs from the core defaults in: %s",
+               core::variantName(nav_params_.variant).c_str(), diff.empty() ? "-" : diff.c_str());
+
+  std::string model_file;
+  pnh_.getParam("model_file", model_file);
+  if (nav_params_.dynamic_model) {
+    if (model_file.empty()) {
+      NODELET_FATAL("%s is required by estimator %s", pnh_.resolveName("model_file").c_str(),
+                    core::variantName(nav_params_.variant).c_str());
+      return false;
+    }
+    if (!loadVehicleModel(model_file, &model_, &error)) {
+      NODELET_FATAL("model_file: %s", error.c_str());
+      return false;
+    }
+    NODELET_INFO("vehicle model %s", model_file.c_str());
+  } else if (!model_file.empty()) {
+    NODELET_INFO("model_file %s unused by estimator %s", model_file.c_str(),
+                 core::variantName(nav_params_.variant).c_str());
+  }
+  return true;
+}
+
+template <class M>
+void NavNode::enqueue(Input type, const boost::shared_ptr<const M>& msg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (queue_.size() >= static_cast<size_t>(node_params_.max_queue)) {
+      queue_.pop_front();
+      ++dropped_in_queue_;
+    }
+    queue_.push_back(Item{type, msg, Clock::now()});
+  }
+  cv_.notify_one();
+}
+
+void NavNode::subscribe() {
+  const int q = node_params_.queue_size;
+  auto topic = [this](Input in, const std::string& name) {
+    stats_[in].topic = nh_.resolveName(name);
+    return name;
+  };
+  subs_.push_back(nh_.subscribe<can_msgs::ActuatorState>(
+      topic(kActuators, "actuators"), q,
+      [this](const can_msgs::ActuatorState::ConstPtr& m) { enqueue(kActuators, m); }));
+  subs_.push_back(nh_.subscribe<sensor_msgs::Imu>(
+      topic(kImu, "imu/data"), q,
+      [this](const sensor_msgs::Imu::ConstPtr& m) { enqueue(kImu, m); }));
+  subs_.push_back(nh_.subscribe<can_msgs::Depth>(
+      topic(kDepth, "depth"), q,
+      [this](const can_msgs::Depth::ConstPtr& m) { enqueue(kDepth, m); }));
+  subs_.push_back(nh_.subscribe<can_msgs::Dvl>(
+      topic(kDvl, "dvl"), q, [this](const can_msgs::Dvl::ConstPtr& m) { enqueue(kDvl, m); }));
+  subs_.push_back(nh_.subscribe<sensor_msgs::NavSatFix>(
+      topic(kGps, "gps/fix"), q,
+      [this](const sensor_msgs::NavSatFix::ConstPtr& m) { enqueue(kGps, m); }));
+  subs_.push_back(nh_.subscribe<sensor_msgs::NavSatFix>(
+      topic(kShipGps, "ship/fix"), q,
+      [this](const sensor_msgs::NavSatFix::ConstPtr& m) { enqueue(kShipGps, m); }));
+  subs_.push_back(nh_.subscribe<can_msgs::OwttRange>(
+      topic(kRange, "owtt"), q,
+      [this](const can_msgs::OwttRange::ConstPtr& m) { enqueue(kRange, m); }));
+  for (int i = 0; i < kNumInputs; ++i)
+    NODELET_INFO("input %s: %s", kInputNames[i], stats_[i].topic.c_str());
+}
+
+void NavNode::run() {
+  Clock::time_point last_input = Clock::now();
+  while (running_) {
+    std::deque<Item> batch;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait_for(lock, std::chrono::milliseconds(50),
+                   [this] { return !queue_.empty() || !running_; });
+      batch.swap(queue_);
+      dropped_ += dropped_in_queue_;
+      dropped_in_queue_ = 0;
+    }
+    if (!running_) break;
+    const Clock::time_point now = Clock::now();
+    if (!batch.empty()) {
+      for (const Item& item : batch) handle(item);
+      nav_->processReady();
+      last_input = now;
+      flushed_ = false;
+    } else if (!flushed_ && secondsBetween(last_input, now) > node_params_.idle_flush_timeout) {
+      // The reorder buffer holds the last reorder_window of inputs until newer ones arrive; at
+      // the end of a bag or during a sensor outage nothing newer comes, so flush it.
+      nav_->processUntil(newest_stamp_);
+      flushed_ = true;
+    }
+    publishEstimate();
+    if (secondsBetween(last_report_, now) >= node_params_.diagnostics_period)
+      publishStatusAndDiagnostics(now);
+  }
+}
+
+double NavNode::stampOf(const Item& item) const {
+  if (item.type == kRange) {
+    const auto& m = *boost::static_pointer_cast<const can_msgs::OwttRange>(item.msg);
+    return (m.toa.isZero() ? m.header.stamp : m.toa).toSec();
+  }
+  // Every other input type starts with a Header; read it through the concrete type.
+  switch (item.type) {
+    case kActuators:
+      return boost::static_pointer_cast<const can_msgs::ActuatorState>(item.msg)
+          ->header.stamp.toSec();
+    case kImu:
+      return boost::static_pointer_cast<const sensor_msgs::Imu>(item.msg)->header.stamp.toSec();
+    case kDepth:
+      return boost::static_pointer_cast<const can_msgs::Depth>(item.msg)->header.stamp.toSec();
+    case kDvl:
+      return boost::static_pointer_cast<const can_msgs::Dvl>(item.msg)->header.stamp.toSec();
+    default:
+      return boost::static_pointer_cast<const sensor_msgs::NavSatFix>(item.msg)
+          ->header.stamp.toSec();
+  }
+}
+
+void NavNode::glueReject(const std::string& reason, const std::string& sensor) {
+  ++glue_rejections_[reason + ":" + sensor];
+}
+
+bool NavNode::ensureOrigin(const sensor_msgs::NavSatFix& fix) {
+  if (frame_) return true;
+  if (!isUsableFix(fix)) return false;
+  frame_.reset(new core::LocalFrame(fix.latitude, fix.longitude, 0.0));
+  NODELET_INFO("origin from the first fix: %.8f, %.8f", fix.latitude, fix.longitude);
+  return true;
+}
+
+void NavNode::resetFilter(const std::string& why) {
+  NODELET_WARN("resetting the filter: %s", why.c_str());
+  nav_.reset(new core::Navigator(nav_params_, model_));
+  nav_->setUpdateCallback([this](const core::UpdateRecord& r) { onUpdate(r); });
+  newest_stamp_ = -1e300;
+  last_output_time_ = -1e300;
+  ++resets_;
+}
+
+void NavNode::handle(const Item& item) {
+  InputStats& st = stats_[item.type];
+  const char* sensor = kInputNames[item.type];
+  ++st.count;
+  st.seen = true;
+  st.last_received = item.received;
+  const double t = stampOf(item);
+  const double previous = st.last_stamp;
+  st.last_stamp = t;
+  if (!std::isfinite(t) || t <= 0.0) {
+    glueReject("bad_stamp", sensor);
+    return;
+  }
+  // A looping bag or a restarted simulator sends time backwards: start over rather than reject
+  // everything until the clock catches up with the old newest stamp. The jump must show in this
+  // sensor's own stamps too, so one sensor with a clock far ahead cannot reset the filter on
+  // every message of the others.
+  const double jump = node_params_.time_jump_threshold;
+  if (t < newest_stamp_ - jump && t < previous - jump) {
+    std::ostringstream why;
+    why << std::fixed << std::setprecision(3) << sensor << " stamp " << t << " is "
+        << newest_stamp_ - t << " s behind the newest input";
+    resetFilter(why.str());
+  }
+  newest_stamp_ = std::max(newest_stamp_, t);
+
+  switch (item.type) {
+    case kActuators: {
+      core::VehicleInput in;
+      if (!fromActuatorState(*boost::static_pointer_cast<const can_msgs::ActuatorState>(item.msg),
+                             &in)) {
+        glueReject("nan", sensor);
+        return;
+      }
+      nav_->addActuators(t, in);
+      return;
+    }
+    case kImu: {
+      double roll = 0.0, pitch = 0.0, heading = 0.0;
+      if (!fromImu(*boost::static_pointer_cast<const sensor_msgs::Imu>(item.msg), &roll, &pitch,
+                   &heading)) {
+        glueReject("invalid", sensor);
+        return;
+      }
+      nav_->addAttitude(t, roll, pitch, heading);
+      return;
+    }
+    case kDepth: {
+      double depth = 0.0;
+      if (!fromDepth(*boost::static_pointer_cast<const can_msgs::Depth>(item.msg), &depth)) {
+        glueReject("nan", sensor);
+        return;
+      }
+      nav_->addDepth(t, depth);
+      return;
+    }
+    case kDvl: {
+      Eigen::Vector3d v;
+      if (!fromDvl(*boost::static_pointer_cast<const can_msgs::Dvl>(item.msg), &v)) {
+        glueReject("invalid", sensor);
+        return;
+      }
+      nav_->addDvl(t, v);
+      return;
+    }
+    case kGps:
+    case kShipGps: {
+      const auto& fix = *boost::static_pointer_cast<const sensor_msgs::NavSatFix>(item.msg);
+      Eigen::Vector3d ned;
+      if (!ensureOrigin(fix) || !fromNavSatFix(fix, *frame_, &ned)) {
+        glueReject("no_fix", sensor);
+        return;
+      }
+      if (item.type == kGps) {
+        nav_->addVehicleGps(t, ned(0), ned(1));
+      } else {
+        nav_->addShipGps(t, ned(0), ned(1));
+      }
+      return;
+    }
+    case kRange: {
+      core::RangeMeasurement m;
+      const auto& msg = *boost::static_pointer_cast<const can_msgs::OwttRange>(item.msg);
+      if (!fromOwttRange(msg, frame_.get(), &m)) {
+        glueReject("invalid", sensor);
+        return;
+      }
+      if (msg.ship_position_valid && !m.has_ship_position) glueReject("no_origin", sensor);
+      nav_->addRange(m);
+      return;
+    }
+    default:
+      return;
+  }
+}
+
+void NavNode::onUpdate(const core::UpdateRecord& rec) {
+  can_msgs::Innovation::Ptr msg(new can_msgs::Innovation);
+  auto finite = [](double v) { return std::isfinite(v); };
+  if (!toInnovation(rec, msg.get()) ||
+      !std::all_of(msg->innovation.begin(), msg->innovation.end(), finite) ||
+      !std::all_of(msg->innovation_variance.begin(), msg->innovation_variance.end(), finite) ||
+      !finite(msg->nis) || !finite(msg->gate)) {
+    ++nan_outputs_;
+    return;
+  }
+  innovation_pub_.publish(msg);
+}
+
+void NavNode::publishEstimate() {
+  if (!nav_->initialized() || !frame_) return;
+  const core::Estimate est = nav_->estimate();
+  if (!(est.time >= last_output_time_ + node_params_.output_period) ||
+      est.time <= last_output_time_)
+    return;
+  last_output_time_ = est.time;
+
+  const Eigen::MatrixXd& P = nav_->covariance();
+  const Eigen::VectorXd& x = nav_->state();
+  const core::StateLayout& L = nav_->layout();
+  nav_msgs::Odometry::Ptr odom(new nav_msgs::Odometry);
+  nav_msgs::Odometry::Ptr ship(new nav_msgs::Odometry);
+  sensor_msgs::NavSatFix::Ptr fix(new sensor_msgs::NavSatFix);
+  const bool converted =
+      toOdometry(est, poseCovarianceNed(P), twistCovarianceFrd(x, P, L), node_params_.frames,
+                 odom.get()) &&
+      toShipOdometry(est, P.block<4, 4>(L.ship(), L.ship()), node_params_.frames, ship.get()) &&
+      toNavSatFix(est, *frame_, node_params_.frames.base, fix.get());
+  // One bad number poisons every consumer downstream; skip the whole output set instead.
+  if (!converted || !isFinite(*odom) || !isFinite(*ship) || !isFinite(*fix)) {
+    ++nan_outputs_;
+    NODELET_WARN_THROTTLE(5.0, "estimate at %.3f is not finite; not published (%llu so far)",
+                          est.time, static_cast<unsigned long long>(nan_outputs_));
+    return;
+  }
+  odom_pub_.publish(odom);
+  ship_odom_pub_.publish(ship);
+  fix_pub_.publish(fix);
+  if (tf_) {
+    geometry_msgs::TransformStamped tf;
+    tf.header = odom->header;
+    tf.child_frame_id = odom->child_frame_id;
+    tf.transform.translation.x = odom->pose.pose.position.x;
+    tf.transform.translation.y = odom->pose.pose.position.y;
+    tf.transform.translation.z = odom->pose.pose.position.z;
+    tf.transform.rotation = odom->pose.pose.orientation;
+    tf_->sendTransform(tf);
+  }
+}
+
+void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
+  const double dt = secondsBetween(last_report_, now);
+  last_report_ = now;
+  const core::Estimate est = nav_->estimate();
+
+  can_msgs::NavStatus::Ptr status(new can_msgs::NavStatus);
+  if (!toRosTime(est.time, &status->header.stamp)) status->header.stamp = ::ros::Time(0);
+  status->header.frame_id = node_params_.frames.map;
+  status->estimator = core::variantName(nav_params_.variant);
+  status->initialized = nav_->initialized();
+  status->diverged = nav_->diverged();
+  status->nis_window_mean = nav_->rangeNisMean();
+  status->ranges_used = static_cast<uint32_t>(nav_->rangesUsed());
+  status->ranges_rejected = static_cast<uint32_t>(nav_->rangesRejected());
+  status->heading_bias = est.heading_bias;
+  status->current_east = est.current(1);
+  status->current_north = est.current(0);
+  std::map<std::string, uint64_t> all = nav_->rejections();
+  for (const auto& kv : glue_rejections_) all[kv.first] += kv.second;
+  if (dropped_) all["queue_overflow:input"] = dropped_;
+  if (nan_outputs_) all["nan:output"] = nan_outputs_;
+  for (const auto& kv : all)
+    status->rejection_reasons.push_back(kv.first + "=" + std::to_string(kv.second));
+  if (!std::isfinite(status->nis_window_mean)) status->nis_window_mean = 0.0;
+  if (std::isfinite(status->heading_bias) && std::isfinite(status->current_east) &&
+      std::isfinite(status->current_north)) {
+    status_pub_.publish(status);
+  } else {
+    ++nan_outputs_;
+  }
+
+  diagnostic_msgs::DiagnosticArray::Ptr diag(new diagnostic_msgs::DiagnosticArray);
+  diag->header.stamp = ::ros::Time::now();
+  // "can_nav: filter", the usual diagnostic_aggregator form, without the leading slash.
+  const std::string prefix = name_.empty() || name_[0] != '/' ? name_ : name_.substr(1);
+  diagnostic_msgs::DiagnosticStatus filter;
+  filter.name = prefix + ": filter";
+  filter.hardware_id = "can_nav";
+  auto kv = [](diagnostic_msgs::DiagnosticStatus* s, const std::string& k, const std::string& v) {
+    diagnostic_msgs::KeyValue e;
+    e.key = k;
+    e.value = v;
+    s->values.push_back(e);
+  };
+  auto num = [](double v) {
+    std::ostringstream s;
+    s << std::setprecision(6) << v;
+    return s.str();
+  };
+  if (status->diverged) {
+    filter.level = diagnostic_msgs::DiagnosticStatus::ERROR;
+    filter.message = "diverged: range NIS window mean " + num(status->nis_window_mean);
+  } else if (!status->initialized) {
+    filter.level = diagnostic_msgs::DiagnosticStatus::WARN;
+    filter.message = "not initialized (needs attitude, depth and a GPS fix)";
+  } else {
+    filter.level = diagnostic_msgs::DiagnosticStatus::OK;
+    filter.message = "ok";
+  }
+  kv(&filter, "estimator", status->estimator);
+  kv(&filter, "filter_time", num(est.time));
+  kv(&filter, "ranges_used", std::to_string(status->ranges_used));
+  kv(&filter, "ranges_rejected", std::to_string(status->ranges_rejected));
+  kv(&filter, "range_nis_window_mean", num(status->nis_window_mean));
+  kv(&filter, "diverged", status->diverged ? "true" : "false");
+  kv(&filter, "resets", std::to_string(resets_));
+  kv(&filter, "nan_outputs_skipped", std::to_string(nan_outputs_));
+  kv(&filter, "queue_dropped", std::to_string(dropped_));
+  for (const auto& r : all) kv(&filter, "rejected/" + r.first, std::to_string(r.second));
+  diag->status.push_back(filter);
+
+  // The filter cannot run without these three; the others are optional or intermittent.
+  const bool required[kNumInputs] = {
+      nav_params_.dynamic_model, true, true, nav_params_.use_dvl, false, false, false};
+  for (int i = 0; i < kNumInputs; ++i) {
+    InputStats& st = stats_[i];
+    diagnostic_msgs::DiagnosticStatus s;
+    s.name = prefix + ": input " + kInputNames[i];
+    s.hardware_id = "can_nav";
+    const double rate = dt > 0.0 ? static_cast<double>(st.count - st.count_at_last_report) / dt : 0;
+    st.count_at_last_report = st.count;
+    const double age = st.seen ? secondsBetween(st.last_received, now) : -1.0;
+    const bool stale = !st.seen || age > node_params_.input_timeout;
+    s.level = required[i] && stale ? diagnostic_msgs::DiagnosticStatus::WARN
+                                   : diagnostic_msgs::DiagnosticStatus::OK;
+    s.message = !st.seen ? "no messages" : (stale ? "stale" : "ok");
+    kv(&s, "topic", st.topic);
+    kv(&s, "count", std::to_string(st.count));
+    kv(&s, "rate_hz", num(rate));
+    kv(&s, "age_wall_s", num(age));
+    kv(&s, "last_stamp", num(st.last_stamp));
+    diag->status.push_back(s);
+  }
+  diag_pub_.publish(diag);
+}
+
+}  // namespace ros_glue
+}  // namespace can_nav

@@ -1,0 +1,293 @@
+// Conversions between ROS messages (ENU/FLU) and the core (NED/FRD). Expectations are worked out
+// by hand from the frame definitions, not by calling the inverse function.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "can_nav/core/process_model.h"
+#include "can_nav/core/state.h"
+#include "can_nav/ros/conversions.h"
+
+namespace cr = can_nav::ros_glue;
+namespace core = can_nav::core;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+Eigen::Vector3d rotate(const Eigen::Quaterniond& q, const Eigen::Vector3d& v) {
+  return q * v;
+}
+
+void expectVec(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tol = 1e-12) {
+  EXPECT_NEAR(a.x(), b.x(), tol);
+  EXPECT_NEAR(a.y(), b.y(), tol);
+  EXPECT_NEAR(a.z(), b.z(), tol);
+}
+
+}  // namespace
+
+TEST(Conversions, TimeRoundTripAndRange) {
+  ros::Time t;
+  ASSERT_TRUE(cr::toRosTime(1700000010.25, &t));
+  EXPECT_EQ(t.sec, 1700000010u);
+  EXPECT_NEAR(t.nsec, 250000000u, 1);
+  EXPECT_DOUBLE_EQ(cr::toSec(t), 1700000010.25);
+  EXPECT_FALSE(cr::toRosTime(-1.0, &t));
+  EXPECT_FALSE(cr::toRosTime(kNan, &t));
+  EXPECT_FALSE(cr::toRosTime(5e9, &t));
+  EXPECT_EQ(t.sec, 1700000010u);  // unchanged on failure
+}
+
+TEST(Conversions, VectorFrames) {
+  expectVec(cr::nedToEnu({1, 2, 3}), {2, 1, -3});
+  expectVec(cr::enuToNed({2, 1, -3}), {1, 2, 3});
+  expectVec(cr::frdToFlu({1, 2, 3}), {1, -2, -3});
+  expectVec(cr::fluToFrd({1, -2, -3}), {1, 2, 3});
+}
+
+TEST(Conversions, HeadingEastIsEnuYawZero) {
+  const Eigen::Quaterniond q = cr::rpyNedToQuaternionEnu(0, 0, 90 * kDeg);
+  EXPECT_NEAR(std::abs(q.w()), 1.0, 1e-12);
+  EXPECT_NEAR(q.z(), 0.0, 1e-12);
+  expectVec(rotate(q, Eigen::Vector3d::UnitX()), {1, 0, 0});  // nose points east
+}
+
+TEST(Conversions, HeadingNorthIsEnuYaw90) {
+  const Eigen::Quaterniond q = cr::rpyNedToQuaternionEnu(0, 0, 0);
+  // Yaw +90 deg about ENU z: w = z = sqrt(1/2) (up to the quaternion sign).
+  const double s = q.w() < 0 ? -1.0 : 1.0;
+  EXPECT_NEAR(s * q.w(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(s * q.z(), std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(q.x(), 0.0, 1e-12);
+  EXPECT_NEAR(q.y(), 0.0, 1e-12);
+  expectVec(rotate(q, Eigen::Vector3d::UnitX()), {0, 1, 0});   // nose north
+  expectVec(rotate(q, Eigen::Vector3d::UnitY()), {-1, 0, 0});  // port side points west
+}
+
+TEST(Conversions, PitchNoseUpAndRollStarboardDown) {
+  // Facing east, nose up 10 deg: FLU x points east and up.
+  const Eigen::Quaterniond up = cr::rpyNedToQuaternionEnu(0, 10 * kDeg, 90 * kDeg);
+  expectVec(rotate(up, Eigen::Vector3d::UnitX()), {std::cos(10 * kDeg), 0, std::sin(10 * kDeg)});
+  // Facing east, starboard (south side) down 10 deg: the port axis tilts from north towards up.
+  const Eigen::Quaterniond roll = cr::rpyNedToQuaternionEnu(10 * kDeg, 0, 90 * kDeg);
+  expectVec(rotate(roll, Eigen::Vector3d::UnitY()), {0, std::cos(10 * kDeg), std::sin(10 * kDeg)});
+}
+
+TEST(Conversions, KnownQuaternionToHeading) {
+  // ENU yaw +45 deg (facing north-east) = heading 45 deg clockwise from north.
+  const Eigen::Quaterniond q(std::cos(22.5 * kDeg), 0, 0, std::sin(22.5 * kDeg));
+  double r, p, h;
+  cr::quaternionEnuToRpyNed(q, &r, &p, &h);
+  EXPECT_NEAR(h, 45 * kDeg, 1e-12);
+  EXPECT_NEAR(r, 0.0, 1e-12);
+  EXPECT_NEAR(p, 0.0, 1e-12);
+  // ENU yaw 180 deg (facing west) = heading 270 deg = -90 deg.
+  cr::quaternionEnuToRpyNed(Eigen::Quaterniond(0, 0, 0, 1), &r, &p, &h);
+  EXPECT_NEAR(h, -90 * kDeg, 1e-12);
+}
+
+TEST(Conversions, EulerRoundTrip) {
+  for (double roll : {-0.3, 0.0, 0.2})
+    for (double pitch : {-0.5, 0.0, 0.4})
+      for (double heading : {-3.0, -1.0, 0.0, 1.5, 3.0}) {
+        double r, p, h;
+        cr::quaternionEnuToRpyNed(cr::rpyNedToQuaternionEnu(roll, pitch, heading), &r, &p, &h);
+        EXPECT_NEAR(r, roll, 1e-12);
+        EXPECT_NEAR(p, pitch, 1e-12);
+        EXPECT_NEAR(h, heading, 1e-12);
+      }
+}
+
+TEST(Conversions, PositionCovariance) {
+  Eigen::Matrix3d c;
+  c << 1, 0.5, 0.1, 0.5, 4, 0.2, 0.1, 0.2, 9;  // n, e, d
+  const Eigen::Matrix3d e = cr::nedToEnuCovariance(c);
+  EXPECT_DOUBLE_EQ(e(0, 0), 4);     // var(east)
+  EXPECT_DOUBLE_EQ(e(1, 1), 1);     // var(north)
+  EXPECT_DOUBLE_EQ(e(2, 2), 9);     // var(up) = var(down)
+  EXPECT_DOUBLE_EQ(e(0, 1), 0.5);   // cov(e, n)
+  EXPECT_DOUBLE_EQ(e(1, 2), -0.1);  // cov(n, up) = -cov(n, d)
+  EXPECT_DOUBLE_EQ(e(0, 2), -0.2);  // cov(e, up) = -cov(e, d)
+}
+
+TEST(Conversions, PoseCovarianceSigns) {
+  cr::Matrix6d c = cr::Matrix6d::Identity();
+  c(0, 5) = c(5, 0) = 0.3;  // cov(north, heading)
+  c(2, 4) = c(4, 2) = 0.2;  // cov(down, pitch)
+  c(1, 3) = c(3, 1) = 0.1;  // cov(east, roll)
+  const cr::Matrix6d e = cr::poseCovarianceNedToEnu(c);
+  EXPECT_DOUBLE_EQ(e(1, 5), -0.3);  // y = north, ENU yaw = pi/2 - heading
+  EXPECT_DOUBLE_EQ(e(2, 4), 0.2);   // z = -down, FLU pitch = -pitch
+  EXPECT_DOUBLE_EQ(e(0, 3), 0.1);   // x = east, roll unchanged
+  EXPECT_DOUBLE_EQ(e(5, 5), 1.0);
+}
+
+TEST(Conversions, TwistCovarianceWithCurrent) {
+  core::StateLayout L;
+  L.has_current = true;
+  const int n = L.base();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  x(core::kYaw) = 90 * kDeg;  // facing east: an eastward current is along surge
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) P(i, i) = 0.01 * (i + 1);
+  const cr::Matrix6d t = cr::twistCovarianceFrd(x, P, L);
+  EXPECT_NEAR(t(0, 0), P(core::kVelU, core::kVelU) + P(core::kCurrentE, core::kCurrentE), 1e-12);
+  // Sway sees the northward current with a minus sign (north is to port); variance adds.
+  EXPECT_NEAR(t(1, 1), P(core::kVelV, core::kVelV) + P(core::kCurrentN, core::kCurrentN), 1e-12);
+  EXPECT_NEAR(t(2, 2), P(core::kVelW, core::kVelW), 1e-12);
+  EXPECT_NEAR(t(5, 5), P(core::kRateR, core::kRateR), 1e-12);
+  const cr::Matrix6d f = cr::twistCovarianceFrdToFlu(t);
+  EXPECT_NEAR(f(1, 1), t(1, 1), 1e-12);
+}
+
+TEST(Conversions, ImuInputs) {
+  sensor_msgs::Imu imu;
+  imu.orientation.w = 1.0;  // ENU identity: facing east, level
+  double r, p, h;
+  ASSERT_TRUE(cr::fromImu(imu, &r, &p, &h));
+  EXPECT_NEAR(h, 90 * kDeg, 1e-12);
+  imu.orientation_covariance[0] = -1.0;
+  EXPECT_FALSE(cr::fromImu(imu, &r, &p, &h));
+  imu.orientation_covariance[0] = 0.0;
+  imu.orientation.x = kNan;
+  EXPECT_FALSE(cr::fromImu(imu, &r, &p, &h));
+  sensor_msgs::Imu zero;
+  zero.orientation.w = 0.0;
+  EXPECT_FALSE(cr::fromImu(zero, &r, &p, &h));
+}
+
+TEST(Conversions, OtherInputs) {
+  can_msgs::Dvl dvl;
+  dvl.velocity.x = 1.0;
+  dvl.velocity.y = 0.5;  // to port
+  dvl.velocity.z = -0.2;
+  dvl.valid = true;
+  Eigen::Vector3d v;
+  ASSERT_TRUE(cr::fromDvl(dvl, &v));
+  expectVec(v, {1.0, -0.5, 0.2});
+  dvl.valid = false;
+  EXPECT_FALSE(cr::fromDvl(dvl, &v));
+
+  can_msgs::ActuatorState a;
+  a.fin_top = 0.1;
+  a.fin_bottom = 0.2;
+  a.fin_port = 0.3;
+  a.fin_starboard = 0.4;
+  a.prop_speed = 100.0;
+  core::VehicleInput in;
+  ASSERT_TRUE(cr::fromActuatorState(a, &in));
+  EXPECT_EQ(in.fin[0], 0.1);
+  EXPECT_EQ(in.fin[3], 0.4);
+  EXPECT_EQ(in.prop_speed, 100.0);
+  a.fin_port = kNan;
+  EXPECT_FALSE(cr::fromActuatorState(a, &in));
+
+  can_msgs::Depth d;
+  d.depth = kNan;
+  double depth;
+  EXPECT_FALSE(cr::fromDepth(d, &depth));
+}
+
+TEST(Conversions, NavSatFixToLocal) {
+  const core::LocalFrame frame(41.5, -70.6);
+  sensor_msgs::NavSatFix fix;
+  fix.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  fix.latitude = 41.501;  // 0.001 deg north: about 111 m
+  fix.longitude = -70.6;
+  Eigen::Vector3d ned;
+  ASSERT_TRUE(cr::fromNavSatFix(fix, frame, &ned));
+  EXPECT_NEAR(ned(0), 111.1, 0.5);
+  EXPECT_NEAR(ned(1), 0.0, 1e-6);
+  fix.status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
+  EXPECT_FALSE(cr::fromNavSatFix(fix, frame, &ned));
+  fix.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+  fix.latitude = kNan;
+  EXPECT_FALSE(cr::fromNavSatFix(fix, frame, &ned));
+}
+
+TEST(Conversions, OwttRange) {
+  const core::LocalFrame frame(41.5, -70.6);
+  can_msgs::OwttRange m;
+  m.header.stamp = ros::Time(1700000015.1);
+  m.tol = ros::Time(1700000015.0);
+  m.range = 150.0;
+  m.range_rate_valid = false;
+  m.ship_position_valid = true;
+  m.ship_latitude = 41.5;
+  m.ship_longitude = -70.6;
+  m.ship_depth = 2.0;
+  core::RangeMeasurement r;
+  ASSERT_TRUE(cr::fromOwttRange(m, &frame, &r));
+  EXPECT_NEAR(r.toa, 1700000015.1, 1e-6);  // toa zero: the header stamp
+  EXPECT_NEAR(r.tol, 1700000015.0, 1e-6);
+  EXPECT_FALSE(r.has_range_rate);
+  EXPECT_TRUE(r.has_ship_position);
+  EXPECT_NEAR(r.ship_n, 0.0, 1e-6);
+  EXPECT_EQ(r.ship_depth, 2.0);
+  ASSERT_TRUE(cr::fromOwttRange(m, nullptr, &r));
+  EXPECT_FALSE(r.has_ship_position);
+  m.range = kNan;
+  EXPECT_FALSE(cr::fromOwttRange(m, &frame, &r));
+}
+
+TEST(Conversions, EstimateToOdometryAndFix) {
+  core::Estimate est;
+  est.time = 1700000020.5;
+  est.position = {10, 20, 5};  // 10 m north, 20 m east, 5 m deep
+  est.attitude = {0, 0, 90 * kDeg};
+  est.velocity_ground = {1.0, 0.1, 0.2};
+  est.rates = {0.0, 0.0, 0.05};  // turning to starboard
+  est.position_cov = Eigen::Vector3d(1, 2, 3).asDiagonal();
+  cr::Matrix6d pose = cr::Matrix6d::Identity();
+  pose.topLeftCorner<3, 3>() = est.position_cov;
+  const cr::Frames frames;
+  nav_msgs::Odometry o;
+  ASSERT_TRUE(cr::toOdometry(est, pose, cr::Matrix6d::Identity(), frames, &o));
+  EXPECT_EQ(o.header.frame_id, "map");
+  EXPECT_EQ(o.child_frame_id, "base_link");
+  EXPECT_NEAR(o.header.stamp.toSec(), est.time, 1e-6);
+  EXPECT_DOUBLE_EQ(o.pose.pose.position.x, 20);
+  EXPECT_DOUBLE_EQ(o.pose.pose.position.y, 10);
+  EXPECT_DOUBLE_EQ(o.pose.pose.position.z, -5);
+  EXPECT_NEAR(std::abs(o.pose.pose.orientation.w), 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(o.pose.covariance[0], 2);   // var(x = east)
+  EXPECT_DOUBLE_EQ(o.pose.covariance[7], 1);   // var(y = north)
+  EXPECT_DOUBLE_EQ(o.pose.covariance[14], 3);  // var(z)
+  EXPECT_DOUBLE_EQ(o.twist.twist.linear.y, -0.1);
+  EXPECT_DOUBLE_EQ(o.twist.twist.linear.z, -0.2);
+  EXPECT_DOUBLE_EQ(o.twist.twist.angular.z, -0.05);  // starboard turn = negative FLU yaw rate
+  EXPECT_TRUE(cr::isFinite(o));
+  o.pose.covariance[20] = kNan;
+  EXPECT_FALSE(cr::isFinite(o));
+
+  const core::LocalFrame frame(41.5, -70.6);
+  sensor_msgs::NavSatFix fix;
+  ASSERT_TRUE(cr::toNavSatFix(est, frame, "base_link", &fix));
+  EXPECT_GT(fix.latitude, 41.5);
+  EXPECT_GT(fix.longitude, -70.6);
+  EXPECT_NEAR(fix.altitude, -5.0, 1e-3);
+  EXPECT_DOUBLE_EQ(fix.position_covariance[0], 2);  // ENU: east first
+  EXPECT_EQ(fix.position_covariance_type, sensor_msgs::NavSatFix::COVARIANCE_TYPE_KNOWN);
+  EXPECT_TRUE(cr::isFinite(fix));
+
+  est.ship << 100, 50, 1.0, -0.5;  // n, e, v_n, v_e
+  Eigen::Matrix4d sc = Eigen::Vector4d(1, 2, 3, 4).asDiagonal();
+  nav_msgs::Odometry s;
+  ASSERT_TRUE(cr::toShipOdometry(est, sc, frames, &s));
+  EXPECT_EQ(s.child_frame_id, "ship");
+  EXPECT_DOUBLE_EQ(s.pose.pose.position.x, 50);
+  EXPECT_DOUBLE_EQ(s.pose.pose.position.y, 100);
+  EXPECT_DOUBLE_EQ(s.twist.twist.linear.x, -0.5);
+  EXPECT_DOUBLE_EQ(s.twist.twist.linear.y, 1.0);
+  EXPECT_DOUBLE_EQ(s.pose.covariance[0], 2);
+  EXPECT_DOUBLE_EQ(s.twist.covariance[0], 4);
+  EXPECT_DOUBLE_EQ(s.pose.covariance[35], cr::kUnknownVariance);
+}
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  return RUN_ALL_TESTS();
+}
