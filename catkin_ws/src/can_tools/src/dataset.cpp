@@ -41,6 +41,21 @@ const std::vector<double>& Table::col(const std::string& name) const {
   return data[it - columns.begin()];
 }
 
+bool makeDirs(const std::string& path) {
+  std::string cur;
+  for (size_t i = 0; i <= path.size(); ++i) {
+    if ((i == path.size() || path[i] == '/') && !cur.empty()) ::mkdir(cur.c_str(), 0755);
+    if (i < path.size()) cur += path[i];
+  }
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+size_t holdIndex(const std::vector<double>& times, double t) {
+  auto it = std::upper_bound(times.begin(), times.end(), t);
+  return it == times.begin() ? 0 : static_cast<size_t>(it - times.begin()) - 1;
+}
+
 bool fileExists(const std::string& path) {
   struct stat st;
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);

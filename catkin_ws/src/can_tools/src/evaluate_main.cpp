@@ -23,18 +23,6 @@ int usage(const char* why) {
   return 2;
 }
 
-bool makeDirs(const std::string& path) {
-  std::string cur;
-  for (size_t i = 0; i <= path.size(); ++i) {
-    if (i == path.size() || path[i] == '/') {
-      if (!cur.empty()) ::mkdir(cur.c_str(), 0755);
-    }
-    if (i < path.size()) cur += path[i];
-  }
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -107,7 +95,7 @@ int main(int argc, char** argv) {
     std::cerr << "evaluate: " << err << "\n";
     return 1;
   }
-  if (!makeDirs(out)) {
+  if (!can_tools::makeDirs(out)) {
     std::cerr << "evaluate: cannot create " << out << "\n";
     return 1;
   }

@@ -17,11 +17,6 @@ namespace nc = can_nav::core;
 
 namespace {
 
-size_t holdIndex(const std::vector<double>& t, double at) {
-  auto it = std::upper_bound(t.begin(), t.end(), at);
-  return it == t.begin() ? 0 : static_cast<size_t>(it - t.begin()) - 1;
-}
-
 // Attitude at a time, heading interpolated on the circle.
 Eigen::Vector3d attitudeAt(const IdentificationData& d, double t) {
   const size_t i = holdIndex(d.ahrs_t, t);

@@ -34,18 +34,6 @@ int usage(const std::string& why) {
   return 2;
 }
 
-bool makeDirs(const std::string& path) {
-  std::string cur;
-  for (size_t i = 0; i <= path.size(); ++i) {
-    if (i == path.size() || path[i] == '/') {
-      if (!cur.empty()) ::mkdir(cur.c_str(), 0755);
-    }
-    if (i < path.size()) cur += path[i];
-  }
-  struct stat st;
-  return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
-}
-
 // Predicted against measured velocity on the held-out stretch, identified and prior.
 void plotHeldOut(const can_tools::OpenLoopResult& id, const can_tools::OpenLoopResult& pr,
                  const std::string& path) {
@@ -125,7 +113,7 @@ int main(int argc, char** argv) {
 
   // Fail before a minute of work, not after it, when the output cannot be written.
   const size_t slash = out.find_last_of('/');
-  if (slash != std::string::npos && slash > 0 && !makeDirs(out.substr(0, slash))) {
+  if (slash != std::string::npos && slash > 0 && !can_tools::makeDirs(out.substr(0, slash))) {
     std::cerr << "identify: cannot create the folder of " << out << "\n";
     return 1;
   }
@@ -185,7 +173,7 @@ int main(int argc, char** argv) {
   std::printf("identify: wrote %s\n", out.c_str());
 
   if (!report.empty()) {
-    if (!makeDirs(report)) {
+    if (!can_tools::makeDirs(report)) {
       std::cerr << "identify: cannot create " << report << "\n";
       return 1;
     }

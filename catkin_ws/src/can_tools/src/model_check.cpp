@@ -12,12 +12,6 @@ namespace nc = can_nav::core;
 
 namespace {
 
-// Zero-order hold over a time-sorted table.
-size_t holdIndex(const std::vector<double>& t, double at) {
-  auto it = std::upper_bound(t.begin(), t.end(), at);
-  return it == t.begin() ? 0 : static_cast<size_t>(it - t.begin()) - 1;
-}
-
 // AHRS attitude at a time, heading interpolated on the circle.
 Eigen::Vector3d attitudeAt(const Dive& d, double t) {
   const auto& ts = d.ahrs.col("t");

@@ -69,6 +69,13 @@ bool interpolate(const Table& table, const std::string& y, double t, double* val
 
 bool fileExists(const std::string& path);
 
+/// Creates a folder and its parents (like mkdir -p). @return true when it exists afterwards.
+bool makeDirs(const std::string& path);
+
+/// Index of the last sample at or before t in a sorted time vector (0 before the first):
+/// the zero-order hold the logged commands get.
+size_t holdIndex(const std::vector<double>& times, double t);
+
 }  // namespace can_tools
 
 #endif  // CAN_TOOLS_DATASET_H
