@@ -58,6 +58,14 @@ class NavNodeletTest : public ::testing::Test {
     owtt_pub_ = nh_.advertise<can_msgs::OwttRange>("/owtt", 100);
   }
 
+  // The spinner threads outlive each test's fixture: stop the callbacks (shutdown waits for a
+  // running one) before the members they touch are destroyed.
+  void TearDown() override {
+    for (ros::Subscriber* s :
+         {&odom_sub_, &ship_sub_, &fix_sub_, &status_sub_, &diag_sub_, &innovation_sub_})
+      s->shutdown();
+  }
+
   void onOdom(const nav_msgs::Odometry::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
     odom_.push_back(*m);
