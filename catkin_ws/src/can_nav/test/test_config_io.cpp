@@ -95,3 +95,14 @@ TEST(ConfigIo, ShippedDefaultsFileMatchesTheCodeDefaults) {
   code.sigma_range = 3.0;
   EXPECT_NE(diffNavParams(from_file, code).find("sigma_range"), std::string::npos);
 }
+
+TEST(ConfigIo, NavParamsFromYamlTextNameTheSource) {
+  core::NavParams p;
+  std::string err;
+  ASSERT_TRUE(loadNavParamsFromYaml("{estimator: can_kin, sigma_range: 2.0}", "~nav", &p, &err))
+      << err;
+  EXPECT_EQ(p.variant, core::Variant::kCanKin);
+  EXPECT_DOUBLE_EQ(p.sigma_range, 2.0);
+  EXPECT_FALSE(loadNavParamsFromYaml("{sigma_rnage: 2.0}", "~nav", &p, &err));
+  EXPECT_EQ(err.rfind("~nav: ", 0), 0u) << err;
+}

@@ -28,6 +28,12 @@ bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
 bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error,
                    bool apply_estimator_key = true);
 
+/// The same from YAML text (e.g. a parameter-server map written out as YAML). @param source
+/// names it in error messages (e.g. "~nav").
+bool loadNavParamsFromYaml(const std::string& yaml, const std::string& source,
+                           core::NavParams* params, std::string* error,
+                           bool apply_estimator_key = true);
+
 /// Names and values of every parameter that differs between a and b; empty when equal.
 std::string diffNavParams(const core::NavParams& a, const core::NavParams& b);
 

@@ -262,15 +262,19 @@ ParamFields paramFields(core::NavParams& p) {
 
 }  // namespace
 
-bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error,
-                   bool apply_estimator_key) {
+namespace {
+
+// The one parser behind loadNavParams and loadNavParamsFromYaml. `load` yields the root node;
+// `path` names the source in error messages.
+bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::string& path,
+                       core::NavParams* params, std::string* error, bool apply_estimator_key) {
   core::NavParams p = *params;
   ParamFields fields = paramFields(p);
   auto& doubles = fields.doubles;
   auto& bools = fields.bools;
   auto& ints = fields.ints;
   try {
-    const YAML::Node root = YAML::LoadFile(path);
+    const YAML::Node root = load();
     if (!root.IsMap()) {
       *error = path + ": expected a map of parameter names to values";
       return false;
@@ -321,6 +325,20 @@ bool loadNavParams(const std::string& path, core::NavParams* params, std::string
   }
   *params = p;
   return true;
+}
+
+}  // namespace
+
+bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error,
+                   bool apply_estimator_key) {
+  return navParamsFromNode([&] { return YAML::LoadFile(path); }, path, params, error,
+                           apply_estimator_key);
+}
+
+bool loadNavParamsFromYaml(const std::string& yaml, const std::string& source,
+                           core::NavParams* params, std::string* error, bool apply_estimator_key) {
+  return navParamsFromNode([&] { return YAML::Load(yaml); }, source, params, error,
+                           apply_estimator_key);
 }
 
 std::string diffNavParams(const core::NavParams& a, const core::NavParams& b) {

@@ -1,11 +1,7 @@
 #include "can_nav/ros/nav_node.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 
@@ -36,9 +32,9 @@ double secondsBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
 
-// The filter parameters live on the parameter server as a map; loadNavParams() reads a file.
-// Writing the map back out as YAML keeps one parser, so a typo'd key fails here exactly as it
-// does for the offline evaluator.
+// The filter parameters live on the parameter server as a map. Writing it back out as YAML
+// keeps one parser (loadNavParamsFromYaml), so a typo'd key fails here exactly as it does for
+// the offline evaluator.
 bool xmlRpcToYaml(const XmlRpc::XmlRpcValue& v, std::ostringstream* out) {
   switch (v.getType()) {
     case XmlRpc::XmlRpcValue::TypeBoolean:
@@ -92,26 +88,7 @@ bool navParamsFromXmlRpc(const XmlRpc::XmlRpcValue& v, core::NavParams* params,
     *error = "~nav must be a map of filter parameters";
     return false;
   }
-  char path[] = "/tmp/can_nav_params_XXXXXX";
-  const int fd = mkstemp(path);
-  if (fd < 0) {
-    *error = "cannot create a temporary file for ~nav";
-    return false;
-  }
-  close(fd);
-  {
-    std::ofstream f(path);
-    f << yaml.str() << '\n';
-  }
-  const bool ok = loadNavParams(path, params, error);
-  std::remove(path);
-  if (!ok) {
-    // The temporary file's name means nothing to the user; the parameter namespace does.
-    const std::string prefix = std::string(path) + ": ";
-    if (error->compare(0, prefix.size(), prefix) == 0) error->erase(0, prefix.size());
-    *error = "~nav: " + *error;
-  }
-  return ok;
+  return loadNavParamsFromYaml(yaml.str(), "~nav", params, error);
 }
 
 template <class T>
