@@ -4,14 +4,14 @@ project(can_tools)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS can_nav)
+find_package(catkin REQUIRED COMPONENTS can_msgs can_nav rosbag sensor_msgs)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_lib
-  CATKIN_DEPENDS can_nav
+  LIBRARIES ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS can_msgs can_nav rosbag sensor_msgs
   DEPENDS OpenCV YAML_CPP
 )
 
@@ -36,10 +36,19 @@ add_executable(model_check src/model_check_main.cpp)
 target_link_libraries(model_check ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
 add_executable(identify src/identify_main.cpp)
 target_link_libraries(identify ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+# ROS side: a dive as a bag of the project's topics (can_nav's conversions, rosbag).
+add_library(${PROJECT_NAME}_ros src/ros/dive_to_bag.cpp)
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ros PRIVATE -Wall -Wextra)
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+# Target names are global in a catkin_make workspace: prefix, keep the rosrun name.
+add_executable(${PROJECT_NAME}_import src/ros/import_main.cpp)
+set_target_properties(${PROJECT_NAME}_import PROPERTIES OUTPUT_NAME import)
+target_link_libraries(${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_executable(compare src/compare_main.cpp)
 target_link_libraries(compare ${PROJECT_NAME}_lib ${catkin_LIBRARIES} yaml-cpp)
 
-install(TARGETS ${PROJECT_NAME}_lib compare evaluate identify model_check
+install(TARGETS ${PROJECT_NAME}_import ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros compare evaluate identify model_check
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -48,6 +57,8 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME} test/test_dataset.cpp test/test_regression.cpp test/test_main.cpp)
   target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  catkin_add_gtest(test_${PROJECT_NAME}_import test/test_import.cpp test/test_main.cpp)
+  target_link_libraries(test_${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")

@@ -7,8 +7,11 @@
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>can_msgs</depend>
   <depend>can_nav</depend>
   <depend>libopencv-dev</depend>
+  <depend>rosbag</depend>
+  <depend>sensor_msgs</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>
 </package>

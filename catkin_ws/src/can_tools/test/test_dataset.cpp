@@ -1,36 +1,12 @@
 #include <gtest/gtest.h>
 
-#include <sys/stat.h>
-
 #include <fstream>
 
 #include "can_tools/dataset.h"
 
 using namespace can_tools;
 
-namespace {
-
-// A minimal valid dive folder, written fresh for each test so that one file can be broken.
-std::string makeDive(const std::string& name) {
-  const std::string dir = std::string(::testing::TempDir()) + "/" + name;
-  ::mkdir(dir.c_str(), 0755);
-  std::ofstream(dir + "/meta.json")
-      << R"({"name": "tiny", "origin": {"lat_deg": 38.96, "lon_deg": -76.42},)"
-      << R"( "sound_speed_mps": 1482.0, "tdma": {"cycle_s": 30.0, "ship_to_auv_can_slots_s": [5.0]}})";
-  std::ofstream(dir + "/vehicle_actuators.csv")
-      << "t,fin_top_deg,fin_bottom_deg,fin_port_deg,fin_stbd_deg,prop_rpm\n"
-      << "0.0,1,1,0,0,600\n0.1,1,1,0,0,600\n";
-  std::ofstream(dir + "/vehicle_ahrs.csv") << "t,heading_deg,pitch_deg,roll_deg\n0.0,90,0,0\n";
-  std::ofstream(dir + "/vehicle_depth.csv") << "t,depth_m\n0.0,0.1\n";
-  std::ofstream(dir + "/vehicle_gps.csv") << "t,lat_deg,lon_deg\n0.0,38.96,-76.42\n";
-  std::ofstream(dir + "/ship_gps.csv") << "t,lat_deg,lon_deg\n0.0,38.961,-76.42\n";
-  std::ofstream(dir + "/owtt.csv")
-      << "toa,tol,src,dest,travel_time_s,ship_lat_deg,ship_lon_deg,ship_depth_m,range_rate_mps\n"
-      << "5.1,5.0,0,1,0.1,38.961,-76.42,1.0,0.0\n";
-  return dir;
-}
-
-}  // namespace
+#include "tiny_dive.h"
 
 TEST(Dataset, ReadsAValidDiveAndConvertsUnits) {
   Dive d;

@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <can_msgs/ActuatorState.h>
+#include <can_msgs/OwttRange.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/Imu.h>
+
+#include "can_tools/ros/dive_to_bag.h"
+#include "tiny_dive.h"
+
+using namespace can_tools;
+
+TEST(Import, WritesEveryInputWithTheDiveTimesAndRosConventions) {
+  Dive dive;
+  std::string err;
+  ASSERT_TRUE(readDive(makeDive("import"), false, &dive, &err)) << err;
+  const std::string path = std::string(::testing::TempDir()) + "/import.bag";
+  std::map<std::string, size_t> counts;
+  ASSERT_TRUE(writeDiveBag(dive, path, BagTopics(), &counts, &err)) << err;
+  EXPECT_EQ(counts["/actuators"], 2u);
+  EXPECT_EQ(counts["/imu/data"], 1u);
+  EXPECT_EQ(counts["/owtt"], 1u);
+  EXPECT_EQ(counts.count("/dvl"), 0u);  // the tiny dive has no DVL
+
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  size_t n = 0;
+  for (const rosbag::MessageInstance& mi : rosbag::View(bag)) {
+    ++n;
+    if (auto imu = mi.instantiate<sensor_msgs::Imu>()) {
+      // Heading 90 deg (facing east, NED) is ENU yaw 0: the identity orientation.
+      EXPECT_NEAR(std::abs(imu->orientation.w), 1.0, 1e-9);
+      EXPECT_NEAR(mi.getTime().toSec(), 1513004400.0, 1e-6);
+    }
+    if (auto act = mi.instantiate<can_msgs::ActuatorState>()) {
+      EXPECT_NEAR(act->fin_top, 1.0 * 3.14159265358979 / 180.0, 1e-9);          // rad
+      EXPECT_NEAR(act->prop_speed, 600.0 * 2 * 3.14159265358979 / 60.0, 1e-9);  // rad/s
+    }
+    if (auto r = mi.instantiate<can_msgs::OwttRange>()) {
+      EXPECT_NEAR(r->toa.toSec(), 1513004405.1, 1e-6);
+      EXPECT_NEAR(r->tol.toSec(), 1513004405.0, 1e-6);
+      EXPECT_NEAR(r->range, 0.1 * 1482.0, 1e-6);
+      EXPECT_NEAR(mi.getTime().toSec(), 1513004405.1, 1e-6);  // bag time = time of arrival
+    }
+  }
+  EXPECT_EQ(n, 2u + 1 + 1 + 1 + 1 + 1);
+}
+
+TEST(Import, UnwritablePathIsAnError) {
+  Dive dive;
+  std::string err;
+  ASSERT_TRUE(readDive(makeDive("import_bad"), false, &dive, &err)) << err;
+  std::map<std::string, size_t> counts;
+  EXPECT_FALSE(writeDiveBag(dive, "/nonexistent/dir/x.bag", BagTopics(), &counts, &err));
+  EXPECT_NE(err.find("/nonexistent/dir/x.bag"), std::string::npos) << err;
+}
