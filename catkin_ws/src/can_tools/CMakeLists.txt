@@ -31,11 +31,11 @@ target_link_libraries(${PROJECT_NAME}_lib ${catkin_LIBRARIES} ${OpenCV_LIBS} yam
 target_compile_options(${PROJECT_NAME}_lib PRIVATE -Wall -Wextra)
 
 add_executable(evaluate src/evaluate_main.cpp)
-target_link_libraries(evaluate ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+target_link_libraries(evaluate ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
 add_executable(model_check src/model_check_main.cpp)
 target_link_libraries(model_check ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
 add_executable(identify src/identify_main.cpp)
-target_link_libraries(identify ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+target_link_libraries(identify ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
 # ROS side: a dive as a bag of the project's topics (can_nav's conversions, rosbag).
 add_library(${PROJECT_NAME}_ros src/ros/dive_to_bag.cpp)
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
@@ -56,7 +56,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME} test/test_dataset.cpp test/test_regression.cpp test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
   catkin_add_gtest(test_${PROJECT_NAME}_import test/test_import.cpp test/test_main.cpp)
   target_link_libraries(test_${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE

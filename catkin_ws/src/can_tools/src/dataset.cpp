@@ -127,9 +127,8 @@ bool readCsv(const std::string& path, const std::vector<std::string>& required, 
   return true;
 }
 
-bool readDive(const std::string& dir, bool with_dvl, Dive* dive, std::string* error) {
-  Dive d;
-  d.dir = dir;
+bool readDiveMeta(const std::string& dir, DiveMeta* meta, std::string* error) {
+  DiveMeta out;
   const std::string meta_path = dir + "/meta.json";
   if (!fileExists(meta_path)) {
     *error = meta_path + ": missing (is " + dir + " a dive folder?)";
@@ -137,37 +136,45 @@ bool readDive(const std::string& dir, bool with_dvl, Dive* dive, std::string* er
   }
   try {
     const YAML::Node m = YAML::LoadFile(meta_path);
-    d.meta.name = m["name"] ? m["name"].as<std::string>() : dir;
+    out.name = m["name"] ? m["name"].as<std::string>() : dir;
     if (!m["origin"] || !m["origin"]["lat_deg"] || !m["origin"]["lon_deg"]) {
       *error = meta_path + ": needs origin.lat_deg and origin.lon_deg";
       return false;
     }
-    d.meta.origin_lat_deg = m["origin"]["lat_deg"].as<double>();
-    d.meta.origin_lon_deg = m["origin"]["lon_deg"].as<double>();
+    out.origin_lat_deg = m["origin"]["lat_deg"].as<double>();
+    out.origin_lon_deg = m["origin"]["lon_deg"].as<double>();
     if (!m["sound_speed_mps"]) {
       *error = meta_path + ": needs sound_speed_mps";
       return false;
     }
-    d.meta.sound_speed_mps = m["sound_speed_mps"].as<double>();
+    out.sound_speed_mps = m["sound_speed_mps"].as<double>();
     if (m["ship_transducer_depth_m"])
-      d.meta.ship_transducer_depth_m = m["ship_transducer_depth_m"].as<double>();
-    if (m["start_utc_epoch_s"]) d.meta.start_utc = m["start_utc_epoch_s"].as<double>();
-    if (m["duration_s"]) d.meta.duration_s = m["duration_s"].as<double>();
+      out.ship_transducer_depth_m = m["ship_transducer_depth_m"].as<double>();
+    if (m["start_utc_epoch_s"]) out.start_utc = m["start_utc_epoch_s"].as<double>();
+    if (m["duration_s"]) out.duration_s = m["duration_s"].as<double>();
     if (m["tdma"]) {
-      if (m["tdma"]["cycle_s"]) d.meta.cycle_s = m["tdma"]["cycle_s"].as<double>();
+      if (m["tdma"]["cycle_s"]) out.cycle_s = m["tdma"]["cycle_s"].as<double>();
       if (m["tdma"]["ship_to_auv_can_slots_s"])
-        d.meta.can_slots_s = m["tdma"]["ship_to_auv_can_slots_s"].as<std::vector<double>>();
+        out.can_slots_s = m["tdma"]["ship_to_auv_can_slots_s"].as<std::vector<double>>();
     }
     if (m["mission"] && m["mission"]["prop_rpm"])
-      d.meta.prop_rpm = m["mission"]["prop_rpm"].as<double>();
+      out.prop_rpm = m["mission"]["prop_rpm"].as<double>();
   } catch (const YAML::Exception& e) {
     *error = meta_path + ": " + e.what();
     return false;
   }
-  if (!(d.meta.sound_speed_mps > 1000.0 && d.meta.sound_speed_mps < 2000.0)) {
+  if (!(out.sound_speed_mps > 1000.0 && out.sound_speed_mps < 2000.0)) {
     *error = meta_path + ": sound_speed_mps out of range";
     return false;
   }
+  *meta = out;
+  return true;
+}
+
+bool readDive(const std::string& dir, bool with_dvl, Dive* dive, std::string* error) {
+  Dive d;
+  d.dir = dir;
+  if (!readDiveMeta(dir, &d.meta, error)) return false;
   struct Spec {
     const char* file;
     Table* table;

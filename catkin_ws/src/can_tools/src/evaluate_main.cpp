@@ -1,4 +1,5 @@
-// rosrun can_tools evaluate --dataset DIR --estimator VARIANT [--model MODEL.yaml]
+// rosrun can_tools evaluate --dataset DIR | --bag FILE [--truth DIR] --estimator VARIANT
+//                           [--model MODEL.yaml]
 //                           [--config NAV.yaml] --out OUTDIR [--no-figures]
 // Runs one estimator over a dive as fast as the CPU allows; scores it when truth.csv exists.
 
@@ -12,12 +13,14 @@
 #include "can_nav/config_io.h"
 #include "can_tools/evaluation.h"
 #include "can_tools/figures.h"
+#include "can_tools/ros/dive_to_bag.h"
 
 namespace {
 
 int usage(const char* why) {
   if (why) std::cerr << "evaluate: " << why << "\n";
-  std::cerr << "usage: evaluate --dataset DIR --estimator can_dyn|can_kin|can_kin_dvl|"
+  std::cerr << "usage: evaluate --dataset DIR | --bag FILE [--truth DIR] "
+               "--estimator can_dyn|can_kin|can_kin_dvl|"
                "can_dyn_dvl|dr [--model MODEL.yaml] [--config NAV.yaml] --out OUTDIR "
                "[--no-figures]\n";
   return 2;
@@ -26,7 +29,7 @@ int usage(const char* why) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dataset, estimator, model_path, config_path, out;
+  std::string dataset, bag, truth_dir, estimator, model_path, config_path, out;
   bool figures = true;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -37,6 +40,10 @@ int main(int argc, char** argv) {
     };
     if (a == "--dataset") {
       if (!value(&dataset)) return usage("--dataset needs a value");
+    } else if (a == "--bag") {
+      if (!value(&bag)) return usage("--bag needs a value");
+    } else if (a == "--truth") {
+      if (!value(&truth_dir)) return usage("--truth needs a value");
     } else if (a == "--estimator") {
       if (!value(&estimator)) return usage("--estimator needs a value");
     } else if (a == "--model") {
@@ -53,8 +60,8 @@ int main(int argc, char** argv) {
       return usage(("unknown argument " + a).c_str());
     }
   }
-  if (dataset.empty() || estimator.empty() || out.empty())
-    return usage("--dataset, --estimator and --out are required");
+  if (dataset.empty() == bag.empty() || estimator.empty() || out.empty())
+    return usage("one of --dataset and --bag, and --estimator and --out, are required");
 
   namespace nc = can_nav::core;
   nc::NavParams params;
@@ -80,7 +87,22 @@ int main(int argc, char** argv) {
   }
 
   can_tools::Dive dive;
-  if (!can_tools::readDive(dataset, params.use_dvl, &dive, &err)) {
+  if (!bag.empty()) {
+    std::map<std::string, size_t> skipped;
+    if (!can_tools::diveFromBag(bag, can_tools::BagTopics(), truth_dir, &dive, &skipped, &err)) {
+      std::cerr << "evaluate: " << err << "\n";
+      return 1;
+    }
+    for (const auto& kv : skipped)
+      std::cerr << "evaluate: skipped " << kv.second << " unusable messages on " << kv.first
+                << "\n";
+    if (!params.use_dvl) dive.dvl = can_tools::Table();  // a no-DVL variant never sees it
+    if (params.use_dvl && !dive.has_dvl()) {
+      std::cerr << "evaluate: " << estimator << " needs DVL messages in the bag\n";
+      return 1;
+    }
+    dataset = truth_dir;
+  } else if (!can_tools::readDive(dataset, params.use_dvl, &dive, &err)) {
     std::cerr << "evaluate: " << err << "\n";
     return 1;
   }
@@ -105,7 +127,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   can_tools::Metrics metrics;
-  const bool has_truth = can_tools::fileExists(dataset + "/truth.csv");
+  const bool has_truth = !dataset.empty() && can_tools::fileExists(dataset + "/truth.csv");
   if (has_truth && !can_tools::scoreRun(dive, run, params.surface_depth, &metrics, &err)) {
     std::cerr << "evaluate: scoring failed: " << err << "\n";
     return 1;

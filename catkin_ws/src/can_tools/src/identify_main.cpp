@@ -1,4 +1,4 @@
-// rosrun can_tools identify --dataset DIR --out MODEL.yaml [--report REPORT_DIR]
+// rosrun can_tools identify --dataset DIR | --bag FILE --out MODEL.yaml [--report REPORT_DIR]
 //                           [--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag]
 //                           [--no-thrust-advance] [--quiet]
 // Identifies the CAN-DYN model from a dive's DVL data with Ceres and reports how well it did
@@ -19,18 +19,20 @@
 #include "can_tools/identification.h"
 #include "can_tools/model_check.h"
 #include "can_tools/plot.h"
+#include "can_tools/ros/dive_to_bag.h"
 
 namespace {
 
 int usage(const std::string& why) {
   if (!why.empty()) std::cerr << "identify: " << why << "\n";
-  std::cerr << "usage: identify --dataset DIR --out MODEL.yaml [--report REPORT_DIR] "
+  std::cerr << "usage: identify --dataset DIR | --bag FILE --out MODEL.yaml [--report REPORT_DIR] "
                "[--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag] "
                "[--no-thrust-advance] [--quiet]\n"
                "  --vehicle: a model file whose geometry and masses are the known, fixed part\n"
                "             and whose coefficients are the prior (default: the built-in\n"
                "             REMUS-class prior, fin area from meta.json)\n"
-               "  --bag FILE: not available yet (needs can_tools import); use --dataset\n";
+               "  --bag FILE: a bag of the project's topics (as can_tools import writes) instead\n"
+               "             of a dive folder\n";
   return 2;
 }
 
@@ -70,7 +72,7 @@ void plotHeldOut(const can_tools::OpenLoopResult& id, const can_tools::OpenLoopR
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dataset, out, report, vehicle;
+  std::string dataset, bag, out, report, vehicle;
   can_tools::IdentifyOptions opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -100,16 +102,15 @@ int main(int argc, char** argv) {
     } else if (a == "--quiet") {
       opt.verbose = false;
     } else if (a == "--bag") {
-      return usage(
-          "--bag is not available yet: convert the bag's topics with can_tools import "
-          "once it exists, or pass a dive folder with --dataset");
+      if (!value(&bag)) return usage("--bag needs a value");
     } else if (a == "-h" || a == "--help") {
       return usage("");
     } else {
       return usage("unknown argument " + a);
     }
   }
-  if (dataset.empty() || out.empty()) return usage("--dataset and --out are required");
+  if (dataset.empty() == bag.empty() || out.empty())
+    return usage("one of --dataset and --bag, and --out, are required");
 
   // Fail before a minute of work, not after it, when the output cannot be written.
   const size_t slash = out.find_last_of('/');
@@ -128,7 +129,18 @@ int main(int argc, char** argv) {
     return 1;
   }
   can_tools::Dive dive;
-  if (!can_tools::readDive(dataset, true, &dive, &err)) {
+  if (!bag.empty()) {
+    // A bag of the project's topics (e.g. from a vehicle with a DVL) feeds the same problem.
+    std::map<std::string, size_t> skipped;
+    if (!can_tools::diveFromBag(bag, can_tools::BagTopics(), "", &dive, &skipped, &err)) {
+      std::cerr << "identify: " << err << "\n";
+      return 1;
+    }
+    for (const auto& kv : skipped)
+      std::cerr << "identify: skipped " << kv.second << " unusable messages on " << kv.first
+                << "\n";
+    dataset = bag;
+  } else if (!can_tools::readDive(dataset, true, &dive, &err)) {
     std::cerr << "identify: " << err << "\n";
     return 1;
   }

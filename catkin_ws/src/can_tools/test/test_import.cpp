@@ -15,7 +15,7 @@ TEST(Import, WritesEveryInputWithTheDiveTimesAndRosConventions) {
   Dive dive;
   std::string err;
   ASSERT_TRUE(readDive(makeDive("import"), false, &dive, &err)) << err;
-  const std::string path = std::string(::testing::TempDir()) + "/import.bag";
+  const std::string path = std::string(::testing::TempDir()) + "/can_tools_test_import.bag";
   std::map<std::string, size_t> counts;
   ASSERT_TRUE(writeDiveBag(dive, path, BagTopics(), &counts, &err)) << err;
   EXPECT_EQ(counts["/actuators"], 2u);
@@ -53,4 +53,44 @@ TEST(Import, UnwritablePathIsAnError) {
   std::map<std::string, size_t> counts;
   EXPECT_FALSE(writeDiveBag(dive, "/nonexistent/dir/x.bag", BagTopics(), &counts, &err));
   EXPECT_NE(err.find("/nonexistent/dir/x.bag"), std::string::npos) << err;
+}
+
+TEST(Import, BagReadsBackToTheSameDive) {
+  Dive dive;
+  std::string err;
+  ASSERT_TRUE(readDive(makeDive("roundtrip"), false, &dive, &err)) << err;
+  const std::string path = std::string(::testing::TempDir()) + "/can_tools_test_roundtrip.bag";
+  std::map<std::string, size_t> counts, skipped;
+  ASSERT_TRUE(writeDiveBag(dive, path, BagTopics(), &counts, &err)) << err;
+  Dive back;
+  ASSERT_TRUE(diveFromBag(path, BagTopics(), "", &back, &skipped, &err)) << err;
+  EXPECT_TRUE(skipped.empty());
+  const Table* tables[][2] = {{&dive.actuators, &back.actuators},
+                              {&dive.ahrs, &back.ahrs},
+                              {&dive.depth, &back.depth},
+                              {&dive.owtt, &back.owtt},
+                              {&dive.ship_gps, &back.ship_gps}};
+  for (const auto& pair : tables) {
+    ASSERT_EQ(pair[0]->rows(), pair[1]->rows());
+    for (const std::string& c : pair[0]->columns) {
+      for (size_t i = 0; i < pair[0]->rows(); ++i)
+        EXPECT_NEAR(pair[0]->col(c)[i], pair[1]->col(c)[i], 1e-6) << c;
+    }
+  }
+  // No meta.json in a bag: the origin is the first vehicle fix.
+  EXPECT_DOUBLE_EQ(back.meta.origin_lat_deg, 38.96);
+  EXPECT_DOUBLE_EQ(back.meta.sound_speed_mps, 1482.0);
+}
+
+TEST(Import, BagWithoutRangesIsAnError) {
+  Dive dive;
+  std::string err;
+  ASSERT_TRUE(readDive(makeDive("noranges"), false, &dive, &err)) << err;
+  dive.owtt.data.assign(dive.owtt.columns.size(), {});
+  const std::string path = std::string(::testing::TempDir()) + "/can_tools_test_noranges.bag";
+  std::map<std::string, size_t> counts, skipped;
+  ASSERT_TRUE(writeDiveBag(dive, path, BagTopics(), &counts, &err)) << err;
+  Dive back;
+  EXPECT_FALSE(diveFromBag(path, BagTopics(), "", &back, &skipped, &err));
+  EXPECT_NE(err.find("/owtt"), std::string::npos) << err;
 }

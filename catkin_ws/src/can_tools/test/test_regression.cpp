@@ -7,6 +7,7 @@
 
 #include "can_nav/config_io.h"
 #include "can_tools/evaluation.h"
+#include "can_tools/ros/dive_to_bag.h"
 
 using namespace can_tools;
 namespace nc = can_nav::core;
@@ -87,4 +88,31 @@ TEST(Regression, DeadReckoningMatchesTheVehicleDr) {
   EXPECT_LT(o.metrics.diff_to_vehicle_dr_aligned_rms, 0.2 * o.metrics.vehicle_dr_xy_rmse);
   // And the error itself is of the same size (the start offsets differ by a GPS fix or two).
   EXPECT_NEAR(o.metrics.xy_rmse, o.metrics.vehicle_dr_xy_rmse, 0.35 * o.metrics.vehicle_dr_xy_rmse);
+}
+
+TEST(Regression, ImportedBagNavigatesLikeTheDiveFolder) {
+  // The bag path (import, then read back) must give the offline evaluator's result.
+  const std::string dir = datasetDir("lawnmower_a");
+  Dive dive;
+  std::string err;
+  ASSERT_TRUE(readDive(dir, false, &dive, &err)) << err;
+  const std::string bag = std::string(::testing::TempDir()) + "/can_tools_test_regression.bag";
+  std::map<std::string, size_t> counts, skipped;
+  ASSERT_TRUE(writeDiveBag(dive, bag, BagTopics(), &counts, &err)) << err;
+  Dive from_bag;
+  ASSERT_TRUE(diveFromBag(bag, BagTopics(), dir, &from_bag, &skipped, &err)) << err;
+  EXPECT_DOUBLE_EQ(from_bag.meta.origin_lat_deg, dive.meta.origin_lat_deg);  // truth's frame
+  nc::NavParams p;
+  p.applyVariant(nc::Variant::kCanDyn);
+  nc::VehicleModel model;
+  ASSERT_TRUE(can_nav::loadVehicleModel(std::string(CAN_NAV_CONFIG_DIR) + "/remus_prior_model.yaml",
+                                        &model, &err));
+  RunResult a, b;
+  Metrics ma, mb;
+  ASSERT_TRUE(runDive(dive, p, model, 1.0, &a, &err)) << err;
+  ASSERT_TRUE(runDive(from_bag, p, model, 1.0, &b, &err)) << err;
+  ASSERT_TRUE(scoreRun(dive, a, p.surface_depth, &ma, &err)) << err;
+  ASSERT_TRUE(scoreRun(from_bag, b, p.surface_depth, &mb, &err)) << err;
+  EXPECT_NEAR(ma.xy_rmse, mb.xy_rmse, 0.05);
+  EXPECT_EQ(a.ranges_used, b.ranges_used);
 }

@@ -57,6 +57,9 @@ struct Dive {
   bool has_dvl() const { return dvl.rows() > 0; }
 };
 
+/// Reads a dive folder's meta.json. @return false with *error when missing or malformed.
+bool readDiveMeta(const std::string& dir, DiveMeta* meta, std::string* error);
+
 /// Reads a dive. @param with_dvl read vehicle_dvl.csv (required then); when false the file is
 /// never opened, so a "no DVL" estimator works with it absent.
 bool readDive(const std::string& dir, bool with_dvl, Dive* dive, std::string* error);

@@ -5,6 +5,7 @@
 #include <can_msgs/Dvl.h>
 #include <can_msgs/OwttRange.h>
 #include <rosbag/bag.h>
+#include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
 
@@ -150,6 +151,166 @@ bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& to
   }
   bag.close();
   return ok;
+}
+
+namespace {
+
+// Appends one row to a table whose columns were set up front.
+void addRow(Table* t, std::initializer_list<double> values) {
+  size_t c = 0;
+  for (double v : values) t->data[c++].push_back(v);
+}
+
+void setColumns(Table* t, const std::string& path, std::vector<std::string> cols) {
+  t->path = path;
+  t->columns = std::move(cols);
+  t->data.assign(t->columns.size(), {});
+}
+
+// Bags from the nodes may interleave topics slightly out of stamp order; the tables must not.
+bool sortAndCheck(Table* t, std::string* error) {
+  if (t->rows() == 0) return true;
+  std::vector<size_t> idx(t->rows());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  const auto& time = t->data[0];
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return time[a] < time[b]; });
+  for (auto& col : t->data) {
+    std::vector<double> sorted(col.size());
+    for (size_t i = 0; i < idx.size(); ++i) sorted[i] = col[idx[i]];
+    col.swap(sorted);
+  }
+  for (size_t i = 1; i < t->rows(); ++i) {
+    if (!(t->data[0][i] > t->data[0][i - 1])) {
+      // Duplicate stamps: keep the first.
+      for (auto& col : t->data) col.erase(col.begin() + static_cast<long>(i));
+      --i;
+    }
+  }
+  (void)error;
+  return true;
+}
+
+}  // namespace
+
+bool diveFromBag(const std::string& path, const BagTopics& topics, const std::string& truth_dir,
+                 Dive* dive, std::map<std::string, size_t>* skipped, std::string* error) {
+  Dive d;
+  d.dir = truth_dir;
+  d.meta.name = path.substr(path.find_last_of('/') + 1);
+  setColumns(&d.actuators, path,
+             {"t", "fin_top_deg", "fin_bottom_deg", "fin_port_deg", "fin_stbd_deg", "prop_rpm"});
+  setColumns(&d.ahrs, path, {"t", "heading_deg", "pitch_deg", "roll_deg"});
+  setColumns(&d.depth, path, {"t", "depth_m"});
+  setColumns(&d.dvl, path, {"t", "u_mps", "v_mps", "w_mps"});
+  setColumns(&d.vehicle_gps, path, {"t", "lat_deg", "lon_deg"});
+  setColumns(&d.ship_gps, path, {"t", "lat_deg", "lon_deg"});
+  setColumns(&d.owtt, path,
+             {"toa", "tol", "src", "dest", "travel_time_s", "ship_lat_deg", "ship_lon_deg",
+              "ship_depth_m", "range_rate_mps"});
+  skipped->clear();
+  bool have_origin = false, have_c = false;
+  try {
+    rosbag::Bag bag(path, rosbag::bagmode::Read);
+    const std::vector<std::string> wanted = {topics.actuators, topics.imu, topics.depth,
+                                             topics.dvl,       topics.gps, topics.ship,
+                                             topics.owtt};
+    for (const rosbag::MessageInstance& mi : rosbag::View(bag, rosbag::TopicQuery(wanted))) {
+      const std::string& topic = mi.getTopic();
+      if (auto m = mi.instantiate<can_msgs::ActuatorState>()) {
+        can_nav::core::VehicleInput in;
+        if (!cr::fromActuatorState(*m, &in)) {
+          ++(*skipped)[topic];
+          continue;
+        }
+        addRow(&d.actuators, {m->header.stamp.toSec(), in.fin[0], in.fin[1], in.fin[2], in.fin[3],
+                              in.prop_speed});
+      } else if (auto m = mi.instantiate<sensor_msgs::Imu>()) {
+        double roll, pitch, heading;
+        if (!cr::fromImu(*m, &roll, &pitch, &heading)) {
+          ++(*skipped)[topic];
+          continue;
+        }
+        addRow(&d.ahrs, {m->header.stamp.toSec(), heading, pitch, roll});
+      } else if (auto m = mi.instantiate<can_msgs::Depth>()) {
+        double depth;
+        if (!cr::fromDepth(*m, &depth)) {
+          ++(*skipped)[topic];
+          continue;
+        }
+        addRow(&d.depth, {m->header.stamp.toSec(), depth});
+      } else if (auto m = mi.instantiate<can_msgs::Dvl>()) {
+        Eigen::Vector3d v;
+        if (!cr::fromDvl(*m, &v)) {
+          ++(*skipped)[topic];
+          continue;
+        }
+        addRow(&d.dvl, {m->header.stamp.toSec(), v(0), v(1), v(2)});
+      } else if (auto m = mi.instantiate<sensor_msgs::NavSatFix>()) {
+        if (!cr::isUsableFix(*m)) {
+          ++(*skipped)[topic];
+          continue;
+        }
+        Table* t = topic == topics.ship ? &d.ship_gps : &d.vehicle_gps;
+        addRow(t, {m->header.stamp.toSec(), m->latitude, m->longitude});
+        if (!have_origin && topic == topics.gps) {
+          d.meta.origin_lat_deg = m->latitude;
+          d.meta.origin_lon_deg = m->longitude;
+          have_origin = true;
+        }
+      } else if (auto m = mi.instantiate<can_msgs::OwttRange>()) {
+        const double toa = m->toa.isZero() ? m->header.stamp.toSec() : m->toa.toSec();
+        const double c = m->sound_speed > 0.0 ? m->sound_speed : 1500.0;
+        const double tt = m->range > 0.0 ? m->range / c : m->travel_time;
+        if (!std::isfinite(toa) || !std::isfinite(tt) || !(tt > 0.0)) {
+          ++(*skipped)[topic];
+          continue;
+        }
+        if (!have_c) {
+          d.meta.sound_speed_mps = c;
+          have_c = true;
+        }
+        addRow(&d.owtt,
+               {toa, m->tol.toSec(), double(m->src), double(m->dest), tt, m->ship_latitude,
+                m->ship_longitude, m->ship_depth, m->range_rate_valid ? m->range_rate : 0.0});
+      }
+    }
+  } catch (const rosbag::BagException& e) {
+    *error = path + ": " + e.what();
+    return false;
+  }
+  // Truth is scored in its folder's local frame, with its TDMA plan: navigate in that frame.
+  if (!truth_dir.empty()) {
+    DiveMeta meta;
+    if (!readDiveMeta(truth_dir, &meta, error)) return false;
+    d.meta.origin_lat_deg = meta.origin_lat_deg;
+    d.meta.origin_lon_deg = meta.origin_lon_deg;
+    d.meta.can_slots_s = meta.can_slots_s;
+    d.meta.cycle_s = meta.cycle_s;
+    d.meta.ship_transducer_depth_m = meta.ship_transducer_depth_m;
+    have_origin = true;
+  }
+  if (!have_origin && d.ship_gps.rows() > 0) {
+    d.meta.origin_lat_deg = d.ship_gps.data[1][0];
+    d.meta.origin_lon_deg = d.ship_gps.data[2][0];
+    have_origin = true;
+  }
+  for (Table* t : {&d.actuators, &d.ahrs, &d.depth, &d.dvl, &d.vehicle_gps, &d.ship_gps, &d.owtt})
+    sortAndCheck(t, error);
+  const std::vector<std::pair<const Table*, std::string>> required = {
+      {&d.actuators, topics.actuators}, {&d.ahrs, topics.imu},      {&d.depth, topics.depth},
+      {&d.vehicle_gps, topics.gps},     {&d.ship_gps, topics.ship}, {&d.owtt, topics.owtt}};
+  for (const auto& r : required) {
+    if (r.first->rows() == 0) {
+      *error = path + ": no usable messages on " + r.second;
+      return false;
+    }
+  }
+  if (!have_origin) {
+    *error = path + ": no GPS fix to put the local origin at";
+    return false;
+  }
+  *dive = std::move(d);
+  return true;
 }
 
 }  // namespace can_tools

@@ -31,6 +31,16 @@ struct BagTopics {
 bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& topics,
                   std::map<std::string, size_t>* counts, std::string* error);
 
+/// Reads a bag of the project's topics back into a Dive, so that evaluate and identify run on
+/// recorded data through the same path as on dive folders. The bag has no meta.json: the local
+/// origin is the first vehicle GPS fix (else the first ship fix), the sound speed the first
+/// range's, the TDMA slots the defaults. Messages that fail the conversions' checks (NaN, no
+/// fix, no bottom lock) are skipped and counted in *skipped.
+/// @param truth_dir a dive folder whose truth.csv scores the run, or empty; when given, its
+///        meta.json sets the local origin and the TDMA plan.
+bool diveFromBag(const std::string& path, const BagTopics& topics, const std::string& truth_dir,
+                 Dive* dive, std::map<std::string, size_t>* skipped, std::string* error);
+
 }  // namespace can_tools
 
 #endif  // CAN_TOOLS_ROS_DIVE_TO_BAG_H
