@@ -68,7 +68,6 @@ clone_match_tolerance: 0.005  # |TOL - clone time| to use a clone (s)
 default_ship_depth: 1.0     # ship transducer depth when the packet has none (m)
 
 surface_reinit: true        # restart the vehicle from each surface fix (dive starts at the last one)
-gps_resets_position: false  # true (dr): each surface fix replaces the position instead of being fused
 surface_depth: 0.5          # vehicle GPS fixes are used only shallower than this (m)
 reorder_window: 0.5         # online reorder buffer (s)
 nis_window: 20              # ranges in the divergence monitor

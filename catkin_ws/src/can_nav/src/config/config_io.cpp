@@ -246,7 +246,6 @@ ParamFields paramFields(core::NavParams& p) {
   f.bools = {
       {"dynamic_model", &p.dynamic_model},
       {"exact_jacobian", &p.exact_jacobian},
-      {"gps_resets_position", &p.gps_resets_position},
       {"surface_reinit", &p.surface_reinit},
       {"use_dvl", &p.use_dvl},
       {"use_ranges", &p.use_ranges},

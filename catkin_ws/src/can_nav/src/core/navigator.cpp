@@ -240,14 +240,6 @@ void Navigator::process(const Event& e) {
             std::max(s * s, params_.init_sigma_position * params_.init_sigma_position);
         break;
       }
-      if (params_.gps_resets_position) {
-        // Forget the horizontal position (and its correlations) so the fix replaces it.
-        P_.row(kPosN).setZero();
-        P_.col(kPosN).setZero();
-        P_.row(kPosE).setZero();
-        P_.col(kPosE).setZero();
-        P_(kPosN, kPosN) = P_(kPosE, kPosE) = 1e6;
-      }
       update("vehicle_gps", e.t, predictVehiclePosition(x_, L), e.v.head<2>(), R, params_.gate_gps,
              {});
       break;
@@ -345,7 +337,6 @@ void Navigator::predictTo(double t) {
 void Navigator::propagate(double dt) {
   if (!(dt > 0.0)) return;
   const int nv = layout_.vehicleBlock();
-  const int n = static_cast<int>(x_.size());
   Eigen::MatrixXd F;
   const Eigen::VectorXd x_before = x_.head(nv);
   process_->propagate(input_, dt, x_.head(nv), &F);
@@ -383,7 +374,6 @@ void Navigator::propagate(double dt) {
   addQ(s + kShipE, params_.q_ship_position);
   addQ(s + kShipVn, params_.q_ship_accel);
   addQ(s + kShipVe, params_.q_ship_accel);
-  (void)n;
 }
 
 void Navigator::addClone(double t) {

@@ -167,9 +167,10 @@ void setColumns(Table* t, const std::string& path, std::vector<std::string> cols
   t->data.assign(t->columns.size(), {});
 }
 
-// Bags from the nodes may interleave topics slightly out of stamp order; the tables must not.
-bool sortAndCheck(Table* t, std::string* error) {
-  if (t->rows() == 0) return true;
+// Bags from the nodes may interleave topics slightly out of stamp order; the tables must not,
+// and they must not repeat a stamp (the first one is kept).
+void sortByTime(Table* t) {
+  if (t->rows() == 0) return;
   std::vector<size_t> idx(t->rows());
   for (size_t i = 0; i < idx.size(); ++i) idx[i] = i;
   const auto& time = t->data[0];
@@ -186,8 +187,6 @@ bool sortAndCheck(Table* t, std::string* error) {
       --i;
     }
   }
-  (void)error;
-  return true;
 }
 
 }  // namespace
@@ -295,7 +294,7 @@ bool diveFromBag(const std::string& path, const BagTopics& topics, const std::st
     have_origin = true;
   }
   for (Table* t : {&d.actuators, &d.ahrs, &d.depth, &d.dvl, &d.vehicle_gps, &d.ship_gps, &d.owtt})
-    sortAndCheck(t, error);
+    sortByTime(t);
   const std::vector<std::pair<const Table*, std::string>> required = {
       {&d.actuators, topics.actuators}, {&d.ahrs, topics.imu},      {&d.depth, topics.depth},
       {&d.vehicle_gps, topics.gps},     {&d.ship_gps, topics.ship}, {&d.owtt, topics.owtt}};

@@ -107,10 +107,6 @@ struct NavParams {
   double clone_match_tolerance = 0.005;               ///< |TOL - clone time| to use a clone (s)
   double default_ship_depth = 1.0;                    ///< transducer depth when unknown (m)
 
-  /// Each surface GPS fix replaces the horizontal position instead of being fused: the
-  /// conventional dead-reckoning reset, so dr starts from the last fix before the dive (§5.1.2).
-  /// Off by default, dr included: fusing the surface fixes gives the better start.
-  bool gps_resets_position = false;
   /// Restart the vehicle block (not ship, bias, current) from each surface GPS fix; the dive
   /// then starts from the last fix before submerging, as in §5.1.2. Set by the variant: on
   /// without a DVL.
