@@ -68,6 +68,7 @@ clone_match_tolerance: 0.005  # |TOL - clone time| to use a clone (s)
 default_ship_depth: 1.0     # ship transducer depth when the packet has none (m)
 
 surface_reinit: true        # restart the vehicle from each surface fix (dive starts at the last one)
+current_from_depth_attitude: false  # false: depth and attitude never correct the current (Schmidt)
 surface_depth: 0.5          # vehicle GPS fixes are used only shallower than this (m)
 reorder_window: 0.5         # online reorder buffer (s)
 nis_window: 20              # ranges in the divergence monitor

@@ -7,7 +7,7 @@ geometry:
   rho_kg_m3: 1025
   fin_area_m2: 0.00665
   fin_stall_angle_deg: 20   # smooth saturation of the angle of attack
-  thrust_inflow: water   # advance speed of the thrust-loss term: water (physics) or ground
+  thrust_inflow: water   # propeller advance speed: water (real propellers) or ground (the benchmark simulator's)
   # roll_position_deg: span axis (0 stbd, 90 bottom, 180 port, -90 top); sign maps the
   # command so that +rudder turns to starboard and +elevator pitches nose down.
   fins:

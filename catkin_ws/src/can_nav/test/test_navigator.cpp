@@ -248,3 +248,52 @@ TEST(Navigator, DynamicVariantStaysFiniteWithoutAnyRanges) {
   EXPECT_GT(e.position(0), 50.0);  // it drove north
   EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
 }
+
+// With the propeller's inflow over ground the current enters the thrust, so a depth error
+// during a dive is "explained" by a current unless depth is a Schmidt (consider) update for it.
+TEST(Navigator, DepthAndAttitudeUpdatesLeaveTheCurrentAlone) {
+  VehicleModel model = defaultRemusModel();
+  model.geometry.thrust_inflow_over_ground = true;
+  NavParams schmidt;
+  schmidt.applyVariant(Variant::kCanDyn);
+  schmidt.use_range_rate = false;
+  NavParams optimal = schmidt;
+  optimal.current_from_depth_attitude = true;
+  Navigator a(schmidt, model), b(optimal, model);
+  VehicleInput dive;
+  dive.prop_speed = 780.0 * 2.0 * kPi / 60.0;
+  dive.fin[2] = dive.fin[3] = 0.1;  // elevators: nose down
+  for (Navigator* nav : {&a, &b}) {
+    initStill(nav, kT0);
+    for (double t = kT0; t <= kT0 + 8.0; t += 0.1) nav->addActuators(t, dive);
+    nav->processUntil(kT0 + 8.0);
+    nav->predictTo(kT0 + 8.0);
+  }
+  const StateLayout L = a.layout();
+  ASSERT_TRUE(L.has_current);
+  const int c = L.current();
+  ASSERT_TRUE(a.state().isApprox(b.state()));
+  const Eigen::VectorXd x_before = a.state();
+  const Eigen::MatrixXd P_before = a.covariance();
+  // A depth 1 m off what the model predicts.
+  const double z = a.state()(2) + 1.0;
+  for (Navigator* nav : {&a, &b}) {
+    nav->addDepth(kT0 + 8.0, z);
+    nav->processUntil(kT0 + 8.0);
+  }
+  ASSERT_EQ(a.state().size(), x_before.size());
+  // Schmidt: the current and its own covariance are untouched...
+  EXPECT_EQ(a.state().segment<2>(c), x_before.segment<2>(c));
+  EXPECT_LT((a.covariance().block<2, 2>(c, c) - P_before.block<2, 2>(c, c)).cwiseAbs().maxCoeff(),
+            1e-15);
+  // ...while the optimal update does move the current (so the path the test guards exists).
+  EXPECT_GT((b.state().segment<2>(c) - x_before.segment<2>(c)).norm(), 1e-4);
+  // The states that are corrected get the optimal gain: same estimate and covariance.
+  std::vector<int> rest;
+  for (int i = 0; i < a.state().size(); ++i)
+    if (i != c && i != c + 1) rest.push_back(i);
+  EXPECT_LT((a.state()(rest) - b.state()(rest)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((a.covariance()(rest, rest) - b.covariance()(rest, rest)).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_GT((a.state()(2) - x_before(2)), 0.05);  // depth itself was corrected
+  EXPECT_TRUE(isSymmetricPositiveDefinite(a.covariance()));
+}

@@ -159,6 +159,8 @@ bool readDiveMeta(const std::string& dir, DiveMeta* meta, std::string* error) {
     }
     if (m["mission"] && m["mission"]["prop_rpm"])
       out.prop_rpm = m["mission"]["prop_rpm"].as<double>();
+    if (m["vehicle"] && m["vehicle"]["prop_diameter_m"])
+      out.prop_diameter_m = m["vehicle"]["prop_diameter_m"].as<double>();
   } catch (const YAML::Exception& e) {
     *error = meta_path + ": " + e.what();
     return false;

@@ -122,7 +122,8 @@ int main(int argc, char** argv) {
     return 1;
   }
   if (!can_tools::writeEstimateCsv(out + "/estimate.csv", run, &err) ||
-      !can_tools::writeStateCsv(out + "/state.csv", run, &err)) {
+      !can_tools::writeStateCsv(out + "/state.csv", run, &err) ||
+      !can_tools::writeInnovationCsv(out + "/innovations.csv", run, &err)) {
     std::cerr << "evaluate: " << err << "\n";
     return 1;
   }

@@ -44,6 +44,21 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
 
   nav.setUpdateCallback([&](const nc::UpdateRecord& rec) {
+    if (rec.sensor == "range" || rec.sensor == "range_rate" || rec.sensor == "vehicle_gps" ||
+        rec.sensor == "ship_gps") {
+      InnovationRow row;
+      row.t = rec.time;
+      row.sensor = rec.sensor;
+      row.accepted = rec.accepted;
+      row.reason = rec.reason;
+      row.nis = rec.nis;
+      for (int i = 0; i < std::min<int>(2, static_cast<int>(rec.innovation.size())); ++i) {
+        row.innovation[i] = rec.innovation(i);
+        if (i < rec.innovation_variance.size())
+          row.sigma[i] = std::sqrt(std::max(0.0, rec.innovation_variance(i)));
+      }
+      r.innovations.push_back(row);
+    }
     if (rec.sensor != "range" || !rec.accepted) return;
     const nc::Estimate e = nav.estimate();
     AcousticFix f;
@@ -296,6 +311,21 @@ bool writeStateCsv(const std::string& path, const RunResult& run, std::string* e
     out << std::setprecision(3) << r.t << ',' << r.heading_bias * nc::kRadToDeg << ','
         << std::setprecision(4) << r.current_n << ',' << r.current_e << ',' << std::setprecision(2)
         << r.ship_n << ',' << r.ship_e << '\n';
+  }
+  return static_cast<bool>(out);
+}
+
+bool writeInnovationCsv(const std::string& path, const RunResult& run, std::string* error) {
+  std::ofstream out(path);
+  if (!out) {
+    *error = "cannot write " + path;
+    return false;
+  }
+  out << "t,sensor,accepted,reason,nis,innovation_0,innovation_1,sigma_0,sigma_1\n" << std::fixed;
+  for (const auto& r : run.innovations) {
+    out << std::setprecision(3) << r.t << ',' << r.sensor << ',' << (r.accepted ? 1 : 0) << ','
+        << r.reason << ',' << std::setprecision(4) << r.nis << ',' << r.innovation[0] << ','
+        << r.innovation[1] << ',' << r.sigma[0] << ',' << r.sigma[1] << '\n';
   }
   return static_cast<bool>(out);
 }

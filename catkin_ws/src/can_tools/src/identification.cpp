@@ -113,6 +113,29 @@ struct PriorCost {
   }
 };
 
+// The propeller's operating point r = J / J0 = k u / (beta w): thrust beta w^2 - k u w falls to
+// zero at u0 = beta w / k, so r = u / u0 at the cruise point (u, w).
+struct AdvanceRatioPrior {
+  double u, w, mean, inv_sigma;
+  template <typename T>
+  bool operator()(const T* theta, T* res) const {
+    const T r = theta[nc::kThrustAdvance] * u / (theta[nc::kThrust] * w + T(1e-12));
+    res[0] = (r - mean) * inv_sigma;
+    return true;
+  }
+};
+
+double advanceRatio(const std::array<double, nc::kNumCoeffs>& c, double u, double w) {
+  const double den = c[nc::kThrust] * w;
+  return den > 0.0 ? c[nc::kThrustAdvance] * u / den : 0.0;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
 class Progress : public ceres::IterationCallback {
  public:
   explicit Progress(bool verbose) : verbose_(verbose), start_(std::chrono::steady_clock::now()) {}
@@ -319,6 +342,32 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
       new ceres::AutoDiffCostFunction<PriorCost, ceres::DYNAMIC, nc::kNumCoeffs>(
           prior_cost, static_cast<int>(free.size())),
       nullptr, theta.data());
+  {
+    std::vector<double> us, ws;
+    for (const auto& seg : segments) {
+      for (const auto& s : seg->samples) us.push_back(s.dvl(0));
+      for (const auto& st : seg->steps) ws.push_back(std::abs(st.input.prop_speed));
+    }
+    r.cruise_surge = median(us);
+    r.cruise_prop_speed = median(ws);
+    if (opt.prop_diameter_m > 0.0 && r.cruise_prop_speed > 1.0) {
+      const double n_rps = r.cruise_prop_speed / (2.0 * nc::kPi);
+      r.advance_ratio_prior =
+          opt.prop_wake * r.cruise_surge / (n_rps * opt.prop_diameter_m) / opt.prop_j0;
+    } else {
+      r.advance_ratio_prior = advanceRatio(prior.coeffs, r.cruise_surge, r.cruise_prop_speed);
+    }
+  }
+  const bool advance_free = std::any_of(
+      free.begin(), free.end(), [](const FreeSpec& f) { return f.index == nc::kThrustAdvance; });
+  if (advance_free && opt.sigma_advance_ratio > 0.0 && r.cruise_surge > 0.1 &&
+      r.cruise_prop_speed > 1.0 && r.advance_ratio_prior > 0.0) {
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<AdvanceRatioPrior, 1, nc::kNumCoeffs>(
+            new AdvanceRatioPrior{r.cruise_surge, r.cruise_prop_speed, r.advance_ratio_prior,
+                                  1.0 / opt.sigma_advance_ratio}),
+        nullptr, theta.data());
+  }
   problem.SetManifold(theta.data(), new ceres::SubsetManifold(nc::kNumCoeffs, fixed));
   for (const auto& f : free) {
     problem.SetParameterLowerBound(theta.data(), f.index, f.lower);
@@ -362,6 +411,7 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
     return false;
   }
   r.current = Eigen::Vector2d(current[0], current[1]);
+  r.advance_ratio = advanceRatio(theta, r.cruise_surge, r.cruise_prop_speed);
 
   // In-sample DVL velocity RMSE at the solution.
   double se = 0.0;

@@ -1,6 +1,8 @@
 // rosrun can_tools identify --dataset DIR | --bag FILE --out MODEL.yaml [--report REPORT_DIR]
 //                           [--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag]
-//                           [--no-thrust-advance] [--quiet]
+//                           [--no-thrust-advance] [--thrust-inflow water|ground] [--prop-diameter
+//                           D]
+//                           [--advance-ratio-sigma S] [--quiet]
 // Identifies the CAN-DYN model from a dive's DVL data with Ceres and reports how well it did
 // on a held-out stretch of the same dive.
 
@@ -27,12 +29,20 @@ int usage(const std::string& why) {
   if (!why.empty()) std::cerr << "identify: " << why << "\n";
   std::cerr << "usage: identify --dataset DIR | --bag FILE --out MODEL.yaml [--report REPORT_DIR] "
                "[--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag] "
-               "[--no-thrust-advance] [--quiet]\n"
+               "[--no-thrust-advance] [--thrust-inflow water|ground] [--prop-diameter D]\n"
+               "       [--advance-ratio-sigma S] [--quiet]\n"
                "  --vehicle: a model file whose geometry and masses are the known, fixed part\n"
                "             and whose coefficients are the prior (default: the built-in\n"
                "             REMUS-class prior, fin area from meta.json)\n"
                "  --bag FILE: a bag of the project's topics (as can_tools import writes) instead\n"
-               "             of a dive folder\n";
+               "             of a dive folder\n"
+               "  --thrust-inflow water|ground: the propeller's advance speed (default: the\n"
+               "             --vehicle file's, else ground as the benchmark simulator; water\n"
+               "             for a real vehicle)\n"
+               "  --prop-diameter D: propeller diameter (m; default meta.json's\n"
+               "             vehicle.prop_diameter_m), for the prior on its operating point\n"
+               "  --advance-ratio-sigma S: prior sigma of the propeller's operating point\n"
+               "             r = J/J0 around the prior model's (default 0.05; 0: none)\n";
   return 2;
 }
 
@@ -74,6 +84,13 @@ void plotHeldOut(const can_tools::OpenLoopResult& id, const can_tools::OpenLoopR
 int main(int argc, char** argv) {
   std::string dataset, bag, out, report, vehicle;
   can_tools::IdentifyOptions opt;
+  double prop_diameter = 0.0;  // (m); 0: from meta.json
+  // The benchmark dives' simulator computes the propeller's advance speed over ground (at a
+  // fixed 780 rpm in lawnmower_current_a's 0.15 m/s current the truth's speed through the water
+  // is 1.25 m/s down-current and 1.36 m/s up-current), so that is the default with the built-in
+  // prior. A real propeller sees the water: --thrust-inflow water, or a --vehicle file that says
+  // so, for a vehicle at sea.
+  std::string inflow;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* dst) {
@@ -97,6 +114,22 @@ int main(int argc, char** argv) {
         return usage("--segment must be within 2..120 s");
     } else if (a == "--no-linear-drag") {
       opt.linear_drag = false;
+    } else if (a == "--advance-ratio-sigma") {
+      std::string s;
+      if (!value(&s)) return usage("--advance-ratio-sigma needs a value");
+      opt.sigma_advance_ratio = std::atof(s.c_str());
+      if (!(opt.sigma_advance_ratio >= 0.0 && opt.sigma_advance_ratio <= 10.0))
+        return usage("--advance-ratio-sigma must be within 0..10 (0: no prior)");
+    } else if (a == "--thrust-inflow") {
+      if (!value(&inflow)) return usage("--thrust-inflow needs a value");
+      if (inflow != "water" && inflow != "ground")
+        return usage("--thrust-inflow must be water or ground");
+    } else if (a == "--prop-diameter") {
+      std::string s;
+      if (!value(&s)) return usage("--prop-diameter needs a value");
+      prop_diameter = std::atof(s.c_str());
+      if (!(prop_diameter > 0.01 && prop_diameter < 2.0))
+        return usage("--prop-diameter must be within 0.01..2 m");
     } else if (a == "--no-thrust-advance") {
       opt.thrust_advance = false;
     } else if (a == "--quiet") {
@@ -144,6 +177,10 @@ int main(int argc, char** argv) {
     std::cerr << "identify: " << err << "\n";
     return 1;
   }
+  if (inflow.empty()) inflow = vehicle.empty() ? "ground" : "";
+  if (!inflow.empty()) prior.geometry.thrust_inflow_over_ground = (inflow == "ground");
+  // The propeller diameter centres the prior on its operating point (IdentifyOptions).
+  opt.prop_diameter_m = prop_diameter > 0.0 ? prop_diameter : dive.meta.prop_diameter_m;
   can_tools::IdentificationData data;
   if (!can_tools::identificationDataFromDive(dive, &data, &err)) {
     std::cerr << "identify: " << dataset << ": " << err << "\n";
@@ -197,6 +234,13 @@ int main(int argc, char** argv) {
     md << std::fixed << std::setprecision(4);
     md << "- in-sample DVL velocity RMSE: " << res.fit_dvl_rmse << " m/s\n";
     md << "- water current: n " << res.current(0) << ", e " << res.current(1) << " m/s\n";
+    md << "- cruise point: surge " << res.cruise_surge << " m/s, propeller "
+       << res.cruise_prop_speed
+       << " rad/s; propeller operating point r = J/J0 = k u/(beta w): prior "
+       << res.advance_ratio_prior << ", identified " << res.advance_ratio << "\n";
+    md << "- propeller advance speed (thrust_inflow): "
+       << (res.model.geometry.thrust_inflow_over_ground ? "over ground" : "through the water")
+       << "\n";
     md << "- wall time: " << std::setprecision(1) << res.wall_s << " s\n\n";
     if (ok_id && ok_prior) {
       md << std::setprecision(4);

@@ -136,7 +136,8 @@ bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
   out << "  fin_stall_angle_deg: " << model.geometry.fin_stall_angle * core::kRadToDeg
       << "   # smooth saturation of the angle of attack\n";
   out << "  thrust_inflow: " << (model.geometry.thrust_inflow_over_ground ? "ground" : "water")
-      << "   # advance speed of the thrust-loss term: water (physics) or ground\n";
+      << "   # propeller advance speed: water (real propellers) or ground (the benchmark "
+         "simulator's)\n";
   out << "  # roll_position_deg: span axis (0 stbd, 90 bottom, 180 port, -90 top); sign maps the\n"
          "  # command so that +rudder turns to starboard and +elevator pitches nose down.\n";
   out << "  fins:\n";
@@ -247,6 +248,7 @@ ParamFields paramFields(core::NavParams& p) {
       {"dynamic_model", &p.dynamic_model},
       {"exact_jacobian", &p.exact_jacobian},
       {"surface_reinit", &p.surface_reinit},
+      {"current_from_depth_attitude", &p.current_from_depth_attitude},
       {"use_dvl", &p.use_dvl},
       {"use_ranges", &p.use_ranges},
       {"use_range_rate", &p.use_range_rate},

@@ -201,13 +201,15 @@ void Navigator::process(const Event& e) {
     case Type::kAttitude: {
       last_attitude_ = e.v;
       const Eigen::Matrix3d R = Eigen::Vector3d::Constant(s_att * s_att).asDiagonal();
-      update("attitude", e.t, predictAttitude(x_, L), e.v, R, params_.gate_attitude, {0, 1, 2});
+      update("attitude", e.t, predictAttitude(x_, L), e.v, R, params_.gate_attitude, {0, 1, 2}, 0,
+             !params_.current_from_depth_attitude);
       break;
     }
     case Type::kDepth: {
       last_depth_ = e.v(0);
       const Eigen::Matrix<double, 1, 1> R(params_.sigma_depth * params_.sigma_depth);
-      update("depth", e.t, predictDepth(x_, L), e.v.head<1>(), R, params_.gate_depth, {});
+      update("depth", e.t, predictDepth(x_, L), e.v.head<1>(), R, params_.gate_depth, {}, 0,
+             !params_.current_from_depth_attitude);
       break;
     }
     case Type::kDvl: {
@@ -519,7 +521,8 @@ void Navigator::processRange(const RangeMeasurement& m) {
 
 bool Navigator::update(const std::string& sensor, double t, const Prediction& pred,
                        const Eigen::VectorXd& z, const Eigen::MatrixXd& R, double gate,
-                       const std::vector<int>& angle_rows, int reopen_after) {
+                       const std::vector<int>& angle_rows, int reopen_after,
+                       bool consider_current) {
   Eigen::VectorXd y = z - pred.h;
   for (int r : angle_rows) y(r) = wrapAngle(y(r));
   UpdateRecord rec;
@@ -580,11 +583,23 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
     }
   }
   rejected_in_a_row = 0;
-  const Eigen::MatrixXd K = llt.solve(PHt.transpose()).transpose();
+  Eigen::MatrixXd K = llt.solve(PHt.transpose()).transpose();
   const Eigen::VectorXd x_before = x_;
   const Eigen::MatrixXd P_before = P_;
-  x_ += K * y;
-  P_.noalias() -= K * PHt.transpose();
+  if (consider_current && layout_.has_current) {
+    // Schmidt update: zero gain on the current. The other rows keep the optimal gain, so
+    // P+ = P - K PHt' - PHt K' + K S K' leaves the current's own block unchanged and updates
+    // only its cross-covariance with the corrected states.
+    K.row(kCurrentN).setZero();
+    K.row(kCurrentE).setZero();
+    x_ += K * y;
+    const Eigen::MatrixXd KPHt = K * PHt.transpose();
+    P_ -= KPHt + KPHt.transpose();
+    P_.noalias() += K * S * K.transpose();
+  } else {
+    x_ += K * y;
+    P_.noalias() -= K * PHt.transpose();
+  }
   P_ = 0.5 * (P_ + P_.transpose());
   x_(kRoll) = wrapAngle(x_(kRoll));
   x_(kYaw) = wrapAngle(x_(kYaw));

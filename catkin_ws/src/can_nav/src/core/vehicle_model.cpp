@@ -106,6 +106,7 @@ VehicleModel defaultRemusModel() {
   // Thrust = beta w|w| - k u |w|: a propeller near its zero-thrust advance ratio
   // (J = u/(nD) ~ 0.7 of J0 ~ 0.9 for a 0.14 m prop at 780 rpm, 1.3 m/s) loses thrust quickly
   // with speed, about 12 N per m/s at cruise. That is what keeps the speed up in turns.
+  // Identification moves the operating point towards its own prior (IdentifyOptions).
   const double w_cruise = 780.0 * 2.0 * kPi / 60.0, u_cruise = 1.3;
   c[kThrustAdvance] = 12.0 / w_cruise;
   const double drag_cruise =

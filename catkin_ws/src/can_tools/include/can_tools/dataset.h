@@ -40,7 +40,8 @@ struct DiveMeta {
   double duration_s = 0.0;
   std::vector<double> can_slots_s;  ///< ship->AUV CAN slots within the TDMA cycle (s)
   double cycle_s = 30.0;
-  double prop_rpm = 0.0;  ///< mission propeller command (rpm)
+  double prop_rpm = 0.0;         ///< mission propeller command (rpm)
+  double prop_diameter_m = 0.0;  ///< vehicle.prop_diameter_m; 0 when not given (m)
 };
 
 /// What a dive folder holds. Optional files that are absent leave their table empty.

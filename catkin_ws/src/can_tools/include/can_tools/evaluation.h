@@ -36,10 +36,22 @@ struct AcousticFix {
   double ship_n = 0.0, ship_e = 0.0;
 };
 
+/// One filter update of an acoustic or GPS measurement, as the filter saw it.
+struct InnovationRow {
+  double t = 0.0;      ///< measurement time (s, UTC epoch)
+  std::string sensor;  ///< range, range_rate, vehicle_gps, ship_gps
+  bool accepted = false;
+  std::string reason;                 ///< why it was rejected; empty when accepted
+  double nis = 0.0;                   ///< normalized innovation squared (unitless)
+  double innovation[2] = {0.0, 0.0};  ///< first components (m or m/s; GPS north, east)
+  double sigma[2] = {0.0, 0.0};       ///< their predicted standard deviations (same units)
+};
+
 struct RunResult {
   std::string estimator;
   std::vector<EstimateRow> rows;
   std::vector<AcousticFix> fixes;
+  std::vector<InnovationRow> innovations;  ///< range, range-rate and GPS updates in time order
   std::map<std::string, uint64_t> rejections;
   uint64_t ranges_used = 0, ranges_rejected = 0, ranges_total = 0;
   double wall_s = 0.0;    ///< wall time of the run alone (s)
@@ -84,6 +96,9 @@ bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string
 
 /// Writes state.csv: the estimate's extra states (heading bias, water current, ship) at 1 Hz.
 bool writeStateCsv(const std::string& path, const RunResult& run, std::string* error);
+
+/// innovations.csv: t,sensor,accepted,reason,nis,innovation_0,innovation_1,sigma_0,sigma_1.
+bool writeInnovationCsv(const std::string& path, const RunResult& run, std::string* error);
 
 /// Writes metrics.json (and summary.md) for one run. Metrics may be null (no truth).
 bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run, const Metrics* m,

@@ -51,6 +51,19 @@ struct IdentifyOptions {
   bool linear_drag = true;       ///< identify sway/heave/yaw/pitch linear drag
   bool thrust_advance = true;    ///< identify the speed-dependent thrust term
   bool estimate_current = true;  ///< a constant water current (n, e)
+  /// Prior standard deviation (unitless) of the propeller's operating point r = J / J0 at the
+  /// dive's cruise speed and propeller speed, centred on the prior model's r. At one propeller
+  /// speed and no current the data fix only the total speed damping (drag slope plus thrust
+  /// loss), not the split between them, and the split decides how much an along-track current
+  /// changes the speed over ground. <= 0: no such prior.
+  double sigma_advance_ratio = 0.05;
+  /// Where that prior is centred: with the propeller diameter known (> 0, m), at
+  /// r = wake * u / (n D) / J0 for the cruise surge u and propeller speed n (rev/s); otherwise
+  /// at the prior model's own r. J0 is the zero-thrust advance ratio (Wageningen B-series at
+  /// pitch ratio 1: about 1.07) and wake the advance-speed factor (REMUS: 0.944, Allen 2000).
+  double prop_diameter_m = 0.0;
+  double prop_j0 = 1.07;
+  double prop_wake = 0.944;
   int max_iterations = 30;
   double max_solver_s = 45.0;  ///< stop the solver after this long (s)
   int threads = 2;
@@ -73,6 +86,10 @@ struct IdentifyResult {
   double fit_end_t = 0.0;  ///< fit data before, held-out after (s, UTC)
   double initial_cost = 0.0, final_cost = 0.0;
   double fit_dvl_rmse = 0.0;  ///< in-sample velocity RMSE (m/s)
+  /// Cruise point (median DVL surge, m/s; median propeller speed, rad/s) and the propeller's
+  /// r = k u / (beta w) there for the prior and the identified model (0 without a thrust loss).
+  double cruise_surge = 0.0, cruise_prop_speed = 0.0;
+  double advance_ratio_prior = 0.0, advance_ratio = 0.0;
   double wall_s = 0.0;
   std::string solver_report;
 };

@@ -144,7 +144,7 @@ class Navigator {
   void processRange(const RangeMeasurement& m);
   bool update(const std::string& sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
               const Eigen::MatrixXd& R, double gate, const std::vector<int>& angle_rows,
-              int reopen_after = 0);
+              int reopen_after = 0, bool consider_current = false);
   void reject(const std::string& reason, const std::string& sensor);
   void repairCovariance();
 

@@ -111,6 +111,11 @@ struct NavParams {
   /// then starts from the last fix before submerging, as in §5.1.2. Set by the variant: on
   /// without a DVL.
   bool surface_reinit = true;
+  /// When false, depth and attitude updates never correct the water current (a Schmidt
+  /// "consider" update: the current's uncertainty still enters their gains, its estimate is left
+  /// alone). Through a thrust model whose inflow is over ground, every dive-rate or pitch error
+  /// of the model would otherwise be read as a current; depth at 4 Hz then invents one in seconds.
+  bool current_from_depth_attitude = false;
   double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
   double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately
   int nis_window = 20;          ///< ranges in the divergence monitor window
