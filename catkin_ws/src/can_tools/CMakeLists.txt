@@ -62,4 +62,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
+  # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
+  catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp test/test_main.cpp
+    TIMEOUT 300)
+  target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  target_compile_definitions(test_${PROJECT_NAME}_workflow PRIVATE
+    CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 endif()

@@ -16,14 +16,15 @@ rk4_step: 0.1               # internal RK4 step (s)
 exact_jacobian: false       # true: Jacobian of the RK4 map itself (4x the model evaluations)
 
 # Process noise, continuous white-noise standard deviations (paper §3.3-3.5 as a start).
-# The variant sets the body linear acceleration noise: can_dyn 0.01 surge / 0.005 sway-heave
+# The variant sets the body linear acceleration noise: can_dyn 0.03 surge / 0.005 sway-heave
 # (the model is the velocity sensor), every other variant the paper's 0.05 for all three.
-# q_accel_linear: 0.01      # surge, or all three when q_accel_lateral < 0 (m/s^2/sqrt(Hz))
+# Navigating with the un-identified prior model? Overlay config/nav_prior_model.yaml.
+# q_accel_linear: 0.03      # surge, or all three when q_accel_lateral < 0 (m/s^2/sqrt(Hz))
 # q_accel_lateral: 0.005    # sway and heave (m/s^2/sqrt(Hz)); negative = q_accel_linear
 q_accel_angular: 0.0873     # body angular acceleration (rad/s^2/sqrt(Hz)), 5 deg/s^2
 q_position: 0.01            # position random walk (m/sqrt(s))
 q_attitude: 0.0005          # attitude random walk (rad/sqrt(s))
-q_ship_accel: 0.3           # ship acceleration (m/s^2/sqrt(Hz)); the paper 0.1 lags ship manoeuvres
+q_ship_accel: 0.1           # ship acceleration (m/s^2/sqrt(Hz)), the paper's
 q_ship_position: 0.05       # ship position random walk (m/sqrt(s))
 q_heading_bias: 2.0e-5      # compass bias random walk (rad/sqrt(s))
 q_current: 3.0e-4           # water current random walk (m/s/sqrt(s))
@@ -55,7 +56,7 @@ init_sigma_surge: 0.3       # (m/s)
 init_sigma_sway_heave: 0.1  # (m/s)
 init_sigma_rate: 0.05       # (rad/s)
 init_sigma_heading_bias: 0.1  # (rad)
-init_sigma_current: 0.1     # (m/s); wider lets the first ranges invent a current on the first leg
+init_sigma_current: 0.07    # (m/s); wider lets the first leg's ranges invent a current
 init_sigma_ship_position: 3.0  # (m)
 init_sigma_ship_velocity: 1.0  # (m/s)
 init_surge: -1.0            # (m/s); negative = the model's steady speed at the propeller command

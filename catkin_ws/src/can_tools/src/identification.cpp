@@ -201,6 +201,12 @@ std::vector<FreeSpec> freeParameters(const nc::VehicleModel& prior, const Identi
 
 }  // namespace
 
+nc::VehicleModel defaultIdentificationPrior() {
+  nc::VehicleModel m = nc::defaultRemusModel();
+  m.geometry.thrust_inflow_over_ground = true;
+  return m;
+}
+
 bool identificationDataFromDive(const Dive& dive, IdentificationData* d, std::string* error) {
   if (!dive.has_dvl()) {
     *error = "identification needs vehicle_dvl.csv";

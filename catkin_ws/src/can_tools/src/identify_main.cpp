@@ -85,11 +85,8 @@ int main(int argc, char** argv) {
   std::string dataset, bag, out, report, vehicle;
   can_tools::IdentifyOptions opt;
   double prop_diameter = 0.0;  // (m); 0: from meta.json
-  // The benchmark dives' simulator computes the propeller's advance speed over ground (at a
-  // fixed 780 rpm in lawnmower_current_a's 0.15 m/s current the truth's speed through the water
-  // is 1.25 m/s down-current and 1.36 m/s up-current), so that is the default with the built-in
-  // prior. A real propeller sees the water: --thrust-inflow water, or a --vehicle file that says
-  // so, for a vehicle at sea.
+  // Empty: the --vehicle file's, or the built-in prior's (over ground, as the benchmark
+  // simulator: defaultIdentificationPrior).
   std::string inflow;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -156,7 +153,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   std::string err;
-  can_nav::core::VehicleModel prior = can_nav::core::defaultRemusModel();
+  can_nav::core::VehicleModel prior = can_tools::defaultIdentificationPrior();
   if (!vehicle.empty() && !can_nav::loadVehicleModel(vehicle, &prior, &err)) {
     std::cerr << "identify: " << err << "\n";
     return 1;
@@ -177,7 +174,6 @@ int main(int argc, char** argv) {
     std::cerr << "identify: " << err << "\n";
     return 1;
   }
-  if (inflow.empty()) inflow = vehicle.empty() ? "ground" : "";
   if (!inflow.empty()) prior.geometry.thrust_inflow_over_ground = (inflow == "ground");
   // The propeller diameter centres the prior on its operating point (IdentifyOptions).
   opt.prop_diameter_m = prop_diameter > 0.0 ? prop_diameter : dive.meta.prop_diameter_m;

@@ -32,6 +32,12 @@ Outcome evaluate(const std::string& dive_name, nc::Variant v) {
   std::string err;
   nc::NavParams p;
   p.applyVariant(v);
+  // The shipped prior model navigates with its own overlay (config/nav_prior_model.yaml).
+  if (v == nc::Variant::kCanDyn) {
+    EXPECT_TRUE(can_nav::loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml",
+                                       &p, &err, false))
+        << err;
+  }
   const std::string dir = datasetDir(dive_name);
   EXPECT_TRUE(readDive(dir, p.use_dvl, &dive, &err)) << err << " (set CAN_DATASETS?)";
   if (!err.empty()) return o;

@@ -53,11 +53,12 @@ void NavParams::applyVariant(Variant v) {
   // water), so restart the vehicle at each surface fix; with a DVL, fusing the fixes is better.
   surface_reinit = !use_dvl;
   // Process noise on the body velocity. The paper's 0.05 m/s^2 suits the constant-velocity
-  // model. Without a DVL the dynamic model is the velocity sensor, and on the benchmark dives
-  // it navigates best when trusted more: 0.01 m/s^2 surge, 0.005 sway and heave (measured on
-  // both shared dives; see the can_tools README).
+  // model. Without a DVL the dynamic model is the velocity sensor: 0.03 m/s^2 surge (the
+  // thrust and the current trade along the track) and 0.005 sway and heave. Measured with the
+  // model identified on lawnmower_a over both shared dives and seven harder copies of them
+  // (can_tools README); the un-identified prior model wants 0.01 (config/nav_prior_model.yaml).
   if (v == Variant::kCanDyn) {
-    q_accel_linear = 0.01;
+    q_accel_linear = 0.03;
     q_accel_lateral = 0.005;
   } else {
     q_accel_linear = 0.05;

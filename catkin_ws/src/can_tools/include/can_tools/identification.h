@@ -94,6 +94,12 @@ struct IdentifyResult {
   std::string solver_report;
 };
 
+/// The prior identify starts from without a vehicle file: can_nav's REMUS-class prior with the
+/// propeller's advance speed over ground, as the benchmark dives' simulator computes it (at a
+/// fixed 780 rpm in lawnmower_current_a's 0.15 m/s current the truth's speed through the water
+/// is 1.25 m/s down-current and 1.36 m/s up-current). A real propeller sees the water.
+can_nav::core::VehicleModel defaultIdentificationPrior();
+
 /// Runs the identification. @param prior starting point and prior (geometry, masses).
 bool identify(const IdentificationData& data, const can_nav::core::VehicleModel& prior,
               const IdentifyOptions& opt, IdentifyResult* result, std::string* error);

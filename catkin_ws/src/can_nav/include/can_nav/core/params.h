@@ -56,7 +56,7 @@ struct NavParams {
   double q_attitude = 0.0005;       ///< attitude random walk (rad / sqrt(s))
   /// Ship acceleration (m/s^2 / sqrt(Hz)). §3.3 used 0.1; a ship that starts and turns between
   /// 1 Hz fixes lags behind that, and the lag leaks into the vehicle through the ranges.
-  double q_ship_accel = 0.3;
+  double q_ship_accel = 0.1;
   double q_ship_position = 0.05;  ///< ship position random walk (m / sqrt(s))
   double q_heading_bias = 2e-5;   ///< compass bias random walk (rad / sqrt(s))
   double q_current = 3e-4;        ///< water current random walk (m/s / sqrt(s))
@@ -93,7 +93,7 @@ struct NavParams {
   double init_sigma_heading_bias = 0.1;  ///< (rad), about 6 deg
   /// Water current (m/s). 0.1: a wide prior let the first ranges, on a straight first leg,
   /// set a current that then lingered (measured on both shared dives).
-  double init_sigma_current = 0.1;
+  double init_sigma_current = 0.07;
   double init_sigma_ship_position = 3.0;  ///< (m)
   double init_sigma_ship_velocity = 1.0;  ///< (m/s)
   /// Surge at initialization without a DVL (m/s); negative = the model's steady speed for the
@@ -115,6 +115,7 @@ struct NavParams {
   /// "consider" update: the current's uncertainty still enters their gains, its estimate is left
   /// alone). Through a thrust model whose inflow is over ground, every dive-rate or pitch error
   /// of the model would otherwise be read as a current; depth at 4 Hz then invents one in seconds.
+  /// Also with a DVL: can_dyn_dvl in lawnmower_current_a 1.31 m RMSE with it, 2.43 m without.
   bool current_from_depth_attitude = false;
   double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
   double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately
