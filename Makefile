@@ -3,6 +3,7 @@
 #   make build  catkin_make the workspace (Release, -Wall -Wextra)
 #   make test   every gtest and rostest plus lint; ends with "N passed, N failed"
 #   make demo   navigate the bundled dive with every estimator variant; table + figures
+#   make robustness  can_dyn with the identified model on seven harder copies of the dives
 SHELL := /bin/bash
 # catkin needs Debian's python3 (with catkin_pkg), not whatever python3 is first on PATH.
 export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
@@ -13,7 +14,7 @@ DIVE     ?= $(DATASETS)/lawnmower_a
 OUT      ?= out/demo
 JOBS     ?= $(shell nproc)
 
-.PHONY: deps build test demo lint format clean
+.PHONY: deps build test demo robustness lint format clean
 
 deps:
 	@scripts/install_deps.sh
@@ -26,6 +27,9 @@ test: build
 
 demo: build
 	@scripts/demo.sh $(WS) "$(DIVE)" "$(OUT)"
+
+robustness: build
+	@scripts/robustness.sh $(WS) "$(DATASETS)" out/robustness
 
 lint:
 	@scripts/lint.sh

@@ -16,13 +16,17 @@ set +u
 source "$ROOT/$WS/devel/setup.bash"
 set -u
 MODEL="$ROOT/$WS/src/can_nav/config/remus_prior_model.yaml"
+# The un-identified prior navigates with its own overlay (the defaults suit identified models).
+PRIOR_NAV="$ROOT/$WS/src/can_nav/config/nav_prior_model.yaml"
 mkdir -p "$OUT"
 echo "[demo] dive: $DIVE"
 echo "[demo] model: $MODEL"
 runs=()
 for est in can_dyn can_kin can_kin_dvl can_dyn_dvl dr; do
+  extra=()
+  [ "$est" = can_dyn ] && extra=(--config "$PRIOR_NAV")
   rosrun can_tools evaluate --dataset "$DIVE" --estimator "$est" --model "$MODEL" \
-    --out "$OUT/$est"
+    --out "$OUT/$est" "${extra[@]}"
   runs+=("$OUT/$est")
 done
 echo
@@ -45,7 +49,7 @@ if [ -f "$DIVE/vehicle_dvl.csv" ] && [ "${IDENTIFY:-1}" = "1" ]; then
     [ "$other" = "$DIVE" ] || [ ! -f "$other/meta.json" ] && continue
     name=$(basename "$other")
     rosrun can_tools evaluate --dataset "$other" --estimator can_dyn --model "$MODEL" \
-      --out "$OUT/unseen/$name/can_dyn_prior" --no-figures
+      --config "$PRIOR_NAV" --out "$OUT/unseen/$name/can_dyn_prior" --no-figures
     rosrun can_tools evaluate --dataset "$other" --estimator can_dyn \
       --model "$OUT/identified_model.yaml" --out "$OUT/unseen/$name/can_dyn_identified"
     id_runs+=("$OUT/unseen/$name/can_dyn_prior" "$OUT/unseen/$name/can_dyn_identified")
