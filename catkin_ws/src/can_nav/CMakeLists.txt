@@ -14,6 +14,7 @@ find_package(catkin REQUIRED COMPONENTS
   roscpp
   sensor_msgs
   tf2_ros
+  visualization_msgs
 )
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
@@ -25,17 +26,19 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_config ${PROJECT_NAME}_ros
   CATKIN_DEPENDS can_msgs diagnostic_msgs geometry_msgs nav_msgs nodelet pluginlib roscpp
-    sensor_msgs tf2_ros
+    sensor_msgs tf2_ros visualization_msgs
   DEPENDS CERES EIGEN3 GeographicLib YAML_CPP
 )
 
 # The ROS-free estimator core: standard library, Eigen, Ceres (Jets), GeographicLib only.
 add_library(${PROJECT_NAME}_core
+  src/core/latency_window.cpp
   src/core/navigator.cpp
   src/core/observations.cpp
   src/core/params.cpp
   src/core/process_model.cpp
   src/core/vehicle_model.cpp
+  src/core/viz_geometry.cpp
 )
 # GeographicLib's headers live in /usr/include, already on every path.
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
@@ -86,6 +89,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_observations.cpp
     test/test_navigator.cpp
     test/test_config_io.cpp
+    test/test_viz_geometry.cpp
     test/test_main.cpp
   )
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core ${PROJECT_NAME}_config)

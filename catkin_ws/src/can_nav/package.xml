@@ -20,6 +20,7 @@
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
   <test_depend>roslaunch</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosunit</test_depend>

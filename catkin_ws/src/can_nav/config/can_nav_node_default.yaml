@@ -27,3 +27,14 @@ diagnostics_period: 1.0     # wall time between /diagnostics and ~status message
 input_timeout: 5.0          # wall age after which a required input is reported stale (s)
 queue_size: 100             # subscriber queue per input topic (messages)
 max_queue: 10000            # messages waiting for the filter thread; the oldest are dropped beyond
+
+# ~markers (visualization_msgs/MarkerArray in map_frame_id, ENU; latched, the whole set in every
+# message): vehicle and ship tracks, 3-sigma ellipses (Mahalanobis distance 3, 98.9 %) at range
+# updates and now, range circles around the ship at TOL (accepted green, rejected red).
+publish_markers: true
+marker_period: 1.0          # wall time between ~markers messages (s)
+marker_ellipses: 20         # ellipses kept from past accepted range updates (ids cycle)
+marker_range_circles: 10    # range circles kept, accepted and rejected each (ids cycle)
+track_period: 1.0           # message time between kept track points (s)
+track_min_distance: 0.5     # distance between kept track points (m)
+track_max_points: 5000      # points per track; the oldest are dropped beyond (bounded memory)

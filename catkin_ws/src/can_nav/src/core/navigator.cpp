@@ -444,6 +444,13 @@ int Navigator::findClone(double tol) const {
   return -1;
 }
 
+bool Navigator::shipAtLaunch(double tol, Eigen::Vector2d* ship_ne) const {
+  const int i = findClone(tol);
+  if (i < 0) return false;
+  *ship_ne = x_.segment<2>(layout_.clone(i) + kShipN);
+  return true;
+}
+
 void Navigator::processRange(const RangeMeasurement& m) {
   if (!ship_initialized_ &&
       !(m.has_ship_position && params_.ship_position_source == ShipPositionSource::kPacket)) {

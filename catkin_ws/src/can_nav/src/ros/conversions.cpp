@@ -6,6 +6,7 @@
 
 #include "can_nav/core/observations.h"
 #include "can_nav/core/process_model.h"
+#include "can_nav/core/viz_geometry.h"
 
 namespace can_nav {
 namespace ros_glue {
@@ -290,6 +291,74 @@ bool isFinite(const nav_msgs::Odometry& msg) {
 bool isFinite(const sensor_msgs::NavSatFix& msg) {
   return finite(msg.latitude) && finite(msg.longitude) && finite(msg.altitude) &&
          allFinite(msg.position_covariance);
+}
+
+bool isFinite(const visualization_msgs::Marker& msg) {
+  const auto& q = msg.pose.orientation;
+  const double v[] = {
+      msg.pose.position.x, msg.pose.position.y, msg.pose.position.z, q.w, q.x, q.y, q.z,
+      msg.scale.x,         msg.scale.y,         msg.scale.z};
+  if (!std::all_of(std::begin(v), std::end(v), finite)) return false;
+  return std::all_of(msg.points.begin(), msg.points.end(), [](const geometry_msgs::Point& p) {
+    return finite(p.x) && finite(p.y) && finite(p.z);
+  });
+}
+
+bool toLineStrip(const std::vector<Eigen::Vector3d>& points_ned, double stamp_sec,
+                 const MarkerStyle& style, visualization_msgs::Marker* msg) {
+  if (points_ned.size() < 2 || !std::isfinite(style.width)) return false;
+  if (!toRosTime(stamp_sec, &msg->header.stamp)) return false;
+  msg->header.frame_id = style.frame_id;
+  msg->ns = style.ns;
+  msg->id = style.id;
+  msg->type = visualization_msgs::Marker::LINE_STRIP;
+  msg->action = visualization_msgs::Marker::ADD;
+  msg->pose.orientation.w = 1.0;
+  msg->scale.x = style.width;
+  msg->color.r = style.color.r;
+  msg->color.g = style.color.g;
+  msg->color.b = style.color.b;
+  msg->color.a = style.color.a;
+  msg->lifetime = ::ros::Duration(0);  // until replaced: the glue re-sends the whole set
+  msg->frame_locked = false;
+  msg->points.clear();
+  msg->points.reserve(points_ned.size());
+  for (const Eigen::Vector3d& p_ned : points_ned) {
+    if (!p_ned.allFinite()) return false;
+    const Eigen::Vector3d p = nedToEnu(p_ned);
+    geometry_msgs::Point pt;
+    pt.x = p(0);
+    pt.y = p(1);
+    pt.z = p(2);
+    msg->points.push_back(pt);
+  }
+  return true;
+}
+
+namespace {
+std::vector<Eigen::Vector3d> atDepth(const std::vector<Eigen::Vector2d>& ne, double depth) {
+  std::vector<Eigen::Vector3d> out;
+  out.reserve(ne.size());
+  for (const auto& p : ne) out.emplace_back(p(0), p(1), depth);
+  return out;
+}
+}  // namespace
+
+bool toEllipseMarker(const Eigen::Vector2d& center_ne, double depth, const Eigen::Matrix2d& cov_ne,
+                     double stamp_sec, const MarkerStyle& style, int segments,
+                     visualization_msgs::Marker* msg) {
+  core::Ellipse2 e;
+  if (!center_ne.allFinite() || !finite(depth) || !core::covarianceEllipse(cov_ne, 3.0, &e))
+    return false;
+  return toLineStrip(atDepth(core::ellipsePoints(center_ne, e, segments), depth), stamp_sec, style,
+                     msg);
+}
+
+bool toCircleMarker(const Eigen::Vector2d& center_ne, double depth, double radius, double stamp_sec,
+                    const MarkerStyle& style, int segments, visualization_msgs::Marker* msg) {
+  if (!center_ne.allFinite() || !finite(depth) || !finite(radius) || radius < 0.0) return false;
+  return toLineStrip(atDepth(core::circlePoints(center_ne, radius, segments), depth), stamp_sec,
+                     style, msg);
 }
 
 }  // namespace ros_glue

@@ -17,6 +17,7 @@
 #include <nodelet/nodelet.h>  // NODELET_* macros, named by getName()
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "can_nav/config_io.h"
 
@@ -27,6 +28,17 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 const char* const kInputNames[] = {"actuators", "imu", "depth", "dvl", "gps", "ship_gps", "range"};
+
+// Marker look (rviz). Widths in metres: the survey is a few hundred metres across.
+constexpr int kEllipseSegments = 48;
+constexpr int kCircleSegments = 120;
+const Rgba kVehicleTrack{0.10f, 0.45f, 1.00f, 1.0f};
+const Rgba kShipTrack{0.55f, 0.55f, 0.55f, 1.0f};
+const Rgba kUpdateEllipse{0.85f, 0.20f, 0.85f, 0.8f};
+const Rgba kCurrentEllipse{1.00f, 0.10f, 1.00f, 1.0f};
+const Rgba kShipEllipse{1.00f, 0.55f, 0.00f, 1.0f};
+const Rgba kAcceptedRange{0.15f, 0.75f, 0.25f, 0.6f};
+const Rgba kRejectedRange{1.00f, 0.10f, 0.10f, 0.9f};
 
 double secondsBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -125,10 +137,16 @@ NavNode::NavNode(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh, cons
   innovation_pub_ = pnh_.advertise<can_msgs::Innovation>("innovation", 50);
   status_pub_ = pnh_.advertise<can_msgs::NavStatus>("status", 1, true);
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 1);
+  // Latched, and every message carries the whole set, so an rviz started late sees it all.
+  if (node_params_.publish_markers)
+    marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+  vehicle_track_ = core::TrackDecimator(node_params_.track_period, node_params_.track_min_distance,
+                                        static_cast<size_t>(node_params_.track_max_points));
+  ship_track_ = vehicle_track_;
   if (node_params_.publish_tf) tf_.reset(new tf2_ros::TransformBroadcaster());
 
   subscribe();  // before the worker starts: it reads the topic names
-  last_report_ = Clock::now();
+  last_report_ = last_markers_ = Clock::now();
   running_ = true;
   worker_ = std::thread(&NavNode::run, this);
   ok_ = true;
@@ -178,12 +196,27 @@ bool NavNode::loadParams() {
   p.input_timeout = optionalParam(pnh_, name_, "input_timeout", p.input_timeout);
   p.queue_size = optionalParam(pnh_, name_, "queue_size", p.queue_size);
   p.max_queue = optionalParam(pnh_, name_, "max_queue", p.max_queue);
+  p.publish_markers = optionalParam(pnh_, name_, "publish_markers", p.publish_markers);
+  p.marker_period = optionalParam(pnh_, name_, "marker_period", p.marker_period);
+  p.marker_ellipses = optionalParam(pnh_, name_, "marker_ellipses", p.marker_ellipses);
+  p.marker_range_circles =
+      optionalParam(pnh_, name_, "marker_range_circles", p.marker_range_circles);
+  p.track_period = optionalParam(pnh_, name_, "track_period", p.track_period);
+  p.track_min_distance = optionalParam(pnh_, name_, "track_min_distance", p.track_min_distance);
+  p.track_max_points = optionalParam(pnh_, name_, "track_max_points", p.track_max_points);
   if (!(p.output_period >= 0.0) || !(p.time_jump_threshold > 0.0) ||
       !(p.idle_flush_timeout > 0.0) || !(p.diagnostics_period > 0.0) || !(p.input_timeout > 0.0) ||
       p.queue_size < 1 || p.max_queue < 1) {
     NODELET_FATAL(
         "output_period must be >= 0; time_jump_threshold, idle_flush_timeout, "
         "diagnostics_period, input_timeout > 0; queue_size, max_queue >= 1");
+    return false;
+  }
+  if (!(p.marker_period > 0.0) || p.marker_ellipses < 0 || p.marker_range_circles < 0 ||
+      !(p.track_period >= 0.0) || !(p.track_min_distance >= 0.0) || p.track_max_points < 2) {
+    NODELET_FATAL(
+        "marker_period must be > 0; marker_ellipses, marker_range_circles, track_period, "
+        "track_min_distance >= 0; track_max_points >= 2");
     return false;
   }
 
@@ -291,6 +324,11 @@ void NavNode::run() {
       flushed_ = true;
     }
     publishEstimate();
+    if (node_params_.publish_markers && markers_dirty_ &&
+        secondsBetween(last_markers_, now) >= node_params_.marker_period) {
+      last_markers_ = now;
+      publishMarkers();
+    }
     if (secondsBetween(last_report_, now) >= node_params_.diagnostics_period)
       publishStatusAndDiagnostics(now);
   }
@@ -337,6 +375,18 @@ void NavNode::resetFilter(const std::string& why) {
   newest_stamp_ = -1e300;
   last_output_time_ = -1e300;
   ++resets_;
+  clearDisplayState();
+}
+
+void NavNode::clearDisplayState() {
+  pending_ranges_.clear();
+  awaiting_odom_.clear();
+  vehicle_track_.clear();
+  ship_track_.clear();
+  update_ellipses_.clear();
+  accepted_circles_.clear();
+  rejected_circles_.clear();
+  clear_markers_ = markers_dirty_ = true;
 }
 
 void NavNode::handle(const Item& item) {
@@ -427,7 +477,12 @@ void NavNode::handle(const Item& item) {
         return;
       }
       if (msg.ship_position_valid && !m.has_ship_position) glueReject("no_origin", sensor);
-      nav_->addRange(m);
+      if (nav_->addRange(m)) {
+        // Bounded: entries the filter processes without an update are pruned in
+        // publishEstimate; this only guards against a filter that never initializes.
+        if (pending_ranges_.size() >= 1000) pending_ranges_.pop_front();
+        pending_ranges_.push_back(PendingRange{m, item.received});
+      }
       return;
     }
     default:
@@ -436,6 +491,37 @@ void NavNode::handle(const Item& item) {
 }
 
 void NavNode::onUpdate(const core::UpdateRecord& rec) {
+  if (rec.sensor == "range") {
+    // Called inside the update, so the state is the one right after this range.
+    auto it = std::find_if(pending_ranges_.begin(), pending_ranges_.end(),
+                           [&rec](const PendingRange& p) { return p.m.toa == rec.time; });
+    if (it != pending_ranges_.end()) {
+      awaiting_odom_.push_back(it->received);
+      const Eigen::VectorXd& x = nav_->state();
+      const double depth = x(core::kPosD);
+      const double ship_depth =
+          it->m.ship_depth >= 0.0 ? it->m.ship_depth : nav_params_.default_ship_depth;
+      Eigen::Vector2d ship_ne;
+      if (!nav_->shipAtLaunch(it->m.tol, &ship_ne)) {
+        ++no_clone_circles_;
+      } else {
+        std::deque<CircleRecord>& circles = rec.accepted ? accepted_circles_ : rejected_circles_;
+        circles.push_back(CircleRecord{circle_seq_++, rec.time, ship_ne, depth,
+                                       core::horizontalRange(it->m.range, depth - ship_depth)});
+        while (circles.size() > static_cast<size_t>(node_params_.marker_range_circles))
+          circles.pop_front();
+      }
+      if (rec.accepted) {
+        update_ellipses_.push_back(
+            EllipseRecord{ellipse_seq_++, rec.time, x.segment<2>(core::kPosN), depth,
+                          nav_->covariance().block<2, 2>(core::kPosN, core::kPosN)});
+        while (update_ellipses_.size() > static_cast<size_t>(node_params_.marker_ellipses))
+          update_ellipses_.pop_front();
+      }
+      pending_ranges_.erase(it);
+      markers_dirty_ = true;
+    }
+  }
   can_msgs::Innovation::Ptr msg(new can_msgs::Innovation);
   auto finite = [](double v) { return std::isfinite(v); };
   if (!toInnovation(rec, msg.get()) ||
@@ -475,8 +561,18 @@ void NavNode::publishEstimate() {
     return;
   }
   odom_pub_.publish(odom);
+  const Clock::time_point published = Clock::now();
+  for (const Clock::time_point& received : awaiting_odom_)
+    range_latency_.add(secondsBetween(received, published));
+  awaiting_odom_.clear();
+  // Processed without an update (before initialization, no ship yet): no latency to report.
+  while (!pending_ranges_.empty() && pending_ranges_.front().m.toa < est.time)
+    pending_ranges_.pop_front();
   ship_odom_pub_.publish(ship);
   fix_pub_.publish(fix);
+  vehicle_track_.add(est.time, est.position);
+  ship_track_.add(est.time, Eigen::Vector3d(est.ship(0), est.ship(1), 0.0));
+  markers_dirty_ = true;
   if (tf_) {
     geometry_msgs::TransformStamped tf;
     tf.header = odom->header;
@@ -487,6 +583,78 @@ void NavNode::publishEstimate() {
     tf.transform.rotation = odom->pose.pose.orientation;
     tf_->sendTransform(tf);
   }
+}
+
+void NavNode::publishMarkers() {
+  markers_dirty_ = false;
+  visualization_msgs::MarkerArray::Ptr array(new visualization_msgs::MarkerArray);
+  if (clear_markers_) {
+    // After a reset: drop what the old filter drew before drawing the new one.
+    visualization_msgs::Marker clear;
+    clear.header.frame_id = node_params_.frames.map;
+    clear.action = visualization_msgs::Marker::DELETEALL;
+    clear.pose.orientation.w = 1.0;
+    array->markers.push_back(clear);
+    clear_markers_ = false;
+  }
+  auto style = [this](const char* ns, int id, const Rgba& color, double width) {
+    MarkerStyle st;
+    st.ns = ns;
+    st.id = id;
+    st.color = color;
+    st.width = width;
+    st.frame_id = node_params_.frames.map;
+    return st;
+  };
+  // A marker that fails to convert had a non-finite number in it: skip it, never send NaN.
+  auto keep = [this, &array](bool ok, visualization_msgs::Marker* m) {
+    if (ok && isFinite(*m)) {
+      array->markers.push_back(*m);
+    } else {
+      ++nan_markers_;
+    }
+  };
+  visualization_msgs::Marker m;
+  const bool have_estimate = nav_->initialized() && last_output_time_ > -1e299;
+  const core::Estimate est = nav_->estimate();
+  auto track = [&](const core::TrackDecimator& t, const Eigen::Vector3d& now, const char* ns,
+                   const Rgba& color, double width) {
+    std::vector<Eigen::Vector3d> pts(t.points().begin(), t.points().end());
+    if (have_estimate) pts.push_back(now);  // the line reaches the vehicle, not the last kept point
+    if (pts.size() >= 2) keep(toLineStrip(pts, est.time, style(ns, 0, color, width), &m), &m);
+  };
+  track(vehicle_track_, est.position, "vehicle_track", kVehicleTrack, 1.0);
+  track(ship_track_, Eigen::Vector3d(est.ship(0), est.ship(1), 0.0), "ship_track", kShipTrack, 0.8);
+  const int n_ellipses = node_params_.marker_ellipses;
+  for (const EllipseRecord& e : update_ellipses_)
+    keep(toEllipseMarker(
+             e.center_ne, e.depth, e.cov_ne, e.time,
+             style("update_ellipses", static_cast<int>(e.seq % n_ellipses), kUpdateEllipse, 0.4),
+             kEllipseSegments, &m),
+         &m);
+  const int n_circles = node_params_.marker_range_circles;
+  for (const CircleRecord& c : accepted_circles_)
+    keep(toCircleMarker(
+             c.center_ne, c.depth, c.radius, c.time,
+             style("ranges_accepted", static_cast<int>(c.seq % n_circles), kAcceptedRange, 0.3),
+             kCircleSegments, &m),
+         &m);
+  for (const CircleRecord& c : rejected_circles_)
+    keep(toCircleMarker(
+             c.center_ne, c.depth, c.radius, c.time,
+             style("ranges_rejected", static_cast<int>(c.seq % n_circles), kRejectedRange, 0.5),
+             kCircleSegments, &m),
+         &m);
+  if (have_estimate) {
+    keep(toEllipseMarker(est.position.head<2>(), est.position(2),
+                         est.position_cov.topLeftCorner<2, 2>(), est.time,
+                         style("vehicle_ellipse", 0, kCurrentEllipse, 0.6), kEllipseSegments, &m),
+         &m);
+    keep(toEllipseMarker(est.ship.head<2>(), 0.0, est.ship_position_cov, est.time,
+                         style("ship_ellipse", 0, kShipEllipse, 0.6), kEllipseSegments, &m),
+         &m);
+  }
+  if (!array->markers.empty()) marker_pub_.publish(array);
 }
 
 void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
@@ -510,6 +678,7 @@ void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
   for (const auto& kv : glue_rejections_) all[kv.first] += kv.second;
   if (dropped_) all["queue_overflow:input"] = dropped_;
   if (nan_outputs_) all["nan:output"] = nan_outputs_;
+  if (nan_markers_) all["nan:marker"] = nan_markers_;
   for (const auto& kv : all)
     status->rejection_reasons.push_back(kv.first + "=" + std::to_string(kv.second));
   if (!std::isfinite(status->nis_window_mean)) status->nis_window_mean = 0.0;
@@ -557,6 +726,16 @@ void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
   kv(&filter, "resets", std::to_string(resets_));
   kv(&filter, "nan_outputs_skipped", std::to_string(nan_outputs_));
   kv(&filter, "queue_dropped", std::to_string(dropped_));
+  // Wall time from a range's arrival in the subscriber callback to the first ~odom that
+  // includes it, over the last ranges (README: it includes the reorder window).
+  const double ms = 1000.0;
+  kv(&filter, "range_to_odom_latency_p50_ms", num(ms * range_latency_.percentile(50.0)));
+  kv(&filter, "range_to_odom_latency_p99_ms", num(ms * range_latency_.percentile(99.0)));
+  kv(&filter, "range_to_odom_latency_max_ms", num(ms * range_latency_.max()));
+  kv(&filter, "range_to_odom_latency_window", std::to_string(range_latency_.size()));
+  kv(&filter, "range_to_odom_latency_count", std::to_string(range_latency_.total()));
+  kv(&filter, "nan_markers_skipped", std::to_string(nan_markers_));
+  kv(&filter, "range_circles_without_clone", std::to_string(no_clone_circles_));
   for (const auto& r : all) kv(&filter, "rejected/" + r.first, std::to_string(r.second));
   diag->status.push_back(filter);
 

@@ -287,6 +287,72 @@ TEST(Conversions, EstimateToOdometryAndFix) {
   EXPECT_DOUBLE_EQ(s.pose.covariance[35], cr::kUnknownVariance);
 }
 
+TEST(Conversions, LineStripMarkerIsEnu) {
+  cr::MarkerStyle st;
+  st.ns = "track";
+  st.id = 3;
+  st.width = 0.5;
+  st.frame_id = "map";
+  visualization_msgs::Marker m;
+  ASSERT_TRUE(cr::toLineStrip({Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(4, 5, 6)}, 100.5, st, &m));
+  EXPECT_EQ(m.header.frame_id, "map");
+  EXPECT_DOUBLE_EQ(m.header.stamp.toSec(), 100.5);
+  EXPECT_EQ(m.ns, "track");
+  EXPECT_EQ(m.id, 3);
+  EXPECT_EQ(m.type, visualization_msgs::Marker::LINE_STRIP);
+  EXPECT_EQ(m.action, visualization_msgs::Marker::ADD);
+  EXPECT_DOUBLE_EQ(m.pose.orientation.w, 1.0);
+  EXPECT_DOUBLE_EQ(m.scale.x, 0.5);
+  ASSERT_EQ(m.points.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.points[0].x, 2);   // east
+  EXPECT_DOUBLE_EQ(m.points[0].y, 1);   // north
+  EXPECT_DOUBLE_EQ(m.points[0].z, -3);  // up = -depth
+  EXPECT_TRUE(cr::isFinite(m));
+  EXPECT_FALSE(cr::toLineStrip({Eigen::Vector3d(1, 2, 3)}, 100.5, st, &m));  // one point
+  EXPECT_FALSE(
+      cr::toLineStrip({Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(kNan, 5, 6)}, 100.5, st, &m));
+  EXPECT_FALSE(cr::toLineStrip({Eigen::Vector3d(1, 2, 3), Eigen::Vector3d(4, 5, 6)}, kNan, st, &m));
+}
+
+TEST(Conversions, EllipseAndCircleMarkers) {
+  cr::MarkerStyle st;
+  st.frame_id = "map";
+  visualization_msgs::Marker m;
+  Eigen::Matrix2d P;
+  P << 4, 0, 0, 1;  // NED: sigma 2 m north, 1 m east
+  ASSERT_TRUE(cr::toEllipseMarker(Eigen::Vector2d(100, 50), 2.0, P, 10.0, st, 4, &m));
+  ASSERT_EQ(m.points.size(), 5u);
+  EXPECT_NEAR(m.points[0].x, 50.0, 1e-9);  // 6 m north of the centre, in ENU
+  EXPECT_NEAR(m.points[0].y, 106.0, 1e-9);
+  EXPECT_NEAR(m.points[0].z, -2.0, 1e-12);
+  EXPECT_NEAR(m.points[1].x, 53.0, 1e-9);  // 3 m east
+  EXPECT_NEAR(m.points[1].y, 100.0, 1e-9);
+  EXPECT_TRUE(cr::isFinite(m));
+  // Degenerate covariances still draw (a point, a segment); broken ones never emit NaN.
+  EXPECT_TRUE(
+      cr::toEllipseMarker(Eigen::Vector2d(0, 0), 0.0, Eigen::Matrix2d::Zero(), 10.0, st, 36, &m));
+  EXPECT_TRUE(cr::isFinite(m));
+  P << 1, 1, 1, 1;
+  EXPECT_TRUE(cr::toEllipseMarker(Eigen::Vector2d(0, 0), 0.0, P, 10.0, st, 36, &m));
+  EXPECT_TRUE(cr::isFinite(m));
+  for (const Eigen::Matrix2d& bad :
+       {Eigen::Matrix2d(Eigen::Matrix2d::Constant(kNan)),
+        Eigen::Matrix2d(Eigen::Vector2d(-1.0, 1.0).asDiagonal()),
+        Eigen::Matrix2d(
+            Eigen::Vector2d(std::numeric_limits<double>::infinity(), 1.0).asDiagonal())})
+    EXPECT_FALSE(cr::toEllipseMarker(Eigen::Vector2d(0, 0), 0.0, bad, 10.0, st, 36, &m));
+  EXPECT_FALSE(cr::toEllipseMarker(Eigen::Vector2d(kNan, 0), 0.0, Eigen::Matrix2d::Identity(), 10.0,
+                                   st, 36, &m));
+  EXPECT_FALSE(cr::toEllipseMarker(Eigen::Vector2d(0, 0), kNan, Eigen::Matrix2d::Identity(), 10.0,
+                                   st, 36, &m));
+
+  ASSERT_TRUE(cr::toCircleMarker(Eigen::Vector2d(10, 20), 1.0, 5.0, 10.0, st, 8, &m));
+  ASSERT_EQ(m.points.size(), 9u);
+  for (const auto& p : m.points) EXPECT_NEAR(std::hypot(p.x - 20.0, p.y - 10.0), 5.0, 1e-9);
+  EXPECT_FALSE(cr::toCircleMarker(Eigen::Vector2d(10, 20), 1.0, kNan, 10.0, st, 8, &m));
+  EXPECT_FALSE(cr::toCircleMarker(Eigen::Vector2d(10, 20), 1.0, -1.0, 10.0, st, 8, &m));
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();

@@ -107,6 +107,10 @@ class Navigator {
   const Eigen::MatrixXd& covariance() const { return P_; }
   const StateLayout& layout() const { return layout_; }
   int numClones() const { return static_cast<int>(clones_.size()); }
+  /// The ship clone taken at a time of launch, as the filter now believes it (for display).
+  /// @param tol (s, UTC); @param ship_ne ship n, e at tol (m, NED).
+  /// @return false when no clone matches tol within clone_match_tolerance.
+  bool shipAtLaunch(double tol, Eigen::Vector2d* ship_ne) const;
   const NavParams& params() const { return params_; }
 
   uint64_t rangesUsed() const { return ranges_used_; }

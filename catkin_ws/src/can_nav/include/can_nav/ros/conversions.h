@@ -12,6 +12,7 @@
 /// diag(1, -1, -1); position errors through the NED<->ENU axis swap.
 
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -25,6 +26,7 @@
 #include <ros/time.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
+#include <visualization_msgs/Marker.h>
 
 #include "can_nav/core/local_frame.h"
 #include "can_nav/core/navigator.h"
@@ -136,6 +138,42 @@ bool toInnovation(const core::UpdateRecord& rec, can_msgs::Innovation* msg);
 /// @return true when every number in msg is finite.
 bool isFinite(const nav_msgs::Odometry& msg);
 bool isFinite(const sensor_msgs::NavSatFix& msg);
+bool isFinite(const visualization_msgs::Marker& msg);
+
+// ---- visualization markers (rviz) ----
+
+/// Marker colour, each channel in [0, 1].
+struct Rgba {
+  float r = 1.0f, g = 1.0f, b = 1.0f, a = 1.0f;
+};
+
+/// Identity and look of one marker.
+struct MarkerStyle {
+  std::string ns;        ///< marker namespace
+  int id = 0;            ///< id within ns; an ADD with the same ns and id replaces the marker
+  Rgba color;            ///<
+  double width = 1.0;    ///< line width (m)
+  std::string frame_id;  ///< the map frame (ENU)
+};
+
+/// A LINE_STRIP through points given in local NED (m); published in ENU (x = e, y = n,
+/// z = -d). @param stamp_sec the estimate's time (s, UTC).
+/// @return false, *msg unusable, when a point or the stamp is not finite, or fewer than 2 points.
+bool toLineStrip(const std::vector<Eigen::Vector3d>& points_ned, double stamp_sec,
+                 const MarkerStyle& style, visualization_msgs::Marker* msg);
+/// The 3-sigma ellipse (core/viz_geometry.h: Mahalanobis distance 3 of the horizontal
+/// covariance) as a closed LINE_STRIP at one depth.
+/// @param center_ne (m, NED); @param depth (m, positive down); @param cov_ne horizontal
+///        position covariance [n e] (m^2); @param segments polyline segments.
+/// @return false when anything is non-finite or cov_ne is not positive semi-definite.
+bool toEllipseMarker(const Eigen::Vector2d& center_ne, double depth, const Eigen::Matrix2d& cov_ne,
+                     double stamp_sec, const MarkerStyle& style, int segments,
+                     visualization_msgs::Marker* msg);
+/// A horizontal circle as a closed LINE_STRIP. @param center_ne (m, NED); @param depth (m,
+/// positive down); @param radius (m, >= 0). @return false when anything is non-finite or the
+/// radius negative.
+bool toCircleMarker(const Eigen::Vector2d& center_ne, double depth, double radius, double stamp_sec,
+                    const MarkerStyle& style, int segments, visualization_msgs::Marker* msg);
 
 }  // namespace ros_glue
 }  // namespace can_nav

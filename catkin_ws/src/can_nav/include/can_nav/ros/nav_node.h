@@ -23,10 +23,12 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include "can_nav/core/latency_window.h"
 #include "can_nav/core/local_frame.h"
 #include "can_nav/core/navigator.h"
 #include "can_nav/core/params.h"
 #include "can_nav/core/vehicle_model.h"
+#include "can_nav/core/viz_geometry.h"
 #include "can_nav/ros/conversions.h"
 
 namespace can_nav {
@@ -47,7 +49,14 @@ struct NodeParams {
   double diagnostics_period = 1.0;    ///< wall time between /diagnostics and status (s)
   double input_timeout = 5.0;         ///< wall age after which a required input is stale (s)
   int queue_size = 100;               ///< per subscriber
-  int max_queue = 10000;  ///< messages waiting for the worker; the oldest are dropped beyond
+  int max_queue = 10000;        ///< messages waiting for the worker; the oldest are dropped beyond
+  bool publish_markers = true;  ///< ~markers (visualization_msgs/MarkerArray, map, ENU)
+  double marker_period = 1.0;   ///< wall time between ~markers messages (s)
+  int marker_ellipses = 20;     ///< 3-sigma ellipses kept from past range updates
+  int marker_range_circles = 10;    ///< range circles kept, accepted and rejected each
+  double track_period = 1.0;        ///< message time between kept track points (s)
+  double track_min_distance = 0.5;  ///< distance between kept track points (m)
+  int track_max_points = 5000;      ///< per track; the oldest points are dropped beyond
 };
 
 class NavNode {
@@ -94,7 +103,9 @@ class NavNode {
   void resetFilter(const std::string& why);
   void onUpdate(const core::UpdateRecord& rec);
   void publishEstimate();
+  void publishMarkers();
   void publishStatusAndDiagnostics(std::chrono::steady_clock::time_point now);
+  void clearDisplayState();
   void glueReject(const std::string& reason, const std::string& sensor);
 
   const std::string name_;
@@ -116,7 +127,39 @@ class NavNode {
   InputStats stats_[kNumInputs];
   std::chrono::steady_clock::time_point last_report_;
 
-  ::ros::Publisher odom_pub_, ship_odom_pub_, fix_pub_, innovation_pub_, status_pub_, diag_pub_;
+  // Latency from a range's arrival in the callback to the first ~odom that includes it.
+  struct PendingRange {
+    core::RangeMeasurement m;
+    std::chrono::steady_clock::time_point received;
+  };
+  std::deque<PendingRange> pending_ranges_;  ///< given to the filter, not yet processed
+  std::vector<std::chrono::steady_clock::time_point> awaiting_odom_;  ///< processed ranges
+  core::LatencyWindow range_latency_{1000};                           ///< (s, wall)
+
+  // What ~markers shows; positions local NED (m), times UTC (s).
+  struct EllipseRecord {
+    uint64_t seq;
+    double time;
+    Eigen::Vector2d center_ne;
+    double depth;
+    Eigen::Matrix2d cov_ne;
+  };
+  struct CircleRecord {
+    uint64_t seq;
+    double time;
+    Eigen::Vector2d center_ne;
+    double depth;
+    double radius;
+  };
+  core::TrackDecimator vehicle_track_{1.0, 0.5, 5000}, ship_track_{1.0, 0.5, 5000};
+  std::deque<EllipseRecord> update_ellipses_;
+  std::deque<CircleRecord> accepted_circles_, rejected_circles_;
+  uint64_t ellipse_seq_ = 0, circle_seq_ = 0, nan_markers_ = 0, no_clone_circles_ = 0;
+  bool markers_dirty_ = false, clear_markers_ = false;
+  std::chrono::steady_clock::time_point last_markers_;
+
+  ::ros::Publisher odom_pub_, ship_odom_pub_, fix_pub_, innovation_pub_, status_pub_, diag_pub_,
+      marker_pub_;
   std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
   std::vector<::ros::Subscriber> subs_;
 
