@@ -23,6 +23,7 @@
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include "can_nav/core/local_frame.h"
 
@@ -50,6 +51,7 @@ class NavNodeletTest : public ::testing::Test {
     diag_sub_ = nh_.subscribe("/diagnostics", 10, &NavNodeletTest::onDiagnostics, this);
     innovation_sub_ =
         nh_.subscribe("/can_nav/innovation", 1000, &NavNodeletTest::onInnovation, this);
+    marker_sub_ = nh_.subscribe("/can_nav/markers", 10, &NavNodeletTest::onMarkers, this);
     act_pub_ = nh_.advertise<can_msgs::ActuatorState>("/actuators", 100);
     imu_pub_ = nh_.advertise<sensor_msgs::Imu>("/imu/data", 100);
     depth_pub_ = nh_.advertise<can_msgs::Depth>("/depth", 100);
@@ -61,8 +63,8 @@ class NavNodeletTest : public ::testing::Test {
   // The spinner threads outlive each test's fixture: stop the callbacks (shutdown waits for a
   // running one) before the members they touch are destroyed.
   void TearDown() override {
-    for (ros::Subscriber* s :
-         {&odom_sub_, &ship_sub_, &fix_sub_, &status_sub_, &diag_sub_, &innovation_sub_})
+    for (ros::Subscriber* s : {&odom_sub_, &ship_sub_, &fix_sub_, &status_sub_, &diag_sub_,
+                               &innovation_sub_, &marker_sub_})
       s->shutdown();
   }
 
@@ -87,6 +89,24 @@ class NavNodeletTest : public ::testing::Test {
   void onInnovation(const can_msgs::Innovation::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
     if (m->sensor == "range") ranges_.push_back(*m);
+  }
+  void onMarkers(const visualization_msgs::MarkerArray::ConstPtr& m) {
+    std::lock_guard<std::mutex> l(mutex_);
+    markers_ = *m;
+    ++marker_messages_;
+  }
+  // Waits for a ~markers message that has a marker in namespace ns.
+  bool waitForMarkers(const std::string& ns, double timeout) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+    while (ros::WallTime::now() < end) {
+      {
+        std::lock_guard<std::mutex> l(mutex_);
+        for (const auto& m : markers_.markers)
+          if (m.ns == ns) return true;
+      }
+      ros::WallDuration(0.05).sleep();
+    }
+    return false;
   }
   void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
@@ -218,7 +238,10 @@ class NavNodeletTest : public ::testing::Test {
 
   ros::NodeHandle nh_;
   const can_nav::core::LocalFrame frame_{kOriginLat, kOriginLon, 0.0};
-  ros::Subscriber odom_sub_, ship_sub_, fix_sub_, status_sub_, diag_sub_, innovation_sub_;
+  ros::Subscriber odom_sub_, ship_sub_, fix_sub_, status_sub_, diag_sub_, innovation_sub_,
+      marker_sub_;
+  visualization_msgs::MarkerArray markers_;
+  int marker_messages_ = 0;
   std::vector<can_msgs::Innovation> ranges_;
   std::map<std::string, std::string> diag_;
   ros::Publisher act_pub_, imu_pub_, depth_pub_, gps_pub_, ship_pub_, owtt_pub_;
@@ -296,6 +319,52 @@ TEST_F(NavNodeletTest, SurfaceScenarioAndNanInputs) {
     EXPECT_LT(std::abs(r.innovation[0]), 3.0);
     EXPECT_TRUE(std::isfinite(r.nis));
   }
+}
+
+TEST_F(NavNodeletTest, MarkersAndLatency) {
+  // Runs after SurfaceScenarioAndNanInputs (same nodelet): its three ranges are in the filter.
+  ASSERT_TRUE(waitForSubscribers()) << "the nodelet did not connect";
+  ASSERT_TRUE(waitForMarkers("ranges_accepted", 10.0)) << "no range circles on ~markers";
+  ros::WallDuration(1.0).sleep();  // a diagnostics period
+  std::lock_guard<std::mutex> l(mutex_);
+  std::map<std::string, int> count;
+  for (const auto& m : markers_.markers) {
+    ++count[m.ns];
+    EXPECT_EQ(m.header.frame_id, "map");
+    EXPECT_EQ(m.type, visualization_msgs::Marker::LINE_STRIP) << m.ns;
+    EXPECT_EQ(m.action, visualization_msgs::Marker::ADD) << m.ns;
+    EXPECT_GE(m.points.size(), 2u) << m.ns;
+    for (const auto& p : m.points)
+      ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) << m.ns;
+    if (m.ns == "ranges_accepted") {
+      // Centred on the ship (origin), radius the horizontal range to the vehicle.
+      for (const auto& p : m.points)
+        EXPECT_NEAR(std::hypot(p.x, p.y), std::hypot(kNorth, kEast), 3.0);
+    }
+    if (m.ns == "vehicle_ellipse") {
+      double cx = 0.0, cy = 0.0;
+      for (size_t i = 0; i + 1 < m.points.size(); ++i) {
+        cx += m.points[i].x;
+        cy += m.points[i].y;
+      }
+      EXPECT_NEAR(cx / (m.points.size() - 1), kEast, 3.0);  // ENU
+      EXPECT_NEAR(cy / (m.points.size() - 1), kNorth, 3.0);
+    }
+  }
+  for (const char* ns : {"vehicle_track", "ship_track", "update_ellipses", "ranges_accepted",
+                         "vehicle_ellipse", "ship_ellipse"})
+    EXPECT_GE(count[ns], 1) << ns;
+  EXPECT_EQ(count["ranges_rejected"], 0);
+  EXPECT_EQ(count["update_ellipses"], count["ranges_accepted"]);
+
+  const std::string n = diag_["can_nav: filter/range_to_odom_latency_count"];
+  ASSERT_FALSE(n.empty());
+  EXPECT_GE(std::stoi(n), 1);
+  const double p50 = std::stod(diag_["can_nav: filter/range_to_odom_latency_p50_ms"]);
+  const double p99 = std::stod(diag_["can_nav: filter/range_to_odom_latency_p99_ms"]);
+  EXPECT_TRUE(std::isfinite(p50) && p50 >= 0.0);  // a benchmark, not a timing assertion
+  EXPECT_GE(p99, p50);
+  EXPECT_EQ(diag_["can_nav: filter/nan_markers_skipped"], "0");
 }
 
 TEST_F(NavNodeletTest, TimeJumpBackResets) {
