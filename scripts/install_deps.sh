@@ -11,6 +11,8 @@ PKGS=(
   libdiagnostic-msgs-dev python3-sensor-msgs python3-nav-msgs python3-geometry-msgs
   libceres-dev libopencv-dev libeigen3-dev libgeographiclib-dev libyaml-cpp-dev
   libgtest-dev googletest clang-format python3-venv
+  python3-rospy python3-diagnostic-msgs python3-rostopic python3-rosnode
+  rviz xvfb imagemagick
 )
 missing=()
 for p in "${PKGS[@]}"; do

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# Renders can_nav's rviz view of a benchmark dive to a PNG, headless: imports the dive to a bag,
+# starts a private roscore, can_nav as a nodelet (launch/can_nav.launch use_nodelets:=true,
+# /use_sim_time), rviz with catkin_ws/src/can_bringup/rviz/can_nav.rviz on an Xvfb display,
+# replays the bag fast, and captures the screen with ImageMagick's `import -window root`.
+#
+# Usage: scripts/rviz_screenshot.sh [--dataset DIR] [--rate R] [--out FILE.png] [--port PORT]
+#                                   [--display N]
+#   --dataset  dive folder (default: $CAN_DATASETS/lawnmower_a, else ../shared/datasets/lawnmower_a
+#              relative to the repository root)
+#   --rate     playback rate (default 20); --out (default docs/rviz.png)
+#   --port     private ROS master port (default 11412); --display X display number (default 99)
+# Needs: a built workspace (make build), xvfb, imagemagick and rviz (scripts/install_deps.sh).
+set -eo pipefail
+export PATH=/usr/bin:/bin:$PATH
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+dataset=${CAN_DATASETS:-$root/../shared/datasets}/lawnmower_a
+rate=20
+out=$root/docs/rviz.png
+port=11412
+display=99
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --dataset) dataset=$2; shift 2 ;;
+    --rate) rate=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --port) port=$2; shift 2 ;;
+    --display) display=$2; shift 2 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
+  esac
+done
+[ -d "$dataset" ] || { echo "no dataset at $dataset (set CAN_DATASETS or --dataset)" >&2; exit 2; }
+for tool in Xvfb import rviz; do
+  command -v "$tool" >/dev/null || { echo "$tool missing: run scripts/install_deps.sh" >&2; exit 2; }
+done
+if [ -e "/tmp/.X11-unix/X$display" ] || [ -e "/tmp/.X$display-lock" ]; then
+  echo "display :$display is in use; pick another with --display" >&2
+  exit 2
+fi
+
+set +u
+# shellcheck disable=SC1091
+source "$root/catkin_ws/devel/setup.bash"
+set -u
+
+work=$(mktemp -d)
+export ROS_MASTER_URI=http://localhost:$port
+export ROS_LOG_DIR=$work/log
+pids=()
+cleanup() {
+  # Only what this script started, newest first, by pid.
+  for ((i = ${#pids[@]} - 1; i >= 0; i--)); do
+    kill -INT "${pids[i]}" 2>/dev/null || true
+    for _ in $(seq 50); do kill -0 "${pids[i]}" 2>/dev/null || break; sleep 0.1; done
+    kill -TERM "${pids[i]}" 2>/dev/null || true
+  done
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+bag=$work/dive.bag
+echo "[rviz_screenshot] importing $dataset"
+rosrun can_tools import --dataset "$dataset" --out "$bag" >"$work/import.log" 2>&1
+
+roscore -p "$port" >"$work/roscore.log" 2>&1 &
+pids+=($!)
+for _ in $(seq 100); do rosparam list >/dev/null 2>&1 && break; sleep 0.2; done
+rosparam set /use_sim_time true
+
+# At 20x real time the default 0.5 s reorder window is 25 ms of wall time: give the topics, each
+# on its own connection, more slack than that, so no input is dropped as out of order.
+cat >"$work/overlay.yaml" <<'EOF'
+marker_period: 0.5
+nav:
+  reorder_window: 5.0
+EOF
+roslaunch can_nav can_nav.launch use_nodelets:=true overlay:="$work/overlay.yaml" \
+  >"$work/launch.log" 2>&1 &
+pids+=($!)
+
+Xvfb ":$display" -screen 0 1100x1000x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
+pids+=($!)
+export DISPLAY=:$display
+for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$display" ] && break; sleep 0.1; done
+# Xvfb has no GPU: Mesa's software renderer draws rviz's OpenGL.
+LIBGL_ALWAYS_SOFTWARE=1 rviz -d "$root/catkin_ws/src/can_bringup/rviz/can_nav.rviz" \
+  >"$work/rviz.log" 2>&1 &
+pids+=($!)
+
+# rviz and can_nav both connected before any data flows.
+for _ in $(seq 300); do
+  info=$(rostopic info /can_nav/markers 2>/dev/null || true)
+  echo "$info" | grep -q '/rviz' && echo "$info" | grep -q 'Publishers:.*' &&
+    rostopic info /owtt 2>/dev/null | grep -q '/can_nav' && break
+  sleep 0.2
+done
+echo "[rviz_screenshot] playing the dive at x$rate"
+rosbag play --clock --quiet -r "$rate" "$bag" >"$work/play.log" 2>&1
+# The idle flush processes the last reorder window, then a marker period and a few frames.
+sleep 5
+mkdir -p "$(dirname "$out")"
+import -window root "$work/shot.png"
+# A palette PNG keeps the file small; the picture has few colours.
+convert "$work/shot.png" -colors 128 "PNG8:$out"
+echo "[rviz_screenshot] wrote $out ($(du -k "$out" | cut -f1) KB)"
