@@ -9,7 +9,7 @@
 #   --dataset  dive folder (default: $CAN_DATASETS/lawnmower_a, else ../shared/datasets/lawnmower_a
 #              relative to the repository root)
 #   --rate     playback rate (default 20); --out (default docs/rviz.png)
-#   --port     private ROS master port (default 11412); --display X display number (default 99)
+#   --port     private ROS master port (default 11421); --display X display number (default 99)
 # Needs: a built workspace (make build), xvfb, imagemagick and rviz (scripts/install_deps.sh).
 set -eo pipefail
 export PATH=/usr/bin:/bin:$PATH
@@ -18,7 +18,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 dataset=${CAN_DATASETS:-$root/../shared/datasets}/lawnmower_a
 rate=20
 out=$root/docs/rviz.png
-port=11412
+port=11421
 display=99
 while [ $# -gt 0 ]; do
   case "$1" in

@@ -43,10 +43,13 @@ while [ $# -gt 0 ]; do
 done
 [ -d "$dataset" ] || { echo "no dataset at $dataset (set CAN_DATASETS or --dataset)" >&2; exit 2; }
 
-set +u
-# shellcheck disable=SC1091
-source "$root/catkin_ws/devel/setup.bash"
-set -u
+# From the source tree, the workspace's environment; installed, the caller's.
+if [ -f "$root/catkin_ws/devel/setup.bash" ]; then
+  set +u
+  # shellcheck disable=SC1091
+  source "$root/catkin_ws/devel/setup.bash"
+  set -u
+fi
 
 cleanup_work=0
 if [ -z "$work" ]; then
