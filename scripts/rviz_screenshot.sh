@@ -10,6 +10,7 @@
 #              relative to the repository root)
 #   --rate     playback rate (default 20); --out (default docs/rviz.png)
 #   --port     private ROS master port (default 11421); --display X display number (default 99)
+#   --keep     keep the work directory (bag, logs) and print where it is
 # Needs: a built workspace (make build), xvfb, imagemagick and rviz (scripts/install_deps.sh).
 set -eo pipefail
 export PATH=/usr/bin:/bin:$PATH
@@ -20,6 +21,7 @@ rate=20
 out=$root/docs/rviz.png
 port=11421
 display=99
+keep=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --dataset) dataset=$2; shift 2 ;;
@@ -27,6 +29,7 @@ while [ $# -gt 0 ]; do
     --out) out=$2; shift 2 ;;
     --port) port=$2; shift 2 ;;
     --display) display=$2; shift 2 ;;
+    --keep) keep=1; shift ;;
     -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
@@ -56,7 +59,7 @@ cleanup() {
     for _ in $(seq 50); do kill -0 "${pids[i]}" 2>/dev/null || break; sleep 0.1; done
     kill -TERM "${pids[i]}" 2>/dev/null || true
   done
-  rm -rf "$work"
+  if [ "$keep" = 1 ]; then echo "[rviz_screenshot] logs in $work"; else rm -rf "$work"; fi
 }
 trap cleanup EXIT
 
@@ -69,13 +72,28 @@ pids+=($!)
 for _ in $(seq 100); do rosparam list >/dev/null 2>&1 && break; sleep 0.2; done
 rosparam set /use_sim_time true
 
-# At 20x real time the default 0.5 s reorder window is 25 ms of wall time: give the topics, each
-# on its own connection, more slack than that, so no input is dropped as out of order.
-cat >"$work/overlay.yaml" <<'EOF'
+# At 20x real time the default 0.5 s reorder window is 25 ms of wall time, and the 10 s
+# time-jump threshold 0.5 s: give the topics, each on its own connection, more slack than that
+# on a loaded machine (rviz renders in software), so no input is dropped as out of order and a
+# lagging topic does not reset the filter.
+# The map origin is the dive's own (meta.json), not whichever first fix arrives first, so the
+# view in the rviz config frames the survey.
+origin=$(python3 -c 'import json, sys; o = json.load(open(sys.argv[1]))["origin"]
+print(o["lat_deg"], o["lon_deg"])' "$dataset/meta.json")
+cat >"$work/overlay.yaml" <<EOF
 marker_period: 0.5
+time_jump_threshold: 300.0
+origin:
+  from_first_fix: false
+  latitude: ${origin% *}
+  longitude: ${origin#* }
 nav:
   reorder_window: 5.0
 EOF
+# The window fills the virtual screen, top left.
+sed -e 's/^  X: 60$/  X: 0/' -e 's/^  Y: 60$/  Y: 0/' -e 's/^  Width: 1200$/  Width: 1100/' \
+  -e 's/^  Height: 846$/  Height: 1000/' "$root/catkin_ws/src/can_bringup/rviz/can_nav.rviz" \
+  >"$work/can_nav.rviz"
 roslaunch can_nav can_nav.launch use_nodelets:=true overlay:="$work/overlay.yaml" \
   >"$work/launch.log" 2>&1 &
 pids+=($!)
@@ -84,10 +102,12 @@ Xvfb ":$display" -screen 0 1100x1000x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
 pids+=($!)
 export DISPLAY=:$display
 for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$display" ] && break; sleep 0.1; done
-# Xvfb has no GPU: Mesa's software renderer draws rviz's OpenGL.
-LIBGL_ALWAYS_SOFTWARE=1 rviz -d "$root/catkin_ws/src/can_bringup/rviz/can_nav.rviz" \
+# Xvfb has no GPU: Mesa's software renderer draws rviz's OpenGL. Full screen: the 3-D view
+# alone, without the panels.
+LIBGL_ALWAYS_SOFTWARE=1 rviz --fullscreen -d "$work/can_nav.rviz" \
   >"$work/rviz.log" 2>&1 &
 pids+=($!)
+disown $!  # rviz 1.14 may crash on its way out; that is not this script's failure
 
 # rviz and can_nav both connected before any data flows.
 for _ in $(seq 300); do

@@ -32,12 +32,13 @@ const char* const kInputNames[] = {"actuators", "imu", "depth", "dvl", "gps", "s
 // Marker look (rviz). Widths in metres: the survey is a few hundred metres across.
 constexpr int kEllipseSegments = 48;
 constexpr int kCircleSegments = 120;
+constexpr double kShipTrackMaxVariance = 200.0;  // m^2, n + e: the ship known within ~10 m
 const Rgba kVehicleTrack{0.10f, 0.45f, 1.00f, 1.0f};
 const Rgba kShipTrack{0.55f, 0.55f, 0.55f, 1.0f};
 const Rgba kUpdateEllipse{0.85f, 0.20f, 0.85f, 0.8f};
 const Rgba kCurrentEllipse{1.00f, 0.10f, 1.00f, 1.0f};
 const Rgba kShipEllipse{1.00f, 0.55f, 0.00f, 1.0f};
-const Rgba kAcceptedRange{0.15f, 0.75f, 0.25f, 0.6f};
+const Rgba kAcceptedRange{0.20f, 0.80f, 0.30f, 0.7f};
 const Rgba kRejectedRange{1.00f, 0.10f, 0.10f, 0.9f};
 
 double secondsBetween(Clock::time_point a, Clock::time_point b) {
@@ -571,7 +572,10 @@ void NavNode::publishEstimate() {
   ship_odom_pub_.publish(ship);
   fix_pub_.publish(fix);
   vehicle_track_.add(est.time, est.position);
-  ship_track_.add(est.time, Eigen::Vector3d(est.ship(0), est.ship(1), 0.0));
+  // Before its first fix the ship sits on the vehicle with a wide prior; a track from there
+  // would draw a line that is no ship's path.
+  if (est.ship_position_cov.trace() < kShipTrackMaxVariance)
+    ship_track_.add(est.time, Eigen::Vector3d(est.ship(0), est.ship(1), 0.0));
   markers_dirty_ = true;
   if (tf_) {
     geometry_msgs::TransformStamped tf;
@@ -623,35 +627,35 @@ void NavNode::publishMarkers() {
     if (have_estimate) pts.push_back(now);  // the line reaches the vehicle, not the last kept point
     if (pts.size() >= 2) keep(toLineStrip(pts, est.time, style(ns, 0, color, width), &m), &m);
   };
-  track(vehicle_track_, est.position, "vehicle_track", kVehicleTrack, 1.0);
-  track(ship_track_, Eigen::Vector3d(est.ship(0), est.ship(1), 0.0), "ship_track", kShipTrack, 0.8);
+  track(vehicle_track_, est.position, "vehicle_track", kVehicleTrack, 1.5);
+  track(ship_track_, Eigen::Vector3d(est.ship(0), est.ship(1), 0.0), "ship_track", kShipTrack, 1.0);
   const int n_ellipses = node_params_.marker_ellipses;
   for (const EllipseRecord& e : update_ellipses_)
     keep(toEllipseMarker(
              e.center_ne, e.depth, e.cov_ne, e.time,
-             style("update_ellipses", static_cast<int>(e.seq % n_ellipses), kUpdateEllipse, 0.4),
+             style("update_ellipses", static_cast<int>(e.seq % n_ellipses), kUpdateEllipse, 0.8),
              kEllipseSegments, &m),
          &m);
   const int n_circles = node_params_.marker_range_circles;
   for (const CircleRecord& c : accepted_circles_)
     keep(toCircleMarker(
              c.center_ne, c.depth, c.radius, c.time,
-             style("ranges_accepted", static_cast<int>(c.seq % n_circles), kAcceptedRange, 0.3),
+             style("ranges_accepted", static_cast<int>(c.seq % n_circles), kAcceptedRange, 0.8),
              kCircleSegments, &m),
          &m);
   for (const CircleRecord& c : rejected_circles_)
     keep(toCircleMarker(
              c.center_ne, c.depth, c.radius, c.time,
-             style("ranges_rejected", static_cast<int>(c.seq % n_circles), kRejectedRange, 0.5),
+             style("ranges_rejected", static_cast<int>(c.seq % n_circles), kRejectedRange, 1.0),
              kCircleSegments, &m),
          &m);
   if (have_estimate) {
     keep(toEllipseMarker(est.position.head<2>(), est.position(2),
                          est.position_cov.topLeftCorner<2, 2>(), est.time,
-                         style("vehicle_ellipse", 0, kCurrentEllipse, 0.6), kEllipseSegments, &m),
+                         style("vehicle_ellipse", 0, kCurrentEllipse, 1.0), kEllipseSegments, &m),
          &m);
     keep(toEllipseMarker(est.ship.head<2>(), 0.0, est.ship_position_cov, est.time,
-                         style("ship_ellipse", 0, kShipEllipse, 0.6), kEllipseSegments, &m),
+                         style("ship_ellipse", 0, kShipEllipse, 1.0), kEllipseSegments, &m),
          &m);
   }
   if (!array->markers.empty()) marker_pub_.publish(array);
