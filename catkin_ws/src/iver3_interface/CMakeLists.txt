@@ -5,8 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  can_msgs can_nav diagnostic_msgs message_generation nodelet pluginlib roscpp roslib sensor_msgs
-  std_msgs)
+  can_msgs can_nav diagnostic_msgs message_generation nav_msgs nodelet pluginlib roscpp roslib
+  sensor_msgs std_msgs)
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
@@ -16,8 +16,8 @@ generate_messages(DEPENDENCIES std_msgs)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros ${PROJECT_NAME}_can_nav_model
-  CATKIN_DEPENDS can_msgs can_nav diagnostic_msgs message_runtime nodelet pluginlib roscpp roslib
-                 sensor_msgs std_msgs
+  CATKIN_DEPENDS can_msgs can_nav diagnostic_msgs message_runtime nav_msgs nodelet pluginlib roscpp
+                 roslib sensor_msgs std_msgs
   DEPENDS YAML_CPP
 )
 
@@ -42,8 +42,9 @@ target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${YAML_CPP_INCLUDE
 target_link_libraries(${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES} Threads::Threads)
 
 # The simulator's vehicle: can_nav's dynamic model. A library of its own so that the driver
-# (core, ros, nodelet) does not link can_nav and Ceres.
-add_library(${PROJECT_NAME}_can_nav_model src/sim/can_nav_vehicle_model.cpp)
+# (core, ros, nodelet) does not link can_nav and Ceres. sim_setup builds the simulator for both
+# simulator executables.
+add_library(${PROJECT_NAME}_can_nav_model src/sim/can_nav_vehicle_model.cpp src/sim/sim_setup.cpp)
 target_link_libraries(${PROJECT_NAME}_can_nav_model ${PROJECT_NAME}_core ${can_nav_LIBRARIES})
 
 # ROS glue shared by the nodelet and the node.
@@ -64,13 +65,16 @@ target_link_libraries(${PROJECT_NAME}_decode_log ${PROJECT_NAME}_core)
 
 add_executable(frontseat_sim src/tools/frontseat_sim_main.cpp)
 target_link_libraries(frontseat_sim ${PROJECT_NAME}_can_nav_model ${catkin_LIBRARIES})
+# The same simulator plus the true state on ROS topics (sim/vehicle/truth, sim/modem_<id>/fix).
+add_executable(frontseat_sim_node src/ros/frontseat_sim_node.cpp)
+target_link_libraries(frontseat_sim_node ${PROJECT_NAME}_can_nav_model ${catkin_LIBRARIES})
 
 install(TARGETS ${PROJECT_NAME}_can_nav_model ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet
   ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS frontseat_sim iver3_driver_node ${PROJECT_NAME}_decode_log
+install(TARGETS frontseat_sim frontseat_sim_node iver3_driver_node ${PROJECT_NAME}_decode_log
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -105,7 +109,8 @@ if(CATKIN_ENABLE_TESTING)
     ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_can_nav_model frontseat_sim)
   target_compile_definitions(${PROJECT_NAME}_test_can_nav_model PRIVATE
-    FRONTSEAT_SIM_BIN="$<TARGET_FILE:frontseat_sim>")
+    FRONTSEAT_SIM_BIN="$<TARGET_FILE:frontseat_sim>"
+    CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
   add_rostest_gtest(test_nodelet_interface test/nodelet_interface.test
     test/test_nodelet_interface.cpp)

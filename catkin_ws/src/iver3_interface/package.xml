@@ -11,6 +11,7 @@
   <depend>can_msgs</depend>
   <depend>can_nav</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>nav_msgs</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>

@@ -16,6 +16,7 @@
 #include "iver3_interface/protocol/sentence.h"
 #include "iver3_interface/sim/can_nav_vehicle_model.h"
 #include "iver3_interface/sim/frontseat_sim.h"
+#include "iver3_interface/sim/sim_setup.h"
 
 using namespace iver3_interface;
 using namespace iver3_interface::protocol;
@@ -319,4 +320,70 @@ TEST(FrontseatSimMain, BadModelFileExitsNonZeroWithTheReason) {
   const std::string garbage = writeTemp("main_garbage_model.yaml", "coefficients: {m_11: x}\n");
   EXPECT_EQ(runSim(link + " --model " + garbage, &err), 1);
   EXPECT_TRUE(has(err, garbage)) << err;
+}
+
+TEST(SimSetup, TruthIsOverGroundAndAtTheReportedPosition) {
+  // Facing east at 1 m/s through the water in a 0.5 m/s northward current: over ground the
+  // body moves 1 m/s forward and 0.5 m/s to port (starboard points south), i.e. FRD y = -0.5.
+  CanNavModelOptions opt;
+  opt.current_n_mps = 0.5;
+  SimConfig cfg;
+  FrontseatSim s(cfg, prior(opt));
+  VehicleState st;
+  st.north_m = 120.0;
+  st.east_m = -40.0;
+  st.depth_m = 3.0;
+  st.heading_rad = M_PI / 2;
+  st.u_mps = 1.0;
+  s.reset(st);
+  const SimTruth t = simTruth(s, opt.current_n_mps, opt.current_e_mps);
+  EXPECT_NEAR(t.vel_ground_frd[0], 1.0, 1e-12);
+  EXPECT_NEAR(t.vel_ground_frd[1], -0.5, 1e-12);
+  EXPECT_NEAR(t.vel_ground_frd[2], 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(t.depth_m, 3.0);
+  EXPECT_DOUBLE_EQ(t.heading_rad, M_PI / 2);
+  // The position is the one the simulator reports on the wire: 120 m north is about
+  // 120 / 111 km of latitude.
+  EXPECT_DOUBLE_EQ(t.lat_deg, s.latLon().first);
+  EXPECT_DOUBLE_EQ(t.lon_deg, s.latLon().second);
+  EXPECT_NEAR((t.lat_deg - cfg.origin_lat_deg) * 111.2e3, 120.0, 0.5);
+}
+
+TEST(SimSetup, CommandLine) {
+  const char* ok[] = {"sim",   "--link",     "/tmp/x",    "--model",       "m.yaml", "--autostart",
+                      "false", "__name:=fs", "truth:=/t", "--remote-helm", "4"};
+  SimCommandLine cl;
+  ASSERT_TRUE(parseSimCommandLine(11, ok, &cl));
+  EXPECT_EQ(cl.link, "/tmp/x");
+  EXPECT_EQ(cl.model_file, "m.yaml");
+  EXPECT_FALSE(cl.autostart);
+  EXPECT_EQ(cl.remote_helm, 4);
+  const char* bare[] = {"sim", "--autostart"};
+  SimCommandLine c2;
+  ASSERT_TRUE(parseSimCommandLine(2, bare, &c2));
+  EXPECT_TRUE(c2.autostart);
+  const char* bad[] = {"sim", "--bogus"};
+  EXPECT_FALSE(parseSimCommandLine(2, bad, &c2));
+  const char* incomplete[] = {"sim", "--link"};
+  EXPECT_FALSE(parseSimCommandLine(2, incomplete, &c2));
+}
+
+TEST(SimSetup, BuildsFromTheShippedFilesAndAutostarts) {
+  SimCommandLine cl;
+  cl.config = std::string(CONFIG_DIR) + "/frontseat_sim_default.yaml";
+  cl.calibration = std::string(CONFIG_DIR) + "/calibration_default.yaml";
+  cl.model_file = shippedModelFile();
+  ASSERT_FALSE(cl.model_file.empty());
+  cl.autostart = true;
+  CanNavModelOptions mo;
+  std::string err;
+  auto s = makeFrontseatSim(cl, &mo, &err);
+  ASSERT_TRUE(s) << err;
+  EXPECT_TRUE(s->missionRunning());
+  EXPECT_EQ(s->config().mission.size(), 4u);
+  EXPECT_DOUBLE_EQ(s->config().origin_lat_deg, 41.5);
+  EXPECT_DOUBLE_EQ(mo.water_depth_m, 30.0);
+  cl.config = "/nonexistent/sim.yaml";
+  EXPECT_FALSE(makeFrontseatSim(cl, &mo, &err));
+  EXPECT_TRUE(has(err, "/nonexistent/sim.yaml")) << err;
 }

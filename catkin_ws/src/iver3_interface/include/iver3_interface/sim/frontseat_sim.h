@@ -90,6 +90,8 @@ class FrontseatSim {
   /** Current error code ("N", "Sed"). */
   const std::string& error() const { return error_; }
   const SimCounters& counters() const { return counters_; }
+  /** The configuration the simulator was built with. */
+  const SimConfig& config() const { return cfg_; }
   /** Actuators applied in the last step. */
   const ActuatorInput& actuators() const { return act_; }
   std::size_t waypointIndex() const { return wp_; }
