@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.10)
+project(can_bringup)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS can_msgs can_nav can_tools nav_msgs roscpp sensor_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS can_msgs can_nav can_tools nav_msgs roscpp sensor_msgs
+)
+
+# The simulated ship's track and GPS: ROS-free (can_nav's core frame only).
+add_library(${PROJECT_NAME}_core src/core/ship_track.cpp)
+target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+target_link_libraries(${PROJECT_NAME}_core ${can_nav_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
+
+# Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
+add_executable(${PROJECT_NAME}_ship_sim_node src/ship_sim_node.cpp)
+set_target_properties(${PROJECT_NAME}_ship_sim_node PROPERTIES OUTPUT_NAME ship_sim_node)
+target_include_directories(${PROJECT_NAME}_ship_sim_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ship_sim_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_compile_options(${PROJECT_NAME}_ship_sim_node PRIVATE -Wall -Wextra)
+add_dependencies(${PROJECT_NAME}_ship_sim_node ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ship_sim_node
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(PROGRAMS scripts/play_bag DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(roslaunch REQUIRED)
+  find_package(rostest REQUIRED)
+  # replay.launch requires bag:=, which has no default by design.
+  roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)
+
+  catkin_add_gtest(${PROJECT_NAME}_test_ship_track test/test_ship_track.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_ship_track ${PROJECT_NAME}_core)
+
+  # Bag regression: import lawnmower_a, play it through replay.launch, compare with can_tools'
+  # offline evaluator on the same dive.
+  add_rostest_gtest(${PROJECT_NAME}_test_replay test/replay_regression.test
+    test/test_replay_regression.cpp)
+  target_include_directories(${PROJECT_NAME}_test_replay SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_replay ${catkin_LIBRARIES})
+  target_compile_definitions(${PROJECT_NAME}_test_replay PRIVATE
+    CAN_BRINGUP_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/test_data"
+    CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
+
+  # Whole simulated mission (sim.launch) against the simulator's truth.
+  add_rostest_gtest(${PROJECT_NAME}_test_sim_system test/sim_system.test
+    test/test_sim_system.cpp)
+  target_include_directories(${PROJECT_NAME}_test_sim_system SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_sim_system ${catkin_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_test_sim_system ${PROJECT_NAME}_ship_sim_node)
+endif()
