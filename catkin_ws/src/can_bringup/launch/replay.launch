@@ -1,19 +1,19 @@
 <!-- Navigate a recorded bag: rosbag play (with /clock) into can_nav, under /use_sim_time.
-     The bag holds can_nav's input topics in the root namespace (what
-     `rosrun can_tools import --dataset DIR --out FILE.bag` writes, or a recording of the
-     vehicle stack's inputs). The launch ENDS when the bag has played: the player is required,
+     The bag holds can_nav's input topics in the root namespace (what can_tools' import writes
+     from a dive folder, see can_tools/README.md, or a recording of the vehicle stack's
+     inputs). The launch ENDS when the bag has played: the player is required,
      and it waits `tail` seconds of wall time after the last message so that can_nav flushes
      its reorder buffer (after its idle_flush_timeout, 2 s of wall time by default) and its last
      outputs are published and recorded before everything is torn down.
 
      roslaunch can_bringup replay.launch bag:=dive.bag [rate:=10] [gui:=true] [record:=out.bag]
-         [estimator:=can_dyn] [model:=MODEL.yaml] [start:=S] [duration:=S] -->
+         [estimator:=can_dyn] [model:=MODEL.yaml] [start:=S] [duration:=S] [tail:=S] -->
 <launch>
   <arg name="bag"/>
   <arg name="rate" default="1"/>
   <arg name="start" default="0"/>
-  <!-- Play only this many seconds of the bag (empty: all of it). -->
-  <arg name="duration" default=""/>
+  <!-- Play only this many seconds of the bag (0: all of it). -->
+  <arg name="duration" default="0"/>
   <!-- Wall seconds between advertising and playing; playback already waits for a subscriber on
        every topic of the bag (can_nav subscribes to all of its inputs). -->
   <arg name="delay" default="0"/>
@@ -28,6 +28,11 @@
   <arg name="nav_config" default="$(find can_nav)/config/nav_default.yaml"/>
   <arg name="nav_overlay" default=""/>
   <arg name="use_nodelets" default="true"/>
+  <!-- can_nav's reorder buffer (s of message time). At rate R it spans 1/R of that in wall time,
+       and inputs on different topics reach the subscriber callbacks with tens of ms of wall
+       jitter: at 20x the default 0.5 s is 25 ms, and ranges came out of order (10 of 166 at
+       20x). The default keeps about 0.1 s of wall time, never less than can_nav's 0.5 s. -->
+  <arg name="reorder_window" default="$(eval max(0.5, 0.1 * float(rate)))"/>
   <!-- Geodetic origin of can_nav's map frame (deg); empty: the first GPS fix. -->
   <arg name="origin_lat" default=""/>
   <arg name="origin_lon" default=""/>
@@ -42,6 +47,7 @@
   </include>
   <!-- After can_nav.launch's files, so the argument wins over them. -->
   <param name="can_nav/nav/estimator" value="$(arg estimator)"/>
+  <param name="can_nav/nav/reorder_window" value="$(arg reorder_window)"/>
   <group if="$(eval origin_lat != '' and origin_lon != '')">
     <param name="can_nav/origin/from_first_fix" value="false"/>
     <param name="can_nav/origin/latitude" value="$(arg origin_lat)"/>
@@ -50,7 +56,7 @@
 
   <node pkg="can_bringup" type="play_bag" name="replay_player" output="screen"
         required="$(arg required)"
-        args="--tail $(arg tail) --clock --wait-for-subscribers --quiet -r $(arg rate) -s $(arg start) -d $(arg delay) $(eval '-u ' + str(duration) if str(duration) != '' else '') $(arg bag)"/>
+        args="--tail $(arg tail) --duration $(arg duration) --clock --wait-for-subscribers --quiet -r $(arg rate) -s $(arg start) -d $(arg delay) $(arg bag)"/>
 
   <node if="$(eval record != '')" pkg="rosbag" type="record" name="replay_record" output="screen"
         args="-O $(arg record) /can_nav/odom /can_nav/ship/odom /can_nav/fix /can_nav/status /can_nav/innovation /tf /diagnostics"/>

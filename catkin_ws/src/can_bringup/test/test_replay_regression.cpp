@@ -16,6 +16,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -116,19 +117,30 @@ can_tools::RunResult toRun(const std::vector<nav_msgs::Odometry::ConstPtr>& odom
   return r;
 }
 
-/// The rows nearest to each whole second: the offline evaluator's 1 Hz sampling.
-can_tools::RunResult atWholeSeconds(const can_tools::RunResult& all) {
-  can_tools::RunResult r = all;
-  r.rows.clear();
-  for (const auto& row : all.rows) {
-    const double k = std::round(row.t);
-    if (!r.rows.empty() && std::round(r.rows.back().t) == k) {
-      if (std::abs(row.t - k) < std::abs(r.rows.back().t - k)) r.rows.back() = row;
-    } else {
-      r.rows.push_back(row);
+/// The replay on the offline evaluator's grid (whole seconds): each row is the last output at
+/// or before that second, predicted to it with its own velocity over ground, as the offline
+/// runner predicts its state to each output time. Outputs come at input times, 0.1 s or more
+/// apart and further apart at high replay rates (one per batch), so the nearest output alone
+/// would be up to a tenth of a second off and put a rate-dependent bias of about that times
+/// the speed into the comparison.
+can_tools::RunResult atWholeSeconds(const std::vector<nav_msgs::Odometry::ConstPtr>& odom) {
+  std::vector<nav_msgs::Odometry::ConstPtr> predicted;
+  for (size_t i = 0; i < odom.size(); ++i) {
+    const double t = odom[i]->header.stamp.toSec();
+    const double t_next = i + 1 < odom.size() ? odom[i + 1]->header.stamp.toSec() : t + 0.5;
+    const auto& q = odom[i]->pose.pose.orientation;
+    const auto& v = odom[i]->twist.twist.linear;
+    const Eigen::Vector3d v_enu =
+        Eigen::Quaterniond(q.w, q.x, q.y, q.z) * Eigen::Vector3d(v.x, v.y, v.z);
+    for (double k = std::ceil(t); k < t_next && k - t <= 0.5; k += 1.0) {
+      auto o = boost::make_shared<nav_msgs::Odometry>(*odom[i]);
+      o->header.stamp.fromSec(k);
+      o->pose.pose.position.x += v_enu(0) * (k - t);
+      o->pose.pose.position.y += v_enu(1) * (k - t);
+      predicted.push_back(o);
     }
   }
-  return r;
+  return toRun(predicted);
 }
 
 }  // namespace
@@ -226,9 +238,11 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   // Score the same span of the dive as the replay covered.
   const double t_last = got.odom.back()->header.stamp.toSec();
   while (!offline.rows.empty() && offline.rows.back().t > t_last) offline.rows.pop_back();
+  size_t offline_ranges = 0;  // accepted ranges within that span
+  for (const auto& f : offline.fixes) offline_ranges += f.t <= t_last + 1.0 ? 1 : 0;
 
   const can_tools::RunResult replay_all = toRun(got.odom);
-  const can_tools::RunResult replay_1hz = atWholeSeconds(replay_all);
+  const can_tools::RunResult replay_1hz = atWholeSeconds(got.odom);
   can_tools::Metrics m_off, m_all, m_1hz;
   ASSERT_TRUE(can_tools::scoreRun(dive, offline, p.surface_depth, &m_off, &err)) << err;
   ASSERT_TRUE(can_tools::scoreRun(dive, replay_all, p.surface_depth, &m_all, &err)) << err;
@@ -240,12 +254,16 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
       "[replay] XY RMSE replay %.3f m (1 Hz, %d samples; all %d samples %.3f m), offline %.3f m "
       "(%d samples), |diff| %.3f m (tolerance %.2f m)\n"
       "[replay] XY max replay %.2f m, offline %.2f m; inside 3 sigma replay %.0f %%, offline "
-      "%.0f %%; ranges used replay %u, offline %llu\n",
+      "%.0f %%; ranges used replay %u, offline %zu\n",
       dive_name.c_str(), rate, span, wall, got.odom.size(), got.owtt, m_1hz.xy_rmse, m_1hz.samples,
       m_all.samples, m_all.xy_rmse, m_off.xy_rmse, m_off.samples,
       std::abs(m_1hz.xy_rmse - m_off.xy_rmse), tolerance, m_1hz.xy_max, m_off.xy_max,
       100 * m_1hz.inside_3sigma, 100 * m_off.inside_3sigma, got.status->ranges_used,
-      static_cast<unsigned long long>(offline.ranges_used));
+      offline_ranges);
+  std::printf(
+      "[replay] first output %.1f s after the start of the data, last %.1f s before its end\n",
+      got.odom.front()->header.stamp.toSec() - dive.meta.start_utc,
+      dive.meta.start_utc + span - t_last);
   for (const auto& r : got.status->rejection_reasons)
     std::printf("[replay] rejected %s\n", r.c_str());
 
@@ -256,8 +274,8 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   EXPECT_GT(t_last, data_end - 2.0)
       << "the last replayed output is " << data_end - t_last << " s before the end of the data";
   // Every range in the bag reached the filter and the same number were used.
-  EXPECT_NEAR(static_cast<double>(got.status->ranges_used),
-              static_cast<double>(offline.ranges_used), 2.0);
+  EXPECT_NEAR(static_cast<double>(got.status->ranges_used), static_cast<double>(offline_ranges),
+              2.0);
   EXPECT_FALSE(got.status->diverged);
 }
 

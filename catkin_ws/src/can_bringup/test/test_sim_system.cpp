@@ -121,8 +121,8 @@ class SystemObserver {
 
 TEST(SimSystem, NavigatesTheSimulatedMissionWithinBounds) {
   ros::NodeHandle nh, pnh("~");
-  double duration = 270.0, max_rmse = 10.0, min_inside = 0.7;
-  int min_ranges_used = 10;
+  double duration = 270.0, max_rmse = 8.0, min_inside = 0.8;
+  int min_ranges_used = 15;
   pnh.param("duration", duration, duration);
   pnh.param("max_rmse", max_rmse, max_rmse);
   pnh.param("min_inside_3sigma", min_inside, min_inside);
