@@ -31,8 +31,8 @@
   <!-- can_nav's reorder buffer (s of message time). At rate R it spans 1/R of that in wall time,
        and inputs on different topics reach the subscriber callbacks with tens of ms of wall
        jitter: at 20x the default 0.5 s is 25 ms, and ranges came out of order (10 of 166 at
-       20x). The default keeps about 0.1 s of wall time, never less than can_nav's 0.5 s. -->
-  <arg name="reorder_window" default="$(eval max(0.5, 0.1 * float(rate)))"/>
+       20x). The default keeps about 0.2 s of wall time, never less than can_nav's 0.5 s. -->
+  <arg name="reorder_window" default="$(eval max(0.5, 0.2 * float(rate)))"/>
   <!-- Geodetic origin of can_nav's map frame (deg); empty: the first GPS fix. -->
   <arg name="origin_lat" default=""/>
   <arg name="origin_lon" default=""/>

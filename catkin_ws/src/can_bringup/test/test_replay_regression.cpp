@@ -17,6 +17,7 @@
 #include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -117,30 +118,34 @@ can_tools::RunResult toRun(const std::vector<nav_msgs::Odometry::ConstPtr>& odom
   return r;
 }
 
-/// The replay on the offline evaluator's grid (whole seconds): each row is the last output at
-/// or before that second, predicted to it with its own velocity over ground, as the offline
-/// runner predicts its state to each output time. Outputs come at input times, 0.1 s or more
-/// apart and further apart at high replay rates (one per batch), so the nearest output alone
-/// would be up to a tenth of a second off and put a rate-dependent bias of about that times
-/// the speed into the comparison.
+/// The replay on the offline evaluator's grid (whole seconds). Outputs come at input times:
+/// at 1x one at each 10 Hz actuator stamp, so one falls on every whole second, with every input
+/// up to that second processed, exactly like the offline row. At high rates there is one
+/// output per batch of inputs, up to 0.5 s of message time apart; the output nearest to the
+/// second is then moved to it with its own velocity over ground (the short prediction the
+/// offline runner makes), so that sampling does not put a rate-dependent bias of about the
+/// offset times the speed into the comparison.
 can_tools::RunResult atWholeSeconds(const std::vector<nav_msgs::Odometry::ConstPtr>& odom) {
-  std::vector<nav_msgs::Odometry::ConstPtr> predicted;
-  for (size_t i = 0; i < odom.size(); ++i) {
-    const double t = odom[i]->header.stamp.toSec();
-    const double t_next = i + 1 < odom.size() ? odom[i + 1]->header.stamp.toSec() : t + 0.5;
+  std::vector<nav_msgs::Odometry::ConstPtr> on_grid;
+  if (odom.empty()) return toRun(on_grid);
+  std::vector<double> t;
+  for (const auto& o : odom) t.push_back(o->header.stamp.toSec());
+  for (double k = std::ceil(t.front()); k <= t.back(); k += 1.0) {
+    size_t i = std::lower_bound(t.begin(), t.end(), k) - t.begin();
+    if (i == t.size() || (i > 0 && k - t[i - 1] < t[i] - k)) --i;
+    const double dt = k - t[i];
+    if (std::abs(dt) > 0.5) continue;
     const auto& q = odom[i]->pose.pose.orientation;
     const auto& v = odom[i]->twist.twist.linear;
     const Eigen::Vector3d v_enu =
         Eigen::Quaterniond(q.w, q.x, q.y, q.z) * Eigen::Vector3d(v.x, v.y, v.z);
-    for (double k = std::ceil(t); k < t_next && k - t <= 0.5; k += 1.0) {
-      auto o = boost::make_shared<nav_msgs::Odometry>(*odom[i]);
-      o->header.stamp.fromSec(k);
-      o->pose.pose.position.x += v_enu(0) * (k - t);
-      o->pose.pose.position.y += v_enu(1) * (k - t);
-      predicted.push_back(o);
-    }
+    auto o = boost::make_shared<nav_msgs::Odometry>(*odom[i]);
+    o->header.stamp.fromSec(k);
+    o->pose.pose.position.x += v_enu(0) * dt;
+    o->pose.pose.position.y += v_enu(1) * dt;
+    on_grid.push_back(o);
   }
-  return toRun(predicted);
+  return toRun(on_grid);
 }
 
 }  // namespace
