@@ -62,3 +62,29 @@ fi
 echo
 echo "[demo] figures: $OUT/error_comparison.png, $OUT/<estimator>/{track,error,velocity}.png"
 echo "[demo] identification report: $OUT/identification/report.md"
+
+# make demo GUI=1: the same dive replayed through the running can_nav nodelet, shown in rviz.
+if [ "${GUI:-0}" = "1" ]; then
+  if [ -z "${DISPLAY:-}" ]; then
+    echo "[demo] GUI=1 needs a display (DISPLAY is empty); for a picture without one run" \
+      "scripts/rviz_screenshot.sh" >&2
+    exit 1
+  fi
+  # roslaunch runs its nodes in ROS_HOME: every path it gets must be absolute.
+  OUT=$(cd "$OUT" && pwd)
+  BAG="$OUT/$(basename "$DIVE").bag"
+  rosrun can_tools import --dataset "$DIVE" --out "$BAG"
+  GUI_MODEL="$MODEL"
+  GUI_OVERLAY="$PRIOR_NAV"
+  if [ -f "$OUT/identified_model.yaml" ]; then
+    GUI_MODEL="$OUT/identified_model.yaml"
+    GUI_OVERLAY=""
+  fi
+  origin=$(python3 -c "import json,sys; m=json.load(open(sys.argv[1]))['origin']; \
+print(m['lat_deg'], m['lon_deg'])" "$DIVE/meta.json")
+  echo "[demo] replaying $(basename "$DIVE") at ${RATE:-10}x into can_nav with rviz (close rviz or" \
+    "wait for the end of the bag)"
+  roslaunch can_bringup replay.launch bag:="$BAG" rate:="${RATE:-10}" gui:=true \
+    model:="$GUI_MODEL" nav_overlay:="$GUI_OVERLAY" origin_lat:="${origin% *}" \
+    origin_lon:="${origin#* }"
+fi

@@ -106,3 +106,26 @@ TEST(ConfigIo, NavParamsFromYamlTextNameTheSource) {
   EXPECT_FALSE(loadNavParamsFromYaml("{sigma_rnage: 2.0}", "~nav", &p, &err));
   EXPECT_EQ(err.rfind("~nav: ", 0), 0u) << err;
 }
+
+TEST(ConfigIo, LaunchOverlayFormAndTheShippedOverlaysLoad) {
+  core::NavParams p;
+  std::string err;
+  ASSERT_TRUE(loadNavParamsFromYaml("{nav: {sigma_range: 2.0}}", "t", &p, &err)) << err;
+  EXPECT_DOUBLE_EQ(p.sigma_range, 2.0);
+  // Node keys beside `nav:` are not the filter's: refused, not silently ignored.
+  EXPECT_FALSE(
+      loadNavParamsFromYaml("{nav: {sigma_range: 2.0}, publish_tf: false}", "t", &p, &err));
+  EXPECT_NE(err.find("nav:"), std::string::npos) << err;
+  EXPECT_FALSE(loadNavParamsFromYaml("{nav: {sigma_rnage: 2.0}}", "t", &p, &err));
+  for (const char* f : {"nav_prior_model.yaml", "low_latency_overlay.yaml"}) {
+    core::NavParams q;
+    q.applyVariant(core::Variant::kCanDyn);
+    EXPECT_TRUE(loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/" + f, &q, &err)) << f << err;
+  }
+  core::NavParams prior;
+  prior.applyVariant(core::Variant::kCanDyn);
+  ASSERT_TRUE(
+      loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml", &prior, &err));
+  EXPECT_DOUBLE_EQ(prior.q_accel_linear, 0.01);
+  EXPECT_DOUBLE_EQ(prior.q_ship_accel, 0.3);
+}

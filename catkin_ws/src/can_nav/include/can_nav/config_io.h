@@ -23,6 +23,7 @@ bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
 
 /// Overlays the keys of a parameter file on *params (keys are NavParams field names, plus
 /// `estimator`). An unknown key is an error, so a typo cannot silently fall back to a default.
+/// The keys may also sit under a single top-level `nav:` map (the launch-overlay form).
 /// @param apply_estimator_key when false, the file's `estimator` key is ignored (a caller that
 ///        already chose the variant, e.g. from its command line, keeps it).
 bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error,

@@ -275,10 +275,21 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
   auto& bools = fields.bools;
   auto& ints = fields.ints;
   try {
-    const YAML::Node root = load();
+    YAML::Node root = load();
     if (!root.IsMap()) {
       *error = path + ": expected a map of parameter names to values";
       return false;
+    }
+    // The launch-overlay form (filter keys under `nav:`) is read the same way, so one file
+    // serves evaluate --config and a launch overlay. Node keys beside it are not filter keys.
+    if (root["nav"]) {
+      if (root.size() != 1 || !root["nav"].IsMap()) {
+        *error = path +
+                 ": a file with a `nav:` map must hold nothing else (node parameters "
+                 "belong in the node's overlay)";
+        return false;
+      }
+      root = root["nav"];
     }
     // The variant goes first: it sets the use_* flags that explicit keys may then override.
     if (apply_estimator_key && root["estimator"]) {
