@@ -206,13 +206,11 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   origin_lon.precision(12);
   origin_lat << dive.meta.origin_lat_deg;
   origin_lon << dive.meta.origin_lon_deg;
-  std::vector<std::string> launch = {"roslaunch",
-                                     "can_bringup",
-                                     "replay.launch",
-                                     "bag:=" + bag,
-                                     "rate:=" + std::to_string(rate),
-                                     "origin_lat:=" + origin_lat.str(),
-                                     "origin_lon:=" + origin_lon.str()};
+  std::vector<std::string> launch = {
+      "roslaunch", "can_bringup", "replay.launch", "bag:=" + bag, "rate:=" + std::to_string(rate),
+      "origin_lat:=" + origin_lat.str(), "origin_lon:=" + origin_lon.str(),
+      // The shipped prior navigates with its own overlay.
+      "nav_overlay:=" + std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml"};
   if (duration > 0.0) launch.push_back("duration:=" + std::to_string(duration));
   const double span = duration > 0.0 ? duration : dive.meta.duration_s;
   const ros::WallTime started = ros::WallTime::now();
@@ -233,6 +231,9 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   nc::NavParams p;
   ASSERT_TRUE(
       can_nav::loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/nav_default.yaml", &p, &err))
+      << err;
+  ASSERT_TRUE(can_nav::loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml", &p,
+                                     &err, false))
       << err;
   nc::VehicleModel model;
   ASSERT_TRUE(can_nav::loadVehicleModel(std::string(CAN_NAV_CONFIG_DIR) + "/remus_prior_model.yaml",
