@@ -26,6 +26,10 @@
   <arg name="ship_config" default="$(find can_bringup)/config/ship_sim_default.yaml"/>
   <arg name="modem_sim_config" default="$(find micromodem_driver)/config/modem_sim_default.yaml"/>
   <arg name="modem_sim_seed" default="1"/>
+  <!-- Seconds from a packet's arrival (TOA) to the modem reporting it. A real Micromodem reports
+       a CAN packet once it has decoded the whole frame, seconds after its TOA; can_nav then
+       fuses the range late (nav/max_range_delay). 3 s exercises that path. -->
+  <arg name="modem_processing_delay" default="3.0"/>
   <!-- The vehicle stack. -->
   <arg name="standalone" default="false"/>
   <arg name="estimator" default="can_dyn"/>
@@ -51,6 +55,7 @@
         - {id: 1, link: $(arg ship_modem_link), clock_mode: 3, clock_offset: 0, cst_version: 6}
         - {id: 2, link: $(arg vehicle_modem_link), clock_mode: 3, clock_offset: 0, cst_version: 6}
       seed: $(arg modem_sim_seed)
+      processing_delay: $(arg modem_processing_delay)
     </rosparam>
   </node>
 

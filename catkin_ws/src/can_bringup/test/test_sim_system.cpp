@@ -11,7 +11,9 @@
 #include <ros/ros.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <deque>
 #include <mutex>
 #include <string>
@@ -75,9 +77,14 @@ class SystemObserver {
       score_from_ = m->header.stamp.toSec();
   }
 
-  void onOwtt(const can_msgs::OwttRange::ConstPtr&) {
+  void onOwtt(const can_msgs::OwttRange::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mu_);
     ++owtt_count_;
+    // How long after its TOA the range reached us: the modem simulator's processing delay.
+    if (!m->toa.isZero()) {
+      const double d = (ros::Time::now() - m->toa).toSec();
+      min_report_delay_ = std::min(min_report_delay_, d);
+    }
   }
 
   static constexpr uint32_t kRangesBeforeScoring = 3;
@@ -85,6 +92,7 @@ class SystemObserver {
   std::mutex mu_;
   std::vector<Scored> scored_;
   can_msgs::NavStatus::ConstPtr status_;
+  double min_report_delay_ = 1e9;  // (s)
   size_t odom_count_ = 0, owtt_count_ = 0, non_finite_ = 0, wrong_frame_ = 0;
   double score_from_ = -1.0;
 
@@ -123,6 +131,10 @@ TEST(SimSystem, NavigatesTheSimulatedMissionWithinBounds) {
   ros::NodeHandle nh, pnh("~");
   double duration = 270.0, max_rmse = 8.0, min_inside = 0.8;
   int min_ranges_used = 15;
+  // With the ranges reported this long after TOA (> can_nav's reorder window), every range
+  // used was fused late (nav/max_range_delay).
+  double min_report_delay = 0.0;
+  pnh.param("min_report_delay", min_report_delay, min_report_delay);
   pnh.param("duration", duration, duration);
   pnh.param("max_rmse", max_rmse, max_rmse);
   pnh.param("min_inside_3sigma", min_inside, min_inside);
@@ -164,6 +176,9 @@ TEST(SimSystem, NavigatesTheSimulatedMissionWithinBounds) {
   EXPECT_TRUE(obs.status_->initialized);
   EXPECT_FALSE(obs.status_->diverged);
   EXPECT_GE(obs.owtt_count_, static_cast<size_t>(min_ranges_used));
+  std::printf("[sim] ranges reached the vehicle stack at least %.2f s after their TOA\n",
+              obs.min_report_delay_);
+  EXPECT_GE(obs.min_report_delay_, min_report_delay);
   EXPECT_GE(obs.status_->ranges_used, static_cast<uint32_t>(min_ranges_used));
   ASSERT_GT(n, 100u) << "too few scored samples";
   EXPECT_LT(rmse, max_rmse);

@@ -67,6 +67,7 @@ tol_slots: [5.0, 10.0, 15.0]  # ship CAN launch offsets within the cycle (s)
 clone_max_age: 20.0         # ship clones older than this are marginalized (s)
 clone_match_tolerance: 0.005  # |TOL - clone time| to use a clone (s)
 default_ship_depth: 1.0     # ship transducer depth when the packet has none (m)
+max_range_delay: 10.0       # a range may arrive this long after its TOA (decode time) (s)
 
 surface_reinit: true        # restart the vehicle from each surface fix (dive starts at the last one)
 current_from_depth_attitude: false  # false: depth and attitude never correct the current (Schmidt)

@@ -297,3 +297,54 @@ TEST(Navigator, DepthAndAttitudeUpdatesLeaveTheCurrentAlone) {
   EXPECT_GT((a.state()(2) - x_before(2)), 0.05);  // depth itself was corrected
   EXPECT_TRUE(isSymmetricPositiveDefinite(a.covariance()));
 }
+
+// A modem reports a range once the packet is decoded, seconds after its TOA. Fused late, the
+// vehicle is moved back along its velocity: the result must match the range fused on time.
+TEST(Navigator, RangeDecodedSecondsLateIsFusedAsIfOnTime) {
+  // A vehicle steaming north at 1 m/s, 10 m deep; the ship still, 400 m east.
+  NavParams p = kinParams();
+  p.init_surge = 1.0;
+  p.init_sigma_surge = 0.02;
+  p.init_sigma_position = 5.0;
+  auto run = [&](double delay, Navigator* nav) {
+    nav->addAttitude(kT0, 0, 0, 0);
+    nav->addDepth(kT0, 10.0);
+    nav->addVehicleGps(kT0, 0.0, 0.0);
+    nav->processUntil(kT0);
+    RangeMeasurement m;
+    m.tol = kT0 + 5.0;
+    m.ship_depth = 1.0;
+    m.toa = m.tol + 0.27;
+    const double north_at_toa = m.toa - kT0;  // 1 m/s north since kT0
+    m.range = std::sqrt(north_at_toa * north_at_toa + 400.0 * 400.0 + 81.0);
+    for (double t = kT0 + 0.25; t <= kT0 + 12.0 + 1e-9; t += 0.25) {
+      nav->addAttitude(t, 0, 0, 0);
+      nav->addDepth(t, 10.0);
+      if (std::fmod(t - kT0, 1.0) < 1e-9) nav->addShipGps(t, 0.0, 400.0);
+      if (std::abs(t - (m.toa + delay)) < 0.125) nav->addRange(m);
+      nav->processUntil(t);
+    }
+  };
+  NavParams q = p;
+  q.max_range_delay = 2.0;
+  Navigator on_time(p, defaultRemusModel()), late(p, defaultRemusModel()),
+      too_late(q, defaultRemusModel());
+  run(0.0, &on_time);
+  run(4.0, &late);
+  run(4.0, &too_late);
+  EXPECT_EQ(on_time.rangesUsed(), 1u);
+  EXPECT_EQ(on_time.lateRanges(), 0u);
+  EXPECT_EQ(late.rangesUsed(), 1u);
+  EXPECT_EQ(late.lateRanges(), 1u);
+  EXPECT_EQ(too_late.rangesUsed(), 0u);
+  EXPECT_EQ(too_late.rejections().count("out_of_order:range"), 1u);
+  // Without the range the east position keeps its 5 m prior; with it, on time or late, it is
+  // known several times better, at the same place.
+  const Estimate a = on_time.estimate(), b = late.estimate(), c = too_late.estimate();
+  EXPECT_GT(c.position_cov(1, 1), 20.0);
+  EXPECT_LT(a.position_cov(1, 1), 0.25 * c.position_cov(1, 1));
+  EXPECT_NEAR(b.position(1), a.position(1), 0.05);
+  EXPECT_NEAR(b.position(0), a.position(0), 0.05);
+  // Late, the ship clone has been refined by four more ship fixes: no less certain than on time.
+  EXPECT_LT(b.position_cov(1, 1), 1.1 * a.position_cov(1, 1));
+}

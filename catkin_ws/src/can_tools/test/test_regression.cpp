@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include "benchmark_dives.h"
 #include "can_nav/config_io.h"
 #include "can_tools/evaluation.h"
 #include "can_tools/ros/dive_to_bag.h"
@@ -13,13 +14,6 @@ using namespace can_tools;
 namespace nc = can_nav::core;
 
 namespace {
-
-std::string datasetDir(const std::string& name) {
-  const char* env = std::getenv("CAN_DATASETS");
-  const std::string root =
-      env ? env : std::string(CAN_TOOLS_TEST_DATA) + "/../../../../../../shared/datasets";
-  return root + "/" + name;
-}
 
 struct Outcome {
   RunResult run;
@@ -38,7 +32,7 @@ Outcome evaluate(const std::string& dive_name, nc::Variant v) {
                                        &p, &err, false))
         << err;
   }
-  const std::string dir = datasetDir(dive_name);
+  const std::string dir = benchmarkDive(dive_name);
   EXPECT_TRUE(readDive(dir, p.use_dvl, &dive, &err)) << err << " (set CAN_DATASETS?)";
   if (!err.empty()) return o;
   p.tol_slots = dive.meta.can_slots_s;
@@ -98,7 +92,7 @@ TEST(Regression, DeadReckoningMatchesTheVehicleDr) {
 
 TEST(Regression, ImportedBagNavigatesLikeTheDiveFolder) {
   // The bag path (import, then read back) must give the offline evaluator's result.
-  const std::string dir = datasetDir("lawnmower_a");
+  const std::string dir = benchmarkDive("lawnmower_a");
   Dive dive;
   std::string err;
   ASSERT_TRUE(readDive(dir, false, &dive, &err)) << err;

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "benchmark_dives.h"
 #include "can_nav/config_io.h"
 #include "can_tools/dataset.h"
 #include "can_tools/evaluation.h"
@@ -17,13 +18,6 @@ using namespace can_tools;
 namespace nc = can_nav::core;
 
 namespace {
-
-std::string datasetDir(const std::string& name) {
-  const char* env = std::getenv("CAN_DATASETS");
-  const std::string root =
-      env ? env : std::string(CAN_TOOLS_TEST_DATA) + "/../../../../../../shared/datasets";
-  return root + "/" + name;
-}
 
 struct Navigated {
   RunResult run;
@@ -37,7 +31,7 @@ Navigated navigate(const std::string& name, const nc::VehicleModel& model) {
   nc::NavParams p;
   p.applyVariant(nc::Variant::kCanDyn);
   // No DVL file is read: the dive is loaded without it.
-  EXPECT_TRUE(readDive(datasetDir(name), false, &n.dive, &err)) << err;
+  EXPECT_TRUE(readDive(benchmarkDive(name), false, &n.dive, &err)) << err;
   EXPECT_FALSE(n.dive.has_dvl());
   p.tol_slots = n.dive.meta.can_slots_s;
   EXPECT_TRUE(runDive(n.dive, p, model, 1.0, &n.run, &err)) << err;
@@ -50,7 +44,7 @@ Navigated navigate(const std::string& name, const nc::VehicleModel& model) {
 TEST(Workflow, IdentifyOnLawnmowerAThenNavigateWithoutDvl) {
   std::string err;
   Dive tuning;
-  ASSERT_TRUE(readDive(datasetDir("lawnmower_a"), true, &tuning, &err))
+  ASSERT_TRUE(readDive(benchmarkDive("lawnmower_a"), true, &tuning, &err))
       << err << " (set CAN_DATASETS?)";
   IdentificationData data;
   ASSERT_TRUE(identificationDataFromDive(tuning, &data, &err)) << err;
@@ -77,7 +71,7 @@ TEST(Workflow, IdentifyOnLawnmowerAThenNavigateWithoutDvl) {
   // Open-loop surge over 60 s windows on the dive not fitted, with the current the filter
   // estimated (not the true one): what the filter's predictions are worth between ranges.
   Dive current_dvl;
-  ASSERT_TRUE(readDive(datasetDir("lawnmower_current_a"), true, &current_dvl, &err)) << err;
+  ASSERT_TRUE(readDive(benchmarkDive("lawnmower_current_a"), true, &current_dvl, &err)) << err;
   OpenLoopOptions ol;
   ol.current = c.run.final_current;
   OpenLoopResult r;

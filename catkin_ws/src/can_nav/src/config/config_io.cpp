@@ -240,6 +240,7 @@ ParamFields paramFields(core::NavParams& p) {
       {"clone_max_age", &p.clone_max_age},
       {"clone_match_tolerance", &p.clone_match_tolerance},
       {"default_ship_depth", &p.default_ship_depth},
+      {"max_range_delay", &p.max_range_delay},
       {"surface_depth", &p.surface_depth},
       {"reorder_window", &p.reorder_window},
       {"nis_diverged", &p.nis_diverged},

@@ -142,6 +142,11 @@ bool Navigator::addRange(const RangeMeasurement& m) {
     return false;
   }
   Event e{Type::kRange, m.toa, Eigen::Vector3d::Zero(), {}, m};
+  // Decoded after the filter moved on: fuse it now (processRange moves the vehicle back).
+  if (m.toa < processed_until_ && processed_until_ - m.toa <= params_.max_range_delay) {
+    e.t = processed_until_;
+    ++late_ranges_;
+  }
   return push(e, "range");
 }
 
@@ -481,16 +486,35 @@ void Navigator::processRange(const RangeMeasurement& m) {
            Eigen::Vector2d(m.ship_n, m.ship_e), R, params_.gate_gps, {});
   }
 
-  const double r_var =
+  double r_var =
       m.range_variance > 0.0 ? m.range_variance : params_.sigma_range * params_.sigma_range;
+  // A late range: the vehicle was where it is now less its estimated velocity over the delay.
+  // The velocity's uncertainty over the delay goes into the variance, not into the Jacobian.
+  const double delay = std::max(0.0, time_ - m.toa);
+  Eigen::Vector3d back = Eigen::Vector3d::Zero();
+  if (delay > 1e-3) {
+    const Eigen::Matrix3d Rwb = bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw));
+    Eigen::Vector3d v = Rwb * x_.segment<3>(kVelU);
+    Eigen::Matrix3d Pv = Rwb * P_.block<3, 3>(kVelU, kVelU) * Rwb.transpose();
+    if (layout_.has_current) {
+      v.head<2>() += x_.segment<2>(kCurrentN);
+      Pv.topLeftCorner<2, 2>() += P_.block<2, 2>(kCurrentN, kCurrentN);
+    }
+    back = -delay * v;
+    const Eigen::Vector3d d(x_(kPosN) + back(0) - x_(c + kShipN),
+                            x_(kPosE) + back(1) - x_(c + kShipE), x_(kPosD) + back(2) - ship_depth);
+    const Eigen::Vector3d los = d / std::max(d.norm(), 1.0);
+    r_var += delay * delay * los.dot(Pv * los);
+  }
   // Covariance of the relative position vehicle - ship clone (m^2).
   const std::vector<int> rel = {kPosN, kPosE, kPosD, c + kShipN, c + kShipE};
   Eigen::Matrix<double, 3, 5> D = Eigen::Matrix<double, 3, 5>::Zero();
   D.leftCols<3>().setIdentity();
   D(0, 3) = D(1, 4) = -1.0;
   const Eigen::Matrix3d P_rel = D * P_(rel, rel) * D.transpose();
-  const Eigen::Vector3d d_rel(x_(kPosN) - x_(c + kShipN), x_(kPosE) - x_(c + kShipE),
-                              x_(kPosD) - ship_depth);
+  const Eigen::Vector3d d_rel(x_(kPosN) + back(0) - x_(c + kShipN),
+                              x_(kPosE) + back(1) - x_(c + kShipE),
+                              x_(kPosD) + back(2) - ship_depth);
   const double r_pred = std::max(d_rel.norm(), 1.0);
   // Second-order term of the range's expectation: with Hessian (I - u u')/r, the linearization
   // misses 1/2 tr((Hess P)^2) of variance. It matters only when the ship is close compared with
@@ -501,7 +525,19 @@ void Navigator::processRange(const RangeMeasurement& m) {
   const double r_lin = 0.5 * (hp * hp).trace();
   const Eigen::Matrix<double, 1, 1> R(r_var + r_lin);
   const Eigen::Matrix<double, 1, 1> z(m.range);
-  const Prediction pred = predictRange(x_, layout_, c, ship_depth);
+  Prediction pred = predictRange(x_, layout_, c, ship_depth);
+  if (delay > 1e-3) {
+    // The moved-back vehicle: the same Jacobian direction, from the position at TOA.
+    pred.h(0) = d_rel.norm();
+    const Eigen::Vector3d ur = d_rel / std::max(d_rel.norm(), 1e-6);
+    pred.H.setZero();
+    pred.cols = {kPosN, kPosE, kPosD, c + kShipN, c + kShipE};
+    pred.H(0, kPosN) = ur(0);
+    pred.H(0, kPosE) = ur(1);
+    pred.H(0, kPosD) = ur(2);
+    pred.H(0, c + kShipN) = -ur(0);
+    pred.H(0, c + kShipE) = -ur(1);
+  }
   const bool ok =
       update("range", m.toa, pred, z, R, params_.gate_range, {}, params_.range_reject_reopen);
   if (ok) {

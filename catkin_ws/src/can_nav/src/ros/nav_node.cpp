@@ -725,6 +725,7 @@ void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
   kv(&filter, "filter_time", num(est.time));
   kv(&filter, "ranges_used", std::to_string(status->ranges_used));
   kv(&filter, "ranges_rejected", std::to_string(status->ranges_rejected));
+  kv(&filter, "ranges_fused_late", std::to_string(nav_->lateRanges()));
   kv(&filter, "range_nis_window_mean", num(status->nis_window_mean));
   kv(&filter, "diverged", status->diverged ? "true" : "false");
   kv(&filter, "resets", std::to_string(resets_));

@@ -114,6 +114,8 @@ class Navigator {
   const NavParams& params() const { return params_; }
 
   uint64_t rangesUsed() const { return ranges_used_; }
+  /// Ranges that arrived after the filter had passed their TOA (within max_range_delay).
+  uint64_t lateRanges() const { return late_ranges_; }
   uint64_t rangesRejected() const { return ranges_rejected_; }
   /// Counts of every rejected input, keyed "reason:sensor".
   const std::map<std::string, uint64_t>& rejections() const { return rejections_; }
@@ -178,7 +180,7 @@ class Navigator {
   Eigen::Vector2d last_gps_ = Eigen::Vector2d::Zero();
   Eigen::Vector3d last_dvl_ = Eigen::Vector3d::Zero();
 
-  uint64_t ranges_used_ = 0, ranges_rejected_ = 0;
+  uint64_t ranges_used_ = 0, ranges_rejected_ = 0, late_ranges_ = 0;
   std::map<std::string, int> consecutive_rejects_;  ///< gate rejections in a row, per sensor
   std::deque<double> range_nis_;
   std::map<std::string, uint64_t> rejections_;

@@ -106,6 +106,11 @@ struct NavParams {
   double clone_max_age = 20.0;                        ///< marginalize clones older than this (s)
   double clone_match_tolerance = 0.005;               ///< |TOL - clone time| to use a clone (s)
   double default_ship_depth = 1.0;                    ///< transducer depth when unknown (m)
+  /// A range may reach the filter this long after its TOA (s): a modem reports it only once the
+  /// packet is decoded, seconds after it arrived. Such a range is fused at the filter's time,
+  /// against the vehicle moved back to TOA along its estimated velocity, with that velocity's
+  /// uncertainty over the delay added to the range variance. Later ones are out_of_order.
+  double max_range_delay = 10.0;
 
   /// Restart the vehicle block (not ship, bias, current) from each surface GPS fix; the dive
   /// then starts from the last fix before submerging, as in §5.1.2. Set by the variant: on
