@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "can_nav/core/vehicle_model.h"
 #include "iver3_interface/protocol/messages.h"
@@ -39,10 +40,23 @@ void fly(VehicleModel* m, const ActuatorInput& in, double seconds) {
   for (double t = 0; t < seconds; t += 0.05) m->step(in, 0.05);
 }
 
+// Files written by writeTemp, removed when the test binary exits.
+struct TempFiles {
+  std::vector<std::string> paths;
+  ~TempFiles() {
+    for (const auto& p : paths) std::remove(p.c_str());
+  }
+};
+TempFiles& tempFiles() {
+  static TempFiles files;
+  return files;
+}
+
 std::string writeTemp(const std::string& name, const std::string& text) {
   // The pid keeps parallel runs in other workspaces apart.
   const std::string path = ::testing::TempDir() + "/" + std::to_string(::getpid()) + "_" + name;
   std::ofstream(path) << text;
+  tempFiles().paths.push_back(path);
   return path;
 }
 
