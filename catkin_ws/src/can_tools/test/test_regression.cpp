@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 
 #include "benchmark_dives.h"
@@ -71,6 +72,15 @@ TEST(Regression, CanDynWithoutDvlIsStableWithinFiveMetres) {
     EXPECT_TRUE(allFinite(o.run)) << dive;
     EXPECT_FALSE(o.run.diverged) << dive;
     EXPECT_GT(o.run.ranges_used, 0.9 * o.run.ranges_total) << dive;
+    // innovations.csv's rows tell the same story as the counters.
+    uint64_t accepted = 0, rejected = 0;
+    for (const auto& r : o.run.innovations) {
+      if (r.sensor != "range") continue;
+      (r.accepted ? accepted : rejected) += 1;
+      EXPECT_TRUE(std::isfinite(r.nis) && r.sigma[0] > 0.0) << dive;
+    }
+    EXPECT_EQ(accepted, o.run.ranges_used) << dive;
+    EXPECT_EQ(rejected, o.run.ranges_rejected) << dive;
   }
 }
 
