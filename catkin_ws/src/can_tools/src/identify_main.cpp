@@ -177,6 +177,11 @@ int main(int argc, char** argv) {
   if (!inflow.empty()) prior.geometry.thrust_inflow_over_ground = (inflow == "ground");
   // The propeller diameter centres the prior on its operating point (IdentifyOptions).
   opt.prop_diameter_m = prop_diameter > 0.0 ? prop_diameter : dive.meta.prop_diameter_m;
+  if (!(opt.prop_diameter_m > 0.0)) {
+    std::cerr << "identify: no propeller diameter (meta.json vehicle.prop_diameter_m, or "
+                 "--prop-diameter): the propeller's operating point is held at the prior "
+                 "model's own\n";
+  }
   can_tools::IdentificationData data;
   if (!can_tools::identificationDataFromDive(dive, &data, &err)) {
     std::cerr << "identify: " << dataset << ": " << err << "\n";
