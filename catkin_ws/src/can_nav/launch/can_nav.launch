@@ -8,6 +8,10 @@
   <arg name="config" default="$(find can_nav)/config/can_nav_node_default.yaml"/>
   <arg name="nav_config" default="$(find can_nav)/config/nav_default.yaml"/>
   <arg name="model" default="$(find can_nav)/config/remus_prior_model.yaml"/>
+  <!-- The shipped prior model navigates best with its own filter overlay (nav_prior_model.yaml;
+       the defaults suit identified models): loaded when `model` is that file. '' turns it off. -->
+  <arg name="prior_model_file" value="$(find can_nav)/config/remus_prior_model.yaml"/>
+  <arg name="model_overlay" default="$(eval find('can_nav') + '/config/nav_prior_model.yaml' if arg('model') == arg('prior_model_file') else '')"/>
   <!-- Optional overlay of node parameters; filter keys go under `nav:` in it. -->
   <arg name="overlay" default=""/>
 
@@ -19,6 +23,7 @@
       <rosparam command="load" file="$(arg config)"/>
       <rosparam command="load" ns="nav" file="$(arg nav_config)"/>
       <param name="model_file" value="$(arg model)"/>
+      <rosparam if="$(eval model_overlay != '')" command="load" file="$(arg model_overlay)"/>
       <rosparam if="$(eval overlay != '')" command="load" file="$(arg overlay)"/>
     </node>
   </group>
@@ -27,6 +32,7 @@
       <rosparam command="load" file="$(arg config)"/>
       <rosparam command="load" ns="nav" file="$(arg nav_config)"/>
       <param name="model_file" value="$(arg model)"/>
+      <rosparam if="$(eval model_overlay != '')" command="load" file="$(arg model_overlay)"/>
       <rosparam if="$(eval overlay != '')" command="load" file="$(arg overlay)"/>
     </node>
   </group>
