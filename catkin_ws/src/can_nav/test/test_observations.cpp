@@ -65,6 +65,20 @@ TEST(Observations, RangeIsBetweenVehicleAndTheChosenClone) {
   EXPECT_GT(p.H.block(0, f.layout.clone(0), 1, 2).norm(), 0.0);
 }
 
+TEST(Observations, RangeWithVehicleOffsetIsTheRangeFromTheMovedVehicle) {
+  // A late range's vehicle at TOA: the offset must act exactly like moving the vehicle.
+  Fixture f(false, false);
+  const Eigen::Vector3d offset(-6.5, 2.0, 0.3);
+  Eigen::VectorXd moved = f.x;
+  moved.head<3>() += offset;
+  const int c = f.layout.clone(0);
+  const Prediction a = predictRange(f.x, f.layout, c, 1.0, offset);
+  const Prediction b = predictRange(moved, f.layout, c, 1.0);
+  EXPECT_NEAR(a.h(0), b.h(0), 1e-9);
+  EXPECT_LT((a.H - b.H).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_GT(std::abs(a.h(0) - predictRange(f.x, f.layout, c, 1.0).h(0)), 1.0);
+}
+
 TEST(Observations, RangeRateSignOpening) {
   // Vehicle north of a still ship, moving north at 1 m/s: the range opens at 1 m/s.
   Fixture f(false, false);

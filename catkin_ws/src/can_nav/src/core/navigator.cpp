@@ -492,6 +492,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
   // The velocity's uncertainty over the delay goes into the variance, not into the Jacobian.
   const double delay = std::max(0.0, time_ - m.toa);
   Eigen::Vector3d back = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d P_back = Eigen::Matrix3d::Zero();  // covariance of `back` (m^2)
   if (delay > 1e-3) {
     const Eigen::Matrix3d Rwb = bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw));
     Eigen::Vector3d v = Rwb * x_.segment<3>(kVelU);
@@ -501,10 +502,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
       Pv.topLeftCorner<2, 2>() += P_.block<2, 2>(kCurrentN, kCurrentN);
     }
     back = -delay * v;
-    const Eigen::Vector3d d(x_(kPosN) + back(0) - x_(c + kShipN),
-                            x_(kPosE) + back(1) - x_(c + kShipE), x_(kPosD) + back(2) - ship_depth);
-    const Eigen::Vector3d los = d / std::max(d.norm(), 1.0);
-    r_var += delay * delay * los.dot(Pv * los);
+    P_back = delay * delay * Pv;
   }
   // Covariance of the relative position vehicle - ship clone (m^2).
   const std::vector<int> rel = {kPosN, kPosE, kPosD, c + kShipN, c + kShipE};
@@ -520,24 +518,13 @@ void Navigator::processRange(const RangeMeasurement& m) {
   // misses 1/2 tr((Hess P)^2) of variance. It matters only when the ship is close compared with
   // the position uncertainty, where a plain EKF would trust a range's bearing it does not have.
   const Eigen::Vector3d u = d_rel / r_pred;
+  r_var += u.dot(P_back * u);
   const Eigen::Matrix3d hess = (Eigen::Matrix3d::Identity() - u * u.transpose()) / r_pred;
   const Eigen::Matrix3d hp = hess * P_rel;
   const double r_lin = 0.5 * (hp * hp).trace();
   const Eigen::Matrix<double, 1, 1> R(r_var + r_lin);
   const Eigen::Matrix<double, 1, 1> z(m.range);
-  Prediction pred = predictRange(x_, layout_, c, ship_depth);
-  if (delay > 1e-3) {
-    // The moved-back vehicle: the same Jacobian direction, from the position at TOA.
-    pred.h(0) = d_rel.norm();
-    const Eigen::Vector3d ur = d_rel / std::max(d_rel.norm(), 1e-6);
-    pred.H.setZero();
-    pred.cols = {kPosN, kPosE, kPosD, c + kShipN, c + kShipE};
-    pred.H(0, kPosN) = ur(0);
-    pred.H(0, kPosE) = ur(1);
-    pred.H(0, kPosD) = ur(2);
-    pred.H(0, c + kShipN) = -ur(0);
-    pred.H(0, c + kShipE) = -ur(1);
-  }
+  const Prediction pred = predictRange(x_, layout_, c, ship_depth, back);
   const bool ok =
       update("range", m.toa, pred, z, R, params_.gate_range, {}, params_.range_reject_reopen);
   if (ok) {

@@ -62,9 +62,10 @@ Eigen::Matrix<T, 3, 1> worldVelocity(const T* l, bool has_current) {
 }  // namespace
 
 Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
-                        double ship_depth) {
+                        double ship_depth, const Eigen::Vector3d& vehicle_offset) {
   return evaluate<1>(x, relativeIndices(layout, clone_index), [&](const Jet* l, Jet* out) {
-    const Jet dn = l[0] - l[9], de = l[1] - l[10], dd = l[2] - Jet(ship_depth);
+    const Jet dn = l[0] + vehicle_offset(0) - l[9], de = l[1] + vehicle_offset(1) - l[10],
+              dd = l[2] + vehicle_offset(2) - Jet(ship_depth);
     out[0] = sqrt(dn * dn + de * de + dd * dd);
   });
 }

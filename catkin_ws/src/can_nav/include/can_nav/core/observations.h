@@ -26,8 +26,11 @@ struct Prediction {
 /// OWTT range, eq. (37)-(41): the 3-D distance between the vehicle now (TOA) and the ship clone
 /// taken at TOL. @param clone_index index of the clone's first state (StateLayout::clone).
 /// @param ship_depth ship transducer depth, positive down (m).
+/// @param vehicle_offset a constant added to the vehicle's position (m, NED): for a range fused
+///        after its TOA, where the vehicle was then relative to where it is now.
 Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
-                        double ship_depth);
+                        double ship_depth,
+                        const Eigen::Vector3d& vehicle_offset = Eigen::Vector3d::Zero());
 
 /// Range-rate, eq. (42)-(46): d(range)/dt = (dp . dv) / |dp|, positive when opening. dv is the
 /// vehicle's world velocity over ground (R nu + current) minus the ship clone's velocity.
