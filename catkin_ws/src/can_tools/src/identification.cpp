@@ -115,20 +115,20 @@ struct PriorCost {
 
 // The propeller's operating point r = J / J0 = k u / (beta w): thrust beta w^2 - k u w falls to
 // zero at u0 = beta w / k, so r = u / u0 at the cruise point (u, w).
+// (Meaningless without thrust: callers check beta > 0 for plain numbers.)
+template <typename T>
+T advanceRatio(const T* theta, double u, double w) {
+  return theta[nc::kThrustAdvance] * u / (theta[nc::kThrust] * w + T(1e-12));
+}
+
 struct AdvanceRatioPrior {
   double u, w, mean, inv_sigma;
   template <typename T>
   bool operator()(const T* theta, T* res) const {
-    const T r = theta[nc::kThrustAdvance] * u / (theta[nc::kThrust] * w + T(1e-12));
-    res[0] = (r - mean) * inv_sigma;
+    res[0] = (advanceRatio(theta, u, w) - mean) * inv_sigma;
     return true;
   }
 };
-
-double advanceRatio(const std::array<double, nc::kNumCoeffs>& c, double u, double w) {
-  const double den = c[nc::kThrust] * w;
-  return den > 0.0 ? c[nc::kThrustAdvance] * u / den : 0.0;
-}
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -361,7 +361,10 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
       r.advance_ratio_prior =
           opt.prop_wake * r.cruise_surge / (n_rps * opt.prop_diameter_m) / opt.prop_j0;
     } else {
-      r.advance_ratio_prior = advanceRatio(prior.coeffs, r.cruise_surge, r.cruise_prop_speed);
+      r.advance_ratio_prior =
+          prior.coeffs[nc::kThrust] > 0.0
+              ? advanceRatio(prior.coeffs.data(), r.cruise_surge, r.cruise_prop_speed)
+              : 0.0;
     }
   }
   const bool advance_free = std::any_of(
@@ -417,7 +420,9 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
     return false;
   }
   r.current = Eigen::Vector2d(current[0], current[1]);
-  r.advance_ratio = advanceRatio(theta, r.cruise_surge, r.cruise_prop_speed);
+  r.advance_ratio = theta[nc::kThrust] > 0.0
+                        ? advanceRatio(theta.data(), r.cruise_surge, r.cruise_prop_speed)
+                        : 0.0;
 
   // In-sample DVL velocity RMSE at the solution.
   double se = 0.0;

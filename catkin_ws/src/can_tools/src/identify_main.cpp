@@ -1,8 +1,7 @@
 // rosrun can_tools identify --dataset DIR | --bag FILE --out MODEL.yaml [--report REPORT_DIR]
 //                           [--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag]
-//                           [--no-thrust-advance] [--thrust-inflow water|ground] [--prop-diameter
-//                           D]
-//                           [--advance-ratio-sigma S] [--quiet]
+//                           [--no-thrust-advance] [--thrust-inflow water|ground]
+//                           [--prop-diameter D] [--advance-ratio-sigma S] [--quiet]
 // Identifies the CAN-DYN model from a dive's DVL data with Ceres and reports how well it did
 // on a held-out stretch of the same dive.
 
@@ -13,6 +12,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -95,6 +95,25 @@ int main(int argc, char** argv) {
       *dst = argv[++i];
       return true;
     };
+    // A number within [lo, hi]; on failure, why (for usage()).
+    auto number = [&](double lo, double hi, double* dst, std::string* why) {
+      std::string s;
+      if (!value(&s)) {
+        *why = a + " needs a value";
+        return false;
+      }
+      char* end = nullptr;
+      const double v = std::strtod(s.c_str(), &end);
+      if (end == s.c_str() || *end != '\0' || !(v >= lo && v <= hi)) {
+        std::ostringstream range;
+        range << a << " must be a number within " << lo << ".." << hi;
+        *why = range.str();
+        return false;
+      }
+      *dst = v;
+      return true;
+    };
+    std::string why;
     if (a == "--dataset") {
       if (!value(&dataset)) return usage("--dataset needs a value");
     } else if (a == "--out") {
@@ -104,29 +123,17 @@ int main(int argc, char** argv) {
     } else if (a == "--vehicle") {
       if (!value(&vehicle)) return usage("--vehicle needs a value");
     } else if (a == "--segment") {
-      std::string s;
-      if (!value(&s)) return usage("--segment needs a value");
-      opt.segment_s = std::atof(s.c_str());
-      if (!(opt.segment_s >= 2.0 && opt.segment_s <= 120.0))
-        return usage("--segment must be within 2..120 s");
+      if (!number(2.0, 120.0, &opt.segment_s, &why)) return usage(why + " (s)");
     } else if (a == "--no-linear-drag") {
       opt.linear_drag = false;
     } else if (a == "--advance-ratio-sigma") {
-      std::string s;
-      if (!value(&s)) return usage("--advance-ratio-sigma needs a value");
-      opt.sigma_advance_ratio = std::atof(s.c_str());
-      if (!(opt.sigma_advance_ratio >= 0.0 && opt.sigma_advance_ratio <= 10.0))
-        return usage("--advance-ratio-sigma must be within 0..10 (0: no prior)");
+      if (!number(0.0, 10.0, &opt.sigma_advance_ratio, &why)) return usage(why + " (0: no prior)");
     } else if (a == "--thrust-inflow") {
       if (!value(&inflow)) return usage("--thrust-inflow needs a value");
       if (inflow != "water" && inflow != "ground")
         return usage("--thrust-inflow must be water or ground");
     } else if (a == "--prop-diameter") {
-      std::string s;
-      if (!value(&s)) return usage("--prop-diameter needs a value");
-      prop_diameter = std::atof(s.c_str());
-      if (!(prop_diameter > 0.01 && prop_diameter < 2.0))
-        return usage("--prop-diameter must be within 0.01..2 m");
+      if (!number(0.01, 2.0, &prop_diameter, &why)) return usage(why + " (m)");
     } else if (a == "--no-thrust-advance") {
       opt.thrust_advance = false;
     } else if (a == "--quiet") {

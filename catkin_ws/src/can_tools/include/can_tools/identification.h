@@ -52,7 +52,7 @@ struct IdentifyOptions {
   bool thrust_advance = true;    ///< identify the speed-dependent thrust term
   bool estimate_current = true;  ///< a constant water current (n, e)
   /// Prior standard deviation (unitless) of the propeller's operating point r = J / J0 at the
-  /// dive's cruise speed and propeller speed, centred on the prior model's r. At one propeller
+  /// dive's cruise speed and propeller speed (centred as prop_diameter_m says). At one propeller
   /// speed and no current the data fix only the total speed damping (drag slope plus thrust
   /// loss), not the split between them, and the split decides how much an along-track current
   /// changes the speed over ground. <= 0: no such prior.
