@@ -82,7 +82,7 @@ TEST(Conversions, DiagnosticLevels) {
   in.engine.checksum_errors = 4;
   const auto d = toDiagnostic(in);
   EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::OK, d.level);
-  bool found = false;
+  bool found = false, found_age = false;
   for (const auto& kv : d.values) {
     if (kv.key == "checksum_errors") {
       EXPECT_EQ("4", kv.value);
@@ -90,9 +90,11 @@ TEST(Conversions, DiagnosticLevels) {
     }
     if (kv.key == "last_toa_age_sec") {
       EXPECT_EQ("10", kv.value);
+      found_age = true;
     }
   }
   EXPECT_TRUE(found);
+  EXPECT_TRUE(found_age);
   in.vehicle = false;
   in.engine.last_toa_host_sec = 0.0;
   EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::OK, toDiagnostic(in).level);  // ship: no TOA needed

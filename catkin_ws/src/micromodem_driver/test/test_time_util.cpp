@@ -38,7 +38,9 @@ TEST(TimeUtil, ParseAndFormat) {
   EXPECT_FALSE(parseHhmmss("240000", &sod));
   EXPECT_FALSE(parseHhmmss("12000", &sod));
   EXPECT_FALSE(parseHhmmss("120060", &sod));
-  EXPECT_FALSE(parseHhmmss("120000.", &sod) && false);
+  // A bare trailing dot is a zero fraction (some firmware prints it).
+  ASSERT_TRUE(parseHhmmss("120000.", &sod));
+  EXPECT_DOUBLE_EQ(43200.0, sod);
   EXPECT_FALSE(parseCompactDateTime("20260230120000.0", &t));  // no 30 February
   EXPECT_FALSE(parseIso8601("2026-12-12 12:00", &t));
 }

@@ -33,11 +33,6 @@ void FrontseatDriver::stop() {
   transport_->close();
 }
 
-double FrontseatDriver::now() const {
-  std::lock_guard<std::mutex> l(mu_);
-  return transport_->now();
-}
-
 protocol::HelmDecision FrontseatDriver::submit(const protocol::HelmRequest& req) {
   protocol::HelmDecision d;
   {
@@ -80,8 +75,6 @@ DriverStatus FrontseatDriver::status() const {
   s.commanding = link_.commanding();
   s.last_release_reason = link_.lastReleaseReason();
   s.seconds_since_rx = link_.secondsSinceRx(transport_->now());
-  s.framer_garbage_bytes = framer_.garbageBytes();
-  s.framer_overflow_lines = framer_.overflowLines();
   return s;
 }
 
@@ -151,6 +144,9 @@ void FrontseatDriver::run() {
     std::vector<std::string> out;
     {
       std::lock_guard<std::mutex> l(mu_);
+      // The framer belongs to this thread; status() reads these copies.
+      status_.framer_garbage_bytes = framer_.garbageBytes();
+      status_.framer_overflow_lines = framer_.overflowLines();
       for (const auto& line : lines) {
         protocol::ParseResult r = protocol::parseLine(line, cfg_.link.proto);
         if (!r.ok) ++status_.rx_errors[r.error];

@@ -135,7 +135,6 @@ void ModemEngine::onSlot(const Slot& slot, const SlotEvent& ev, double host_sec)
     // max() guards the scheduler's microsecond tolerance just before a whole-second start.
     predicted_tol_ =
         std::floor(std::max(host_sec, ev.start_sec)) + p_.snv_launch_delay_sec + p_.tol_offset_sec;
-    last_cyc_host_sec_ = host_sec;
     send(serialize(c));
   } else if (slot.type == SlotType::kAuvStatus && p_.role == Role::kVehicle) {
     Cyc c;
@@ -143,7 +142,6 @@ void ModemEngine::onSlot(const Slot& slot, const SlotEvent& ev, double host_sec)
     c.dest = slot.dest;
     c.rate_num = slot.rate;
     c.num_frames = 1;
-    last_cyc_host_sec_ = host_sec;
     send(serialize(c));
   } else if (slot.type == SlotType::kTwttPing) {
     send(serialize(Mpc{Mpc::Kind::kCommand, p_.modem_id, slot.dest}));

@@ -260,12 +260,5 @@ std::vector<Emitted> SimCore::poll(double now) {
   return due;
 }
 
-double SimCore::nextEventSec() const {
-  double t = std::numeric_limits<double>::infinity();
-  for (const auto& l : launches_) t = std::min(t, l.at_sec);
-  for (const auto& e : out_) t = std::min(t, e.due_sec);
-  return t;
-}
-
 }  // namespace sim
 }  // namespace micromodem_driver

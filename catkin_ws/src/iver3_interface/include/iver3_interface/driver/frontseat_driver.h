@@ -82,8 +82,6 @@ class FrontseatDriver {
   std::string sendCommand(protocol::SentenceType type, const std::string& framed_line);
   /** @brief Stop forwarding the active set-point. */
   void release(const std::string& why);
-  /** @return the data clock (s). */
-  double now() const;
   DriverStatus status() const;
   /** Latest $OSI, if any. */
   std::optional<protocol::Osi> lastOsi() const;

@@ -8,6 +8,7 @@
  */
 #pragma once
 
+#include <atomic>
 #include <cstddef>
 #include <fstream>
 #include <optional>
@@ -98,7 +99,7 @@ class ReplayTransport : public Transport {
   bool isOpen() const override { return open_; }
   ReadStatus read(char* buf, std::size_t cap, std::size_t* n, double timeout_s) override;
   bool write(const std::string& data) override;
-  double now() const override { return file_now_; }
+  double now() const override { return file_now_.load(); }
   bool writable() const override { return false; }
   std::string describe() const override { return "replay:" + path_; }
   /** Lines replayed so far. */
@@ -113,7 +114,8 @@ class ReplayTransport : public Transport {
   bool open_ = false;
   std::optional<std::string> next_line_;
   std::optional<double> next_stamp_;
-  double file_now_ = 0.0;
+  // Read by the helm callbacks and the status timer while the reader thread advances it.
+  std::atomic<double> file_now_{0.0};
   std::optional<double> first_file_sec_;
   double first_wall_sec_ = 0.0;
   std::string pending_;  // bytes of the current line not yet handed out

@@ -152,9 +152,6 @@ class ModemEngine {
   bool setSoundSpeed(double c_mps);
   double soundSpeed() const { return sound_speed_; }
 
-  /// Account for framer-level drops (counted by the transport's LineFramer).
-  void addFramerDrops(uint64_t n) { stats_.frame_errors += n; }
-
   const EngineStats& stats() const { return stats_; }
   const EngineParams& params() const { return p_; }
 
@@ -186,7 +183,6 @@ class ModemEngine {
   std::optional<PendingCst> pending_cst_;
   std::optional<double> predicted_tol_;  // ship: TOL of the packet in flight
   int own_clock_mode_ = -1;              // ship: clock mode from the last $CAXST
-  double last_cyc_host_sec_ = 0.0;
 };
 
 }  // namespace protocol

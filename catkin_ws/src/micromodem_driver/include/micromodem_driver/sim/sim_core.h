@@ -88,9 +88,6 @@ class SimCore {
   /// Advance to @p now_sec: run due launches; return every line due by then, in time order.
   std::vector<Emitted> poll(double now_sec);
 
-  /// Earliest pending event time (UTC epoch s), or +inf.
-  double nextEventSec() const;
-
   std::size_t size() const { return modems_.size(); }
   const SimModemConfig& config(std::size_t i) const { return modems_[i].cfg; }
   const SimStats& stats() const { return stats_; }
