@@ -109,13 +109,14 @@ LIBGL_ALWAYS_SOFTWARE=1 rviz --fullscreen -d "$work/can_nav.rviz" \
 pids+=($!)
 disown $!  # rviz 1.14 may crash on its way out; that is not this script's failure
 
-# rviz and can_nav both connected before any data flows.
+# rviz subscribed to the markers and can_nav to its inputs before any data flows.
+connected=0
 for _ in $(seq 300); do
-  info=$(rostopic info /can_nav/markers 2>/dev/null || true)
-  echo "$info" | grep -q '/rviz' && echo "$info" | grep -q 'Publishers:.*' &&
-    rostopic info /owtt 2>/dev/null | grep -q '/can_nav' && break
+  rostopic info /can_nav/markers 2>/dev/null | grep -q '/rviz' &&
+    rostopic info /owtt 2>/dev/null | grep -q '/can_nav' && { connected=1; break; }
   sleep 0.2
 done
+[ "$connected" = 1 ] || echo "[rviz_screenshot] warning: rviz or can_nav not connected after 60 s" >&2
 echo "[rviz_screenshot] playing the dive at x$rate"
 rosbag play --clock --quiet -r "$rate" "$bag" >"$work/play.log" 2>&1
 # The idle flush processes the last reorder window, then a marker period and a few frames.

@@ -280,6 +280,9 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   EXPECT_GT(t_last, data_end - 2.0)
       << "the last replayed output is " << data_end - t_last << " s before the end of the data";
   // Every range in the bag reached the filter and the same number were used.
+  if (duration <= 0.0) {
+    EXPECT_EQ(got.owtt, dive.owtt.rows()) << "ranges lost on the way";
+  }
   EXPECT_NEAR(static_cast<double>(got.status->ranges_used), static_cast<double>(offline_ranges),
               2.0);
   EXPECT_FALSE(got.status->diverged);

@@ -84,6 +84,7 @@ class SystemObserver {
     if (!m->toa.isZero()) {
       const double d = (ros::Time::now() - m->toa).toSec();
       min_report_delay_ = std::min(min_report_delay_, d);
+      ++timed_ranges_;
     }
   }
 
@@ -92,7 +93,8 @@ class SystemObserver {
   std::mutex mu_;
   std::vector<Scored> scored_;
   can_msgs::NavStatus::ConstPtr status_;
-  double min_report_delay_ = 1e9;  // (s)
+  double min_report_delay_ = 1e9;  // (s), over the timed_ranges_ that carried a TOA
+  size_t timed_ranges_ = 0;
   size_t odom_count_ = 0, owtt_count_ = 0, non_finite_ = 0, wrong_frame_ = 0;
   double score_from_ = -1.0;
 
@@ -179,6 +181,7 @@ TEST(SimSystem, NavigatesTheSimulatedMissionWithinBounds) {
   std::printf("[sim] ranges reached the vehicle stack at least %.2f s after their TOA\n",
               obs.min_report_delay_);
   EXPECT_GE(obs.min_report_delay_, min_report_delay);
+  EXPECT_GE(obs.timed_ranges_, static_cast<size_t>(min_ranges_used)) << "ranges without a TOA";
   EXPECT_GE(obs.status_->ranges_used, static_cast<uint32_t>(min_ranges_used));
   ASSERT_GT(n, 100u) << "too few scored samples";
   EXPECT_LT(rmse, max_rmse);

@@ -25,6 +25,11 @@ namespace can_nav {
 namespace ros_glue {
 namespace {
 
+// The ship's position for the tracks (NED, on the surface).
+Eigen::Vector3d shipPoint(const core::Estimate& est) {
+  return Eigen::Vector3d(est.ship(0), est.ship(1), 0.0);
+}
+
 using Clock = std::chrono::steady_clock;
 
 const char* const kInputNames[] = {"actuators", "imu", "depth", "dvl", "gps", "ship_gps", "range"};
@@ -32,7 +37,6 @@ const char* const kInputNames[] = {"actuators", "imu", "depth", "dvl", "gps", "s
 // Marker look (rviz). Widths in metres: the survey is a few hundred metres across.
 constexpr int kEllipseSegments = 48;
 constexpr int kCircleSegments = 120;
-constexpr double kShipTrackMaxVariance = 200.0;  // m^2, n + e: the ship known within ~10 m
 const Rgba kVehicleTrack{0.10f, 0.45f, 1.00f, 1.0f};
 const Rgba kShipTrack{0.55f, 0.55f, 0.55f, 1.0f};
 const Rgba kUpdateEllipse{0.85f, 0.20f, 0.85f, 0.8f};
@@ -574,8 +578,7 @@ void NavNode::publishEstimate() {
   vehicle_track_.add(est.time, est.position);
   // Before its first fix the ship sits on the vehicle with a wide prior; a track from there
   // would draw a line that is no ship's path.
-  if (est.ship_position_cov.trace() < kShipTrackMaxVariance)
-    ship_track_.add(est.time, Eigen::Vector3d(est.ship(0), est.ship(1), 0.0));
+  if (nav_->shipInitialized()) ship_track_.add(est.time, shipPoint(est));
   markers_dirty_ = true;
   if (tf_) {
     geometry_msgs::TransformStamped tf;
@@ -628,7 +631,7 @@ void NavNode::publishMarkers() {
     if (pts.size() >= 2) keep(toLineStrip(pts, est.time, style(ns, 0, color, width), &m), &m);
   };
   track(vehicle_track_, est.position, "vehicle_track", kVehicleTrack, 1.5);
-  track(ship_track_, Eigen::Vector3d(est.ship(0), est.ship(1), 0.0), "ship_track", kShipTrack, 1.0);
+  if (nav_->shipInitialized()) track(ship_track_, shipPoint(est), "ship_track", kShipTrack, 1.0);
   const int n_ellipses = node_params_.marker_ellipses;
   for (const EllipseRecord& e : update_ellipses_)
     keep(toEllipseMarker(
@@ -654,9 +657,10 @@ void NavNode::publishMarkers() {
                          est.position_cov.topLeftCorner<2, 2>(), est.time,
                          style("vehicle_ellipse", 0, kCurrentEllipse, 1.0), kEllipseSegments, &m),
          &m);
-    keep(toEllipseMarker(est.ship.head<2>(), 0.0, est.ship_position_cov, est.time,
-                         style("ship_ellipse", 0, kShipEllipse, 1.0), kEllipseSegments, &m),
-         &m);
+    if (nav_->shipInitialized())
+      keep(toEllipseMarker(est.ship.head<2>(), 0.0, est.ship_position_cov, est.time,
+                           style("ship_ellipse", 0, kShipEllipse, 1.0), kEllipseSegments, &m),
+           &m);
   }
   if (!array->markers.empty()) marker_pub_.publish(array);
 }

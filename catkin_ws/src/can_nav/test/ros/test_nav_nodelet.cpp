@@ -93,7 +93,6 @@ class NavNodeletTest : public ::testing::Test {
   void onMarkers(const visualization_msgs::MarkerArray::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
     markers_ = *m;
-    ++marker_messages_;
   }
   // Waits for a ~markers message that has a marker in namespace ns.
   bool waitForMarkers(const std::string& ns, double timeout) {
@@ -241,7 +240,6 @@ class NavNodeletTest : public ::testing::Test {
   ros::Subscriber odom_sub_, ship_sub_, fix_sub_, status_sub_, diag_sub_, innovation_sub_,
       marker_sub_;
   visualization_msgs::MarkerArray markers_;
-  int marker_messages_ = 0;
   std::vector<can_msgs::Innovation> ranges_;
   std::map<std::string, std::string> diag_;
   ros::Publisher act_pub_, imu_pub_, depth_pub_, gps_pub_, ship_pub_, owtt_pub_;

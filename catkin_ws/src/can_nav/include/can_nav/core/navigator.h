@@ -101,6 +101,9 @@ class Navigator {
   void predictTo(double t);
 
   bool initialized() const { return initialized_; }
+  /// True once a ship fix (or a packet's ship position) has placed the ship; before that it
+  /// sits on the vehicle with a wide prior.
+  bool shipInitialized() const { return ship_initialized_; }
   double time() const { return time_; }
   Estimate estimate() const;
   const Eigen::VectorXd& state() const { return x_; }

@@ -120,7 +120,7 @@ struct NavParams {
   /// "consider" update: the current's uncertainty still enters their gains, its estimate is left
   /// alone). Through a thrust model whose inflow is over ground, every dive-rate or pitch error
   /// of the model would otherwise be read as a current; depth at 4 Hz then invents one in seconds.
-  /// Also with a DVL: can_dyn_dvl in lawnmower_current_a 1.31 m RMSE with it, 2.43 m without.
+  /// Also with a DVL: can_dyn_dvl in lawnmower_current_a 1.30 m RMSE with it, 2.43 m without.
   bool current_from_depth_attitude = false;
   double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
   double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately
