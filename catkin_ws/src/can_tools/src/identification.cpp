@@ -202,9 +202,7 @@ std::vector<FreeSpec> freeParameters(const nc::VehicleModel& prior, const Identi
 }  // namespace
 
 nc::VehicleModel defaultIdentificationPrior() {
-  nc::VehicleModel m = nc::defaultRemusModel();
-  m.geometry.thrust_inflow_over_ground = true;
-  return m;
+  return nc::defaultRemusModel();
 }
 
 bool identificationDataFromDive(const Dive& dive, IdentificationData* d, std::string* error) {

@@ -37,8 +37,8 @@ int usage(const std::string& why) {
                "  --bag FILE: a bag of the project's topics (as can_tools import writes) instead\n"
                "             of a dive folder\n"
                "  --thrust-inflow water|ground: the propeller's advance speed (default: the\n"
-               "             --vehicle file's, else ground as the benchmark simulator; water\n"
-               "             for a real vehicle)\n"
+               "             --vehicle file's, else water, as a real propeller; ground only\n"
+               "             for simulators that feed it the speed over ground)\n"
                "  --prop-diameter D: propeller diameter (m; default meta.json's\n"
                "             vehicle.prop_diameter_m), for the prior on its operating point\n"
                "  --advance-ratio-sigma S: prior sigma of the propeller's operating point\n"
@@ -85,8 +85,7 @@ int main(int argc, char** argv) {
   std::string dataset, bag, out, report, vehicle;
   can_tools::IdentifyOptions opt;
   double prop_diameter = 0.0;  // (m); 0: from meta.json
-  // Empty: the --vehicle file's, or the built-in prior's (over ground, as the benchmark
-  // simulator: defaultIdentificationPrior).
+  // Empty: the --vehicle file's, or the built-in prior's (through the water).
   std::string inflow;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];

@@ -94,10 +94,10 @@ struct IdentifyResult {
   std::string solver_report;
 };
 
-/// The prior identify starts from without a vehicle file: can_nav's REMUS-class prior with the
-/// propeller's advance speed over ground, as the benchmark dives' simulator computes it (at a
-/// fixed 780 rpm in lawnmower_current_a's 0.15 m/s current the truth's speed through the water
-/// is 1.25 m/s down-current and 1.36 m/s up-current). A real propeller sees the water.
+/// The prior identify starts from without a vehicle file: can_nav's REMUS-class prior, with the
+/// propeller's advance speed through the water, as for a real propeller (and the benchmark
+/// dives' simulator since lawnmower_current_a was regenerated: at a fixed 780 rpm its vehicle
+/// makes about 1.30 m/s through the water up-current and down-current alike).
 can_nav::core::VehicleModel defaultIdentificationPrior();
 
 /// Runs the identification. @param prior starting point and prior (geometry, masses).
