@@ -10,6 +10,8 @@ estimator: can_dyn          # can_dyn | can_kin | can_kin_dvl | can_dyn_dvl | dr
 # use_range_rate: true      # fuse the modem's Doppler range-rate with each range
 # estimate_heading_bias: true  # constant compass bias state (rad)
 # estimate_current: true    # 2-D water current state (m/s); needs the dynamic model or a DVL + model
+# estimate_model_error: false # body-frame surge/sway error of the model's velocity (the variant: can_dyn_dvl)
+# estimate_current_rate: true # the current's rate of change (integrated random walk); needs the current
 ship_position_source: ship_gps  # ship_gps (post-processing) | packet (onboard: position in the CAN packet)
 
 rk4_step: 0.1               # internal RK4 step (s)
@@ -22,12 +24,18 @@ exact_jacobian: false       # true: Jacobian of the RK4 map itself (4x the model
 # q_accel_linear: 0.03      # surge, or all three when q_accel_lateral < 0 (m/s^2/sqrt(Hz))
 # q_accel_lateral: 0.005    # sway and heave (m/s^2/sqrt(Hz)); negative = q_accel_linear
 q_accel_angular: 0.0873     # body angular acceleration (rad/s^2/sqrt(Hz)), 5 deg/s^2
-q_position: 0.01            # position random walk (m/sqrt(s))
+# q_position: 0.01          # position random walk (m/sqrt(s)); the variant sets it: 0.08 with a DVL
 q_attitude: 0.0005          # attitude random walk (rad/sqrt(s))
 q_ship_accel: 0.1           # ship acceleration (m/s^2/sqrt(Hz)), the paper's
 q_ship_position: 0.05       # ship position random walk (m/sqrt(s))
 q_heading_bias: 2.0e-5      # compass bias random walk (rad/sqrt(s))
 q_current: 3.0e-4           # water current random walk (m/s/sqrt(s))
+q_current_rate: 3.0e-6      # random walk of the current's rate (m/s^2/sqrt(s))
+init_sigma_current_rate: 5.0e-5  # (m/s^2): 0.09 m/s in half an hour
+# Model velocity error (estimate_model_error): first-order Gauss-Markov, body frame.
+model_error_sigma_surge: 0.03  # stationary standard deviation of the surge error (m/s)
+model_error_sigma_sway: 0.02   # the same for sway (m/s)
+model_error_tau: 300.0      # its correlation time (s)
 
 # Measurement standard deviations (paper Table 1).
 sigma_range: 1.0            # (m)
@@ -69,8 +77,10 @@ clone_match_tolerance: 0.005  # |TOL - clone time| to use a clone (s)
 default_ship_depth: 1.0     # ship transducer depth when the packet has none (m)
 max_range_delay: 10.0       # a range may arrive this long after its TOA (decode time) (s)
 
-surface_reinit: true        # restart the vehicle from each surface fix (dive starts at the last one)
-current_from_depth_attitude: false  # false: depth and attitude never correct the current (Schmidt)
+surface_reinit: false       # true: restart the vehicle from each surface fix instead of fusing them
+# gps_corrects_slow_states: false  # the variant sets it (true with a DVL): surface fixes may correct bias, current
+current_from_depth_attitude: false  # false: depth and attitude never correct the current or the model error (Schmidt)
+depth_corrects_horizontal: false  # false: depth never corrects north/east position, surge or sway (Schmidt)
 surface_depth: 0.5          # vehicle GPS fixes are used only shallower than this (m)
 reorder_window: 0.5         # online reorder buffer (s)
 nis_window: 20              # ranges in the divergence monitor

@@ -38,6 +38,8 @@ Navigator::Navigator(const NavParams& params, const VehicleModel& model)
   if (params_.dynamic_model) config_error_ += model_.validate();
   layout_.has_current = params_.estimate_current;
   layout_.has_bias = params_.estimate_heading_bias;
+  layout_.has_model_error = params_.estimate_model_error;
+  layout_.has_current_rate = params_.estimate_current && params_.estimate_current_rate;
   if (params_.dynamic_model) {
     process_ = makeDynamicModel(model_, layout_.has_current, params_.rk4_step);
   } else {
@@ -207,14 +209,14 @@ void Navigator::process(const Event& e) {
       last_attitude_ = e.v;
       const Eigen::Matrix3d R = Eigen::Vector3d::Constant(s_att * s_att).asDiagonal();
       update("attitude", e.t, predictAttitude(x_, L), e.v, R, params_.gate_attitude, {0, 1, 2}, 0,
-             !params_.current_from_depth_attitude);
+             consideredBy(Type::kAttitude));
       break;
     }
     case Type::kDepth: {
       last_depth_ = e.v(0);
       const Eigen::Matrix<double, 1, 1> R(params_.sigma_depth * params_.sigma_depth);
       update("depth", e.t, predictDepth(x_, L), e.v.head<1>(), R, params_.gate_depth, {}, 0,
-             !params_.current_from_depth_attitude);
+             consideredBy(Type::kDepth));
       break;
     }
     case Type::kDvl: {
@@ -248,7 +250,7 @@ void Navigator::process(const Event& e) {
         break;
       }
       update("vehicle_gps", e.t, predictVehiclePosition(x_, L), e.v.head<2>(), R, params_.gate_gps,
-             {});
+             {}, 0, consideredBy(Type::kVehicleGps));
       break;
     }
     case Type::kShipGps: {
@@ -281,6 +283,14 @@ void Navigator::tryInitialize(double t) {
     var(kCurrentE, params_.init_sigma_current);
   }
   if (L.has_bias) var(L.bias(), params_.init_sigma_heading_bias);
+  if (L.has_current_rate) {
+    var(L.currentRate(), params_.init_sigma_current_rate);
+    var(L.currentRate() + 1, params_.init_sigma_current_rate);
+  }
+  if (L.has_model_error) {
+    var(L.modelError() + kErrU, params_.model_error_sigma_surge);
+    var(L.modelError() + kErrV, params_.model_error_sigma_sway);
+  }
   // The ship is unknown until its first fix: start it on the vehicle with a wide prior.
   const int s = L.ship();
   x_(s + kShipN) = last_gps_(0);
@@ -358,6 +368,16 @@ void Navigator::propagate(double dt) {
   // P <- F P F' with F = blockdiag(F_v, I, F_ship, I): only touched rows and columns change.
   P_.topRows(nv) = F * P_.topRows(nv);
   P_.leftCols(nv) = P_.leftCols(nv) * F.transpose();
+  if (layout_.has_model_error) propagateModelError(dt);
+  if (layout_.has_current_rate) {
+    // c <- c + dt c_rate: only the current's rows and columns change.
+    const int r = layout_.currentRate();
+    x_.segment<2>(kCurrentN) += dt * x_.segment<2>(r);
+    P_.middleRows<2>(kCurrentN) += dt * P_.middleRows<2>(r);
+    P_.middleCols<2>(kCurrentN) += dt * P_.middleCols<2>(r);
+    P_(r, r) += params_.q_current_rate * params_.q_current_rate * dt;
+    P_(r + 1, r + 1) += params_.q_current_rate * params_.q_current_rate * dt;
+  }
   const int s = layout_.ship();
   x_.segment<2>(s) += dt * x_.segment<2>(s + 2);
   P_.middleRows(s, 2) += dt * P_.middleRows(s + 2, 2);
@@ -381,6 +401,31 @@ void Navigator::propagate(double dt) {
   addQ(s + kShipE, params_.q_ship_position);
   addQ(s + kShipVn, params_.q_ship_accel);
   addQ(s + kShipVe, params_.q_ship_accel);
+}
+
+void Navigator::propagateModelError(double dt) {
+  // The vehicle moves by R [du dv 0] dt more than the model says, and the error decays as a
+  // first-order Gauss-Markov process. The transition touches the position rows (through the
+  // error and, at first order, the yaw that rotates it) and the error rows only.
+  const int m = layout_.modelError();
+  const Eigen::Matrix3d Rwb = bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw));
+  const Eigen::Vector2d err = x_.segment<2>(m);
+  const Eigen::Vector3d moved = dt * Rwb.leftCols<2>() * err;
+  x_.segment<3>(kPosN) += moved;
+  const double decay = std::exp(-dt / params_.model_error_tau);
+  x_.segment<2>(m) *= decay;
+  // Touched states: n e d yaw du dv.
+  const std::vector<int> s = {kPosN, kPosE, kPosD, kYaw, m + kErrU, m + kErrV};
+  Eigen::Matrix<double, 6, 6> phi = Eigen::Matrix<double, 6, 6>::Identity();
+  phi.block<3, 2>(0, 4) = dt * Rwb.leftCols<2>();
+  phi(0, 3) = -moved(1);  // d(R e)/d yaw = z x (R e)
+  phi(1, 3) = moved(0);
+  phi(4, 4) = phi(5, 5) = decay;
+  P_(s, Eigen::all) = phi * P_(s, Eigen::all);
+  P_(Eigen::all, s) = P_(Eigen::all, s) * phi.transpose();
+  const double keep = 1.0 - decay * decay;
+  P_(m + kErrU, m + kErrU) += params_.model_error_sigma_surge * params_.model_error_sigma_surge * keep;
+  P_(m + kErrV, m + kErrV) += params_.model_error_sigma_sway * params_.model_error_sigma_sway * keep;
 }
 
 void Navigator::addClone(double t) {
@@ -494,15 +539,12 @@ void Navigator::processRange(const RangeMeasurement& m) {
   Eigen::Vector3d back = Eigen::Vector3d::Zero();
   Eigen::Matrix3d P_back = Eigen::Matrix3d::Zero();  // covariance of `back` (m^2)
   if (delay > 1e-3) {
+    // The velocity over ground and its covariance, as a DVL would measure it (body frame).
+    const Prediction vg = predictDvl(x_, layout_);
+    const Eigen::MatrixXd H = vg.H(Eigen::all, vg.cols);
     const Eigen::Matrix3d Rwb = bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw));
-    Eigen::Vector3d v = Rwb * x_.segment<3>(kVelU);
-    Eigen::Matrix3d Pv = Rwb * P_.block<3, 3>(kVelU, kVelU) * Rwb.transpose();
-    if (layout_.has_current) {
-      v.head<2>() += x_.segment<2>(kCurrentN);
-      Pv.topLeftCorner<2, 2>() += P_.block<2, 2>(kCurrentN, kCurrentN);
-    }
-    back = -delay * v;
-    P_back = delay * delay * Pv;
+    back = -delay * (Rwb * vg.h);
+    P_back = delay * delay * Rwb * (H * P_(vg.cols, vg.cols) * H.transpose()) * Rwb.transpose();
   }
   // Covariance of the relative position vehicle - ship clone (m^2).
   const std::vector<int> rel = {kPosN, kPosE, kPosD, c + kShipN, c + kShipE};
@@ -552,7 +594,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
 bool Navigator::update(const std::string& sensor, double t, const Prediction& pred,
                        const Eigen::VectorXd& z, const Eigen::MatrixXd& R, double gate,
                        const std::vector<int>& angle_rows, int reopen_after,
-                       bool consider_current) {
+                       const std::vector<int>& consider) {
   Eigen::VectorXd y = z - pred.h;
   for (int r : angle_rows) y(r) = wrapAngle(y(r));
   UpdateRecord rec;
@@ -602,9 +644,7 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
     for (int r = 0; r < Hs.rows(); ++r) {
       Eigen::VectorXd h = Hs.row(r).transpose();
       for (size_t k = 0; k < pred.cols.size(); ++k) {
-        const int i = pred.cols[k];
-        if (i == layout_.bias() || (layout_.has_current && (i == kCurrentN || i == kCurrentE)))
-          h(k) = 0.0;
+        if (isSlowState(pred.cols[k])) h(k) = 0.0;
       }
       const double h2 = h.squaredNorm();
       const double excess = y(r) * y(r) - S(r, r);
@@ -616,12 +656,11 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
   Eigen::MatrixXd K = llt.solve(PHt.transpose()).transpose();
   const Eigen::VectorXd x_before = x_;
   const Eigen::MatrixXd P_before = P_;
-  if (consider_current && layout_.has_current) {
-    // Schmidt update: zero gain on the current. The other rows keep the optimal gain, so
-    // P+ = P - K PHt' - PHt K' + K S K' leaves the current's own block unchanged and updates
-    // only its cross-covariance with the corrected states.
-    K.row(kCurrentN).setZero();
-    K.row(kCurrentE).setZero();
+  if (!consider.empty()) {
+    // Schmidt update: zero gain on the considered states. The other rows keep the optimal
+    // gain, so P+ = P - K PHt' - PHt K' + K S K' leaves the considered states' own block
+    // unchanged and updates only their cross-covariance with the corrected states.
+    K(consider, Eigen::all).setZero();
     x_ += K * y;
     const Eigen::MatrixXd KPHt = K * PHt.transpose();
     P_ -= KPHt + KPHt.transpose();
@@ -641,6 +680,40 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
   }
   if (sensor == "range") repairCovariance();
   return finish("");
+}
+
+std::vector<int> Navigator::consideredBy(Type sensor) const {
+  const StateLayout& L = layout_;
+  std::vector<int> s;
+  auto slow = [&](bool with_bias) {
+    if (with_bias && L.has_bias) s.push_back(L.bias());
+    if (L.has_current) s.insert(s.end(), {kCurrentN, kCurrentE});
+    if (L.has_model_error) s.insert(s.end(), {L.modelError() + kErrU, L.modelError() + kErrV});
+    if (L.has_current_rate) s.insert(s.end(), {L.currentRate(), L.currentRate() + 1});
+  };
+  switch (sensor) {
+    case Type::kAttitude:
+      if (!params_.current_from_depth_attitude) slow(false);
+      break;
+    case Type::kDepth:
+      if (!params_.current_from_depth_attitude) slow(false);
+      if (!params_.depth_corrects_horizontal) s.insert(s.end(), {kPosN, kPosE, kVelU, kVelV});
+      break;
+    case Type::kVehicleGps:
+      if (!params_.gps_corrects_slow_states) slow(true);
+      break;
+    default:
+      break;
+  }
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+bool Navigator::isSlowState(int i) const {
+  const StateLayout& L = layout_;
+  return i == L.bias() || (L.has_current && (i == kCurrentN || i == kCurrentE)) ||
+         (L.has_model_error && (i == L.modelError() + kErrU || i == L.modelError() + kErrV)) ||
+         (L.has_current_rate && (i == L.currentRate() || i == L.currentRate() + 1));
 }
 
 void Navigator::repairCovariance() {
@@ -675,6 +748,7 @@ Estimate Navigator::estimate() const {
   e.position_cov = P_.block<3, 3>(kPosN, kPosN);
   e.attitude = x_.segment<3>(kRoll);
   e.velocity_water = x_.segment<3>(kVelU);
+  if (L.has_model_error) e.velocity_water.head<2>() += x_.segment<2>(L.modelError());
   e.velocity_ground = groundVelocityBody(x_, L);
   e.rates = x_.segment<3>(kRateP);
   e.ship = x_.segment<4>(L.ship());
@@ -686,6 +760,10 @@ Estimate Navigator::estimate() const {
   if (L.has_current) {
     e.current = x_.segment<2>(kCurrentN);
     e.current_cov = P_.block<2, 2>(kCurrentN, kCurrentN);
+  }
+  if (L.has_model_error) {
+    e.model_error = x_.segment<2>(L.modelError());
+    e.model_error_cov = P_.block<2, 2>(L.modelError(), L.modelError());
   }
   return e;
 }

@@ -37,7 +37,7 @@ Prediction evaluate(const Eigen::VectorXd& x, const std::vector<int>& idx, F f) 
 }
 
 // Local layout shared by the range and range-rate models:
-// [n e d roll pitch yaw u v w | ship n e vn ve | c_n c_e (optional)].
+// [n e d roll pitch yaw u v w | ship n e vn ve | c_n c_e (optional) | du dv (optional)].
 std::vector<int> relativeIndices(const StateLayout& layout, int clone_index) {
   std::vector<int> idx = {kPosN, kPosE, kPosD, kRoll, kPitch, kYaw, kVelU, kVelV, kVelW};
   for (int i = 0; i < kShipDim; ++i) idx.push_back(clone_index + i);
@@ -45,14 +45,31 @@ std::vector<int> relativeIndices(const StateLayout& layout, int clone_index) {
     idx.push_back(kCurrentN);
     idx.push_back(kCurrentE);
   }
+  if (layout.has_model_error) {
+    idx.push_back(layout.modelError() + kErrU);
+    idx.push_back(layout.modelError() + kErrV);
+  }
   return idx;
 }
 
+// Body velocity through the water, the model's plus its error when estimated.
 template <typename T>
-Eigen::Matrix<T, 3, 1> worldVelocity(const T* l, bool has_current) {
-  Eigen::Matrix<T, 3, 1> v =
-      bodyToWorld(l[3], l[4], l[5]) * Eigen::Matrix<T, 3, 1>(l[6], l[7], l[8]);
-  if (has_current) {
+Eigen::Matrix<T, 3, 1> waterVelocity(const T* uvw, const T* err) {
+  Eigen::Matrix<T, 3, 1> v(uvw[0], uvw[1], uvw[2]);
+  if (err) {
+    v(0) += err[0];
+    v(1) += err[1];
+  }
+  return v;
+}
+
+// World velocity over ground from the relativeIndices layout.
+template <typename T>
+Eigen::Matrix<T, 3, 1> worldVelocity(const T* l, const StateLayout& layout) {
+  const int err = 13 + (layout.has_current ? 2 : 0);
+  Eigen::Matrix<T, 3, 1> v = bodyToWorld(l[3], l[4], l[5]) *
+                             waterVelocity(l + 6, layout.has_model_error ? l + err : nullptr);
+  if (layout.has_current) {
     v(0) += l[13];
     v(1) += l[14];
   }
@@ -72,10 +89,9 @@ Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int
 
 Prediction predictRangeRate(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
                             double ship_depth) {
-  const bool cur = layout.has_current;
   return evaluate<1>(x, relativeIndices(layout, clone_index), [&](const Jet* l, Jet* out) {
     const Eigen::Matrix<Jet, 3, 1> dp(l[0] - l[9], l[1] - l[10], l[2] - Jet(ship_depth));
-    Eigen::Matrix<Jet, 3, 1> dv = worldVelocity(l, cur);
+    Eigen::Matrix<Jet, 3, 1> dv = worldVelocity(l, layout);
     dv(0) -= l[11];
     dv(1) -= l[12];
     // A tiny floor keeps the model finite when the vehicle sits right under the ship.
@@ -105,9 +121,14 @@ Prediction predictDvl(const Eigen::VectorXd& x, const StateLayout& layout) {
     idx.push_back(kCurrentN);
     idx.push_back(kCurrentE);
   }
-  const bool cur = layout.has_current;
-  return evaluate<3>(x, idx, [cur](const Jet* l, Jet* out) {
-    Eigen::Matrix<Jet, 3, 1> v(l[3], l[4], l[5]);
+  const int err = 6 + (layout.has_current ? 2 : 0);
+  if (layout.has_model_error) {
+    idx.push_back(layout.modelError() + kErrU);
+    idx.push_back(layout.modelError() + kErrV);
+  }
+  const bool cur = layout.has_current, has_err = layout.has_model_error;
+  return evaluate<3>(x, idx, [cur, has_err, err](const Jet* l, Jet* out) {
+    Eigen::Matrix<Jet, 3, 1> v = waterVelocity(l + 3, has_err ? l + err : nullptr);
     if (cur) {
       v += bodyToWorld(l[0], l[1], l[2]).transpose() * Eigen::Matrix<Jet, 3, 1>(l[6], l[7], Jet(0));
     }

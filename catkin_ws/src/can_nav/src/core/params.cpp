@@ -49,9 +49,22 @@ void NavParams::applyVariant(Variant v) {
   estimate_heading_bias = (v != Variant::kDr);
   // A constant-velocity model cannot tell the current from the velocity through the water.
   estimate_current = dynamic_model;
-  // Without a DVL nothing measures the surface transient (speeding up, half out of the
-  // water), so restart the vehicle at each surface fix; with a DVL, fusing the fixes is better.
-  surface_reinit = !use_dvl;
+  estimate_current_rate = estimate_current;
+  // Surface fixes are fused, not restarted from (surface_reinit): averaging them places the
+  // dive's start better than the last fix alone. Without a DVL nothing measures the surface
+  // transient (speeding up, half out of the water), so there they correct position and the
+  // vehicle's own motion, never the slow states.
+  surface_reinit = false;
+  gps_corrects_slow_states = use_dvl;
+  // With a DVL the velocity is measured to 1.4 cm/s at 5 Hz, but its scale factor (0.5 % in
+  // the benchmark: 6.6 mm/s at cruise) is not white noise: it integrates into position along
+  // the track. A position random walk of 0.08 m/sqrt(s) covers it; without it CAN-KIN with a
+  // DVL claimed 87 % inside 3 sigma with a mean NEES of 5.9 on lawnmower_a.
+  q_position = use_dvl ? 0.08 : 0.01;
+  // The model's velocity error is observable only where something measures the velocity: with
+  // a DVL it is (can_dyn_dvl); without, from ranges alone, it traded with the current and the
+  // compass bias and made can_dyn worse on every dive tried (can_nav/README.md).
+  estimate_model_error = (v == Variant::kCanDynDvl);
   // Process noise on the body velocity. The paper's 0.05 m/s^2 suits the constant-velocity
   // model. Without a DVL the dynamic model is the velocity sensor: 0.03 m/s^2 surge (the
   // thrust and the current trade along the track) and 0.005 sway and heave. Measured with the
@@ -83,6 +96,17 @@ std::string NavParams::validate() const {
   positive(q_ship_position, "q_ship_position");
   non_negative(q_heading_bias, "q_heading_bias");
   non_negative(q_current, "q_current");
+  if (estimate_current_rate && !estimate_current)
+    why << "estimate_current_rate needs estimate_current; ";
+  if (estimate_current_rate) {
+    non_negative(q_current_rate, "q_current_rate");
+    positive(init_sigma_current_rate, "init_sigma_current_rate");
+  }
+  if (estimate_model_error) {
+    positive(model_error_sigma_surge, "model_error_sigma_surge");
+    positive(model_error_sigma_sway, "model_error_sigma_sway");
+    positive(model_error_tau, "model_error_tau");
+  }
   positive(sigma_range, "sigma_range");
   positive(sigma_range_rate, "sigma_range_rate");
   positive(sigma_depth, "sigma_depth");

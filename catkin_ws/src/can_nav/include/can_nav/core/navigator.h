@@ -56,6 +56,10 @@ struct Estimate {
   double heading_bias_sigma = 0.0;  ///< (rad)
   Eigen::Vector2d current = Eigen::Vector2d::Zero();      ///< water current n, e (m/s)
   Eigen::Matrix2d current_cov = Eigen::Matrix2d::Zero();  ///< (m^2/s^2)
+  /// The model's velocity error, surge and sway through the water (m/s, body FRD): the model
+  /// predicts velocity_water - [du dv 0]. Zero when not estimated.
+  Eigen::Vector2d model_error = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d model_error_cov = Eigen::Matrix2d::Zero();  ///< (m^2/s^2)
 };
 
 /// What one measurement update did, for innovation topics and tuning.
@@ -145,6 +149,10 @@ class Navigator {
   void tryInitialize(double t);
   void initializeVehicle(double t);
   void propagate(double dt);
+  void propagateModelError(double dt);
+  /// The compass bias, the current and the model's velocity error: states that only many
+  /// measurements together teach, never widened by a gate reopen.
+  bool isSlowState(int i) const;
   void addClone(double t);
   void addExtrapolatedClone(double tol);
   void removeClone(size_t i);
@@ -153,7 +161,9 @@ class Navigator {
   void processRange(const RangeMeasurement& m);
   bool update(const std::string& sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
               const Eigen::MatrixXd& R, double gate, const std::vector<int>& angle_rows,
-              int reopen_after = 0, bool consider_current = false);
+              int reopen_after = 0, const std::vector<int>& consider = {});
+  /// The states an update from this sensor must leave alone (Schmidt), ascending.
+  std::vector<int> consideredBy(Type sensor) const;
   void reject(const std::string& reason, const std::string& sensor);
   void repairCovariance();
 

@@ -33,7 +33,7 @@ Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int
                         const Eigen::Vector3d& vehicle_offset = Eigen::Vector3d::Zero());
 
 /// Range-rate, eq. (42)-(46): d(range)/dt = (dp . dv) / |dp|, positive when opening. dv is the
-/// vehicle's world velocity over ground (R nu + current) minus the ship clone's velocity.
+/// vehicle's world velocity over ground (R (nu + [du dv 0]) + current) minus the ship clone's.
 Prediction predictRangeRate(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
                             double ship_depth);
 
@@ -43,7 +43,8 @@ Prediction predictDepth(const Eigen::VectorXd& x, const StateLayout& layout);
 /// Attitude sensor [roll, pitch, heading] (rad). heading = yaw + bias when the bias is estimated.
 Prediction predictAttitude(const Eigen::VectorXd& x, const StateLayout& layout);
 
-/// DVL bottom-track velocity over ground, body FRD (m/s): nu + R^T [c_n c_e 0].
+/// DVL bottom-track velocity over ground, body FRD (m/s): nu + [du dv 0] + R^T [c_n c_e 0]
+/// (the model velocity error only when estimated).
 Prediction predictDvl(const Eigen::VectorXd& x, const StateLayout& layout);
 
 /// Horizontal position [n e] (m) of the vehicle.
@@ -52,7 +53,7 @@ Prediction predictVehiclePosition(const Eigen::VectorXd& x, const StateLayout& l
 /// Horizontal position [n e] (m) of the ship block starting at ship_index (current or a clone).
 Prediction predictShipPosition(const Eigen::VectorXd& x, const StateLayout& layout, int ship_index);
 
-/// Body-frame velocity over ground (m/s, FRD) of the vehicle: nu + R^T [c_n c_e 0].
+/// Body-frame velocity over ground (m/s, FRD) of the vehicle: nu + [du dv 0] + R^T [c_n c_e 0].
 Eigen::Vector3d groundVelocityBody(const Eigen::VectorXd& x, const StateLayout& layout);
 
 }  // namespace core

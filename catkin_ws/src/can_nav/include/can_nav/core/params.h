@@ -39,6 +39,11 @@ struct NavParams {
   bool use_range_rate = true;
   bool estimate_heading_bias = true;
   bool estimate_current = true;
+  /// A body-frame surge and sway error of the dynamic model's velocity, as a first-order
+  /// Gauss-Markov process (see model_error_*): the model says nu, the vehicle moves at
+  /// nu + [du dv 0] through the water. Kept apart from the earth-fixed current; turns separate
+  /// the two. Set by the variant: on for can_dyn_dvl only (see applyVariant).
+  bool estimate_model_error = false;
   ShipPositionSource ship_position_source = ShipPositionSource::kShipGps;
 
   double rk4_step = 0.1;  ///< internal RK4 step (s)
@@ -52,7 +57,9 @@ struct NavParams {
   /// predicts sway and heave better than surge, and they are the poorly observed directions.
   double q_accel_lateral = -1.0;
   double q_accel_angular = 0.0873;  ///< body angular acceleration (rad/s^2 / sqrt(Hz)), 5 deg/s^2
-  double q_position = 0.01;         ///< position random walk (m / sqrt(s)); keeps P well posed
+  /// Position random walk (m / sqrt(s)); keeps P well posed. Set by the variant: 0.08 with a
+  /// DVL, whose scale-factor error integrates into position, 0.01 without.
+  double q_position = 0.01;
   double q_attitude = 0.0005;       ///< attitude random walk (rad / sqrt(s))
   /// Ship acceleration (m/s^2 / sqrt(Hz)). §3.3 used 0.1; a ship that starts and turns between
   /// 1 Hz fixes lags behind that, and the lag leaks into the vehicle through the ranges.
@@ -60,6 +67,18 @@ struct NavParams {
   double q_ship_position = 0.05;  ///< ship position random walk (m / sqrt(s))
   double q_heading_bias = 2e-5;   ///< compass bias random walk (rad / sqrt(s))
   double q_current = 3e-4;        ///< water current random walk (m/s / sqrt(s))
+  /// A rate-of-change state for the current (an integrated random walk): a tide turns the
+  /// current smoothly, about 0.1 m/s and 90 deg in half an hour, which a random walk can follow
+  /// only by being loose enough to wander on every leg. Needs estimate_current.
+  bool estimate_current_rate = true;
+  double q_current_rate = 3e-6;          ///< random walk of the rate (m/s^2 / sqrt(s))
+  double init_sigma_current_rate = 5e-5;  ///< (m/s^2): 0.09 m/s in half an hour
+  /// Model velocity error: stationary standard deviations (m/s) and correlation time (s) of
+  /// its surge and sway components. A model identified on one kind of dive mispredicts another
+  /// by a slowly changing, body-fixed amount (a slower surge when undulating, a sway in turns).
+  double model_error_sigma_surge = 0.03;
+  double model_error_sigma_sway = 0.02;
+  double model_error_tau = 300.0;
 
   // Measurement standard deviations, Table 1 unless noted.
   double sigma_range = 1.0;         ///< (m)
@@ -113,15 +132,28 @@ struct NavParams {
   double max_range_delay = 10.0;
 
   /// Restart the vehicle block (not ship, bias, current) from each surface GPS fix; the dive
-  /// then starts from the last fix before submerging, as in §5.1.2. Set by the variant: on
-  /// without a DVL.
-  bool surface_reinit = true;
+  /// then starts from the last fix before submerging, as in §5.1.2. Off: the fixes are fused
+  /// (with gps_corrects_slow_states false, without touching the slow states); measured
+  /// better on every dive tried (can_nav/README.md).
+  bool surface_reinit = false;
   /// When false, depth and attitude updates never correct the water current (a Schmidt
   /// "consider" update: the current's uncertainty still enters their gains, its estimate is left
   /// alone). Through a thrust model whose inflow is over ground, every dive-rate or pitch error
   /// of the model would otherwise be read as a current; depth at 4 Hz then invents one in seconds.
   /// Also with a DVL: can_dyn_dvl in lawnmower_current_a 1.30 m RMSE with it, 2.43 m without.
   bool current_from_depth_attitude = false;
+  /// When false, depth updates never correct the horizontal position, the surge or the sway
+  /// (Schmidt, as above). Pitched, the depth rate is -u sin(pitch) + w cos(pitch): with a
+  /// heave model identified at constant depth, 4 Hz depth read its heave error as surge and
+  /// carried the vehicle off along its track (undulate_s, model from lawnmower_a: 6.2 m XY
+  /// RMSE with it, see can_nav/README.md).
+  bool depth_corrects_horizontal = false;
+  /// When false, vehicle GPS fixes correct neither the compass bias, the current nor the
+  /// model's velocity error (Schmidt). At the surface the vehicle speeds up, rolls in waves and
+  /// half leaves the water: without a DVL only the model says how fast it goes there, and its
+  /// error read as a current or a bias lingers for the whole dive. Set by the variant: true
+  /// with a DVL (which measures the surface transient).
+  bool gps_corrects_slow_states = false;
   double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
   double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately
   int nis_window = 20;          ///< ranges in the divergence monitor window

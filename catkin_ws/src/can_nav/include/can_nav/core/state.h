@@ -4,7 +4,9 @@
 /// @file
 /// Layout of the filter state, eq. (1), with this project's optional states:
 ///   [ vehicle (12) | current c_n c_e (2, optional) | heading bias (1, optional) |
-///     ship n e v_n v_e (4) | ship clone 1 (4) | ... | ship clone k (4) ]
+///     model velocity error du dv (2, optional) | current rate dc_n dc_e (2, optional) |
+///     ship n e v_n v_e (4) |
+///     ship clone 1 (4) | ... | ship clone k (4) ]
 /// Units: m, rad, m/s, rad/s; world NED, body FRD. The vehicle's delayed state at TOA is the
 /// current state, because measurements are processed in time order (TOA = now); only the ship
 /// needs clones at TOL (delayed-state augmentation, Webster et al. 2012).
@@ -16,6 +18,10 @@
 namespace can_nav {
 namespace core {
 
+/// Offsets of the model velocity error block: the vehicle's velocity through the water minus
+/// the one its velocity source (the dynamic model) predicts, body FRD surge and sway (m/s).
+enum ModelErrorIndex : int { kErrU = 0, kErrV, kModelErrorDim };
+
 /// Ship block offsets.
 enum ShipIndex : int { kShipN = 0, kShipE, kShipVn, kShipVe, kShipDim };
 
@@ -23,14 +29,27 @@ enum ShipIndex : int { kShipN = 0, kShipE, kShipVn, kShipVe, kShipDim };
 struct StateLayout {
   bool has_current = false;
   bool has_bias = false;
+  bool has_model_error = false;
+  bool has_current_rate = false;  ///< only with has_current
   /// Size of the vehicle block that the process model propagates (12 or 14 with current).
   int vehicleBlock() const { return has_current ? kVehicleWithCurrentDim : kVehicleDim; }
   /// Index of c_n (c_e follows), or -1.
   int current() const { return has_current ? kCurrentN : -1; }
   /// Index of the heading bias, or -1.
   int bias() const { return has_bias ? vehicleBlock() : -1; }
+  /// Index of the model velocity error's surge component (sway follows), or -1.
+  int modelError() const { return has_model_error ? vehicleBlock() + (has_bias ? 1 : 0) : -1; }
+  /// Index of the current's rate of change d c_n / dt (d c_e / dt follows), or -1.
+  int currentRate() const {
+    return has_current_rate ? vehicleBlock() + (has_bias ? 1 : 0) +
+                                  (has_model_error ? kModelErrorDim : 0)
+                            : -1;
+  }
   /// Index of the ship block.
-  int ship() const { return vehicleBlock() + (has_bias ? 1 : 0); }
+  int ship() const {
+    return vehicleBlock() + (has_bias ? 1 : 0) + (has_model_error ? kModelErrorDim : 0) +
+           (has_current_rate ? 2 : 0);
+  }
   /// Size of the state without clones.
   int base() const { return ship() + kShipDim; }
   /// Index of clone i (0-based, in creation order).
