@@ -64,6 +64,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
+  # Multi-dive identification on dives simulated by the model itself (a few seconds each).
+  catkin_add_gtest(test_${PROJECT_NAME}_identification test/test_identification_multi.cpp
+    test/test_main.cpp TIMEOUT 300)
+  target_link_libraries(test_${PROJECT_NAME}_identification ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp test/test_main.cpp
     TIMEOUT 300)

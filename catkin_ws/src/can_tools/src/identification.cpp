@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <ceres/ceres.h>
+#include <Eigen/Dense>
 
 #include "can_nav/core/geometry.h"
 
@@ -211,6 +212,7 @@ bool identificationDataFromDive(const Dive& dive, IdentificationData* d, std::st
     return false;
   }
   IdentificationData out;
+  out.name = dive.meta.name;
   const auto &vt = dive.dvl.col("t"), &vu = dive.dvl.col("u_mps"), &vv = dive.dvl.col("v_mps"),
              &vw = dive.dvl.col("w_mps");
   for (size_t i = 0; i < vt.size(); ++i) {
@@ -253,18 +255,28 @@ bool identificationDataFromDive(const Dive& dive, IdentificationData* d, std::st
   return true;
 }
 
-bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
-              const IdentifyOptions& opt, IdentifyResult* result, std::string* error) {
-  const auto start = std::chrono::steady_clock::now();
-  const std::string why = prior.validate();
-  if (!why.empty()) {
-    *error = "prior model: " + why;
-    return false;
-  }
-  const double t_first = data.dvl_t.front(), t_last = data.dvl_t.back();
-  const double fit_end = t_first + opt.fit_fraction * (t_last - t_first);
+namespace {
 
-  // Cut the fit part of the record into segments.
+// "dive 2 of 3 (undulate_s)": errors name the dive, since several may share a name or have none.
+std::string diveLabel(const std::vector<IdentificationData>& dives, size_t i) {
+  std::string s = "dive " + std::to_string(i + 1) + " of " + std::to_string(dives.size());
+  if (!dives[i].name.empty()) s += " (" + dives[i].name + ")";
+  return s;
+}
+
+// Why a dive's data cannot feed the fit; empty when it can.
+std::string checkData(const IdentificationData& d) {
+  if (d.dvl_t.empty()) return "no DVL data (identification needs vehicle_dvl.csv)";
+  if (d.dvl_t.size() != d.dvl.size()) return "DVL times and samples differ in number";
+  if (d.ahrs_t.empty() || d.ahrs_t.size() != d.attitude.size()) return "no AHRS attitude";
+  if (d.act_t.empty() || d.act_t.size() != d.inputs.size()) return "no actuator commands";
+  if (d.depth_t.empty() || d.depth_t.size() != d.depth.size()) return "no depth";
+  return "";
+}
+
+// Cuts the first fit_fraction of a dive's submerged DVL record into segments.
+std::vector<std::unique_ptr<Segment>> cutSegments(const IdentificationData& data, double fit_end,
+                                                  const IdentifyOptions& opt) {
   std::vector<std::unique_ptr<Segment>> segments;
   size_t k = 0;
   const size_t n = data.dvl_t.size();
@@ -303,18 +315,138 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
     if (seg->samples.size() >= 10 && seg->steps.size() >= 10) segments.push_back(std::move(seg));
     k = std::max(j, k + 1);
   }
-  if (segments.size() < 10) {
-    *error = "only " + std::to_string(segments.size()) +
-             " usable segments (need 10): too short, too shallow, or too many DVL dropouts";
+  return segments;
+}
+
+// Marginal covariance of the global parameters (free coefficients, then the currents) from the
+// Jacobian at the solution. The segments' initial states are eliminated by their Schur
+// complement, segment by segment: ceres::Covariance would form the dense Jacobian over every
+// segment's state (tens of thousands of rows by hundreds of columns per dive), which took most
+// of a single dive's wall time and grows with the square of the number of dives.
+bool globalCovariance(ceres::Problem* problem, std::vector<std::array<double, 6>>& nu0,
+                      double* theta, int n_free, std::vector<std::array<double, 2>>& currents,
+                      bool with_currents, Eigen::MatrixXd* cov) {
+  ceres::Problem::EvaluateOptions eo;
+  for (auto& v : nu0) eo.parameter_blocks.push_back(v.data());
+  eo.parameter_blocks.push_back(theta);
+  if (with_currents)
+    for (auto& c : currents) eo.parameter_blocks.push_back(c.data());
+  eo.num_threads = 1;
+  ceres::CRSMatrix jac;
+  double cost = 0.0;
+  if (!problem->Evaluate(eo, &cost, nullptr, nullptr, &jac)) return false;
+  const int n_local = 6 * static_cast<int>(nu0.size());
+  const int n_global = n_free + (with_currents ? 2 * static_cast<int>(currents.size()) : 0);
+  if (jac.num_cols != n_local + n_global) return false;
+  const size_t n_seg = nu0.size();
+  std::vector<Eigen::Matrix<double, 6, 6>> a(n_seg, Eigen::Matrix<double, 6, 6>::Zero());
+  std::vector<Eigen::MatrixXd> b(n_seg, Eigen::MatrixXd::Zero(6, n_global));
+  Eigen::MatrixXd h = Eigen::MatrixXd::Zero(n_global, n_global);
+  std::vector<std::pair<int, double>> loc, glob;
+  for (int r = 0; r < jac.num_rows; ++r) {
+    loc.clear();
+    glob.clear();
+    for (int k = jac.rows[r]; k < jac.rows[r + 1]; ++k) {
+      const int c = jac.cols[k];
+      if (c < n_local)
+        loc.emplace_back(c, jac.values[k]);
+      else
+        glob.emplace_back(c - n_local, jac.values[k]);
+    }
+    // Each residual touches at most one segment's state (a segment cost, or a prior).
+    const int s = loc.empty() ? -1 : loc.front().first / 6;
+    for (const auto& [i, vi] : loc) {
+      for (const auto& [j, vj] : loc) a[s](i % 6, j % 6) += vi * vj;
+      for (const auto& [j, vj] : glob) b[s](i % 6, j) += vi * vj;
+    }
+    for (const auto& [i, vi] : glob)
+      for (const auto& [j, vj] : glob) h(i, j) += vi * vj;
+  }
+  for (size_t s = 0; s < n_seg; ++s) {
+    const Eigen::LDLT<Eigen::Matrix<double, 6, 6>> ldlt(a[s]);
+    if (ldlt.info() != Eigen::Success) return false;
+    h -= b[s].transpose() * ldlt.solve(b[s]);
+  }
+  // Pseudo-inverse of the information, Jacobi-scaled first so that the coefficients' units
+  // (kg next to metres of CG offset) do not decide what counts as unobservable. A direction the
+  // data do not fix gets no variance instead of a huge one; the threshold is ceres::Covariance's
+  // default for DENSE_SVD with null_space_rank -1 (1e-14 of the largest eigenvalue).
+  const Eigen::VectorXd diag = h.diagonal();
+  Eigen::VectorXd scale(n_global);
+  for (int i = 0; i < n_global; ++i) scale(i) = diag(i) > 0.0 ? 1.0 / std::sqrt(diag(i)) : 0.0;
+  const Eigen::MatrixXd hs = scale.asDiagonal() * h * scale.asDiagonal();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (hs + hs.transpose()));
+  if (es.info() != Eigen::Success) return false;
+  const Eigen::VectorXd ev = es.eigenvalues();
+  const double tol = std::max(ev.cwiseAbs().maxCoeff(), 1e-300) * 1e-14;
+  Eigen::VectorXd inv = Eigen::VectorXd::Zero(ev.size());
+  for (int i = 0; i < ev.size(); ++i)
+    if (ev(i) > tol) inv(i) = 1.0 / ev(i);
+  *cov = scale.asDiagonal() * es.eigenvectors() * inv.asDiagonal() * es.eigenvectors().transpose() *
+         scale.asDiagonal();
+  return true;
+}
+
+}  // namespace
+
+bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
+              const IdentifyOptions& opt, IdentifyResult* result, std::string* error) {
+  return identify(std::vector<IdentificationData>{data}, prior, opt, result, error);
+}
+
+bool identify(const std::vector<IdentificationData>& dives, const nc::VehicleModel& prior,
+              const IdentifyOptions& opt, IdentifyResult* result, std::string* error) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string why = prior.validate();
+  if (!why.empty()) {
+    *error = "prior model: " + why;
     return false;
   }
-
+  if (dives.empty()) {
+    *error = "no dive to identify from";
+    return false;
+  }
+  const size_t n_dives = dives.size();
   IdentifyResult r;
   r.model = prior;
-  r.fit_end_t = fit_end;
+  r.dives.resize(n_dives);
+
+  // Unusable input first, before any work on the others.
+  for (size_t d = 0; d < n_dives; ++d) {
+    const std::string bad = checkData(dives[d]);
+    if (!bad.empty()) {
+      *error = diveLabel(dives, d) + ": " + bad;
+      return false;
+    }
+  }
+  // Segments of every dive; seg_dive says whose current each one sees.
+  std::vector<std::unique_ptr<Segment>> segments;
+  std::vector<size_t> seg_dive;
+  for (size_t d = 0; d < n_dives; ++d) {
+    const IdentificationData& data = dives[d];
+    const double t_first = data.dvl_t.front(), t_last = data.dvl_t.back();
+    const double fit_end = t_first + opt.fit_fraction * (t_last - t_first);
+    auto segs = cutSegments(data, fit_end, opt);
+    if (segs.size() < 10) {
+      *error = diveLabel(dives, d) + ": only " + std::to_string(segs.size()) +
+               " usable segments (need 10): too short, too shallow, or too many DVL dropouts";
+      return false;
+    }
+    DiveIdentification& di = r.dives[d];
+    di.name = data.name;
+    di.fit_begin_t = t_first;
+    di.fit_end_t = fit_end;
+    di.segments = static_cast<int>(segs.size());
+    for (auto& s : segs) {
+      di.dvl_samples += static_cast<int>(s->samples.size());
+      segments.push_back(std::move(s));
+      seg_dive.push_back(d);
+    }
+  }
+  r.fit_end_t = r.dives.front().fit_end_t;
   r.segments = static_cast<int>(segments.size());
   std::array<double, nc::kNumCoeffs>& theta = r.model.coeffs;
-  double current[2] = {0.0, 0.0};
+  std::vector<std::array<double, 2>> currents(n_dives, std::array<double, 2>{0.0, 0.0});
   std::vector<std::array<double, 6>> nu0(segments.size());
 
   ceres::Problem problem;
@@ -333,9 +465,10 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
     auto* functor = new SegmentCost(&r.model.geometry, &seg, opt);
     auto* cost = new ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, nc::kNumCoeffs, 6, 2>(
         functor, functor->numResiduals());
-    problem.AddResidualBlock(cost, loss, theta.data(), nu0[s].data(), current);
+    problem.AddResidualBlock(cost, loss, theta.data(), nu0[s].data(), currents[seg_dive[s]].data());
   }
-  // Priors: a Gaussian on every identified coefficient, centred on the prior model.
+  // Priors: a Gaussian on every identified coefficient, centred on the prior model. Once for
+  // all dives: it is one piece of prior knowledge, not one per dive.
   auto* prior_cost = new PriorCost;
   for (const auto& f : free) {
     prior_cost->idx.push_back(f.index);
@@ -347,6 +480,7 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
           prior_cost, static_cast<int>(free.size())),
       nullptr, theta.data());
   {
+    // One vehicle, one propeller: its operating point is the cruise point of all dives pooled.
     std::vector<double> us, ws;
     for (const auto& seg : segments) {
       for (const auto& s : seg->samples) us.push_back(s.dvl(0));
@@ -380,31 +514,38 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
     problem.SetParameterLowerBound(theta.data(), f.index, f.lower);
     problem.SetParameterUpperBound(theta.data(), f.index, f.upper);
   }
-  if (!opt.estimate_current) problem.SetParameterBlockConstant(current);
+  if (!opt.estimate_current)
+    for (auto& c : currents) problem.SetParameterBlockConstant(c.data());
 
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_SCHUR;
   auto* ordering = new ceres::ParameterBlockOrdering;
   for (auto& v : nu0) ordering->AddElementToGroup(v.data(), 0);
   ordering->AddElementToGroup(theta.data(), 1);
-  ordering->AddElementToGroup(current, 1);
+  for (auto& c : currents) ordering->AddElementToGroup(c.data(), 1);
   so.linear_solver_ordering.reset(ordering);
   so.max_num_iterations = opt.max_iterations;
   so.num_threads = opt.threads;
   // The cost is a sum over thousands of DVL samples; a 0.2 % change is noise, not progress.
   so.function_tolerance = 2e-3;
-  so.max_solver_time_in_seconds = opt.max_solver_s;
+  so.max_solver_time_in_seconds = opt.max_solver_s * static_cast<double>(n_dives);
   so.minimizer_progress_to_stdout = false;
   Progress progress(opt.verbose);
   so.callbacks.push_back(&progress);
   if (opt.verbose) {
     std::fprintf(stderr,
-                 "[identify] %d segments of %.0f s, %zu free parameters, fit until %.0f s\n",
-                 r.segments, opt.segment_s, free.size(), fit_end - t_first);
+                 "[identify] %zu dive%s, %d segments of %.0f s, %zu free parameters, %zu "
+                 "currents, solver cap %.0f s\n",
+                 n_dives, n_dives == 1 ? "" : "s", r.segments, opt.segment_s, free.size(),
+                 opt.estimate_current ? n_dives : 0, so.max_solver_time_in_seconds);
+    for (size_t d = 0; d < n_dives; ++d)
+      std::fprintf(stderr, "[identify]   %s: %d segments, fit until %.0f s\n",
+                   diveLabel(dives, d).c_str(), r.dives[d].segments,
+                   r.dives[d].fit_end_t - r.dives[d].fit_begin_t);
   }
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
-  r.solver_report = summary.BriefReport();
+  r.solver_report = summary.BriefReport() + " (" + summary.message + ")";
   r.iterations = static_cast<int>(summary.iterations.size());
   r.initial_cost = summary.initial_cost;
   r.final_cost = summary.final_cost;
@@ -417,40 +558,57 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
     *error = "the identified model is not physical: " + model_why;
     return false;
   }
-  r.current = Eigen::Vector2d(current[0], current[1]);
+  for (size_t d = 0; d < n_dives; ++d)
+    r.dives[d].current = Eigen::Vector2d(currents[d][0], currents[d][1]);
+  r.current = r.dives.front().current;
   r.advance_ratio = theta[nc::kThrust] > 0.0
                         ? advanceRatio(theta.data(), r.cruise_surge, r.cruise_prop_speed)
                         : 0.0;
 
-  // In-sample DVL velocity RMSE at the solution.
-  double se = 0.0;
-  int cnt = 0;
+  // In-sample DVL velocity RMSE at the solution, per dive and overall.
+  std::vector<double> se(n_dives, 0.0);
+  std::vector<int> cnt(n_dives, 0);
   for (size_t s = 0; s < segments.size(); ++s) {
+    const size_t d = seg_dive[s];
     SegmentCost c(&r.model.geometry, segments[s].get(), opt);
     std::vector<double> res(c.numResiduals());
-    c(theta.data(), nu0[s].data(), current, res.data());
+    c(theta.data(), nu0[s].data(), currents[d].data(), res.data());
     for (size_t i = 0; i < res.size(); i += 6) {
-      for (int a = 0; a < 3; ++a) se += std::pow(res[i + a] * opt.sigma_dvl, 2);
-      cnt += 3;
+      for (int a = 0; a < 3; ++a) se[d] += std::pow(res[i + a] * opt.sigma_dvl, 2);
+      cnt[d] += 3;
     }
   }
-  r.fit_dvl_rmse = std::sqrt(se / std::max(1, cnt));
+  double se_all = 0.0;
+  int cnt_all = 0;
+  for (size_t d = 0; d < n_dives; ++d) {
+    r.dives[d].fit_dvl_rmse = std::sqrt(se[d] / std::max(1, cnt[d]));
+    se_all += se[d];
+    cnt_all += cnt[d];
+  }
+  r.fit_dvl_rmse = std::sqrt(se_all / std::max(1, cnt_all));
 
   // Parameter uncertainty and correlations from the Jacobian at the solution.
-  ceres::Covariance::Options co;
-  co.algorithm_type = ceres::DENSE_SVD;
-  co.null_space_rank = -1;
-  co.num_threads = opt.threads;
-  ceres::Covariance cov(co);
-  std::vector<std::pair<const double*, const double*>> blocks = {{theta.data(), theta.data()}};
   const int nt = static_cast<int>(free.size());
-  Eigen::MatrixXd ct(nt, nt);
-  const bool have_cov = cov.Compute(blocks, &problem) &&
-                        cov.GetCovarianceBlockInTangentSpace(theta.data(), theta.data(), ct.data());
+  Eigen::MatrixXd cg;
+  const bool have_cov =
+      globalCovariance(&problem, nu0, theta.data(), nt, currents, opt.estimate_current, &cg);
   // Tangent-space order is the free indices in ascending order.
   std::vector<int> free_sorted;
   for (const auto& f : free) free_sorted.push_back(f.index);
   std::sort(free_sorted.begin(), free_sorted.end());
+  Eigen::MatrixXd ct;
+  if (have_cov) {
+    ct = cg.topLeftCorner(nt, nt);
+    r.covariance = ct;
+    r.covariance_index = free_sorted;
+    if (opt.estimate_current) {
+      for (size_t d = 0; d < n_dives; ++d) {
+        const int o = nt + 2 * static_cast<int>(d);
+        r.dives[d].current_sigma = Eigen::Vector2d(std::sqrt(std::max(0.0, cg(o, o))),
+                                                   std::sqrt(std::max(0.0, cg(o + 1, o + 1))));
+      }
+    }
+  }
   const auto& names = nc::coeffNames();
   for (int i = 0; i < nc::kNumCoeffs; ++i) {
     ParameterReport p;
@@ -485,7 +643,7 @@ bool identify(const IdentificationData& data, const nc::VehicleModel& prior,
       }
     }
   } else {
-    r.correlated.push_back("(covariance not available: the Jacobian is rank deficient)");
+    r.correlated.push_back("(covariance not available: the Jacobian could not be evaluated)");
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   *result = std::move(r);

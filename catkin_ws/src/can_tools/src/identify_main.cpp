@@ -1,18 +1,20 @@
-// rosrun can_tools identify --dataset DIR | --bag FILE --out MODEL.yaml [--report REPORT_DIR]
-//                           [--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag]
-//                           [--no-thrust-advance] [--thrust-inflow water|ground]
+// rosrun can_tools identify (--dataset DIR | --bag FILE)... --out MODEL.yaml
+//                           [--report REPORT_DIR] [--vehicle VEHICLE.yaml] [--segment S]
+//                           [--no-linear-drag] [--no-thrust-advance] [--thrust-inflow water|ground]
 //                           [--prop-diameter D] [--advance-ratio-sigma S] [--quiet]
-// Identifies the CAN-DYN model from a dive's DVL data with Ceres and reports how well it did
-// on a held-out stretch of the same dive.
+// Identifies the CAN-DYN model from the DVL data of one or more dives with Ceres (one parameter
+// set, one current per dive) and reports how well it did on each dive's held-out last stretch.
 
 #include <sys/stat.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -27,10 +29,12 @@ namespace {
 
 int usage(const std::string& why) {
   if (!why.empty()) std::cerr << "identify: " << why << "\n";
-  std::cerr << "usage: identify --dataset DIR | --bag FILE --out MODEL.yaml [--report REPORT_DIR] "
-               "[--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag] "
+  std::cerr << "usage: identify (--dataset DIR | --bag FILE)... --out MODEL.yaml "
+               "[--report REPORT_DIR] [--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag] "
                "[--no-thrust-advance] [--thrust-inflow water|ground] [--prop-diameter D]\n"
                "       [--advance-ratio-sigma S] [--quiet]\n"
+               "  --dataset, --bag: give either, each as often as there are dives; one parameter\n"
+               "             set is fitted to all, each dive with its own water current\n"
                "  --vehicle: a model file whose geometry and masses are the known, fixed part\n"
                "             and whose coefficients are the prior (default: the built-in\n"
                "             REMUS-class prior, fin area from meta.json)\n"
@@ -79,10 +83,35 @@ void plotHeldOut(const can_tools::OpenLoopResult& id, const can_tools::OpenLoopR
   cv::imwrite(path, both);
 }
 
+// One input dive: where it came from, what was read, and its held-out check.
+struct Input {
+  bool is_bag = false;
+  std::string path;
+  can_tools::Dive dive;
+  can_tools::OpenLoopResult ol_id, ol_prior;
+  bool held_out = false;
+  std::string held_out_why;
+};
+
+// RMSE over several dives' windows, each weighted by its number of samples.
+double pooledRmse(const std::vector<Input>& in, double can_tools::OpenLoopResult::*field,
+                  bool prior) {
+  double se = 0.0;
+  int n = 0;
+  for (const auto& i : in) {
+    if (!i.held_out) continue;
+    const auto& r = prior ? i.ol_prior : i.ol_id;
+    se += r.*field * (r.*field) * r.samples;
+    n += r.samples;
+  }
+  return n > 0 ? std::sqrt(se / n) : 0.0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dataset, bag, out, report, vehicle;
+  std::vector<Input> inputs;
+  std::string out, report, vehicle;
   can_tools::IdentifyOptions opt;
   double prop_diameter = 0.0;  // (m); 0: from meta.json
   // Empty: the --vehicle file's, or the built-in prior's (through the water).
@@ -113,8 +142,11 @@ int main(int argc, char** argv) {
       return true;
     };
     std::string why;
-    if (a == "--dataset") {
-      if (!value(&dataset)) return usage("--dataset needs a value");
+    if (a == "--dataset" || a == "--bag") {
+      Input in;
+      in.is_bag = (a == "--bag");
+      if (!value(&in.path)) return usage(a + " needs a value");
+      inputs.push_back(std::move(in));
     } else if (a == "--out") {
       if (!value(&out)) return usage("--out needs a value");
     } else if (a == "--report") {
@@ -137,16 +169,14 @@ int main(int argc, char** argv) {
       opt.thrust_advance = false;
     } else if (a == "--quiet") {
       opt.verbose = false;
-    } else if (a == "--bag") {
-      if (!value(&bag)) return usage("--bag needs a value");
     } else if (a == "-h" || a == "--help") {
       return usage("");
     } else {
       return usage("unknown argument " + a);
     }
   }
-  if (dataset.empty() == bag.empty() || out.empty())
-    return usage("one of --dataset and --bag, and --out, are required");
+  if (inputs.empty() || out.empty())
+    return usage("at least one --dataset or --bag, and --out, are required");
 
   // Fail before a minute of work, not after it, when the output cannot be written.
   const size_t slash = out.find_last_of('/');
@@ -164,67 +194,106 @@ int main(int argc, char** argv) {
     std::cerr << "identify: " << err << "\n";
     return 1;
   }
-  can_tools::Dive dive;
-  if (!bag.empty()) {
-    // A bag of the project's topics (e.g. from a vehicle with a DVL) feeds the same problem.
-    std::map<std::string, size_t> skipped;
-    if (!can_tools::diveFromBag(bag, can_tools::BagTopics(), "", &dive, &skipped, &err)) {
+  std::vector<can_tools::IdentificationData> data(inputs.size());
+  double meta_diameter = 0.0;  // the dives' own (m), all equal when given
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    Input& in = inputs[k];
+    if (in.is_bag) {
+      // A bag of the project's topics (e.g. from a vehicle with a DVL) feeds the same problem.
+      std::map<std::string, size_t> skipped;
+      if (!can_tools::diveFromBag(in.path, can_tools::BagTopics(), "", &in.dive, &skipped, &err)) {
+        std::cerr << "identify: " << in.path << ": " << err << "\n";
+        return 1;
+      }
+      for (const auto& kv : skipped)
+        std::cerr << "identify: " << in.path << ": skipped " << kv.second
+                  << " unusable messages on " << kv.first << "\n";
+    } else if (!can_tools::readDive(in.path, true, &in.dive, &err)) {
       std::cerr << "identify: " << err << "\n";
       return 1;
     }
-    for (const auto& kv : skipped)
-      std::cerr << "identify: skipped " << kv.second << " unusable messages on " << kv.first
-                << "\n";
-    dataset = bag;
-  } else if (!can_tools::readDive(dataset, true, &dive, &err)) {
-    std::cerr << "identify: " << err << "\n";
-    return 1;
+    if (in.dive.meta.name.empty()) in.dive.meta.name = in.path;
+    if (!can_tools::identificationDataFromDive(in.dive, &data[k], &err)) {
+      std::cerr << "identify: " << in.path << ": " << err << "\n";
+      return 1;
+    }
+    const double d = in.dive.meta.prop_diameter_m;
+    if (d > 0.0 && meta_diameter > 0.0 && std::abs(d - meta_diameter) > 1e-6 &&
+        !(prop_diameter > 0.0)) {
+      std::cerr << "identify: " << in.path << " gives a propeller diameter of " << d
+                << " m, an earlier dive " << meta_diameter
+                << " m: one vehicle has one propeller (pass --prop-diameter)\n";
+      return 1;
+    }
+    if (d > 0.0) meta_diameter = d;
   }
   if (!inflow.empty()) prior.geometry.thrust_inflow_over_ground = (inflow == "ground");
   // The propeller diameter centres the prior on its operating point (IdentifyOptions).
-  opt.prop_diameter_m = prop_diameter > 0.0 ? prop_diameter : dive.meta.prop_diameter_m;
+  opt.prop_diameter_m = prop_diameter > 0.0 ? prop_diameter : meta_diameter;
   if (!(opt.prop_diameter_m > 0.0)) {
     std::cerr << "identify: no propeller diameter (meta.json vehicle.prop_diameter_m, or "
                  "--prop-diameter): the propeller's operating point is held at the prior "
                  "model's own\n";
-  }
-  can_tools::IdentificationData data;
-  if (!can_tools::identificationDataFromDive(dive, &data, &err)) {
-    std::cerr << "identify: " << dataset << ": " << err << "\n";
-    return 1;
   }
   can_tools::IdentifyResult res;
   if (!can_tools::identify(data, prior, opt, &res, &err)) {
     std::cerr << "identify: " << err << "\n";
     return 1;
   }
+  std::string names;
+  for (const auto& in : inputs) names += (names.empty() ? "" : " + ") + in.dive.meta.name;
   std::ostringstream comment;
-  comment << std::fixed << std::setprecision(4) << "Identified by can_tools identify from "
-          << dive.meta.name << " (" << res.segments << " segments, in-sample DVL RMSE "
-          << res.fit_dvl_rmse << " m/s).";
+  comment << std::fixed << std::setprecision(4) << "Identified by can_tools identify from " << names
+          << " (" << res.segments << " segments, in-sample DVL RMSE " << res.fit_dvl_rmse
+          << " m/s).";
   if (!can_nav::saveVehicleModel(out, res.model, comment.str(), &err)) {
     std::cerr << "identify: " << err << "\n";
     return 1;
   }
 
-  // Held-out check: open-loop 60 s windows after the fit stretch, identified against prior.
-  can_tools::OpenLoopOptions ol;
-  ol.t_begin = res.fit_end_t;
-  ol.current = res.current;
-  can_tools::OpenLoopResult ol_id, ol_prior;
-  const bool ok_id = can_tools::openLoopPrediction(dive, res.model, ol, &ol_id, &err);
-  const bool ok_prior = ok_id && can_tools::openLoopPrediction(dive, prior, ol, &ol_prior, &err);
-  std::printf("identify: %s: %d segments, %d iterations, %.1f s; current (%.3f, %.3f) m/s\n",
-              dive.meta.name.c_str(), res.segments, res.iterations, res.wall_s, res.current(0),
-              res.current(1));
-  if (ok_id && ok_prior) {
+  // Held-out check per dive: open-loop 60 s windows after its fit stretch, with its own
+  // current, identified against prior.
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    Input& in = inputs[k];
+    can_tools::OpenLoopOptions ol;
+    ol.t_begin = res.dives[k].fit_end_t;
+    ol.current = res.dives[k].current;
+    in.held_out = can_tools::openLoopPrediction(in.dive, res.model, ol, &in.ol_id, &err) &&
+                  can_tools::openLoopPrediction(in.dive, prior, ol, &in.ol_prior, &err);
+    if (!in.held_out) in.held_out_why = err;
+  }
+  std::printf(
+      "identify: %zu dive%s, %d segments, %d iterations, %.1f s, in-sample DVL RMSE "
+      "%.4f m/s\n",
+      inputs.size(), inputs.size() == 1 ? "" : "s", res.segments, res.iterations, res.wall_s,
+      res.fit_dvl_rmse);
+  for (size_t k = 0; k < inputs.size(); ++k) {
+    const Input& in = inputs[k];
+    const auto& d = res.dives[k];
     std::printf(
-        "identify: held-out open-loop 60 s RMSE surge %.4f m/s (prior %.4f), sway %.4f "
-        "(prior %.4f), heave %.4f (prior %.4f)\n",
-        ol_id.surge_rmse, ol_prior.surge_rmse, ol_id.sway_rmse, ol_prior.sway_rmse,
-        ol_id.heave_rmse, ol_prior.heave_rmse);
-  } else {
-    std::printf("identify: no held-out check: %s\n", err.c_str());
+        "identify: %s: %d segments, in-sample DVL RMSE %.4f m/s; current (%.3f, %.3f) "
+        "m/s\n",
+        in.dive.meta.name.c_str(), d.segments, d.fit_dvl_rmse, d.current(0), d.current(1));
+    if (in.held_out) {
+      std::printf(
+          "identify: %s: held-out open-loop 60 s RMSE surge %.4f m/s (prior %.4f), sway %.4f "
+          "(prior %.4f), heave %.4f (prior %.4f), %d windows\n",
+          in.dive.meta.name.c_str(), in.ol_id.surge_rmse, in.ol_prior.surge_rmse,
+          in.ol_id.sway_rmse, in.ol_prior.sway_rmse, in.ol_id.heave_rmse, in.ol_prior.heave_rmse,
+          in.ol_id.windows);
+    } else {
+      std::printf("identify: %s: no held-out check: %s\n", in.dive.meta.name.c_str(),
+                  in.held_out_why.c_str());
+    }
+  }
+  using OL = can_tools::OpenLoopResult;
+  if (inputs.size() > 1) {
+    std::printf(
+        "identify: all dives: held-out surge %.4f m/s (prior %.4f), sway %.4f (prior "
+        "%.4f), heave %.4f (prior %.4f)\n",
+        pooledRmse(inputs, &OL::surge_rmse, false), pooledRmse(inputs, &OL::surge_rmse, true),
+        pooledRmse(inputs, &OL::sway_rmse, false), pooledRmse(inputs, &OL::sway_rmse, true),
+        pooledRmse(inputs, &OL::heave_rmse, false), pooledRmse(inputs, &OL::heave_rmse, true));
   }
   std::printf("identify: wrote %s\n", out.c_str());
 
@@ -234,14 +303,14 @@ int main(int argc, char** argv) {
       return 1;
     }
     std::ofstream md(report + "/report.md");
-    md << "# Model identification: " << dive.meta.name << "\n\n";
-    md << "- segments: " << res.segments << " of " << opt.segment_s << " s, fit on the first "
-       << 100.0 * opt.fit_fraction << " % of the dive, held out after\n";
+    md << "# Model identification: " << names << "\n\n";
+    md << "- dives: " << inputs.size() << "; segments: " << res.segments << " of " << opt.segment_s
+       << " s, fit on the first " << 100.0 * opt.fit_fraction
+       << " % of each dive, the rest held out\n";
     md << "- solver: " << res.solver_report << "\n";
     md << std::fixed << std::setprecision(4);
-    md << "- in-sample DVL velocity RMSE: " << res.fit_dvl_rmse << " m/s\n";
-    md << "- water current: n " << res.current(0) << ", e " << res.current(1) << " m/s\n";
-    md << "- cruise point: surge " << res.cruise_surge << " m/s, propeller "
+    md << "- in-sample DVL velocity RMSE, all dives: " << res.fit_dvl_rmse << " m/s\n";
+    md << "- cruise point (all dives pooled): surge " << res.cruise_surge << " m/s, propeller "
        << res.cruise_prop_speed
        << " rad/s; propeller operating point r = J/J0 = k u/(beta w): prior "
        << res.advance_ratio_prior << ", identified " << res.advance_ratio << "\n";
@@ -249,17 +318,48 @@ int main(int argc, char** argv) {
        << (res.model.geometry.thrust_inflow_over_ground ? "over ground" : "through the water")
        << "\n";
     md << "- wall time: " << std::setprecision(1) << res.wall_s << " s\n\n";
-    if (ok_id && ok_prior) {
-      md << std::setprecision(4);
-      md << "## Held-out open-loop prediction (60 s windows)\n\n";
-      md << "| model | surge RMSE (m/s) | sway RMSE (m/s) | heave RMSE (m/s) | windows |\n";
-      md << "|---|---|---|---|---|\n";
-      md << "| identified | " << ol_id.surge_rmse << " | " << ol_id.sway_rmse << " | "
-         << ol_id.heave_rmse << " | " << ol_id.windows << " |\n";
-      md << "| prior | " << ol_prior.surge_rmse << " | " << ol_prior.sway_rmse << " | "
-         << ol_prior.heave_rmse << " | " << ol_prior.windows << " |\n\n";
-      plotHeldOut(ol_id, ol_prior, report + "/velocity_prediction.png");
-      md << "![held-out prediction](velocity_prediction.png)\n\n";
+    md << std::setprecision(4);
+    md << "## Per dive\n\n";
+    md << "Held out: open-loop prediction over 60 s windows on the last "
+       << 100.0 * (1.0 - opt.fit_fraction)
+       << " % of the dive, with the dive's identified current; the prior in brackets.\n\n";
+    md << "| dive | segments | in-sample DVL RMSE (m/s) | current n, e (m/s) | held-out surge "
+          "RMSE (m/s) | sway | heave | windows |\n";
+    md << "|---|---|---|---|---|---|---|---|\n";
+    for (size_t k = 0; k < inputs.size(); ++k) {
+      const Input& in = inputs[k];
+      const auto& d = res.dives[k];
+      md << "| " << in.dive.meta.name << " | " << d.segments << " | " << d.fit_dvl_rmse << " | "
+         << std::setprecision(3) << d.current(0) << ", " << d.current(1);
+      if (d.current_sigma(0) >= 0.0)
+        md << " (σ " << d.current_sigma(0) << ", " << d.current_sigma(1) << ")";
+      md << std::setprecision(4) << " | ";
+      if (in.held_out) {
+        md << in.ol_id.surge_rmse << " (" << in.ol_prior.surge_rmse << ") | " << in.ol_id.sway_rmse
+           << " (" << in.ol_prior.sway_rmse << ") | " << in.ol_id.heave_rmse << " ("
+           << in.ol_prior.heave_rmse << ") | " << in.ol_id.windows << " |\n";
+      } else {
+        md << "n/a: " << in.held_out_why << " | | | |\n";
+      }
+    }
+    if (inputs.size() > 1) {
+      md << "| all dives | " << res.segments << " | " << res.fit_dvl_rmse << " | | "
+         << pooledRmse(inputs, &OL::surge_rmse, false) << " ("
+         << pooledRmse(inputs, &OL::surge_rmse, true) << ") | "
+         << pooledRmse(inputs, &OL::sway_rmse, false) << " ("
+         << pooledRmse(inputs, &OL::sway_rmse, true) << ") | "
+         << pooledRmse(inputs, &OL::heave_rmse, false) << " ("
+         << pooledRmse(inputs, &OL::heave_rmse, true) << ") | |\n";
+    }
+    md << "\n";
+    for (size_t k = 0; k < inputs.size(); ++k) {
+      const Input& in = inputs[k];
+      if (!in.held_out) continue;
+      const std::string png = inputs.size() == 1
+                                  ? std::string("velocity_prediction.png")
+                                  : "velocity_prediction_" + std::to_string(k + 1) + ".png";
+      plotHeldOut(in.ol_id, in.ol_prior, report + "/" + png);
+      md << "![held-out prediction, " << in.dive.meta.name << "](" << png << ")\n\n";
     }
     md << "## Parameters\n\n| name | free | prior | identified | sigma | bounds |\n";
     md << "|---|---|---|---|---|---|\n";
@@ -275,6 +375,21 @@ int main(int argc, char** argv) {
     md << "\n## Strongly correlated pairs (|rho| > 0.95)\n\n";
     if (res.correlated.empty()) md << "none\n";
     for (const auto& c : res.correlated) md << "- " << c << "\n";
+    // The full matrix, for tools that propagate it (e.g. into the filter's process noise).
+    if (res.covariance.size() > 0) {
+      std::ofstream cov(report + "/parameter_covariance.csv");
+      const auto& cn = can_nav::core::coeffNames();
+      cov << "name";
+      for (int i : res.covariance_index) cov << "," << cn[i];
+      cov << "\n" << std::setprecision(10) << std::scientific;
+      for (int a = 0; a < res.covariance.rows(); ++a) {
+        cov << cn[res.covariance_index[a]];
+        for (int b = 0; b < res.covariance.cols(); ++b) cov << "," << res.covariance(a, b);
+        cov << "\n";
+      }
+      md << "\nFull covariance of the free coefficients (marginal over the segments' initial "
+            "states and the currents): `parameter_covariance.csv`.\n";
+    }
     std::printf("identify: report in %s/report.md\n", report.c_str());
   }
   return 0;

@@ -12,6 +12,10 @@
 /// A constant water current is estimated alongside, because the DVL measures over ground and the
 /// model needs the velocity through the water. Known quantities stay fixed, physical ones are
 /// bounded, and weakly identifiable ones carry priors (reference/modeling_notes.md §3).
+///
+/// Several dives of one vehicle fit one parameter set together: each dive keeps its own
+/// constant current, its own segments and its own held-out tail, so a dive at constant depth
+/// and an undulating one constrain the same coefficients without mixing their currents.
 
 #include <array>
 #include <functional>
@@ -27,6 +31,7 @@ namespace can_tools {
 
 /// Time series the identification needs, from a dive folder (or, later, a bag). SI, FRD/NED.
 struct IdentificationData {
+  std::string name;                  ///< for reports and errors (the dive's meta.json name)
   std::vector<double> dvl_t;         ///< (s, UTC)
   std::vector<Eigen::Vector3d> dvl;  ///< over ground, body FRD (m/s)
   std::vector<double> ahrs_t;
@@ -65,7 +70,9 @@ struct IdentifyOptions {
   double prop_j0 = 1.07;
   double prop_wake = 0.944;
   int max_iterations = 30;
-  double max_solver_s = 45.0;  ///< stop the solver after this long (s)
+  /// Stop the solver after this long per dive (s): the cap is this times the number of dives,
+  /// because the cost of one iteration grows with the number of segments.
+  double max_solver_s = 45.0;
   int threads = 2;
   bool verbose = true;  ///< progress on stderr
 };
@@ -77,17 +84,37 @@ struct ParameterReport {
   double lower = 0.0, upper = 0.0;
 };
 
+/// What the fit says about one dive of a (multi-dive) identification.
+struct DiveIdentification {
+  std::string name;
+  int segments = 0;
+  int dvl_samples = 0;        ///< DVL samples inside the segments
+  double fit_begin_t = 0.0;   ///< first DVL sample (s, UTC)
+  double fit_end_t = 0.0;     ///< fit data before, held-out after (s, UTC)
+  double fit_dvl_rmse = 0.0;  ///< in-sample velocity RMSE of this dive's segments (m/s)
+  Eigen::Vector2d current = Eigen::Vector2d::Zero();  ///< its constant water current (m/s, n e)
+  /// 1-sigma of the current from the covariance (m/s, n e); negative when not available.
+  Eigen::Vector2d current_sigma = Eigen::Vector2d::Constant(-1.0);
+};
+
 struct IdentifyResult {
   can_nav::core::VehicleModel model;
-  Eigen::Vector2d current = Eigen::Vector2d::Zero();  ///< (m/s, n e)
+  Eigen::Vector2d current = Eigen::Vector2d::Zero();  ///< the first dive's (m/s, n e)
+  std::vector<DiveIdentification> dives;              ///< one per input dive, in input order
   std::vector<ParameterReport> params;
   std::vector<std::string> correlated;  ///< "a ~ b (rho = 0.97)" for |rho| > 0.95
-  int segments = 0, iterations = 0;
-  double fit_end_t = 0.0;  ///< fit data before, held-out after (s, UTC)
+  /// Covariance of the free coefficients (units of the coefficients, squared), marginal over
+  /// the segments' initial states and the currents; rows and columns in the order of
+  /// covariance_index (coefficient indices, ascending). Empty when not available.
+  Eigen::MatrixXd covariance;
+  std::vector<int> covariance_index;
+  int segments = 0, iterations = 0;  ///< segments of all dives
+  double fit_end_t = 0.0;            ///< the first dive's: fit before, held-out after (s, UTC)
   double initial_cost = 0.0, final_cost = 0.0;
-  double fit_dvl_rmse = 0.0;  ///< in-sample velocity RMSE (m/s)
-  /// Cruise point (median DVL surge, m/s; median propeller speed, rad/s) and the propeller's
-  /// r = k u / (beta w) there for the prior and the identified model (0 without a thrust loss).
+  double fit_dvl_rmse = 0.0;  ///< in-sample velocity RMSE over all dives (m/s)
+  /// Cruise point pooled over all dives (median DVL surge, m/s; median propeller speed, rad/s)
+  /// and the propeller's r = k u / (beta w) there for the prior and the identified model (0
+  /// without a thrust loss).
   double cruise_surge = 0.0, cruise_prop_speed = 0.0;
   double advance_ratio_prior = 0.0, advance_ratio = 0.0;
   double wall_s = 0.0;
@@ -100,7 +127,14 @@ struct IdentifyResult {
 /// makes about 1.30 m/s through the water up-current and down-current alike).
 can_nav::core::VehicleModel defaultIdentificationPrior();
 
-/// Runs the identification. @param prior starting point and prior (geometry, masses).
+/// Runs the identification on several dives of one vehicle: one parameter set, one constant
+/// current per dive. @param prior starting point and prior (geometry, masses).
+/// @return false with *error (naming the dive when one is unusable) on failure.
+bool identify(const std::vector<IdentificationData>& dives,
+              const can_nav::core::VehicleModel& prior, const IdentifyOptions& opt,
+              IdentifyResult* result, std::string* error);
+
+/// One dive: identify({data}, ...).
 bool identify(const IdentificationData& data, const can_nav::core::VehicleModel& prior,
               const IdentifyOptions& opt, IdentifyResult* result, std::string* error);
 
