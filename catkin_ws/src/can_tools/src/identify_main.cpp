@@ -198,23 +198,25 @@ int main(int argc, char** argv) {
   double meta_diameter = 0.0;  // the dives' own (m), all equal when given
   for (size_t k = 0; k < inputs.size(); ++k) {
     Input& in = inputs[k];
+    const std::string label = "dive " + std::to_string(k + 1) + " of " +
+                              std::to_string(inputs.size()) + " (" + in.path + ")";
     if (in.is_bag) {
       // A bag of the project's topics (e.g. from a vehicle with a DVL) feeds the same problem.
       std::map<std::string, size_t> skipped;
       if (!can_tools::diveFromBag(in.path, can_tools::BagTopics(), "", &in.dive, &skipped, &err)) {
-        std::cerr << "identify: " << in.path << ": " << err << "\n";
+        std::cerr << "identify: " << label << ": " << err << "\n";
         return 1;
       }
       for (const auto& kv : skipped)
         std::cerr << "identify: " << in.path << ": skipped " << kv.second
                   << " unusable messages on " << kv.first << "\n";
     } else if (!can_tools::readDive(in.path, true, &in.dive, &err)) {
-      std::cerr << "identify: " << err << "\n";
+      std::cerr << "identify: " << label << ": " << err << "\n";
       return 1;
     }
     if (in.dive.meta.name.empty()) in.dive.meta.name = in.path;
     if (!can_tools::identificationDataFromDive(in.dive, &data[k], &err)) {
-      std::cerr << "identify: " << in.path << ": " << err << "\n";
+      std::cerr << "identify: " << label << ": " << err << "\n";
       return 1;
     }
     const double d = in.dive.meta.prop_diameter_m;
