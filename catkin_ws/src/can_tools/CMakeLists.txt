@@ -68,6 +68,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}_identification test/test_identification_multi.cpp
     test/test_main.cpp TIMEOUT 300)
   target_link_libraries(test_${PROJECT_NAME}_identification ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  catkin_add_gtest(test_${PROJECT_NAME}_consistency test/test_consistency_metrics.cpp
+    test/test_main.cpp)
+  target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp test/test_main.cpp
     TIMEOUT 300)

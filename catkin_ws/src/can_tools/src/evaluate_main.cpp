@@ -146,6 +146,11 @@ int main(int argc, char** argv) {
   if (figures) {
     bool ok = can_tools::trackFigure(dive, run, out + "/track.png", &err) &&
               can_tools::velocityFigure(dive, run, out + "/velocity.png", &err);
+    if (ok) {
+      ok = can_tools::consistencyFigure(run, has_truth ? &metrics : nullptr,
+                                        run.estimator + " on " + dive.meta.name,
+                                        out + "/consistency.png", &err);
+    }
     if (ok && has_truth) {
       ok = can_tools::errorFigure({{run.estimator, metrics.t, metrics.err}},
                                   run.estimator + " on " + dive.meta.name + ": XY error",
@@ -158,9 +163,13 @@ int main(int argc, char** argv) {
   }
   std::printf("%s on %s: ", run.estimator.c_str(), dive.meta.name.c_str());
   if (has_truth) {
-    std::printf("XY RMSE %.2f m, max %.2f m, final %.2f m, inside 3-sigma %.1f %%, ",
-                metrics.xy_rmse, metrics.xy_max, metrics.xy_final, 100.0 * metrics.inside_3sigma);
+    std::printf(
+        "XY RMSE %.2f m, max %.2f m, final %.2f m, inside 3-sigma %.1f %%, "
+        "mean NEES %.2f, ",
+        metrics.xy_rmse, metrics.xy_max, metrics.xy_final, 100.0 * metrics.inside_3sigma,
+        metrics.nees_mean);
   }
+  std::printf("mean range NIS %.2f, ", can_tools::rangeNis(run).mean);
   std::printf("ranges %llu/%llu used, wall %.3f s (x%.0f real time) -> %s\n",
               static_cast<unsigned long long>(run.ranges_used),
               static_cast<unsigned long long>(run.ranges_total), run.wall_s,

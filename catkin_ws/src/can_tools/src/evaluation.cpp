@@ -212,7 +212,7 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
     Eigen::Matrix2d c;
     c << row.var_n, row.cov_ne, row.cov_ne, row.var_e;
     const double d2 = d.dot(c.ldlt().solve(d));
-    if (d2 <= 9.0) ++inside;
+    if (d2 <= kNees2d3Sigma) ++inside;
     nees += d2;
     se += e * e;
     su += (row.u - tu) * (row.u - tu);
@@ -221,6 +221,7 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
     out.xy_final = e;
     out.t.push_back(row.t);
     out.err.push_back(e);
+    out.nees.push_back(d2);
     ++out.samples;
   }
   if (out.samples == 0) {
@@ -233,6 +234,7 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
   out.sway_rmse = std::sqrt(sv / n);
   out.inside_3sigma = inside / n;
   out.nees_mean = nees / n;
+  out.range_nis_mean = rangeNis(run).mean;
   out.heading_bias_deg = run.final_heading_bias * nc::kRadToDeg;
   double cn, ce;
   const double t_last = run.rows.back().t;
@@ -280,6 +282,23 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
   }
   *m = std::move(out);
   return true;
+}
+
+RangeNis rangeNis(const RunResult& run) {
+  RangeNis r;
+  double s = 0.0, sa = 0.0;
+  for (const auto& row : run.innovations) {
+    if (row.sensor != "range" || !(row.accepted || row.reason == "gate")) continue;
+    ++r.tested;
+    s += row.nis;
+    if (row.accepted) {
+      ++r.accepted;
+      sa += row.nis;
+    }
+  }
+  r.mean = r.tested > 0 ? s / r.tested : 0.0;
+  r.mean_accepted = r.accepted > 0 ? sa / r.accepted : 0.0;
+  return r;
 }
 
 bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string* error) {
@@ -350,6 +369,7 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
     js << "  \"sway_rmse_mps\": " << m->sway_rmse << ",\n";
     js << "  \"inside_3sigma\": " << m->inside_3sigma << ",\n";
     js << "  \"nees_xy_mean\": " << m->nees_mean << ",\n";
+    js << "  \"inside_3sigma_rule\": \"xy nees <= " << kNees2d3Sigma << "\",\n";
     if (m->current_error_final >= 0)
       js << "  \"current_error_final_mps\": " << m->current_error_final << ",\n";
     if (m->has_vehicle_dr) {
@@ -363,6 +383,10 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   js << "  \"heading_bias_sigma_deg\": " << run.final_heading_bias_sigma * nc::kRadToDeg << ",\n";
   js << "  \"current_n_mps\": " << run.final_current(0) << ",\n";
   js << "  \"current_e_mps\": " << run.final_current(1) << ",\n";
+  const RangeNis nis = rangeNis(run);
+  js << "  \"range_nis_mean\": " << nis.mean << ",\n";
+  js << "  \"range_nis_mean_accepted\": " << nis.mean_accepted << ",\n";
+  js << "  \"range_nis_tested\": " << nis.tested << ",\n";
   js << "  \"ranges_total\": " << run.ranges_total << ",\n";
   js << "  \"ranges_used\": " << run.ranges_used << ",\n";
   js << "  \"ranges_rejected\": " << run.ranges_rejected << ",\n";
@@ -389,7 +413,9 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
     md << "| XY final (m) | " << m->xy_final << " |\n";
     md << "| surge RMSE (m/s) | " << std::setprecision(3) << m->surge_rmse << " |\n";
     md << "| sway RMSE (m/s) | " << m->sway_rmse << " |\n";
-    md << "| truth inside 3σ | " << std::setprecision(1) << 100.0 * m->inside_3sigma << " % |\n";
+    md << "| truth inside 3σ (XY NEES ≤ 11.83) | " << std::setprecision(1)
+       << 100.0 * m->inside_3sigma << " % |\n";
+    md << "| mean XY NEES (2 when consistent) | " << std::setprecision(2) << m->nees_mean << " |\n";
     if (m->current_error_final >= 0)
       md << "| current error at end (m/s) | " << std::setprecision(3) << m->current_error_final
          << " |\n";
@@ -399,6 +425,9 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   }
   md << "| heading bias (deg) | " << std::setprecision(2) << run.final_heading_bias * nc::kRadToDeg
      << " |\n";
+  md << "| mean range NIS, " << nis.tested << " ranges tested (1 when consistent) | "
+     << std::setprecision(2) << nis.mean << " |\n";
+  md << "| mean range NIS, accepted only | " << nis.mean_accepted << " |\n";
   md << "| ranges used / rejected / received | " << run.ranges_used << " / " << run.ranges_rejected
      << " / " << run.ranges_total << " |\n";
   md << "| wall time (s) | " << std::setprecision(3) << run.wall_s << " |\n";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -151,6 +152,66 @@ bool velocityFigure(const Dive& dive, const RunResult& run, const std::string& p
   cv::Mat both;
   cv::vconcat(surge.image(), sway.image(), both);
   if (!cv::imwrite(path, both)) {
+    *error = "cannot write " + path;
+    return false;
+  }
+  return true;
+}
+
+bool consistencyFigure(const RunResult& run, const Metrics* metrics, const std::string& title,
+                       const std::string& path, std::string* error) {
+  if (run.rows.empty()) {
+    *error = "no estimate rows to plot";
+    return false;
+  }
+  const double t0 = run.rows.front().t;
+  const double t1 = run.rows.back().t;
+  auto lg = [](double v) { return std::log10(std::clamp(v, 1e-2, 1e4)); };
+  auto minutes = [&](double t) { return (t - t0) / 60.0; };
+  const cv::Scalar kLimit(40, 40, 220), kExpected(60, 160, 60), kRejected(0, 140, 255);
+  auto hline = [&](Plot* p, double y, const cv::Scalar& c) {
+    p->line({0.0, minutes(t1)}, {lg(y), lg(y)}, c, 1);
+  };
+  std::vector<cv::Mat> panels;
+  if (metrics && !metrics->t.empty()) {
+    std::vector<double> x, y;
+    for (size_t i = 0; i < metrics->t.size() && i < metrics->nees.size(); ++i) {
+      x.push_back(minutes(metrics->t[i]));
+      y.push_back(lg(metrics->nees[i]));
+    }
+    char sub[160];
+    std::snprintf(sub, sizeof(sub), "%s: XY NEES (truth inside 3-sigma %.1f %%, mean %.2f)",
+                  title.c_str(), 100.0 * metrics->inside_3sigma, metrics->nees_mean);
+    Plot p(1100, 420, sub, "time (min)", "log10 XY NEES");
+    const auto yr = span({y, {lg(kNees2d3Sigma), lg(2.0)}});
+    p.setRange(0.0, minutes(t1), yr.first, yr.second);
+    hline(&p, kNees2d3Sigma, kLimit);
+    hline(&p, 2.0, kExpected);
+    p.line(x, y, kEst, 1);
+    p.legend({{"XY NEES", kEst}, {"3-sigma (11.83)", kLimit}, {"expected (2)", kExpected}});
+    panels.push_back(p.image().clone());
+  }
+  std::vector<double> xa, ya, xr, yr_;
+  for (const auto& row : run.innovations) {
+    if (row.sensor != "range" || !(row.accepted || row.reason == "gate")) continue;
+    (row.accepted ? xa : xr).push_back(minutes(row.t));
+    (row.accepted ? ya : yr_).push_back(lg(row.nis));
+  }
+  const RangeNis nis = rangeNis(run);
+  char sub[160];
+  std::snprintf(sub, sizeof(sub), "%s: range NIS (%d tested, %d accepted, mean %.2f)",
+                title.c_str(), nis.tested, nis.accepted, nis.mean);
+  Plot p(1100, 420, sub, "time (min)", "log10 range NIS");
+  const auto yr = span({ya, yr_, {lg(1.0)}});
+  p.setRange(0.0, minutes(t1), yr.first, yr.second);
+  hline(&p, 1.0, kExpected);
+  p.markers(xa, ya, kEst, 2);
+  p.markers(xr, yr_, kRejected, 3);
+  p.legend({{"accepted", kEst}, {"gated", kRejected}, {"expected (1)", kExpected}});
+  panels.push_back(p.image().clone());
+  cv::Mat all;
+  cv::vconcat(panels, all);
+  if (!cv::imwrite(path, all)) {
     *error = "cannot write " + path;
     return false;
   }

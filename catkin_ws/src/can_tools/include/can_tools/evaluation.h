@@ -67,13 +67,33 @@ bool runDive(const Dive& dive, const can_nav::core::NavParams& params,
              const can_nav::core::VehicleModel& model, double output_period, RunResult* result,
              std::string* error);
 
+/// The 3-sigma rule for a 2-D position error: NEES d' P^-1 d <= 11.83, the chi-square(2)
+/// quantile at 99.73 % (the share of a 1-D Gaussian within 3 sigma). The same rule as the
+/// independent scorer (shared/tools/score.py).
+constexpr double kNees2d3Sigma = 11.83;
+
+/// Range innovation consistency as the filter computed it (no truth needed).
+struct RangeNis {
+  /// Ranges the filter tested against its gate (accepted and gated), with the NIS of the test
+  /// that decided each: for a range taken after a gate reopen, the NIS after the widening.
+  /// Ranges refused before any innovation (no ship fix, numerical failure) are not counted.
+  int tested = 0, accepted = 0;
+  double mean = 0.0;           ///< mean NIS over the tested ranges (1 when consistent, 1-D)
+  double mean_accepted = 0.0;  ///< over the accepted ones only
+};
+
+/// Range NIS over a run's innovation rows.
+RangeNis rangeNis(const RunResult& run);
+
 /// Accuracy against truth.
 struct Metrics {
   int samples = 0;                                     ///< submerged samples scored
   double xy_rmse = 0.0, xy_max = 0.0, xy_final = 0.0;  ///< (m)
   double surge_rmse = 0.0, sway_rmse = 0.0;            ///< over ground (m/s)
-  double inside_3sigma = 0.0;         ///< share of samples with truth inside the 3-sigma ellipse
+  /// Share of samples with truth inside the 3-sigma ellipse (NEES <= kNees2d3Sigma).
+  double inside_3sigma = 0.0;
   double nees_mean = 0.0;             ///< mean XY NEES (2 when consistent)
+  double range_nis_mean = 0.0;        ///< rangeNis(run).mean, copied here for tables
   double current_error_final = -1.0;  ///< |estimated - true| current at the end (m/s); -1 n/a
   double heading_bias_deg = 0.0;      ///< final estimated compass bias (deg)
   // The vehicle's own DR (vehicle_dr.csv), when present.
@@ -83,7 +103,8 @@ struct Metrics {
   /// The same after removing the offset at the first common sample: how differently the two
   /// drift, independent of where each started (m).
   double diff_to_vehicle_dr_aligned_rms = 0.0;
-  std::vector<double> t, err;  ///< XY error against time, for the figure
+  std::vector<double> t, err;  ///< XY error against time, for the figure (s UTC, m)
+  std::vector<double> nees;    ///< XY NEES at the same times (unitless)
 };
 
 /// Scores a run against truth.csv. @param surface_depth samples shallower than this are not

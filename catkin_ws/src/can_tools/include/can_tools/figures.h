@@ -29,6 +29,13 @@ bool errorFigure(const std::vector<ErrorSeries>& series, const std::string& titl
 bool velocityFigure(const Dive& dive, const RunResult& run, const std::string& path,
                     std::string* error);
 
+/// Consistency against time, on a log10 axis so that gated outliers (NIS in the thousands) do
+/// not flatten the rest: XY NEES with the 3-sigma line (11.83) and its expected value (2) when
+/// metrics (from truth) are given; range NIS of every range the filter tested, accepted and
+/// gated marked apart, with its expected value (1). Values are clipped to [1e-2, 1e4].
+bool consistencyFigure(const RunResult& run, const Metrics* metrics, const std::string& title,
+                       const std::string& path, std::string* error);
+
 }  // namespace can_tools
 
 #endif  // CAN_TOOLS_FIGURES_H
