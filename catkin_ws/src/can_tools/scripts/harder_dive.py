@@ -8,6 +8,30 @@
       replaces the ship: a new track, its GPS (1.5 m noise) and every OWTT packet regenerated
       from the truth vehicle (3 % loss, 1 m range noise, 0.1 m/s range-rate noise, the ship's
       position in the packet with its GPS noise), on the dive's TDMA slots.
+  harder_dive.py current SRC DST --seed N --profile turning|tide [--from 0.05] [--to 0.25]
+                 [--dir-deg 30] [--turn-deg 90] [--period-s 7200] [--minor 0.08]
+      adds a time-varying, spatially uniform water current c(t) (north, east; m/s) to the dive,
+      on top of the one it has:
+        turning: the speed grows linearly from --from to --to and the direction (toward, deg
+                 from north) turns from --dir-deg by --turn-deg, over the dive;
+        tide:    a rotary tidal current, an ellipse of semi-axes --to (along --dir-deg) and
+                 --minor, turning once per --period-s (7200 s: about 90 deg and 0.1 m/s of
+                 change in half an hour); --seed sets its phase.
+      By kinematic superposition: a uniform current carries the vehicle and the water alike, so
+      the water-relative motion is the same (the small force on the vehicle from the water's
+      own acceleration, below 1e-3 m/s^2 here, is neglected), and so are the commands, fins,
+      propeller, attitude, depth and the velocity through the water (vehicle_actuators,
+      vehicle_ahrs and vehicle_depth are kept). What moves:
+        truth.csv: north/east (and lat/lon) by the integral of c(t) from the start; current_n/e
+                   by c(t); u, v, w over ground by c(t) rotated into the body frame;
+        vehicle_dvl.csv: over ground, so by the same body-frame c(t) (at the true attitude);
+        vehicle_gps.csv: each fix by the displacement at its time (the same noise draw);
+        vehicle_dr.csv: the vehicle's DR integrates the DVL, so it moves by the displacement;
+        owtt.csv: each packet keeps its launch time, its encoded ship position, its noise and
+                  its fate (lost, late multipath), and its travel time and range rate change by
+                  what the moved vehicle changes (the range at arrival from the encoded ship
+                  position, the current along the line of sight); toa follows.
+      ship_gps.csv is unchanged. --seed only sets the tide's phase: the copy is deterministic.
 
 The copy keeps every other file. It reads truth.csv to make data, as a simulator does; the
 estimators never read it. Standard library only.
@@ -77,11 +101,7 @@ def ship(a):
     meta = copy_dive(a.src, a.dst)
     c = meta['sound_speed_mps']
     lat0, lon0 = meta['origin']['lat_deg'], meta['origin']['lon_deg']
-    # WGS-84 metres per degree at the origin: the dives span a few hundred metres.
-    e2, r_eq = 0.00669438, 6378137.0
-    s2 = math.sin(math.radians(lat0)) ** 2
-    m_lat = math.pi / 180.0 * r_eq * (1 - e2) / (1 - e2 * s2) ** 1.5
-    m_lon = math.pi / 180.0 * r_eq * math.cos(math.radians(lat0)) / math.sqrt(1 - e2 * s2)
+    m_lat, m_lon = metres_per_degree(lat0)
     truth = read(os.path.join(a.src, 'truth.csv'))
     tt = [float(x['t']) for x in truth]
 
@@ -154,6 +174,147 @@ def ship(a):
     print('%s: ship track %s, %d packets' % (a.dst, a.track, len(rows)))
 
 
+def metres_per_degree(lat0):
+    """WGS-84 metres per degree of latitude and of longitude at lat0 (the dives span a few
+    hundred metres)."""
+    e2, r_eq = 0.00669438, 6378137.0
+    s2 = math.sin(math.radians(lat0)) ** 2
+    m_lat = math.pi / 180.0 * r_eq * (1 - e2) / (1 - e2 * s2) ** 1.5
+    m_lon = math.pi / 180.0 * r_eq * math.cos(math.radians(lat0)) / math.sqrt(1 - e2 * s2)
+    return m_lat, m_lon
+
+
+def interp(ts, ys, t):
+    i = min(max(bisect.bisect_left(ts, t), 1), len(ts) - 1)
+    f = (t - ts[i - 1]) / (ts[i] - ts[i - 1])
+    f = min(max(f, 0.0), 1.0)
+    return ys[i - 1] + f * (ys[i] - ys[i - 1])
+
+
+def world_to_body(roll_deg, pitch_deg, yaw_deg, n, e):
+    """R(roll, pitch, yaw)^T [n, e, 0]: a horizontal NED vector in body FRD (ZYX Euler)."""
+    r, p, y = math.radians(roll_deg), math.radians(pitch_deg), math.radians(yaw_deg)
+    cr, sr, cp, sp, cy, sy = math.cos(r), math.sin(r), math.cos(p), math.sin(p), math.cos(y), math.sin(y)
+    return (cy * cp * n + sy * cp * e,
+            (cy * sp * sr - sy * cr) * n + (sy * sp * sr + cy * cr) * e,
+            (cy * sp * cr + sy * sr) * n + (sy * sp * cr - cy * sr) * e)
+
+
+def current(a):
+    meta = copy_dive(a.src, a.dst)
+    c_sound = meta['sound_speed_mps']
+    lat0 = meta['origin']['lat_deg']
+    m_lat, m_lon = metres_per_degree(lat0)
+    truth = read(os.path.join(a.src, 'truth.csv'))
+    tt = [float(x['t']) for x in truth]
+    t0, t1 = tt[0], tt[-1]
+    phase = random.Random(a.seed).uniform(0.0, 2.0 * math.pi)
+
+    def added(t):
+        f = min(max((t - t0) / (t1 - t0), 0.0), 1.0)
+        if a.profile == 'turning':
+            speed = a.from_mps + f * (a.to_mps - a.from_mps)
+            d = math.radians(a.dir_deg + f * a.turn_deg)
+            return speed * math.cos(d), speed * math.sin(d)
+        w = 2.0 * math.pi * (t - t0) / a.period_s + phase
+        along, across = a.to_mps * math.cos(w), a.minor * math.sin(w)
+        d = math.radians(a.dir_deg)
+        return (along * math.cos(d) - across * math.sin(d),
+                along * math.sin(d) + across * math.cos(d))
+
+    # The displacement is the integral of c(t) from the start (trapezoid on truth's 10 Hz).
+    cur = [added(t) for t in tt]
+    dn, de = [0.0], [0.0]
+    for i in range(1, len(tt)):
+        h = tt[i] - tt[i - 1]
+        dn.append(dn[-1] + 0.5 * h * (cur[i - 1][0] + cur[i][0]))
+        de.append(de[-1] + 0.5 * h * (cur[i - 1][1] + cur[i][1]))
+    att = {k: [float(x[k]) for x in truth] for k in ('roll_deg', 'pitch_deg', 'yaw_deg')}
+
+    def shift(t):
+        return interp(tt, dn, t), interp(tt, de, t)
+
+    def body_current(t):
+        cn, ce = added(t)
+        # yaw interpolated on the circle
+        i = min(max(bisect.bisect_left(tt, t), 1), len(tt) - 1)
+        ya, yb = att['yaw_deg'][i - 1], att['yaw_deg'][i]
+        f = min(max((t - tt[i - 1]) / (tt[i] - tt[i - 1]), 0.0), 1.0)
+        yaw0 = ya + f * (((yb - ya + 180.0) % 360.0) - 180.0)
+        return world_to_body(interp(tt, att['roll_deg'], t), interp(tt, att['pitch_deg'], t),
+                             yaw0, cn, ce)
+
+    vehicle_n = [float(x['north_m']) + dn[i] for i, x in enumerate(truth)]
+    vehicle_e = [float(x['east_m']) + de[i] for i, x in enumerate(truth)]
+    vehicle_d = [float(x['depth_m']) for x in truth]
+    for i, r in enumerate(truth):
+        cb = world_to_body(att['roll_deg'][i], att['pitch_deg'][i], att['yaw_deg'][i], *cur[i])
+        r['north_m'], r['east_m'] = '%.6f' % vehicle_n[i], '%.6f' % vehicle_e[i]
+        r['lat_deg'] = '%.9f' % (float(r['lat_deg']) + dn[i] / m_lat)
+        r['lon_deg'] = '%.9f' % (float(r['lon_deg']) + de[i] / m_lon)
+        for k, col in enumerate(('u_mps', 'v_mps', 'w_mps')):
+            r[col] = '%.6f' % (float(r[col]) + cb[k])
+        r['current_n_mps'] = '%.6f' % (float(r['current_n_mps']) + cur[i][0])
+        r['current_e_mps'] = '%.6f' % (float(r['current_e_mps']) + cur[i][1])
+    write(os.path.join(a.dst, 'truth.csv'), truth, list(truth[0].keys()))
+
+    dvl_path = os.path.join(a.src, 'vehicle_dvl.csv')
+    if os.path.isfile(dvl_path):
+        dvl = read(dvl_path)
+        for r in dvl:
+            cb = body_current(float(r['t']))
+            for k, col in enumerate(('u_mps', 'v_mps', 'w_mps')):
+                r[col] = '%.6f' % (float(r[col]) + cb[k])
+        write(os.path.join(a.dst, 'vehicle_dvl.csv'), dvl, list(dvl[0].keys()))
+    for name in ('vehicle_gps.csv', 'vehicle_dr.csv'):
+        path = os.path.join(a.src, name)
+        if not os.path.isfile(path):
+            continue
+        rows = read(path)
+        for r in rows:
+            sn, se = shift(float(r['t']))
+            r['lat_deg'] = '%.9f' % (float(r['lat_deg']) + sn / m_lat)
+            r['lon_deg'] = '%.9f' % (float(r['lon_deg']) + se / m_lon)
+        write(os.path.join(a.dst, name), rows, list(rows[0].keys()))
+
+    orig_n = [v - d for v, d in zip(vehicle_n, dn)]
+    orig_e = [v - d for v, d in zip(vehicle_e, de)]
+    lon0 = meta['origin']['lon_deg']
+    owtt = read(os.path.join(a.src, 'owtt.csv'))
+    for r in owtt:
+        tol, tau = float(r['tol']), float(r['travel_time_s'])
+        sn = (float(r['ship_lat_deg']) - lat0) * m_lat
+        se = (float(r['ship_lon_deg']) - lon0) * m_lon
+        sd = float(r['ship_depth_m'])
+        toa = tol + tau
+        old = (interp(tt, orig_n, toa), interp(tt, orig_e, toa), interp(tt, vehicle_d, toa))
+        r_old = math.dist(old, (sn, se, sd))
+        new_tau = tau
+        for _ in range(4):  # the vehicle moves while the sound travels
+            t_arr = tol + new_tau
+            new = (interp(tt, vehicle_n, t_arr), interp(tt, vehicle_e, t_arr),
+                   interp(tt, vehicle_d, t_arr))
+            new_tau = tau + (math.dist(new, (sn, se, sd)) - r_old) / c_sound
+        los = [new[0] - sn, new[1] - se, new[2] - sd]
+        cn, ce = added(tol + new_tau)
+        rr = float(r['range_rate_mps']) + (los[0] * cn + los[1] * ce) / math.sqrt(
+            sum(x * x for x in los))
+        r['travel_time_s'] = '%.6f' % new_tau
+        r['toa'] = '%.6f' % (tol + new_tau)
+        r['range_rate_mps'] = '%.4f' % rr
+    write(os.path.join(a.dst, 'owtt.csv'), owtt, list(owtt[0].keys()))
+    c_end = added(t1)
+    meta['harder'] = {'kind': 'current', 'seed': a.seed, 'profile': a.profile,
+                      'from_mps': a.from_mps, 'to_mps': a.to_mps, 'dir_deg': a.dir_deg,
+                      'turn_deg': a.turn_deg, 'period_s': a.period_s, 'minor_mps': a.minor,
+                      'added_current_start_ne_mps': [round(x, 4) for x in cur[0]],
+                      'added_current_end_ne_mps': [round(x, 4) for x in c_end],
+                      'displacement_end_ne_m': [round(dn[-1], 2), round(de[-1], 2)]}
+    json.dump(meta, open(os.path.join(a.dst, 'meta.json'), 'w'), indent=2)
+    print('%s: current %s, added (%.3f, %.3f) -> (%.3f, %.3f) m/s, carried %.0f m' %
+          (a.dst, a.profile, cur[0][0], cur[0][1], c_end[0], c_end[1], math.hypot(dn[-1], de[-1])))
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     sub = p.add_subparsers(dest='kind', required=True)
@@ -169,6 +330,20 @@ def main():
     s.add_argument('--seed', type=int, required=True)
     s.add_argument('--track', choices=['circle', 'line', 'drift'], required=True)
     s.set_defaults(run=ship)
+    c = sub.add_parser('current')
+    c.add_argument('src'), c.add_argument('dst')
+    c.add_argument('--seed', type=int, required=True)
+    c.add_argument('--profile', choices=['turning', 'tide'], required=True)
+    c.add_argument('--from', dest='from_mps', type=float, default=0.05,
+                   help='turning: speed at the start (m/s)')
+    c.add_argument('--to', dest='to_mps', type=float, default=0.25,
+                   help='turning: speed at the end; tide: major semi-axis (m/s)')
+    c.add_argument('--dir-deg', type=float, default=30.0,
+                   help='direction toward, at the start / of the major axis (deg from north)')
+    c.add_argument('--turn-deg', type=float, default=90.0, help='turning: turn over the dive')
+    c.add_argument('--period-s', type=float, default=7200.0, help='tide: period (s)')
+    c.add_argument('--minor', type=float, default=0.08, help='tide: minor semi-axis (m/s)')
+    c.set_defaults(run=current)
     a = p.parse_args()
     a.run(a)
 

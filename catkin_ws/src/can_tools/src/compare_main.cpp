@@ -1,6 +1,7 @@
-// rosrun can_tools compare --out DIR RUN_DIR [RUN_DIR ...]
+// rosrun can_tools compare [--label-dirs] [--title T] --out DIR RUN_DIR [RUN_DIR ...]
 // Reads the metrics.json and error.csv that evaluate wrote in each RUN_DIR, prints a Markdown
-// comparison table, and writes DIR/comparison.md and DIR/error_comparison.png.
+// comparison table (accuracy and consistency), and writes DIR/comparison.md and
+// DIR/error_comparison.png.
 
 #include <fstream>
 #include <iomanip>
@@ -15,11 +16,14 @@
 int main(int argc, char** argv) {
   std::string out;
   std::vector<std::string> runs;
+  std::string title;
   bool label_dirs = false;  // label rows "dive/run folder" instead of the estimator name
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) {
       out = argv[++i];
+    } else if (a == "--title" && i + 1 < argc) {
+      title = argv[++i];
     } else if (a == "--label-dirs") {
       label_dirs = true;
     } else {
@@ -27,14 +31,16 @@ int main(int argc, char** argv) {
     }
   }
   if (out.empty() || runs.empty()) {
-    std::cerr << "usage: compare [--label-dirs] --out DIR RUN_DIR [RUN_DIR ...]\n";
+    std::cerr << "usage: compare [--label-dirs] [--title T] --out DIR RUN_DIR [RUN_DIR ...]\n";
     return 2;
   }
   std::ostringstream md;
   md << std::fixed;
   md << "| run | XY RMSE (m) | XY max (m) | XY final (m) | surge RMSE (m/s) | inside 3σ | "
-        "ranges used/received | wall (s) | real-time factor | current error at end (m/s) |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|\n";
+        "mean NEES | mean range NIS (accepted) | ranges used/received | wall (s) | real-time "
+        "factor | "
+        "current error at end (m/s) |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::vector<can_tools::ErrorSeries> series;
   std::string dive_name;
   for (const auto& dir : runs) {
@@ -65,11 +71,14 @@ int main(int argc, char** argv) {
     }
     md << "| " << label << " | " << num("xy_rmse_m", 2) << " | " << num("xy_max_m", 2) << " | "
        << num("xy_final_m", 2) << " | " << num("surge_rmse_mps", 3) << " | "
-       << (m["inside_3sigma"] ? in3.str() : "n/a") << " | " << m["ranges_used"].as<int>() << "/"
-       << m["ranges_total"].as<int>() << " | " << num("wall_time_s", 3) << " | "
-       << num("real_time_factor", 0) << " | " << num("current_error_final_mps", 3) << " |\n";
+       << (m["inside_3sigma"] ? in3.str() : "n/a") << " | " << num("nees_xy_mean", 2) << " | "
+       << num("range_nis_mean", 2) << " (" << num("range_nis_mean_accepted", 2) << ") | "
+       << m["ranges_used"].as<int>() << "/" << m["ranges_total"].as<int>() << " | "
+       << num("wall_time_s", 3) << " | " << num("real_time_factor", 0) << " | "
+       << num("current_error_final_mps", 3) << " |\n";
     if (m["vehicle_dr_xy_rmse_m"] && m["estimator"].as<std::string>() == "dr") {
-      md << "| (vehicle's own DR) | " << num("vehicle_dr_xy_rmse_m", 2) << " | | | | | | | | |\n";
+      md << "| (vehicle's own DR) | " << num("vehicle_dr_xy_rmse_m", 2)
+         << " | | | | | | | | | | |\n";
     }
     can_tools::Table err;
     std::string e;
@@ -77,11 +86,13 @@ int main(int argc, char** argv) {
       series.push_back({label, err.col("t"), err.col("xy_error_m")});
     }
   }
-  std::ofstream(out + "/comparison.md") << "# Estimators on " << dive_name << "\n\n" << md.str();
+  const std::string fig_title = title.empty() ? "XY error on " + dive_name : "XY error: " + title;
+  if (title.empty()) title = "Estimators on " + dive_name;
+  std::ofstream(out + "/comparison.md") << "# " << title << "\n\n" << md.str();
   std::cout << md.str();
   std::string e;
-  if (!series.empty() && !can_tools::errorFigure(series, "XY error on " + dive_name,
-                                                 out + "/error_comparison.png", &e)) {
+  if (!series.empty() &&
+      !can_tools::errorFigure(series, fig_title, out + "/error_comparison.png", &e)) {
     std::cerr << "compare: " << e << "\n";
     return 1;
   }
