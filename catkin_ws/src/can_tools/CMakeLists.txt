@@ -71,6 +71,12 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}_consistency test/test_consistency_metrics.cpp
     test/test_main.cpp)
   target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  # harder_dive.py current against kinematics worked out by hand (runs python3).
+  catkin_add_gtest(test_${PROJECT_NAME}_harder_current test/test_harder_current.cpp
+    test/test_main.cpp)
+  target_link_libraries(test_${PROJECT_NAME}_harder_current ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  target_compile_definitions(test_${PROJECT_NAME}_harder_current PRIVATE
+    CAN_TOOLS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp test/test_main.cpp
     TIMEOUT 300)

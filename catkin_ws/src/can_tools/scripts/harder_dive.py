@@ -29,8 +29,9 @@
         vehicle_dr.csv: the vehicle's DR integrates the DVL, so it moves by the displacement;
         owtt.csv: each packet keeps its launch time, its encoded ship position, its noise and
                   its fate (lost, late multipath), and its travel time and range rate change by
-                  what the moved vehicle changes (the range at arrival from the encoded ship
-                  position, the current along the line of sight); toa follows.
+                  what the moved vehicle changes: the range at arrival from the encoded ship
+                  position; the relative velocity along the (turned) line of sight, with the
+                  ship's velocity from a +-15 s fit of its GPS; toa follows.
       ship_gps.csv is unchanged. --seed only sets the tide's phase: the copy is deterministic.
 
 The copy keeps every other file. It reads truth.csv to make data, as a simulator does; the
@@ -280,6 +281,28 @@ def current(a):
     orig_n = [v - d for v, d in zip(vehicle_n, dn)]
     orig_e = [v - d for v, d in zip(vehicle_e, de)]
     lon0 = meta['origin']['lon_deg']
+
+    def velocity(ts, ys, t, h=0.1):
+        return (interp(ts, ys, t + h) - interp(ts, ys, t - h)) / (2.0 * h)
+
+    # The ship's velocity enters the range rate through the line of sight, which the moved
+    # vehicle turns: a least-squares slope of its GPS over +-15 s (1.5 m noise at 1 Hz: about
+    # 0.03 m/s), zero when too few fixes.
+    ship_fix = read(os.path.join(a.src, 'ship_gps.csv'))
+    st = [float(r['t']) for r in ship_fix]
+    sn_all = [(float(r['lat_deg']) - lat0) * m_lat for r in ship_fix]
+    se_all = [(float(r['lon_deg']) - lon0) * m_lon for r in ship_fix]
+
+    def ship_velocity(t, half=15.0):
+        i0, i1 = bisect.bisect_left(st, t - half), bisect.bisect_right(st, t + half)
+        if i1 - i0 < 3:
+            return 0.0, 0.0
+        tm = sum(st[i0:i1]) / (i1 - i0)
+        stt = sum((x - tm) ** 2 for x in st[i0:i1])
+        if stt <= 0.0:
+            return 0.0, 0.0
+        return tuple(sum((st[i] - tm) * ys[i] for i in range(i0, i1)) / stt for ys in (sn_all, se_all))
+
     owtt = read(os.path.join(a.src, 'owtt.csv'))
     for r in owtt:
         tol, tau = float(r['tol']), float(r['travel_time_s'])
@@ -295,10 +318,21 @@ def current(a):
             new = (interp(tt, vehicle_n, t_arr), interp(tt, vehicle_e, t_arr),
                    interp(tt, vehicle_d, t_arr))
             new_tau = tau + (math.dist(new, (sn, se, sd)) - r_old) / c_sound
-        los = [new[0] - sn, new[1] - se, new[2] - sd]
-        cn, ce = added(tol + new_tau)
-        rr = float(r['range_rate_mps']) + (los[0] * cn + los[1] * ce) / math.sqrt(
-            sum(x * x for x in los))
+        # Range rate: the relative velocity along the line of sight, before and after; the
+        # difference keeps the packet's own noise draw.
+        t_arr = tol + new_tau
+        v_old = (velocity(tt, orig_n, toa), velocity(tt, orig_e, toa), velocity(tt, vehicle_d, toa))
+        cn, ce = added(t_arr)
+        v_new = (velocity(tt, orig_n, t_arr) + cn, velocity(tt, orig_e, t_arr) + ce,
+                 velocity(tt, vehicle_d, t_arr))
+        vs = ship_velocity(tol) + (0.0,)
+        los_old = [old[k] - (sn, se, sd)[k] for k in range(3)]
+        los_new = [new[k] - (sn, se, sd)[k] for k in range(3)]
+        n_old = math.sqrt(sum(x * x for x in los_old))
+        n_new = math.sqrt(sum(x * x for x in los_new))
+        rr = (float(r['range_rate_mps'])
+              + sum(los_new[k] * (v_new[k] - vs[k]) for k in range(3)) / n_new
+              - sum(los_old[k] * (v_old[k] - vs[k]) for k in range(3)) / n_old)
         r['travel_time_s'] = '%.6f' % new_tau
         r['toa'] = '%.6f' % (tol + new_tau)
         r['range_rate_mps'] = '%.4f' % rr
