@@ -52,7 +52,7 @@ int usage(const std::string& why) {
 
 // Predicted against measured velocity on the held-out stretch, identified and prior.
 void plotHeldOut(const can_tools::OpenLoopResult& id, const can_tools::OpenLoopResult& pr,
-                 const std::string& path) {
+                 const std::string& dive, const std::string& path) {
   if (id.t.empty()) return;
   const double t0 = id.t.front();
   auto minutes = [&](const std::vector<double>& t) {
@@ -74,10 +74,10 @@ void plotHeldOut(const can_tools::OpenLoopResult& id, const can_tools::OpenLoopR
     p.legend({{"DVL", dvl}, {"identified model", idc}, {"prior model", prc}});
     return p.image().clone();
   };
-  cv::Mat u =
-      panel("open-loop surge prediction, 60 s windows", "u (m/s)", id.u_dvl, id.u_pred, pr.u_pred);
-  cv::Mat v =
-      panel("open-loop sway prediction, 60 s windows", "v (m/s)", id.v_dvl, id.v_pred, pr.v_pred);
+  cv::Mat u = panel(dive + ": open-loop surge prediction, 60 s windows", "u (m/s)", id.u_dvl,
+                    id.u_pred, pr.u_pred);
+  cv::Mat v = panel(dive + ": open-loop sway prediction, 60 s windows", "v (m/s)", id.v_dvl,
+                    id.v_pred, pr.v_pred);
   cv::Mat both;
   cv::vconcat(u, v, both);
   cv::imwrite(path, both);
@@ -360,7 +360,7 @@ int main(int argc, char** argv) {
       const std::string png = inputs.size() == 1
                                   ? std::string("velocity_prediction.png")
                                   : "velocity_prediction_" + std::to_string(k + 1) + ".png";
-      plotHeldOut(in.ol_id, in.ol_prior, report + "/" + png);
+      plotHeldOut(in.ol_id, in.ol_prior, in.dive.meta.name, report + "/" + png);
       md << "![held-out prediction, " << in.dive.meta.name << "](" << png << ")\n\n";
     }
     md << "## Parameters\n\n| name | free | prior | identified | sigma | bounds |\n";
