@@ -15,6 +15,7 @@
   <depend>sensor_msgs</depend>
   <exec_depend>iver3_interface</exec_depend>
   <exec_depend>micromodem_driver</exec_depend>
+  <exec_depend>moos_bridge</exec_depend>
   <exec_depend>nodelet</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rviz</exec_depend>

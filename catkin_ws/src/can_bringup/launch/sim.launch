@@ -9,7 +9,10 @@
      - vehicle.launch: the vehicle's drivers and can_nav, ship GPS from ship/gps/fix.
      The pty paths default to names unique to this launch ($(anon ...)), so two runs on one
      machine do not collide. can_nav's map origin is the simulator's origin, so can_nav/odom and
-     sim/vehicle/truth share the map frame. -->
+     sim/vehicle/truth share the map frame.
+     moos:=true moos_port:=P connects the vehicle's MOOS-IvP bridge to a MOOSDB the user started
+     at localhost:P; the MOOS origin is the simulator's, so NAV_X/NAV_Y are east/north in the
+     sim's map frame (up to the MOOS grid's approximation, centimetres here). -->
 <launch>
   <arg name="run_id" default="$(anon can_sim)"/>
   <arg name="link_dir" default="/tmp"/>
@@ -37,6 +40,9 @@
   <arg name="nav_overlay" default="$(find can_bringup)/config/can_nav_vehicle.yaml"/>
   <arg name="gui" default="false"/>
   <arg name="rviz_config" default="$(find can_bringup)/rviz/can_nav.rviz"/>
+  <arg name="moos" default="false"/>
+  <arg name="moos_port" default="9000"/>
+  <arg name="moos_config" default="$(find moos_bridge)/config/moos_bridge_default.yaml"/>
 
   <node pkg="iver3_interface" type="frontseat_sim_node" name="frontseat_sim" output="screen"
         required="true"
@@ -84,6 +90,9 @@
     <arg name="ship_fix_topic" value="/ship/gps/fix"/>
     <arg name="origin_lat" value="$(arg origin_lat)"/>
     <arg name="origin_lon" value="$(arg origin_lon)"/>
+    <arg name="moos" value="$(arg moos)"/>
+    <arg name="moos_port" value="$(arg moos_port)"/>
+    <arg name="moos_config" value="$(arg moos_config)"/>
   </include>
 
   <node if="$(arg gui)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>

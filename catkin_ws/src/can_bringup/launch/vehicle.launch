@@ -6,7 +6,12 @@
      Topic wiring: all three live in this launch file's namespace. The drivers publish
      actuators, imu/data, depth, gps/fix (iver3_interface) and owtt (micromodem_driver) relative
      to it, which are exactly can_nav's input names. can_nav's ship GPS input ship/fix is
-     remapped to ship_fix_topic. Outputs: can_nav/odom, can_nav/ship/odom, can_nav/fix, ... -->
+     remapped to ship_fix_topic. Outputs: can_nav/odom, can_nav/ship/odom, can_nav/fix, ...
+
+     moos:=true adds the MOOS-IvP bridge (moos_bridge, in the same manager): can_nav's outputs
+     to NAV_* on the MOOSDB at moos_host:moos_port, and DESIRED_* (gated by IVPHELM_STATE) to
+     helm/command of the iver3 driver. The MOOS origin (moos_lat_origin, moos_long_origin, the
+     mission's LatOrigin/LongOrigin) defaults to origin_lat/origin_lon; one of them is required. -->
 <launch>
   <arg name="standalone" default="false"/>
   <arg name="manager" default="vehicle_manager"/>
@@ -31,6 +36,15 @@
   <arg name="nav_node_config" default="$(find can_nav)/config/can_nav_node_default.yaml"/>
   <arg name="nav_config" default="$(find can_nav)/config/nav_default.yaml"/>
   <arg name="nav_overlay" default="$(find can_bringup)/config/can_nav_vehicle.yaml"/>
+  <!-- MOOS-IvP backseat bridge. -->
+  <arg name="moos" default="false"/>
+  <arg name="moos_host" default="localhost"/>
+  <arg name="moos_port" default="9000"/>
+  <arg name="moos_name" default="can_dyn_bridge"/>
+  <arg name="moos_lat_origin" default="$(arg origin_lat)"/>
+  <arg name="moos_long_origin" default="$(arg origin_lon)"/>
+  <arg name="moos_config" default="$(find moos_bridge)/config/moos_bridge_default.yaml"/>
+  <arg name="moos_overlay" default=""/>
 
   <arg name="use_nodelets" value="$(eval not standalone)"/>
   <node if="$(arg use_nodelets)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager"
@@ -91,5 +105,27 @@
     <param name="can_nav/origin/from_first_fix" value="false"/>
     <param name="can_nav/origin/latitude" value="$(arg origin_lat)"/>
     <param name="can_nav/origin/longitude" value="$(arg origin_lon)"/>
+  </group>
+
+  <group if="$(arg moos)">
+    <include if="$(arg use_nodelets)" file="$(find moos_bridge)/launch/moos_bridge.launch">
+      <arg name="moos_host" value="$(arg moos_host)"/>
+      <arg name="moos_port" value="$(arg moos_port)"/>
+      <arg name="moos_name" value="$(arg moos_name)"/>
+      <arg name="lat_origin" value="$(arg moos_lat_origin)"/>
+      <arg name="long_origin" value="$(arg moos_long_origin)"/>
+      <arg name="config" value="$(arg moos_config)"/>
+      <arg name="overlay" value="$(arg moos_overlay)"/>
+      <arg name="manager" value="$(arg manager)"/>
+    </include>
+    <include unless="$(arg use_nodelets)" file="$(find moos_bridge)/launch/moos_bridge.launch">
+      <arg name="moos_host" value="$(arg moos_host)"/>
+      <arg name="moos_port" value="$(arg moos_port)"/>
+      <arg name="moos_name" value="$(arg moos_name)"/>
+      <arg name="lat_origin" value="$(arg moos_lat_origin)"/>
+      <arg name="long_origin" value="$(arg moos_long_origin)"/>
+      <arg name="config" value="$(arg moos_config)"/>
+      <arg name="overlay" value="$(arg moos_overlay)"/>
+    </include>
   </group>
 </launch>

@@ -67,7 +67,9 @@ TEST(Client, HandshakeRegisterNotifyAndMail) {
       EXPECT_EQ(r.source, "test_client");
       EXPECT_NEAR(r.time_sec, c.moosTime(), 5.0);
     }
-    if (r.type == kNotify && r.key == "BIN") EXPECT_EQ(r.text, std::string("x\0y", 3));
+    if (r.type == kNotify && r.key == "BIN") {
+      EXPECT_EQ(r.text, std::string("x\0y", 3));
+    }
   }
   EXPECT_TRUE(reg);
   EXPECT_TRUE(timing);  // the heartbeat

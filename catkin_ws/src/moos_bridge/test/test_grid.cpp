@@ -26,8 +26,11 @@ TEST(LocalGrid, HandComputedPoints) {
   EXPECT_EQ(y, 0.0);
 }
 
-TEST(LocalGrid, AgreesWithGeodesicEastNorthNearTheOrigin) {
-  // Within a few km the MOOS grid is east/north metres to well under a metre.
+TEST(LocalGrid, IsEastNorthUpToItsKnownScaleError) {
+  // MOOS-IvP's grid uses one radius R(phi) for both axes instead of the prime-vertical and
+  // meridional radii, so it is not exact east/north metres: at 41.5 deg x is 0.30 % short and
+  // y 0.09 % long (R = 6368.8 km, N = 6387.9 km, M = 6363.2 km). Checked against
+  // GeographicLib's exact local east/north.
   MoosGrid g(41.5, -70.6, GridKind::kLocalGrid);
   GeographicLib::LocalCartesian lc(41.5, -70.6, 0.0);
   for (double dlat : {-0.02, 0.0, 0.013}) {
@@ -35,8 +38,12 @@ TEST(LocalGrid, AgreesWithGeodesicEastNorthNearTheOrigin) {
       double x, y, e, n, u;
       ASSERT_TRUE(g.forward(41.5 + dlat, -70.6 + dlon, &x, &y));
       lc.Forward(41.5 + dlat, -70.6 + dlon, 0.0, e, n, u);
-      EXPECT_NEAR(x, e, 0.5) << dlat << " " << dlon;
-      EXPECT_NEAR(y, n, 0.5) << dlat << " " << dlon;
+      EXPECT_NEAR(x, e, 0.0035 * std::fabs(e) + 1e-6) << dlat << " " << dlon;
+      // + 0.3 m: the tangent plane drops away from the parallel (e^2 tan(phi) / 2N).
+      EXPECT_NEAR(y, n, 0.0012 * std::fabs(n) + 0.3) << dlat << " " << dlon;
+      if (std::fabs(e) > 100) {
+        EXPECT_GT(std::fabs(e - x), 0.002 * std::fabs(e));  // and it really is off
+      }
     }
   }
 }
@@ -53,13 +60,18 @@ TEST(UtmGrid, CentralMeridianAndScale) {
   ASSERT_TRUE(g.forward(1.0 / 60.0, -69.0, &x, &y));
   EXPECT_NEAR(x, 0.0, 1e-6);
   EXPECT_NEAR(y, 1842.9 * 0.9996, 0.5);  // 1 arc-minute of latitude at the equator: 1842.9 m
-  // Near the sim origin UTM and the local grid differ by UTM's scale (< 0.1 %) only.
+  // Off the central meridian, UTM grid north is rotated from true north by the convergence
+  // gamma ~ (lon - lon_cm) sin(lat): at (41.5, -70.6), zone 19 (cm -69), about -1.06 deg. The
+  // local grid is not rotated, so the two differ by that rotation; lengths agree to UTM's
+  // scale (k ~ 0.9996 + a little) and the local grid's 0.3 %.
   MoosGrid u(41.5, -70.6, GridKind::kUtm), l(41.5, -70.6, GridKind::kLocalGrid);
   double xu, yu, xl, yl;
   ASSERT_TRUE(u.forward(41.51, -70.59, &xu, &yu));
   ASSERT_TRUE(l.forward(41.51, -70.59, &xl, &yl));
-  EXPECT_NEAR(xu, xl, 2.0);
-  EXPECT_NEAR(yu, yl, 2.0);
+  const double gamma_deg = (-70.595 + 69.0) * std::sin(41.505 * M_PI / 180.0);
+  const double rot_deg = (std::atan2(yu, xu) - std::atan2(yl, xl)) * 180.0 / M_PI;
+  EXPECT_NEAR(rot_deg, gamma_deg, 0.15);
+  EXPECT_NEAR(std::hypot(xu, yu) / std::hypot(xl, yl), 1.0, 0.004);
 }
 
 TEST(Grid, BadInputIsRefused) {
