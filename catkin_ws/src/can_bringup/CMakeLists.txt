@@ -59,4 +59,17 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(${PROJECT_NAME}_test_sim_system SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_sim_system ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_sim_system ${PROJECT_NAME}_ship_sim_node)
+
+  # sim.launch with the MOOS bridge against a real MOOSDB, built from the repository root's
+  # ../shared/third_party into the build tree, and pymoos2 (PyPI) in a build-tree virtualenv.
+  # Without ../shared it is skipped with a message; under CI=true it must run.
+  catkin_install_python(PROGRAMS test/moos/test_moos_system.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  get_filename_component(_repo_root "${PROJECT_SOURCE_DIR}/../../.." ABSOLUTE)
+  catkin_run_tests_target(moos system moos-system-setup.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/moos/run_moos_system.py \
+--repo-root ${_repo_root} --build-dir ${CMAKE_CURRENT_BINARY_DIR}/moos_system \
+--results-dir ${CATKIN_TEST_RESULTS_DIR} \
+--junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/moos-system-setup.xml"
+    DEPENDENCIES ${PROJECT_NAME}_ship_sim_node)
 endif()

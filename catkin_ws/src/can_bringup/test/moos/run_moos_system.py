@@ -106,6 +106,8 @@ def main():
     ap.add_argument("--results-dir", required=True)
     ap.add_argument("--junit", required=True)
     a = ap.parse_args()
+    a.build_dir = os.path.abspath(a.build_dir)
+    a.results_dir = os.path.abspath(a.results_dir)
     ci = os.environ.get("CI", "").lower() == "true"
     shared = os.path.join(os.path.abspath(a.repo_root), "..", "shared")
     cases = []

@@ -1,0 +1,277 @@
+#!/usr/bin/env python3
+"""Real-MOOSDB system test of the MOOS bridge in sim.launch (moos_system.test).
+
+An independent MOOS client (pymoos2, in a child process under the test virtualenv) reads NAV_*
+and, like pHelmIvP, posts IVPHELM_STATE=DRIVE and DESIRED_HEADING/SPEED/DEPTH at 2 Hz. Checks:
+  1. NAV_X/NAV_Y against the simulator's truth (and against can_nav's own odometry, which
+     isolates the bridge's grid and timing from the filter's error);
+  2. DESIRED_HEADING = heading + 90 deg for turn_phase_s turns the vehicle to within
+     max_heading_error_deg and holds DESIRED_DEPTH;
+  3. MOOSDB killed: helm/release within helm_timeout_s and no helm command after it; MOOSDB
+     restarted: the bridge reconnects.
+"""
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from diagnostic_msgs.msg import DiagnosticArray
+from iver3_interface.msg import HelmCommand
+from nav_msgs.msg import Odometry
+from std_msgs.msg import Empty
+
+# Runs in the venv: pymoos2 client; JSON lines out (mail), JSON lines in (postings).
+CHILD = r'''
+import json, sys, threading, time
+from pymoos2 import MOOSCommClient
+c = MOOSCommClient("127.0.0.1", int(sys.argv[1]), "moos_system_test", comm_tick=20.0)
+for v in ("NAV_X", "NAV_Y", "NAV_LAT", "NAV_LONG", "NAV_DEPTH", "NAV_HEADING", "NAV_YAW",
+          "NAV_SPEED", "CAN_NAV_STATUS"):
+    c.register(v, 0.0)
+c.start()
+def reader():
+    for line in sys.stdin:
+        d = json.loads(line)
+        c.notify(d["key"], d["value"])
+threading.Thread(target=reader, daemon=True).start()
+while True:
+    for m in c.fetch():
+        out = {"key": m.key, "t": m.time, "rx": time.time(), "src": m.src}
+        if m.is_double():
+            out["v"] = m.double()
+        else:
+            out["s"] = m.string()
+        sys.stdout.write(json.dumps(out) + "\n")
+    sys.stdout.flush()
+    time.sleep(0.02)
+'''
+
+
+def heading_from_quat(q):
+    yaw_enu = math.atan2(2 * (q.w * q.z + q.x * q.y), 1 - 2 * (q.y * q.y + q.z * q.z))
+    return math.degrees(math.pi / 2 - yaw_enu) % 360.0
+
+
+def ang_diff(a, b):
+    return (a - b + 180.0) % 360.0 - 180.0
+
+
+class MoosSystem(unittest.TestCase):
+    def setUp(self):
+        self.port = int(rospy.get_param("~moos_port"))
+        self.moosdb = rospy.get_param("~moosdb")
+        self.py = rospy.get_param("~venv_python")
+        self.lock = threading.Lock()
+        self.truth = []   # (wall s, x, y, depth, heading deg)
+        self.odom = []    # (wall s, x, y)
+        self.mail = []    # dicts from the child
+        self.helm = []    # (wall s, HelmCommand)
+        self.release = []  # wall s
+        self.diag = {}
+        self.db = None
+        self.dbdir = tempfile.mkdtemp(prefix="moosdb_")
+        rospy.Subscriber("/sim/vehicle/truth", Odometry, self.on_truth)
+        rospy.Subscriber("/can_nav/odom", Odometry, self.on_odom)
+        rospy.Subscriber("/helm/command", HelmCommand, self.on_helm)
+        rospy.Subscriber("/helm/release", Empty, self.on_release)
+        rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diag)
+        self.start_db()
+        self.child = subprocess.Popen([self.py, "-c", CHILD, str(self.port)],
+                                      stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
+                                      bufsize=1)
+        threading.Thread(target=self.read_child, daemon=True).start()
+
+    def tearDown(self):
+        self.child.kill()
+        self.stop_db()
+
+    def start_db(self):
+        self.db = subprocess.Popen([self.moosdb, "--moos_port=%d" % self.port],
+                                   cwd=self.dbdir, stdout=subprocess.DEVNULL,
+                                   stderr=subprocess.DEVNULL)
+
+    def stop_db(self):
+        if self.db and self.db.poll() is None:
+            self.db.send_signal(signal.SIGKILL)
+            self.db.wait()
+
+    def read_child(self):
+        for line in self.child.stdout:
+            try:
+                d = json.loads(line)
+            except ValueError:
+                continue
+            with self.lock:
+                self.mail.append(d)
+
+    def on_truth(self, m):
+        p = m.pose.pose.position
+        with self.lock:
+            self.truth.append((m.header.stamp.to_sec(), p.x, p.y, -p.z,
+                               heading_from_quat(m.pose.pose.orientation)))
+
+    def on_odom(self, m):
+        p = m.pose.pose.position
+        with self.lock:
+            self.odom.append((time.time(), p.x, p.y))
+
+    def on_helm(self, m):
+        with self.lock:
+            self.helm.append((time.time(), m))
+
+    def on_release(self, _):
+        with self.lock:
+            self.release.append(time.time())
+
+    def on_diag(self, m):
+        for s in m.status:
+            if s.name.endswith(": MOOSDB link"):
+                with self.lock:
+                    self.diag = {kv.key: kv.value for kv in s.values}
+
+    def post(self, key, value):
+        self.child.stdin.write(json.dumps({"key": key, "value": value}) + "\n")
+        self.child.stdin.flush()
+
+    def latest(self, key):
+        with self.lock:
+            for d in reversed(self.mail):
+                if d["key"] == key:
+                    return d
+        return None
+
+    def truth_at(self, t):
+        with self.lock:
+            tr = list(self.truth)
+        best = min(tr, key=lambda r: abs(r[0] - t)) if tr else None
+        return best if best and abs(best[0] - t) < 0.2 else None
+
+    def wait(self, pred, timeout):
+        end = time.time() + timeout
+        while time.time() < end and not rospy.is_shutdown():
+            if pred():
+                return True
+            time.sleep(0.05)
+        return pred()
+
+    def test_moos_bridge(self):
+        # --- 1. navigation out --------------------------------------------------------------
+        self.assertTrue(self.wait(lambda: self.latest("NAV_X") is not None, 90.0),
+                        "no NAV_X reached the pymoos2 client within 90 s")
+        t_nav = time.time()
+        time.sleep(rospy.get_param("~nav_phase_s"))
+        with self.lock:
+            mail = [d for d in self.mail if d["rx"] >= t_nav]
+            odom = list(self.odom)
+        xs = [d for d in mail if d["key"] == "NAV_X"]
+        ys = {round(d["t"], 6): d for d in mail if d["key"] == "NAV_Y"}
+        errs, bridge_errs = [], []
+        for dx in xs:
+            dy = ys.get(round(dx["t"], 6))
+            if dy is None:
+                continue
+            tr = self.truth_at(dx["t"])  # MOOS time = UNIX time here (same host, skew off)
+            if tr:
+                errs.append(math.hypot(dx["v"] - tr[1], dy["v"] - tr[2]))
+            prior = [o for o in odom if o[0] <= dx["rx"]]
+            if prior:
+                o = prior[-1]
+                bridge_errs.append(math.hypot(dx["v"] - o[1], dy["v"] - o[2]))
+        self.assertGreater(len(errs), 100, "too few NAV_X/NAV_Y pairs matched to truth")
+        rmse = math.sqrt(sum(e * e for e in errs) / len(errs))
+        bridge_p95 = sorted(bridge_errs)[int(0.95 * len(bridge_errs))]
+        print("[moos_system] NAV_X/NAV_Y vs truth: %d samples, RMSE %.2f m, max %.2f m; vs "
+              "can_nav/odom p95 %.3f m, max %.3f m"
+              % (len(errs), rmse, max(errs), bridge_p95, max(bridge_errs)))
+        self.assertLess(rmse, rospy.get_param("~max_nav_rmse_m"))
+        self.assertLess(bridge_p95, rospy.get_param("~max_bridge_error_m"))
+        for key in ("NAV_LAT", "NAV_LONG", "NAV_DEPTH", "NAV_HEADING", "NAV_YAW", "NAV_SPEED"):
+            d = self.latest(key)
+            self.assertIsNotNone(d, key)
+            self.assertTrue(math.isfinite(d["v"]), key)
+            self.assertEqual(d["src"], "can_dyn_bridge")
+        h = self.latest("NAV_HEADING")["v"]
+        self.assertTrue(0.0 <= h < 360.0)
+        self.assertAlmostEqual(self.latest("NAV_YAW")["v"],
+                               math.radians(-ang_diff(h, 0.0)), delta=0.2)
+        st = self.latest("CAN_NAV_STATUS")
+        self.assertIsNotNone(st)
+        self.assertIn("sigma_major=", st["s"])
+        self.assertIn("estimator=can_dyn", st["s"])
+        with self.lock:
+            self.assertEqual(len(self.helm), 0, "helm commands before any DRIVE")
+
+        # --- 2. turn to heading + 90 deg --------------------------------------------------
+        target = (h + 90.0) % 360.0
+        depth = 4.0
+        t0 = time.time()
+        reached = None
+        log = []
+        while time.time() - t0 < rospy.get_param("~turn_phase_s"):
+            self.post("IVPHELM_STATE", "DRIVE")
+            self.post("DESIRED_HEADING", target)
+            self.post("DESIRED_SPEED", 1.3)
+            self.post("DESIRED_DEPTH", depth)
+            time.sleep(0.5)
+            tr = self.truth_at(time.time())
+            if tr:
+                log.append((time.time() - t0, tr[3], tr[4]))
+                if reached is None and abs(ang_diff(tr[4], target)) < 15.0:
+                    reached = time.time() - t0
+        final = log[-1]
+        last20 = [r for r in log if r[0] > log[-1][0] - 20.0]
+        hdg_err = max(abs(ang_diff(r[2], target)) for r in last20)
+        dep_err = max(abs(r[1] - depth) for r in last20)
+        with self.lock:
+            n_helm = len(self.helm)
+        print("[moos_system] turn %.1f -> %.1f deg: within 15 deg after %s s; final heading "
+              "%.1f deg (error %.1f), last 20 s max heading error %.1f deg, max depth error "
+              "%.2f m; %d helm commands" % (h, target, reached, final[2],
+                                            ang_diff(final[2], target), hdg_err, dep_err, n_helm))
+        self.assertGreater(n_helm, 20)
+        self.assertLess(abs(ang_diff(final[2], target)), rospy.get_param("~max_heading_error_deg"))
+        self.assertLess(hdg_err, rospy.get_param("~max_heading_error_deg"))
+        self.assertLess(dep_err, rospy.get_param("~max_depth_error_m"))
+
+        # --- 3. kill MOOSDB: release; restart: reconnect -----------------------------------
+        with self.lock:
+            n_rel = len(self.release)
+            connects = int(self.diag.get("connects", "0"))
+        t_kill = time.time()
+        self.stop_db()
+        timeout = rospy.get_param("~helm_timeout_s")
+        self.assertTrue(self.wait(lambda: len(self.release) > n_rel, timeout + 2.0),
+                        "no helm/release after the MOOSDB died")
+        t_rel = self.release[n_rel] - t_kill
+        time.sleep(1.0)
+        with self.lock:
+            late = [c for c in self.helm if c[0] > self.release[n_rel] + 0.05]
+        print("[moos_system] MOOSDB killed: helm/release after %.3f s; %d helm commands after "
+              "it" % (t_rel, len(late)))
+        self.assertLess(t_rel, timeout)
+        self.assertEqual(len(late), 0)
+        time.sleep(2.0)
+        t_start = time.time()
+        self.start_db()
+        ok = self.wait(lambda: int(self.diag.get("connects", "0")) > connects and
+                       self.diag.get("connected") == "true", 20.0)
+        t_re = time.time() - t_start
+        self.assertTrue(ok, "the bridge did not reconnect within 20 s of the MOOSDB restart")
+        n_mail = len(self.mail)
+        got = self.wait(lambda: any(d["key"] == "NAV_X" for d in self.mail[n_mail:]), 20.0)
+        print("[moos_system] MOOSDB restarted: bridge reconnected within %.1f s (diagnostics "
+              "at 1 Hz); NAV_X flowing again: %s" % (t_re, got))
+        self.assertTrue(got)
+
+
+if __name__ == "__main__":
+    rospy.init_node("moos_system_test")
+    rostest.rosrun("can_bringup", "moos_system", MoosSystem, sys.argv)
