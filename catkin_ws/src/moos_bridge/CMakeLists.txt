@@ -29,12 +29,12 @@ catkin_package(
 
 # ROS-free libraries get only include/ (no catkin include dirs), so a stray ROS include fails
 # to compile here, on top of the layering check.
-add_library(${PROJECT_NAME}_protocol src/protocol/moos_message.cpp src/protocol/moos_client.cpp)
+add_library(${PROJECT_NAME}_protocol src/protocol/moos_client.cpp src/protocol/moos_message.cpp)
 target_include_directories(${PROJECT_NAME}_protocol PUBLIC include)
 target_link_libraries(${PROJECT_NAME}_protocol Threads::Threads)
 
-add_library(${PROJECT_NAME}_core src/core/moos_grid.cpp src/core/mapping.cpp
-  src/core/helm_gate.cpp)
+add_library(${PROJECT_NAME}_core src/core/helm_gate.cpp src/core/mapping.cpp
+  src/core/moos_grid.cpp)
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 target_link_libraries(${PROJECT_NAME}_core ${PROJECT_NAME}_protocol ${GeographicLib_LIBRARIES})
 
@@ -48,16 +48,18 @@ add_library(${PROJECT_NAME}_nodelet src/ros/nodelet.cpp)
 target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
-add_executable(moos_bridge_node src/ros/node.cpp)
-target_include_directories(moos_bridge_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(moos_bridge_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+# Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
+add_executable(${PROJECT_NAME}_node src/ros/node.cpp)
+set_target_properties(${PROJECT_NAME}_node PROPERTIES OUTPUT_NAME ${PROJECT_NAME}_node)
+target_include_directories(${PROJECT_NAME}_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
 install(TARGETS
   ${PROJECT_NAME}_core
+  ${PROJECT_NAME}_node
   ${PROJECT_NAME}_nodelet
   ${PROJECT_NAME}_protocol
   ${PROJECT_NAME}_ros
-  moos_bridge_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

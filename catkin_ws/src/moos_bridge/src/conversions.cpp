@@ -11,7 +11,9 @@ double wrapTwoPi(double a) {
 }
 }  // namespace
 
-double yawEnuToHeadingNed(double yaw_enu_rad) { return wrapTwoPi(M_PI / 2.0 - yaw_enu_rad); }
+double yawEnuToHeadingNed(double yaw_enu_rad) {
+  return wrapTwoPi(M_PI / 2.0 - yaw_enu_rad);
+}
 
 double headingNedToYawEnu(double heading_ned_rad) {
   return wrapTwoPi(M_PI / 2.0 - heading_ned_rad + M_PI) - M_PI;

@@ -167,11 +167,13 @@ TEST(Client, OutboxIsBounded) {
   ASSERT_TRUE(waitFor([&] { return c.connected(); }, 3.0));
   // Faster than the worker's 20 ms poll can drain: some must be dropped, none lost silently.
   for (int i = 0; i < 2000; ++i) c.notify("FLOOD", static_cast<double>(i));
-  ASSERT_TRUE(waitFor([&] {
-    int n = 0;
-    for (const auto& r : db.received()) n += r.key == "FLOOD";
-    return static_cast<uint64_t>(n) + c.status().outbox_dropped == 2000u;
-  }, 5.0));
+  ASSERT_TRUE(waitFor(
+      [&] {
+        int n = 0;
+        for (const auto& r : db.received()) n += r.key == "FLOOD";
+        return static_cast<uint64_t>(n) + c.status().outbox_dropped == 2000u;
+      },
+      5.0));
   EXPECT_GT(c.status().outbox_dropped, 0u);
   // The newest survives.
   double last = -1;

@@ -16,13 +16,13 @@ geometry_msgs::Quaternion yawQuat(double yaw_enu) {
 }  // namespace
 
 TEST(Conversions, YawAndHeading) {
-  EXPECT_NEAR(yawEnuToHeadingNed(0.0), M_PI / 2, 1e-12);         // facing east
-  EXPECT_NEAR(yawEnuToHeadingNed(M_PI / 2), 0.0, 1e-12);         // facing north
-  EXPECT_NEAR(yawEnuToHeadingNed(M_PI), 1.5 * M_PI, 1e-12);      // west
-  EXPECT_NEAR(yawEnuToHeadingNed(-M_PI / 2), M_PI, 1e-12);       // south
+  EXPECT_NEAR(yawEnuToHeadingNed(0.0), M_PI / 2, 1e-12);     // facing east
+  EXPECT_NEAR(yawEnuToHeadingNed(M_PI / 2), 0.0, 1e-12);     // facing north
+  EXPECT_NEAR(yawEnuToHeadingNed(M_PI), 1.5 * M_PI, 1e-12);  // west
+  EXPECT_NEAR(yawEnuToHeadingNed(-M_PI / 2), M_PI, 1e-12);   // south
   EXPECT_NEAR(headingNedToYawEnu(0.0), M_PI / 2, 1e-12);
   EXPECT_NEAR(headingNedToYawEnu(M_PI), -M_PI / 2, 1e-12);
-  EXPECT_NEAR(headingNedToYawEnu(1.5 * M_PI), -M_PI, 1e-12);     // [-pi, pi)
+  EXPECT_NEAR(headingNedToYawEnu(1.5 * M_PI), -M_PI, 1e-12);  // [-pi, pi)
 }
 
 TEST(Conversions, FixDepthAndCovariance) {

@@ -40,9 +40,9 @@ TEST(Units, HeadingWrapsToZeroThreeSixty) {
 TEST(Units, MoosYawIsMinusHeadingInRadians) {
   // MOOS-IvP: yaw counter-clockwise from north (grid +y), i.e. -heading.
   EXPECT_NEAR(moosYaw(0.0), 0.0, 1e-12);
-  EXPECT_NEAR(moosYaw(M_PI / 2), -M_PI / 2, 1e-12);   // heading east -> yaw -90 deg
+  EXPECT_NEAR(moosYaw(M_PI / 2), -M_PI / 2, 1e-12);     // heading east -> yaw -90 deg
   EXPECT_NEAR(moosYaw(3 * M_PI / 2), M_PI / 2, 1e-12);  // heading west -> +90 deg
-  EXPECT_NEAR(moosYaw(M_PI), -M_PI, 1e-12);            // [-pi, pi)
+  EXPECT_NEAR(moosYaw(M_PI), -M_PI, 1e-12);             // [-pi, pi)
 }
 
 TEST(Mapper, FixAndMotionToNavVariables) {

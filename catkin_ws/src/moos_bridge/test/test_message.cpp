@@ -58,7 +58,7 @@ TEST(Session, WelcomeFromRealDb) {
   EXPECT_EQ(m[0].data_type, kDouble);
   EXPECT_EQ(m[0].text, "asynchronous");  // a V10 DB announces asynchronous support
   EXPECT_EQ(m[0].source_aux.rfind("hostname=", 0), 0u);
-  EXPECT_EQ(m[0].community, "#1");  // MOOSDB's default community name
+  EXPECT_EQ(m[0].community, "#1");        // MOOSDB's default community name
   EXPECT_LT(std::fabs(m[0].value), 5.0);  // skew, same host
 }
 
@@ -101,11 +101,11 @@ TEST(Encode, HandLayoutOfOneDouble) {
   EXPECT_EQ(b[0], 64);
   EXPECT_EQ(b[4], 1);
   EXPECT_EQ(b[8], 0);
-  EXPECT_EQ(b[9], 55);             // message length
-  EXPECT_EQ(b[13], 0xff);          // id -1
+  EXPECT_EQ(b[9], 55);     // message length
+  EXPECT_EQ(b[13], 0xff);  // id -1
   EXPECT_EQ(b[17], 'N');
   EXPECT_EQ(b[18], 'D');
-  EXPECT_EQ(b[31], 1);             // key length after three empty strings (19..30)
+  EXPECT_EQ(b[31], 1);  // key length after three empty strings (19..30)
   EXPECT_EQ(b[35], 'K');
   // time 2.0 = 0x4000000000000000 little-endian
   EXPECT_EQ(b[36 + 7], 0x40);

@@ -137,7 +137,7 @@ def main():
     port = free_port()
     t2 = time.time()
     cmd = [sys.executable, "/usr/bin/rostest", "--package=can_bringup",
-           "--results-filename", "rostest-test_moos_system.xml",
+           "--results-filename", "test_moos_system.xml",
            "--results-base-dir", a.results_dir, "can_bringup", "moos_system.test",
            "moos_port:=%d" % port, "moosdb:=%s" % exe, "venv_python:=%s" % py]
     print("[moos_system] " + " ".join(cmd))

@@ -24,7 +24,7 @@ import unittest
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
-from iver3_interface.msg import HelmCommand
+from iver3_interface.msg import FrontseatStatus, HelmCommand
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Empty
 
@@ -76,6 +76,7 @@ class MoosSystem(unittest.TestCase):
         self.helm = []    # (wall s, HelmCommand)
         self.release = []  # wall s
         self.diag = {}
+        self.fs = []  # (wall s, backseat_commanding, mode)
         self.db = None
         self.dbdir = tempfile.mkdtemp(prefix="moosdb_")
         rospy.Subscriber("/sim/vehicle/truth", Odometry, self.on_truth)
@@ -83,6 +84,7 @@ class MoosSystem(unittest.TestCase):
         rospy.Subscriber("/helm/command", HelmCommand, self.on_helm)
         rospy.Subscriber("/helm/release", Empty, self.on_release)
         rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diag)
+        rospy.Subscriber("/frontseat/status", FrontseatStatus, self.on_fs)
         self.start_db()
         self.child = subprocess.Popen([self.py, "-c", CHILD, str(self.port)],
                                       stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
@@ -130,6 +132,10 @@ class MoosSystem(unittest.TestCase):
     def on_release(self, _):
         with self.lock:
             self.release.append(time.time())
+
+    def on_fs(self, m):
+        with self.lock:
+            self.fs.append((time.time(), m.backseat_commanding, m.mode))
 
     def on_diag(self, m):
         for s in m.status:
@@ -232,10 +238,16 @@ class MoosSystem(unittest.TestCase):
         dep_err = max(abs(r[1] - depth) for r in last20)
         with self.lock:
             n_helm = len(self.helm)
-        print("[moos_system] turn %.1f -> %.1f deg: within 15 deg after %s s; final heading "
-              "%.1f deg (error %.1f), last 20 s max heading error %.1f deg, max depth error "
-              "%.2f m; %d helm commands" % (h, target, reached, final[2],
-                                            ang_diff(final[2], target), hdg_err, dep_err, n_helm))
+            fs20 = [f for f in self.fs if f[0] > time.time() - 20.0]
+        print("[moos_system] turn %.2f -> %.2f deg: within 15 deg after %s s; final heading "
+              "%.2f deg (error %.2f), last 20 s max heading error %.2f deg, max depth error "
+              "%.3f m (DESIRED_DEPTH %.1f m, the mission's 3 m); %d helm commands; backseat "
+              "commanding in %d/%d frontseat reports"
+              % (h, target, reached, final[2], ang_diff(final[2], target), hdg_err, dep_err,
+                 depth, n_helm, sum(1 for f in fs20 if f[1]), len(fs20)))
+        # The frontseat flies our set-point, not its mission (which holds 3 m).
+        self.assertGreater(len(fs20), 5)
+        self.assertTrue(all(f[1] for f in fs20), "backseat not commanding during DRIVE")
         self.assertGreater(n_helm, 20)
         self.assertLess(abs(ang_diff(final[2], target)), rospy.get_param("~max_heading_error_deg"))
         self.assertLess(hdg_err, rospy.get_param("~max_heading_error_deg"))
@@ -258,6 +270,10 @@ class MoosSystem(unittest.TestCase):
               "it" % (t_rel, len(late)))
         self.assertLess(t_rel, timeout)
         self.assertEqual(len(late), 0)
+        with self.lock:
+            after = [f for f in self.fs if f[0] > self.release[n_rel] + 0.5]
+        self.assertTrue(after and not any(f[1] for f in after),
+                        "the iver3 driver still forwards after the release")
         time.sleep(2.0)
         t_start = time.time()
         self.start_db()

@@ -47,7 +47,11 @@ core::FilterHealth statusToCore(const can_msgs::NavStatus& msg);
 iver3_interface::HelmCommand setpointToHelm(const core::HelmSetpoint& sp, double max_pitch_rad);
 
 /// Seconds <-> ros::Time (no clock source involved).
-inline ros::Time secToRos(double sec) { return ros::Time(sec); }
-inline double rosToSec(const ros::Time& t) { return t.toSec(); }
+inline ros::Time secToRos(double sec) {
+  return ros::Time(sec);
+}
+inline double rosToSec(const ros::Time& t) {
+  return t.toSec();
+}
 
 }  // namespace moos_bridge

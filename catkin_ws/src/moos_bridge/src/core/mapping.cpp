@@ -8,10 +8,10 @@ namespace core {
 
 std::optional<NavField> navFieldFromName(const std::string& name) {
   static const std::map<std::string, NavField> kNames = {
-      {"nav_x", NavField::kX},         {"nav_y", NavField::kY},
-      {"nav_lat", NavField::kLat},     {"nav_long", NavField::kLong},
-      {"nav_depth", NavField::kDepth}, {"nav_heading", NavField::kHeading},
-      {"nav_yaw", NavField::kYaw},     {"nav_speed", NavField::kSpeed},
+      {"nav_x", NavField::kX},          {"nav_y", NavField::kY},
+      {"nav_lat", NavField::kLat},      {"nav_long", NavField::kLong},
+      {"nav_depth", NavField::kDepth},  {"nav_heading", NavField::kHeading},
+      {"nav_yaw", NavField::kYaw},      {"nav_speed", NavField::kSpeed},
       {"nav_status", NavField::kStatus}};
   const auto it = kNames.find(name);
   if (it == kNames.end()) return std::nullopt;

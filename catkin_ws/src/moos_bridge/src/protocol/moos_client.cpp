@@ -44,14 +44,15 @@ std::string valueOf(const std::string& list, const std::string& key) {
 }  // namespace
 
 double systemUnixTime() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
 MoosClient::MoosClient(const ClientConfig& cfg, Clock clock)
     : cfg_(cfg), clock_(clock ? std::move(clock) : Clock(systemUnixTime)), framer_(cfg.limits) {}
 
-MoosClient::~MoosClient() { stop(); }
+MoosClient::~MoosClient() {
+  stop();
+}
 
 void MoosClient::setMailCallback(MailCallback cb) {
   std::lock_guard<std::mutex> lk(mutex_);
@@ -116,7 +117,9 @@ double MoosClient::moosTime() const {
   return moosTimeLocked();
 }
 
-double MoosClient::moosTimeLocked() const { return now() + (apply_skew_ ? skew_s_ : 0.0); }
+double MoosClient::moosTimeLocked() const {
+  return now() + (apply_skew_ ? skew_s_ : 0.0);
+}
 
 ClientStatus MoosClient::status() const {
   std::lock_guard<std::mutex> lk(mutex_);

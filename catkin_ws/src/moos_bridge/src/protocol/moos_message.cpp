@@ -14,7 +14,9 @@ constexpr std::size_t kMinMessageBytes = 4 + 4 + 1 + 1 + 5 * 4 + 3 * 8;
 void putU32(uint32_t v, std::vector<uint8_t>* out) {
   for (int i = 0; i < 4; ++i) out->push_back(static_cast<uint8_t>(v >> (8 * i)));
 }
-void putI32(int32_t v, std::vector<uint8_t>* out) { putU32(static_cast<uint32_t>(v), out); }
+void putI32(int32_t v, std::vector<uint8_t>* out) {
+  putU32(static_cast<uint32_t>(v), out);
+}
 void putF64(double d, std::vector<uint8_t>* out) {
   uint64_t v;
   std::memcpy(&v, &d, sizeof v);
@@ -29,7 +31,9 @@ uint32_t getU32(const uint8_t* p) {
   return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
          static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
 }
-int32_t getI32(const uint8_t* p) { return static_cast<int32_t>(getU32(p)); }
+int32_t getI32(const uint8_t* p) {
+  return static_cast<int32_t>(getU32(p));
+}
 double getF64(const uint8_t* p) {
   uint64_t v = 0;
   for (int i = 7; i >= 0; --i) v = (v << 8) | p[i];

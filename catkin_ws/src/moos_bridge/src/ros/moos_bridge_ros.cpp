@@ -85,7 +85,8 @@ bool loadParams(const ros::NodeHandle& pnh, BridgeParams* p, std::string* error)
   optional(pnh, "moos/connect_timeout_s", &c.connect_timeout_s);
   optional(pnh, "moos/reconnect_min_s", &c.reconnect_min_s);
   optional(pnh, "moos/reconnect_max_s", &c.reconnect_max_s);
-  int outbox = static_cast<int>(c.outbox_limit), max_str = static_cast<int>(c.limits.max_string_bytes);
+  int outbox = static_cast<int>(c.outbox_limit),
+      max_str = static_cast<int>(c.limits.max_string_bytes);
   optional(pnh, "moos/outbox_limit", &outbox);
   optional(pnh, "moos/max_string_bytes", &max_str);
   if (c.port < 1 || c.port > 65535) return *error = "moos/port must be in [1, 65535]", false;
@@ -118,11 +119,13 @@ bool loadParams(const ros::NodeHandle& pnh, BridgeParams* p, std::string* error)
   }
   if (!(c.connect_timeout_s > 0.0) || !(c.reconnect_min_s > 0.0) ||
       !(c.reconnect_max_s >= c.reconnect_min_s)) {
-    return *error = "moos/connect_timeout_s, reconnect_min_s > 0 and reconnect_max_s >= "
-                    "reconnect_min_s",
+    return *error =
+               "moos/connect_timeout_s, reconnect_min_s > 0 and reconnect_max_s >= "
+               "reconnect_min_s",
            false;
   }
-  if (outbox < 1 || max_str < 64) return *error = "moos/outbox_limit >= 1, max_string_bytes >= 64", false;
+  if (outbox < 1 || max_str < 64)
+    return *error = "moos/outbox_limit >= 1, max_string_bytes >= 64", false;
   c.outbox_limit = static_cast<std::size_t>(outbox);
   c.limits.max_string_bytes = static_cast<std::size_t>(max_str);
 
@@ -239,10 +242,11 @@ MoosBridgeRos::MoosBridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
                                     [this](const ros::WallTimerEvent&) { publishDiagnostics(); });
   client_->start();
   ok_ = true;
-  ROS_INFO_STREAM_NAMED(name_, name_ << ": MOOSDB " << p_.client.host << ":" << p_.client.port
-                                     << " as " << p_.client.name << ", origin "
-                                     << p_.lat_origin_deg << ", " << p_.long_origin_deg
-                                     << (p_.grid == core::GridKind::kUtm ? " (UTM)" : " (local grid)"));
+  ROS_INFO_STREAM_NAMED(name_,
+                        name_ << ": MOOSDB " << p_.client.host << ":" << p_.client.port << " as "
+                              << p_.client.name << ", origin " << p_.lat_origin_deg << ", "
+                              << p_.long_origin_deg
+                              << (p_.grid == core::GridKind::kUtm ? " (UTM)" : " (local grid)"));
 }
 
 MoosBridgeRos::~MoosBridgeRos() {
@@ -314,8 +318,8 @@ void MoosBridgeRos::onMail(const std::vector<protocol::MoosMessage>& mail) {
 void MoosBridgeRos::onLink(bool up, const std::string& why) {
   std::lock_guard<std::mutex> lk(mutex_);
   if (up) {
-    ROS_INFO_STREAM_NAMED(name_, name_ << ": connected to the MOOSDB at " << p_.client.host << ":"
-                                       << p_.client.port);
+    ROS_INFO_STREAM_NAMED(
+        name_, name_ << ": connected to the MOOSDB at " << p_.client.host << ":" << p_.client.port);
   } else {
     ROS_WARN_STREAM_NAMED(name_, name_ << ": MOOSDB link lost (" << why << ")");
   }
@@ -331,8 +335,8 @@ void MoosBridgeRos::evaluate() {
 
 void MoosBridgeRos::apply(const core::GateAction& a) {
   if (a.kind == core::GateAction::kForward) {
-    iver3_interface::HelmCommand::Ptr c(new iver3_interface::HelmCommand(
-        setpointToHelm(a.setpoint, p_.max_pitch_rad)));
+    iver3_interface::HelmCommand::Ptr c(
+        new iver3_interface::HelmCommand(setpointToHelm(a.setpoint, p_.max_pitch_rad)));
     pub_helm_.publish(c);
     ++helm_commands_;
   } else if (a.kind == core::GateAction::kRelease) {

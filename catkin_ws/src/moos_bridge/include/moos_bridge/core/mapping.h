@@ -25,8 +25,8 @@ namespace core {
 struct NavFix {
   double lat_deg = 0.0;
   double lon_deg = 0.0;
-  double depth_m = 0.0;  ///< positive down
-  double var_east_m2 = -1.0;   ///< ENU position covariance (m^2); < 0 unknown
+  double depth_m = 0.0;       ///< positive down
+  double var_east_m2 = -1.0;  ///< ENU position covariance (m^2); < 0 unknown
   double var_north_m2 = -1.0;
   double cov_en_m2 = 0.0;
 };
@@ -68,7 +68,7 @@ bool isFixField(NavField f);
 
 /// One row of the table.
 struct OutputRule {
-  std::string var;          ///< MOOS variable name
+  std::string var;  ///< MOOS variable name
   NavField field;
   double min_interval_s = 0.0;  ///< at most one posting per interval (s); 0 = every output
 };

@@ -45,7 +45,7 @@ struct ClientConfig {
   double connect_timeout_s = 2.0;    ///< TCP connect plus welcome
   double reconnect_min_s = 0.5;      ///< first retry delay; doubles up to reconnect_max_s
   double reconnect_max_s = 5.0;
-  std::size_t outbox_limit = 1024;   ///< messages; beyond it the oldest are dropped and counted
+  std::size_t outbox_limit = 1024;  ///< messages; beyond it the oldest are dropped and counted
   SkewMode skew_mode = SkewMode::kAuto;
   DecodeLimits limits;
 };
@@ -53,21 +53,21 @@ struct ClientConfig {
 /// Counters and link state, copied under the lock.
 struct ClientStatus {
   bool connected = false;
-  uint64_t connects = 0;         ///< successful handshakes
+  uint64_t connects = 0;  ///< successful handshakes
   uint64_t connect_failures = 0;
   uint64_t disconnects = 0;
   uint64_t packets_in = 0;
   uint64_t packets_out = 0;
-  uint64_t msgs_in = 0;          ///< delivered to the mail callback
-  uint64_t msgs_out = 0;         ///< user messages sent (heartbeats not counted)
+  uint64_t msgs_in = 0;   ///< delivered to the mail callback
+  uint64_t msgs_out = 0;  ///< user messages sent (heartbeats not counted)
   uint64_t outbox_dropped = 0;
   uint64_t bytes_in = 0;
   uint64_t bytes_out = 0;
   std::map<std::string, uint64_t> errors;  ///< decode and link errors by reason
-  double skew_s = 0.0;           ///< MOOS time - local UNIX time (s)
-  double last_rx_wall = 0.0;     ///< local UNIX time of the last bytes received (s), 0 never
-  std::string community;         ///< from the welcome
-  std::string db_host;           ///< the DB's host name, from the welcome
+  double skew_s = 0.0;                     ///< MOOS time - local UNIX time (s)
+  double last_rx_wall = 0.0;  ///< local UNIX time of the last bytes received (s), 0 never
+  std::string community;      ///< from the welcome
+  std::string db_host;        ///< the DB's host name, from the welcome
   std::string last_error;
 };
 
@@ -124,8 +124,8 @@ class MoosClient {
   std::atomic<bool> running_{false};
   std::atomic<bool> connected_{false};
   std::thread worker_;
-  int fd_ = -1;                 // worker thread only
-  PacketFramer framer_;         // worker thread only
+  int fd_ = -1;                  // worker thread only
+  PacketFramer framer_;          // worker thread only
   double last_timing_sent_ = 0;  // worker thread only (local s)
 
   mutable std::mutex mutex_;  // guards everything below

@@ -52,10 +52,10 @@ struct MoosMessage {
   char type = kNullMsg;
   char data_type = kDouble;
   int32_t id = -1;
-  std::string source;     ///< the posting client's name
+  std::string source;  ///< the posting client's name
   std::string source_aux;
-  std::string community;  ///< set by the DB
-  std::string key;        ///< variable name
+  std::string community;   ///< set by the DB
+  std::string key;         ///< variable name
   double time_sec = -1.0;  ///< MOOS time of the posting (s)
   double value = -1.0;     ///< double payload
   double value2 = -1.0;    ///< second double (timing messages: the DB's consolidation period)
