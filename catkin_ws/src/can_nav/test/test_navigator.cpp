@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <Eigen/Cholesky>
 
 #include "can_nav/core/geometry.h"
@@ -271,7 +274,9 @@ TEST(Navigator, DepthAndAttitudeUpdatesLeaveTheCurrentAlone) {
   }
   const StateLayout L = a.layout();
   ASSERT_TRUE(L.has_current);
+  ASSERT_TRUE(L.has_current_rate);
   const int c = L.current();
+  const int cr = L.currentRate();
   ASSERT_TRUE(a.state().isApprox(b.state()));
   const Eigen::VectorXd x_before = a.state();
   const Eigen::MatrixXd P_before = a.covariance();
@@ -282,20 +287,149 @@ TEST(Navigator, DepthAndAttitudeUpdatesLeaveTheCurrentAlone) {
     nav->processUntil(kT0 + 8.0);
   }
   ASSERT_EQ(a.state().size(), x_before.size());
-  // Schmidt: the current and its own covariance are untouched...
-  EXPECT_EQ(a.state().segment<2>(c), x_before.segment<2>(c));
-  EXPECT_LT((a.covariance().block<2, 2>(c, c) - P_before.block<2, 2>(c, c)).cwiseAbs().maxCoeff(),
-            1e-15);
+  // Schmidt: the current, its rate and their own covariance are untouched...
+  const std::vector<int> slow = {c, c + 1, cr, cr + 1};
+  EXPECT_EQ(a.state()(slow), x_before(slow));
+  EXPECT_LT((a.covariance()(slow, slow) - P_before(slow, slow)).cwiseAbs().maxCoeff(), 1e-15);
   // ...while the optimal update does move the current (so the path the test guards exists).
   EXPECT_GT((b.state().segment<2>(c) - x_before.segment<2>(c)).norm(), 1e-4);
   // The states that are corrected get the optimal gain: same estimate and covariance.
   std::vector<int> rest;
   for (int i = 0; i < a.state().size(); ++i)
-    if (i != c && i != c + 1) rest.push_back(i);
+    if (std::find(slow.begin(), slow.end(), i) == slow.end()) rest.push_back(i);
   EXPECT_LT((a.state()(rest) - b.state()(rest)).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_LT((a.covariance()(rest, rest) - b.covariance()(rest, rest)).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_GT((a.state()(2) - x_before(2)), 0.05);  // depth itself was corrected
   EXPECT_TRUE(isSymmetricPositiveDefinite(a.covariance()));
+}
+
+// Pitched, the depth rate is -u sin(pitch) + w cos(pitch): depth would correct the surge through
+// a heave model that may be wrong. By default depth is a Schmidt update for the horizontal states.
+TEST(Navigator, DepthLeavesHorizontalPositionAndVelocityAlone) {
+  NavParams schmidt;
+  schmidt.applyVariant(Variant::kCanDyn);
+  schmidt.use_range_rate = false;
+  NavParams optimal = schmidt;
+  optimal.depth_corrects_horizontal = true;
+  Navigator a(schmidt, defaultRemusModel()), b(optimal, defaultRemusModel());
+  VehicleInput dive;
+  dive.prop_speed = 780.0 * 2.0 * kPi / 60.0;
+  dive.fin[2] = dive.fin[3] = 0.15;  // elevators: nose down, so surge feeds the depth rate
+  for (Navigator* nav : {&a, &b}) {
+    initStill(nav, kT0);
+    for (double t = kT0; t <= kT0 + 8.0; t += 0.1) nav->addActuators(t, dive);
+    nav->processUntil(kT0 + 8.0);
+    nav->predictTo(kT0 + 8.0);
+  }
+  ASSERT_LT(a.state()(kPitch), -0.05);  // it is diving
+  const Eigen::VectorXd x_before = a.state();
+  const Eigen::MatrixXd P_before = a.covariance();
+  for (Navigator* nav : {&a, &b}) {
+    nav->addDepth(kT0 + 8.0, x_before(kPosD) + 1.0);
+    nav->processUntil(kT0 + 8.0);
+  }
+  const std::vector<int> horizontal = {kPosN, kPosE, kVelU, kVelV};
+  EXPECT_EQ(a.state()(horizontal), x_before(horizontal));
+  EXPECT_LT((a.covariance()(horizontal, horizontal) - P_before(horizontal, horizontal))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-15);
+  // The optimal update does move the surge (the coupling the default guards against exists),
+  // and both correct the depth itself by the same optimal gain.
+  EXPECT_GT(std::abs(b.state()(kVelU) - x_before(kVelU)), 1e-4);
+  EXPECT_NEAR(a.state()(kPosD), b.state()(kPosD), 1e-9);
+  EXPECT_GT(a.state()(kPosD) - x_before(kPosD), 0.05);
+  EXPECT_TRUE(isSymmetricPositiveDefinite(a.covariance()));
+}
+
+// The current's rate is an integrated random walk: with nothing measured, the current's variance
+// grows as s_c^2 + q_c^2 T + s_r^2 T^2 + q_r^2 T^3 / 3 (both start uncorrelated).
+TEST(Navigator, CurrentRateIntegratesIntoTheCurrent) {
+  NavParams p;
+  p.applyVariant(Variant::kCanDyn);
+  p.q_current = 3e-4;
+  p.q_current_rate = 4e-6;
+  p.init_sigma_current = 0.05;
+  p.init_sigma_current_rate = 1e-4;
+  Navigator nav(p, defaultRemusModel());
+  initStill(&nav, kT0);
+  ASSERT_TRUE(nav.layout().has_current_rate);
+  const double T = 600.0;
+  nav.predictTo(kT0 + T);
+  const double expected = p.init_sigma_current * p.init_sigma_current +
+                          p.q_current * p.q_current * T +
+                          p.init_sigma_current_rate * p.init_sigma_current_rate * T * T +
+                          p.q_current_rate * p.q_current_rate * T * T * T / 3.0;
+  const int c = nav.layout().current();
+  const int r = nav.layout().currentRate();
+  EXPECT_NEAR(nav.covariance()(c, c), expected, 1e-6 * expected);
+  EXPECT_NEAR(nav.covariance()(c + 1, c + 1), expected, 1e-6 * expected);
+  // Cov(c(T), rate(T)) = s_r^2 T + q_r^2 T^2 / 2.
+  const double cross = p.init_sigma_current_rate * p.init_sigma_current_rate * T +
+                       p.q_current_rate * p.q_current_rate * T * T / 2.0;
+  EXPECT_NEAR(nav.covariance()(c, r), cross, 1e-6 * cross);
+}
+
+// At the surface the model does not describe the vehicle: without a DVL, fixes correct its
+// position and motion but not the compass bias, the current or its rate.
+TEST(Navigator, SurfaceFixesLeaveTheSlowStatesAlone) {
+  NavParams schmidt;
+  schmidt.applyVariant(Variant::kCanDyn);
+  ASSERT_FALSE(schmidt.gps_corrects_slow_states);
+  ASSERT_FALSE(schmidt.surface_reinit);
+  NavParams optimal = schmidt;
+  optimal.gps_corrects_slow_states = true;
+  Navigator a(schmidt, defaultRemusModel()), b(optimal, defaultRemusModel());
+  VehicleInput run;
+  run.prop_speed = 780.0 * 2.0 * kPi / 60.0;
+  for (Navigator* nav : {&a, &b}) {
+    initStill(nav, kT0);
+    for (double t = kT0; t <= kT0 + 20.0; t += 0.1) nav->addActuators(t, run);
+    nav->processUntil(kT0 + 20.0);
+    nav->predictTo(kT0 + 20.0);
+  }
+  const StateLayout L = a.layout();
+  const std::vector<int> slow = {L.bias(), L.current(), L.current() + 1, L.currentRate(),
+                                 L.currentRate() + 1};
+  const Eigen::VectorXd x_before = a.state();
+  const Eigen::MatrixXd P_before = a.covariance();
+  for (Navigator* nav : {&a, &b}) {
+    nav->addVehicleGps(kT0 + 20.0, x_before(kPosN) - 4.0, x_before(kPosE) + 3.0);
+    nav->processUntil(kT0 + 20.0);
+  }
+  EXPECT_EQ(a.state()(slow), x_before(slow));
+  EXPECT_LT((a.covariance()(slow, slow) - P_before(slow, slow)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_GT((b.state()(slow) - x_before(slow)).norm(), 1e-4);
+  // The position itself takes the fix with the optimal gain in both.
+  EXPECT_NEAR(a.state()(kPosN), b.state()(kPosN), 1e-9);
+  EXPECT_LT(a.state()(kPosN), x_before(kPosN) - 1.0);
+}
+
+// The model's velocity error is a first-order Gauss-Markov process that moves the vehicle: it
+// stays stationary (variance s^2) and, heading north, correlates with the north position as
+// Cov(integral of du, du(T)) = s^2 tau (1 - exp(-T / tau)).
+TEST(Navigator, ModelErrorIsGaussMarkovAndMovesTheVehicle) {
+  NavParams p;
+  p.applyVariant(Variant::kCanDyn);
+  p.estimate_model_error = true;
+  p.model_error_sigma_surge = 0.04;
+  p.model_error_sigma_sway = 0.02;
+  p.model_error_tau = 100.0;
+  Navigator nav(p, defaultRemusModel());
+  initStill(&nav, kT0);
+  const int m = nav.layout().modelError();
+  ASSERT_GE(m, 0);
+  const double T = 150.0;
+  nav.predictTo(kT0 + T);
+  const Eigen::MatrixXd& P = nav.covariance();
+  EXPECT_NEAR(P(m + kErrU, m + kErrU), 0.04 * 0.04, 1e-9);
+  EXPECT_NEAR(P(m + kErrV, m + kErrV), 0.02 * 0.02, 1e-9);
+  const double cross = 0.04 * 0.04 * 100.0 * (1.0 - std::exp(-T / 100.0));
+  EXPECT_NEAR(P(kPosN, m + kErrU), cross, 0.01 * cross);
+  // Heading north, sway error moves east.
+  const double cross_v = 0.02 * 0.02 * 100.0 * (1.0 - std::exp(-T / 100.0));
+  EXPECT_NEAR(P(kPosE, m + kErrV), cross_v, 0.01 * cross_v);
+  EXPECT_TRUE(isSymmetricPositiveDefinite(P));
 }
 
 // A modem reports a range once the packet is decoded, seconds after its TOA. Fused late, the

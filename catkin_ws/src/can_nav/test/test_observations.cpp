@@ -11,13 +11,17 @@ namespace {
 struct Fixture {
   StateLayout layout;
   Eigen::VectorXd x;
-  Fixture(bool current, bool bias) {
+  Fixture(bool current, bool bias, bool model_error = false, bool current_rate = false) {
     layout.has_current = current;
     layout.has_bias = bias;
+    layout.has_model_error = model_error;
+    layout.has_current_rate = current_rate;
     x = Eigen::VectorXd::Zero(layout.clone(2));  // two clones
     x.head<12>() << 120.0, -40.0, 2.5, 0.03, -0.05, 2.9, 1.3, 0.04, -0.02, 0.0, 0.01, 0.03;
     if (current) x.segment<2>(kCurrentN) << 0.1, -0.12;
     if (bias) x(layout.bias()) = 0.05;
+    if (model_error) x.segment<2>(layout.modelError()) << -0.04, 0.02;
+    if (current_rate) x.segment<2>(layout.currentRate()) << 1e-4, -2e-4;
     x.segment<4>(layout.ship()) << 300.0, 200.0, 1.0, -0.5;
     x.segment<4>(layout.clone(0)) << 290.0, 205.0, 1.1, -0.4;
     x.segment<4>(layout.clone(1)) << 295.0, 202.0, 1.0, -0.45;
@@ -35,9 +39,10 @@ void expectJacobian(const std::function<Prediction(const Eigen::VectorXd&)>& pre
 }  // namespace
 
 TEST(Observations, JacobiansMatchNumeric) {
-  for (bool current : {false, true}) {
+  for (int extra = 0; extra < 4; ++extra) {
     for (bool bias : {false, true}) {
-      Fixture f(current, bias);
+      // 0: nothing, 1: current, 2: current + model error, 3: current + rate + model error.
+      Fixture f(extra > 0, bias, extra >= 2, extra == 3);
       const StateLayout L = f.layout;
       const int c1 = L.clone(1);
       expectJacobian([&](const Eigen::VectorXd& x) { return predictRange(x, L, c1, 1.0); }, f.x);
@@ -94,6 +99,23 @@ TEST(Observations, RangeRateSignOpening) {
 TEST(Observations, HeadingIncludesBias) {
   Fixture f(false, true);
   EXPECT_NEAR(predictAttitude(f.x, f.layout).h(2), 2.9 + 0.05, 1e-12);
+}
+
+TEST(Observations, ModelErrorAddsToTheVelocityThroughTheWater) {
+  // Heading east, level: the model says 1.0 m/s surge; the vehicle makes 0.05 less and drifts
+  // 0.03 to starboard (south). A DVL sees that, and so does the range-rate.
+  Fixture f(true, false, true);
+  f.x.segment<3>(kRoll) << 0.0, 0.0, kPi / 2;
+  f.x.segment<3>(kVelU) << 1.0, 0.0, 0.0;
+  f.x.segment<2>(kCurrentN) << 0.0, 0.0;
+  f.x.segment<2>(f.layout.modelError()) << -0.05, 0.03;
+  const Eigen::Vector3d v = predictDvl(f.x, f.layout).h;
+  EXPECT_NEAR(v(0), 0.95, 1e-12);
+  EXPECT_NEAR(v(1), 0.03, 1e-12);
+  // The ship due east and still: the range closes at the eastward speed, 0.95 m/s.
+  f.x.head<3>() << 0.0, 0.0, 0.0;
+  f.x.segment<4>(f.layout.clone(0)) << 0.0, 500.0, 0.0, 0.0;
+  EXPECT_NEAR(predictRangeRate(f.x, f.layout, f.layout.clone(0), 0.0).h(0), -0.95, 1e-6);
 }
 
 TEST(Observations, DvlMeasuresOverGround) {

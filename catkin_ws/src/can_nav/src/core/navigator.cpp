@@ -370,13 +370,19 @@ void Navigator::propagate(double dt) {
   P_.leftCols(nv) = P_.leftCols(nv) * F.transpose();
   if (layout_.has_model_error) propagateModelError(dt);
   if (layout_.has_current_rate) {
-    // c <- c + dt c_rate: only the current's rows and columns change.
+    // c <- c + dt c_rate (an integrated random walk, exact over dt): only the current's rows
+    // and columns change, and the rate's noise enters the current as dt^3/3 and dt^2/2.
     const int r = layout_.currentRate();
     x_.segment<2>(kCurrentN) += dt * x_.segment<2>(r);
     P_.middleRows<2>(kCurrentN) += dt * P_.middleRows<2>(r);
     P_.middleCols<2>(kCurrentN) += dt * P_.middleCols<2>(r);
-    P_(r, r) += params_.q_current_rate * params_.q_current_rate * dt;
-    P_(r + 1, r + 1) += params_.q_current_rate * params_.q_current_rate * dt;
+    const double q = params_.q_current_rate * params_.q_current_rate;
+    for (int i = 0; i < 2; ++i) {
+      P_(kCurrentN + i, kCurrentN + i) += q * dt * dt * dt / 3.0;
+      P_(kCurrentN + i, r + i) += q * dt * dt / 2.0;
+      P_(r + i, kCurrentN + i) += q * dt * dt / 2.0;
+      P_(r + i, r + i) += q * dt;
+    }
   }
   const int s = layout_.ship();
   x_.segment<2>(s) += dt * x_.segment<2>(s + 2);
@@ -404,28 +410,45 @@ void Navigator::propagate(double dt) {
 }
 
 void Navigator::propagateModelError(double dt) {
-  // The vehicle moves by R [du dv 0] dt more than the model says, and the error decays as a
-  // first-order Gauss-Markov process. The transition touches the position rows (through the
-  // error and, at first order, the yaw that rotates it) and the error rows only.
+  // The error e decays as a first-order Gauss-Markov process, e' = -e / tau + w with
+  // E[w w'] = 2 s^2 / tau, and moves the vehicle by R [e 0] beyond what the model says. Exact
+  // discretization over dt (the filter may predict several seconds in one step), with the
+  // attitude held: a = exp(-dt / tau), position += tau (1 - a) R e. The transition touches
+  // the position rows (through the error and, at first order, the yaw that rotates it) and
+  // the error rows only.
   const int m = layout_.modelError();
-  const Eigen::Matrix3d Rwb = bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw));
-  const Eigen::Vector2d err = x_.segment<2>(m);
-  const Eigen::Vector3d moved = dt * Rwb.leftCols<2>() * err;
+  const double tau = params_.model_error_tau;
+  const double a = std::exp(-dt / tau);
+  const double g = tau * (1.0 - a);
+  const Eigen::Matrix<double, 3, 2> R2 =
+      bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw)).leftCols<2>();
+  const Eigen::Vector3d moved = g * R2 * x_.segment<2>(m);
   x_.segment<3>(kPosN) += moved;
-  const double decay = std::exp(-dt / params_.model_error_tau);
-  x_.segment<2>(m) *= decay;
+  x_.segment<2>(m) *= a;
   // Touched states: n e d yaw du dv.
   const std::vector<int> s = {kPosN, kPosE, kPosD, kYaw, m + kErrU, m + kErrV};
   Eigen::Matrix<double, 6, 6> phi = Eigen::Matrix<double, 6, 6>::Identity();
-  phi.block<3, 2>(0, 4) = dt * Rwb.leftCols<2>();
+  phi.block<3, 2>(0, 4) = g * R2;
   phi(0, 3) = -moved(1);  // d(R e)/d yaw = z x (R e)
   phi(1, 3) = moved(0);
-  phi(4, 4) = phi(5, 5) = decay;
+  phi(4, 4) = phi(5, 5) = a;
   P_(s, Eigen::all) = phi * P_(s, Eigen::all);
   P_(Eigen::all, s) = P_(Eigen::all, s) * phi.transpose();
-  const double keep = 1.0 - decay * decay;
-  P_(m + kErrU, m + kErrU) += params_.model_error_sigma_surge * params_.model_error_sigma_surge * keep;
-  P_(m + kErrV, m + kErrV) += params_.model_error_sigma_sway * params_.model_error_sigma_sway * keep;
+  // Discrete noise of the pair (position increment, error), per component of variance s^2:
+  // Q_ee = s^2 (1 - a^2), Q_pe = (2 s^2 / tau) tau^2 ((1 - a) - (1 - a^2) / 2),
+  // Q_pp = (2 s^2 / tau) tau^2 (dt - 2 tau (1 - a) + tau (1 - a^2) / 2).
+  const double q_ee = 1.0 - a * a;
+  const double q_pe = 2.0 * tau * ((1.0 - a) - 0.5 * (1.0 - a * a));
+  const double q_pp = 2.0 * tau * (dt - 2.0 * tau * (1.0 - a) + 0.5 * tau * (1.0 - a * a));
+  const Eigen::Vector2d var(params_.model_error_sigma_surge * params_.model_error_sigma_surge,
+                            params_.model_error_sigma_sway * params_.model_error_sigma_sway);
+  const std::vector<int> pos = {kPosN, kPosE, kPosD};
+  const std::vector<int> err = {m + kErrU, m + kErrV};
+  const Eigen::Matrix<double, 3, 2> Qpe = q_pe * R2 * var.asDiagonal();
+  P_(pos, pos) += q_pp * R2 * var.asDiagonal() * R2.transpose();
+  P_(pos, err) += Qpe;
+  P_(err, pos) += Qpe.transpose();
+  P_(err, err) += Eigen::Matrix2d(q_ee * var.asDiagonal());
 }
 
 void Navigator::addClone(double t) {
