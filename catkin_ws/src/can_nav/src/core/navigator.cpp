@@ -420,8 +420,7 @@ void Navigator::propagateModelError(double dt) {
   const double tau = params_.model_error_tau;
   const double a = std::exp(-dt / tau);
   const double g = tau * (1.0 - a);
-  const Eigen::Matrix<double, 3, 2> R2 =
-      bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw)).leftCols<2>();
+  const Eigen::Matrix<double, 3, 2> R2 = bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw)).leftCols<2>();
   const Eigen::Vector3d moved = g * R2 * x_.segment<2>(m);
   x_.segment<3>(kPosN) += moved;
   x_.segment<2>(m) *= a;

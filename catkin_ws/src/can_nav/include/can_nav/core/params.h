@@ -60,7 +60,7 @@ struct NavParams {
   /// Position random walk (m / sqrt(s)); keeps P well posed. Set by the variant: 0.08 with a
   /// DVL, whose scale-factor error integrates into position, 0.01 without.
   double q_position = 0.01;
-  double q_attitude = 0.0005;       ///< attitude random walk (rad / sqrt(s))
+  double q_attitude = 0.0005;  ///< attitude random walk (rad / sqrt(s))
   /// Ship acceleration (m/s^2 / sqrt(Hz)). §3.3 used 0.1; a ship that starts and turns between
   /// 1 Hz fixes lags behind that, and the lag leaks into the vehicle through the ranges.
   double q_ship_accel = 0.1;
@@ -71,7 +71,7 @@ struct NavParams {
   /// current smoothly, about 0.1 m/s and 90 deg in half an hour, which a random walk can follow
   /// only by being loose enough to wander on every leg. Needs estimate_current.
   bool estimate_current_rate = true;
-  double q_current_rate = 3e-6;          ///< random walk of the rate (m/s^2 / sqrt(s))
+  double q_current_rate = 3e-6;           ///< random walk of the rate (m/s^2 / sqrt(s))
   double init_sigma_current_rate = 5e-5;  ///< (m/s^2): 0.09 m/s in half an hour
   /// Model velocity error: stationary standard deviations (m/s) and correlation time (s) of
   /// its surge and sway components. A model identified on one kind of dive mispredicts another

@@ -41,9 +41,9 @@ struct StateLayout {
   int modelError() const { return has_model_error ? vehicleBlock() + (has_bias ? 1 : 0) : -1; }
   /// Index of the current's rate of change d c_n / dt (d c_e / dt follows), or -1.
   int currentRate() const {
-    return has_current_rate ? vehicleBlock() + (has_bias ? 1 : 0) +
-                                  (has_model_error ? kModelErrorDim : 0)
-                            : -1;
+    return has_current_rate
+               ? vehicleBlock() + (has_bias ? 1 : 0) + (has_model_error ? kModelErrorDim : 0)
+               : -1;
   }
   /// Index of the ship block.
   int ship() const {
