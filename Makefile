@@ -4,7 +4,7 @@
 #   make test   every gtest and rostest plus lint; ends with "N passed, N failed"
 #   make demo   navigate the bundled dive with every estimator variant; table + figures
 #               (GUI=1: then replay it through the can_nav nodelet in rviz; RATE=10)
-#   make robustness  can_dyn with the identified model on seven harder copies of the dives
+#   make robustness  can_dyn with two identified models on the dives and 13 harder copies
 SHELL := /bin/bash
 # catkin needs Debian's python3 (with catkin_pkg), not whatever python3 is first on PATH.
 export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)

@@ -1,10 +1,15 @@
 # Overlay on nav_default.yaml for navigating with the un-identified prior model
 # (remus_prior_model.yaml). Its steady speed is 0.08 m/s off on the benchmark dives (held-out
-# open-loop surge RMSE), and the filter does best with it when it trusts the model's surge more
-# and lets the ship move more freely: with these, can_dyn on lawnmower_a / lawnmower_current_a
-# is 2.65 / 2.95 m RMSE; with the defaults (tuned for identified models) 6.7 / 5.2 m.
+# open-loop surge RMSE): the filter carries that as a model velocity error (a body-frame surge and
+# sway error, Gauss-Markov, see can_nav/README.md), trusts the model's surge dynamics more and
+# lets the ship move more freely. With these, can_dyn on lawnmower_a / lawnmower_current_a /
+# undulate_s is 2.81 / 3.55 / 4.76 m XY RMSE with truth inside 3 sigma 100 / 100 / 99.7 % of the
+# time (mean NEES 1.39 / 1.78 / 4.08); without the model error 3.63 / 3.02 / 7.87 m, 91 / 99 / 65 %.
 # Usage: evaluate --config config/nav_prior_model.yaml, or as a launch overlay
 # (can_nav.launch overlay:=..., can_bringup's nav_overlay:=...).
 nav:
   q_accel_linear: 0.01      # surge (m/s^2/sqrt(Hz)); the defaults say 0.03
   q_ship_accel: 0.3         # ship acceleration (m/s^2/sqrt(Hz)); the defaults say 0.1
+  estimate_model_error: true
+  model_error_sigma_surge: 0.08  # the prior's surge error on the benchmark dives (m/s)
+  model_error_tau: 2000.0   # a model error that lasts the dive (s)
