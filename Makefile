@@ -5,26 +5,35 @@
 #   make demo   navigate the bundled dive with every estimator variant; table + figures
 #               (GUI=1: then replay it through the can_nav nodelet in rviz; RATE=10)
 #   make robustness  can_dyn with the identified model on seven harder copies of the dives
+#   make dives  unpack the dives shipped in data/dives/ into $(WS)/build/dives (make build does it)
+# The dives come from data/dives/ (unpacked once into the build tree), with any other dive in
+# ../shared/datasets linked in beside them. DATASETS=/path (or CAN_DATASETS=/path) reads a
+# folder of dives instead; DIVE=/path/to/dive picks the demo's dive.
 SHELL := /bin/bash
 # catkin needs Debian's python3 (with catkin_pkg), not whatever python3 is first on PATH.
 export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
 
 WS       ?= catkin_ws
-DATASETS ?= $(abspath ../shared/datasets)
+DIVES_DIR := $(abspath $(WS)/build/dives)
+DATASETS ?= $(or $(CAN_DATASETS),$(DIVES_DIR))
 DIVE     ?= $(DATASETS)/lawnmower_a
 OUT      ?= out/demo
 JOBS     ?= $(shell nproc)
 
-.PHONY: deps build test demo robustness lint format clean
+.PHONY: deps build dives test demo robustness lint format clean
 
 deps:
 	@scripts/install_deps.sh
 
 build: deps
 	@scripts/build.sh $(WS) $(JOBS)
+	@scripts/dives.sh $(DIVES_DIR)
+
+dives:
+	@scripts/dives.sh $(DIVES_DIR)
 
 test: build
-	@scripts/run_tests.sh $(WS)
+	@CAN_DATASETS="$(DATASETS)" scripts/run_tests.sh $(WS)
 
 demo: build
 	@scripts/demo.sh $(WS) "$(DIVE)" "$(OUT)"

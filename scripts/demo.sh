@@ -8,7 +8,8 @@ OUT=${3:-out/demo}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 export PATH=/usr/bin:/bin:$PATH
 if [ ! -f "$DIVE/meta.json" ]; then
-  echo "[demo] no dive at $DIVE (expected ../shared/datasets/lawnmower_a; set DIVE=...)" >&2
+  echo "[demo] no dive at $DIVE (make demo unpacks the shipped dives from data/dives/ into" \
+    "$WS/build/dives; or set DIVE=/path/to/dive or DATASETS=/path/to/dives)" >&2
   exit 1
 fi
 # shellcheck disable=SC1091

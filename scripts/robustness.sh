@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Robustness check beyond the shared dives: can_dyn without a DVL, with each of two identified
-# models (lawnmower_a alone; lawnmower_a + undulate_s), on the three shared dives and on harder
+# Robustness check beyond the benchmark dives: can_dyn without a DVL, with each of two identified
+# models (lawnmower_a alone; lawnmower_a + undulate_s), on the three shipped dives and on harder
 # copies of them made by can_tools/scripts/harder_dive.py:
 #   acoustic: packet loss, late multipath arrivals, a larger compass bias;
 #   ship:     other ship tracks (circling, on a line, holding station);
@@ -18,7 +18,8 @@ ROOT=$(cd "$(dirname "$0")/.." && pwd)
 export PATH=/usr/bin:/bin:$PATH
 for d in lawnmower_a lawnmower_current_a undulate_s; do
   if [ ! -f "$DATASETS/$d/meta.json" ]; then
-    echo "[robustness] no dive at $DATASETS/$d" >&2
+    echo "[robustness] no dive at $DATASETS/$d (make robustness unpacks the shipped dives from" \
+      "data/dives/; or set DATASETS=/path/to/dives)" >&2
     exit 1
   fi
 done

@@ -11,7 +11,17 @@ rm -rf build/test_results
 # ROS_HOME keeps rostest logs inside the build tree; a fresh machine has no ~/.ros yet.
 export ROS_HOME="$ROOT/$WS/build/ros_home"
 mkdir -p "$ROS_HOME"
-export CAN_DATASETS="${CAN_DATASETS:-$(cd "$ROOT/.." && pwd)/shared/datasets}"
+# The benchmark dives: those shipped in data/dives/, unpacked once into the build tree (plus any
+# other dive in ../shared/datasets), unless CAN_DATASETS names another folder of dives.
+"$ROOT/scripts/dives.sh" "$ROOT/$WS/build/dives" || exit 1
+export CAN_DATASETS="${CAN_DATASETS:-$ROOT/$WS/build/dives}"
+dive_missing=0
+for d in lawnmower_a lawnmower_current_a undulate_s; do
+  if [ ! -f "$CAN_DATASETS/$d/meta.json" ]; then
+    echo "[test] no dive $d in CAN_DATASETS=$CAN_DATASETS: the tests that read it will fail" >&2
+    dive_missing=1
+  fi
+done
 catkin_make run_tests -j2 >run_tests.log 2>&1
 run_rc=$?
 summary=$(catkin_test_results build/test_results 2>&1)
@@ -33,6 +43,10 @@ passed=$((tests - failed - skipped))
 if [ "$run_rc" -ne 0 ]; then
   echo "[test] catkin_make run_tests failed to build or run (see $WS/run_tests.log):"
   grep -E -A5 'error:|Error ' run_tests.log | head -40
+  failed=$((failed + 1))
+fi
+if [ "$dive_missing" -ne 0 ]; then
+  echo "[test] a benchmark dive was missing (see above)"
   failed=$((failed + 1))
 fi
 if [ "$tests" -eq 0 ]; then

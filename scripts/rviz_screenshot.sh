@@ -6,8 +6,8 @@
 #
 # Usage: scripts/rviz_screenshot.sh [--dataset DIR] [--rate R] [--out FILE.png] [--port PORT]
 #                                   [--display N]
-#   --dataset  dive folder (default: $CAN_DATASETS/lawnmower_a, else ../shared/datasets/lawnmower_a
-#              relative to the repository root)
+#   --dataset  dive folder (default: $CAN_DATASETS/lawnmower_a, else the shipped dive
+#              data/dives/lawnmower_a.tar.xz, unpacked once into catkin_ws/build/dives)
 #   --rate     playback rate (default 20); --out (default docs/rviz.png)
 #   --port     private ROS master port (default 11421); --display X display number (default 99)
 #   --keep     keep the work directory (bag, logs) and print where it is
@@ -16,7 +16,7 @@ set -eo pipefail
 export PATH=/usr/bin:/bin:$PATH
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-dataset=${CAN_DATASETS:-$root/../shared/datasets}/lawnmower_a
+dataset=
 rate=20
 out=$root/docs/rviz.png
 port=11421
@@ -34,6 +34,12 @@ while [ $# -gt 0 ]; do
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+if [ -z "$dataset" ]; then
+  if [ -z "${CAN_DATASETS:-}" ]; then
+    "$root/scripts/dives.sh" "$root/catkin_ws/build/dives" lawnmower_a
+  fi
+  dataset=${CAN_DATASETS:-$root/catkin_ws/build/dives}/lawnmower_a
+fi
 [ -d "$dataset" ] || { echo "no dataset at $dataset (set CAN_DATASETS or --dataset)" >&2; exit 2; }
 for tool in Xvfb import rviz; do
   command -v "$tool" >/dev/null || { echo "$tool missing: run scripts/install_deps.sh" >&2; exit 2; }

@@ -159,12 +159,16 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   pnh.param("duration", duration, duration);
   pnh.param("tolerance", tolerance, tolerance);
 
-  // The benchmark dives are not part of the repository: a missing folder is a failure with
-  // the reason, never a silent skip.
-  const char* root = std::getenv("CAN_DATASETS");
-  ASSERT_TRUE(root && *root) << "CAN_DATASETS is not set: it must name the benchmark dive folder "
-                                "(scripts/run_tests.sh sets it to ../shared/datasets)";
-  const std::string dir = std::string(root) + "/" + dive_name;
+  // The benchmark dives ship in data/dives/ and are unpacked into the build tree (<ws>/build/
+  // dives, by make build or scripts/dives.sh), unless $CAN_DATASETS names another folder. A
+  // missing folder is a failure with the reason, never a silent skip.
+  const char* env = std::getenv("CAN_DATASETS");
+  const std::string root =
+      (env && *env) ? std::string(env) : std::string(CAN_BRINGUP_TEST_OUTPUT_DIR) + "/../../dives";
+  const std::string dir = root + "/" + dive_name;
+  ASSERT_EQ(::access((dir + "/meta.json").c_str(), R_OK), 0)
+      << "no benchmark dive at " << dir
+      << " (run make build or scripts/dives.sh catkin_ws/build/dives, or set CAN_DATASETS)";
   can_tools::Dive dive;
   std::string err;
   ASSERT_TRUE(can_tools::readDive(dir, false, &dive, &err))

@@ -8,8 +8,8 @@
 #
 # Usage: measure_realtime.sh [--dataset DIR] [--duration S] [--rate R] [--start S]
 #                            [--overlay FILE.yaml] [--port PORT] [--work DIR]
-#   --dataset  dive folder (default: $CAN_DATASETS/lawnmower_a, else ../shared/datasets/
-#              lawnmower_a relative to the repository root)
+#   --dataset  dive folder (default: $CAN_DATASETS/lawnmower_a, else the shipped dive
+#              data/dives/lawnmower_a.tar.xz, unpacked once into catkin_ws/build/dives)
 #   --duration bag seconds to play (default 300); --rate playback rate (default 1)
 #   --start    bag seconds to skip (default 0)
 #   --overlay  can_nav parameter overlay (filter keys under nav:), e.g. a smaller reorder_window
@@ -20,8 +20,7 @@ export PATH=/usr/bin:/bin:$PATH
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../../../.." && pwd)
-datasets=${CAN_DATASETS:-$root/../shared/datasets}
-dataset=$datasets/lawnmower_a
+dataset=
 duration=300
 rate=1
 start=0
@@ -41,6 +40,12 @@ while [ $# -gt 0 ]; do
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
+if [ -z "$dataset" ]; then
+  if [ -z "${CAN_DATASETS:-}" ]; then
+    "$root/scripts/dives.sh" "$root/catkin_ws/build/dives" lawnmower_a
+  fi
+  dataset=${CAN_DATASETS:-$root/catkin_ws/build/dives}/lawnmower_a
+fi
 [ -d "$dataset" ] || { echo "no dataset at $dataset (set CAN_DATASETS or --dataset)" >&2; exit 2; }
 
 # From the source tree, the workspace's environment; installed, the caller's.

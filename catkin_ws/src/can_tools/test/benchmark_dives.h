@@ -1,17 +1,36 @@
 #ifndef CAN_TOOLS_TEST_BENCHMARK_DIVES_H
 #define CAN_TOOLS_TEST_BENCHMARK_DIVES_H
 
-// Where the tests find the shared benchmark dives: $CAN_DATASETS (make test sets it to
-// ../shared/datasets), else ../shared/datasets relative to the repository.
+// Where the tests find the benchmark dives. The dives ship in data/dives/ and make build (or
+// scripts/dives.sh) unpacks them into the workspace's build tree, <ws>/build/dives. A dive is
+// looked for, in order, in $CAN_DATASETS (make test sets it), in <ws>/build/dives, and in
+// ../shared/datasets beside the repository; the first folder holding NAME/meta.json wins. When
+// none does, the reason is printed and the first candidate is returned, so the test's readDive
+// fails on it.
+
+#include <unistd.h>
 
 #include <cstdlib>
+#include <iostream>
 #include <string>
+#include <vector>
 
 inline std::string benchmarkDive(const std::string& name) {
+  // CAN_TOOLS_TEST_DATA is <ws>/src/can_tools/test/data.
+  const std::string test_data = CAN_TOOLS_TEST_DATA;
+  std::vector<std::string> roots;
   const char* env = std::getenv("CAN_DATASETS");
-  const std::string root =
-      env ? env : std::string(CAN_TOOLS_TEST_DATA) + "/../../../../../../shared/datasets";
-  return root + "/" + name;
+  if (env && *env) roots.push_back(env);
+  roots.push_back(test_data + "/../../../../build/dives");
+  roots.push_back(test_data + "/../../../../../../shared/datasets");
+  for (const std::string& root : roots) {
+    const std::string dir = root + "/" + name;
+    if (::access((dir + "/meta.json").c_str(), R_OK) == 0) return dir;
+  }
+  std::cerr << "benchmark dive " << name << " not found in";
+  for (const std::string& root : roots) std::cerr << " " << root;
+  std::cerr << " (run make build or scripts/dives.sh <ws>/build/dives, or set CAN_DATASETS)\n";
+  return roots.front() + "/" + name;
 }
 
 #endif  // CAN_TOOLS_TEST_BENCHMARK_DIVES_H
