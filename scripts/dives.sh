@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Unpack the benchmark dives that ship in data/dives/*.tar.xz into DEST (the build tree:
 # catkin_ws/build/dives), once. A stamp per dive holds its archive's sha256, so a second run
-# only hashes the archives (~2 MB, a few ms) and an updated archive is unpacked again.
+# only hashes the archives (~2 MB, a few ms) and an updated archive is unpacked again. Unpacked
+# files are checked against data/dives/SHA256SUMS.
 # Dive folders found in the optional extra sources that are not shipped are linked in beside
 # the shipped ones, so the demo and the tests see them too. Extra sources: $CAN_EXTRA_DATASETS
 # (space-separated folders of dives), else ../shared/datasets next to the repository when it
@@ -30,6 +31,13 @@ for archive in "$ROOT"/data/dives/*.tar.xz; do
   if ! tar -xmJf "$archive" -C "$tmp" || [ ! -f "$tmp/$name/meta.json" ]; then
     rm -rf "$tmp"
     echo "[dives] cannot unpack $archive (needs tar and xz; or not a dive named $name)" >&2
+    exit 1
+  fi
+  sums="$ROOT/data/dives/SHA256SUMS"
+  if [ -f "$sums" ] && grep -q -F "  $name/" "$sums" &&
+    ! grep -F "  $name/" "$sums" | (cd "$tmp" && sha256sum --check --quiet --strict); then
+    rm -rf "$tmp"
+    echo "[dives] $archive does not unpack to the files listed in data/dives/SHA256SUMS" >&2
     exit 1
   fi
   rm -rf "$DEST/${name:?}"

@@ -2,7 +2,7 @@
 #define CAN_TOOLS_DATASET_H
 
 /// @file
-/// Reader for the benchmark dives in ../shared/datasets (see FORMAT.md). Each file is checked:
+/// Reader for the benchmark dives in data/dives/ (see its FORMAT.md). Each file is checked:
 /// required columns present, time strictly sorted, at least one row, no NaN. A file that fails
 /// is an error with its name and line; nothing is silently dropped. Units are converted to SI
 /// and radians here, so the rest of the tools never see degrees or rpm.
