@@ -12,7 +12,7 @@ PKGS=(
   libceres-dev libopencv-dev libeigen3-dev libgeographiclib-dev libyaml-cpp-dev
   libgtest-dev googletest clang-format python3-venv
   python3-rospy python3-diagnostic-msgs python3-rostopic python3-rosnode
-  rviz xvfb imagemagick
+  rviz xvfb imagemagick xz-utils
 )
 missing=()
 for p in "${PKGS[@]}"; do
