@@ -162,9 +162,12 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   // The benchmark dives ship in data/dives/ and are unpacked into the build tree (<ws>/build/
   // dives, by make build or scripts/dives.sh), unless $CAN_DATASETS names another folder. A
   // missing folder is a failure with the reason, never a silent skip.
+  // CAN_BRINGUP_TEST_OUTPUT_DIR is <ws>/build/can_bringup/test_data, which may not exist yet:
+  // its build folder is found by cutting the last two components, not by "/../..".
+  std::string build_dir = CAN_BRINGUP_TEST_OUTPUT_DIR;
+  for (int i = 0; i < 2; ++i) build_dir = build_dir.substr(0, build_dir.find_last_of('/'));
   const char* env = std::getenv("CAN_DATASETS");
-  const std::string root =
-      (env && *env) ? std::string(env) : std::string(CAN_BRINGUP_TEST_OUTPUT_DIR) + "/../../dives";
+  const std::string root = (env && *env) ? std::string(env) : build_dir + "/dives";
   const std::string dir = root + "/" + dive_name;
   ASSERT_EQ(::access((dir + "/meta.json").c_str(), R_OK), 0)
       << "no benchmark dive at " << dir

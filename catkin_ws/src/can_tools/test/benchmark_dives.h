@@ -15,14 +15,24 @@
 #include <string>
 #include <vector>
 
+// PATH without its last N components, lexically (the folders need not exist: "a/b/.." only
+// resolves when a/b does, and CAN_TOOLS_TEST_DATA's test/data folder may not).
+inline std::string benchmarkParentDir(std::string path, int n) {
+  for (int i = 0; i < n; ++i) {
+    const std::string::size_type slash = path.find_last_of('/');
+    path = slash == std::string::npos ? std::string(".") : path.substr(0, slash);
+  }
+  return path;
+}
+
 inline std::string benchmarkDive(const std::string& name) {
   // CAN_TOOLS_TEST_DATA is <ws>/src/can_tools/test/data.
-  const std::string test_data = CAN_TOOLS_TEST_DATA;
+  const std::string ws = benchmarkParentDir(CAN_TOOLS_TEST_DATA, 4);
   std::vector<std::string> roots;
   const char* env = std::getenv("CAN_DATASETS");
   if (env && *env) roots.push_back(env);
-  roots.push_back(test_data + "/../../../../build/dives");
-  roots.push_back(test_data + "/../../../../../../shared/datasets");
+  roots.push_back(ws + "/build/dives");
+  roots.push_back(benchmarkParentDir(ws, 2) + "/shared/datasets");
   for (const std::string& root : roots) {
     const std::string dir = root + "/" + name;
     if (::access((dir + "/meta.json").c_str(), R_OK) == 0) return dir;
