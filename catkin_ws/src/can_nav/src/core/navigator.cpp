@@ -704,25 +704,28 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
   return finish("");
 }
 
-std::vector<int> Navigator::consideredBy(Type sensor) const {
+std::vector<int> Navigator::slowStates(bool with_bias) const {
   const StateLayout& L = layout_;
   std::vector<int> s;
-  auto slow = [&](bool with_bias) {
-    if (with_bias && L.has_bias) s.push_back(L.bias());
-    if (L.has_current) s.insert(s.end(), {kCurrentN, kCurrentE});
-    if (L.has_model_error) s.insert(s.end(), {L.modelError() + kErrU, L.modelError() + kErrV});
-    if (L.has_current_rate) s.insert(s.end(), {L.currentRate(), L.currentRate() + 1});
-  };
+  if (with_bias && L.has_bias) s.push_back(L.bias());
+  if (L.has_current) s.insert(s.end(), {kCurrentN, kCurrentE});
+  if (L.has_model_error) s.insert(s.end(), {L.modelError() + kErrU, L.modelError() + kErrV});
+  if (L.has_current_rate) s.insert(s.end(), {L.currentRate(), L.currentRate() + 1});
+  return s;
+}
+
+std::vector<int> Navigator::consideredBy(Type sensor) const {
+  std::vector<int> s;
   switch (sensor) {
     case Type::kAttitude:
-      if (!params_.current_from_depth_attitude) slow(false);
+      if (!params_.current_from_depth_attitude) s = slowStates(false);
       break;
     case Type::kDepth:
-      if (!params_.current_from_depth_attitude) slow(false);
+      if (!params_.current_from_depth_attitude) s = slowStates(false);
       if (!params_.depth_corrects_horizontal) s.insert(s.end(), {kPosN, kPosE, kVelU, kVelV});
       break;
     case Type::kVehicleGps:
-      if (!params_.gps_corrects_slow_states) slow(true);
+      if (!params_.gps_corrects_slow_states) s = slowStates(true);
       break;
     default:
       break;
@@ -732,10 +735,8 @@ std::vector<int> Navigator::consideredBy(Type sensor) const {
 }
 
 bool Navigator::isSlowState(int i) const {
-  const StateLayout& L = layout_;
-  return i == L.bias() || (L.has_current && (i == kCurrentN || i == kCurrentE)) ||
-         (L.has_model_error && (i == L.modelError() + kErrU || i == L.modelError() + kErrV)) ||
-         (L.has_current_rate && (i == L.currentRate() || i == L.currentRate() + 1));
+  const std::vector<int> s = slowStates(true);
+  return std::find(s.begin(), s.end(), i) != s.end();
 }
 
 void Navigator::repairCovariance() {

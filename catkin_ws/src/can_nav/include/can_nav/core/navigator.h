@@ -150,8 +150,9 @@ class Navigator {
   void initializeVehicle(double t);
   void propagate(double dt);
   void propagateModelError(double dt);
-  /// The compass bias, the current and the model's velocity error: states that only many
-  /// measurements together teach, never widened by a gate reopen.
+  /// The compass bias (when with_bias), the current, its rate and the model's velocity error:
+  /// states that only many measurements together teach. Never widened by a gate reopen.
+  std::vector<int> slowStates(bool with_bias) const;
   bool isSlowState(int i) const;
   void addClone(double t);
   void addExtrapolatedClone(double tol);
