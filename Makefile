@@ -5,6 +5,8 @@
 #   make demo   navigate the bundled dive with every estimator variant; table + figures
 #               (GUI=1: then replay it through the can_nav nodelet in rviz; RATE=10)
 #   make robustness  can_dyn with two identified models on the dives and 13 harder copies
+#   make bench  a benchmark, not a test: evaluate and identify wall times, the nodelet at real
+#               time (CPU, RSS, latency); one table (REALTIME=0 skips the 5 min real-time part)
 #   make dives  unpack the dives shipped in data/dives/ into $(WS)/build/dives (make build does it)
 # The dives come from data/dives/ (unpacked once into the build tree), with any other dive in
 # ../shared/datasets linked in beside them. DATASETS=/path (or CAN_DATASETS=/path) reads a
@@ -20,7 +22,7 @@ DIVE     ?= $(DATASETS)/lawnmower_a
 OUT      ?= out/demo
 JOBS     ?= $(shell nproc)
 
-.PHONY: deps build dives test demo robustness lint format clean
+.PHONY: deps build dives test demo robustness bench lint format clean
 
 deps:
 	@scripts/install_deps.sh
@@ -40,6 +42,9 @@ demo: build
 
 robustness: build
 	@scripts/robustness.sh $(WS) "$(DATASETS)" out/robustness
+
+bench: build
+	@scripts/bench.sh $(WS) "$(DATASETS)" out/bench
 
 lint:
 	@scripts/lint.sh
