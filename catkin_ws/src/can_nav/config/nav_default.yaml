@@ -11,7 +11,7 @@ estimator: can_dyn          # can_dyn | can_kin | can_kin_dvl | can_dyn_dvl | dr
 # estimate_heading_bias: true  # constant compass bias state (rad)
 # estimate_current: true    # 2-D water current state (m/s); needs the dynamic model or a DVL + model
 # estimate_model_error: false # body-frame surge/sway error of the model's velocity (the variant: can_dyn_dvl)
-# estimate_current_rate: true # the current's rate of change (integrated random walk); needs the current
+# estimate_current_rate: true # the current's rate of change (integrated random walk); ignored without the current
 ship_position_source: ship_gps  # ship_gps (post-processing) | packet (onboard: position in the CAN packet)
 
 rk4_step: 0.1               # internal RK4 step (s)

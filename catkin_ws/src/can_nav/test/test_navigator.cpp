@@ -370,6 +370,22 @@ TEST(Navigator, CurrentRateIntegratesIntoTheCurrent) {
   EXPECT_NEAR(nav.covariance()(c, r), cross, 1e-6 * cross);
 }
 
+// Turning the current off (an overlay of one key) also drops its rate, without a config error.
+TEST(Navigator, NoCurrentMeansNoCurrentRate) {
+  NavParams p;
+  p.applyVariant(Variant::kCanDyn);
+  ASSERT_TRUE(p.estimate_current_rate);
+  p.estimate_current = false;
+  EXPECT_EQ(p.validate(), "");
+  Navigator nav(p, defaultRemusModel());
+  EXPECT_EQ(nav.configError(), "");
+  EXPECT_FALSE(nav.layout().has_current);
+  EXPECT_FALSE(nav.layout().has_current_rate);
+  EXPECT_EQ(nav.layout().currentRate(), -1);
+  initStill(&nav, kT0);
+  EXPECT_TRUE(nav.initialized());
+}
+
 // At the surface the model does not describe the vehicle: without a DVL, fixes correct its
 // position and motion but not the compass bias, the current or its rate.
 TEST(Navigator, SurfaceFixesLeaveTheSlowStatesAlone) {

@@ -96,9 +96,7 @@ std::string NavParams::validate() const {
   positive(q_ship_position, "q_ship_position");
   non_negative(q_heading_bias, "q_heading_bias");
   non_negative(q_current, "q_current");
-  if (estimate_current_rate && !estimate_current)
-    why << "estimate_current_rate needs estimate_current; ";
-  if (estimate_current_rate) {
+  if (estimate_current && estimate_current_rate) {
     non_negative(q_current_rate, "q_current_rate");
     positive(init_sigma_current_rate, "init_sigma_current_rate");
   }

@@ -69,7 +69,8 @@ struct NavParams {
   double q_current = 3e-4;        ///< water current random walk (m/s / sqrt(s))
   /// A rate-of-change state for the current (an integrated random walk): a tide turns the
   /// current smoothly, about 0.1 m/s and 90 deg in half an hour, which a random walk can follow
-  /// only by being loose enough to wander on every leg. Needs estimate_current.
+  /// only by being loose enough to wander on every leg. Ignored without estimate_current, so
+  /// an overlay that turns the current off needs no second key.
   bool estimate_current_rate = true;
   double q_current_rate = 3e-6;           ///< random walk of the rate (m/s^2 / sqrt(s))
   double init_sigma_current_rate = 5e-5;  ///< (m/s^2): 0.09 m/s in half an hour
