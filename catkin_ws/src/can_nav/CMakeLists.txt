@@ -34,6 +34,7 @@ catkin_package(
 add_library(${PROJECT_NAME}_core
   src/core/latency_window.cpp
   src/core/navigator.cpp
+  src/core/navigator_bank.cpp
   src/core/observations.cpp
   src/core/params.cpp
   src/core/process_model.cpp

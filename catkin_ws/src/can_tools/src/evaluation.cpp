@@ -8,6 +8,7 @@
 
 #include "can_nav/core/geometry.h"
 #include "can_nav/core/local_frame.h"
+#include "can_nav/core/navigator_bank.h"
 
 namespace can_tools {
 
@@ -30,7 +31,7 @@ struct Stream {
 
 bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
              double output_period, RunResult* result, std::string* error) {
-  nc::Navigator nav(params, model);
+  nc::NavigatorBank nav(params, model);
   if (!nav.configError().empty()) {
     *error = "configuration: " + nav.configError();
     return false;
@@ -60,7 +61,9 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       r.innovations.push_back(row);
     }
     if (rec.sensor != "range" || !rec.accepted) return;
-    const nc::Estimate e = nav.estimate();
+    // Inside the update: the reporting member's state right after this range (the other
+    // members of a bank may not have reached it yet).
+    const nc::Estimate e = nav.best().estimate();
     AcousticFix f;
     f.t = rec.time;
     f.north_m = e.position(0);

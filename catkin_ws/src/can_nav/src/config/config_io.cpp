@@ -249,6 +249,7 @@ ParamFields paramFields(core::NavParams& p) {
       {"surface_depth", &p.surface_depth},
       {"reorder_window", &p.reorder_window},
       {"nis_diverged", &p.nis_diverged},
+      {"hypothesis_switch", &p.hypothesis_switch},
   };
   f.bools = {
       {"dynamic_model", &p.dynamic_model},
@@ -321,6 +322,19 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
         *ints[key] = kv.second.as<int>();
       } else if (key == "tol_slots") {
         p.tol_slots = kv.second.as<std::vector<double>>();
+      } else if (key == "current_hypothesis_weights") {
+        p.current_hypothesis_weights = kv.second.as<std::vector<double>>();
+      } else if (key == "current_hypotheses") {
+        p.current_hypotheses.clear();
+        for (const std::string& name : kv.second.as<std::vector<std::string>>()) {
+          core::CurrentHypothesis h;
+          if (!core::parseCurrentHypothesis(name, &h)) {
+            *error = path + ": unknown current hypothesis '" + name +
+                     "' (changing, steady or none)";
+            return false;
+          }
+          p.current_hypotheses.push_back(h);
+        }
       } else if (key == "ship_position_source") {
         const std::string s = kv.second.as<std::string>();
         if (s == "ship_gps") {
@@ -380,6 +394,9 @@ std::string diffNavParams(const core::NavParams& a, const core::NavParams& b) {
       d << kv.first << ": " << *kv.second << " vs " << *fb.ints.at(kv.first) << "; ";
   }
   if (a.tol_slots != b.tol_slots) d << "tol_slots differ; ";
+  if (a.current_hypotheses != b.current_hypotheses) d << "current_hypotheses differ; ";
+  if (a.current_hypothesis_weights != b.current_hypothesis_weights)
+    d << "current_hypothesis_weights differ; ";
   if (a.ship_position_source != b.ship_position_source) d << "ship_position_source differs; ";
   if (a.variant != b.variant) d << "estimator differs; ";
   return d.str();

@@ -38,6 +38,40 @@ std::string variantName(Variant v) {
   return "unknown";
 }
 
+bool parseCurrentHypothesis(const std::string& name, CurrentHypothesis* h) {
+  if (name == "changing") {
+    *h = CurrentHypothesis::kChanging;
+  } else if (name == "steady") {
+    *h = CurrentHypothesis::kSteady;
+  } else if (name == "none") {
+    *h = CurrentHypothesis::kNone;
+  } else {
+    return false;
+  }
+  return true;
+}
+
+std::string currentHypothesisName(CurrentHypothesis h) {
+  switch (h) {
+    case CurrentHypothesis::kChanging:
+      return "changing";
+    case CurrentHypothesis::kSteady:
+      return "steady";
+    case CurrentHypothesis::kNone:
+      return "none";
+  }
+  return "unknown";
+}
+
+NavParams NavParams::forHypothesis(CurrentHypothesis h) const {
+  NavParams p = *this;
+  p.current_hypotheses.clear();
+  p.current_hypothesis_weights.clear();
+  p.estimate_current = (h != CurrentHypothesis::kNone);
+  p.estimate_current_rate = (h == CurrentHypothesis::kChanging);
+  return p;
+}
+
 void NavParams::applyVariant(Variant v) {
   variant = v;
   dynamic_model = (v == Variant::kCanDyn || v == Variant::kCanDynDvl);
@@ -65,6 +99,15 @@ void NavParams::applyVariant(Variant v) {
   // a DVL it is (can_dyn_dvl); without, from ranges alone, it traded with the current and the
   // compass bias and made can_dyn worse on every dive tried (can_nav/README.md).
   estimate_model_error = (v == Variant::kCanDynDvl);
+  // Without a DVL only the ranges can tell a current from a bias and a surge error, and on the
+  // first legs they cannot: a bank of current hypotheses (see current_hypotheses).
+  if (v == Variant::kCanDyn) {
+    current_hypotheses = {CurrentHypothesis::kChanging, CurrentHypothesis::kSteady,
+                          CurrentHypothesis::kNone};
+  } else {
+    current_hypotheses.clear();
+  }
+  current_hypothesis_weights.clear();
   // Process noise on the body velocity. The paper's 0.05 m/s^2 suits the constant-velocity
   // model. Without a DVL the dynamic model is the velocity sensor: 0.03 m/s^2 surge (the
   // thrust and the current trade along the track) and 0.005 sway and heave. Measured with the
@@ -136,6 +179,21 @@ std::string NavParams::validate() const {
     if (!(s >= 0.0 && s < tdma_cycle)) why << "tol_slots must lie in [0, tdma_cycle); ";
   }
   if (nis_window < 1) why << "nis_window must be >= 1; ";
+  if (!current_hypothesis_weights.empty() &&
+      current_hypothesis_weights.size() != current_hypotheses.size())
+    why << "current_hypothesis_weights needs one weight per current hypothesis; ";
+  for (double w : current_hypothesis_weights) {
+    if (!(w > 0.0) || !std::isfinite(w)) why << "current_hypothesis_weights must be > 0; ";
+  }
+  for (size_t i = 0; i < current_hypotheses.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (current_hypotheses[i] == current_hypotheses[j])
+        why << "current_hypotheses lists " << currentHypothesisName(current_hypotheses[i])
+            << " twice; ";
+    }
+  }
+  if (!(hypothesis_switch >= 0.0 && hypothesis_switch < 0.5))
+    why << "hypothesis_switch must lie in [0, 0.5); ";
   if (range_reject_reopen < 1) why << "range_reject_reopen must be >= 1; ";
   if (gate_reopen < 1) why << "gate_reopen must be >= 1; ";
   return why.str();

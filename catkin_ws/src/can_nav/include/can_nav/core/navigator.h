@@ -52,6 +52,11 @@ struct Estimate {
   Eigen::Vector3d rates = Eigen::Vector3d::Zero();              ///< p, q, r (rad/s)
   Eigen::Vector4d ship = Eigen::Vector4d::Zero();               ///< ship n, e, v_n, v_e (m, m/s)
   Eigen::Matrix2d ship_position_cov = Eigen::Matrix2d::Zero();  ///< (m^2)
+  /// [n e d roll pitch yaw]: position (m, NED) and attitude (rad) covariance.
+  Eigen::Matrix<double, 6, 6> pose_cov = Eigen::Matrix<double, 6, 6>::Zero();
+  /// [u v w p q r]: velocity over ground (m/s) and body rates (rad/s), body FRD.
+  Eigen::Matrix<double, 6, 6> twist_cov = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix4d ship_cov = Eigen::Matrix4d::Zero();  ///< ship n, e, v_n, v_e (m, m/s)
   double heading_bias = 0.0;        ///< measured - true heading (rad); 0 when not estimated
   double heading_bias_sigma = 0.0;  ///< (rad)
   Eigen::Vector2d current = Eigen::Vector2d::Zero();      ///< water current n, e (m/s)

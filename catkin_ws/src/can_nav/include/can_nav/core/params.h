@@ -24,6 +24,15 @@ enum class Variant {
 bool parseVariant(const std::string& name, Variant* v);
 std::string variantName(Variant v);
 
+/// A hypothesis about the water current, one filter of the multiple-model bank each.
+enum class CurrentHypothesis {
+  kChanging,  ///< the current and its rate (estimate_current_rate): a tide, a turning current
+  kSteady,    ///< a constant current, no rate state
+  kNone,      ///< still water: no current state at all
+};
+bool parseCurrentHypothesis(const std::string& name, CurrentHypothesis* h);
+std::string currentHypothesisName(CurrentHypothesis h);
+
 /// Where the ship position at TOL comes from.
 enum class ShipPositionSource {
   kShipGps,  ///< ship GPS fixes (post-processing; the packet's position is not used again)
@@ -159,6 +168,25 @@ struct NavParams {
   double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately
   int nis_window = 20;          ///< ranges in the divergence monitor window
   double nis_diverged = 4.0;    ///< mean range NIS above this flags divergence
+
+  /// Multiple-model bank over the water current: one filter per hypothesis, run side by side on
+  /// the same inputs and mixed by the likelihoods of their ranges and range-rates. Fewer than
+  /// two = one filter, as configured by the flags above. On a straight first leg a current, a
+  /// compass bias and a surge error look alike, and one filter that must allow a current
+  /// invents one in still water (lawnmower_a: 7.7 m max, 1.1 m or less with no current state);
+  /// the bank keeps the still-water filter until the ranges say otherwise (can_nav/README.md).
+  /// Set by the variant: changing, steady, none for can_dyn; none otherwise. Ignored without
+  /// estimate_current.
+  std::vector<CurrentHypothesis> current_hypotheses;
+  /// Prior probabilities, one per hypothesis (normalized); empty = equal.
+  std::vector<double> current_hypothesis_weights;
+  /// Probability per range or range-rate that the right hypothesis changes (a Markov switch),
+  /// so that no hypothesis's weight falls to zero and a current that starts mid-dive can still
+  /// win (unitless, in [0, 0.5)).
+  double hypothesis_switch = 0.001;
+
+  /// The parameters of one hypothesis's filter: these with the current flags it implies.
+  NavParams forHypothesis(CurrentHypothesis h) const;
 
   /// Sets the use_* and estimate_* flags for a variant.
   void applyVariant(Variant v);

@@ -1,0 +1,105 @@
+#pragma once
+
+/// @file
+/// A multiple-model bank of Navigators over hypotheses about the water current
+/// (NavParams::current_hypotheses): still water, a steady current, a changing one. Every member
+/// runs on the same inputs; their ranges' and range-rates' likelihoods weigh them (a Bayesian
+/// mixture with a Markov switch, Bar-Shalom et al. 2001, §11.6 without the interaction step:
+/// the members' states differ in size), and the estimate is the mixture: the weighted mean,
+/// and a covariance that includes the spread of the members' means. With fewer than two
+/// hypotheses the bank is one Navigator and the estimate is exactly its own.
+///
+/// Inputs, outputs and units are those of Navigator (NED/FRD, SI, UTC epoch seconds).
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "can_nav/core/navigator.h"
+
+namespace can_nav {
+namespace core {
+
+class NavigatorBank {
+ public:
+  NavigatorBank(const NavParams& params, const VehicleModel& model);
+
+  /// Empty when every member is usable (see Navigator::configError).
+  const std::string& configError() const { return config_error_; }
+
+  // Inputs go to every member; the return value and the rejection counts are the first's (the
+  // entry checks do not depend on the hypothesis).
+  bool addActuators(double t, const VehicleInput& in);
+  bool addAttitude(double t, double roll, double pitch, double heading);
+  bool addDepth(double t, double depth);
+  bool addDvl(double t, const Eigen::Vector3d& velocity_b);
+  bool addVehicleGps(double t, double n, double e);
+  bool addShipGps(double t, double n, double e);
+  bool addRange(const RangeMeasurement& m);
+
+  void processUntil(double t);
+  void processReady();
+  void predictTo(double t);
+
+  bool initialized() const { return members_.front().nav->initialized(); }
+  bool shipInitialized() const { return members_.front().nav->shipInitialized(); }
+  double time() const { return members_.front().nav->time(); }
+  /// The mixture of the members' estimates (Estimate's fields; attitude mixed about the most
+  /// probable member's, heading wrapped).
+  Estimate estimate() const;
+
+  /// The member with the highest weight: the one whose updates the callback reports and whose
+  /// raw state (clones, the ship at a launch) a display reads. It changes only between
+  /// processing calls, never inside one.
+  const Navigator& best() const { return *members_[best_].nav; }
+  int size() const { return static_cast<int>(members_.size()); }
+  const Navigator& member(int i) const { return *members_[i].nav; }
+  /// "changing", "steady", "none"; "single" for a bank of one.
+  const std::string& hypothesisName(int i) const { return members_[i].name; }
+  /// Posterior probabilities, summing to 1 (unitless).
+  std::vector<double> weights() const;
+
+  // Counters and monitors are the most probable member's.
+  const NavParams& params() const { return params_; }
+  uint64_t rangesUsed() const { return best().rangesUsed(); }
+  uint64_t lateRanges() const { return best().lateRanges(); }
+  uint64_t rangesRejected() const { return best().rangesRejected(); }
+  const std::map<std::string, uint64_t>& rejections() const { return best().rejections(); }
+  double rangeNisMean() const { return best().rangeNisMean(); }
+  bool diverged() const { return best().diverged(); }
+
+  /// Receives the most probable member's update records, from inside its update (its state is
+  /// the one right after the measurement, as with Navigator).
+  void setUpdateCallback(std::function<void(const UpdateRecord&)> cb) {
+    on_update_ = std::move(cb);
+  }
+
+ private:
+  struct Likelihood {
+    double time;
+    bool range_rate;
+    double log_likelihood;
+  };
+  struct Member {
+    std::string name;
+    std::unique_ptr<Navigator> nav;
+    double weight = 1.0;
+    std::vector<Likelihood> pending;  ///< this processing call's measurement likelihoods
+  };
+
+  template <class F>
+  bool forEach(F f);
+  /// Folds the pending likelihoods into the weights, in time order, and picks the best.
+  void reweigh();
+
+  NavParams params_;
+  std::vector<Member> members_;
+  size_t best_ = 0;
+  std::string config_error_;
+  std::function<void(const UpdateRecord&)> on_update_;
+};
+
+}  // namespace core
+}  // namespace can_nav
