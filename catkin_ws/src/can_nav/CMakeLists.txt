@@ -90,6 +90,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_process_model.cpp
     test/test_observations.cpp
     test/test_navigator.cpp
+    test/test_navigator_bank.cpp
     test/test_config_io.cpp
     test/test_viz_geometry.cpp
     test/test_main.cpp

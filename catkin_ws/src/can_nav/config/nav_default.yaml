@@ -12,6 +12,11 @@ estimator: can_dyn          # can_dyn | can_kin | can_kin_dvl | can_dyn_dvl | dr
 # estimate_current: true    # 2-D water current state (m/s); needs the dynamic model or a DVL + model
 # estimate_model_error: false # body-frame surge/sway error of the model's velocity (the variant: can_dyn_dvl)
 # estimate_current_rate: true # the current's rate of change (integrated random walk); ignored without the current
+# Multiple-model bank over the current: one filter per hypothesis, mixed by the likelihoods of
+# their ranges and range-rates (can_nav/README.md, "Consistency"). Fewer than two = one filter.
+# current_hypotheses: [changing, steady, none]  # the variant sets it (can_dyn); [] elsewhere
+# current_hypothesis_weights: []  # prior probabilities, one per hypothesis; [] = equal
+hypothesis_switch: 0.001    # probability per range or range-rate that the right hypothesis changes
 ship_position_source: ship_gps  # ship_gps (post-processing) | packet (onboard: position in the CAN packet)
 
 rk4_step: 0.1               # internal RK4 step (s)

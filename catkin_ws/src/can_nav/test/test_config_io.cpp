@@ -107,6 +107,40 @@ TEST(ConfigIo, NavParamsFromYamlTextNameTheSource) {
   EXPECT_EQ(err.rfind("~nav: ", 0), 0u) << err;
 }
 
+TEST(ConfigIo, CurrentHypothesesParseAndValidate) {
+  core::NavParams p;
+  p.applyVariant(core::Variant::kCanDyn);
+  EXPECT_EQ(p.current_hypotheses.size(), 3u);  // the variant's bank
+  std::string err;
+  ASSERT_TRUE(loadNavParamsFromYaml(
+      "{current_hypotheses: [steady, none], current_hypothesis_weights: [3, 1]}", "t", &p, &err))
+      << err;
+  ASSERT_EQ(p.current_hypotheses.size(), 2u);
+  EXPECT_EQ(p.current_hypotheses[0], core::CurrentHypothesis::kSteady);
+  EXPECT_EQ(p.current_hypotheses[1], core::CurrentHypothesis::kNone);
+  EXPECT_NE(diffNavParams(p, core::NavParams()).find("current_hypotheses"), std::string::npos);
+  const core::NavParams none = p.forHypothesis(core::CurrentHypothesis::kNone);
+  EXPECT_FALSE(none.estimate_current);
+  EXPECT_TRUE(none.current_hypotheses.empty());  // a member is one filter, not a bank again
+  const core::NavParams steady = p.forHypothesis(core::CurrentHypothesis::kSteady);
+  EXPECT_TRUE(steady.estimate_current);
+  EXPECT_FALSE(steady.estimate_current_rate);
+  EXPECT_TRUE(p.forHypothesis(core::CurrentHypothesis::kChanging).estimate_current_rate);
+  // Each mistake is refused with its name.
+  const char* bad[][2] = {
+      {"{current_hypotheses: [steady, tidal]}", "tidal"},
+      {"{current_hypotheses: [steady, steady]}", "twice"},
+      {"{current_hypotheses: [steady, none], current_hypothesis_weights: [1]}", "one weight"},
+      {"{current_hypotheses: [steady, none], current_hypothesis_weights: [1, 0]}", "> 0"},
+      {"{hypothesis_switch: 0.5}", "hypothesis_switch"},
+  };
+  for (const auto& b : bad) {
+    core::NavParams q;
+    EXPECT_FALSE(loadNavParamsFromYaml(b[0], "t", &q, &err)) << b[0];
+    EXPECT_NE(err.find(b[1]), std::string::npos) << b[0] << ": " << err;
+  }
+}
+
 TEST(ConfigIo, LaunchOverlayFormAndTheShippedOverlaysLoad) {
   core::NavParams p;
   std::string err;

@@ -127,3 +127,20 @@ TEST(Observations, DvlMeasuresOverGround) {
   EXPECT_NEAR(v(0), 1.2, 1e-12);
   EXPECT_NEAR(v(1), 0.1, 1e-12);
 }
+
+TEST(Observations, TwistCovarianceWithCurrent) {
+  StateLayout L;
+  L.has_current = true;
+  const int n = L.base();
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
+  x(kYaw) = 90 * kDegToRad;  // facing east: an eastward current is along surge
+  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
+  for (int i = 0; i < n; ++i) P(i, i) = 0.01 * (i + 1);
+  const Eigen::Matrix<double, 6, 6> t = twistCovariance(x, P, L);
+  EXPECT_NEAR(t(0, 0), P(kVelU, kVelU) + P(kCurrentE, kCurrentE), 1e-12);
+  // Sway sees the northward current with a minus sign (north is to port); variance adds.
+  EXPECT_NEAR(t(1, 1), P(kVelV, kVelV) + P(kCurrentN, kCurrentN), 1e-12);
+  EXPECT_NEAR(t(2, 2), P(kVelW, kVelW), 1e-12);
+  EXPECT_NEAR(t(5, 5), P(kRateR, kRateR), 1e-12);
+}
+

@@ -778,12 +778,7 @@ Estimate Navigator::estimate() const {
   e.ship_position_cov = P_.block<2, 2>(L.ship(), L.ship());
   e.ship_cov = P_.block<4, 4>(L.ship(), L.ship());
   e.pose_cov = P_.block<6, 6>(kPosN, kPosN);
-  // The linear rows are the DVL's observation model: velocity over ground in FRD, which
-  // brings in the attitude and the current.
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, x_.size());
-  j.topRows<3>() = predictDvl(x_, L).H;
-  j.block<3, 3>(3, kRateP).setIdentity();
-  e.twist_cov = j * P_ * j.transpose();
+  e.twist_cov = twistCovariance(x_, P_, L);
   if (L.has_bias) {
     e.heading_bias = x_(L.bias());
     e.heading_bias_sigma = std::sqrt(P_(L.bias(), L.bias()));

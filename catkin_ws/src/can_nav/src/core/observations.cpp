@@ -136,6 +136,14 @@ Prediction predictDvl(const Eigen::VectorXd& x, const StateLayout& layout) {
   });
 }
 
+Eigen::Matrix<double, 6, 6> twistCovariance(const Eigen::VectorXd& x, const Eigen::MatrixXd& P,
+                                            const StateLayout& layout) {
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, x.size());
+  j.topRows<3>() = predictDvl(x, layout).H;
+  j.block<3, 3>(3, kRateP).setIdentity();
+  return j * P * j.transpose();
+}
+
 Prediction predictVehiclePosition(const Eigen::VectorXd& x, const StateLayout&) {
   return evaluate<2>(x, {kPosN, kPosE}, [](const Jet* l, Jet* out) {
     out[0] = l[0];

@@ -105,19 +105,6 @@ Matrix6d twistCovarianceFrdToFlu(const Matrix6d& cov_frd) {
   return j * cov_frd * j.transpose();
 }
 
-Matrix6d poseCovarianceNed(const Eigen::MatrixXd& P) {
-  return P.block<6, 6>(core::kPosN, core::kPosN);
-}
-
-Matrix6d twistCovarianceFrd(const Eigen::VectorXd& x, const Eigen::MatrixXd& P,
-                            const core::StateLayout& layout) {
-  // Linear rows: the DVL observation model is exactly "velocity over ground in FRD".
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, x.size());
-  j.topRows<3>() = core::predictDvl(x, layout).H;
-  j.block<3, 3>(3, core::kRateP).setIdentity();
-  return j * P * j.transpose();
-}
-
 bool fromActuatorState(const can_msgs::ActuatorState& msg, core::VehicleInput* in) {
   core::VehicleInput v;
   v.fin = {{msg.fin_top, msg.fin_bottom, msg.fin_port, msg.fin_starboard}};

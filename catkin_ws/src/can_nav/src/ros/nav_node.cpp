@@ -125,7 +125,7 @@ T optionalParam(const ::ros::NodeHandle& pnh, const std::string& name, const std
 NavNode::NavNode(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh, const std::string& name)
     : name_(name), nh_(nh), pnh_(pnh) {
   if (!loadParams()) return;
-  nav_.reset(new core::Navigator(nav_params_, model_));
+  nav_.reset(new core::NavigatorBank(nav_params_, model_));
   if (!nav_->configError().empty()) {
     NODELET_FATAL("filter configuration: %s", nav_->configError().c_str());
     return;
@@ -375,7 +375,7 @@ bool NavNode::ensureOrigin(const sensor_msgs::NavSatFix& fix) {
 
 void NavNode::resetFilter(const std::string& why) {
   NODELET_WARN("resetting the filter: %s", why.c_str());
-  nav_.reset(new core::Navigator(nav_params_, model_));
+  nav_.reset(new core::NavigatorBank(nav_params_, model_));
   nav_->setUpdateCallback([this](const core::UpdateRecord& r) { onUpdate(r); });
   newest_stamp_ = -1e300;
   last_output_time_ = -1e300;
@@ -502,12 +502,14 @@ void NavNode::onUpdate(const core::UpdateRecord& rec) {
                            [&rec](const PendingRange& p) { return p.m.toa == rec.time; });
     if (it != pending_ranges_.end()) {
       awaiting_odom_.push_back(it->received);
-      const Eigen::VectorXd& x = nav_->state();
+      // The reporting member, inside its update: its state right after this range.
+      const core::Navigator& nav = nav_->best();
+      const Eigen::VectorXd& x = nav.state();
       const double depth = x(core::kPosD);
       const double ship_depth =
           it->m.ship_depth >= 0.0 ? it->m.ship_depth : nav_params_.default_ship_depth;
       Eigen::Vector2d ship_ne;
-      if (!nav_->shipAtLaunch(it->m.tol, &ship_ne)) {
+      if (!nav.shipAtLaunch(it->m.tol, &ship_ne)) {
         ++no_clone_circles_;
       } else {
         std::deque<CircleRecord>& circles = rec.accepted ? accepted_circles_ : rejected_circles_;
@@ -519,7 +521,7 @@ void NavNode::onUpdate(const core::UpdateRecord& rec) {
       if (rec.accepted) {
         update_ellipses_.push_back(
             EllipseRecord{ellipse_seq_++, rec.time, x.segment<2>(core::kPosN), depth,
-                          nav_->covariance().block<2, 2>(core::kPosN, core::kPosN)});
+                          nav.covariance().block<2, 2>(core::kPosN, core::kPosN)});
         while (update_ellipses_.size() > static_cast<size_t>(node_params_.marker_ellipses))
           update_ellipses_.pop_front();
       }
@@ -547,16 +549,12 @@ void NavNode::publishEstimate() {
     return;
   last_output_time_ = est.time;
 
-  const Eigen::MatrixXd& P = nav_->covariance();
-  const Eigen::VectorXd& x = nav_->state();
-  const core::StateLayout& L = nav_->layout();
   nav_msgs::Odometry::Ptr odom(new nav_msgs::Odometry);
   nav_msgs::Odometry::Ptr ship(new nav_msgs::Odometry);
   sensor_msgs::NavSatFix::Ptr fix(new sensor_msgs::NavSatFix);
   const bool converted =
-      toOdometry(est, poseCovarianceNed(P), twistCovarianceFrd(x, P, L), node_params_.frames,
-                 odom.get()) &&
-      toShipOdometry(est, P.block<4, 4>(L.ship(), L.ship()), node_params_.frames, ship.get()) &&
+      toOdometry(est, est.pose_cov, est.twist_cov, node_params_.frames, odom.get()) &&
+      toShipOdometry(est, est.ship_cov, node_params_.frames, ship.get()) &&
       toNavSatFix(est, *frame_, node_params_.frames.base, fix.get());
   // One bad number poisons every consumer downstream; skip the whole output set instead.
   if (!converted || !isFinite(*odom) || !isFinite(*ship) || !isFinite(*fix)) {
@@ -732,6 +730,14 @@ void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
   kv(&filter, "ranges_fused_late", std::to_string(nav_->lateRanges()));
   kv(&filter, "range_nis_window_mean", num(status->nis_window_mean));
   kv(&filter, "diverged", status->diverged ? "true" : "false");
+  // The current hypotheses' posterior probabilities, e.g. "changing 0.04 steady 0.95 none 0.01"
+  // (one filter: "single 1").
+  std::ostringstream hypotheses;
+  const std::vector<double> weights = nav_->weights();
+  for (int i = 0; i < nav_->size(); ++i)
+    hypotheses << (i ? " " : "") << nav_->hypothesisName(i) << " " << std::setprecision(3)
+               << weights[i];
+  kv(&filter, "current_hypotheses", hypotheses.str());
   kv(&filter, "resets", std::to_string(resets_));
   kv(&filter, "nan_outputs_skipped", std::to_string(nan_outputs_));
   kv(&filter, "queue_dropped", std::to_string(dropped_));

@@ -125,24 +125,6 @@ TEST(Conversions, PoseCovarianceSigns) {
   EXPECT_DOUBLE_EQ(e(5, 5), 1.0);
 }
 
-TEST(Conversions, TwistCovarianceWithCurrent) {
-  core::StateLayout L;
-  L.has_current = true;
-  const int n = L.base();
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(n);
-  x(core::kYaw) = 90 * kDeg;  // facing east: an eastward current is along surge
-  Eigen::MatrixXd P = Eigen::MatrixXd::Zero(n, n);
-  for (int i = 0; i < n; ++i) P(i, i) = 0.01 * (i + 1);
-  const cr::Matrix6d t = cr::twistCovarianceFrd(x, P, L);
-  EXPECT_NEAR(t(0, 0), P(core::kVelU, core::kVelU) + P(core::kCurrentE, core::kCurrentE), 1e-12);
-  // Sway sees the northward current with a minus sign (north is to port); variance adds.
-  EXPECT_NEAR(t(1, 1), P(core::kVelV, core::kVelV) + P(core::kCurrentN, core::kCurrentN), 1e-12);
-  EXPECT_NEAR(t(2, 2), P(core::kVelW, core::kVelW), 1e-12);
-  EXPECT_NEAR(t(5, 5), P(core::kRateR, core::kRateR), 1e-12);
-  const cr::Matrix6d f = cr::twistCovarianceFrdToFlu(t);
-  EXPECT_NEAR(f(1, 1), t(1, 1), 1e-12);
-}
-
 TEST(Conversions, ImuInputs) {
   sensor_msgs::Imu imu;
   imu.orientation.w = 1.0;  // ENU identity: facing east, level

@@ -47,6 +47,11 @@ Prediction predictAttitude(const Eigen::VectorXd& x, const StateLayout& layout);
 /// (the model velocity error only when estimated).
 Prediction predictDvl(const Eigen::VectorXd& x, const StateLayout& layout);
 
+/// Covariance of [velocity over ground u v w, rates p q r] (body FRD; m^2/s^2, rad^2/s^2):
+/// P propagated through predictDvl's model (water velocity plus the current) and the rates.
+Eigen::Matrix<double, 6, 6> twistCovariance(const Eigen::VectorXd& x, const Eigen::MatrixXd& P,
+                                            const StateLayout& layout);
+
 /// Horizontal position [n e] (m) of the vehicle.
 Prediction predictVehiclePosition(const Eigen::VectorXd& x, const StateLayout& layout);
 

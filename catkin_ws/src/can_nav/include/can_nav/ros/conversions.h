@@ -74,13 +74,6 @@ Matrix6d poseCovarianceNedToEnu(const Matrix6d& cov_ned);
 /// Twist covariance [u v w p q r] (body FRD) to [vx vy vz wx wy wz] (body FLU).
 Matrix6d twistCovarianceFrdToFlu(const Matrix6d& cov_frd);
 
-/// Covariance of [n e d roll pitch yaw] from the filter state (m^2, rad^2).
-Matrix6d poseCovarianceNed(const Eigen::MatrixXd& P);
-/// Covariance of [velocity over ground u v w, rates p q r] (body FRD; m^2/s^2, rad^2/s^2),
-/// propagated through the ground-velocity model (water velocity plus current).
-Matrix6d twistCovarianceFrd(const Eigen::VectorXd& x, const Eigen::MatrixXd& P,
-                            const core::StateLayout& layout);
-
 // ---- inputs: ROS -> core ----
 
 /// Fin angles (rad) and propeller speed (rad/s), fins in the model's order: top, bottom, port,
@@ -118,7 +111,7 @@ struct Frames {
 };
 
 /// Vehicle odometry: pose of `frames.base` in `frames.map` (ENU), twist in `frames.base` (FLU).
-/// @param pose_cov_ned from poseCovarianceNed; @param twist_cov_frd from twistCovarianceFrd.
+/// @param pose_cov_ned Estimate::pose_cov; @param twist_cov_frd Estimate::twist_cov.
 /// @return false when the time cannot be a ros::Time.
 bool toOdometry(const core::Estimate& est, const Matrix6d& pose_cov_ned,
                 const Matrix6d& twist_cov_frd, const Frames& frames, nav_msgs::Odometry* msg);

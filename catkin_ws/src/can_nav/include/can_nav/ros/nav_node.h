@@ -2,7 +2,7 @@
 #define CAN_NAV_ROS_NAV_NODE_H
 
 /// @file
-/// ROS glue around core::Navigator, shared by the can_nav/NavNodelet nodelet and can_nav_node.
+/// ROS glue around core::NavigatorBank (one Navigator per current hypothesis), shared by the can_nav/NavNodelet nodelet and can_nav_node.
 /// Subscriber callbacks only queue the message; one worker thread owned by this class converts,
 /// runs the filter and publishes. Topics, parameters and failure behaviour: README.md.
 
@@ -25,7 +25,7 @@
 
 #include "can_nav/core/latency_window.h"
 #include "can_nav/core/local_frame.h"
-#include "can_nav/core/navigator.h"
+#include "can_nav/core/navigator_bank.h"
 #include "can_nav/core/params.h"
 #include "can_nav/core/vehicle_model.h"
 #include "can_nav/core/viz_geometry.h"
@@ -117,7 +117,7 @@ class NavNode {
   core::VehicleModel model_;
 
   // Worker-thread state: touched only by run() and what it calls.
-  std::unique_ptr<core::Navigator> nav_;
+  std::unique_ptr<core::NavigatorBank> nav_;
   std::unique_ptr<core::LocalFrame> frame_;
   double newest_stamp_ = -1e300;
   double last_output_time_ = -1e300;
