@@ -42,6 +42,7 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   }
   RunResult r;
   r.estimator = nc::variantName(params.variant);
+  for (int i = 0; i < nav.size(); ++i) r.hypotheses.push_back(nav.hypothesisName(i));
   const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
 
   nav.setUpdateCallback([&](const nc::UpdateRecord& rec) {
@@ -174,6 +175,7 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       row.heading_bias = e.heading_bias;
       row.current_n = e.current(0);
       row.current_e = e.current(1);
+      row.hypothesis_weights = nav.weights();
       r.rows.push_back(row);
     }
     t_out += output_period;
@@ -328,11 +330,22 @@ bool writeStateCsv(const std::string& path, const RunResult& run, std::string* e
     *error = "cannot write " + path;
     return false;
   }
-  out << "t,heading_bias_deg,current_n_mps,current_e_mps,ship_north_m,ship_east_m\n" << std::fixed;
+  // A bank's weights follow, one column per current hypothesis (weight_changing, ...).
+  out << "t,heading_bias_deg,current_n_mps,current_e_mps,ship_north_m,ship_east_m";
+  const bool bank = run.hypotheses.size() > 1;
+  if (bank) {
+    for (const std::string& h : run.hypotheses) out << ",weight_" << h;
+  }
+  out << '\n' << std::fixed;
   for (const auto& r : run.rows) {
     out << std::setprecision(3) << r.t << ',' << r.heading_bias * nc::kRadToDeg << ','
         << std::setprecision(4) << r.current_n << ',' << r.current_e << ',' << std::setprecision(2)
-        << r.ship_n << ',' << r.ship_e << '\n';
+        << r.ship_n << ',' << r.ship_e;
+    if (bank) {
+      out << std::setprecision(4);
+      for (double w : r.hypothesis_weights) out << ',' << w;
+    }
+    out << '\n';
   }
   return static_cast<bool>(out);
 }

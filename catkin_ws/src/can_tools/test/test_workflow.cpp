@@ -90,9 +90,9 @@ TEST(Workflow, ModelFromLawnmowerANavigatesAllThreeDivesHonestly) {
   const IdentifyResult id = identifyOn({"lawnmower_a"});
   EXPECT_FALSE(id.model.geometry.thrust_inflow_over_ground);  // defaults: the water
 
-  expectHonest("lawnmower_a", navigate("lawnmower_a", id.model), {2.5, 9.0});
+  expectHonest("lawnmower_a", navigate("lawnmower_a", id.model), {2.0, 6.0});
   const Navigated c = navigate("lawnmower_current_a", id.model);
-  expectHonest("lawnmower_current_a", c, {3.5, 8.5});
+  expectHonest("lawnmower_current_a", c, {2.4, 7.5});
   EXPECT_GE(c.metrics.current_error_final, 0.0);
   EXPECT_LE(c.metrics.current_error_final, 0.03);
   // Depth manoeuvres the model never saw.
@@ -117,6 +117,6 @@ TEST(Workflow, ModelFromLawnmowerAAndUndulateSNavigatesTheCurrentDiveHonestly) {
   const IdentifyResult id = identifyOn({"lawnmower_a", "undulate_s"});
   ASSERT_EQ(id.dives.size(), 2u);
   expectHonest("lawnmower_current_a (model a+u)", navigate("lawnmower_current_a", id.model),
-               {4.0, 15.0});
+               {3.4, 14.5});
   expectHonest("undulate_s (model a+u)", navigate("undulate_s", id.model), {3.0, 7.0});
 }

@@ -10,10 +10,6 @@ namespace can_nav {
 namespace core {
 namespace {
 
-// A late multipath arrival is a bad measurement for every hypothesis alike; capping its NIS at
-// the range gate's 5 sigma keeps one outlier from deciding between them.
-constexpr double kLikelihoodNisCap = 25.0;
-
 // w * (c + d d^T) summed: the covariance of a mixture about its mean.
 template <int N>
 void addSpread(double w, const Eigen::Matrix<double, N, 1>& d,
@@ -57,9 +53,13 @@ NavigatorBank::NavigatorBank(const NavParams& params, const VehicleModel& model)
       Member& m = members_[i];
       const bool scalar = r.innovation_variance.size() == 1 && r.innovation_variance(0) > 0.0;
       if (members_.size() > 1 && scalar && (r.sensor == "range" || r.sensor == "range_rate")) {
+        // Beyond its gate a filter calls the measurement an outlier, and an outlier says
+        // nothing about the current: its likelihood stops falling at the gate. So one late
+        // multipath arrival that happens to fit a wrong hypothesis moves the odds by at most
+        // exp(gate / 2) (90 for the range gate of 9), never enough to revive a hypothesis that
+        // the ranges have ruled out.
         const double s = r.innovation_variance(0);
-        const double nis = std::min(std::isfinite(r.nis) ? r.nis : kLikelihoodNisCap,
-                                    kLikelihoodNisCap);
+        const double nis = std::isfinite(r.nis) ? std::min(r.nis, r.gate) : r.gate;
         m.pending.push_back(
             {r.time, r.sensor == "range_rate", -0.5 * (nis + std::log(2.0 * kPi * s))});
       }

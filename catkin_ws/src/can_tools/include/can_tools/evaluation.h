@@ -26,6 +26,7 @@ struct EstimateRow {
   double ship_n = 0.0, ship_e = 0.0;              ///< (m)
   double heading_bias = 0.0;                      ///< (rad)
   double current_n = 0.0, current_e = 0.0;        ///< (m/s)
+  std::vector<double> hypothesis_weights;         ///< one per RunResult::hypotheses
 };
 
 /// The estimate right after an accepted range, for the 3-sigma ellipses.
@@ -49,6 +50,7 @@ struct InnovationRow {
 
 struct RunResult {
   std::string estimator;
+  std::vector<std::string> hypotheses;  ///< the current hypotheses of the bank ("single": one)
   std::vector<EstimateRow> rows;
   std::vector<AcousticFix> fixes;
   std::vector<InnovationRow> innovations;  ///< range, range-rate and GPS updates in time order
