@@ -11,9 +11,9 @@ using namespace can_nav::core;
 
 namespace {
 
-constexpr double kT0 = 1513004400.0;  // a UTC :00: TDMA launches at kT0 + 5, 10, 15, 35, ...
-constexpr double kProp = 81.7;        // rad/s, about 1.3 m/s for the REMUS model
-constexpr double kDuration = 600.0;   // s
+constexpr double kT0 = 1513004400.0;        // a UTC :00: TDMA launches at kT0 + 5, 10, 15, 35, ...
+constexpr double kProp = 81.7;              // rad/s, about 1.3 m/s for the REMUS model
+constexpr double kDuration = 600.0;         // s
 const Eigen::Vector2d kShip(150.0, 250.0);  // a ship holding station (m, NED)
 
 // Feeds what every filter of these tests sees: the propeller, level attitude heading north,
@@ -81,8 +81,8 @@ void feedRanges(Filter* f, const std::vector<Eigen::Vector2d>& water,
       }
       m.toa = toa;
       m.range = std::hypot(d.norm(), 1.0);
-      const Eigen::Vector2d v = (truthAt(water, current, toa + 0.05) -
-                                 truthAt(water, current, toa - 0.05)) / 0.1;
+      const Eigen::Vector2d v =
+          (truthAt(water, current, toa + 0.05) - truthAt(water, current, toa - 0.05)) / 0.1;
       m.has_range_rate = true;
       m.range_rate = v.dot(d) / m.range;
       f->addRange(m);
@@ -161,7 +161,8 @@ TEST(NavigatorBank, A0p25MpsCurrentRulesOutStillWater) {
   EXPECT_LT(r.error, 3.0);
   // On one straight leg an eastward current and a compass bias look alike (the bias is measured
   // minus true heading); together they must make the 0.25 m/s of eastward drift.
-  const double drift = r.estimate.current(1) - r.estimate.velocity_water(0) * r.estimate.heading_bias;
+  const double drift =
+      r.estimate.current(1) - r.estimate.velocity_water(0) * r.estimate.heading_bias;
   EXPECT_NEAR(drift, 0.25, 0.02);
 }
 

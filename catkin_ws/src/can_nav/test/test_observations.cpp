@@ -143,4 +143,3 @@ TEST(Observations, TwistCovarianceWithCurrent) {
   EXPECT_NEAR(t(2, 2), P(kVelW, kVelW), 1e-12);
   EXPECT_NEAR(t(5, 5), P(kRateR, kRateR), 1e-12);
 }
-

@@ -329,8 +329,8 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
         for (const std::string& name : kv.second.as<std::vector<std::string>>()) {
           core::CurrentHypothesis h;
           if (!core::parseCurrentHypothesis(name, &h)) {
-            *error = path + ": unknown current hypothesis '" + name +
-                     "' (changing, steady or none)";
+            *error =
+                path + ": unknown current hypothesis '" + name + "' (changing, steady or none)";
             return false;
           }
           p.current_hypotheses.push_back(h);

@@ -12,15 +12,14 @@ namespace {
 
 // w * (c + d d^T) summed: the covariance of a mixture about its mean.
 template <int N>
-void addSpread(double w, const Eigen::Matrix<double, N, 1>& d,
-               const Eigen::Matrix<double, N, N>& c, Eigen::Matrix<double, N, N>* out) {
+void addSpread(double w, const Eigen::Matrix<double, N, 1>& d, const Eigen::Matrix<double, N, N>& c,
+               Eigen::Matrix<double, N, N>* out) {
   *out += w * (c + d * d.transpose());
 }
 
 }  // namespace
 
-NavigatorBank::NavigatorBank(const NavParams& params, const VehicleModel& model)
-    : params_(params) {
+NavigatorBank::NavigatorBank(const NavParams& params, const VehicleModel& model) : params_(params) {
   std::vector<CurrentHypothesis> hypotheses =
       params.estimate_current ? params.current_hypotheses : std::vector<CurrentHypothesis>{};
   if (hypotheses.size() < 2) {

@@ -2,9 +2,10 @@
 #define CAN_NAV_ROS_NAV_NODE_H
 
 /// @file
-/// ROS glue around core::NavigatorBank (one Navigator per current hypothesis), shared by the can_nav/NavNodelet nodelet and can_nav_node.
-/// Subscriber callbacks only queue the message; one worker thread owned by this class converts,
-/// runs the filter and publishes. Topics, parameters and failure behaviour: README.md.
+/// ROS glue around core::NavigatorBank (one Navigator per current hypothesis), shared by the
+/// can_nav/NavNodelet nodelet and can_nav_node. Subscriber callbacks only queue the message; one
+/// worker thread owned by this class converts, runs the filter and publishes. Topics, parameters
+/// and failure behaviour: README.md.
 
 #include <atomic>
 #include <chrono>
