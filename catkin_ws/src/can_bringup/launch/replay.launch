@@ -28,11 +28,12 @@
   <arg name="nav_config" default="$(find can_nav)/config/nav_default.yaml"/>
   <arg name="nav_overlay" default=""/>
   <arg name="use_nodelets" default="true"/>
-  <!-- can_nav's reorder buffer (s of message time). At rate R it spans 1/R of that in wall time,
-       and inputs on different topics reach the subscriber callbacks with tens of ms of wall
-       jitter: at 20x the default 0.5 s is 25 ms, and ranges came out of order (10 of 166 at
-       20x). The default keeps about 0.2 s of wall time, never less than can_nav's 0.5 s. -->
-  <arg name="reorder_window" default="$(eval max(0.5, 0.2 * float(rate)))"/>
+  <!-- can_nav's reorder buffer (s of message time); 0 = none. Inputs on different topics reach
+       the subscriber callbacks with tens of ms of wall jitter, so at rate R some arrive a few
+       tenths of a second of message time late: can_nav re-filters them in time order
+       (nav/max_input_delay, 10 s of message time, 0.5 s of wall time at 20x) instead of
+       holding every input back. -->
+  <arg name="reorder_window" default="0.0"/>
   <!-- Geodetic origin of can_nav's map frame (deg); empty: the first GPS fix. -->
   <arg name="origin_lat" default=""/>
   <arg name="origin_lon" default=""/>

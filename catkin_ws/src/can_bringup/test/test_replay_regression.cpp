@@ -153,7 +153,7 @@ can_tools::RunResult atWholeSeconds(const std::vector<nav_msgs::Odometry::ConstP
 TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   ros::NodeHandle nh, pnh("~");
   std::string dive_name = "lawnmower_a";
-  double rate = 20.0, duration = 0.0, tolerance = 0.1;
+  double rate = 20.0, duration = 0.0, tolerance = 0.05;
   pnh.param("dive", dive_name, dive_name);
   pnh.param("rate", rate, rate);
   pnh.param("duration", duration, duration);

@@ -134,7 +134,7 @@ TEST(SimSystem, NavigatesTheSimulatedMissionWithinBounds) {
   double duration = 270.0, max_rmse = 8.0, min_inside = 0.8;
   int min_ranges_used = 15;
   // With the ranges reported this long after TOA (> can_nav's reorder window), every range
-  // used was fused late (nav/max_range_delay).
+  // used was fused late (nav/max_input_delay).
   double min_report_delay = 0.0;
   pnh.param("min_report_delay", min_report_delay, min_report_delay);
   pnh.param("duration", duration, duration);

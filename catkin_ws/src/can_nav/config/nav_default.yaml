@@ -80,13 +80,14 @@ tol_slots: [5.0, 10.0, 15.0]  # ship CAN launch offsets within the cycle (s)
 clone_max_age: 20.0         # ship clones older than this are marginalized (s)
 clone_match_tolerance: 0.005  # |TOL - clone time| to use a clone (s)
 default_ship_depth: 1.0     # ship transducer depth when the packet has none (m)
-max_range_delay: 10.0       # a range may arrive this long after its TOA (decode time) (s)
+max_input_delay: 10.0       # an input (a range: after its TOA) may arrive this late and be fused in order (s)
+checkpoint_period: 1.0      # filter time between the checkpoints a late input re-filters from (s)
 
 surface_reinit: false       # true: restart the vehicle from each surface fix instead of fusing them
 # gps_corrects_slow_states: false  # the variant sets it (true with a DVL): surface fixes may correct bias, current
 current_from_depth_attitude: false  # false: depth and attitude never correct the current or the model error (Schmidt)
 depth_corrects_horizontal: false  # false: depth never corrects north/east position, surge or sway (Schmidt)
 surface_depth: 0.5          # vehicle GPS fixes are used only shallower than this (m)
-reorder_window: 0.5         # online reorder buffer (s)
+reorder_window: 0.0         # hold inputs this long before processing (s); 0: at once, late ones re-filtered
 nis_window: 20              # ranges in the divergence monitor
 nis_diverged: 4.0           # mean range NIS above this flags divergence

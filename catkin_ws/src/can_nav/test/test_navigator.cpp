@@ -180,7 +180,9 @@ TEST(Navigator, HeadingNear360DoesNotAverageTo180) {
 }
 
 TEST(Navigator, BadInputIsRejectedAndCounted) {
-  Navigator nav(kinParams(), defaultRemusModel());
+  NavParams p = kinParams();
+  p.max_input_delay = 0.25;  // so that 0.5 s back is too late to re-filter
+  Navigator nav(p, defaultRemusModel());
   initStill(&nav, kT0);
   EXPECT_FALSE(nav.addAttitude(kT0 + 1, std::nan(""), 0, 0));
   EXPECT_FALSE(nav.addDepth(kT0 + 1, std::numeric_limits<double>::infinity()));
@@ -476,7 +478,7 @@ TEST(Navigator, RangeDecodedSecondsLateIsFusedAsIfOnTime) {
     }
   };
   NavParams q = p;
-  q.max_range_delay = 2.0;
+  q.max_input_delay = 2.0;
   Navigator on_time(p, defaultRemusModel()), late(p, defaultRemusModel()),
       too_late(q, defaultRemusModel());
   run(0.0, &on_time);
@@ -493,8 +495,72 @@ TEST(Navigator, RangeDecodedSecondsLateIsFusedAsIfOnTime) {
   const Estimate a = on_time.estimate(), b = late.estimate(), c = too_late.estimate();
   EXPECT_GT(c.position_cov(1, 1), 20.0);
   EXPECT_LT(a.position_cov(1, 1), 0.25 * c.position_cov(1, 1));
-  EXPECT_NEAR(b.position(1), a.position(1), 0.05);
-  EXPECT_NEAR(b.position(0), a.position(0), 0.05);
-  // Late, the ship clone has been refined by four more ship fixes: no less certain than on time.
-  EXPECT_LT(b.position_cov(1, 1), 1.1 * a.position_cov(1, 1));
+  // Late, it is re-filtered from the checkpoint before its TOA: the very same estimate.
+  EXPECT_EQ(b.position, a.position);
+  EXPECT_EQ(b.pose_cov, a.pose_cov);
+  EXPECT_EQ(late.refiltered(), 1u);
+}
+
+TEST(Navigator, InputsSecondsOutOfOrderGiveTheInOrderResultExactly) {
+  // Every sensor delivered late by up to 3 s, in a scrambled order, with no reorder window: the
+  // filter rewinds and re-filters, and every measurement is reported to the callback once.
+  auto run = [](bool scrambled, std::vector<std::string>* reported) {
+    NavParams p = kinParams();
+    p.reorder_window = 0.0;
+    p.init_surge = 1.0;
+    Navigator nav(p, defaultRemusModel());
+    nav.setUpdateCallback([reported](const UpdateRecord& r) {
+      reported->push_back(r.sensor + "@" + std::to_string(r.time));
+    });
+    initStill(&nav, kT0);
+    struct In {
+      double arrival, t;
+      int kind;
+    };
+    std::vector<In> inputs;
+    for (int k = 1; k <= 240; ++k) {
+      const double t = kT0 + 0.25 * k;
+      // A fixed scramble: delays of 0-3 s that repeat every 7 inputs.
+      const double delay = scrambled ? 0.5 * (k % 7) : 0.0;
+      inputs.push_back({t + delay, t, k % 3});
+    }
+    std::stable_sort(inputs.begin(), inputs.end(),
+                     [](const In& a, const In& b) { return a.arrival < b.arrival; });
+    for (const In& in : inputs) {
+      if (in.kind == 0) nav.addAttitude(in.t, 0.0, 0.0, 0.01 * std::sin(in.t - kT0));
+      if (in.kind == 1) nav.addDepth(in.t, 0.05 * std::cos(in.t - kT0));
+      if (in.kind == 2) nav.addShipGps(in.t, 300.0, 100.0);
+      nav.processReady();
+    }
+    nav.processUntil(kT0 + 70.0);
+    EXPECT_EQ(nav.rejections().count("out_of_order:attitude"), 0u);
+    EXPECT_EQ(nav.refiltered() > 0, scrambled);
+    return nav.estimate();
+  };
+  std::vector<std::string> in_order, scrambled;
+  const Estimate a = run(false, &in_order), b = run(true, &scrambled);
+  EXPECT_EQ(a.position, b.position);
+  EXPECT_EQ(a.pose_cov, b.pose_cov);
+  EXPECT_EQ(a.ship, b.ship);
+  std::sort(in_order.begin(), in_order.end());
+  std::sort(scrambled.begin(), scrambled.end());
+  EXPECT_EQ(in_order, scrambled);
+  EXPECT_GT(in_order.size(), 200u);
+}
+
+TEST(Navigator, CheckpointsStayBoundedOverALongRun) {
+  NavParams p = kinParams();
+  p.max_input_delay = 5.0;
+  p.checkpoint_period = 1.0;
+  Navigator nav(p, defaultRemusModel());
+  initStill(&nav, kT0);
+  for (int k = 1; k <= 4000; ++k) {
+    nav.addDepth(kT0 + 0.25 * k, 0.0);
+    nav.processReady();
+  }
+  EXPECT_LE(nav.numCheckpoints(), 7);
+  // An input older than max_input_delay is refused, not re-filtered.
+  EXPECT_FALSE(nav.addDepth(kT0 + 0.25 * 4000 - 6.0, 0.0));
+  EXPECT_EQ(nav.rejections().at("out_of_order:depth"), 1u);
+  EXPECT_TRUE(nav.addDepth(kT0 + 0.25 * 4000 - 4.0, 0.0));
 }

@@ -50,7 +50,97 @@ Navigator::Navigator(const NavParams& params, const VehicleModel& model)
 }
 
 void Navigator::reject(const std::string& reason, const std::string& sensor) {
-  ++rejections_[reason + ":" + sensor];
+  ++(processing_ ? rejections_ : input_rejections_)[reason + ":" + sensor];
+}
+
+std::map<std::string, uint64_t> Navigator::rejections() const {
+  std::map<std::string, uint64_t> all = rejections_;
+  for (const auto& kv : input_rejections_) all[kv.first] += kv.second;
+  return all;
+}
+
+Navigator::Checkpoint Navigator::checkpoint(double t) const {
+  Checkpoint c;
+  c.time = t;
+  c.processed_until = processed_until_;
+  c.initialized = initialized_;
+  c.ship_initialized = ship_initialized_;
+  c.filter_time = time_;
+  c.x = x_;
+  c.P = P_;
+  c.clones = clones_;
+  c.input = input_;
+  c.have_attitude = have_attitude_;
+  c.have_depth = have_depth_;
+  c.have_gps = have_gps_;
+  c.have_dvl = have_dvl_;
+  c.last_attitude = last_attitude_;
+  c.last_dvl = last_dvl_;
+  c.last_depth = last_depth_;
+  c.last_gps_time = last_gps_time_;
+  c.last_dvl_time = last_dvl_time_;
+  c.last_gps = last_gps_;
+  c.ranges_used = ranges_used_;
+  c.ranges_rejected = ranges_rejected_;
+  c.consecutive_rejects = consecutive_rejects_;
+  c.range_nis = range_nis_;
+  c.rejections = rejections_;
+  return c;
+}
+
+void Navigator::restore(const Checkpoint& c) {
+  processed_until_ = c.processed_until;
+  initialized_ = c.initialized;
+  ship_initialized_ = c.ship_initialized;
+  time_ = c.filter_time;
+  x_ = c.x;
+  P_ = c.P;
+  clones_ = c.clones;
+  input_ = c.input;
+  have_attitude_ = c.have_attitude;
+  have_depth_ = c.have_depth;
+  have_gps_ = c.have_gps;
+  have_dvl_ = c.have_dvl;
+  last_attitude_ = c.last_attitude;
+  last_dvl_ = c.last_dvl;
+  last_depth_ = c.last_depth;
+  last_gps_time_ = c.last_gps_time;
+  last_dvl_time_ = c.last_dvl_time;
+  last_gps_ = c.last_gps;
+  ranges_used_ = c.ranges_used;
+  ranges_rejected_ = c.ranges_rejected;
+  consecutive_rejects_ = c.consecutive_rejects;
+  range_nis_ = c.range_nis;
+  rejections_ = c.rejections;
+}
+
+bool Navigator::rewindTo(double t) {
+  if (processed_until_ - t > params_.max_input_delay) return false;
+  auto it = std::find_if(checkpoints_.rbegin(), checkpoints_.rend(),
+                         [t](const Checkpoint& c) { return c.time <= t; });
+  if (it == checkpoints_.rend()) return false;
+  restore(*it);
+  const double from = it->time;
+  checkpoints_.erase(it.base(), checkpoints_.end());  // keeps the one restored
+  while (!history_.empty() && history_.back().t >= from) {
+    Event e = std::move(history_.back());
+    history_.pop_back();
+    e.replay = true;
+    // Ahead of anything queued at the same stamp, and (popping from the back) in the order
+    // first processed: the re-filter repeats the same arithmetic exactly.
+    const double t_e = e.t;
+    buffer_.emplace_hint(buffer_.lower_bound(t_e), t_e, std::move(e));
+  }
+  return true;
+}
+
+void Navigator::forgetOldHistory() {
+  // Keep the newest checkpoint that a max_input_delay-late input may still need, and every
+  // input since.
+  const double horizon = processed_until_ - params_.max_input_delay;
+  while (checkpoints_.size() > 1 && checkpoints_[1].time <= horizon) checkpoints_.pop_front();
+  const double oldest = checkpoints_.empty() ? processed_until_ : checkpoints_.front().time;
+  while (!history_.empty() && history_.front().t < oldest) history_.pop_front();
 }
 
 bool Navigator::push(Event e, const char* sensor) {
@@ -63,8 +153,12 @@ bool Navigator::push(Event e, const char* sensor) {
     return false;
   }
   if (e.t < processed_until_) {
-    reject("out_of_order", sensor);
-    return false;
+    if (!rewindTo(e.t)) {
+      reject("out_of_order", sensor);
+      return false;
+    }
+    ++refiltered_;
+    if (e.type == Type::kRange) ++late_ranges_;
   }
   newest_input_ = std::max(newest_input_, e.t);
   buffer_.emplace(e.t, std::move(e));
@@ -143,22 +237,28 @@ bool Navigator::addRange(const RangeMeasurement& m) {
     reject("out_of_range", "range");
     return false;
   }
-  Event e{Type::kRange, m.toa, Eigen::Vector3d::Zero(), {}, m};
-  // Decoded after the filter moved on: fuse it now (processRange moves the vehicle back).
-  if (m.toa < processed_until_ && processed_until_ - m.toa <= params_.max_range_delay) {
-    e.t = processed_until_;
-    ++late_ranges_;
-  }
-  return push(e, "range");
+  return push({Type::kRange, m.toa, Eigen::Vector3d::Zero(), {}, m}, "range");
 }
 
 void Navigator::processUntil(double t) {
   while (!buffer_.empty() && buffer_.begin()->first <= t) {
-    const Event e = buffer_.begin()->second;
+    Event e = std::move(buffer_.begin()->second);
     buffer_.erase(buffer_.begin());
+    if (params_.max_input_delay > 0.0 &&
+        (checkpoints_.empty() || e.t >= checkpoints_.back().time + params_.checkpoint_period))
+      checkpoints_.push_back(checkpoint(e.t));
     processed_until_ = std::max(processed_until_, e.t);
+    replaying_ = e.replay;
+    processing_ = true;
     process(e);
+    processing_ = false;
+    replaying_ = false;
+    if (params_.max_input_delay > 0.0) {
+      e.replay = false;
+      history_.push_back(std::move(e));
+    }
   }
+  forgetOldHistory();
 }
 
 void Navigator::processReady() {
@@ -555,8 +655,9 @@ void Navigator::processRange(const RangeMeasurement& m) {
 
   double r_var =
       m.range_variance > 0.0 ? m.range_variance : params_.sigma_range * params_.sigma_range;
-  // A late range: the vehicle was where it is now less its estimated velocity over the delay.
-  // The velocity's uncertainty over the delay goes into the variance, not into the Jacobian.
+  // Inputs are fused in time order (a late one re-filters), so the filter is at TOA unless a
+  // caller's predictTo() took it past: then the vehicle was where it is now less its estimated
+  // velocity over the delay, whose uncertainty goes into the variance, not into the Jacobian.
   const double delay = std::max(0.0, time_ - m.toa);
   Eigen::Vector3d back = Eigen::Vector3d::Zero();
   Eigen::Matrix3d P_back = Eigen::Matrix3d::Zero();  // covariance of `back` (m^2)
@@ -628,7 +729,8 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
     rec.reason = reason;
     if (*reason) reject(reason, sensor);
     rec.accepted = !*reason;
-    if (on_update_) on_update_(rec);
+    // A re-filtered input was reported when it first came; report only the late one.
+    if (on_update_ && !replaying_) on_update_(rec);
     return rec.accepted;
   };
   if (!y.allFinite()) return finish("numerical");

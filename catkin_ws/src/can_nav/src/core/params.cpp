@@ -175,6 +175,8 @@ std::string NavParams::validate() const {
   positive(clone_max_age, "clone_max_age");
   positive(clone_match_tolerance, "clone_match_tolerance");
   non_negative(reorder_window, "reorder_window");
+  non_negative(max_input_delay, "max_input_delay");
+  positive(checkpoint_period, "checkpoint_period");
   for (double s : tol_slots) {
     if (!(s >= 0.0 && s < tdma_cycle)) why << "tol_slots must lie in [0, tdma_cycle); ";
   }

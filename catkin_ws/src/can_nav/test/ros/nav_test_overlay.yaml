@@ -6,8 +6,5 @@ origin:
   longitude: -70.6          # (deg)
 idle_flush_timeout: 1.0     # (s, wall)
 diagnostics_period: 0.5     # (s, wall)
-# The test publishes at 10x real time, so 0.5 s of stamps would be 50 ms of wall time: a topic
-# lagging that much behind the others would be rejected out of order. 3 s of stamps gives
-# 300 ms of wall-time margin on a loaded machine.
-nav:
-  reorder_window: 3.0       # (s)
+# The test publishes at 10x real time: a topic lagging behind the others is re-filtered
+# (nav/max_input_delay, 10 s of stamps: 1 s of wall time here), no reorder window needed.

@@ -2,9 +2,11 @@
 #define CAN_NAV_CORE_NAVIGATOR_H
 
 /// @file
-/// The CAN delayed-state centralized EKF (Harris & Whitcomb 2021, §3) with a reorder buffer.
-/// Feed it time-stamped measurements in any order within `reorder_window`; it processes them in
-/// time order, predicting with the selected process model between them. All inputs are NED/FRD,
+/// The CAN delayed-state centralized EKF (Harris & Whitcomb 2021, §3). Feed it time-stamped
+/// measurements in any order; it fuses them in time order, predicting with the selected process
+/// model between them. An input older than what it has processed (within max_input_delay)
+/// rewinds it to a checkpoint and re-filters, so the estimate can follow the newest input
+/// without a reorder delay. All inputs are NED/FRD,
 /// SI units, UTC epoch seconds. Bad inputs are rejected and counted by reason, never thrown.
 
 #include <cstdint>
@@ -119,6 +121,8 @@ class Navigator {
   const Eigen::MatrixXd& covariance() const { return P_; }
   const StateLayout& layout() const { return layout_; }
   int numClones() const { return static_cast<int>(clones_.size()); }
+  /// Checkpoints held for re-filtering (bounded by max_input_delay / checkpoint_period + 2).
+  int numCheckpoints() const { return static_cast<int>(checkpoints_.size()); }
   /// The ship clone taken at a time of launch, as the filter now believes it (for display).
   /// @param tol (s, UTC); @param ship_ne ship n, e at tol (m, NED).
   /// @return false when no clone matches tol within clone_match_tolerance.
@@ -126,11 +130,13 @@ class Navigator {
   const NavParams& params() const { return params_; }
 
   uint64_t rangesUsed() const { return ranges_used_; }
-  /// Ranges that arrived after the filter had passed their TOA (within max_range_delay).
+  /// Ranges that arrived after the filter had passed their TOA (within max_input_delay).
   uint64_t lateRanges() const { return late_ranges_; }
+  /// Inputs of any kind that arrived late and were fused by re-filtering.
+  uint64_t refiltered() const { return refiltered_; }
   uint64_t rangesRejected() const { return ranges_rejected_; }
   /// Counts of every rejected input, keyed "reason:sensor".
-  const std::map<std::string, uint64_t>& rejections() const { return rejections_; }
+  std::map<std::string, uint64_t> rejections() const;
   /// Mean NIS of the last nis_window ranges (1 when consistent), and the divergence flag.
   double rangeNisMean() const;
   bool diverged() const;
@@ -147,9 +153,36 @@ class Navigator {
     Eigen::Vector3d v;
     VehicleInput input;
     RangeMeasurement range;
+    bool replay = false;  ///< re-filtered after a late input: already reported once
+  };
+  /// Everything processing an input changes, taken before the first input at or after `time`:
+  /// it holds every input stamped before `time` and none after.
+  struct Checkpoint {
+    double time = 0.0;
+    double processed_until = 0.0;
+    bool initialized = false, ship_initialized = false;
+    double filter_time = 0.0;
+    Eigen::VectorXd x;
+    Eigen::MatrixXd P;
+    std::vector<CloneInfo> clones;
+    VehicleInput input;
+    bool have_attitude = false, have_depth = false, have_gps = false, have_dvl = false;
+    Eigen::Vector3d last_attitude, last_dvl;
+    double last_depth = 0.0, last_gps_time = 0.0, last_dvl_time = 0.0;
+    Eigen::Vector2d last_gps;
+    uint64_t ranges_used = 0, ranges_rejected = 0;
+    std::map<std::string, int> consecutive_rejects;
+    std::deque<double> range_nis;
+    std::map<std::string, uint64_t> rejections;
   };
 
   bool push(Event e, const char* sensor);
+  Checkpoint checkpoint(double t) const;
+  void restore(const Checkpoint& c);
+  /// Rewinds to the newest checkpoint at or before t and re-queues what came after.
+  /// @return false when no checkpoint reaches back to t.
+  bool rewindTo(double t);
+  void forgetOldHistory();
   void process(const Event& e);
   void tryInitialize(double t);
   void initializeVehicle(double t);
@@ -183,6 +216,10 @@ class Navigator {
   std::multimap<double, Event> buffer_;
   double newest_input_ = -1e300;
   double processed_until_ = -1e300;
+  std::deque<Checkpoint> checkpoints_;  ///< oldest first, spanning max_input_delay
+  std::deque<Event> history_;           ///< processed inputs since the oldest checkpoint
+  bool replaying_ = false;              ///< processing an input already reported once
+  bool processing_ = false;             ///< inside process(): rejections are the filter's
 
   bool initialized_ = false;
   bool ship_initialized_ = false;
@@ -199,10 +236,11 @@ class Navigator {
   Eigen::Vector2d last_gps_ = Eigen::Vector2d::Zero();
   Eigen::Vector3d last_dvl_ = Eigen::Vector3d::Zero();
 
-  uint64_t ranges_used_ = 0, ranges_rejected_ = 0, late_ranges_ = 0;
+  uint64_t ranges_used_ = 0, ranges_rejected_ = 0, late_ranges_ = 0, refiltered_ = 0;
   std::map<std::string, int> consecutive_rejects_;  ///< gate rejections in a row, per sensor
   std::deque<double> range_nis_;
-  std::map<std::string, uint64_t> rejections_;
+  std::map<std::string, uint64_t> rejections_;        ///< by the filter: rewound with it
+  std::map<std::string, uint64_t> input_rejections_;  ///< on entry: never rewound
   std::function<void(const UpdateRecord&)> on_update_;
 };
 

@@ -66,7 +66,8 @@ class NavigatorBank {
   uint64_t rangesUsed() const { return best().rangesUsed(); }
   uint64_t lateRanges() const { return best().lateRanges(); }
   uint64_t rangesRejected() const { return best().rangesRejected(); }
-  const std::map<std::string, uint64_t>& rejections() const { return best().rejections(); }
+  std::map<std::string, uint64_t> rejections() const { return best().rejections(); }
+  uint64_t refiltered() const { return best().refiltered(); }
   double rangeNisMean() const { return best().rangeNisMean(); }
   bool diverged() const { return best().diverged(); }
 

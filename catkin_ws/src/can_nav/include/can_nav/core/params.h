@@ -135,11 +135,14 @@ struct NavParams {
   double clone_max_age = 20.0;                        ///< marginalize clones older than this (s)
   double clone_match_tolerance = 0.005;               ///< |TOL - clone time| to use a clone (s)
   double default_ship_depth = 1.0;                    ///< transducer depth when unknown (m)
-  /// A range may reach the filter this long after its TOA (s): a modem reports it only once the
-  /// packet is decoded, seconds after it arrived. Such a range is fused at the filter's time,
-  /// against the vehicle moved back to TOA along its estimated velocity, with that velocity's
-  /// uncertainty over the delay added to the range variance. Later ones are out_of_order.
-  double max_range_delay = 10.0;
+  /// An input may reach the filter this long after its stamp (s; a range: after its TOA, since a
+  /// modem reports it only once the packet is decoded, seconds later) and still be fused
+  /// exactly in time order: the filter rewinds to its newest checkpoint before the stamp and
+  /// re-filters what came after. Older ones are rejected as out_of_order.
+  double max_input_delay = 10.0;
+  /// Filter time between checkpoints (s): a late input re-filters at most this much more than
+  /// its own delay. Memory: (max_input_delay / checkpoint_period + 1) copies of the state.
+  double checkpoint_period = 1.0;
 
   /// Restart the vehicle block (not ship, bias, current) from each surface GPS fix; the dive
   /// then starts from the last fix before submerging, as in §5.1.2. Off: the fixes are fused
@@ -165,7 +168,9 @@ struct NavParams {
   /// with a DVL (which measures the surface transient).
   bool gps_corrects_slow_states = false;
   double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
-  double reorder_window = 0.5;  ///< online reorder buffer (s); 0 = process immediately
+  /// Hold inputs this long (s) before processing them. 0: process each input at once, so the
+  /// estimate is at the newest input's stamp; a late one is re-filtered (max_input_delay).
+  double reorder_window = 0.0;
   int nis_window = 20;          ///< ranges in the divergence monitor window
   double nis_diverged = 4.0;    ///< mean range NIS above this flags divergence
 
