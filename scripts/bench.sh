@@ -78,8 +78,8 @@ if [ "$REALTIME" = "1" ]; then
   get() { grep -F "| $1 |" "$OUT/realtime.log" | head -1 | awk -F'|' '{gsub(/^ +| +$/, "", $3); print $3}'; }
   rt_rows+=("| nodelet at rate 1, ${REALTIME_S} s of lawnmower_a: CPU (% of one core) | $(get 'manager CPU (% of one core)') | |")
   rt_rows+=("| nodelet: peak RSS | $(get 'manager peak RSS (VmHWM)') | |")
-  rt_rows+=("| nodelet: range -> odometry latency p50 / p99 / max | $(get 'ranges to odom latency p50 / p99 / max') | the reorder window (issue 12) |")
-  rt_rows+=("| nodelet: odometry behind the newest input p50 / p99 | not measured yet | issue 12 |")
+  rt_rows+=("| nodelet: range -> odometry latency p50 / p99 / max | $(get 'ranges to odom latency p50 / p99 / max') | wall time, from /diagnostics |")
+  rt_rows+=("| nodelet: odometry stamp behind the newest input p50 / p99 / max | $(get 'odom stamp behind the newest input p50 / p99 / max') | message time, seen by a listener |")
 fi
 
 {

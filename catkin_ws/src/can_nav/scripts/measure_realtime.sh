@@ -4,7 +4,9 @@
 # manager (launch/can_nav.launch use_nodelets:=true) under /use_sim_time, plays the bag with
 # --clock for a while, and prints: the manager's CPU use (% of one core, from /proc/PID/stat
 # utime + stime over the playback), its peak RSS (VmHWM), the range -> odometry latency p50/p99
-# from /diagnostics, and the horizontal error of ~fix against the dive's truth.
+# from /diagnostics, how far each ~odom's stamp trails the newest input stamp this listener has
+# seen on can_nav's input topics when the odometry arrives (p50/p99/max), and the horizontal
+# error of ~fix against the dive's truth.
 #
 # Usage: measure_realtime.sh [--dataset DIR] [--duration S] [--rate R] [--start S]
 #                            [--overlay FILE.yaml] [--port PORT] [--work DIR]
@@ -104,9 +106,10 @@ done
 
 # Listener: the last can_nav filter diagnostics, and ~fix against the truth.
 python3 - "$dataset/truth.csv" "$work/listener.txt" >"$work/listener.log" 2>&1 <<'EOF' &
-import bisect, csv, math, signal, sys
+import bisect, csv, math, signal, struct, sys
 import rospy
 from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
 from sensor_msgs.msg import NavSatFix
 
 truth_t, truth_ll = [], []
@@ -114,7 +117,25 @@ with open(sys.argv[1]) as f:
     for row in csv.DictReader(f):
         truth_t.append(float(row["t"]))
         truth_ll.append((float(row["lat_deg"]), float(row["lon_deg"])))
-state = {"diag": {}, "err2": 0.0, "n": 0, "final": float("nan"), "max": 0.0}
+state = {"diag": {}, "err2": 0.0, "n": 0, "final": float("nan"), "max": 0.0,
+         "newest_input": None, "lags": []}
+
+def on_input(msg):
+    # Every input type starts with a std_msgs/Header: seq, then the stamp's secs and nsecs.
+    _, secs, nsecs = struct.unpack_from("<III", msg._buff, 0)
+    t = secs + 1e-9 * nsecs
+    if state["newest_input"] is None or t > state["newest_input"]:
+        state["newest_input"] = t
+
+def on_odom(msg):
+    if state["newest_input"] is not None:
+        state["lags"].append(state["newest_input"] - msg.header.stamp.to_sec())
+
+def percentile(values, p):
+    if not values:
+        return float("nan")
+    v = sorted(values)
+    return v[min(len(v) - 1, int(round(p / 100.0 * (len(v) - 1))))]
 
 def on_diag(msg):
     for s in msg.status:
@@ -144,11 +165,18 @@ def dump(*_):
         n = max(state["n"], 1)
         out.write("xy_rmse_m=%.2f\nxy_max_m=%.2f\nxy_final_m=%.2f\nfixes=%d\n"
                   % (math.sqrt(state["err2"] / n), state["max"], state["final"], state["n"]))
+        lags = state["lags"]
+        out.write("odom_lag_p50_ms=%.1f\nodom_lag_p99_ms=%.1f\nodom_lag_max_ms=%.1f\nodoms=%d\n"
+                  % (1e3 * percentile(lags, 50), 1e3 * percentile(lags, 99),
+                     1e3 * (max(lags) if lags else float("nan")), len(lags)))
     rospy.signal_shutdown("done")
 
 rospy.init_node("can_nav_measure", anonymous=True, disable_signals=True)
 rospy.Subscriber("/diagnostics", DiagnosticArray, on_diag, queue_size=10)
 rospy.Subscriber("/can_nav/fix", NavSatFix, on_fix, queue_size=1000)
+rospy.Subscriber("/can_nav/odom", Odometry, on_odom, queue_size=1000)
+for topic in ("/actuators", "/imu/data", "/depth", "/dvl", "/gps/fix", "/ship/fix", "/owtt"):
+    rospy.Subscriber(topic, rospy.AnyMsg, on_input, queue_size=1000)
 signal.signal(signal.SIGUSR1, dump)
 signal.signal(signal.SIGINT, dump)
 rospy.spin()
@@ -184,6 +212,7 @@ echo "| wall time of playback | $wall s |"
 echo "| manager CPU (% of one core) | $cpu |"
 echo "| manager peak RSS (VmHWM) | $((rss_kb / 1024)) MiB |"
 echo "| ranges to odom latency p50 / p99 / max | $(get range_to_odom_latency_p50_ms) / $(get range_to_odom_latency_p99_ms) / $(get range_to_odom_latency_max_ms) ms |"
+echo "| odom stamp behind the newest input p50 / p99 / max | $(get odom_lag_p50_ms) / $(get odom_lag_p99_ms) / $(get odom_lag_max_ms) ms ($(get odoms) odometries) |"
 echo "| ranges timed / used / rejected | $(get range_to_odom_latency_count) / $(get ranges_used) / $(get ranges_rejected) |"
 echo "| out_of_order rejections | ${rejected_ooo:-none} |"
 echo "| ~fix XY error vs truth, RMSE / max / final | $(get xy_rmse_m) / $(get xy_max_m) / $(get xy_final_m) m ($(get fixes) fixes) |"

@@ -544,8 +544,11 @@ void NavNode::onUpdate(const core::UpdateRecord& rec) {
 void NavNode::publishEstimate() {
   if (!nav_->initialized() || !frame_) return;
   const core::Estimate est = nav_->estimate();
-  if (!(est.time >= last_output_time_ + node_params_.output_period) ||
-      est.time <= last_output_time_)
+  // A fused range is the correction a helm waits for: it goes out at once, not at the next
+  // output_period tick (that alone was 0-100 ms of range -> odometry latency).
+  const bool range_fused = !awaiting_odom_.empty();
+  if (est.time <= last_output_time_ ||
+      (!range_fused && !(est.time >= last_output_time_ + node_params_.output_period)))
     return;
   last_output_time_ = est.time;
 
@@ -728,6 +731,8 @@ void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
   kv(&filter, "ranges_used", std::to_string(status->ranges_used));
   kv(&filter, "ranges_rejected", std::to_string(status->ranges_rejected));
   kv(&filter, "ranges_fused_late", std::to_string(nav_->lateRanges()));
+  // Inputs of any kind that came after later-stamped ones and were re-filtered in time order.
+  kv(&filter, "inputs_refiltered", std::to_string(nav_->refiltered()));
   kv(&filter, "range_nis_window_mean", num(status->nis_window_mean));
   kv(&filter, "diverged", status->diverged ? "true" : "false");
   // The current hypotheses' posterior probabilities, e.g. "changing 0.04 steady 0.95 none 0.01"

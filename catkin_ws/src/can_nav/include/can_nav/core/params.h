@@ -167,12 +167,12 @@ struct NavParams {
   /// error read as a current or a bias lingers for the whole dive. Set by the variant: true
   /// with a DVL (which measures the surface transient).
   bool gps_corrects_slow_states = false;
-  double surface_depth = 0.5;   ///< vehicle GPS is used only shallower than this (m)
+  double surface_depth = 0.5;  ///< vehicle GPS is used only shallower than this (m)
   /// Hold inputs this long (s) before processing them. 0: process each input at once, so the
   /// estimate is at the newest input's stamp; a late one is re-filtered (max_input_delay).
   double reorder_window = 0.0;
-  int nis_window = 20;          ///< ranges in the divergence monitor window
-  double nis_diverged = 4.0;    ///< mean range NIS above this flags divergence
+  int nis_window = 20;        ///< ranges in the divergence monitor window
+  double nis_diverged = 4.0;  ///< mean range NIS above this flags divergence
 
   /// Multiple-model bank over the water current: one filter per hypothesis, run side by side on
   /// the same inputs and mixed by the likelihoods of their ranges and range-rates. Fewer than
