@@ -68,8 +68,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}_identification test/test_identification_multi.cpp
     test/test_main.cpp TIMEOUT 300)
   target_link_libraries(test_${PROJECT_NAME}_identification ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  # Scoring (accuracy and consistency) against values worked out by hand.
   catkin_add_gtest(test_${PROJECT_NAME}_consistency test/test_consistency_metrics.cpp
-    test/test_main.cpp)
+    test/test_scoring.cpp test/test_main.cpp)
   target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
   # harder_dive.py current against kinematics worked out by hand (runs python3).
   catkin_add_gtest(test_${PROJECT_NAME}_harder_current test/test_harder_current.cpp
@@ -77,6 +78,22 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_${PROJECT_NAME}_harder_current ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
   target_compile_definitions(test_${PROJECT_NAME}_harder_current PRIVATE
     CAN_TOOLS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
+  # The identification residual's Jacobians against central differences. The test includes
+  # identification.cpp (to reach its anonymous namespace), so it links dataset.cpp and can_nav
+  # instead of can_tools_lib.
+  catkin_add_gtest(test_${PROJECT_NAME}_segment_cost test/test_segment_cost.cpp src/dataset.cpp
+    test/test_main.cpp)
+  target_link_libraries(test_${PROJECT_NAME}_segment_cost ${catkin_LIBRARIES} yaml-cpp)
+  # Corrupt rows through evaluate and identify (--strict or not), and identify twice on a short
+  # copy of lawnmower_a giving the same model (about 20 s).
+  catkin_add_gtest(test_${PROJECT_NAME}_corrupt_dive test/test_corrupt_dive.cpp
+    test/test_main.cpp TIMEOUT 300)
+  target_link_libraries(test_${PROJECT_NAME}_corrupt_dive ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  add_dependencies(test_${PROJECT_NAME}_corrupt_dive evaluate identify)
+  target_compile_definitions(test_${PROJECT_NAME}_corrupt_dive PRIVATE
+    CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>"
+    CAN_TOOLS_IDENTIFY="$<TARGET_FILE:identify>")
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp test/test_main.cpp
     TIMEOUT 300)

@@ -2,8 +2,10 @@
 
 #include <sys/stat.h>
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -61,8 +63,97 @@ bool fileExists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
+namespace {
+
+// Why one data line is not a row of numbers; kNone when it is.
+enum class RowFault { kNone, kNotANumber, kNotFinite, kWrongFields };
+
+// Parses one data line into out[0..n) (n = the header's columns). On a fault, *why says which
+// column and what, in the words of the old strict reader where it had them.
+RowFault parseRow(const std::string& line, const std::vector<std::string>& columns, double* out,
+                  std::string* why) {
+  const size_t n = columns.size();
+  size_t fields = 1;
+  for (char ch : line) fields += (ch == ',');
+  if (fields != n) {
+    *why = "expected " + std::to_string(n) + " columns, found " + std::to_string(fields);
+    return RowFault::kWrongFields;
+  }
+  const char* p = line.c_str();
+  for (size_t c = 0; c < n; ++c) {
+    const char* field_end = std::strchr(p, ',');
+    if (!field_end) field_end = p + std::strlen(p);
+    char* end = nullptr;
+    const double v = std::strtod(p, &end);
+    const char* rest = end;
+    while (rest < field_end && std::isspace(static_cast<unsigned char>(*rest))) ++rest;
+    if (end == p || end > field_end || rest != field_end) {
+      *why = "column '" + columns[c] + "' is not a number ('" + std::string(p, field_end) + "')";
+      return RowFault::kNotANumber;
+    }
+    if (!std::isfinite(v)) {
+      *why = "column '" + columns[c] + "' is not a finite number (" + std::string(p, field_end) +
+             ")";
+      return RowFault::kNotFinite;
+    }
+    out[c] = v;
+    p = *field_end ? field_end + 1 : field_end;
+  }
+  return RowFault::kNone;
+}
+
+// For each row, the length of the longest run of rows from it on (in file order) whose times
+// increase (or do not decrease when allow_equal), O(n log n).
+std::vector<size_t> increasingRunLengths(const std::vector<double>& t, bool allow_equal) {
+  std::vector<size_t> len(t.size());
+  // best[k]: the latest start time of a run of k + 1 rows in the suffix seen so far; it
+  // decreases with k.
+  std::vector<double> best;
+  for (size_t i = t.size(); i-- > 0;) {
+    const double ti = t[i];
+    const size_t k = std::partition_point(best.begin(), best.end(),
+                                          [&](double b) { return allow_equal ? b >= ti : b > ti; }) -
+                     best.begin();
+    len[i] = k + 1;
+    if (k == best.size())
+      best.push_back(ti);
+    else
+      best[k] = std::max(best[k], ti);
+  }
+  return len;
+}
+
+std::string timeString(double t) { return std::to_string(t); }
+
+}  // namespace
+
+std::string SkippedRows::describe() const {
+  std::ostringstream s;
+  s << path << ": skipped " << skipped << " of " << rows << " rows (";
+  const char* sep = "";
+  auto part = [&](size_t count, const char* what) {
+    if (count == 0) return;
+    s << sep << count << ' ' << what;
+    sep = ", ";
+  };
+  part(not_a_number, "not a number");
+  part(not_finite, "not finite");
+  part(wrong_fields, "wrong number of columns");
+  part(time_order, "time out of order");
+  s << "); first at line " << first_line << ": " << first_why;
+  return s.str();
+}
+
 bool readCsv(const std::string& path, const std::vector<std::string>& required, Table* table,
              std::string* error, bool allow_equal_time) {
+  ReadOptions strict;
+  strict.strict = true;
+  return readCsv(path, required, strict, table, nullptr, error, allow_equal_time);
+}
+
+bool readCsv(const std::string& path, const std::vector<std::string>& required,
+             const ReadOptions& opt, Table* table, SkippedRows* skipped, std::string* error,
+             bool allow_equal_time) {
   std::ifstream in(path);
   if (!in) {
     *error = path + ": cannot open";
@@ -71,7 +162,7 @@ bool readCsv(const std::string& path, const std::vector<std::string>& required, 
   Table t;
   t.path = path;
   std::string line;
-  if (!std::getline(in, line) || line.empty()) {
+  if (!std::getline(in, line) || line.empty() || line == "\r") {
     *error = path + ": empty file (no header)";
     return false;
   }
@@ -82,48 +173,139 @@ bool readCsv(const std::string& path, const std::vector<std::string>& required, 
       return false;
     }
   }
-  t.data.assign(t.columns.size(), {});
-  size_t line_no = 1;
+  const size_t n_cols = t.columns.size();
   const size_t time_col =
       required.empty()
           ? 0
           : std::find(t.columns.begin(), t.columns.end(), required[0]) - t.columns.begin();
+  auto at = [&](size_t line_no) { return path + ":" + std::to_string(line_no) + ": "; };
+
+  // Every row that parses, in file order, with its line number; the corrupt ones counted.
+  SkippedRows report;
+  report.path = path;
+  std::vector<double> values;  // row-major, n_cols per row
+  std::vector<size_t> lines;
+  std::vector<double> times;
+  std::vector<double> row(n_cols);
+  // A skipped row: the first one (lowest line) is the one the report names.
+  std::vector<std::pair<size_t, std::string>> bad;
+  size_t line_no = 1;
+  std::string why;
   while (std::getline(in, line)) {
     ++line_no;
     if (line.empty() || line == "\r") continue;
-    const char* p = line.c_str();
-    for (size_t c = 0; c < t.columns.size(); ++c) {
-      char* end = nullptr;
-      const double v = std::strtod(p, &end);
-      if (end == p || !std::isfinite(v)) {
-        *error = path + ":" + std::to_string(line_no) + ": column '" + t.columns[c] +
-                 "' is not a finite number";
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    ++report.rows;
+    const RowFault fault = parseRow(line, t.columns, row.data(), &why);
+    if (fault == RowFault::kNone && opt.strict && !times.empty()) {
+      const double prev = times.back(), now = row[time_col];
+      if (allow_equal_time ? now < prev : now <= prev) {
+        *error = at(line_no) + "time is not increasing (" + timeString(prev) + " then " +
+                 timeString(now) + ")";
         return false;
       }
-      t.data[c].push_back(v);
-      p = end;
-      if (c + 1 < t.columns.size()) {
-        if (*p != ',') {
-          *error = path + ":" + std::to_string(line_no) + ": expected " +
-                   std::to_string(t.columns.size()) + " columns";
-          return false;
-        }
-        ++p;
+    }
+    if (fault != RowFault::kNone) {
+      if (opt.strict) {
+        *error = at(line_no) + why;
+        return false;
       }
+      if (fault == RowFault::kNotANumber) ++report.not_a_number;
+      if (fault == RowFault::kNotFinite) ++report.not_finite;
+      if (fault == RowFault::kWrongFields) ++report.wrong_fields;
+      if (bad.empty()) bad.emplace_back(line_no, why);
+      ++report.skipped;
+      continue;
     }
-    const auto& tc = t.data[time_col];
-    const size_t n = tc.size();
-    if (n >= 2 && (allow_equal_time ? tc[n - 1] < tc[n - 2] : tc[n - 1] <= tc[n - 2])) {
-      *error = path + ":" + std::to_string(line_no) + ": time is not increasing (" +
-               std::to_string(tc[n - 2]) + " then " + std::to_string(tc[n - 1]) + ")";
-      return false;
-    }
+    values.insert(values.end(), row.begin(), row.end());
+    lines.push_back(line_no);
+    times.push_back(row[time_col]);
   }
-  if (t.rows() == 0) {
+  if (report.rows == 0) {
     *error = path + ": no data rows";
     return false;
   }
+
+  // Time order: keep the longest increasing run of rows, the earliest of equally long ones.
+  std::vector<char> keep(times.size(), 1);
+  if (!opt.strict && !times.empty()) {
+    const std::vector<size_t> len = increasingRunLengths(times, allow_equal_time);
+    size_t need = *std::max_element(len.begin(), len.end());
+    bool have_prev = false;
+    double prev = 0.0;
+    for (size_t i = 0; i < times.size(); ++i) {
+      const bool after = !have_prev || (allow_equal_time ? times[i] >= prev : times[i] > prev);
+      keep[i] = need > 0 && len[i] == need && after;
+      if (keep[i]) {
+        prev = times[i];
+        have_prev = true;
+        --need;
+      }
+    }
+    // Why each dropped row went: behind the last row kept before it, or ahead of the next.
+    // Only the first such row is named (the report names the first corrupt row of all).
+    size_t last_kept = times.size();  // none yet
+    bool named = false;
+    for (size_t i = 0; i < times.size(); ++i) {
+      if (keep[i]) {
+        last_kept = i;
+        continue;
+      }
+      ++report.time_order;
+      ++report.skipped;
+      if (named) continue;
+      named = true;
+      std::string w;
+      const bool behind =
+          last_kept < times.size() && (allow_equal_time ? times[i] < times[last_kept]
+                                                        : times[i] <= times[last_kept]);
+      if (behind && times[i] == times[last_kept]) {
+        w = "duplicate time " + timeString(times[i]) + " (as line " +
+            std::to_string(lines[last_kept]) + ")";
+      } else if (behind) {
+        w = "time goes backwards (" + timeString(times[last_kept]) + " at line " +
+            std::to_string(lines[last_kept]) + ", then " + timeString(times[i]) + ")";
+      } else {
+        size_t next = i + 1;
+        while (next < times.size() && !keep[next]) ++next;
+        w = "time " + timeString(times[i]) + " is ahead of the rows after it";
+        if (next < times.size())
+          w += " (" + timeString(times[next]) + " at line " + std::to_string(lines[next]) + ")";
+      }
+      bad.emplace_back(lines[i], w);
+    }
+  }
+  if (!bad.empty()) {
+    const auto first = std::min_element(bad.begin(), bad.end(), [](const auto& a, const auto& b) {
+      return a.first < b.first;
+    });
+    report.first_line = first->first;
+    report.first_why = first->second;
+  }
+  const size_t kept = report.rows - report.skipped;
+  if (kept == 0) {
+    *error = path + ": no valid data rows (all " + std::to_string(report.rows) +
+             " corrupt; first at line " + std::to_string(report.first_line) + ": " +
+             report.first_why + ")";
+    return false;
+  }
+  if (static_cast<double>(report.skipped) >
+      opt.max_corrupt_fraction * static_cast<double>(report.rows)) {
+    std::ostringstream s;
+    s << path << ": unusable: " << report.skipped << " of " << report.rows
+      << " rows corrupt (more than " << 100.0 * opt.max_corrupt_fraction
+      << " %); first at line " << report.first_line << ": " << report.first_why;
+    *error = s.str();
+    return false;
+  }
+  t.data.assign(n_cols, {});
+  for (auto& c : t.data) c.reserve(kept);
+  for (size_t i = 0; i < times.size(); ++i) {
+    if (!keep[i]) continue;
+    for (size_t c = 0; c < n_cols; ++c) t.data[c].push_back(values[i * n_cols + c]);
+  }
   *table = std::move(t);
+  if (skipped) *skipped = std::move(report);
   return true;
 }
 
@@ -165,6 +347,16 @@ bool readDiveMeta(const std::string& dir, DiveMeta* meta, std::string* error) {
     *error = meta_path + ": " + e.what();
     return false;
   }
+  // A NaN here would reach every range and position of the run.
+  bool finite = std::isfinite(out.origin_lat_deg) && std::isfinite(out.origin_lon_deg) &&
+                std::isfinite(out.ship_transducer_depth_m) && std::isfinite(out.start_utc) &&
+                std::isfinite(out.duration_s) && std::isfinite(out.cycle_s) &&
+                std::isfinite(out.prop_rpm) && std::isfinite(out.prop_diameter_m);
+  for (double s : out.can_slots_s) finite = finite && std::isfinite(s);
+  if (!finite) {
+    *error = meta_path + ": a value is not a finite number";
+    return false;
+  }
   if (!(out.sound_speed_mps > 1000.0 && out.sound_speed_mps < 2000.0)) {
     *error = meta_path + ": sound_speed_mps out of range";
     return false;
@@ -174,6 +366,13 @@ bool readDiveMeta(const std::string& dir, DiveMeta* meta, std::string* error) {
 }
 
 bool readDive(const std::string& dir, bool with_dvl, Dive* dive, std::string* error) {
+  ReadOptions strict;
+  strict.strict = true;
+  return readDive(dir, with_dvl, strict, dive, nullptr, error);
+}
+
+bool readDive(const std::string& dir, bool with_dvl, const ReadOptions& opt, Dive* dive,
+              std::vector<SkippedRows>* skipped, std::string* error) {
   Dive d;
   d.dir = dir;
   if (!readDiveMeta(dir, &d.meta, error)) return false;
@@ -201,8 +400,12 @@ bool readDive(const std::string& dir, bool with_dvl, Dive* dive, std::string* er
   if (with_dvl) {
     specs.push_back({"vehicle_dvl.csv", &d.dvl, {"t", "u_mps", "v_mps", "w_mps"}, false});
   }
+  std::vector<SkippedRows> skips;
   for (const auto& s : specs) {
-    if (!readCsv(dir + "/" + s.file, s.cols, s.table, error, s.allow_equal)) return false;
+    SkippedRows sk;
+    if (!readCsv(dir + "/" + s.file, s.cols, opt, s.table, &sk, error, s.allow_equal))
+      return false;
+    if (sk.skipped > 0) skips.push_back(std::move(sk));
   }
   scale(&d.actuators, "fin_top_deg", kDeg);
   scale(&d.actuators, "fin_bottom_deg", kDeg);
@@ -213,6 +416,7 @@ bool readDive(const std::string& dir, bool with_dvl, Dive* dive, std::string* er
   scale(&d.ahrs, "pitch_deg", kDeg);
   scale(&d.ahrs, "roll_deg", kDeg);
   *dive = std::move(d);
+  if (skipped) *skipped = std::move(skips);
   return true;
 }
 

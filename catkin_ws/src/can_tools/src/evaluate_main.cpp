@@ -1,7 +1,8 @@
 // rosrun can_tools evaluate --dataset DIR | --bag FILE [--truth DIR] --estimator VARIANT
 //                           [--model MODEL.yaml]
-//                           [--config NAV.yaml] --out OUTDIR [--no-figures]
+//                           [--config NAV.yaml] --out OUTDIR [--no-figures] [--strict]
 // Runs one estimator over a dive as fast as the CPU allows; scores it when truth.csv exists.
+// Corrupt rows of a dive folder are skipped with a warning per file (--strict: refused).
 
 #include <sys/stat.h>
 
@@ -22,7 +23,9 @@ int usage(const char* why) {
   std::cerr << "usage: evaluate --dataset DIR | --bag FILE [--truth DIR] "
                "--estimator can_dyn|can_kin|can_kin_dvl|"
                "can_dyn_dvl|dr [--model MODEL.yaml] [--config NAV.yaml] --out OUTDIR "
-               "[--no-figures]\n";
+               "[--no-figures] [--strict]\n"
+               "  --strict: refuse a dive folder with any corrupt row (default: skip such rows\n"
+               "            and warn; refuse only an unusable file)\n";
   return 2;
 }
 
@@ -31,6 +34,7 @@ int usage(const char* why) {
 int main(int argc, char** argv) {
   std::string dataset, bag, truth_dir, estimator, model_path, config_path, out;
   bool figures = true;
+  can_tools::ReadOptions read_opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&](std::string* dst) {
@@ -54,6 +58,8 @@ int main(int argc, char** argv) {
       if (!value(&out)) return usage("--out needs a value");
     } else if (a == "--no-figures") {
       figures = false;
+    } else if (a == "--strict") {
+      read_opt.strict = true;
     } else if (a == "-h" || a == "--help") {
       return usage(nullptr);
     } else {
@@ -102,9 +108,13 @@ int main(int argc, char** argv) {
       return 1;
     }
     dataset = truth_dir;
-  } else if (!can_tools::readDive(dataset, params.use_dvl, &dive, &err)) {
-    std::cerr << "evaluate: " << err << "\n";
-    return 1;
+  } else {
+    std::vector<can_tools::SkippedRows> skipped;
+    if (!can_tools::readDive(dataset, params.use_dvl, read_opt, &dive, &skipped, &err)) {
+      std::cerr << "evaluate: " << err << "\n";
+      return 1;
+    }
+    for (const auto& s : skipped) std::cerr << "evaluate: warning: " << s.describe() << "\n";
   }
   if (!dive.meta.can_slots_s.empty()) {
     params.tol_slots = dive.meta.can_slots_s;

@@ -1,7 +1,7 @@
 // rosrun can_tools identify (--dataset DIR | --bag FILE)... --out MODEL.yaml
 //                           [--report REPORT_DIR] [--vehicle VEHICLE.yaml] [--segment S]
 //                           [--no-linear-drag] [--no-thrust-advance] [--thrust-inflow water|ground]
-//                           [--prop-diameter D] [--advance-ratio-sigma S] [--quiet]
+//                           [--prop-diameter D] [--advance-ratio-sigma S] [--quiet] [--strict]
 // Identifies the CAN-DYN model from the DVL data of one or more dives with Ceres (one parameter
 // set, one current per dive) and reports how well it did on each dive's held-out last stretch.
 
@@ -32,7 +32,7 @@ int usage(const std::string& why) {
   std::cerr << "usage: identify (--dataset DIR | --bag FILE)... --out MODEL.yaml "
                "[--report REPORT_DIR] [--vehicle VEHICLE.yaml] [--segment S] [--no-linear-drag] "
                "[--no-thrust-advance] [--thrust-inflow water|ground] [--prop-diameter D]\n"
-               "       [--advance-ratio-sigma S] [--quiet]\n"
+               "       [--advance-ratio-sigma S] [--quiet] [--strict]\n"
                "  --dataset, --bag: give either, each as often as there are dives; one parameter\n"
                "             set is fitted to all, each dive with its own water current\n"
                "  --vehicle: a model file whose geometry and masses are the known, fixed part\n"
@@ -46,7 +46,9 @@ int usage(const std::string& why) {
                "  --prop-diameter D: propeller diameter (m; default meta.json's\n"
                "             vehicle.prop_diameter_m), for the prior on its operating point\n"
                "  --advance-ratio-sigma S: prior sigma of the propeller's operating point\n"
-               "             r = J/J0 around the prior model's (default 0.05; 0: none)\n";
+               "             r = J/J0 around the prior model's (default 0.05; 0: none)\n"
+               "  --strict: refuse a dive folder with any corrupt row (default: skip such rows\n"
+               "             and warn; refuse only an unusable file)\n";
   return 2;
 }
 
@@ -113,6 +115,7 @@ int main(int argc, char** argv) {
   std::vector<Input> inputs;
   std::string out, report, vehicle;
   can_tools::IdentifyOptions opt;
+  can_tools::ReadOptions read_opt;
   double prop_diameter = 0.0;  // (m); 0: from meta.json
   // Empty: the --vehicle file's, or the built-in prior's (through the water).
   std::string inflow;
@@ -169,6 +172,8 @@ int main(int argc, char** argv) {
       opt.thrust_advance = false;
     } else if (a == "--quiet") {
       opt.verbose = false;
+    } else if (a == "--strict") {
+      read_opt.strict = true;
     } else if (a == "-h" || a == "--help") {
       return usage("");
     } else {
@@ -210,9 +215,13 @@ int main(int argc, char** argv) {
       for (const auto& kv : skipped)
         std::cerr << "identify: " << in.path << ": skipped " << kv.second
                   << " unusable messages on " << kv.first << "\n";
-    } else if (!can_tools::readDive(in.path, true, &in.dive, &err)) {
-      std::cerr << "identify: " << label << ": " << err << "\n";
-      return 1;
+    } else {
+      std::vector<can_tools::SkippedRows> skipped;
+      if (!can_tools::readDive(in.path, true, read_opt, &in.dive, &skipped, &err)) {
+        std::cerr << "identify: " << label << ": " << err << "\n";
+        return 1;
+      }
+      for (const auto& s : skipped) std::cerr << "identify: warning: " << s.describe() << "\n";
     }
     if (in.dive.meta.name.empty()) in.dive.meta.name = in.path;
     if (!can_tools::identificationDataFromDive(in.dive, &data[k], &err)) {

@@ -2,10 +2,17 @@
 #define CAN_TOOLS_DATASET_H
 
 /// @file
-/// Reader for the benchmark dives in data/dives/ (see its FORMAT.md). Each file is checked:
-/// required columns present, time strictly sorted, at least one row, no NaN. A file that fails
-/// is an error with its name and line; nothing is silently dropped. Units are converted to SI
+/// Reader for the benchmark dives in data/dives/ (see its FORMAT.md). Units are converted to SI
 /// and radians here, so the rest of the tools never see degrees or rpm.
+///
+/// Each file is checked. A *corrupt row* is one with a field that is not a number or not finite
+/// (NaN, inf), with fewer or more fields than the header, or whose time is out of order (not
+/// after the rows kept before it: backwards or a duplicate; equal times are allowed where a file
+/// allows them). By default such rows are skipped and counted (SkippedRows), and the file is
+/// refused only when it is unusable: missing, no header, a required column missing, no valid
+/// row, or more than half of its data rows corrupt. Strict reading (the old behaviour) refuses
+/// the file at its first corrupt row. A refusal names the file, the line and the reason. No
+/// row with a non-finite value is ever kept.
 
 #include <map>
 #include <string>
@@ -23,11 +30,43 @@ struct Table {
   const std::vector<double>& col(const std::string& name) const;
 };
 
+/// How corrupt rows are handled (see the file comment).
+struct ReadOptions {
+  /// Refuse a file at its first corrupt row instead of skipping it (the old behaviour).
+  bool strict = false;
+  /// A file with more than this share of its data rows corrupt is refused (0..1).
+  double max_corrupt_fraction = 0.5;
+};
+
+/// What a lenient read skipped in one file.
+struct SkippedRows {
+  std::string path;
+  size_t rows = 0;          ///< data rows in the file (blank lines are not rows)
+  size_t skipped = 0;       ///< corrupt rows skipped
+  size_t first_line = 0;    ///< line number (1 = the header) of the first skipped row
+  std::string first_why;    ///< why that row was skipped
+  size_t not_a_number = 0;  ///< rows with a field that is not a number (text, empty)
+  size_t not_finite = 0;    ///< rows with a NaN or infinite field
+  size_t wrong_fields = 0;  ///< rows with fewer or more fields than the header
+  size_t time_order = 0;    ///< rows out of time order (backwards, duplicate, or ahead)
+  /// "PATH: skipped N of M rows (...); first at line L: WHY".
+  std::string describe() const;
+};
+
 /// Reads a CSV file with a header line. @param required columns that must exist; the first one
 /// is the time column and must be strictly increasing (or non-decreasing when allow_equal_time).
+/// Strict: any corrupt row is an error (this overload is always strict).
 /// @return false with *error set on any problem.
 bool readCsv(const std::string& path, const std::vector<std::string>& required, Table* table,
              std::string* error, bool allow_equal_time = false);
+
+/// The same, with corrupt rows handled as opt says. Out of order rows: the rows kept are the
+/// longest run of rows (in file order) whose times increase, the earliest such run when several
+/// are as long; so one wrong time, ahead or behind, costs one row and not the rows after it.
+/// @param skipped what was skipped (may be null); skipped->skipped is 0 for a clean file.
+bool readCsv(const std::string& path, const std::vector<std::string>& required,
+             const ReadOptions& opt, Table* table, SkippedRows* skipped, std::string* error,
+             bool allow_equal_time = false);
 
 /// meta.json fields the tools use.
 struct DiveMeta {
@@ -61,9 +100,15 @@ struct Dive {
 /// Reads a dive folder's meta.json. @return false with *error when missing or malformed.
 bool readDiveMeta(const std::string& dir, DiveMeta* meta, std::string* error);
 
-/// Reads a dive. @param with_dvl read vehicle_dvl.csv (required then); when false the file is
-/// never opened, so a "no DVL" estimator works with it absent.
+/// Reads a dive, strictly (any corrupt row is an error). @param with_dvl read vehicle_dvl.csv
+/// (required then); when false the file is never opened, so a "no DVL" estimator works with it
+/// absent.
 bool readDive(const std::string& dir, bool with_dvl, Dive* dive, std::string* error);
+
+/// Reads a dive with corrupt rows handled as opt says. @param skipped one entry per file that
+/// had rows skipped (may be null), for the caller to warn about.
+bool readDive(const std::string& dir, bool with_dvl, const ReadOptions& opt, Dive* dive,
+              std::vector<SkippedRows>* skipped, std::string* error);
 
 /// Ground truth (truth.csv), for scoring only.
 bool readTruth(const std::string& dir, Table* truth, std::string* error);

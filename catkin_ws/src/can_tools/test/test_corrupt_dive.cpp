@@ -1,0 +1,299 @@
+// A dive with corrupt rows through the evaluate and identify programs, and identify's
+// determinism, on a short copy of lawnmower_a (its first kSeconds, rows copied byte for byte).
+//
+// The independent expectation for a skipped row: the run equals the run on the same dive
+// without that row (the clean copy), byte for byte for evaluate's outputs and coefficient for
+// coefficient for identify's model. --strict refuses the dive at the first corrupt row.
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "benchmark_dives.h"
+#include "can_nav/config_io.h"
+#include "can_tools/dataset.h"
+#include "can_tools/identification.h"
+
+using namespace can_tools;
+namespace nc = can_nav::core;
+
+namespace {
+
+constexpr double kSeconds = 300.0;  // long enough for a turn and more than 10 segments
+
+const char* const kFiles[] = {"vehicle_actuators.csv", "vehicle_ahrs.csv", "vehicle_depth.csv",
+                              "vehicle_dvl.csv",       "vehicle_gps.csv",  "vehicle_dr.csv",
+                              "ship_gps.csv",          "owtt.csv",         "truth.csv"};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::vector<std::string> lines(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> out;
+  std::string l;
+  while (std::getline(in, l)) out.push_back(l);
+  return out;
+}
+
+void writeLines(const std::string& path, const std::vector<std::string>& ls) {
+  std::ofstream out(path);
+  for (const auto& l : ls) out << l << '\n';
+}
+
+// The first `seconds` of a dive: every row whose time (first column) is before start + seconds.
+bool truncatedCopy(const std::string& src, const std::string& dst, double seconds) {
+  ::mkdir(dst.c_str(), 0755);
+  DiveMeta meta;
+  std::string err;
+  if (!readDiveMeta(src, &meta, &err)) {
+    ADD_FAILURE() << err;
+    return false;
+  }
+  std::ofstream(dst + "/meta.json") << slurp(src + "/meta.json");
+  for (const char* f : kFiles) {
+    const std::vector<std::string> all = lines(src + "/" + f);
+    if (all.empty()) continue;
+    std::vector<std::string> kept = {all[0]};
+    for (size_t i = 1; i < all.size(); ++i)
+      if (std::strtod(all[i].c_str(), nullptr) < meta.start_utc + seconds) kept.push_back(all[i]);
+    writeLines(dst + "/" + f, kept);
+  }
+  return true;
+}
+
+// Inserts `text` after line `after` (1 = the header) of a file; it becomes line after + 1.
+void insertAfter(const std::string& path, size_t after, const std::string& text) {
+  std::vector<std::string> ls = lines(path);
+  ASSERT_LT(after, ls.size());
+  ls.insert(ls.begin() + after, text);
+  writeLines(path, ls);
+}
+
+// Field `i` of line `n` (1 = the header) of a file.
+std::string field(const std::string& path, size_t n, int i) {
+  std::stringstream s(lines(path).at(n - 1));
+  std::string f;
+  for (int k = 0; k <= i; ++k) std::getline(s, f, ',');
+  return f;
+}
+
+struct Run {
+  int rc = -1;
+  std::string out, err;
+};
+
+Run run(const std::string& command, const std::string& log) {
+  Run r;
+  const int status = std::system((command + " >" + log + ".out 2>" + log + ".err").c_str());
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(log + ".out");
+  r.err = slurp(log + ".err");
+  return r;
+}
+
+bool finiteCsv(const std::string& path) {
+  const std::vector<std::string> ls = lines(path);
+  if (ls.size() < 2) return false;
+  for (size_t i = 1; i < ls.size(); ++i) {
+    std::stringstream s(ls[i]);
+    std::string f;
+    while (std::getline(s, f, ','))
+      if (!std::isfinite(std::strtod(f.c_str(), nullptr))) return false;
+  }
+  return true;
+}
+
+class CorruptDive : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const std::string tmp = std::string(::testing::TempDir()) + "/corrupt_dive";
+    ::mkdir(tmp.c_str(), 0755);
+    clean_ = tmp + "/clean";
+    corrupt_ = tmp + "/corrupt";
+    tmp_ = tmp;
+    const std::string src = benchmarkDive("lawnmower_a");
+    ok_ = truncatedCopy(src, clean_, kSeconds) && truncatedCopy(src, corrupt_, kSeconds);
+    if (!ok_) return;
+    // One corrupt row of each kind, each inserted into a copy of the clean files.
+    const std::string c = corrupt_ + "/";
+    // actuators line 51: too few columns
+    insertAfter(c + "vehicle_actuators.csv", 50, field(c + "vehicle_actuators.csv", 50, 0) + ",0,0");
+    // AHRS line 201: a NaN pitch, at a time between its neighbours
+    const double t_ahrs = std::strtod(field(c + "vehicle_ahrs.csv", 200, 0).c_str(), nullptr);
+    insertAfter(c + "vehicle_ahrs.csv", 200, std::to_string(t_ahrs + 0.1) + ",30.0,nan,0.0");
+    // depth line 301: a duplicate time with another depth
+    insertAfter(c + "vehicle_depth.csv", 300, field(c + "vehicle_depth.csv", 300, 0) + ",9.9");
+    // DVL line 401: time going backwards (the time of line 10)
+    insertAfter(c + "vehicle_dvl.csv", 400,
+                field(c + "vehicle_dvl.csv", 10, 0) + ",1.3,0.0,0.0,10.0");
+    // owtt line 4: not numbers
+    insertAfter(c + "owtt.csv", 3, "toa,tol,src,dest,travel_time_s,lat,lon,depth,rate");
+  }
+
+  static std::string clean_, corrupt_, tmp_;
+  static bool ok_;
+};
+
+std::string CorruptDive::clean_, CorruptDive::corrupt_, CorruptDive::tmp_;
+bool CorruptDive::ok_ = false;
+
+IdentificationData identificationData(const std::string& dir, double* prop_diameter) {
+  Dive d;
+  std::string err;
+  EXPECT_TRUE(readDive(dir, true, &d, &err)) << err;
+  IdentificationData data;
+  EXPECT_TRUE(identificationDataFromDive(d, &data, &err)) << err;
+  *prop_diameter = d.meta.prop_diameter_m;
+  return data;
+}
+
+}  // namespace
+
+TEST_F(CorruptDive, ReadSkipsExactlyTheInsertedRows) {
+  ASSERT_TRUE(ok_);
+  Dive clean, corrupt;
+  std::vector<SkippedRows> skipped;
+  std::string err;
+  ASSERT_TRUE(readDive(clean_, true, ReadOptions(), &clean, &skipped, &err)) << err;
+  EXPECT_TRUE(skipped.empty());
+  ASSERT_TRUE(readDive(corrupt_, true, ReadOptions(), &corrupt, &skipped, &err)) << err;
+  ASSERT_EQ(skipped.size(), 5u);
+  const size_t lines_expected[5] = {51, 201, 301, 401, 4};
+  for (size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(skipped[i].skipped, 1u) << skipped[i].describe();
+    EXPECT_EQ(skipped[i].first_line, lines_expected[i]) << skipped[i].describe();
+  }
+  EXPECT_EQ(skipped[0].wrong_fields, 1u);
+  EXPECT_EQ(skipped[1].not_finite, 1u);
+  EXPECT_EQ(skipped[2].time_order, 1u);
+  EXPECT_EQ(skipped[3].time_order, 1u);
+  EXPECT_EQ(skipped[4].not_a_number, 1u);
+  // What remains is the clean dive.
+  EXPECT_EQ(corrupt.actuators.data, clean.actuators.data);
+  EXPECT_EQ(corrupt.ahrs.data, clean.ahrs.data);
+  EXPECT_EQ(corrupt.depth.data, clean.depth.data);
+  EXPECT_EQ(corrupt.dvl.data, clean.dvl.data);
+  EXPECT_EQ(corrupt.owtt.data, clean.owtt.data);
+}
+
+TEST_F(CorruptDive, EvaluateSkipsAndWarnsStrictRefuses) {
+  ASSERT_TRUE(ok_);
+  const std::string exe = CAN_TOOLS_EVALUATE;
+  const std::string args = " --estimator can_kin_dvl --no-figures --out ";
+  const Run clean = run(exe + " --dataset " + clean_ + args + tmp_ + "/eval_clean",
+                        tmp_ + "/eval_clean_log");
+  ASSERT_EQ(clean.rc, 0) << clean.err;
+  EXPECT_EQ(clean.err.find("warning"), std::string::npos) << clean.err;
+  const Run lenient = run(exe + " --dataset " + corrupt_ + args + tmp_ + "/eval_corrupt",
+                          tmp_ + "/eval_corrupt_log");
+  ASSERT_EQ(lenient.rc, 0) << lenient.err;
+  // One warning per file, with the count, the first bad line and why.
+  EXPECT_NE(lenient.err.find("evaluate: warning: " + corrupt_ +
+                             "/vehicle_ahrs.csv: skipped 1 of"),
+            std::string::npos)
+      << lenient.err;
+  EXPECT_NE(lenient.err.find("first at line 201: column 'pitch_deg' is not a finite number"),
+            std::string::npos)
+      << lenient.err;
+  EXPECT_NE(lenient.err.find("first at line 301: duplicate time"), std::string::npos)
+      << lenient.err;
+  EXPECT_NE(lenient.err.find("first at line 401: time goes backwards"), std::string::npos)
+      << lenient.err;
+  EXPECT_NE(lenient.err.find("vehicle_actuators.csv: skipped 1 of"), std::string::npos)
+      << lenient.err;
+  EXPECT_NE(lenient.err.find("owtt.csv: skipped 1 of"), std::string::npos) << lenient.err;
+  // Skipping a row is as if it had never been logged.
+  for (const char* f : {"estimate.csv", "innovations.csv", "state.csv", "error.csv"}) {
+    const std::string a = slurp(tmp_ + "/eval_clean/" + f), b = slurp(tmp_ + "/eval_corrupt/" + f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_TRUE(a == b) << f << " differs from the clean dive's";
+  }
+  EXPECT_TRUE(finiteCsv(tmp_ + "/eval_corrupt/estimate.csv"));
+
+  const Run strict = run(exe + " --strict --dataset " + corrupt_ + args + tmp_ + "/eval_strict",
+                         tmp_ + "/eval_strict_log");
+  EXPECT_EQ(strict.rc, 1) << strict.err;
+  EXPECT_NE(strict.err.find("vehicle_actuators.csv:51: expected 6 columns"), std::string::npos)
+      << strict.err;
+  EXPECT_FALSE(fileExists(tmp_ + "/eval_strict/estimate.csv"));
+  // --strict on a clean dive changes nothing.
+  const Run strict_clean =
+      run(exe + " --strict --dataset " + clean_ + args + tmp_ + "/eval_strict_clean",
+          tmp_ + "/eval_strict_clean_log");
+  ASSERT_EQ(strict_clean.rc, 0) << strict_clean.err;
+  EXPECT_TRUE(slurp(tmp_ + "/eval_strict_clean/estimate.csv") ==
+              slurp(tmp_ + "/eval_clean/estimate.csv"));
+}
+
+TEST_F(CorruptDive, IdentifyIsDeterministicAndSkipsCorruptRows) {
+  ASSERT_TRUE(ok_);
+  double diameter = 0.0;
+  const IdentificationData data = identificationData(clean_, &diameter);
+  IdentifyOptions opt;  // identify's defaults, as the program runs them
+  opt.verbose = false;
+  opt.prop_diameter_m = diameter;
+  const nc::VehicleModel prior = defaultIdentificationPrior();
+  IdentifyResult a, b;
+  std::string err;
+  ASSERT_TRUE(identify(data, prior, opt, &a, &err)) << err;
+  ASSERT_TRUE(identify(data, prior, opt, &b, &err)) << err;
+  // A real fit, not two copies of the prior.
+  EXPECT_GE(a.segments, 10);
+  EXPECT_LT(a.final_cost, 0.5 * a.initial_cost);
+  double moved = 0.0;
+  for (int i = 0; i < nc::kNumCoeffs; ++i)
+    moved = std::max(moved, std::abs(a.model.coeffs[i] - prior.coeffs[i]) /
+                                std::max(1e-9, std::abs(prior.coeffs[i])));
+  EXPECT_GT(moved, 0.05);
+  // The same, to the last bit.
+  EXPECT_EQ(a.segments, b.segments);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_EQ(a.initial_cost, b.initial_cost);
+  EXPECT_EQ(a.final_cost, b.final_cost);
+  for (int i = 0; i < nc::kNumCoeffs; ++i) EXPECT_EQ(a.model.coeffs[i], b.model.coeffs[i]) << i;
+  EXPECT_EQ(a.current, b.current);
+  EXPECT_EQ(a.fit_dvl_rmse, b.fit_dvl_rmse);
+  ASSERT_EQ(a.covariance.rows(), b.covariance.rows());
+  EXPECT_TRUE(a.covariance == b.covariance);
+  for (size_t i = 0; i < a.params.size(); ++i) EXPECT_EQ(a.params[i].sigma, b.params[i].sigma);
+
+  // The program on the corrupt copy: warns, and fits the clean copy's model.
+  const std::string ref = tmp_ + "/id_reference.yaml";
+  ASSERT_TRUE(can_nav::saveVehicleModel(ref, a.model, "reference", &err)) << err;
+  const std::string exe = CAN_TOOLS_IDENTIFY;
+  const std::string out = tmp_ + "/id_corrupt.yaml";
+  const Run lenient =
+      run(exe + " --quiet --dataset " + corrupt_ + " --out " + out, tmp_ + "/id_corrupt_log");
+  ASSERT_EQ(lenient.rc, 0) << lenient.err;
+  EXPECT_NE(lenient.err.find("identify: warning: " + corrupt_ + "/vehicle_dvl.csv: skipped 1 of"),
+            std::string::npos)
+      << lenient.err;
+  EXPECT_NE(lenient.err.find("first at line 401: time goes backwards"), std::string::npos)
+      << lenient.err;
+  nc::VehicleModel from_cli, reference;
+  ASSERT_TRUE(can_nav::loadVehicleModel(out, &from_cli, &err)) << err;
+  ASSERT_TRUE(can_nav::loadVehicleModel(ref, &reference, &err)) << err;
+  for (int i = 0; i < nc::kNumCoeffs; ++i)
+    EXPECT_EQ(from_cli.coeffs[i], reference.coeffs[i]) << nc::coeffNames()[i];
+
+  const Run strict = run(exe + " --quiet --strict --dataset " + corrupt_ + " --out " + tmp_ +
+                             "/id_strict.yaml",
+                         tmp_ + "/id_strict_log");
+  EXPECT_EQ(strict.rc, 1) << strict.err;
+  EXPECT_NE(strict.err.find("dive 1 of 1 (" + corrupt_ + "): " + corrupt_ +
+                            "/vehicle_actuators.csv:51: expected 6 columns"),
+            std::string::npos)
+      << strict.err;
+}
