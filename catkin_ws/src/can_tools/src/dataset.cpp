@@ -92,8 +92,8 @@ RowFault parseRow(const std::string& line, const std::vector<std::string>& colum
       return RowFault::kNotANumber;
     }
     if (!std::isfinite(v)) {
-      *why = "column '" + columns[c] + "' is not a finite number (" + std::string(p, field_end) +
-             ")";
+      *why =
+          "column '" + columns[c] + "' is not a finite number (" + std::string(p, field_end) + ")";
       return RowFault::kNotFinite;
     }
     out[c] = v;
@@ -111,9 +111,10 @@ std::vector<size_t> increasingRunLengths(const std::vector<double>& t, bool allo
   std::vector<double> best;
   for (size_t i = t.size(); i-- > 0;) {
     const double ti = t[i];
-    const size_t k = std::partition_point(best.begin(), best.end(),
-                                          [&](double b) { return allow_equal ? b >= ti : b > ti; }) -
-                     best.begin();
+    const size_t k =
+        std::partition_point(best.begin(), best.end(),
+                             [&](double b) { return allow_equal ? b >= ti : b > ti; }) -
+        best.begin();
     len[i] = k + 1;
     if (k == best.size())
       best.push_back(ti);
@@ -123,7 +124,9 @@ std::vector<size_t> increasingRunLengths(const std::vector<double>& t, bool allo
   return len;
 }
 
-std::string timeString(double t) { return std::to_string(t); }
+std::string timeString(double t) {
+  return std::to_string(t);
+}
 
 }  // namespace
 
@@ -257,8 +260,8 @@ bool readCsv(const std::string& path, const std::vector<std::string>& required,
       named = true;
       std::string w;
       const bool behind =
-          last_kept < times.size() && (allow_equal_time ? times[i] < times[last_kept]
-                                                        : times[i] <= times[last_kept]);
+          last_kept < times.size() &&
+          (allow_equal_time ? times[i] < times[last_kept] : times[i] <= times[last_kept]);
       if (behind && times[i] == times[last_kept]) {
         w = "duplicate time " + timeString(times[i]) + " (as line " +
             std::to_string(lines[last_kept]) + ")";
@@ -276,9 +279,8 @@ bool readCsv(const std::string& path, const std::vector<std::string>& required,
     }
   }
   if (!bad.empty()) {
-    const auto first = std::min_element(bad.begin(), bad.end(), [](const auto& a, const auto& b) {
-      return a.first < b.first;
-    });
+    const auto first = std::min_element(
+        bad.begin(), bad.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
     report.first_line = first->first;
     report.first_why = first->second;
   }
@@ -293,8 +295,8 @@ bool readCsv(const std::string& path, const std::vector<std::string>& required,
       opt.max_corrupt_fraction * static_cast<double>(report.rows)) {
     std::ostringstream s;
     s << path << ": unusable: " << report.skipped << " of " << report.rows
-      << " rows corrupt (more than " << 100.0 * opt.max_corrupt_fraction
-      << " %); first at line " << report.first_line << ": " << report.first_why;
+      << " rows corrupt (more than " << 100.0 * opt.max_corrupt_fraction << " %); first at line "
+      << report.first_line << ": " << report.first_why;
     *error = s.str();
     return false;
   }
@@ -403,8 +405,7 @@ bool readDive(const std::string& dir, bool with_dvl, const ReadOptions& opt, Div
   std::vector<SkippedRows> skips;
   for (const auto& s : specs) {
     SkippedRows sk;
-    if (!readCsv(dir + "/" + s.file, s.cols, opt, s.table, &sk, error, s.allow_equal))
-      return false;
+    if (!readCsv(dir + "/" + s.file, s.cols, opt, s.table, &sk, error, s.allow_equal)) return false;
     if (sk.skipped > 0) skips.push_back(std::move(sk));
   }
   scale(&d.actuators, "fin_top_deg", kDeg);

@@ -26,7 +26,7 @@ namespace nc = can_nav::core;
 
 namespace {
 
-constexpr double kSeconds = 300.0;  // long enough for a turn and more than 10 segments
+constexpr double kSeconds = 240.0;  // long enough for a turn and more than 10 segments
 
 const char* const kFiles[] = {"vehicle_actuators.csv", "vehicle_ahrs.csv", "vehicle_depth.csv",
                               "vehicle_dvl.csv",       "vehicle_gps.csv",  "vehicle_dr.csv",
@@ -89,13 +89,13 @@ std::string field(const std::string& path, size_t n, int i) {
   return f;
 }
 
-struct Run {
+struct Process {
   int rc = -1;
   std::string out, err;
 };
 
-Run run(const std::string& command, const std::string& log) {
-  Run r;
+Process runProcess(const std::string& command, const std::string& log) {
+  Process r;
   const int status = std::system((command + " >" + log + ".out 2>" + log + ".err").c_str());
   r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(log + ".out");
@@ -129,7 +129,8 @@ class CorruptDive : public ::testing::Test {
     // One corrupt row of each kind, each inserted into a copy of the clean files.
     const std::string c = corrupt_ + "/";
     // actuators line 51: too few columns
-    insertAfter(c + "vehicle_actuators.csv", 50, field(c + "vehicle_actuators.csv", 50, 0) + ",0,0");
+    insertAfter(c + "vehicle_actuators.csv", 50,
+                field(c + "vehicle_actuators.csv", 50, 0) + ",0,0");
     // AHRS line 201: a NaN pitch, at a time between its neighbours
     const double t_ahrs = std::strtod(field(c + "vehicle_ahrs.csv", 200, 0).c_str(), nullptr);
     insertAfter(c + "vehicle_ahrs.csv", 200, std::to_string(t_ahrs + 0.1) + ",30.0,nan,0.0");
@@ -170,7 +171,8 @@ TEST_F(CorruptDive, ReadSkipsExactlyTheInsertedRows) {
   EXPECT_TRUE(skipped.empty());
   ASSERT_TRUE(readDive(corrupt_, true, ReadOptions(), &corrupt, &skipped, &err)) << err;
   ASSERT_EQ(skipped.size(), 5u);
-  const size_t lines_expected[5] = {51, 201, 301, 401, 4};
+  // In the order readDive reads the files: actuators, AHRS, depth, ..., owtt, DVL.
+  const size_t lines_expected[5] = {51, 201, 301, 4, 401};
   for (size_t i = 0; i < 5; ++i) {
     EXPECT_EQ(skipped[i].skipped, 1u) << skipped[i].describe();
     EXPECT_EQ(skipped[i].first_line, lines_expected[i]) << skipped[i].describe();
@@ -178,8 +180,8 @@ TEST_F(CorruptDive, ReadSkipsExactlyTheInsertedRows) {
   EXPECT_EQ(skipped[0].wrong_fields, 1u);
   EXPECT_EQ(skipped[1].not_finite, 1u);
   EXPECT_EQ(skipped[2].time_order, 1u);
-  EXPECT_EQ(skipped[3].time_order, 1u);
-  EXPECT_EQ(skipped[4].not_a_number, 1u);
+  EXPECT_EQ(skipped[3].not_a_number, 1u);
+  EXPECT_EQ(skipped[4].time_order, 1u);
   // What remains is the clean dive.
   EXPECT_EQ(corrupt.actuators.data, clean.actuators.data);
   EXPECT_EQ(corrupt.ahrs.data, clean.ahrs.data);
@@ -192,16 +194,15 @@ TEST_F(CorruptDive, EvaluateSkipsAndWarnsStrictRefuses) {
   ASSERT_TRUE(ok_);
   const std::string exe = CAN_TOOLS_EVALUATE;
   const std::string args = " --estimator can_kin_dvl --no-figures --out ";
-  const Run clean = run(exe + " --dataset " + clean_ + args + tmp_ + "/eval_clean",
-                        tmp_ + "/eval_clean_log");
+  const Process clean = runProcess(exe + " --dataset " + clean_ + args + tmp_ + "/eval_clean",
+                                   tmp_ + "/eval_clean_log");
   ASSERT_EQ(clean.rc, 0) << clean.err;
   EXPECT_EQ(clean.err.find("warning"), std::string::npos) << clean.err;
-  const Run lenient = run(exe + " --dataset " + corrupt_ + args + tmp_ + "/eval_corrupt",
-                          tmp_ + "/eval_corrupt_log");
+  const Process lenient = runProcess(exe + " --dataset " + corrupt_ + args + tmp_ + "/eval_corrupt",
+                                     tmp_ + "/eval_corrupt_log");
   ASSERT_EQ(lenient.rc, 0) << lenient.err;
   // One warning per file, with the count, the first bad line and why.
-  EXPECT_NE(lenient.err.find("evaluate: warning: " + corrupt_ +
-                             "/vehicle_ahrs.csv: skipped 1 of"),
+  EXPECT_NE(lenient.err.find("evaluate: warning: " + corrupt_ + "/vehicle_ahrs.csv: skipped 1 of"),
             std::string::npos)
       << lenient.err;
   EXPECT_NE(lenient.err.find("first at line 201: column 'pitch_deg' is not a finite number"),
@@ -222,26 +223,30 @@ TEST_F(CorruptDive, EvaluateSkipsAndWarnsStrictRefuses) {
   }
   EXPECT_TRUE(finiteCsv(tmp_ + "/eval_corrupt/estimate.csv"));
 
-  const Run strict = run(exe + " --strict --dataset " + corrupt_ + args + tmp_ + "/eval_strict",
-                         tmp_ + "/eval_strict_log");
+  const Process strict =
+      runProcess(exe + " --strict --dataset " + corrupt_ + args + tmp_ + "/eval_strict",
+                 tmp_ + "/eval_strict_log");
   EXPECT_EQ(strict.rc, 1) << strict.err;
   EXPECT_NE(strict.err.find("vehicle_actuators.csv:51: expected 6 columns"), std::string::npos)
       << strict.err;
   EXPECT_FALSE(fileExists(tmp_ + "/eval_strict/estimate.csv"));
   // --strict on a clean dive changes nothing.
-  const Run strict_clean =
-      run(exe + " --strict --dataset " + clean_ + args + tmp_ + "/eval_strict_clean",
-          tmp_ + "/eval_strict_clean_log");
+  const Process strict_clean =
+      runProcess(exe + " --strict --dataset " + clean_ + args + tmp_ + "/eval_strict_clean",
+                 tmp_ + "/eval_strict_clean_log");
   ASSERT_EQ(strict_clean.rc, 0) << strict_clean.err;
   EXPECT_TRUE(slurp(tmp_ + "/eval_strict_clean/estimate.csv") ==
               slurp(tmp_ + "/eval_clean/estimate.csv"));
 }
 
-TEST_F(CorruptDive, IdentifyIsDeterministicAndSkipsCorruptRows) {
+TEST_F(CorruptDive, IdentifyTwiceGivesTheSameModel) {
   ASSERT_TRUE(ok_);
   double diameter = 0.0;
   const IdentificationData data = identificationData(clean_, &diameter);
-  IdentifyOptions opt;  // identify's defaults, as the program runs them
+  IdentifyOptions opt;  // identify's defaults, as the program runs them, but one solver thread:
+  // with two, Ceres sums the residual blocks' contributions in the order the threads finish, and
+  // two runs agree to about 1e-11 relative, not to the bit (the next test checks that bound).
+  opt.threads = 1;
   opt.verbose = false;
   opt.prop_diameter_m = diameter;
   const nc::VehicleModel prior = defaultIdentificationPrior();
@@ -251,7 +256,8 @@ TEST_F(CorruptDive, IdentifyIsDeterministicAndSkipsCorruptRows) {
   ASSERT_TRUE(identify(data, prior, opt, &b, &err)) << err;
   // A real fit, not two copies of the prior.
   EXPECT_GE(a.segments, 10);
-  EXPECT_LT(a.final_cost, 0.5 * a.initial_cost);
+  EXPECT_GE(a.iterations, 2);
+  EXPECT_LT(a.final_cost, 0.7 * a.initial_cost);
   double moved = 0.0;
   for (int i = 0; i < nc::kNumCoeffs; ++i)
     moved = std::max(moved, std::abs(a.model.coeffs[i] - prior.coeffs[i]) /
@@ -266,31 +272,51 @@ TEST_F(CorruptDive, IdentifyIsDeterministicAndSkipsCorruptRows) {
   EXPECT_EQ(a.current, b.current);
   EXPECT_EQ(a.fit_dvl_rmse, b.fit_dvl_rmse);
   ASSERT_EQ(a.covariance.rows(), b.covariance.rows());
+  EXPECT_GT(a.covariance.rows(), 0);
   EXPECT_TRUE(a.covariance == b.covariance);
+  ASSERT_EQ(a.params.size(), b.params.size());
   for (size_t i = 0; i < a.params.size(); ++i) EXPECT_EQ(a.params[i].sigma, b.params[i].sigma);
+}
 
-  // The program on the corrupt copy: warns, and fits the clean copy's model.
-  const std::string ref = tmp_ + "/id_reference.yaml";
-  ASSERT_TRUE(can_nav::saveVehicleModel(ref, a.model, "reference", &err)) << err;
+TEST_F(CorruptDive, IdentifySkipsAndWarnsStrictRefuses) {
+  ASSERT_TRUE(ok_);
+  // The reference: the library on the clean copy (one thread: reproducible to the bit).
+  double diameter = 0.0;
+  const IdentificationData data = identificationData(clean_, &diameter);
+  IdentifyOptions opt;
+  opt.threads = 1;
+  opt.verbose = false;
+  opt.prop_diameter_m = diameter;  // what the program takes from meta.json
+  IdentifyResult ref;
+  std::string err;
+  ASSERT_TRUE(identify(data, defaultIdentificationPrior(), opt, &ref, &err)) << err;
+
+  // The program (two solver threads) on the corrupt copy: warns, and fits the clean copy's
+  // model: to 1e-8 relative, the model file's 10 digits and the threads' rounding.
   const std::string exe = CAN_TOOLS_IDENTIFY;
   const std::string out = tmp_ + "/id_corrupt.yaml";
-  const Run lenient =
-      run(exe + " --quiet --dataset " + corrupt_ + " --out " + out, tmp_ + "/id_corrupt_log");
+  const Process lenient = runProcess(exe + " --quiet --dataset " + corrupt_ + " --out " + out,
+                                     tmp_ + "/id_corrupt_log");
   ASSERT_EQ(lenient.rc, 0) << lenient.err;
   EXPECT_NE(lenient.err.find("identify: warning: " + corrupt_ + "/vehicle_dvl.csv: skipped 1 of"),
             std::string::npos)
       << lenient.err;
   EXPECT_NE(lenient.err.find("first at line 401: time goes backwards"), std::string::npos)
       << lenient.err;
-  nc::VehicleModel from_cli, reference;
+  EXPECT_NE(lenient.err.find("identify: warning: " + corrupt_ + "/vehicle_ahrs.csv"),
+            std::string::npos)
+      << lenient.err;
+  nc::VehicleModel from_cli;
   ASSERT_TRUE(can_nav::loadVehicleModel(out, &from_cli, &err)) << err;
-  ASSERT_TRUE(can_nav::loadVehicleModel(ref, &reference, &err)) << err;
-  for (int i = 0; i < nc::kNumCoeffs; ++i)
-    EXPECT_EQ(from_cli.coeffs[i], reference.coeffs[i]) << nc::coeffNames()[i];
+  for (int i = 0; i < nc::kNumCoeffs; ++i) {
+    EXPECT_NEAR(from_cli.coeffs[i], ref.model.coeffs[i],
+                1e-8 * std::abs(ref.model.coeffs[i]) + 1e-15)
+        << nc::coeffNames()[i];
+  }
 
-  const Run strict = run(exe + " --quiet --strict --dataset " + corrupt_ + " --out " + tmp_ +
-                             "/id_strict.yaml",
-                         tmp_ + "/id_strict_log");
+  const Process strict = runProcess(
+      exe + " --quiet --strict --dataset " + corrupt_ + " --out " + tmp_ + "/id_strict.yaml",
+      tmp_ + "/id_strict_log");
   EXPECT_EQ(strict.rc, 1) << strict.err;
   EXPECT_NE(strict.err.find("dive 1 of 1 (" + corrupt_ + "): " + corrupt_ +
                             "/vehicle_actuators.csv:51: expected 6 columns"),

@@ -94,9 +94,13 @@ std::string writeFile(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string depthCsv(const std::string& rows) { return "t,depth_m\n" + rows; }
+std::string depthCsv(const std::string& rows) {
+  return "t,depth_m\n" + rows;
+}
 
-ReadOptions lenient() { return ReadOptions(); }
+ReadOptions lenient() {
+  return ReadOptions();
+}
 
 ReadOptions strictRead() {
   ReadOptions o;
@@ -110,22 +114,22 @@ TEST(CorruptRows, EachKindIsSkippedAndCounted) {
   // Line 1 is the header. Lines 3 (NaN), 5 (inf), 7 (text), 9 (short), 11 (long), 13 (empty
   // field) and 15 (trailing junk) are corrupt; the other rows must come through unchanged.
   const std::string path = writeFile("corrupt_kinds.csv", depthCsv("0,1.0\n"
-                                                                  "1,nan\n"
-                                                                  "2,2.0\n"
-                                                                  "3,-inf\n"
-                                                                  "4,4.0\n"
-                                                                  "5,deep\n"
-                                                                  "6,6.0\n"
-                                                                  "7\n"
-                                                                  "8,8.0\n"
-                                                                  "9,9.0,1\n"
-                                                                  "10,10.0\n"
-                                                                  "11,\n"
-                                                                  "12,12.0\n"
-                                                                  "13,13.0x\n"
-                                                                  "14, 14.0 \r\n"
-                                                                  "15,15.0\n"
-                                                                  "16,16.0\n"));
+                                                                   "1,nan\n"
+                                                                   "2,2.0\n"
+                                                                   "3,-inf\n"
+                                                                   "4,4.0\n"
+                                                                   "5,deep\n"
+                                                                   "6,6.0\n"
+                                                                   "7\n"
+                                                                   "8,8.0\n"
+                                                                   "9,9.0,1\n"
+                                                                   "10,10.0\n"
+                                                                   "11,\n"
+                                                                   "12,12.0\n"
+                                                                   "13,13.0x\n"
+                                                                   "14, 14.0 \r\n"
+                                                                   "15,15.0\n"
+                                                                   "16,16.0\n"));
   Table t;
   SkippedRows sk;
   std::string err;
@@ -141,7 +145,8 @@ TEST(CorruptRows, EachKindIsSkippedAndCounted) {
       << sk.first_why;
   const std::vector<double> kept_t = {0, 2, 4, 6, 8, 10, 12, 14, 15, 16};
   EXPECT_EQ(t.col("t"), kept_t);
-  for (size_t i = 0; i < t.rows(); ++i) EXPECT_EQ(t.col("depth_m")[i], t.col("t")[i] == 0 ? 1.0 : t.col("t")[i]);
+  for (size_t i = 0; i < t.rows(); ++i)
+    EXPECT_EQ(t.col("depth_m")[i], t.col("t")[i] == 0 ? 1.0 : t.col("t")[i]);
   const std::string d = sk.describe();
   EXPECT_NE(d.find("skipped 7 of 17 rows"), std::string::npos) << d;
   EXPECT_NE(d.find("first at line 3"), std::string::npos) << d;
@@ -189,8 +194,8 @@ TEST(CorruptRows, TimeBackwardsAndDuplicatesAreCorrupt) {
 TEST(CorruptRows, OneTimeFarAheadCostsOneRowNotTheRest) {
   // A digit flipped in one timestamp (line 4): comparing each row with the last one kept would
   // drop every row after it; only that row is out of order.
-  const std::string path = writeFile(
-      "time_ahead.csv", depthCsv("10,0\n11,1\n9999,2\n13,3\n14,4\n15,5\n16,6\n17,7\n"));
+  const std::string path =
+      writeFile("time_ahead.csv", depthCsv("10,0\n11,1\n9999,2\n13,3\n14,4\n15,5\n16,6\n17,7\n"));
   Table t;
   SkippedRows sk;
   std::string err;

@@ -32,8 +32,8 @@ Dive movingTruthDive(const std::string& name) {
 }
 
 // An estimate row: the truth at t (interpolated by hand) plus the error (dn, de) and (du, dv).
-EstimateRow offset(double t, double dn, double de, double du, double dv, double var_n,
-                   double var_e, double cov_ne) {
+EstimateRow offset(double t, double dn, double de, double du, double dv, double var_n, double var_e,
+                   double cov_ne) {
   EstimateRow r;
   r.t = t;
   r.north_m = 2.0 * t + dn;
@@ -78,9 +78,9 @@ RunResult handMadeRun() {
   // Current estimated at the end (t = 7.5, truth (0.075, 0.05)): off by (0.03, -0.04), 0.05.
   run.final_current = Eigen::Vector2d(0.105, 0.01);
   run.innovations = {
-      innovation("range", true, "", 0.2),       innovation("range", true, "", 1.8),
-      innovation("range", false, "gate", 7.0),  innovation("range", false, "no_ship_fix", 0.0),
-      innovation("range_rate", true, "", 5.0),  innovation("ship_gps", false, "gate", 30.0),
+      innovation("range", true, "", 0.2),      innovation("range", true, "", 1.8),
+      innovation("range", false, "gate", 7.0), innovation("range", false, "no_ship_fix", 0.0),
+      innovation("range_rate", true, "", 5.0), innovation("ship_gps", false, "gate", 30.0),
   };
   return run;
 }

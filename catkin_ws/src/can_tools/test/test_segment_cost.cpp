@@ -83,7 +83,7 @@ TEST(SegmentCost, AutodiffJacobiansMatchCentralDifferences) {
   ASSERT_EQ(n_res, 6 * 31);
   // The cost exactly as identify() adds it to the problem.
   ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, nc::kNumCoeffs, 6, 2> cost(functor,
-                                                                                       n_res);
+                                                                                      n_res);
   std::array<double, nc::kNumCoeffs> theta = testTheta();
   double nu0[6], cur[2];
   std::copy(kNu0, kNu0 + 6, nu0);
@@ -99,29 +99,44 @@ TEST(SegmentCost, AutodiffJacobiansMatchCentralDifferences) {
   }
   ASSERT_TRUE(cost.Evaluate(params, res.data(), jac_ptrs));
 
-  // Central differences on the plain-double residuals, relative steps.
+  // Central differences on the plain-double residuals, relative steps, with one Richardson
+  // extrapolation (4 D(h/2) - D(h)) / 3: the roll rate's response to a CG or CB offset across
+  // the segment is steep enough that a plain central difference is only good to about 1e-6.
   const SegmentCost plain(&prior.geometry, seg.get(), opt);
-  std::vector<double> rp(n_res), rm(n_res);
+  auto centralDifference = [&](double* x, double h, std::vector<double>* d) {
+    std::vector<double> rp(n_res), rm(n_res);
+    const double x0 = *x;
+    *x = x0 + h;
+    const bool ok_p = plain(theta.data(), nu0, cur, rp.data());
+    *x = x0 - h;
+    const bool ok_m = plain(theta.data(), nu0, cur, rm.data());
+    *x = x0;
+    d->resize(n_res);
+    for (int r = 0; r < n_res; ++r) (*d)[r] = (rp[r] - rm[r]) / (2.0 * h);
+    return ok_p && ok_m;
+  };
   int compared = 0, nonzero = 0;
   double worst = 0.0;
+  std::vector<double> d1, d2;
   for (int b = 0; b < 3; ++b) {
     for (int j = 0; j < sizes[b]; ++j) {
-      double& x = params[b][j];
-      const double x0 = x;
-      const double h = 1e-6 * std::max(1.0, std::abs(x0));
-      x = x0 + h;
-      ASSERT_TRUE(plain(theta.data(), nu0, cur, rp.data()));
-      x = x0 - h;
-      ASSERT_TRUE(plain(theta.data(), nu0, cur, rm.data()));
-      x = x0;
+      // Steps of 1e-5 of a scale: the coefficient itself (1 in its units where it is zero);
+      // for the CG and CB offsets (m), velocities (m/s), rates (rad/s) and the current (m/s),
+      // at least 0.1, so that round-off (1e-16 |res| / h) stays far below the tolerance.
+      const double x0 = std::abs(params[b][j]);
+      const bool coefficient = b == 0 && j < nc::kCg;
+      const double h = 1e-5 * (coefficient ? (x0 > 0.0 ? x0 : 1.0) : std::max(x0, 0.1));
+      ASSERT_TRUE(centralDifference(&params[b][j], h, &d1));
+      ASSERT_TRUE(centralDifference(&params[b][j], 0.5 * h, &d2));
       for (int r = 0; r < n_res; ++r) {
-        const double numeric = (rp[r] - rm[r]) / (2.0 * h);
+        const double numeric = (4.0 * d2[r] - d1[r]) / 3.0;
         const double ad = jac[b][static_cast<size_t>(r) * sizes[b] + j];
-        // Central differences are good to about 1e-7 relative here (truncation h^2,
-        // round-off 1e-16 |res| / h with |res| up to a few hundred).
-        const double tol = 1e-5 * std::max(1.0, std::abs(numeric));
-        EXPECT_NEAR(ad, numeric, tol) << "block " << b << " parameter " << j << " residual " << r;
-        worst = std::max(worst, std::abs(ad - numeric) / std::max(1.0, std::abs(numeric)));
+        // Measured: at most 6e-8 (relative, or absolute below 1); a derivative off by 1e-5 of
+        // its value (sigma_rate changed by that much in the differenced copy) fails here.
+        const double rel = std::abs(ad - numeric) / std::max(1.0, std::abs(numeric));
+        EXPECT_LT(rel, 1e-6) << "block " << b << " parameter " << j << " residual " << r
+                             << ": autodiff " << ad << ", numeric " << numeric;
+        worst = std::max(worst, rel);
         ++compared;
         if (std::abs(numeric) > 1e-3) ++nonzero;
       }
@@ -131,8 +146,10 @@ TEST(SegmentCost, AutodiffJacobiansMatchCentralDifferences) {
   // Not a comparison of zeros: most of the Jacobian is populated.
   EXPECT_GT(nonzero, compared / 3) << "worst relative difference " << worst;
   // The residuals themselves: the plain and the Jet evaluation agree.
-  ASSERT_TRUE(plain(theta.data(), nu0, cur, rp.data()));
-  for (int r = 0; r < n_res; ++r) EXPECT_NEAR(res[r], rp[r], 1e-9 * std::max(1.0, std::abs(rp[r])));
+  std::vector<double> plain_res(n_res);
+  ASSERT_TRUE(plain(theta.data(), nu0, cur, plain_res.data()));
+  for (int r = 0; r < n_res; ++r)
+    EXPECT_NEAR(res[r], plain_res[r], 1e-9 * std::max(1.0, std::abs(plain_res[r])));
 }
 
 TEST(SegmentCost, FirstSampleResidualsAndDerivativesByHand) {
@@ -147,7 +164,7 @@ TEST(SegmentCost, FirstSampleResidualsAndDerivativesByHand) {
   auto* functor = new SegmentCost(&prior.geometry, seg.get(), opt);
   const int n_res = functor->numResiduals();
   ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, nc::kNumCoeffs, 6, 2> cost(functor,
-                                                                                       n_res);
+                                                                                      n_res);
   std::array<double, nc::kNumCoeffs> theta = testTheta();
   double nu0[6], cur[2];
   std::copy(kNu0, kNu0 + 6, nu0);
@@ -163,8 +180,7 @@ TEST(SegmentCost, FirstSampleResidualsAndDerivativesByHand) {
   const double yaw = 0.6, pitch = 0.08;
   const Eigen::Vector3d c_world(kCurrent[0], kCurrent[1], 0.0);
   const Eigen::Matrix3d rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::Matrix3d ry =
-      Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d ry = Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const Eigen::Vector3d c_body = (rz * ry).transpose() * c_world;  // body = (Rz Ry)^T world
   for (int i = 0; i < 3; ++i) {
     EXPECT_NEAR(res[i], (kNu0[i] + c_body(i) - s0.dvl(i)) / 0.02, 1e-9) << i;
@@ -184,6 +200,7 @@ TEST(SegmentCost, FirstSampleResidualsAndDerivativesByHand) {
   }
   // Later samples do depend on the coefficients: the model is integrated to reach them.
   double later = 0.0;
-  for (int j = 0; j < nc::kNumCoeffs; ++j) later += std::abs(j_theta[(n_res - 6) * nc::kNumCoeffs + j]);
+  for (int j = 0; j < nc::kNumCoeffs; ++j)
+    later += std::abs(j_theta[(n_res - 6) * nc::kNumCoeffs + j]);
   EXPECT_GT(later, 0.0);
 }
