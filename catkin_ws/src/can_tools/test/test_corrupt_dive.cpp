@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -118,8 +119,13 @@ bool finiteCsv(const std::string& path) {
 class CorruptDive : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    const std::string tmp = std::string(::testing::TempDir()) + "/corrupt_dive";
-    ::mkdir(tmp.c_str(), 0755);
+    // A folder of its own: several worktrees may run this test at once.
+    std::string pattern = std::string(::testing::TempDir()) + "/corrupt_dive_XXXXXX";
+    if (!::mkdtemp(&pattern[0])) {
+      ADD_FAILURE() << "cannot create " << pattern;
+      return;
+    }
+    const std::string tmp = pattern;
     clean_ = tmp + "/clean";
     corrupt_ = tmp + "/corrupt";
     tmp_ = tmp;
@@ -141,6 +147,14 @@ class CorruptDive : public ::testing::Test {
                 field(c + "vehicle_dvl.csv", 10, 0) + ",1.3,0.0,0.0,10.0");
     // owtt line 4: not numbers
     insertAfter(c + "owtt.csv", 3, "toa,tol,src,dest,travel_time_s,lat,lon,depth,rate");
+  }
+
+  static void TearDownTestSuite() {
+    // Kept when a test failed, for a look at the programs' logs and outputs.
+    const ::testing::TestSuite* suite = ::testing::UnitTest::GetInstance()->current_test_suite();
+    if (!tmp_.empty() && suite && !suite->Failed() &&
+        std::system(("rm -rf '" + tmp_ + "'").c_str()) != 0)
+      std::cerr << "cannot remove " << tmp_ << "\n";
   }
 
   static std::string clean_, corrupt_, tmp_;
