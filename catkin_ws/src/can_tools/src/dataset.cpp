@@ -170,6 +170,12 @@ bool readCsv(const std::string& path, const std::vector<std::string>& required,
     return false;
   }
   t.columns = splitHeader(line);
+  // Some loggers end every line with a comma: then so does the header, and a row's one trailing
+  // empty field is no field.
+  std::string header_end = line;
+  while (!header_end.empty() && std::isspace(static_cast<unsigned char>(header_end.back())))
+    header_end.pop_back();
+  const bool trailing_comma = !header_end.empty() && header_end.back() == ',';
   for (const auto& r : required) {
     if (std::find(t.columns.begin(), t.columns.end(), r) == t.columns.end()) {
       *error = path + ": missing column '" + r + "'";
@@ -198,6 +204,11 @@ bool readCsv(const std::string& path, const std::vector<std::string>& required,
     ++line_no;
     if (line.empty() || line == "\r") continue;
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (trailing_comma) {
+      while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back())))
+        line.pop_back();
+      if (!line.empty() && line.back() == ',') line.pop_back();
+    }
     ++report.rows;
     const RowFault fault = parseRow(line, t.columns, row.data(), &why);
     if (fault == RowFault::kNone && opt.strict && !times.empty()) {

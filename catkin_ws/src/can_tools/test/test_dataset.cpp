@@ -153,6 +153,21 @@ TEST(CorruptRows, EachKindIsSkippedAndCounted) {
   EXPECT_NE(d.find("corrupt_kinds.csv"), std::string::npos) << d;
 }
 
+TEST(CorruptRows, ATrailingCommaOnEveryLineIsNoField) {
+  const std::string path = writeFile("trailing_comma.csv", "t,depth_m,\n0,1,\n1,2,\r\n2,3\n");
+  Table t;
+  SkippedRows sk;
+  std::string err;
+  ASSERT_TRUE(readCsv(path, {"t", "depth_m"}, strictRead(), &t, &sk, &err)) << err;
+  EXPECT_EQ(t.columns.size(), 2u);
+  EXPECT_EQ(t.col("depth_m"), (std::vector<double>{1, 2, 3}));
+  // Without the header's comma, a trailing comma is an extra field.
+  const std::string extra = writeFile("extra_comma.csv", "t,depth_m\n0,1\n1,2,\n2,3\n");
+  ASSERT_TRUE(readCsv(extra, {"t", "depth_m"}, lenient(), &t, &sk, &err)) << err;
+  EXPECT_EQ(sk.wrong_fields, 1u);
+  EXPECT_EQ(sk.first_line, 3u);
+}
+
 TEST(CorruptRows, StrictRefusesAtTheFirstCorruptRow) {
   const std::string path = writeFile("corrupt_strict.csv", depthCsv("0,1\n1,2\n2,abc\n3,nan\n"));
   Table t;
