@@ -9,7 +9,7 @@ PKGS=(
   ros-message-generation ros-message-runtime ros-std-msgs libstd-msgs-dev
   libsensor-msgs-dev libnav-msgs-dev libgeometry-msgs-dev libvisualization-msgs-dev
   libdiagnostic-msgs-dev python3-sensor-msgs python3-nav-msgs python3-geometry-msgs
-  libceres-dev libopencv-dev libeigen3-dev libgeographiclib-dev libyaml-cpp-dev
+  libceres-dev libopencv-dev libeigen3-dev libgeographiclib-dev libyaml-cpp-dev zlib1g-dev
   libgtest-dev googletest clang-format python3-venv
   python3-rospy python3-diagnostic-msgs python3-rostopic python3-rosnode
   rviz xvfb imagemagick xz-utils

@@ -5,14 +5,17 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS can_msgs can_nav rosbag sensor_msgs)
+# imgcodecs only for the tests that read figures back: linked into a tool it pulls GDAL and
+# about 120 more libraries into its start-up (0.1-0.15 s per run); src/png.cpp writes them.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(ZLIB REQUIRED)
 find_package(yaml-cpp REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros
   CATKIN_DEPENDS can_msgs can_nav rosbag sensor_msgs
-  DEPENDS OpenCV YAML_CPP
+  DEPENDS OpenCV YAML_CPP ZLIB
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -26,8 +29,10 @@ add_library(${PROJECT_NAME}_lib
   src/identification.cpp
   src/model_check.cpp
   src/plot.cpp
+  src/png.cpp
 )
-target_link_libraries(${PROJECT_NAME}_lib ${catkin_LIBRARIES} ${OpenCV_LIBS} yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_lib ${catkin_LIBRARIES} opencv_core opencv_imgproc
+  ZLIB::ZLIB yaml-cpp)
 target_compile_options(${PROJECT_NAME}_lib PRIVATE -Wall -Wextra)
 
 add_executable(evaluate src/evaluate_main.cpp)
@@ -71,7 +76,10 @@ if(CATKIN_ENABLE_TESTING)
   # Scoring (accuracy and consistency) against values worked out by hand.
   catkin_add_gtest(test_${PROJECT_NAME}_consistency test/test_consistency_metrics.cpp
     test/test_scoring.cpp test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_lib ${catkin_LIBRARIES}
+    opencv_imgcodecs)
+  catkin_add_gtest(test_${PROJECT_NAME}_png test/test_png.cpp test/test_main.cpp)
+  target_link_libraries(test_${PROJECT_NAME}_png ${PROJECT_NAME}_lib opencv_imgcodecs)
   # harder_dive.py current against kinematics worked out by hand (runs python3).
   catkin_add_gtest(test_${PROJECT_NAME}_harder_current test/test_harder_current.cpp
     test/test_main.cpp)

@@ -10,6 +10,7 @@
   <depend>can_msgs</depend>
   <depend>can_nav</depend>
   <depend>libopencv-dev</depend>
+  <depend>zlib</depend>
   <depend>rosbag</depend>
   <depend>sensor_msgs</depend>
   <depend>yaml-cpp</depend>

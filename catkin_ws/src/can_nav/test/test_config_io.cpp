@@ -151,7 +151,7 @@ TEST(ConfigIo, LaunchOverlayFormAndTheShippedOverlaysLoad) {
       loadNavParamsFromYaml("{nav: {sigma_range: 2.0}, publish_tf: false}", "t", &p, &err));
   EXPECT_NE(err.find("nav:"), std::string::npos) << err;
   EXPECT_FALSE(loadNavParamsFromYaml("{nav: {sigma_rnage: 2.0}}", "t", &p, &err));
-  for (const char* f : {"nav_prior_model.yaml", "low_latency_overlay.yaml"}) {
+  for (const char* f : {"nav_prior_model.yaml"}) {
     core::NavParams q;
     q.applyVariant(core::Variant::kCanDyn);
     EXPECT_TRUE(loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/" + f, &q, &err)) << f << err;

@@ -102,7 +102,7 @@ struct BankRun {
   Estimate estimate;
 };
 
-BankRun runBank(const NavParams& p, const Eigen::Vector2d& current, NavigatorBank* bank) {
+BankRun runBank(const Eigen::Vector2d& current, NavigatorBank* bank) {
   const std::vector<Eigen::Vector2d> water = waterTrack();
   feedVehicle(bank, kT0, kT0 + kDuration);
   feedRanges(bank, water, current);
@@ -152,7 +152,7 @@ TEST(NavigatorBank, A0p25MpsCurrentRulesOutStillWater) {
   NavigatorBank bank(bankParams(), defaultRemusModel());
   ASSERT_EQ(bank.configError(), "");
   ASSERT_EQ(bank.size(), 3);
-  const BankRun r = runBank(bankParams(), Eigen::Vector2d(0.0, 0.25), &bank);
+  const BankRun r = runBank(Eigen::Vector2d(0.0, 0.25), &bank);
   const int none = indexOf(bank, "none");
   ASSERT_GE(none, 0);
   EXPECT_LT(r.weights[none], 0.01);
@@ -168,7 +168,7 @@ TEST(NavigatorBank, A0p25MpsCurrentRulesOutStillWater) {
 
 TEST(NavigatorBank, StillWaterFavoursTheStillWaterFilter) {
   NavigatorBank bank(bankParams(), defaultRemusModel());
-  const BankRun r = runBank(bankParams(), Eigen::Vector2d::Zero(), &bank);
+  const BankRun r = runBank(Eigen::Vector2d::Zero(), &bank);
   const int none = indexOf(bank, "none");
   // Every hypothesis explains still water; the one that does not allow a current predicts the
   // ranges with less spread and gains.
@@ -181,7 +181,7 @@ TEST(NavigatorBank, StillWaterFavoursTheStillWaterFilter) {
 
 TEST(NavigatorBank, EstimateIsTheMixtureOfTheMembers) {
   NavigatorBank bank(bankParams(), defaultRemusModel());
-  runBank(bankParams(), Eigen::Vector2d(0.1, 0.1), &bank);
+  runBank(Eigen::Vector2d(0.1, 0.1), &bank);
   const Estimate mix = bank.estimate();
   const std::vector<double> w = bank.weights();
   // The moments of a Gaussian mixture: mean sum w_i m_i, covariance

@@ -1,11 +1,11 @@
 #include "can_tools/figures.h"
+#include "can_tools/png.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include "can_nav/core/local_frame.h"
 
 #include "can_tools/plot.h"
@@ -151,7 +151,7 @@ bool velocityFigure(const Dive& dive, const RunResult& run, const std::string& p
   sway.legend({{"DVL", kDvl}, {"estimate", kEst}});
   cv::Mat both;
   cv::vconcat(surge.image(), sway.image(), both);
-  if (!cv::imwrite(path, both)) {
+  if (!writePng(path, both)) {
     *error = "cannot write " + path;
     return false;
   }
@@ -211,7 +211,7 @@ bool consistencyFigure(const RunResult& run, const Metrics* metrics, const std::
   panels.push_back(p.image().clone());
   cv::Mat all;
   cv::vconcat(panels, all);
-  if (!cv::imwrite(path, all)) {
+  if (!writePng(path, all)) {
     *error = "cannot write " + path;
     return false;
   }

@@ -17,12 +17,12 @@
 #include <vector>
 
 #include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "can_nav/config_io.h"
 #include "can_tools/identification.h"
 #include "can_tools/model_check.h"
 #include "can_tools/plot.h"
+#include "can_tools/png.h"
 #include "can_tools/ros/dive_to_bag.h"
 
 namespace {
@@ -82,7 +82,7 @@ void plotHeldOut(const can_tools::OpenLoopResult& id, const can_tools::OpenLoopR
                     id.v_pred, pr.v_pred);
   cv::Mat both;
   cv::vconcat(u, v, both);
-  cv::imwrite(path, both);
+  can_tools::writePng(path, both);
 }
 
 // One input dive: where it came from, what was read, and its held-out check.

@@ -1,4 +1,5 @@
 #include "can_tools/plot.h"
+#include "can_tools/png.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +7,6 @@
 #include <limits>
 
 #include <Eigen/Eigenvalues>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 namespace can_tools {
@@ -151,7 +151,7 @@ void Plot::text(const std::string& s, int line) {
 }
 
 bool Plot::save(const std::string& path) const {
-  return cv::imwrite(path, img_);
+  return writePng(path, img_);
 }
 
 std::pair<double, double> span(const std::vector<std::vector<double>>& series, double pad) {
