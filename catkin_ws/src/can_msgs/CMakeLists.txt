@@ -11,6 +11,7 @@ add_message_files(
   Innovation.msg
   NavStatus.msg
   OwttRange.msg
+  RawSentence.msg
 )
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 

@@ -2,20 +2,19 @@
 <package format="2">
   <name>iver3_interface</name>
   <version>0.1.0</version>
-  <description>OceanServer Iver3 frontseat interface over the Remote Helm serial protocol: a ROS-free protocol library, a driver nodelet and node with a safe backseat helm, a UVC log decoder and a frontseat simulator on a pty that flies the can_nav dynamic vehicle model.</description>
+  <description>OceanServer Iver3 frontseat interface over the Remote Helm serial protocol: a ROS-free protocol library, a driver nodelet and node with a safe backseat helm, and a UVC log decoder. Framing and transports come from marine_io; the frontseat simulator is in can_sim.</description>
   <maintainer email="nav@example.org">CAN-DYN maintainers</maintainer>
   <license>BSD-3-Clause</license>
 
   <buildtool_depend>catkin</buildtool_depend>
   <build_depend>message_generation</build_depend>
   <depend>can_msgs</depend>
-  <depend>can_nav</depend>
   <depend>diagnostic_msgs</depend>
+  <depend>marine_io</depend>
   <depend>nav_msgs</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>
   <depend>roscpp</depend>
-  <depend>roslib</depend>
   <depend>sensor_msgs</depend>
   <depend>std_msgs</depend>
   <depend>yaml-cpp</depend>

@@ -7,6 +7,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(catkin REQUIRED COMPONENTS
   can_msgs
   diagnostic_msgs
+  marine_io
   nodelet
   pluginlib
   roscpp
@@ -17,8 +18,8 @@ find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_protocol ${PROJECT_NAME}_sim ${PROJECT_NAME}_transport
-  CATKIN_DEPENDS can_msgs diagnostic_msgs nodelet pluginlib roscpp sensor_msgs std_msgs
+  LIBRARIES ${PROJECT_NAME}_protocol
+  CATKIN_DEPENDS can_msgs diagnostic_msgs marine_io nodelet pluginlib roscpp sensor_msgs std_msgs
 )
 
 # ROS-free libraries get only include/ (no catkin include dirs), so a stray ROS include fails
@@ -34,27 +35,18 @@ add_library(${PROJECT_NAME}_protocol
   src/protocol/time_util.cpp
 )
 target_include_directories(${PROJECT_NAME}_protocol PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_protocol Threads::Threads)
-
-add_library(${PROJECT_NAME}_transport src/transport/line_transport.cpp)
-target_link_libraries(${PROJECT_NAME}_transport ${PROJECT_NAME}_protocol)
-
-add_library(${PROJECT_NAME}_sim src/sim/sim_core.cpp)
-target_link_libraries(${PROJECT_NAME}_sim ${PROJECT_NAME}_protocol)
+# marine_io's ROS-free library only (its include dir carries no ROS headers).
+target_link_libraries(${PROJECT_NAME}_protocol marine_io Threads::Threads)
 
 # Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
 add_executable(${PROJECT_NAME}_decode_log src/nodes/decode_log.cpp)
 set_target_properties(${PROJECT_NAME}_decode_log PROPERTIES OUTPUT_NAME decode_log)
 target_link_libraries(${PROJECT_NAME}_decode_log ${PROJECT_NAME}_protocol)
 
-add_executable(sim_emit src/sim/sim_emit.cpp)
-target_link_libraries(sim_emit ${PROJECT_NAME}_sim)
-
 # ROS glue: conversions + driver class, wrapped by the nodelet and the node.
 add_library(${PROJECT_NAME}_ros src/conversions.cpp src/modem_driver.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_transport ${PROJECT_NAME}_protocol
-  ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_protocol ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
 add_library(${PROJECT_NAME}_nodelet src/modem_nodelet.cpp)
@@ -65,21 +57,12 @@ add_executable(micromodem_node src/nodes/micromodem_node.cpp)
 target_include_directories(micromodem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(micromodem_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
-add_executable(modem_sim src/sim/modem_sim_node.cpp)
-target_include_directories(modem_sim SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(modem_sim ${PROJECT_NAME}_sim ${catkin_LIBRARIES})
-add_dependencies(modem_sim ${catkin_EXPORTED_TARGETS})
-
 install(TARGETS
   ${PROJECT_NAME}_decode_log
   ${PROJECT_NAME}_nodelet
   ${PROJECT_NAME}_protocol
   ${PROJECT_NAME}_ros
-  ${PROJECT_NAME}_sim
-  ${PROJECT_NAME}_transport
   micromodem_node
-  modem_sim
-  sim_emit
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -100,14 +83,10 @@ if(CATKIN_ENABLE_TESTING)
     test/test_nmea.cpp
     test/test_owtt.cpp
     test/test_sentences.cpp
-    test/test_sim.cpp
     test/test_tdma.cpp
     test/test_time_util.cpp
   )
-  target_link_libraries(test_protocol ${PROJECT_NAME}_protocol ${PROJECT_NAME}_sim)
-
-  catkin_add_gtest(test_transport test/gtest_main.cpp test/test_transport.cpp)
-  target_link_libraries(test_transport ${PROJECT_NAME}_transport)
+  target_link_libraries(test_protocol ${PROJECT_NAME}_protocol)
 
   catkin_add_gtest(test_modem_conversions test/gtest_main.cpp test/test_conversions.cpp)
   target_include_directories(test_modem_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
@@ -120,16 +99,6 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_replay_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
   add_dependencies(test_replay_nodelet ${PROJECT_NAME}_nodelet)
 
-  add_rostest_gtest(test_e2e_pty test/e2e_pty.test test/test_e2e_pty.cpp)
-  target_include_directories(test_e2e_pty SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_e2e_pty ${catkin_LIBRARIES})
-  add_dependencies(test_e2e_pty ${PROJECT_NAME}_nodelet micromodem_node modem_sim)
-
-  # Interop with WHOI pyacomms (PyPI acomms 3.1.1) in a virtualenv kept in the build tree.
-  set(_interop_xml ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pyacomms-interop.xml)
-  catkin_run_tests_target(pyacomms interop pyacomms-interop.xml
-    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/interop/pyacomms_interop.py \
---venv ${CMAKE_CURRENT_BINARY_DIR}/pyacomms_venv --sim-emit $<TARGET_FILE:sim_emit> \
---decode-log $<TARGET_FILE:${PROJECT_NAME}_decode_log> --junit ${_interop_xml}"
-    DEPENDENCIES ${PROJECT_NAME}_decode_log sim_emit)
+  # The drivers against the modem simulator (ptys) and the pyacomms interop test, which parses
+  # the simulator's output, are in can_sim.
 endif()

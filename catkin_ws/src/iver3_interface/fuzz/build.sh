@@ -3,24 +3,19 @@
 # Usage: bash fuzz/build.sh [OUT_DIR]   (default /tmp/iver3_fuzz); prints the binary path.
 set -euo pipefail
 PKG=$(cd "$(dirname "$0")/.." && pwd)
-# The simulator flies can_nav's model: its sources are compiled in, from the sibling package
-# (override with CAN_NAV_DIR when can_nav lives elsewhere).
-CAN_NAV=${CAN_NAV_DIR:-$(cd "$PKG/../can_nav" && pwd)}
+# marine_io (framing, log lines, JSON) is compiled in from the sibling package (override with
+# MARINE_IO_DIR when it lives elsewhere).
+MARINE_IO=${MARINE_IO_DIR:-$(cd "$PKG/../marine_io" && pwd)}
 OUT=${1:-/tmp/iver3_fuzz}
 mkdir -p "$OUT"
 SRCS=(
   "$PKG"/src/protocol/*.cpp
   "$PKG"/src/conversions.cpp
-  "$PKG"/src/sim/frontseat_sim.cpp
-  "$PKG"/src/sim/can_nav_vehicle_model.cpp
-  "$CAN_NAV"/src/core/vehicle_model.cpp
-  "$CAN_NAV"/src/core/process_model.cpp
-  "$CAN_NAV"/src/core/params.cpp
-  "$CAN_NAV"/src/config/config_io.cpp
+  "$MARINE_IO"/src/*.cpp
   "$PKG"/fuzz/fuzz_parser.cpp
 )
 clang++ -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined \
-  -I"$PKG/include" -I"$CAN_NAV/include" -isystem /usr/include/eigen3 "${SRCS[@]}" -lyaml-cpp \
+  -I"$PKG/include" -I"$MARINE_IO/include" "${SRCS[@]}" -lyaml-cpp -lpthread \
   -o "$OUT/fuzz_parser"
 # Seed corpus: the test data and protocols.md examples.
 mkdir -p "$OUT/corpus"

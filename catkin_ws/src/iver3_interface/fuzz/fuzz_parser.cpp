@@ -1,7 +1,7 @@
-// libFuzzer target for everything that reads untrusted bytes: the line framer, every sentence
-// parser (both Remote Helm versions), the JSON renderer, the backseat link state, the
-// simulator's command handling (flying the can_nav model) and the UVC log reader. Built outside
-// catkin: fuzz/build.sh.
+// libFuzzer target for everything that reads untrusted bytes: the line framer and the log-line
+// format (marine_io), every sentence parser (both Remote Helm versions), the JSON renderer, the
+// backseat link state and the UVC log reader. The frontseat simulator's command handling is
+// fuzzed in can_sim (fuzz/). Built outside catkin: fuzz/build.sh.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -11,14 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "can_nav/core/vehicle_model.h"
 #include "iver3_interface/protocol/frontseat_link.h"
 #include "iver3_interface/protocol/json.h"
 #include "iver3_interface/protocol/messages.h"
-#include "iver3_interface/protocol/sentence.h"
 #include "iver3_interface/protocol/uvc_log.h"
-#include "iver3_interface/sim/can_nav_vehicle_model.h"
-#include "iver3_interface/sim/frontseat_sim.h"
+#include "marine_io/line_framer.h"
+#include "marine_io/log_line.h"
 
 using namespace iver3_interface;
 using namespace iver3_interface::protocol;
@@ -52,7 +50,7 @@ void checkParsed(const ParseResult& r, bool framed) {
         if constexpr (!std::is_same_v<T, std::monostate>) again = serialize(m, ProtocolOptions());
       },
       r.data);
-  if (!again.empty() && again.size() < kMaxLineLength && !parseLine(again, ProtocolOptions()).ok &&
+  if (!again.empty() && again.size() < marine_io::kDefaultMaxLineLength && !parseLine(again, ProtocolOptions()).ok &&
       r.type != SentenceType::kOsi && r.type != SentenceType::kGprmc &&
       r.type != SentenceType::kOmw) {
     // OSI/GPRMC/OMW may carry values (e.g. |lat| near 90 after rounding) that legitimately
@@ -68,7 +66,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rh4.remote_helm_version = 4;
   rh5.remote_helm_version = 5;
 
-  LineFramer framer;
+  marine_io::LineFramer framer;
   std::vector<std::string> lines;
   // Feed in two chunks to exercise lines split across reads.
   framer.push(bytes.data(), size / 2, &lines);
@@ -77,14 +75,6 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   LinkConfig lc;
   lc.limits.require_nav = false;
   FrontseatLink link(lc, [](const HelmRequest&) { return OmpCommand{}; });
-  // The real vehicle model, so that any command the handler accepts is also flown.
-  static sim::FrontseatSim* simulator = [] {
-    std::string err;
-    auto model = sim::CanNavVehicleModel::create(can_nav::core::defaultRemusModel(),
-                                                 sim::CanNavModelOptions(), &err);
-    if (!model) abort();
-    return new sim::FrontseatSim(sim::SimConfig(), std::move(model));
-  }();
   double t = 1000.0;
   for (const auto& line : lines) {
     for (const auto* o : {&rh4, &rh5}) {
@@ -93,17 +83,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       (void)toJson(r, t);
       link.onParsed(r, t);
     }
-    (void)simulator->handleLine(line, t);
-    simulator->step(0.01, t);
-    checkFinite(simulator->state().depth_m);
-    checkFinite(simulator->state().heading_rad);
-    checkFinite(simulator->state().u_mps);
     (void)link.tick(t);
     t += 0.05;
   }
   // Whole input as a bare body and as a timestamped line.
-  std::optional<double> stamp;
-  checkParsed(parseBody(splitTimestamped(bytes, &stamp), rh5), false);
+  checkParsed(parseBody(marine_io::parseLogLine(bytes).text, rh5), false);
 
   // Whole input as a UVC log.
   std::istringstream in(bytes);

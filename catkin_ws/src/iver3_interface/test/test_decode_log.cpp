@@ -1,7 +1,10 @@
 // decode_log end to end (runs the built executable) and the JSON renderer.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -55,6 +58,21 @@ TEST(DecodeLog, OneObjectPerLineWithIssueFieldNames) {
   EXPECT_TRUE(has(out[8], "\"err_num\":20")) << out[8];
 }
 
+TEST(DecodeLog, SkipsBlankAndCommentLinesAndReportsBadStamps) {
+  const std::string path = "/tmp/iver3_decode_log_test_" + std::to_string(getpid()) + ".txt";
+  {
+    std::ofstream f(path);
+    f << "# recorded on the bench\n\n1559743387.03 $ACK,8,0,0*5D\n12x3 $ACK,8,0,0*5D\n"
+         "$ACK,8,0,0*5D\n";
+  }
+  auto out = run(path);
+  std::remove(path.c_str());
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_TRUE(has(out[0], "\"ok\":true") && has(out[0], "\"t\":1559743387.03")) << out[0];
+  EXPECT_EQ(out[1], "{\"ok\":false,\"error\":\"bad_timestamp\"}");
+  EXPECT_TRUE(has(out[2], "\"ok\":true") && !has(out[2], "\"t\":")) << out[2];
+}
+
 TEST(DecodeLog, RemoteHelmVersionSwitchesField16) {
   auto rh5 = run(TEST_DATA_DIR "/replay_sample.txt");
   auto rh4 = run("--remote-helm 4 " TEST_DATA_DIR "/replay_sample.txt");
@@ -77,10 +95,8 @@ TEST(DecodeLog, BadArgumentsAndMissingFile) {
   EXPECT_NE(system((std::string(DECODE_LOG_BIN) + " >/dev/null 2>&1").c_str()), 0);
 }
 
-TEST(Json, EscapesAndNeverPrintsNan) {
-  JsonObject j;
-  j.add("s", std::string("a\"b\\c\x01\xff")).add("n", 0.0 / 0.0).add("i", 1.0 / 0.0);
-  EXPECT_EQ(j.str(), "{\"s\":\"a\\\"b\\\\c\\u0001\\u00ff\",\"n\":null,\"i\":null}");
+// The JSON writer itself is marine_io's (marine_io/test/test_json.cpp).
+TEST(Json, FailedParse) {
   ParseResult bad;
   bad.error = "why";
   EXPECT_EQ(toJson(bad, std::nullopt), "{\"ok\":false,\"error\":\"why\"}");

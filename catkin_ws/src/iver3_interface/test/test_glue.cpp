@@ -4,7 +4,7 @@
 #include <can_msgs/Depth.h>
 #include <gtest/gtest.h>
 #include <iver3_interface/FrontseatStatus.h>
-#include <iver3_interface/RawSentence.h>
+#include <can_msgs/RawSentence.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
@@ -91,6 +91,7 @@ TEST(GlueReplay, PublishesKnownValues) {
   sensor_msgs::NavSatFix::ConstPtr dr;
   iver3_interface::FrontseatStatus::ConstPtr status;
   int raw = 0;
+  can_msgs::RawSentence::ConstPtr first_raw;
   auto s1 = nh.subscribe<sensor_msgs::Imu>("imu/data", 10,
                                            boost::function<void(const sensor_msgs::Imu::ConstPtr&)>(
                                                [&](const sensor_msgs::Imu::ConstPtr& m) {
@@ -124,11 +125,12 @@ TEST(GlueReplay, PublishesKnownValues) {
             std::lock_guard<std::mutex> l(mu);
             status = m;
           }));
-  auto s6 = nh.subscribe<iver3_interface::RawSentence>(
+  auto s6 = nh.subscribe<can_msgs::RawSentence>(
       "raw", 100,
-      boost::function<void(const iver3_interface::RawSentence::ConstPtr&)>(
-          [&](const iver3_interface::RawSentence::ConstPtr&) {
+      boost::function<void(const can_msgs::RawSentence::ConstPtr&)>(
+          [&](const can_msgs::RawSentence::ConstPtr& m) {
             std::lock_guard<std::mutex> l(mu);
+            if (!first_raw) first_raw = m;
             ++raw;
           }));
   Iver3DriverRos glue(nh, p, "replay");
@@ -156,6 +158,11 @@ TEST(GlueReplay, PublishesKnownValues) {
   EXPECT_NEAR(dr->latitude, 41.123456, 1e-9);
   EXPECT_NEAR(dr->longitude, -70.654321, 1e-9);
   EXPECT_NEAR(dr->altitude, -3.048, 1e-9);
+  // The raw topic carries the line as read, without its line end, stamped with the file time.
+  EXPECT_FALSE(first_raw->outgoing);
+  EXPECT_EQ(first_raw->sentence.rfind("$OSI,8080808080,N,3,", 0), 0u) << first_raw->sentence;
+  EXPECT_EQ(first_raw->sentence.back(), 'A');  // "*3A", no CR LF
+  EXPECT_NEAR(first_raw->header.stamp.toSec(), 1559743387.00, 1e-3);
   EXPECT_EQ(status->mode, "N");
   EXPECT_EQ(status->error, "N");
   EXPECT_DOUBLE_EQ(status->battery_percent, 87.0);

@@ -5,7 +5,6 @@
 #include <cmath>
 
 #include "iver3_interface/protocol/messages.h"
-#include "iver3_interface/protocol/sentence.h"
 
 using namespace iver3_interface;
 using namespace iver3_interface::protocol;
@@ -19,90 +18,20 @@ ProtocolOptions rh(int v) {
 constexpr double kDeg = kDegToRad;
 }  // namespace
 
-TEST(Framing, ChecksumMatchesIndependentValues) {
-  EXPECT_EQ(checksum("OSD,G,C,S,P,,,,"), 0x5F);
-  EXPECT_EQ(checksum("C82.8P-3.89R-2.63T20.3D3.2"), 0x78);
-  EXPECT_EQ(checksum("ACK,9,0,0"), 0x5C);
-  EXPECT_EQ(frame("OSD,G,C,S,P,,,,"), "$OSD,G,C,S,P,,,,*5F\r\n");
-}
-
-TEST(Framing, UnframeAcceptsGoodAndLowerCaseHex) {
-  auto u = unframe("$ACK,9,0,0*5C\r\n", true);
-  EXPECT_EQ(u.error, FrameError::kOk);
-  EXPECT_EQ(u.body, "ACK,9,0,0");
-  EXPECT_TRUE(u.had_checksum);
-  EXPECT_EQ(unframe("$ACK,10,1,21*56", true).error, FrameError::kOk);
-  EXPECT_EQ(unframe("  $OSD,G,C,S,P,,,,*5f  ", true).error, FrameError::kOk);
-}
-
-TEST(Framing, UnframeRejectsMalformed) {
-  EXPECT_EQ(unframe("", false).error, FrameError::kEmpty);
-  EXPECT_EQ(unframe("\r\n", false).error, FrameError::kEmpty);
-  EXPECT_EQ(unframe("ACK,9,0,0*5C", false).error, FrameError::kNoDollar);
-  EXPECT_EQ(unframe("$ACK,9,0,0*5D", false).error, FrameError::kChecksumMismatch);
-  EXPECT_EQ(unframe("$ACK,9,0,0*5", false).error, FrameError::kBadChecksumField);
-  EXPECT_EQ(unframe("$ACK,9,0,0*5CX", false).error, FrameError::kBadChecksumField);
-  EXPECT_EQ(unframe("$ACK,9,0,0*ZZ", false).error, FrameError::kBadChecksumField);
-  EXPECT_EQ(unframe("$ACK,9,0,0", true).error, FrameError::kMissingChecksum);
-  EXPECT_EQ(unframe("$ACK,9,0,0", false).error, FrameError::kOk);
-  EXPECT_EQ(unframe(std::string("$ACK,9\x01,0,0"), false).error, FrameError::kBadCharacter);
-  EXPECT_EQ(unframe("$ACK,9,\xC3\xA9,0", false).error, FrameError::kBadCharacter);
-  EXPECT_EQ(unframe("$" + std::string(kMaxLineLength + 5, 'A'), false).error, FrameError::kTooLong);
-}
-
-TEST(Framing, SplitKeepsEmptyFields) {
-  auto f = splitFields("OSD,G,,S,,");
-  ASSERT_EQ(f.size(), 6u);
-  EXPECT_EQ(f[0], "OSD");
-  EXPECT_EQ(f[2], "");
-  EXPECT_EQ(f[5], "");
-}
-
-TEST(Framing, StrictNumbers) {
-  EXPECT_DOUBLE_EQ(*parseDouble("-3.89"), -3.89);
-  EXPECT_DOUBLE_EQ(*parseDouble("1e2"), 100.0);
-  EXPECT_FALSE(parseDouble(""));
-  EXPECT_FALSE(parseDouble("12abc"));
-  EXPECT_FALSE(parseDouble("nan"));
-  EXPECT_FALSE(parseDouble("inf"));
-  EXPECT_FALSE(parseDouble("1e999"));
-  EXPECT_FALSE(parseDouble("0x10"));
-  EXPECT_FALSE(parseDouble(" 1"));
-  EXPECT_EQ(*parseInt("42"), 42);
-  EXPECT_EQ(*parseInt("-7"), -7);
-  EXPECT_FALSE(parseInt("4.2"));
-  EXPECT_FALSE(parseInt("99999999999999999999"));
-  EXPECT_FALSE(parseInt("-"));
-}
-
-TEST(LineFramer, ReassemblesSplitLinesAndDropsGarbage) {
-  LineFramer fr;
-  std::vector<std::string> out;
-  const std::string a = "xx\x01$ACK,9,0,0*5C\r\n$OSD,G";
-  fr.push(a.data(), a.size(), &out);
-  ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0], "$ACK,9,0,0*5C");
-  EXPECT_EQ(fr.garbageBytes(), 3u);
-  const std::string b = ",C,S,P,,,,*5F\r\n";
-  fr.push(b.data(), b.size(), &out);
-  ASSERT_EQ(out.size(), 2u);
-  EXPECT_EQ(out[1], "$OSD,G,C,S,P,,,,*5F");
-}
-
-TEST(LineFramer, DollarRestartsLineAndOverflowIsDropped) {
-  LineFramer fr;
-  std::vector<std::string> out;
-  const std::string a = "$OSI,8080$ACK,9,0,0*5C\n";
-  fr.push(a.data(), a.size(), &out);
-  ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0], "$ACK,9,0,0*5C");
-  EXPECT_EQ(fr.restartedLines(), 1u);
-  std::string big = "$" + std::string(2000, 'A') + "\r\n$ACK,9,0,0*5C\r\n";
-  out.clear();
-  fr.push(big.data(), big.size(), &out);
-  ASSERT_EQ(out.size(), 1u);
-  EXPECT_EQ(out[0], "$ACK,9,0,0*5C");
-  EXPECT_EQ(fr.overflowLines(), 1u);
+// Checksum, framing, field splitting, strict numbers and the line framer are marine_io's
+// (marine_io/test). Here: every Remote Helm sentence through parseLine, which uses them.
+TEST(Framing, ErrorsComeFromTheSharedFramer) {
+  EXPECT_EQ(parseLine("$ACK,9,0,0*5D", rh(5)).error, "checksum_mismatch");
+  EXPECT_EQ(parseLine("ACK,9,0,0*5C", rh(5)).error, "no_dollar");
+  EXPECT_EQ(parseLine("$ACK,9,0,0*5", rh(5)).error, "bad_checksum_field");
+  EXPECT_EQ(parseLine(std::string("$ACK,9\x01,0,0"), rh(5)).error, "bad_character");
+  ProtocolOptions strict = rh(5);
+  strict.require_checksum = true;
+  EXPECT_EQ(parseLine("$ACK,9,0,0", strict).error, "missing_checksum");
+  auto ok = parseLine("$ACK,9,0,0*5c\r\n", strict);
+  EXPECT_TRUE(ok.ok) << ok.error;
+  EXPECT_TRUE(ok.had_checksum);
+  EXPECT_TRUE(parseLine("$ACK,9,0,0", rh(5)).ok);
 }
 
 // --- $OSI -----------------------------------------------------------------------------------
@@ -374,13 +303,13 @@ TEST(Serialize, MissionCommands) {
   EXPECT_EQ(serialize(w, o), "$OMW,CLEAR,41.500000,-70.250000,5.0,,10.0,4.0,0,*23\r\n");
   OmwCommand stop;
   stop.stop = true;
-  EXPECT_EQ(serialize(stop, o), frame("OMW,STOP"));
+  EXPECT_EQ(serialize(stop, o), "$OMW,STOP*61\r\n");
   // Round trips through the simulator-side parsers.
   auto rw = parseLine(serialize(w, o), o);
   ASSERT_TRUE(rw.ok) << rw.error;
   EXPECT_TRUE(std::get<OmwCommand>(rw.data).clear);
   EXPECT_DOUBLE_EQ(std::get<OmwCommand>(rw.data).depth1_m, 5.0);
-  EXPECT_TRUE(std::get<OmwCommand>(parseLine(frame("OMW,STOP"), o).data).stop);
+  EXPECT_TRUE(std::get<OmwCommand>(parseLine("$OMW,STOP*61", o).data).stop);
   EXPECT_EQ(std::get<OjwCommand>(parseLine("$OJW,3*4D", o).data).waypoint, 3);
   EXPECT_FALSE(parseBody("OJW,1000", o).ok);
   EXPECT_EQ(std::get<OmstartCommand>(parseLine(serialize(s, o), o).data).mission_name,
@@ -437,8 +366,3 @@ TEST(Parse, UnknownAndEmpty) {
   EXPECT_EQ(parseBody("CLEAR", rh(5)).error, "unknown_sentence");
 }
 
-TEST(Dates, DaysFromCivil) {
-  EXPECT_EQ(daysFromCivil(1970, 1, 1), 0);
-  EXPECT_EQ(daysFromCivil(2000, 3, 1), 11017);
-  EXPECT_EQ(daysFromCivil(1969, 12, 31), -1);
-}

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "marine_io/line_framer.h"
 #include "micromodem_driver/protocol/decode.h"
 #include "micromodem_driver/protocol/modem_engine.h"
 #include "micromodem_driver/protocol/nmea.h"
@@ -31,10 +32,10 @@ mp::ModemEngine& engine(mp::Role role) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  mp::LineFramer framer(1024);
+  marine_io::LineFramer framer(1024);
   std::vector<std::string> lines;
-  framer.feed(reinterpret_cast<const char*>(data), size, &lines);
-  framer.feed("\n", 1, &lines);
+  framer.push(reinterpret_cast<const char*>(data), size, &lines);
+  framer.push("\n", 1, &lines);
   const double host = 1797076806.5;
   for (const auto& l : lines) {
     mp::Sentence s;

@@ -95,8 +95,8 @@ diagnostic_msgs::DiagnosticStatus toDiagnostic(const DiagInput& in) {
   kvn(&d, "tx_lines", e.tx_lines);
   kvn(&d, "checksum_errors", e.checksum_errors);
   kvn(&d, "frame_errors",
-      e.frame_errors + in.link.framer.oversize + in.link.framer.binary_garbage +
-          in.link.framer.partial);
+      e.frame_errors + in.link.framer.overflow_lines + in.link.framer.restarted_lines);
+  kvn(&d, "garbage_bytes", in.link.framer.garbage_bytes);
   kvn(&d, "parse_errors", e.parse_errors);
   kvn(&d, "unknown_sentences", e.unknown_sentences);
   kvn(&d, "can_tx", e.can_tx);

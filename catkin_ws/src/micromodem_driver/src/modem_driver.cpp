@@ -5,6 +5,10 @@
 #include <cmath>
 #include <sstream>
 
+#include "marine_io/civil_time.h"
+#include "marine_io/replay.h"
+#include "marine_io/ros/params.h"
+#include "marine_io/serial_port.h"
 #include "micromodem_driver/conversions.h"
 #include "micromodem_driver/protocol/sentences.h"
 
@@ -15,28 +19,11 @@ using namespace protocol;
 namespace {
 
 template <typename T>
-T get(const ros::NodeHandle& n, const std::string& key, const T& def, const std::string&) {
-  T v;
-  // Log every resolved name so a typo in a key is visible (nh.param would hide it).
-  if (n.getParam(key, v)) {
-    ROS_DEBUG_STREAM_NAMED("driver", "param " << n.resolveName(key) << " = " << v);
-    return v;
-  }
-  ROS_DEBUG_STREAM_NAMED("driver", "param " << n.resolveName(key) << " not set, default " << def);
-  return def;
+T get(const ros::NodeHandle& n, const std::string& key, const T& def, const std::string& log_name) {
+  return marine_io::optionalParam<T>(n, key, def, log_name);
 }
 
-bool xmlNumber(const XmlRpc::XmlRpcValue& v, double* out) {
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
-    *out = static_cast<double>(const_cast<XmlRpc::XmlRpcValue&>(v));
-    return true;
-  }
-  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
-    *out = static_cast<int>(const_cast<XmlRpc::XmlRpcValue&>(v));
-    return true;
-  }
-  return false;
-}
+using marine_io::xmlNumber;
 
 bool loadSlots(const ros::NodeHandle& pnh, TdmaConfig* c, std::string* error) {
   XmlRpc::XmlRpcValue list;
@@ -107,7 +94,7 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
     *error = "~transport must be 'serial' or 'replay'";
     return false;
   }
-  if (o->transport == "serial" && !transport::SerialTransport::validBaud(o->baud)) {
+  if (o->transport == "serial" && !marine_io::SerialPort::validBaud(o->baud)) {
     *error = "~baud not supported";
     return false;
   }
@@ -235,8 +222,8 @@ ModemDriver::ModemDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
     return;
   }
   const bool vehicle = eparams_.role == Role::kVehicle;
-  raw_rx_pub_ = nh_.advertise<std_msgs::String>("modem/raw/rx", 100);
-  raw_tx_pub_ = nh_.advertise<std_msgs::String>("modem/raw/tx", 100);
+  raw_rx_pub_ = marine_io::RawSentencePublisher(nh_, "modem/raw/rx", opt_.frame_id);
+  raw_tx_pub_ = marine_io::RawSentencePublisher(nh_, "modem/raw/tx", opt_.frame_id);
   status_pub_ = nh_.advertise<std_msgs::String>("modem/status", 20);
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   if (vehicle) owtt_pub_ = nh_.advertise<can_msgs::OwttRange>("owtt", 20);
@@ -268,24 +255,39 @@ ModemDriver::ModemDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
   engine_.reset(new ModemEngine(eparams_, out));
 
   running_ = true;
+  std::unique_ptr<marine_io::Transport> transport;
   if (opt_.transport == "serial") {
-    transport_.reset(new transport::SerialTransport(opt_.port, opt_.baud, opt_.reconnect_period_sec,
-                                                    eparams_.max_line_length));
+    marine_io::SerialOptions so;
+    so.baud = opt_.baud;
+    // The modem prints its boot banner ($CAREV) before the driver may have opened the port:
+    // keep what is queued. MM2 garbles its output with RTS asserted (goby).
+    so.flush_on_open = false;
+    so.deassert_rts = true;
+    transport = std::make_unique<marine_io::SerialPort>(opt_.port, so);
     clock_thread_ = std::thread(&ModemDriver::clockLoop, this);
   } else {
-    std::function<bool()> gate;
+    marine_io::ReplayOptions ro;
+    ro.rate = !opt_.replay_realtime ? 0.0 : (opt_.replay_rate > 0.0 ? opt_.replay_rate : 1.0);
     if (opt_.replay_wait_for_subscribers && vehicle) {
-      gate = [this] { return owtt_pub_.getNumSubscribers() > 0; };
+      ro.start_gate = [this] { return owtt_pub_.getNumSubscribers() > 0; };
     }
-    transport_.reset(new transport::ReplayTransport(
-        opt_.replay_file, opt_.replay_realtime, opt_.replay_rate, eparams_.max_line_length, gate));
+    transport = std::make_unique<marine_io::ReplayTransport>(opt_.replay_file, ro);
     opt_.tdma_enabled = false;  // a recorded log already contains the slots that happened
     opt_.set_clock = false;
   }
-  transport_->start([this](const std::string& l, double t) { onLine(l, t); },
-                    [this](bool up) { onLink(up); });
+  marine_io::LineLinkOptions lo;
+  lo.reconnect_period_s = opt_.reconnect_period_sec;
+  lo.max_line_length = eparams_.max_line_length;
+  link_ = std::make_unique<marine_io::LineLink>(std::move(transport), lo);
+  marine_io::LineLink::Callbacks cb;
+  cb.on_line = [this](const std::string& l, double t) { onLine(l, t); };
+  cb.on_link = [this](marine_io::LinkEvent e, const std::string& why) {
+    if (e == marine_io::LinkEvent::kConnected) onLink(true);
+    if (e == marine_io::LinkEvent::kLost) onLink(false, why);
+  };
+  link_->start(std::move(cb));
   if (opt_.tdma_enabled) {
-    tdma_.reset(new TdmaRunner(TdmaSchedule(tdma_cfg_), systemNowSec,
+    tdma_.reset(new TdmaRunner(TdmaSchedule(tdma_cfg_), marine_io::wallNow,
                                [this](const SlotEvent& ev) { onSlot(ev); }));
     tdma_->start();
   }
@@ -318,22 +320,18 @@ void ModemDriver::shutdown() {
   }
   clock_cv_.notify_all();
   if (tdma_) tdma_->stop();
-  if (transport_) transport_->stop();
+  if (link_) link_->stop();
   if (clock_thread_.joinable()) clock_thread_.join();
 }
 
 void ModemDriver::sendLine(const std::string& line) {
   ++tx_lines_;
-  if (transport_) transport_->write(line);
-  std_msgs::String::Ptr m(new std_msgs::String);
-  m->data = line;
-  raw_tx_pub_.publish(m);
+  if (link_) link_->writeLine(line);
+  raw_tx_pub_.publish(line, true, link_ ? link_->now() : marine_io::wallNow());
 }
 
 void ModemDriver::onLine(const std::string& line, double host_sec) {
-  std_msgs::String::Ptr m(new std_msgs::String);
-  m->data = line;
-  raw_rx_pub_.publish(m);
+  raw_rx_pub_.publish(line, false, host_sec);
   std::vector<std::string> reconfigure;
   {
     std::lock_guard<std::mutex> lk(engine_mtx_);
@@ -360,9 +358,9 @@ void ModemDriver::onLine(const std::string& line, double host_sec) {
   }
 }
 
-void ModemDriver::onLink(bool up) {
+void ModemDriver::onLink(bool up, const std::string& why) {
   if (!up) {
-    ROS_WARN_STREAM_NAMED("driver", name_ << ": modem link lost, reconnecting");
+    ROS_WARN_STREAM_NAMED("driver", name_ << ": modem link lost (" << why << "), reconnecting");
     return;
   }
   ROS_INFO_STREAM_NAMED("driver", name_ << ": modem link up");
@@ -396,7 +394,7 @@ void ModemDriver::clockLoop() {
     clock_request_ = false;
     ++clock_attempts_;
     // WHOI's sync-nav note: send 50-100 ms after a second boundary, carrying the next second.
-    const double now = systemNowSec();
+    const double now = marine_io::wallNow();
     const double boundary = std::floor(now) + 1.0;
     clock_cv_.wait_for(lk, std::chrono::duration<double>(boundary + 0.075 - now),
                        [this] { return !running_; });
@@ -415,11 +413,11 @@ void ModemDriver::clockLoop() {
 
 void ModemDriver::onSlot(const SlotEvent& ev) {
   std::lock_guard<std::mutex> lk(engine_mtx_);
-  engine_->onSlot(tdma_cfg_.slots[ev.index], ev, systemNowSec());
+  engine_->onSlot(tdma_cfg_.slots[ev.index], ev, marine_io::wallNow());
 }
 
 void ModemDriver::onFix(const sensor_msgs::NavSatFixConstPtr& msg) {
-  const ShipFix f = fromNavSatFix(*msg, systemNowSec());
+  const ShipFix f = fromNavSatFix(*msg, marine_io::wallNow());
   std::lock_guard<std::mutex> lk(engine_mtx_);
   engine_->setShipFix(f);
 }
@@ -445,9 +443,9 @@ void ModemDriver::onDiagTimer(const ros::WallTimerEvent&) {
   DiagInput in;
   in.name = name_;
   in.vehicle = eparams_.role == Role::kVehicle;
-  in.now_sec = systemNowSec();
+  in.now_sec = marine_io::wallNow();
   in.toa_age_warn_sec = opt_.toa_age_warn_sec;
-  in.link = transport_->stats();
+  in.link = link_->stats();
   if (tdma_) in.tdma = tdma_->stats();
   {
     std::lock_guard<std::mutex> lk(engine_mtx_);

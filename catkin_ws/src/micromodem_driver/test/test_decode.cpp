@@ -38,14 +38,18 @@ TEST(Decode, XstTimeAndErrors) {
       DecodeOptions{});
   EXPECT_NE(std::string::npos, x.find("\"time\":1797076806.250000")) << x;
   const std::string bad = decodeLineToJson("$CACYC,0,1,0,1,0,1*00", DecodeOptions{});
-  EXPECT_EQ("{\"ok\":false,\"error\":\"bad checksum\"}", bad);
+  EXPECT_EQ("{\"ok\":false,\"error\":\"checksum_mismatch\"}", bad);
   const std::string count = decodeLineToJson(withCs("$CACYC,0,1,0,1,0"), DecodeOptions{});
   EXPECT_NE(std::string::npos, count.find("\"ok\":false")) << count;
   EXPECT_NE(std::string::npos, count.find("wrong field count")) << count;
   const std::string garbage = decodeLineToJson("\x01\x02\xff", DecodeOptions{});
   EXPECT_NE(std::string::npos, garbage.find("\"ok\":false")) << garbage;
   const std::string ts = decodeLineToJson("12x3 $CACYC", DecodeOptions{});
-  EXPECT_NE(std::string::npos, ts.find("bad timestamp prefix")) << ts;
+  EXPECT_EQ("{\"ok\":false,\"error\":\"bad_timestamp\"}", ts);
+  // A stamped line that fails keeps its stamp.
+  const std::string stamped = decodeLineToJson("1797076810.5 $CACYC,0,1,0,1,0,1*00", DecodeOptions{});
+  EXPECT_EQ("{\"ok\":false,\"log_time\":1797076810.500000,\"error\":\"checksum_mismatch\"}",
+            stamped);
 }
 
 TEST(Decode, UnknownPassThrough) {
@@ -64,5 +68,5 @@ TEST(Decode, CanPacketInsideRxdAndOversize) {
   const std::string plain = decodeLineToJson(withCs("$CARXD,1,0,0,1,CA01"), DecodeOptions{});
   EXPECT_EQ(std::string::npos, plain.find("\"can\"")) << plain;
   const std::string big = decodeLineToJson("$" + std::string(2000, 'A'), DecodeOptions{});
-  EXPECT_EQ("{\"ok\":false,\"error\":\"line too long\"}", big);
+  EXPECT_EQ("{\"ok\":false,\"error\":\"too_long\"}", big);
 }

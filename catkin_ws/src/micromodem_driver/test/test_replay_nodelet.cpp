@@ -101,7 +101,8 @@ void checkDiagnostics() {
   ASSERT_TRUE(waitFor([] { return diagValue("ranges") == 2; }, 10.0));
   std::lock_guard<std::mutex> lk(g_m);
   EXPECT_EQ(1, diagValue("checksum_errors"));
-  EXPECT_GE(diagValue("frame_errors"), 2);  // binary garbage + oversize line
+  EXPECT_EQ(1, diagValue("frame_errors"));   // the oversize line
+  EXPECT_EQ(11, diagValue("garbage_bytes"));  // "\x01\x02\x7f garbage": no '$', not a line
   EXPECT_EQ(1, diagValue("parse_errors"));
   EXPECT_EQ(1, diagValue("can_crc_errors"));
   EXPECT_EQ(1, diagValue("can_wrong_src"));

@@ -235,14 +235,3 @@ TEST(Sentences, UnknownPassesThroughRaw) {
   EXPECT_EQ("GPRMC", sentenceId(s));
   EXPECT_EQ(gps, serialize(s));
 }
-
-TEST(Sentences, HexRoundTripAndRejects) {
-  std::vector<uint8_t> v;
-  EXPECT_TRUE(fromHex("00ff7Fa0", &v));
-  EXPECT_EQ((std::vector<uint8_t>{0x00, 0xff, 0x7f, 0xa0}), v);
-  EXPECT_EQ("00FF7FA0", toHex(v));
-  EXPECT_FALSE(fromHex("abc", &v));
-  EXPECT_FALSE(fromHex("zz", &v));
-  EXPECT_TRUE(fromHex("", &v));
-  EXPECT_TRUE(v.empty());
-}

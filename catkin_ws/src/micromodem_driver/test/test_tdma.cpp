@@ -6,6 +6,7 @@
 #include <mutex>
 #include <thread>
 
+#include "marine_io/civil_time.h"
 #include "micromodem_driver/protocol/tdma.h"
 
 using namespace micromodem_driver::protocol;
@@ -136,9 +137,9 @@ TEST(TdmaRunner, RunsOnItsOwnThreadAgainstTheClock) {
   c.slots = {{0.0, 0.5, SlotType::kCanDownlink, 1, 0, 1}, {0.5, 0.5, SlotType::kReserved, 1, 0, 1}};
   std::mutex m;
   std::vector<std::pair<double, double>> ev;  // scheduled, actual
-  TdmaRunner r(TdmaSchedule(c), systemNowSec, [&](const SlotEvent& e) {
+  TdmaRunner r(TdmaSchedule(c), marine_io::wallNow, [&](const SlotEvent& e) {
     std::lock_guard<std::mutex> lk(m);
-    ev.emplace_back(e.start_sec, systemNowSec());
+    ev.emplace_back(e.start_sec, marine_io::wallNow());
   });
   r.start();
   std::this_thread::sleep_for(std::chrono::milliseconds(1600));

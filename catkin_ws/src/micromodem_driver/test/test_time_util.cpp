@@ -5,23 +5,7 @@
 using namespace micromodem_driver::protocol;
 
 // Epoch values computed independently with Python's datetime (UTC).
-TEST(TimeUtil, CivilEpochRoundTrip) {
-  CivilTime c;
-  c.year = 2026;
-  c.month = 12;
-  c.day = 12;
-  c.hour = 12;
-  c.minute = 0;
-  c.second = 1.0;
-  EXPECT_DOUBLE_EQ(1797076801.0, civilToEpoch(c));
-  const CivilTime back = epochToCivil(1709251199.0);  // 2024-02-29 23:59:59
-  EXPECT_EQ(2024, back.year);
-  EXPECT_EQ(2, back.month);
-  EXPECT_EQ(29, back.day);
-  EXPECT_EQ(23, back.hour);
-  EXPECT_DOUBLE_EQ(59.0, back.second);
-}
-
+// The calendar (epoch <-> civil, time-of-day resolution) is tested in marine_io.
 TEST(TimeUtil, ParseAndFormat) {
   double t = 0;
   ASSERT_TRUE(parseCompactDateTime("20261212120006.123456", &t));
@@ -43,13 +27,4 @@ TEST(TimeUtil, ParseAndFormat) {
   EXPECT_DOUBLE_EQ(43200.0, sod);
   EXPECT_FALSE(parseCompactDateTime("20260230120000.0", &t));  // no 30 February
   EXPECT_FALSE(parseIso8601("2026-12-12 12:00", &t));
-}
-
-TEST(TimeUtil, ResolveTimeOfDayAcrossMidnight) {
-  const double midnight = 1797120000.0;  // 2026-12-13 00:00:00
-  // Time of day just after midnight, host clock still just before it: the next day.
-  EXPECT_DOUBLE_EQ(midnight + 0.5, resolveTimeOfDay(0.5, midnight - 0.3));
-  // Time of day just before midnight, host clock just after: the previous day.
-  EXPECT_DOUBLE_EQ(midnight - 1.0, resolveTimeOfDay(86399.0, midnight + 0.4));
-  EXPECT_DOUBLE_EQ(midnight + 3600.0, resolveTimeOfDay(3600.0, midnight + 3601.0));
 }

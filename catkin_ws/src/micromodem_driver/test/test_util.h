@@ -1,19 +1,15 @@
 // Helpers shared by the protocol gtests.
 #pragma once
 
-#include <cstdio>
 #include <string>
 
-#include "micromodem_driver/protocol/nmea.h"
+#include "marine_io/nmea.h"
 
 namespace mmtest {
 
-// Appends "*hh" to "$BODY"; nmeaChecksum itself is checked against published NMEA examples.
+// Appends "*hh" to "$BODY"; marine_io's checksum is checked against published NMEA examples.
 inline std::string withCs(const std::string& dollar_body) {
-  char cs[4];
-  std::snprintf(cs, sizeof(cs), "%02X",
-                micromodem_driver::protocol::nmeaChecksum(dollar_body.substr(1)));
-  return dollar_body + "*" + cs;
+  return marine_io::frame(dollar_body.substr(1));
 }
 
 // Replace the checksum with a wrong one.

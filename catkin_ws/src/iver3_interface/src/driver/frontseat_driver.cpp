@@ -1,21 +1,32 @@
 #include "iver3_interface/driver/frontseat_driver.h"
 
-#include <chrono>
 #include <utility>
 #include <vector>
+
+#include "marine_io/fields.h"
 
 namespace iver3_interface {
 namespace driver {
 
 using protocol::LinkEvent;
 
-FrontseatDriver::FrontseatDriver(const DriverConfig& cfg, std::unique_ptr<Transport> transport,
+namespace {
+marine_io::LineLinkOptions ioOptions(const DriverConfig& cfg) {
+  marine_io::LineLinkOptions o;
+  o.reconnect_period_s = cfg.reconnect_period_s;
+  o.read_timeout_s = cfg.io_period_s;
+  return o;
+}
+}  // namespace
+
+FrontseatDriver::FrontseatDriver(const DriverConfig& cfg,
+                                 std::unique_ptr<marine_io::Transport> transport,
                                  protocol::FrontseatLink::OmpEncoder encoder, Callbacks callbacks)
     : cfg_(cfg),
-      transport_(std::move(transport)),
       cb_(std::move(callbacks)),
-      link_(cfg.link, std::move(encoder)) {
-  status_.transport = transport_->describe();
+      link_(cfg.link, std::move(encoder)),
+      io_(std::move(transport), ioOptions(cfg)) {
+  status_.transport = io_.describe();
 }
 
 FrontseatDriver::~FrontseatDriver() {
@@ -23,26 +34,27 @@ FrontseatDriver::~FrontseatDriver() {
 }
 
 void FrontseatDriver::start() {
-  if (running_.exchange(true)) return;
-  worker_ = std::thread([this] { run(); });
+  marine_io::LineLink::Callbacks cb;
+  cb.on_line = [this](const std::string& l, double t) { onLine(l, t); };
+  cb.on_link = [this](marine_io::LinkEvent e, const std::string& d) { onLink(e, d); };
+  cb.on_cycle = [this](double t) { onCycle(t); };
+  io_.start(std::move(cb));
 }
 
 void FrontseatDriver::stop() {
-  running_ = false;
-  if (worker_.joinable()) worker_.join();
-  transport_->close();
+  io_.stop();
 }
 
 protocol::HelmDecision FrontseatDriver::submit(const protocol::HelmRequest& req) {
   protocol::HelmDecision d;
   {
     std::lock_guard<std::mutex> l(mu_);
-    if (!transport_->writable()) {
+    if (!io_.writable()) {
       d.reason = "transport_read_only";
     } else if (!status_.connected) {
       d.reason = "not_connected";
     } else {
-      d = link_.submit(req, transport_->now());
+      d = link_.submit(req, io_.now());
     }
   }
   if (!d.accepted && (d.reason == "transport_read_only" || d.reason == "not_connected")) {
@@ -54,9 +66,9 @@ protocol::HelmDecision FrontseatDriver::submit(const protocol::HelmRequest& req)
 
 std::string FrontseatDriver::sendCommand(protocol::SentenceType type, const std::string& line) {
   std::lock_guard<std::mutex> l(mu_);
-  if (!transport_->writable()) return "transport_read_only";
+  if (!io_.writable()) return "transport_read_only";
   if (!status_.connected) return "not_connected";
-  link_.sendCommand(type, line, transport_->now());
+  link_.sendCommand(type, line, io_.now());
   return "ok";
 }
 
@@ -69,12 +81,17 @@ void FrontseatDriver::release(const std::string& why) {
 }
 
 DriverStatus FrontseatDriver::status() const {
+  const marine_io::LinkStats io = io_.stats();
   std::lock_guard<std::mutex> l(mu_);
   DriverStatus s = status_;
+  s.finished = io.finished;
+  s.framer_garbage_bytes = io.framer.garbage_bytes;
+  s.framer_overflow_lines = io.framer.overflow_lines;
+  s.framer_restarted_lines = io.framer.restarted_lines;
   s.link = link_.counters();
   s.commanding = link_.commanding();
   s.last_release_reason = link_.lastReleaseReason();
-  s.seconds_since_rx = link_.secondsSinceRx(transport_->now());
+  s.seconds_since_rx = link_.secondsSinceRx(io_.now());
   return s;
 }
 
@@ -94,94 +111,27 @@ void FrontseatDriver::emitEvents() {
   }
 }
 
-void FrontseatDriver::run() {
-  using Clock = std::chrono::steady_clock;
-  auto next_attempt = Clock::now();
-  std::optional<double> connected_since;
-  char buf[1024];
-  while (running_) {
-    if (!transport_->isOpen()) {
-      if (Clock::now() < next_attempt) {
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        continue;
-      }
-      std::string err;
-      const bool ok = transport_->open(&err);
+void FrontseatDriver::onLink(marine_io::LinkEvent e, const std::string& detail) {
+  switch (e) {
+    case marine_io::LinkEvent::kConnected: {
       {
         std::lock_guard<std::mutex> l(mu_);
-        status_.connected = ok;
-        if (!ok) status_.last_error = err;
+        status_.connected = true;
+        connected_since_ = io_.now();
       }
-      if (!ok) {
-        next_attempt = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                          std::chrono::duration<double>(cfg_.reconnect_period_s));
-        if (cb_.on_event) cb_.on_event({LinkEvent::Level::kWarn, "open failed: " + err});
-        continue;
-      }
-      framer_.reset();
-      connected_since = transport_->now();
-      if (cb_.on_event) {
-        cb_.on_event({LinkEvent::Level::kInfo, "connected to " + transport_->describe()});
-      }
+      if (cb_.on_event) cb_.on_event({LinkEvent::Level::kInfo, "connected to " + detail});
+      break;
     }
-
-    std::size_t n = 0;
-    const ReadStatus rs = transport_->read(buf, sizeof(buf), &n, cfg_.io_period_s);
-    if (rs == ReadStatus::kFinished) {
+    case marine_io::LinkEvent::kOpenFailed: {
       {
         std::lock_guard<std::mutex> l(mu_);
-        status_.finished = true;
+        status_.connected = false;
+        status_.last_error = detail;
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      continue;
+      if (cb_.on_event) cb_.on_event({LinkEvent::Level::kWarn, "open failed: " + detail});
+      break;
     }
-    bool lost = rs == ReadStatus::kLost;
-    std::vector<std::string> lines;
-    if (rs == ReadStatus::kData) framer_.push(buf, n, &lines);
-
-    const double t = transport_->now();
-    std::vector<std::pair<protocol::ParseResult, std::string>> parsed;
-    std::vector<std::string> out;
-    {
-      std::lock_guard<std::mutex> l(mu_);
-      // The framer belongs to this thread; status() reads these copies.
-      status_.framer_garbage_bytes = framer_.garbageBytes();
-      status_.framer_overflow_lines = framer_.overflowLines();
-      for (const auto& line : lines) {
-        protocol::ParseResult r = protocol::parseLine(line, cfg_.link.proto);
-        if (!r.ok) ++status_.rx_errors[r.error];
-        link_.onParsed(r, t);
-        parsed.emplace_back(std::move(r), line);
-      }
-      if (transport_->writable()) out = link_.tick(t);
-      // A silent link is reopened: a USB adapter that re-enumerated or a UVC restart leaves
-      // the old fd open but dead.
-      const double since = link_.secondsSinceRx(t).value_or(t - connected_since.value_or(t));
-      if (!lost && cfg_.silence_reconnect_s > 0 && since > cfg_.silence_reconnect_s &&
-          t - connected_since.value_or(t) > cfg_.silence_reconnect_s) {
-        lost = true;
-        status_.last_error = "silent for " + std::to_string(since) + " s";
-      }
-    }
-    for (const auto& p : parsed) {
-      if (cb_.on_rx) cb_.on_rx(p.first, p.second, t);
-    }
-    for (const auto& line : out) {
-      const bool ok = transport_->write(line);
-      std::lock_guard<std::mutex> l(mu_);
-      if (ok) {
-        ++status_.tx_lines;
-      } else {
-        ++status_.write_failures;
-        lost = true;
-      }
-    }
-    if (cb_.on_tx) {
-      for (const auto& line : out) cb_.on_tx(protocol::trim(line), t);
-    }
-    emitEvents();
-    if (lost) {
-      transport_->close();
+    case marine_io::LinkEvent::kLost: {
       {
         std::lock_guard<std::mutex> l(mu_);
         status_.connected = false;
@@ -191,12 +141,54 @@ void FrontseatDriver::run() {
       emitEvents();
       if (cb_.on_event) {
         cb_.on_event(
-            {LinkEvent::Level::kWarn, "link to " + transport_->describe() + " lost, reopening"});
+            {LinkEvent::Level::kWarn, "link to " + io_.describe() + " lost, reopening"});
       }
-      next_attempt = Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                        std::chrono::duration<double>(cfg_.reconnect_period_s));
+      break;
     }
   }
+}
+
+void FrontseatDriver::onLine(const std::string& line, double t) {
+  protocol::ParseResult r = protocol::parseLine(line, cfg_.link.proto);
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    if (!r.ok) ++status_.rx_errors[r.error];
+    link_.onParsed(r, t);
+  }
+  if (cb_.on_rx) cb_.on_rx(r, line, t);
+}
+
+void FrontseatDriver::onCycle(double t) {
+  std::vector<std::string> out;
+  std::string reconnect_why;
+  {
+    std::lock_guard<std::mutex> l(mu_);
+    if (io_.writable()) out = link_.tick(t);
+    // A silent link is reopened: a USB adapter that re-enumerated or a UVC restart leaves
+    // the old fd open but dead.
+    const double up_for = t - connected_since_.value_or(t);
+    const double since = link_.secondsSinceRx(t).value_or(up_for);
+    if (cfg_.silence_reconnect_s > 0 && since > cfg_.silence_reconnect_s &&
+        up_for > cfg_.silence_reconnect_s) {
+      reconnect_why = "silent for " + std::to_string(since) + " s";
+      status_.last_error = reconnect_why;
+    }
+  }
+  for (const auto& line : out) {
+    const bool ok = io_.writeLine(marine_io::trim(line));
+    std::lock_guard<std::mutex> l(mu_);
+    if (ok) {
+      ++status_.tx_lines;
+    } else {
+      ++status_.write_failures;
+      if (reconnect_why.empty()) reconnect_why = "write failed";
+    }
+  }
+  if (cb_.on_tx) {
+    for (const auto& line : out) cb_.on_tx(marine_io::trim(line), t);
+  }
+  emitEvents();
+  if (!reconnect_why.empty()) io_.reconnect(reconnect_why);
 }
 
 }  // namespace driver

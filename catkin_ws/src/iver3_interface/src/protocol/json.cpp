@@ -1,75 +1,11 @@
 #include "iver3_interface/protocol/json.h"
 
-#include <cmath>
-#include <cstdio>
+#include "marine_io/json_writer.h"
 
 namespace iver3_interface {
 namespace protocol {
 
-std::string JsonObject::quote(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (u < 0x20 || u >= 0x7F) {
-      // Escaping every non-ASCII byte keeps the output valid JSON for any input bytes.
-      char b[8];
-      std::snprintf(b, sizeof(b), "\\u%04x", u);
-      o += b;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
-}
-
-void JsonObject::key(const std::string& k) {
-  if (!body_.empty()) body_ += ",";
-  body_ += quote(k) + ":";
-}
-
-JsonObject& JsonObject::add(const std::string& k, const std::string& v) {
-  key(k);
-  body_ += quote(v);
-  return *this;
-}
-JsonObject& JsonObject::add(const std::string& k, const char* v) {
-  return add(k, std::string(v));
-}
-JsonObject& JsonObject::add(const std::string& k, bool v) {
-  key(k);
-  body_ += v ? "true" : "false";
-  return *this;
-}
-JsonObject& JsonObject::add(const std::string& k, int v) {
-  key(k);
-  body_ += std::to_string(v);
-  return *this;
-}
-JsonObject& JsonObject::add(const std::string& k, double v) {
-  key(k);
-  if (!std::isfinite(v)) {
-    body_ += "null";
-  } else {
-    char b[40];
-    std::snprintf(b, sizeof(b), "%.15g", v);
-    body_ += b;
-  }
-  return *this;
-}
-JsonObject& JsonObject::add(const std::string& k, const std::optional<double>& v) {
-  if (v) return add(k, *v);
-  key(k);
-  body_ += "null";
-  return *this;
-}
-JsonObject& JsonObject::addRaw(const std::string& k, const std::string& json) {
-  key(k);
-  body_ += json;
-  return *this;
-}
+using marine_io::JsonObject;
 
 namespace {
 std::optional<double> deg(const std::optional<double>& rad) {

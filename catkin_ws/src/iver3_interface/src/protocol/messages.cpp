@@ -1,10 +1,13 @@
 #include "iver3_interface/protocol/messages.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
 
-#include "iver3_interface/protocol/sentence.h"
+#include "marine_io/civil_time.h"
+#include "marine_io/fields.h"
+#include "marine_io/nmea.h"
 
 namespace iver3_interface {
 namespace protocol {
@@ -45,6 +48,14 @@ const char* sentenceTypeName(SentenceType t) {
 
 namespace {
 
+using marine_io::parseDouble;
+using marine_io::parseInt;
+
+// Every serializer returns a whole line: "$...*hh" and the CR LF the UVC expects.
+std::string frame(const std::string& body) {
+  return marine_io::frame(body) + marine_io::kCrLf;
+}
+
 std::string fmt(const char* f, double v) {
   char b[64];
   std::snprintf(b, sizeof(b), f, v);
@@ -63,32 +74,15 @@ ParseResult fail(SentenceType t, const std::string& why) {
   return r;
 }
 
-int hexNibble(char c) {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  return -1;
-}
-
 bool parseHexBytes(const std::string& s, uint8_t* out, std::size_t n) {
-  if (s.size() != 2 * n) return false;
-  for (std::size_t i = 0; i < n; ++i) {
-    const int hi = hexNibble(s[2 * i]);
-    const int lo = hexNibble(s[2 * i + 1]);
-    if (hi < 0 || lo < 0) return false;
-    out[i] = static_cast<uint8_t>(hi * 16 + lo);
-  }
+  std::vector<uint8_t> b;
+  if (s.size() != 2 * n || !marine_io::fromHex(s, &b)) return false;
+  std::copy(b.begin(), b.end(), out);
   return true;
 }
 
 std::string hexBytes(const uint8_t* b, std::size_t n) {
-  std::string s;
-  char t[4];
-  for (std::size_t i = 0; i < n; ++i) {
-    std::snprintf(t, sizeof(t), "%02X", b[i]);
-    s += t;
-  }
-  return s;
+  return marine_io::toHex(b, n);
 }
 
 // Parses an optional numeric field: empty is "absent", garbage is an error.
@@ -322,7 +316,7 @@ ParseResult parseGprmc(const std::vector<std::string>& f) {
     // Two-digit year: RMC has no century; 80-99 -> 19xx keeps old logs sane.
     const int year = yy >= 80 ? 1900 + yy : 2000 + yy;
     m.utc_sec =
-        static_cast<double>(daysFromCivil(year, mon, day)) * 86400.0 + hh * 3600.0 + mm * 60.0 + ss;
+        static_cast<double>(marine_io::daysFromCivil(year, mon, day)) * 86400.0 + hh * 3600.0 + mm * 60.0 + ss;
   }
   if (!f[3].empty() || !f[5].empty()) {
     double lat, lon;
@@ -550,7 +544,7 @@ ParseResult parseBody(const std::string& body, const ProtocolOptions& o) {
        body[1] == '.')) {
     return parseCompass(body, o);
   }
-  const auto f = splitFields(body);
+  const auto f = marine_io::splitFields(body);
   const std::string& id = f[0];
   if (id == "OSI") return parseOsi(f, o);
   if (id == "ACK") return parseAck(f);
@@ -568,8 +562,10 @@ ParseResult parseBody(const std::string& body, const ProtocolOptions& o) {
 }
 
 ParseResult parseLine(const std::string& line, const ProtocolOptions& o) {
-  const Unframed u = unframe(line, o.require_checksum);
-  if (u.error != FrameError::kOk) return fail(SentenceType::kUnknown, frameErrorName(u.error));
+  const marine_io::Unframed u = marine_io::unframe(line, o.require_checksum);
+  if (u.error != marine_io::FrameError::kOk) {
+    return fail(SentenceType::kUnknown, marine_io::frameErrorName(u.error));
+  }
   ParseResult r = parseBody(u.body, o);
   r.had_checksum = u.had_checksum;
   return r;
@@ -875,15 +871,6 @@ const char* safetyErrorName(const std::string& c) {
     if (c == k.first) return k.second;
   }
   return "unknown";
-}
-
-long daysFromCivil(int y, int m, int d) {
-  y -= m <= 2 ? 1 : 0;
-  const long era = (y >= 0 ? y : y - 399) / 400;
-  const long yoe = y - era * 400;
-  const long doy = (153L * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-  const long doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + doe - 719468;
 }
 
 }  // namespace protocol

@@ -4,12 +4,18 @@
 #include <cmath>
 
 #include "iver3_interface/protocol/messages.h"
-#include "iver3_interface/protocol/sentence.h"
+#include "marine_io/civil_time.h"
+#include "marine_io/fields.h"
 
 namespace iver3_interface {
 namespace protocol {
 
 namespace {
+using marine_io::parseDouble;
+using marine_io::parseInt;
+using marine_io::splitFields;
+using marine_io::trim;
+
 bool getLine(std::istream& in, std::string* line) {
   if (!std::getline(in, *line)) return false;
   if (!line->empty() && line->back() == '\r') line->pop_back();
@@ -90,7 +96,7 @@ std::optional<double> UvcLogReader::parseDateTime(const std::string& date_in,
     h = (h % 12) + (pm ? 12 : 0);
   }
   return static_cast<double>(
-             daysFromCivil(static_cast<int>(year), static_cast<int>(*mo), static_cast<int>(*dd))) *
+             marine_io::daysFromCivil(year, static_cast<int>(*mo), static_cast<int>(*dd))) *
              86400.0 +
          static_cast<double>(h * 3600 + *mm * 60) + *ss;
 }

@@ -13,38 +13,27 @@
 #include <stdexcept>
 
 #include "iver3_interface/FrontseatStatus.h"
-#include "iver3_interface/RawSentence.h"
 #include "iver3_interface/protocol/messages.h"
-#include "iver3_interface/protocol/sentence.h"
+#include "marine_io/fields.h"
+#include "marine_io/replay.h"
+#include "marine_io/ros/params.h"
+#include "marine_io/serial_port.h"
 
 namespace iver3_interface {
 
 namespace {
 
+// The glue reads many optional keys: a short name keeps loadGlueParams readable.
 template <typename T>
 T optional(const ros::NodeHandle& pnh, const std::string& log_name, const std::string& key,
            const T& def) {
-  T v;
-  if (!pnh.getParam(key, v)) {
-    v = def;
-    ROS_INFO_STREAM_NAMED(log_name, pnh.resolveName(key) << " not set, using " << v);
-  } else {
-    ROS_DEBUG_STREAM_NAMED(log_name, pnh.resolveName(key) << " = " << v);
-  }
-  return v;
+  return marine_io::optionalParam<T>(pnh, key, def, log_name);
 }
 
-template <typename T>
-T required(const ros::NodeHandle& pnh, const std::string& key) {
-  T v;
-  if (!pnh.getParam(key, v)) {
-    throw std::runtime_error("required parameter " + pnh.resolveName(key) + " is not set");
-  }
-  return v;
-}
+using marine_io::requiredParam;
 
 void check(bool ok, const ros::NodeHandle& pnh, const std::string& key, const std::string& why) {
-  if (!ok) throw std::runtime_error("parameter " + pnh.resolveName(key) + ": " + why);
+  marine_io::checkParam(ok, pnh, key, why);
 }
 
 bool finite(std::initializer_list<double> v) {
@@ -75,11 +64,11 @@ GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
   check(p.transport == "serial" || p.transport == "replay", pnh, "transport",
         "must be serial or replay");
   if (p.transport == "serial") {
-    p.port = required<std::string>(pnh, "port");
+    p.port = requiredParam<std::string>(pnh, "port");
     p.baud = optional<int>(pnh, n, "baud", 19200);
-    check(driver::SerialTransport::validBaud(p.baud), pnh, "baud", "unsupported rate");
+    check(marine_io::SerialPort::validBaud(p.baud), pnh, "baud", "unsupported rate");
   } else {
-    p.replay_file = required<std::string>(pnh, "replay_file");
+    p.replay_file = requiredParam<std::string>(pnh, "replay_file");
     p.replay_rate = optional<double>(pnh, n, "replay_rate", 1.0);
     check(p.replay_rate >= 0, pnh, "replay_rate", "must be >= 0");
     p.replay_start_delay_s = optional<double>(pnh, n, "replay_start_delay_s", 1.0);
@@ -87,7 +76,7 @@ GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
   }
   // Which Remote Helm version decides units on the wire; guessing it wrong mis-scales depth
   // set-points by 3.28, so it has no default.
-  link.proto.remote_helm_version = required<int>(pnh, "remote_helm_version");
+  link.proto.remote_helm_version = requiredParam<int>(pnh, "remote_helm_version");
   check(link.proto.remote_helm_version >= 1 && link.proto.remote_helm_version <= 20, pnh,
         "remote_helm_version", "must be a major version number (e.g. 4 or 5)");
   link.proto.osi_altitude_unit_m = optional<double>(
@@ -153,7 +142,7 @@ GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
   check(lim.command_timeout_s > 0 && lim.nav_timeout_s > 0, pnh, "limits/command_timeout_s",
         "timeouts must be > 0");
 
-  p.calibration_file = required<std::string>(pnh, "calibration_file");
+  p.calibration_file = requiredParam<std::string>(pnh, "calibration_file");
   p.frame_id = optional<std::string>(pnh, n, "frame_id", p.frame_id);
   p.imu_frame_id = optional<std::string>(pnh, n, "imu_frame_id", p.imu_frame_id);
   p.depth_frame_id = optional<std::string>(pnh, n, "depth_frame_id", p.depth_frame_id);
@@ -187,15 +176,19 @@ Iver3DriverRos::Iver3DriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pub_gps_ = nh_.advertise<sensor_msgs::NavSatFix>("gps/fix", 10);
   pub_dr_ = nh_.advertise<sensor_msgs::NavSatFix>("frontseat/fix", 10);
   pub_status_ = nh_.advertise<FrontseatStatus>("frontseat/status", 10);
-  pub_raw_ = nh_.advertise<RawSentence>("raw", 100);
+  pub_raw_ = marine_io::RawSentencePublisher(nh_, "raw", p_.frame_id);
   pub_diag_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 5);
 
-  std::unique_ptr<driver::Transport> transport;
+  std::unique_ptr<marine_io::Transport> transport;
   if (p_.transport == "serial") {
-    transport = std::make_unique<driver::SerialTransport>(p_.port, p_.baud);
+    marine_io::SerialOptions so;
+    so.baud = p_.baud;
+    transport = std::make_unique<marine_io::SerialPort>(p_.port, so);
   } else {
-    transport = std::make_unique<driver::ReplayTransport>(p_.replay_file, p_.replay_rate,
-                                                          p_.replay_start_delay_s);
+    marine_io::ReplayOptions ro;
+    ro.rate = p_.replay_rate;
+    ro.start_delay_s = p_.replay_start_delay_s;
+    transport = std::make_unique<marine_io::ReplayTransport>(p_.replay_file, ro);
   }
   const Calibration cal = cal_;
   auto encoder = [cal](const protocol::HelmRequest& r) {
@@ -261,22 +254,13 @@ Iver3DriverRos::~Iver3DriverRos() {
   if (driver_) driver_->stop();
 }
 
-void Iver3DriverRos::publishRaw(const std::string& line, bool outgoing, const ros::Time& stamp) {
-  RawSentence::Ptr m(new RawSentence);
-  m->header.stamp = stamp;
-  m->header.frame_id = p_.frame_id;
-  m->outgoing = outgoing;
-  m->sentence = line;
-  pub_raw_.publish(m);
-}
-
 void Iver3DriverRos::onTx(const std::string& line, double t) {
-  publishRaw(line, true, ros::Time(t));
+  pub_raw_.publish(line, true, t);
 }
 
 void Iver3DriverRos::onRx(const protocol::ParseResult& r, const std::string& line, double t) {
+  pub_raw_.publish(line, false, t);
   const ros::Time stamp(t);
-  publishRaw(line, false, stamp);
   if (!r.ok) {
     ROS_DEBUG_STREAM_NAMED(name_, "bad line (" << r.error << "): " << line);
     return;
@@ -444,7 +428,7 @@ void Iver3DriverRos::sendOneShot(protocol::SentenceType type, const std::string&
   if (r != "ok") {
     ROS_WARN_STREAM_NAMED(name_, "refused " << protocol::sentenceTypeName(type) << ": " << r);
   } else {
-    ROS_INFO_STREAM_NAMED(name_, "sending " << protocol::trim(line));
+    ROS_INFO_STREAM_NAMED(name_, "sending " << marine_io::trim(line));
   }
 }
 
@@ -487,6 +471,7 @@ void Iver3DriverRos::publishDiagnostics() {
   num("write_failures", st.write_failures);
   num("garbage_bytes", st.framer_garbage_bytes);
   num("overflow_lines", st.framer_overflow_lines);
+  num("restarted_lines", st.framer_restarted_lines);
   num("polls_sent", st.link.polls_sent);
   num("commands_accepted", st.link.commands_accepted);
   num("commands_refused", st.link.commands_refused);

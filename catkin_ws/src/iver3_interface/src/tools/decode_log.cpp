@@ -1,19 +1,23 @@
-// decode_log: print one JSON object per input line of a Remote Helm sentence log (bare or
-// timestamped "<sec> <sentence>"), or per data row of a UVC mission log (--uvc-log).
+// decode_log: print one JSON object per record of a Remote Helm sentence log (bare or
+// timestamped "<sec> <sentence>", marine_io/log_line.h), or per data row of a UVC mission log
+// (--uvc-log).
 #include <fstream>
 #include <iostream>
 #include <string>
 
 #include "iver3_interface/protocol/json.h"
 #include "iver3_interface/protocol/messages.h"
-#include "iver3_interface/protocol/sentence.h"
 #include "iver3_interface/protocol/uvc_log.h"
+#include "marine_io/fields.h"
+#include "marine_io/json_writer.h"
+#include "marine_io/log_line.h"
 
 namespace {
 void usage() {
   std::cerr << "usage: decode_log [--remote-helm N] [--require-checksum] [--uvc-log "
                "[--utc-offset S]] FILE|-\n"
-               "  Prints one JSON object per input line. Units are SI, angles in degrees.\n"
+               "  Prints one JSON object per record (blank and # lines are skipped). Units\n"
+               "  are SI, angles in degrees.\n"
                "  --remote-helm N    Remote Helm major version (default 5): $OMS depth units,\n"
                "                     $OSI fields 16+.\n"
                "  --altitude-unit-m U, --depth-unit-m U, --compass-depth-unit-m U\n"
@@ -34,7 +38,7 @@ int main(int argc, char** argv) {
         std::cerr << name << " needs a value\n";
         return std::nullopt;
       }
-      auto v = parseDouble(argv[++i]);
+      auto v = marine_io::parseDouble(argv[++i]);
       if (!v) std::cerr << name << ": not a number: " << argv[i] << "\n";
       return v;
     };
@@ -95,9 +99,16 @@ int main(int argc, char** argv) {
   }
   std::string line;
   while (std::getline(*in, line)) {
-    std::optional<double> stamp;
-    const std::string sentence = splitTimestamped(line, &stamp);
-    std::cout << toJson(parseLine(sentence, opts), stamp) << "\n";
+    const marine_io::LogLine l = marine_io::parseLogLine(line);
+    if (l.kind == marine_io::LogLine::Kind::kBlank || l.kind == marine_io::LogLine::Kind::kComment) {
+      continue;
+    }
+    if (l.kind == marine_io::LogLine::Kind::kBadStamp) {
+      std::cout << marine_io::JsonObject().add("ok", false).add("error", "bad_timestamp").str()
+                << "\n";
+      continue;
+    }
+    std::cout << toJson(parseLine(l.text, opts), l.stamp_sec) << "\n";
   }
   return 0;
 }

@@ -13,7 +13,7 @@
 
 #include "micromodem_driver/protocol/modem_engine.h"
 #include "micromodem_driver/protocol/tdma.h"
-#include "micromodem_driver/transport/line_transport.h"
+#include "marine_io/line_link.h"
 
 namespace micromodem_driver {
 
@@ -42,7 +42,7 @@ struct DiagInput {
   std::string name;
   bool vehicle = true;
   protocol::EngineStats engine;
-  transport::TransportStats link;
+  marine_io::LinkStats link;
   protocol::SchedulerStats tdma;
   double now_sec = 0.0;           ///< host UTC (s)
   double toa_age_warn_sec = 120;  ///< vehicle: warn when the last TOA is older (s)

@@ -3,7 +3,7 @@
  * @brief ROS glue for one Micro-Modem (ship or vehicle role). The nodelet and the node are thin
  * wrappers around this class.
  *
- * Threads: the transport reader thread delivers modem lines, the TDMA runner thread starts
+ * Threads: the link thread (marine_io::LineLink) delivers modem lines, the TDMA runner thread starts
  * slots, a clock thread times the clock-set command; ROS callbacks run on the caller's queue.
  * All engine access is serialised by one mutex. Nothing here blocks the constructor.
  */
@@ -21,9 +21,10 @@
 #include <string>
 #include <thread>
 
+#include "marine_io/line_link.h"
+#include "marine_io/ros/raw_sentence.h"
 #include "micromodem_driver/protocol/modem_engine.h"
 #include "micromodem_driver/protocol/tdma.h"
-#include "micromodem_driver/transport/line_transport.h"
 
 namespace micromodem_driver {
 
@@ -71,7 +72,7 @@ class ModemDriver {
 
  private:
   void onLine(const std::string& line, double host_sec);
-  void onLink(bool up);
+  void onLink(bool up, const std::string& why = "");
   void onSlot(const protocol::SlotEvent& ev);
   void onFix(const sensor_msgs::NavSatFixConstPtr& msg);
   void onSoundSpeed(const std_msgs::Float64ConstPtr& msg);
@@ -89,13 +90,14 @@ class ModemDriver {
   protocol::EngineParams eparams_;
   protocol::TdmaConfig tdma_cfg_;
 
-  ros::Publisher owtt_pub_, raw_rx_pub_, raw_tx_pub_, status_pub_, diag_pub_;
+  ros::Publisher owtt_pub_, status_pub_, diag_pub_;
+  marine_io::RawSentencePublisher raw_rx_pub_, raw_tx_pub_;
   ros::Subscriber fix_sub_, sound_speed_sub_;
   ros::WallTimer diag_timer_, keepalive_timer_;
 
   std::mutex engine_mtx_;
   std::unique_ptr<protocol::ModemEngine> engine_;
-  std::unique_ptr<transport::LineTransport> transport_;
+  std::unique_ptr<marine_io::LineLink> link_;
   std::unique_ptr<protocol::TdmaRunner> tdma_;
 
   std::mutex clock_mtx_;

@@ -1,10 +1,11 @@
-// decode_log: one JSON object per input line of a Micro-Modem log (see README).
+// decode_log: one JSON object per record of a Micro-Modem log (see README).
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <string>
 
+#include "marine_io/log_line.h"
 #include "micromodem_driver/protocol/decode.h"
 #include "micromodem_driver/protocol/time_util.h"
 
@@ -43,6 +44,13 @@ int main(int argc, char** argv) {
     in = &file;
   }
   std::string line;
-  while (std::getline(*in, line)) std::cout << mp::decodeLineToJson(line, opt) << '\n';
+  while (std::getline(*in, line)) {
+    // Blank and comment lines are not records: nothing to print (marine_io/log_line.h).
+    const auto kind = marine_io::parseLogLine(line).kind;
+    if (kind == marine_io::LogLine::Kind::kBlank || kind == marine_io::LogLine::Kind::kComment) {
+      continue;
+    }
+    std::cout << mp::decodeLineToJson(line, opt) << '\n';
+  }
   return 0;
 }

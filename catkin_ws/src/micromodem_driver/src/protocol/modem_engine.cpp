@@ -56,13 +56,14 @@ void ModemEngine::send(const std::string& line) {
 void ModemEngine::onLine(const std::string& line, double host_sec) {
   ++stats_.rx_lines;
   NmeaSentence ns;
-  const FrameError fe = parseNmea(line, &ns, p_.require_checksum);
+  using marine_io::FrameError;
+  const FrameError fe = parseNmea(line, &ns, p_.require_checksum, p_.max_line_length);
   if (fe == FrameError::kEmpty) return;
-  if (fe == FrameError::kBadChecksum) {
+  if (fe == FrameError::kChecksumMismatch) {
     ++stats_.checksum_errors;
     return;
   }
-  if (fe != FrameError::kNone) {
+  if (fe != FrameError::kOk) {
     ++stats_.frame_errors;
     return;
   }

@@ -1,11 +1,11 @@
 #include "micromodem_driver/protocol/sentences.h"
 
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 
+#include "marine_io/fields.h"
 #include "micromodem_driver/protocol/time_util.h"
 
 namespace micromodem_driver {
@@ -49,12 +49,9 @@ class FieldReader {
   long integer(std::size_t i, long lo, long hi, const char* name) const {
     const std::string& f = str(i);
     if (f.empty()) throw ParseFailure(std::string("empty field ") + name);
-    char* end = nullptr;
-    errno = 0;
-    const long v = std::strtol(f.c_str(), &end, 10);
-    if (errno != 0 || end == f.c_str() || *end != '\0') {
-      throw ParseFailure(std::string("bad integer in ") + name + ": '" + f + "'");
-    }
+    const auto parsed = marine_io::parseInt(f);
+    if (!parsed) throw ParseFailure(std::string("bad integer in ") + name + ": '" + f + "'");
+    const long v = *parsed;
     if (v < lo || v > hi) {
       throw ParseFailure(std::string("out of range ") + name + ": " + f);
     }
@@ -68,12 +65,9 @@ class FieldReader {
   double real(std::size_t i, double lo, double hi, const char* name) const {
     const std::string& f = str(i);
     if (f.empty()) throw ParseFailure(std::string("empty field ") + name);
-    char* end = nullptr;
-    errno = 0;
-    const double v = std::strtod(f.c_str(), &end);
-    if (errno != 0 || end == f.c_str() || *end != '\0' || !std::isfinite(v)) {
-      throw ParseFailure(std::string("bad number in ") + name + ": '" + f + "'");
-    }
+    const auto parsed = marine_io::parseDouble(f);
+    if (!parsed) throw ParseFailure(std::string("bad number in ") + name + ": '" + f + "'");
+    const double v = *parsed;
     if (v < lo || v > hi) throw ParseFailure(std::string("out of range ") + name + ": " + f);
     return v;
   }
@@ -463,38 +457,7 @@ Sentence parseTyped(const NmeaSentence& s) {
   return Unknown{s};
 }
 
-const char kHexDigits[] = "0123456789ABCDEF";
-
 }  // namespace
-
-std::string toHex(const std::vector<uint8_t>& data) {
-  std::string out;
-  out.reserve(data.size() * 2);
-  for (uint8_t b : data) {
-    out.push_back(kHexDigits[b >> 4]);
-    out.push_back(kHexDigits[b & 0x0f]);
-  }
-  return out;
-}
-
-bool fromHex(const std::string& hex, std::vector<uint8_t>* out) {
-  if (hex.size() % 2 != 0) return false;
-  out->clear();
-  out->reserve(hex.size() / 2);
-  auto val = [](char c) -> int {
-    if (c >= '0' && c <= '9') return c - '0';
-    if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-    if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-    return -1;
-  };
-  for (std::size_t i = 0; i < hex.size(); i += 2) {
-    const int hi = val(hex[i]);
-    const int lo = val(hex[i + 1]);
-    if (hi < 0 || lo < 0) return false;
-    out->push_back(static_cast<uint8_t>(hi * 16 + lo));
-  }
-  return true;
-}
 
 bool parseSentence(const NmeaSentence& s, Sentence* out, std::string* error) {
   try {
@@ -508,9 +471,9 @@ bool parseSentence(const NmeaSentence& s, Sentence* out, std::string* error) {
 
 bool parseLine(const std::string& line, Sentence* out, std::string* error, bool require_checksum) {
   NmeaSentence s;
-  const FrameError fe = parseNmea(line, &s, require_checksum);
-  if (fe != FrameError::kNone) {
-    if (error) *error = frameErrorName(fe);
+  const marine_io::FrameError fe = parseNmea(line, &s, require_checksum);
+  if (fe != marine_io::FrameError::kOk) {
+    if (error) *error = marine_io::frameErrorName(fe);
     return false;
   }
   return parseSentence(s, out, error);

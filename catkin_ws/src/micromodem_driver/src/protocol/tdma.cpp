@@ -156,11 +156,6 @@ double TdmaScheduler::nextStart() const {
   return next_ ? next_->start_sec : std::numeric_limits<double>::quiet_NaN();
 }
 
-double systemNowSec() {
-  using namespace std::chrono;
-  return duration_cast<duration<double>>(system_clock::now().time_since_epoch()).count();
-}
-
 TdmaRunner::TdmaRunner(TdmaSchedule s, Clock clock, Callback cb)
     : sched_(std::move(s)), clock_(std::move(clock)), cb_(std::move(cb)) {}
 

@@ -10,29 +10,6 @@ namespace protocol {
 
 namespace {
 
-// Howard Hinnant's days_from_civil: proleptic Gregorian, valid far beyond any modem date.
-int64_t daysFromCivil(int64_t y, unsigned m, unsigned d) {
-  y -= m <= 2;
-  const int64_t era = (y >= 0 ? y : y - 399) / 400;
-  const unsigned yoe = static_cast<unsigned>(y - era * 400);
-  const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + static_cast<int64_t>(doe) - 719468;
-}
-
-void civilFromDays(int64_t z, int* y, int* m, int* d) {
-  z += 719468;
-  const int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-  const unsigned doe = static_cast<unsigned>(z - era * 146097);
-  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  const int64_t yy = static_cast<int64_t>(yoe) + era * 400;
-  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const unsigned mp = (5 * doy + 2) / 153;
-  *d = static_cast<int>(doy - (153 * mp + 2) / 5 + 1);
-  *m = static_cast<int>(mp < 10 ? mp + 3 : mp - 9);
-  *y = static_cast<int>(yy + (*m <= 2));
-}
-
 bool allDigits(const std::string& s, std::size_t b, std::size_t n) {
   if (b + n > s.size()) return false;
   for (std::size_t i = b; i < b + n; ++i) {
@@ -56,49 +33,7 @@ bool parseFraction(const std::string& s, std::size_t b, double* frac) {
   return true;
 }
 
-int64_t roundMicros(double epoch_sec) {
-  return std::llround(epoch_sec * 1e6);
-}
-
 }  // namespace
-
-bool isValidCivil(const CivilTime& c) {
-  static const int kDays[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  if (c.year < 1970 || c.year > 2200 || c.month < 1 || c.month > 12) return false;
-  const bool leap = (c.year % 4 == 0 && c.year % 100 != 0) || c.year % 400 == 0;
-  const int dim = kDays[c.month - 1] + ((c.month == 2 && leap) ? 1 : 0);
-  if (c.day < 1 || c.day > dim) return false;
-  if (c.hour < 0 || c.hour > 23 || c.minute < 0 || c.minute > 59) return false;
-  return c.second >= 0.0 && c.second < 60.0;
-}
-
-double civilToEpoch(const CivilTime& c) {
-  const int64_t days =
-      daysFromCivil(c.year, static_cast<unsigned>(c.month), static_cast<unsigned>(c.day));
-  return static_cast<double>(days) * kSecondsPerDay + c.hour * 3600.0 + c.minute * 60.0 + c.second;
-}
-
-CivilTime epochToCivil(double epoch_sec) {
-  const int64_t us = roundMicros(epoch_sec);
-  const int64_t us_per_day = 86400LL * 1000000LL;
-  int64_t days = us / us_per_day;
-  int64_t rem = us % us_per_day;
-  if (rem < 0) {
-    rem += us_per_day;
-    --days;
-  }
-  CivilTime c;
-  civilFromDays(days, &c.year, &c.month, &c.day);
-  const int64_t sec = rem / 1000000;
-  c.hour = static_cast<int>(sec / 3600);
-  c.minute = static_cast<int>((sec % 3600) / 60);
-  c.second = static_cast<double>(sec % 60) + static_cast<double>(rem % 1000000) * 1e-6;
-  return c;
-}
-
-double startOfDay(double epoch_sec) {
-  return std::floor(epoch_sec / kSecondsPerDay) * kSecondsPerDay;
-}
 
 bool parseHhmmss(const std::string& s, double* sec_of_day) {
   if (!allDigits(s, 0, 6)) return false;
@@ -158,7 +93,7 @@ bool parseIso8601(const std::string& in, double* epoch_sec) {
 std::string formatHhmmss(double epoch_sec, int decimals) {
   // Integer microseconds avoid printing x.999999 for a value stored as x+1 - 1 ulp.
   const int64_t us_per_day = 86400LL * 1000000LL;
-  int64_t rem = roundMicros(epoch_sec) % us_per_day;
+  int64_t rem = std::llround(epoch_sec * 1e6) % us_per_day;
   if (rem < 0) rem += us_per_day;
   const int64_t sec = rem / 1000000;
   const int64_t frac_us = rem % 1000000;
@@ -196,14 +131,6 @@ std::string formatIso8601(double epoch_sec) {
   std::snprintf(buf, sizeof(buf), "%04d-%02d-%02dT%02d:%02d:%02dZ", c.year, c.month, c.day, c.hour,
                 c.minute, static_cast<int>(c.second));
   return buf;
-}
-
-double resolveTimeOfDay(double sec_of_day, double ref_epoch) {
-  const double day0 = startOfDay(ref_epoch);
-  double t = day0 + sec_of_day;
-  if (t - ref_epoch > kSecondsPerDay / 2) t -= kSecondsPerDay;
-  if (ref_epoch - t > kSecondsPerDay / 2) t += kSecondsPerDay;
-  return t;
 }
 
 }  // namespace protocol

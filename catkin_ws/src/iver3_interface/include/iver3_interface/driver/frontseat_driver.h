@@ -1,25 +1,25 @@
 /**
  * @file frontseat_driver.h
- * @brief The backseat driver without ROS: a worker thread that owns the transport, reconnects,
- *        frames and parses input and runs the FrontseatLink protocol state.
+ * @brief The backseat driver without ROS: a marine_io::LineLink (its own thread: opens and
+ *        reopens the transport, frames input) feeding the parser and the FrontseatLink protocol
+ *        state, which it ticks every I/O period.
  *
- * Callbacks run on the worker thread, never while the internal lock is held, so they may call
+ * Callbacks run on the link thread, never while the internal lock is held, so they may call
  * back into the driver (submit, sendCommand).
  */
 #pragma once
 
-#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <thread>
+#include <optional>
 
-#include "iver3_interface/driver/transport.h"
 #include "iver3_interface/protocol/frontseat_link.h"
-#include "iver3_interface/protocol/sentence.h"
+#include "marine_io/line_link.h"
+#include "marine_io/transport.h"
 
 namespace iver3_interface {
 namespace driver {
@@ -41,6 +41,7 @@ struct DriverStatus {
   uint64_t reconnects = 0;
   uint64_t framer_garbage_bytes = 0;
   uint64_t framer_overflow_lines = 0;
+  uint64_t framer_restarted_lines = 0;
   uint64_t tx_lines = 0;
   uint64_t write_failures = 0;
   protocol::LinkCounters link;
@@ -63,12 +64,12 @@ class FrontseatDriver {
     std::function<void(const protocol::LinkEvent&)> on_event;
   };
 
-  FrontseatDriver(const DriverConfig& cfg, std::unique_ptr<Transport> transport,
+  FrontseatDriver(const DriverConfig& cfg, std::unique_ptr<marine_io::Transport> transport,
                   protocol::FrontseatLink::OmpEncoder encoder, Callbacks callbacks);
   /** Stops and joins the worker. */
   ~FrontseatDriver();
 
-  /** @brief Start the worker thread (returns at once; opening happens on the worker). */
+  /** @brief Start the link thread (returns at once; opening happens on that thread). */
   void start();
   /** @brief Stop and join; idempotent. */
   void stop();
@@ -87,18 +88,18 @@ class FrontseatDriver {
   std::optional<protocol::Osi> lastOsi() const;
 
  private:
-  void run();
+  void onLine(const std::string& line, double t);
+  void onLink(marine_io::LinkEvent e, const std::string& detail);
+  void onCycle(double t);
   void emitEvents();
 
   DriverConfig cfg_;
-  std::unique_ptr<Transport> transport_;
   Callbacks cb_;
-  mutable std::mutex mu_;  // guards link_ and status_
+  mutable std::mutex mu_;  // guards link_, status_ and connected_since_
   protocol::FrontseatLink link_;
   DriverStatus status_;
-  protocol::LineFramer framer_;
-  std::atomic<bool> running_{false};
-  std::thread worker_;
+  std::optional<double> connected_since_;  // data clock at the latest connect (s)
+  marine_io::LineLink io_;                 // last: its thread stops before the rest goes
 };
 
 }  // namespace driver

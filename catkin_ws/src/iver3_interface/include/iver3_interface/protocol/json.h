@@ -4,7 +4,7 @@
  *
  * Field names carry their unit (`depth_m`, `heading_deg`, `speed_mps`). Angles are printed in
  * degrees for people; everything else is SI. Absent optional fields are printed as null, and
- * no NaN or infinity is ever printed.
+ * no NaN or infinity is ever printed (marine_io::JsonObject).
  */
 #pragma once
 
@@ -16,29 +16,6 @@
 
 namespace iver3_interface {
 namespace protocol {
-
-/** Minimal JSON object builder (keys in insertion order). */
-class JsonObject {
- public:
-  JsonObject& add(const std::string& key, const std::string& value);
-  JsonObject& add(const std::string& key, const char* value);
-  JsonObject& add(const std::string& key, bool value);
-  JsonObject& add(const std::string& key, int value);
-  /** Non-finite values are printed as null. */
-  JsonObject& add(const std::string& key, double value);
-  JsonObject& add(const std::string& key, const std::optional<double>& value);
-  /** Insert pre-rendered JSON (array or object). */
-  JsonObject& addRaw(const std::string& key, const std::string& json);
-  /** @return "{...}" */
-  std::string str() const { return "{" + body_ + "}"; }
-
-  /** @return @p s as a quoted, escaped JSON string. */
-  static std::string quote(const std::string& s);
-
- private:
-  void key(const std::string& k);
-  std::string body_;
-};
 
 /**
  * @brief Render a parse result as decode_log prints it.

@@ -251,8 +251,5 @@ const char* ackErrorName(int err_num);
 /** @return description of an A.4 error/safety code ("Sle" -> "leak"), or "unknown". */
 const char* safetyErrorName(const std::string& code);
 
-/** @brief Days since 1970-01-01 of a proleptic Gregorian date (no time zone involved). */
-long daysFromCivil(int year, int month, int day);
-
 }  // namespace protocol
 }  // namespace iver3_interface

@@ -19,6 +19,7 @@
 #include "iver3_interface/HelmCommand.h"
 #include "iver3_interface/conversions.h"
 #include "iver3_interface/driver/frontseat_driver.h"
+#include "marine_io/ros/raw_sentence.h"
 
 namespace iver3_interface {
 
@@ -77,14 +78,13 @@ class Iver3DriverRos {
   void publishOsi(const protocol::Osi& o, const ros::Time& stamp);
   void publishCompass(const protocol::Compass& c, const ros::Time& stamp);
   void publishGps(const protocol::Gprmc& g, const ros::Time& stamp);
-  void publishRaw(const std::string& line, bool outgoing, const ros::Time& stamp);
 
   std::string name_;
   GlueParams p_;
   Calibration cal_;
   ros::NodeHandle nh_;
-  ros::Publisher pub_actuators_, pub_imu_, pub_depth_, pub_gps_, pub_dr_, pub_status_, pub_raw_,
-      pub_diag_;
+  ros::Publisher pub_actuators_, pub_imu_, pub_depth_, pub_gps_, pub_dr_, pub_status_, pub_diag_;
+  marine_io::RawSentencePublisher pub_raw_;
   ros::Subscriber sub_helm_, sub_release_, sub_mission_start_, sub_mission_stop_, sub_jump_;
   ros::WallTimer diag_timer_;
   std::mutex mu_;  // guards the fields below (driver thread vs. ROS callbacks)

@@ -33,7 +33,7 @@ struct EngineParams {
   Role role = Role::kVehicle;
   int modem_id = 2;                    ///< own acoustic id (NVRAM SRC)
   bool require_checksum = true;        ///< reject lines without `*hh`
-  std::size_t max_line_length = 1024;  ///< bytes
+  std::size_t max_line_length = marine_io::kDefaultMaxLineLength;  ///< bytes
   ClockModeFormat clock_format = ClockModeFormat::kLegacy;
   bool mm2 = false;  ///< MM2: $CCTMS/$CCTMQ instead of $CCCLK/$CCCFQ
   std::vector<std::pair<std::string, std::string>> nvram;  ///< $CCCFG sent at start-up

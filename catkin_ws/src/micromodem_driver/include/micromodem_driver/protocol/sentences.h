@@ -268,11 +268,9 @@ std::string sentenceId(const Sentence& s);
 /// Serialize to one `$...*hh` line (no CR/LF).
 std::string serialize(const Sentence& s);
 
-/// Upper-case hex of @p data, as the modem expects in TXD/RXD.
-std::string toHex(const std::vector<uint8_t>& data);
-
-/// Parse hex text (either case). @return false on odd length or a non-hex digit.
-bool fromHex(const std::string& hex, std::vector<uint8_t>* out);
+/// TXD/RXD data is upper-case hex on the wire (marine_io/nmea.h).
+using marine_io::fromHex;
+using marine_io::toHex;
 
 }  // namespace protocol
 }  // namespace micromodem_driver

@@ -153,8 +153,5 @@ class TdmaRunner {
   std::thread thread_;
 };
 
-/// System clock as UTC epoch seconds.
-double systemNowSec();
-
 }  // namespace protocol
 }  // namespace micromodem_driver

@@ -1,0 +1,143 @@
+// frontseat_sim_node: the frontseat simulator of frontseat_sim (same command line, same
+// simulator, built by sim_setup) plus the true vehicle state on ROS topics, so that other
+// simulators (the modem channel) and system tests can see where the vehicle really is.
+// Nothing on the vehicle may subscribe to these topics.
+#include <nav_msgs/Odometry.h>
+#include <ros/package.h>
+#include <ros/ros.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "can_nav/core/local_frame.h"
+#include "iver3_interface/conversions.h"
+#include "can_sim/core/frontseat_pty_server.h"
+#include "can_sim/core/frontseat_sim_setup.h"
+
+namespace {
+
+using can_sim::frontseat::SimTruth;
+
+// ENU/FLU per REP-103: position in the map frame, attitude of the FLU body, twist in the body.
+void toOdometry(const SimTruth& t, const can_nav::core::LocalFrame& map, const ros::Time& stamp,
+                const std::string& map_frame, const std::string& child_frame,
+                nav_msgs::Odometry* o) {
+  namespace iv = iver3_interface;
+  o->header.stamp = stamp;
+  o->header.frame_id = map_frame;
+  o->child_frame_id = child_frame;
+  const Eigen::Vector3d ned = map.toNed(t.lat_deg, t.lon_deg, t.depth_m);
+  o->pose.pose.position.x = ned(1);
+  o->pose.pose.position.y = ned(0);
+  o->pose.pose.position.z = -ned(2);
+  const iv::Quaternion q = iv::attitudeNedFrdToEnuFlu(t.roll_rad, t.pitch_rad, t.heading_rad);
+  o->pose.pose.orientation.w = q.w;
+  o->pose.pose.orientation.x = q.x;
+  o->pose.pose.orientation.y = q.y;
+  o->pose.pose.orientation.z = q.z;
+  const auto v = iv::frdToFlu(t.vel_ground_frd);
+  const auto w = iv::frdToFlu(t.rates_frd);
+  o->twist.twist.linear.x = v[0];
+  o->twist.twist.linear.y = v[1];
+  o->twist.twist.linear.z = v[2];
+  o->twist.twist.angular.x = w[0];
+  o->twist.twist.angular.y = w[1];
+  o->twist.twist.angular.z = w[2];
+  // Truth: exact, so zero covariance is the honest value here.
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace iver3_interface;
+  ros::init(argc, argv, "frontseat_sim");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  sim::SimCommandLine cl;
+  if (!sim::parseSimCommandLine(argc, argv, &cl)) {
+    ROS_FATAL_STREAM(sim::simUsage("frontseat_sim_node"));
+    return 2;
+  }
+  if (cl.model_file.empty()) {
+    const std::string can_nav = ros::package::getPath("can_nav");
+    if (can_nav.empty()) {
+      ROS_FATAL("frontseat_sim_node: package can_nav not found; pass --model FILE");
+      return 1;
+    }
+    cl.model_file = can_nav + "/config/remus_prior_model.yaml";
+  }
+  std::string err;
+  sim::CanNavModelOptions mo;
+  auto simulator = sim::makeFrontseatSim(cl, &mo, &err);
+  if (!simulator) {
+    ROS_FATAL_STREAM("frontseat_sim_node: " << err);
+    return 1;
+  }
+  const sim::SimConfig cfg = simulator->config();
+
+  double rate_hz = 10.0;
+  int modem_id = 2;
+  double origin_lat = cfg.origin_lat_deg, origin_lon = cfg.origin_lon_deg;
+  std::string map_frame = "map", child_frame = "sim_base_link";
+  pnh.param("truth_rate", rate_hz, rate_hz);
+  pnh.param("modem_id", modem_id, modem_id);
+  pnh.param("map_origin/latitude", origin_lat, origin_lat);
+  pnh.param("map_origin/longitude", origin_lon, origin_lon);
+  pnh.param("map_frame_id", map_frame, map_frame);
+  pnh.param("child_frame_id", child_frame, child_frame);
+  if (!(rate_hz > 0.0 && rate_hz <= 1000.0) || !(std::abs(origin_lat) < 90.0) ||
+      !(std::abs(origin_lon) <= 180.0) || modem_id > 127) {
+    ROS_FATAL(
+        "frontseat_sim_node: ~truth_rate must be in (0, 1000] Hz, ~map_origin a valid "
+        "latitude/longitude (deg), ~modem_id <= 127 (<= 0: no modem fix)");
+    return 1;
+  }
+  const std::string fix_topic = "sim/modem_" + std::to_string(modem_id) + "/fix";
+  ROS_INFO("frontseat_sim_node: truth at %.1f Hz in %s (origin %.7f, %.7f), modem fix %s", rate_hz,
+           map_frame.c_str(), origin_lat, origin_lon, modem_id > 0 ? fix_topic.c_str() : "off");
+  const can_nav::core::LocalFrame map(origin_lat, origin_lon);
+
+  ros::Publisher truth_pub = nh.advertise<nav_msgs::Odometry>("sim/vehicle/truth", 10);
+  ros::Publisher fix_pub;
+  if (modem_id > 0) fix_pub = nh.advertise<sensor_msgs::NavSatFix>(fix_topic, 10);
+
+  sim::PtySimServer server(std::move(simulator), cl.link);
+  if (!server.start(&err)) {
+    ROS_FATAL_STREAM("frontseat_sim_node: " << err);
+    return 1;
+  }
+  ROS_INFO_STREAM("frontseat_sim_node: serving the simulated UVC at "
+                  << cl.link << " (Remote Helm " << cfg.proto.remote_helm_version
+                  << ", vehicle model " << cl.model_file << ")");
+
+  // The simulator runs on the wall clock (UTC), like the drivers' stamps: a wall timer, and
+  // wall stamps even if someone sets /use_sim_time.
+  ros::WallTimer timer =
+      nh.createWallTimer(ros::WallDuration(1.0 / rate_hz), [&](const ros::WallTimerEvent&) {
+        SimTruth t;
+        server.withSim([&](sim::FrontseatSim& s) {
+          t = sim::simTruth(s, mo.current_n_mps, mo.current_e_mps);
+        });
+        const ros::Time stamp(ros::WallTime::now().toSec());
+        auto odom = boost::make_shared<nav_msgs::Odometry>();
+        toOdometry(t, map, stamp, map_frame, child_frame, odom.get());
+        truth_pub.publish(odom);
+        if (modem_id > 0) {
+          auto fix = boost::make_shared<sensor_msgs::NavSatFix>();
+          fix->header.stamp = stamp;
+          fix->header.frame_id = "vehicle_modem";
+          fix->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
+          fix->latitude = t.lat_deg;
+          fix->longitude = t.lon_deg;
+          fix->altitude = -t.depth_m;  // modem_sim reads depth as -altitude
+          fix->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
+          fix_pub.publish(fix);
+        }
+      });
+  ros::spin();
+  timer.stop();
+  server.stop();
+  return 0;
+}

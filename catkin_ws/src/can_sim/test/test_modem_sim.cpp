@@ -1,0 +1,182 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "micromodem_driver/protocol/modem_engine.h"
+#include "can_sim/core/modem_sim.h"
+
+using namespace micromodem_driver::protocol;
+namespace ms = can_sim::modem;
+
+namespace {
+constexpr double kT0 = 1797076800.0;  // 2026-12-12 12:00:00 UTC
+}
+
+TEST(SimChannel, GeometryAndRangeRateSign) {
+  ms::NodeState a{true, 39.0, -76.0, 0.0, 0, 0, 0};
+  ms::NodeState b{true, 39.0 + 1000.0 / 111194.9, -76.0, 0.0, 0, 0, 0};
+  // 1000 m north (1 deg of latitude = 111194.9 m on the 6371008.8 m sphere).
+  EXPECT_NEAR(1000.0, ms::slantRange(a, b), 0.01);
+  b.vel_north_mps = 1.5;  // b moving away
+  EXPECT_NEAR(1.5, ms::rangeRate(a, b), 1e-9);
+  b.vel_north_mps = -0.7;
+  EXPECT_NEAR(-0.7, ms::rangeRate(a, b), 1e-9);
+  b.depth_m = 100.0;
+  b.vel_north_mps = 0.0;
+  EXPECT_NEAR(std::hypot(1000.0, 100.0), ms::slantRange(a, b), 0.01);
+}
+
+// Ship engine -> virtual modems + channel -> vehicle engine, in simulated time over one paper
+// Table 2 cycle. Deterministic: no ptys, no wall clock.
+TEST(SimChain, Table2CycleGivesThreeRangesMatchingGeometry) {
+  ms::SimModemConfig sc;
+  sc.id = 1;
+  ms::SimModemConfig vc;
+  vc.id = 2;
+  ms::ChannelParams ch;
+  ch.range_noise_sd_m = 1.0;
+  ch.seed = 42;
+  ms::SimCore sim({sc, vc}, ch);
+  const ms::NodeState ship{true, 39.0, -76.0, 1.0, 0.0, 0.0, 0.0};
+  // Vehicle about 1.2 km away, closing on the ship at 1.5 m/s along the line of sight.
+  ms::NodeState veh{true, 39.008, -76.006, 20.0, 0.0, 0.0, 0.0};
+  {
+    double n = 0.008 * M_PI / 180 * 6371008.8,
+           e = -0.006 * M_PI / 180 * 6371008.8 * std::cos(39.0 * M_PI / 180);
+    const double r = std::hypot(n, e);
+    veh.vel_north_mps = -1.5 * n / r;
+    veh.vel_east_mps = -1.5 * e / r;
+  }
+  sim.setState(0, ship);
+  sim.setState(1, veh);
+  const double truth = ms::slantRange(ship, veh);
+
+  std::vector<std::pair<std::size_t, std::string>> q;
+  std::vector<OwttResult> ranges;
+  EngineParams sp;
+  sp.role = Role::kShip;
+  sp.modem_id = 1;
+  sp.transducer_depth_m = 1.0;
+  ModemEngine shipe(sp, {[&](const std::string& l) { q.emplace_back(0, l); }, nullptr, nullptr});
+  EngineParams vp;
+  vp.role = Role::kVehicle;
+  vp.modem_id = 2;
+  vp.accepted_src = {1};
+  ModemEngine vehe(vp, {[&](const std::string& l) { q.emplace_back(1, l); },
+                        [&](const OwttResult& r) { ranges.push_back(r); }, nullptr});
+  const TdmaConfig cfg = paperTable2(1, 2);
+  TdmaScheduler sched{TdmaSchedule(cfg)};
+  for (double t = kT0 - 0.5; t < kT0 + 30.0; t += 0.01) {
+    shipe.setShipFix({true, t, ship.lat_deg, ship.lon_deg});
+    if (auto ev = sched.poll(t)) {
+      shipe.onSlot(cfg.slots[ev->index], *ev, t);
+      vehe.onSlot(cfg.slots[ev->index], *ev, t);
+    }
+    for (const auto& e : sim.poll(t)) (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_sec);
+    for (const auto& m : q) sim.onHostLine(m.first, m.second, t);
+    q.clear();
+  }
+  ASSERT_EQ(3u, ranges.size());
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    const OwttResult& r = ranges[i];
+    // CAN slots at 5, 10, 15 s; SNV launches on the next PPS edge.
+    EXPECT_DOUBLE_EQ(kT0 + 6.0 + 5.0 * i, r.tol_sec);
+    EXPECT_NEAR(truth, r.range_m, 5.0);  // 5 sigma of the 1 m TOA noise
+    EXPECT_NEAR(39.0, r.ship_lat_deg, 1e-7);
+    EXPECT_NEAR(1.0, r.ship_depth_m, 1e-9);
+    EXPECT_TRUE(r.range_rate_valid);
+    EXPECT_NEAR(-1.5, r.range_rate_mps, 0.051);  // closing; 0.1 m/s modem resolution
+  }
+  EXPECT_EQ(0u, shipe.stats().tol_mismatch);
+  EXPECT_EQ(3u, shipe.stats().can_tx);
+  EXPECT_EQ(0u, vehe.stats().parse_errors);
+  EXPECT_EQ(0u, shipe.stats().parse_errors);
+}
+
+TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
+  ms::SimModemConfig sc;
+  sc.id = 1;
+  ms::SimModemConfig vc;
+  vc.id = 2;
+  vc.clock_mode = 2;            // PPS-synced, UTC bad ...
+  vc.clock_offset_sec = -17.0;  // ... and 17 s wrong
+  vc.cst_version = 0;
+  ms::ChannelParams ch;
+  ch.range_noise_sd_m = 0.0;
+  ms::SimCore sim({sc, vc}, ch);
+  const ms::NodeState ship{true, 39.0, -76.0, 1.0, 0, 0, 0};
+  const ms::NodeState veh{true, 39.02, -76.0, 1.0, 0, 0, 0};  // ~2.2 km: travel time > 1 s
+  sim.setState(0, ship);
+  sim.setState(1, veh);
+  std::vector<std::pair<std::size_t, std::string>> q;
+  std::vector<OwttResult> ranges;
+  EngineParams sp;
+  sp.role = Role::kShip;
+  sp.modem_id = 1;
+  ModemEngine shipe(sp, {[&](const std::string& l) { q.emplace_back(0, l); }, nullptr, nullptr});
+  EngineParams vp;
+  vp.role = Role::kVehicle;
+  vp.modem_id = 2;
+  vp.accepted_src = {1};
+  vp.owtt.host_rx_latency_sec = 0.15;  // matches the simulated processing delay
+  ModemEngine vehe(vp, {[&](const std::string& l) { q.emplace_back(1, l); },
+                        [&](const OwttResult& r) { ranges.push_back(r); }, nullptr});
+  const TdmaConfig cfg = paperTable2(1, 2);
+  TdmaScheduler sched{TdmaSchedule(cfg)};
+  for (double t = kT0 - 0.5; t < kT0 + 30.0; t += 0.01) {
+    shipe.setShipFix({true, t, ship.lat_deg, ship.lon_deg});
+    if (auto ev = sched.poll(t)) shipe.onSlot(cfg.slots[ev->index], *ev, t);
+    for (const auto& e : sim.poll(t)) (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_sec);
+    for (const auto& m : q) sim.onHostLine(m.first, m.second, t);
+    q.clear();
+  }
+  ASSERT_EQ(3u, ranges.size());
+  EXPECT_GT(ranges[0].travel_time_sec, 1.0);
+  EXPECT_NEAR(ms::slantRange(ship, veh), ranges[0].range_m, 0.01);
+}
+
+TEST(SimChannel, PacketLossAndMaxRange) {
+  ms::SimModemConfig a;
+  a.id = 1;
+  a.snv = false;
+  ms::SimModemConfig b;
+  b.id = 2;
+  ms::ChannelParams ch;
+  ch.loss_probability = 0.5;
+  ch.seed = 3;
+  ms::SimCore sim({a, b}, ch);
+  sim.setState(0, {true, 39.0, -76.0, 1.0, 0, 0, 0});
+  sim.setState(1, {true, 39.005, -76.0, 1.0, 0, 0, 0});
+  int received = 0;
+  const std::string hex(128, 'A');
+  for (int k = 0; k < 200; ++k) {
+    const double t = kT0 + 10.0 * k;
+    sim.onHostLine(0, "$CCCYC,0,1,0,1,0,1*58", t);
+    sim.onHostLine(
+        0,
+        "$CCTXD,1,0,0," + hex + "*" +
+            [&] {
+              char cs[4];
+              std::snprintf(cs, sizeof(cs), "%02X", nmeaChecksum("CCTXD,1,0,0," + hex));
+              return std::string(cs);
+            }(),
+        t + 0.1);
+    for (const auto& e : sim.poll(t + 5.0)) {
+      if (e.modem == 1 && e.line.rfind("$CARXD", 0) == 0) ++received;
+    }
+  }
+  EXPECT_EQ(200u, sim.stats().packets_sent);
+  EXPECT_EQ(static_cast<uint64_t>(received), sim.stats().packets_delivered);
+  EXPECT_EQ(200u, sim.stats().packets_delivered + sim.stats().packets_lost);
+  EXPECT_NEAR(100, received, 30);  // binomial(200, 0.5): 30 is > 4 sigma
+  // Out of range: nothing heard.
+  ms::ChannelParams far;
+  far.max_range_m = 100.0;
+  ms::SimCore sim2({a, b}, far);
+  sim2.setState(0, {true, 39.0, -76.0, 1.0, 0, 0, 0});
+  sim2.setState(1, {true, 39.005, -76.0, 1.0, 0, 0, 0});
+  sim2.onHostLine(0, "$CCCYC,0,1,0,1,0,1*58", kT0);
+  sim2.onHostLine(0, "$CCMPC,1,2*5D", kT0);
+  for (const auto& e : sim2.poll(kT0 + 10.0)) EXPECT_NE(1u, e.modem) << e.line;
+}

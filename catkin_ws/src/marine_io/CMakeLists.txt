@@ -1,0 +1,61 @@
+cmake_minimum_required(VERSION 3.10)
+project(marine_io)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(catkin REQUIRED COMPONENTS can_msgs roscpp)
+find_package(Threads REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_ros
+  CATKIN_DEPENDS can_msgs roscpp
+)
+
+# ROS-free: only include/ (no catkin include dirs), so a stray ROS include fails to compile here,
+# on top of the layering check (scripts/lint.sh layering).
+add_library(${PROJECT_NAME}
+  src/civil_time.cpp
+  src/fields.cpp
+  src/json_writer.cpp
+  src/line_framer.cpp
+  src/line_link.cpp
+  src/log_line.cpp
+  src/nmea.cpp
+  src/pty.cpp
+  src/replay.cpp
+  src/serial_port.cpp
+)
+target_include_directories(${PROJECT_NAME} PUBLIC include)
+target_link_libraries(${PROJECT_NAME} Threads::Threads)
+
+# The ROS glue helpers: parameters and the raw-sentence topic.
+add_library(${PROJECT_NAME}_ros src/ros/params.cpp src/ros/raw_sentence.cpp)
+target_include_directories(${PROJECT_NAME}_ros PUBLIC include)
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_ros
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_marine_io
+    test/gtest_main.cpp
+    test/test_civil_time.cpp
+    test/test_fields.cpp
+    test/test_json.cpp
+    test/test_line_framer.cpp
+    test/test_log_line.cpp
+    test/test_nmea.cpp
+  )
+  target_link_libraries(test_marine_io ${PROJECT_NAME})
+
+  # Transports against a pty and log files (real threads, wall clock).
+  catkin_add_gtest(test_marine_io_transport test/gtest_main.cpp test/test_transport.cpp)
+  target_link_libraries(test_marine_io_transport ${PROJECT_NAME})
+endif()
