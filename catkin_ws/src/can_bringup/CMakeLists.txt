@@ -6,31 +6,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS can_msgs can_nav can_tools nav_msgs roscpp sensor_msgs)
 
-catkin_package(
-  INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_core
-  CATKIN_DEPENDS can_msgs can_nav can_tools nav_msgs roscpp sensor_msgs
-)
+catkin_package(CATKIN_DEPENDS can_msgs can_nav can_tools nav_msgs roscpp sensor_msgs)
 
-# The simulated ship's track and GPS: ROS-free (can_nav's core frame only).
-add_library(${PROJECT_NAME}_core src/core/ship_track.cpp)
-target_include_directories(${PROJECT_NAME}_core PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_core ${can_nav_LIBRARIES})
-target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
-
-# Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
-add_executable(${PROJECT_NAME}_ship_sim_node src/ship_sim_node.cpp)
-set_target_properties(${PROJECT_NAME}_ship_sim_node PROPERTIES OUTPUT_NAME ship_sim_node)
-target_include_directories(${PROJECT_NAME}_ship_sim_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ship_sim_node ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-target_compile_options(${PROJECT_NAME}_ship_sim_node PRIVATE -Wall -Wextra)
-add_dependencies(${PROJECT_NAME}_ship_sim_node ${catkin_EXPORTED_TARGETS})
-
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_ship_sim_node
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+# The simulators sim.launch runs (frontseat, modems, ship) are can_sim's.
 install(PROGRAMS scripts/play_bag DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
@@ -39,9 +17,6 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   # replay.launch requires bag:=, which has no default by design.
   roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)
-
-  catkin_add_gtest(${PROJECT_NAME}_test_ship_track test/test_ship_track.cpp)
-  target_link_libraries(${PROJECT_NAME}_test_ship_track ${PROJECT_NAME}_core)
 
   # Bag regression: import lawnmower_a, play it through replay.launch, compare with can_tools'
   # offline evaluator on the same dive.
@@ -58,7 +33,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_sim_system.cpp)
   target_include_directories(${PROJECT_NAME}_test_sim_system SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_sim_system ${catkin_LIBRARIES})
-  add_dependencies(${PROJECT_NAME}_test_sim_system ${PROJECT_NAME}_ship_sim_node)
+  add_dependencies(${PROJECT_NAME}_test_sim_system frontseat_sim_node modem_sim ship_sim_node)
 
   # sim.launch with the MOOS bridge against a real MOOSDB, built from the repository root's
   # ../shared/third_party into the build tree, and pymoos2 (PyPI) in a build-tree virtualenv.
@@ -71,5 +46,5 @@ if(CATKIN_ENABLE_TESTING)
 --repo-root ${_repo_root} --build-dir ${CMAKE_CURRENT_BINARY_DIR}/moos_system \
 --results-dir ${CATKIN_TEST_RESULTS_DIR} \
 --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/moos-system-setup.xml"
-    DEPENDENCIES ${PROJECT_NAME}_ship_sim_node)
+    DEPENDENCIES frontseat_sim_node modem_sim ship_sim_node)
 endif()

@@ -2,7 +2,7 @@
 <package format="2">
   <name>can_bringup</name>
   <version>0.1.0</version>
-  <description>Launch files of the CAN-DYN stack (vehicle, ship, bag replay, whole simulated mission), the simulated ship, and the system tests: a bag regression against the offline evaluator and a simulated mission against truth.</description>
+  <description>Launch files of the CAN-DYN stack (vehicle, ship, bag replay, whole simulated mission with can_sim's simulators) and the system tests: a bag regression against the offline evaluator and a simulated mission against truth.</description>
   <maintainer email="nav@example.org">CAN-DYN maintainers</maintainer>
   <license>BSD-3-Clause</license>
 
@@ -13,6 +13,7 @@
   <depend>nav_msgs</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <exec_depend>can_sim</exec_depend>
   <exec_depend>iver3_interface</exec_depend>
   <exec_depend>micromodem_driver</exec_depend>
   <exec_depend>moos_bridge</exec_depend>

@@ -69,7 +69,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
 
-  foreach(t conversions helm sentence uvc_log)
+  foreach(t conversions driver_replay helm sentence uvc_log)
     catkin_add_gtest(test_${t} test/test_${t}.cpp test/gtest_main.cpp)
     target_link_libraries(test_${t} ${PROJECT_NAME}_core)
     target_compile_definitions(test_${t} PRIVATE

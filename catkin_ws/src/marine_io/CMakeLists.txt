@@ -45,7 +45,6 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_marine_io
-    test/gtest_main.cpp
     test/test_civil_time.cpp
     test/test_fields.cpp
     test/test_json.cpp
@@ -53,9 +52,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_log_line.cpp
     test/test_nmea.cpp
   )
-  target_link_libraries(test_marine_io ${PROJECT_NAME})
+  target_link_libraries(test_marine_io ${PROJECT_NAME} gtest_main)
 
   # Transports against a pty and log files (real threads, wall clock).
-  catkin_add_gtest(test_marine_io_transport test/gtest_main.cpp test/test_transport.cpp)
-  target_link_libraries(test_marine_io_transport ${PROJECT_NAME})
+  catkin_add_gtest(test_marine_io_transport test/test_transport.cpp)
+  target_link_libraries(test_marine_io_transport ${PROJECT_NAME} gtest_main)
 endif()

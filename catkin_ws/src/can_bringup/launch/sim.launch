@@ -1,4 +1,4 @@
-<!-- A whole simulated mission, no hardware, in real (wall) time:
+<!-- A whole simulated mission, no hardware, in real (wall) time (the simulators are can_sim's):
      - frontseat_sim_node: the Iver3 UVC on a pty, flying its waypoint mission (autostart) with
        can_nav's dynamic model, publishing the true state (sim/vehicle/truth, and
        sim/modem_2/fix for the channel);
@@ -21,13 +21,13 @@
   <arg name="vehicle_modem_link" default="$(arg link_dir)/$(arg run_id)_vehicle_modem"/>
   <!-- The simulated world. origin_lat/lon must be sim_config's origin (frontseat_sim_default:
        41.5, -70.6); the ship track's origin is set to it too. -->
-  <arg name="sim_config" default="$(find iver3_interface)/config/frontseat_sim_default.yaml"/>
+  <arg name="sim_config" default="$(find can_sim)/config/frontseat_sim_default.yaml"/>
   <arg name="calibration" default="$(find iver3_interface)/config/calibration_default.yaml"/>
   <arg name="sim_model" default="$(find can_nav)/config/remus_prior_model.yaml"/>
   <arg name="origin_lat" default="41.5"/>
   <arg name="origin_lon" default="-70.6"/>
-  <arg name="ship_config" default="$(find can_bringup)/config/ship_sim_default.yaml"/>
-  <arg name="modem_sim_config" default="$(find micromodem_driver)/config/modem_sim_default.yaml"/>
+  <arg name="ship_config" default="$(find can_sim)/config/ship_sim_default.yaml"/>
+  <arg name="modem_sim_config" default="$(find can_sim)/config/modem_sim_default.yaml"/>
   <arg name="modem_sim_seed" default="1"/>
   <!-- Seconds from a packet's arrival (TOA) to the modem reporting it. A real Micromodem reports
        a CAN packet once it has decoded the whole frame, seconds after its TOA; can_nav then
@@ -44,7 +44,7 @@
   <arg name="moos_port" default="9000"/>
   <arg name="moos_config" default="$(find moos_bridge)/config/moos_bridge_default.yaml"/>
 
-  <node pkg="iver3_interface" type="frontseat_sim_node" name="frontseat_sim" output="screen"
+  <node pkg="can_sim" type="frontseat_sim_node" name="frontseat_sim" output="screen"
         required="true"
         args="--link $(arg iver3_link) --config $(arg sim_config) --calibration $(arg calibration) --model $(arg sim_model) --autostart true">
     <param name="map_origin/latitude" value="$(arg origin_lat)"/>
@@ -53,7 +53,7 @@
     <param name="truth_rate" value="10.0"/>
   </node>
 
-  <node pkg="micromodem_driver" type="modem_sim" name="modem_sim" clear_params="true"
+  <node pkg="can_sim" type="modem_sim" name="modem_sim" clear_params="true"
         output="screen" required="true">
     <rosparam command="load" file="$(arg modem_sim_config)"/>
     <rosparam subst_value="true">
@@ -65,7 +65,7 @@
     </rosparam>
   </node>
 
-  <node pkg="can_bringup" type="ship_sim_node" name="ship_sim" clear_params="true"
+  <node pkg="can_sim" type="ship_sim_node" name="ship_sim" clear_params="true"
         output="screen" required="true">
     <rosparam command="load" file="$(arg ship_config)"/>
     <param name="origin/latitude" value="$(arg origin_lat)"/>

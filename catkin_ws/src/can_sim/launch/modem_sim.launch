@@ -2,8 +2,8 @@
   <!-- Simulator + ship driver + vehicle driver. Publish NavSatFix on
        sim/modem_1/fix (ship, also remapped to the ship driver's gps/fix) and sim/modem_2/fix. -->
   <arg name="use_nodelets" default="true"/>
-  <node pkg="micromodem_driver" type="modem_sim" name="modem_sim" clear_params="true" output="screen">
-    <rosparam command="load" file="$(find micromodem_driver)/config/modem_sim_default.yaml"/>
+  <node pkg="can_sim" type="modem_sim" name="modem_sim" clear_params="true" output="screen">
+    <rosparam command="load" file="$(find can_sim)/config/modem_sim_default.yaml"/>
   </node>
   <group ns="ship">
     <include file="$(find micromodem_driver)/launch/micromodem.launch">

@@ -14,7 +14,6 @@
 
 #include "can_nav/core/vehicle_model.h"
 #include "iver3_interface/protocol/messages.h"
-#include "iver3_interface/protocol/sentence.h"
 #include "can_sim/core/can_nav_vehicle_model.h"
 #include "can_sim/core/frontseat_sim.h"
 #include "can_sim/core/frontseat_sim_setup.h"
@@ -385,7 +384,7 @@ TEST(SimSetup, CommandLine) {
 TEST(SimSetup, BuildsFromTheShippedFilesAndAutostarts) {
   SimCommandLine cl;
   cl.config = std::string(CONFIG_DIR) + "/frontseat_sim_default.yaml";
-  cl.calibration = std::string(CONFIG_DIR) + "/calibration_default.yaml";
+  cl.calibration = std::string(IVER3_CONFIG_DIR) + "/calibration_default.yaml";
   cl.model_file = shippedModelFile();
   ASSERT_FALSE(cl.model_file.empty());
   cl.autostart = true;

@@ -11,6 +11,8 @@
 
 #include "can_nav/core/vehicle_model.h"
 #include "iver3_interface/driver/frontseat_driver.h"
+#include "marine_io/civil_time.h"
+#include "marine_io/serial_port.h"
 #include "can_sim/core/can_nav_vehicle_model.h"
 #include "can_sim/core/frontseat_pty_server.h"
 
@@ -59,7 +61,7 @@ class PtySimTest : public ::testing::Test {
       events_.push_back(e.text);
     };
     driver_ = std::make_unique<FrontseatDriver>(
-        dc, std::make_unique<SerialTransport>(link_, 19200),
+        dc, std::make_unique<marine_io::SerialPort>(link_, marine_io::SerialOptions{19200}),
         [](const HelmRequest&) { return OmpCommand{}; }, cb);
     driver_->start();
   }
@@ -81,7 +83,7 @@ class PtySimTest : public ::testing::Test {
   }
   HelmRequest hds(double depth) {
     HelmRequest r;
-    r.stamp_sec = wallNow();
+    r.stamp_sec = marine_io::wallNow();
     r.heading_rad = 1.0;
     r.depth_m = depth;
     r.speed_mps = 1.2;
@@ -251,34 +253,4 @@ TEST_F(PtySimTest, CorruptAndGarbageInputIsCountedNotFatal) {
   server_->setCorruptChecksums(false);
   const int before = rx(SentenceType::kOsi);
   ASSERT_TRUE(waitFor([&] { return rx(SentenceType::kOsi) > before; }, 3.0));
-}
-
-TEST(Replay, TimestampedFileGoesThroughTheSamePath) {
-  std::vector<std::pair<double, SentenceType>> got;
-  std::mutex mu;
-  FrontseatDriver::Callbacks cb;
-  cb.on_rx = [&](const ParseResult& r, const std::string&, double t) {
-    std::lock_guard<std::mutex> l(mu);
-    got.emplace_back(t, r.type);
-  };
-  DriverConfig dc;
-  dc.silence_reconnect_s = 0.0;
-  FrontseatDriver d(
-      dc, std::make_unique<ReplayTransport>(TEST_DATA_DIR "/replay_sample.txt", 0.0),
-      [](const HelmRequest&) { return OmpCommand{}; }, cb);
-  d.start();
-  ASSERT_TRUE(waitFor([&] { return d.status().finished; }, 5.0));
-  d.stop();
-  // 9 lines, but "garbage line" has no '$': the byte framer drops it, as on a serial line.
-  ASSERT_EQ(got.size(), 8u);
-  EXPECT_DOUBLE_EQ(got[0].first, 1559743387.00);
-  EXPECT_EQ(got[0].second, SentenceType::kOsi);
-  EXPECT_DOUBLE_EQ(got[1].first, 1559743387.02);
-  EXPECT_EQ(got[1].second, SentenceType::kCompass);
-  const auto st = d.status();
-  EXPECT_EQ(st.tx_lines, 0u);  // replay never writes
-  EXPECT_GE(st.framer_garbage_bytes, 12u);
-  EXPECT_EQ(st.rx_errors.at("checksum_mismatch"), 1u);
-  HelmRequest r;
-  EXPECT_EQ(d.submit(r).reason, "transport_read_only");
 }

@@ -18,6 +18,7 @@
 #include <functional>
 #include <limits>
 #include <mutex>
+#include "marine_io/ros/rostest_main.h"
 
 namespace {
 std::mutex g_mu;
@@ -205,13 +206,4 @@ TEST_F(NodeletInterface, MissionCommandsAreAckTracked) {
   EXPECT_TRUE(waitFor([&] { return std::stoi(g_diag["acks_ok"]) > ok0; }, 5.0));
 }
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_nodelet_interface");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return rc;
-}
+MARINE_IO_ROSTEST_MAIN("test_iver3_interface")

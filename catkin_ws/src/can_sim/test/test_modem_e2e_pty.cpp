@@ -8,7 +8,7 @@
 #include <map>
 #include <mutex>
 
-#include "rostest_main.h"
+#include "marine_io/ros/rostest_main.h"
 
 namespace {
 
@@ -104,4 +104,4 @@ TEST(EndToEndPty, ShipSimVehicleGivesRangesMatchingGeometry) {
   EXPECT_EQ("1", ship_diag["connected"]);
 }
 
-MM_ROSTEST_MAIN("test_e2e_pty")
+MARINE_IO_ROSTEST_MAIN("test_e2e_pty")

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "marine_io/nmea.h"
 #include "micromodem_driver/protocol/modem_engine.h"
 #include "can_sim/core/modem_sim.h"
 
@@ -153,15 +154,7 @@ TEST(SimChannel, PacketLossAndMaxRange) {
   for (int k = 0; k < 200; ++k) {
     const double t = kT0 + 10.0 * k;
     sim.onHostLine(0, "$CCCYC,0,1,0,1,0,1*58", t);
-    sim.onHostLine(
-        0,
-        "$CCTXD,1,0,0," + hex + "*" +
-            [&] {
-              char cs[4];
-              std::snprintf(cs, sizeof(cs), "%02X", nmeaChecksum("CCTXD,1,0,0," + hex));
-              return std::string(cs);
-            }(),
-        t + 0.1);
+    sim.onHostLine(0, marine_io::frame("CCTXD,1,0,0," + hex), t + 0.1);
     for (const auto& e : sim.poll(t + 5.0)) {
       if (e.modem == 1 && e.line.rfind("$CARXD", 0) == 0) ++received;
     }

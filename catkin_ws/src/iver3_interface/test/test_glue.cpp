@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "iver3_interface/ros/iver3_driver_ros.h"
+#include "marine_io/ros/rostest_main.h"
 
 using iver3_interface::Iver3DriverRos;
 
@@ -168,13 +169,4 @@ TEST(GlueReplay, PublishesKnownValues) {
   EXPECT_DOUBLE_EQ(status->battery_percent, 87.0);
 }
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_glue");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return rc;
-}
+MARINE_IO_ROSTEST_MAIN("test_glue")

@@ -8,7 +8,7 @@
 #include <set>
 
 #include "micromodem_driver/modem_driver.h"
-#include "rostest_main.h"
+#include "marine_io/ros/rostest_main.h"
 
 namespace {
 
@@ -170,4 +170,4 @@ TEST(LoadParams, SlotsRequiredKeysAndRanges) {
   pnh.deleteParam("/load_params_test");
 }
 
-MM_ROSTEST_MAIN("test_replay_nodelet")
+MARINE_IO_ROSTEST_MAIN("test_replay_nodelet")

@@ -114,7 +114,7 @@ void CanNavVehicleModel::syncState() {
   s_.roll_rad = x_[cc::kRoll];
   s_.pitch_rad = x_[cc::kPitch];
   // NED yaw is the compass heading; the simulator reports it in [0, 2 pi).
-  s_.heading_rad = wrapTwoPi(x_[cc::kYaw]);
+  s_.heading_rad = iver3_interface::wrapTwoPi(x_[cc::kYaw]);
   s_.u_mps = x_[cc::kVelU];
   s_.v_mps = x_[cc::kVelV];
   s_.w_mps = x_[cc::kVelW];

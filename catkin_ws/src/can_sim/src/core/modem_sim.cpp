@@ -10,7 +10,7 @@
 namespace can_sim {
 namespace modem {
 
-using namespace protocol;
+using namespace micromodem_driver::protocol;
 
 namespace {
 constexpr double kEarthRadius = 6371008.8;  // m, mean radius; adequate for < 20 km baselines

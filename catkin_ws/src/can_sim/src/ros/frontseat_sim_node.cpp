@@ -51,13 +51,13 @@ void toOdometry(const SimTruth& t, const can_nav::core::LocalFrame& map, const r
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace iver3_interface;
+  namespace fs = can_sim::frontseat;
   ros::init(argc, argv, "frontseat_sim");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  sim::SimCommandLine cl;
-  if (!sim::parseSimCommandLine(argc, argv, &cl)) {
-    ROS_FATAL_STREAM(sim::simUsage("frontseat_sim_node"));
+  fs::SimCommandLine cl;
+  if (!fs::parseSimCommandLine(argc, argv, &cl)) {
+    ROS_FATAL_STREAM(fs::simUsage("frontseat_sim_node"));
     return 2;
   }
   if (cl.model_file.empty()) {
@@ -69,13 +69,13 @@ int main(int argc, char** argv) {
     cl.model_file = can_nav + "/config/remus_prior_model.yaml";
   }
   std::string err;
-  sim::CanNavModelOptions mo;
-  auto simulator = sim::makeFrontseatSim(cl, &mo, &err);
+  fs::CanNavModelOptions mo;
+  auto simulator = fs::makeFrontseatSim(cl, &mo, &err);
   if (!simulator) {
     ROS_FATAL_STREAM("frontseat_sim_node: " << err);
     return 1;
   }
-  const sim::SimConfig cfg = simulator->config();
+  const fs::SimConfig cfg = simulator->config();
 
   double rate_hz = 10.0;
   int modem_id = 2;
@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
   ros::Publisher fix_pub;
   if (modem_id > 0) fix_pub = nh.advertise<sensor_msgs::NavSatFix>(fix_topic, 10);
 
-  sim::PtySimServer server(std::move(simulator), cl.link);
+  fs::PtySimServer server(std::move(simulator), cl.link);
   if (!server.start(&err)) {
     ROS_FATAL_STREAM("frontseat_sim_node: " << err);
     return 1;
@@ -117,8 +117,8 @@ int main(int argc, char** argv) {
   ros::WallTimer timer =
       nh.createWallTimer(ros::WallDuration(1.0 / rate_hz), [&](const ros::WallTimerEvent&) {
         SimTruth t;
-        server.withSim([&](sim::FrontseatSim& s) {
-          t = sim::simTruth(s, mo.current_n_mps, mo.current_e_mps);
+        server.withSim([&](fs::FrontseatSim& s) {
+          t = fs::simTruth(s, mo.current_n_mps, mo.current_e_mps);
         });
         const ros::Time stamp(ros::WallTime::now().toSec());
         auto odom = boost::make_shared<nav_msgs::Odometry>();

@@ -1,11 +1,8 @@
 // modem_sim: two or more virtual Micro-Modems on ptys with an acoustic channel between them.
 // Positions come from sensor_msgs/NavSatFix topics (altitude = -depth), one per modem.
-#include <fcntl.h>
 #include <poll.h>
 #include <ros/ros.h>
 #include <sensor_msgs/NavSatFix.h>
-#include <termios.h>
-#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
@@ -14,44 +11,26 @@
 #include <mutex>
 #include <thread>
 
-#include "micromodem_driver/protocol/nmea.h"
-#include "micromodem_driver/protocol/tdma.h"
 #include "can_sim/core/modem_sim.h"
+#include "marine_io/civil_time.h"
+#include "marine_io/line_framer.h"
+#include "marine_io/log_line.h"
+#include "marine_io/pty.h"
+#include "marine_io/ros/params.h"
 
 namespace ms = can_sim::modem;
-namespace mp = micromodem_driver::protocol;
 
 namespace {
 
 struct Pty {
-  int master = -1;
-  int slave = -1;  // held open so the master never sees EIO while the driver reconnects
-  std::string link;
-  mp::LineFramer framer{4096};
+  marine_io::PtyPair pair;
+  marine_io::LineFramer framer{4096};
 };
 
-bool openPty(Pty* p) {
-  p->master = posix_openpt(O_RDWR | O_NOCTTY);
-  if (p->master < 0 || grantpt(p->master) != 0 || unlockpt(p->master) != 0) return false;
-  const char* name = ptsname(p->master);
-  if (!name) return false;
-  p->slave = ::open(name, O_RDWR | O_NOCTTY);
-  if (p->slave < 0) return false;
-  struct termios t;
-  tcgetattr(p->slave, &t);
-  cfmakeraw(&t);  // no echo: the sim must not read back what it wrote
-  tcsetattr(p->slave, TCSANOW, &t);
-  fcntl(p->master, F_SETFL, O_NONBLOCK);
-  ::unlink(p->link.c_str());
-  return ::symlink(name, p->link.c_str()) == 0;
-}
-
 double num(XmlRpc::XmlRpcValue& v, const char* k, double def) {
+  double x = def;
   if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct || !v.hasMember(k)) return def;
-  XmlRpc::XmlRpcValue& x = v[k];
-  if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(x);
-  if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) return static_cast<double>(x);
-  return def;
+  return marine_io::xmlNumber(v[k], &x) ? x : def;
 }
 
 class SimNode {
@@ -91,12 +70,12 @@ class SimNode {
     pnh.param<std::string>("record_file", record, "");
     if (!record.empty()) record_.open(record);
     core_.reset(new ms::SimCore(cfgs, ch));
-    ptys_.resize(cfgs.size());
+    ptys_ = std::vector<Pty>(cfgs.size());
     last_fix_.resize(cfgs.size());
     for (std::size_t i = 0; i < cfgs.size(); ++i) {
-      ptys_[i].link = cfgs[i].link;
-      if (!openPty(&ptys_[i])) {
-        ROS_FATAL_STREAM("modem_sim: cannot create pty for " << cfgs[i].link);
+      std::string err;
+      if (!ptys_[i].pair.open(cfgs[i].link, &err)) {
+        ROS_FATAL_STREAM("modem_sim: cannot create pty for " << cfgs[i].link << ": " << err);
         return;
       }
       subs_.push_back(nh.subscribe<sensor_msgs::NavSatFix>(
@@ -104,7 +83,7 @@ class SimNode {
           [this, i](const sensor_msgs::NavSatFixConstPtr& m) { onFix(i, *m); }));
       ROS_INFO_STREAM("modem_sim: modem " << cfgs[i].id << " on " << cfgs[i].link);
     }
-    core_->boot(mp::systemNowSec());
+    core_->boot(marine_io::wallNow());
     running_ = true;
     thread_ = std::thread(&SimNode::loop, this);
   }
@@ -112,17 +91,13 @@ class SimNode {
   ~SimNode() {
     running_ = false;
     if (thread_.joinable()) thread_.join();
-    for (auto& p : ptys_) {
-      if (p.master >= 0) ::close(p.master);
-      if (p.slave >= 0) ::close(p.slave);
-      ::unlink(p.link.c_str());
-    }
+    ptys_.clear();  // closes the ptys and removes their links
   }
 
  private:
   void onFix(std::size_t i, const sensor_msgs::NavSatFix& f) {
     if (!std::isfinite(f.latitude) || !std::isfinite(f.longitude)) return;
-    const double t = mp::systemNowSec();
+    const double t = marine_io::wallNow();
     ms::NodeState s;
     s.valid = true;
     s.lat_deg = f.latitude;
@@ -154,29 +129,23 @@ class SimNode {
     std::vector<std::string> lines;
     char buf[512];
     while (running_) {
-      for (std::size_t i = 0; i < ptys_.size(); ++i) pfds[i] = {ptys_[i].master, POLLIN, 0};
+      for (std::size_t i = 0; i < ptys_.size(); ++i) pfds[i] = {ptys_[i].pair.master(), POLLIN, 0};
       ::poll(pfds.data(), pfds.size(), 10);
-      const double now = mp::systemNowSec();
+      const double now = marine_io::wallNow();
       std::lock_guard<std::mutex> lk(mtx_);
       for (std::size_t i = 0; i < ptys_.size(); ++i) {
         if (!(pfds[i].revents & POLLIN)) continue;
-        const ssize_t n = ::read(ptys_[i].master, buf, sizeof(buf));
+        const long n = ptys_[i].pair.readMaster(buf, sizeof(buf));
         if (n <= 0) continue;
         lines.clear();
-        ptys_[i].framer.feed(buf, static_cast<std::size_t>(n), &lines);
+        ptys_[i].framer.push(buf, static_cast<std::size_t>(n), &lines);
         for (const auto& l : lines) core_->onHostLine(i, l, now);
       }
       for (const auto& e : core_->poll(now)) {
-        const std::string out = e.line + "\r\n";
-        if (::write(ptys_[e.modem].master, out.data(), out.size()) < 0) {
-          // Nobody has the slave open for reading yet; the modem's output is lost, as on a
-          // real serial line with no host attached.
-        }
-        if (record_) {
-          char ts[32];
-          std::snprintf(ts, sizeof(ts), "%.6f ", e.due_sec);
-          record_ << ts << e.line << '\n' << std::flush;
-        }
+        // With nobody reading, the output queues in the pty or is lost, as on a real serial
+        // line with no host attached.
+        (void)ptys_[e.modem].pair.writeMaster(e.line + marine_io::kCrLf);
+        if (record_) record_ << marine_io::formatLogLine(e.due_sec, e.line) << '\n' << std::flush;
       }
     }
   }

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "can_sim/core/ship_track.h"
+#include "marine_io/ros/params.h"
 
 namespace {
 
@@ -27,20 +28,10 @@ bool loadParams(const ros::NodeHandle& pnh, cb::ShipTrackParams* p, double* gps_
     *error = pnh.resolveName("waypoints") + " is required: a list of [north, east] (m)";
     return false;
   }
-  auto number = [](XmlRpc::XmlRpcValue& v, double* out) {
-    if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
-      *out = static_cast<double>(v);
-    } else if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
-      *out = static_cast<int>(v);
-    } else {
-      return false;
-    }
-    return true;
-  };
   for (int i = 0; i < wps.size(); ++i) {
     double n, e;
     if (wps[i].getType() != XmlRpc::XmlRpcValue::TypeArray || wps[i].size() != 2 ||
-        !number(wps[i][0], &n) || !number(wps[i][1], &e)) {
+        !marine_io::xmlNumber(wps[i][0], &n) || !marine_io::xmlNumber(wps[i][1], &e)) {
       *error = "waypoint " + std::to_string(i) + " is not [north, east] (m)";
       return false;
     }

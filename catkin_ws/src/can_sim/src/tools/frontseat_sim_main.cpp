@@ -18,10 +18,10 @@ void onSignal(int) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  using namespace iver3_interface;
-  sim::SimCommandLine cl;
-  if (!sim::parseSimCommandLine(argc, argv, &cl)) {
-    std::cerr << sim::simUsage("frontseat_sim");
+  namespace fs = can_sim::frontseat;
+  fs::SimCommandLine cl;
+  if (!fs::parseSimCommandLine(argc, argv, &cl)) {
+    std::cerr << fs::simUsage("frontseat_sim");
     return 2;
   }
   if (cl.model_file.empty()) {
@@ -35,14 +35,14 @@ int main(int argc, char** argv) {
     cl.model_file = can_nav + "/config/remus_prior_model.yaml";
   }
   std::string err;
-  sim::CanNavModelOptions mo;
-  auto simulator = sim::makeFrontseatSim(cl, &mo, &err);
+  fs::CanNavModelOptions mo;
+  auto simulator = fs::makeFrontseatSim(cl, &mo, &err);
   if (!simulator) {
     std::cerr << "frontseat_sim: " << err << "\n";
     return 1;
   }
   const int rh = simulator->config().proto.remote_helm_version;
-  sim::PtySimServer server(std::move(simulator), cl.link);
+  fs::PtySimServer server(std::move(simulator), cl.link);
   if (!server.start(&err)) {
     std::cerr << "frontseat_sim: " << err << "\n";
     return 1;

@@ -14,8 +14,9 @@
 #include <string>
 #include <thread>
 
-#include "iver3_interface/protocol/sentence.h"
 #include "can_sim/core/frontseat_sim.h"
+#include "marine_io/line_framer.h"
+#include "marine_io/pty.h"
 
 namespace can_sim {
 namespace frontseat {
@@ -53,17 +54,14 @@ class PtySimServer {
   const std::string& linkPath() const { return link_path_; }
 
  private:
-  bool openPty(std::string* error);
-  void closePty();
   void run();
 
   std::unique_ptr<FrontseatSim> sim_;
   std::string link_path_;
   double step_period_s_;
-  mutable std::mutex mu_;  // guards sim_, master_, slave_keep_, received_
-  int master_ = -1;
-  int slave_keep_ = -1;  // held open so the master never sees EIO between client sessions
-  protocol::LineFramer framer_;
+  mutable std::mutex mu_;  // guards sim_, pty_, framer_, received_
+  marine_io::PtyPair pty_;
+  marine_io::LineFramer framer_;
   std::vector<std::string> received_;
   std::atomic<bool> running_{false};
   std::atomic<bool> mute_{false};

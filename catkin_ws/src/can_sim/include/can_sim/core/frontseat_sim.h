@@ -4,7 +4,8 @@
  *
  * Answers $OSD polls with the requested sentences, ACKs every command (with the documented
  * error codes for bad values), runs its own heading/depth/speed autopilot and a waypoint
- * mission, and steps a VehicleModel. ROS-free; PtySimServer puts it on a pty.
+ * mission, and steps a VehicleModel. ROS-free; PtySimServer (frontseat_pty_server.h) puts it
+ * on a pty.
  */
 #pragma once
 
@@ -20,6 +21,14 @@
 
 namespace can_sim {
 namespace frontseat {
+
+// The simulated UVC speaks the driver's own protocol library, with the driver's calibration.
+namespace protocol = iver3_interface::protocol;
+using iver3_interface::Calibration;
+using iver3_interface::kDegToRad;
+using iver3_interface::kRadToDeg;
+using iver3_interface::wrapPi;
+using iver3_interface::wrapTwoPi;
 
 /** A mission waypoint. */
 struct SimWaypoint {

@@ -1,5 +1,4 @@
-#ifndef CAN_BRINGUP_CORE_SHIP_TRACK_H
-#define CAN_BRINGUP_CORE_SHIP_TRACK_H
+#pragma once
 
 /// @file
 /// The simulated ship of sim.launch: a constant-speed track through waypoints, and the GPS that
@@ -87,4 +86,3 @@ class NoisyGps {
 }  // namespace ship
 }  // namespace can_sim
 
-#endif  // CAN_BRINGUP_CORE_SHIP_TRACK_H
