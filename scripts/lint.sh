@@ -26,10 +26,13 @@ catkin_lint_check() {
 }
 
 layering() {
-  # Core libraries stay ROS-free: no ROS headers anywhere under a core/ or protocol folder.
-  local hits
-  hits=$(grep -rn -E '#include *[<"](ros|nodelet|tf2_ros|rosbag|pluginlib)/' \
+  # Core libraries stay ROS-free: no ROS headers anywhere under a core/ or protocol folder, nor
+  # in marine_io outside its ros/ folders (its ROS-free library is shared by both drivers).
+  local hits ros_include='#include *[<"](ros|nodelet|tf2_ros|rosbag|pluginlib|can_msgs)/'
+  hits=$(grep -rn -E "$ros_include" \
     $(find "$SRC" -type d \( -name core -o -name protocol \) ) 2>/dev/null)
+  hits+=$(find "$SRC/marine_io/include" "$SRC/marine_io/src" -path '*/ros' -prune -o -type f \
+    -regex '.*\.\(h\|cpp\)' -print 2>/dev/null | xargs -r grep -n -H -E "$ros_include")
   if [ -n "$hits" ]; then echo "ROS include in a core library:"; echo "$hits"; return 1; fi
   return 0
 }

@@ -33,7 +33,7 @@ target_link_libraries(${PROJECT_NAME} Threads::Threads)
 # The ROS glue helpers: parameters and the raw-sentence topic.
 add_library(${PROJECT_NAME}_ros src/ros/params.cpp src/ros/raw_sentence.cpp)
 target_include_directories(${PROJECT_NAME}_ros PUBLIC include)
-target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
@@ -44,7 +44,7 @@ install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_ros
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_marine_io
+  catkin_add_gtest(${PROJECT_NAME}_test
     test/test_civil_time.cpp
     test/test_fields.cpp
     test/test_json.cpp
@@ -52,9 +52,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_log_line.cpp
     test/test_nmea.cpp
   )
-  target_link_libraries(test_marine_io ${PROJECT_NAME} gtest_main)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} gtest_main)
 
   # Transports against a pty and log files (real threads, wall clock).
-  catkin_add_gtest(test_marine_io_transport test/test_transport.cpp)
-  target_link_libraries(test_marine_io_transport ${PROJECT_NAME} gtest_main)
+  catkin_add_gtest(${PROJECT_NAME}_test_transport test/test_transport.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_transport ${PROJECT_NAME} gtest_main)
 endif()

@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "can_nav/core/vehicle_model.h"
-#include "iver3_interface/protocol/messages.h"
 #include "can_sim/core/can_nav_vehicle_model.h"
 #include "can_sim/core/frontseat_sim.h"
 #include "can_sim/core/frontseat_sim_setup.h"
+#include "iver3_interface/protocol/messages.h"
 
 using namespace iver3_interface;
 using namespace iver3_interface::protocol;

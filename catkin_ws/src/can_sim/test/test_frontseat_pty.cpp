@@ -10,11 +10,11 @@
 #include <thread>
 
 #include "can_nav/core/vehicle_model.h"
+#include "can_sim/core/can_nav_vehicle_model.h"
+#include "can_sim/core/frontseat_pty_server.h"
 #include "iver3_interface/driver/frontseat_driver.h"
 #include "marine_io/civil_time.h"
 #include "marine_io/serial_port.h"
-#include "can_sim/core/can_nav_vehicle_model.h"
-#include "can_sim/core/frontseat_pty_server.h"
 
 using namespace iver3_interface;
 using namespace iver3_interface::protocol;

@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "can_nav/core/vehicle_model.h"
-#include "iver3_interface/protocol/messages.h"
-#include "marine_io/nmea.h"
 #include "can_sim/core/can_nav_vehicle_model.h"
 #include "can_sim/core/frontseat_sim.h"
+#include "iver3_interface/protocol/messages.h"
+#include "marine_io/nmea.h"
 
 using namespace iver3_interface;
 using namespace iver3_interface::protocol;
@@ -103,7 +103,8 @@ TEST(Sim, RefusesBadCommandsWithDocumentedErrors) {
   EXPECT_EQ(a.msg_type, 9);
   EXPECT_EQ(a.status, 1);
   EXPECT_EQ(a.err_num, 20);
-  a = ackOf(s->handleLine(marine_io::frame("OMS,400.0,5.0,10.0,2.0,5"), 0)[0]);  // heading out of range
+  a = ackOf(
+      s->handleLine(marine_io::frame("OMS,400.0,5.0,10.0,2.0,5"), 0)[0]);  // heading out of range
   EXPECT_EQ(a.err_num, 20);
   a = ackOf(s->handleLine(marine_io::frame("OMP,80808080,00,5"), 0)[0]);
   EXPECT_EQ(a.err_num, 21);

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "can_sim/core/modem_sim.h"
 #include "marine_io/nmea.h"
 #include "micromodem_driver/protocol/modem_engine.h"
-#include "can_sim/core/modem_sim.h"
 
 using namespace micromodem_driver::protocol;
 namespace ms = can_sim::modem;

@@ -50,9 +50,9 @@ void checkParsed(const ParseResult& r, bool framed) {
         if constexpr (!std::is_same_v<T, std::monostate>) again = serialize(m, ProtocolOptions());
       },
       r.data);
-  if (!again.empty() && again.size() < marine_io::kDefaultMaxLineLength && !parseLine(again, ProtocolOptions()).ok &&
-      r.type != SentenceType::kOsi && r.type != SentenceType::kGprmc &&
-      r.type != SentenceType::kOmw) {
+  if (!again.empty() && again.size() < marine_io::kDefaultMaxLineLength &&
+      !parseLine(again, ProtocolOptions()).ok && r.type != SentenceType::kOsi &&
+      r.type != SentenceType::kGprmc && r.type != SentenceType::kOmw) {
     // OSI/GPRMC/OMW may carry values (e.g. |lat| near 90 after rounding) that legitimately
     // round out of range; every other round trip must hold.
     std::abort();

@@ -2,9 +2,9 @@
 // replay goes through the real publishing path with known values (protocols.md examples).
 #include <can_msgs/ActuatorState.h>
 #include <can_msgs/Depth.h>
+#include <can_msgs/RawSentence.h>
 #include <gtest/gtest.h>
 #include <iver3_interface/FrontseatStatus.h>
-#include <can_msgs/RawSentence.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>

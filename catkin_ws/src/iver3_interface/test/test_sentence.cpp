@@ -365,4 +365,3 @@ TEST(Parse, UnknownAndEmpty) {
   EXPECT_EQ(parseLine("$", rh(5)).error, "empty");
   EXPECT_EQ(parseBody("CLEAR", rh(5)).error, "unknown_sentence");
 }
-

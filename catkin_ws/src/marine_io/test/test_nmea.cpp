@@ -47,8 +47,10 @@ TEST(Unframe, EveryErrorHasItsOwnStableName) {
   EXPECT_EQ(FrameError::kBadCharacter, unframe(std::string("$ACK,9\x01,0,0"), false).error);
   EXPECT_EQ(FrameError::kBadCharacter, unframe("$ACK,9,\xC3\xA9,0", false).error);
   EXPECT_EQ(FrameError::kBadCharacter, unframe("$CACY$CACFG,SRC,1", false).error);
-  EXPECT_EQ(FrameError::kTooLong, unframe("$" + std::string(kDefaultMaxLineLength, 'A'), false).error);
-  EXPECT_EQ(FrameError::kOk, unframe("$" + std::string(kDefaultMaxLineLength - 1, 'A'), false).error);
+  EXPECT_EQ(FrameError::kTooLong,
+            unframe("$" + std::string(kDefaultMaxLineLength, 'A'), false).error);
+  EXPECT_EQ(FrameError::kOk,
+            unframe("$" + std::string(kDefaultMaxLineLength - 1, 'A'), false).error);
   EXPECT_EQ(FrameError::kTooLong, unframe("$ABCDEFGH", false, 8).error);
 
   EXPECT_STREQ("ok", frameErrorName(FrameError::kOk));

@@ -83,7 +83,8 @@ std::unique_ptr<LineLink> serialLink(const std::string& path, std::size_t max_li
 }  // namespace
 
 TEST(SerialPort, BaudTable) {
-  for (int b : {4800, 9600, 19200, 38400, 57600, 115200, 230400}) EXPECT_TRUE(SerialPort::validBaud(b));
+  for (int b : {4800, 9600, 19200, 38400, 57600, 115200, 230400})
+    EXPECT_TRUE(SerialPort::validBaud(b));
   for (int b : {0, 1200, 12345, 460800}) EXPECT_FALSE(SerialPort::validBaud(b));
   SerialPort p("/dev/null", SerialOptions{12345});
   std::string err;
@@ -283,7 +284,8 @@ TEST(Replay, WaitsForTheGateButNotPastItsTimeout) {
   ASSERT_TRUE(never.open(&err));
   const double t0 = wallNow();
   ReadStatus s = ReadStatus::kTimeout;
-  while (s == ReadStatus::kTimeout && wallNow() - t0 < 2.0) s = never.read(buf, sizeof(buf), &n, 0.02);
+  while (s == ReadStatus::kTimeout && wallNow() - t0 < 2.0)
+    s = never.read(buf, sizeof(buf), &n, 0.02);
   EXPECT_EQ(ReadStatus::kData, s);
   EXPECT_NEAR(0.2, wallNow() - t0, 0.1);
   ::unlink(path.c_str());

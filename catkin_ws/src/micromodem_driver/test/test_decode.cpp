@@ -47,7 +47,8 @@ TEST(Decode, XstTimeAndErrors) {
   const std::string ts = decodeLineToJson("12x3 $CACYC", DecodeOptions{});
   EXPECT_EQ("{\"ok\":false,\"error\":\"bad_timestamp\"}", ts);
   // A stamped line that fails keeps its stamp.
-  const std::string stamped = decodeLineToJson("1797076810.5 $CACYC,0,1,0,1,0,1*00", DecodeOptions{});
+  const std::string stamped =
+      decodeLineToJson("1797076810.5 $CACYC,0,1,0,1,0,1*00", DecodeOptions{});
   EXPECT_EQ("{\"ok\":false,\"log_time\":1797076810.500000,\"error\":\"checksum_mismatch\"}",
             stamped);
 }

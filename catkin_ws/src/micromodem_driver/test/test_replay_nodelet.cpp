@@ -7,8 +7,8 @@
 #include <mutex>
 #include <set>
 
-#include "micromodem_driver/modem_driver.h"
 #include "marine_io/ros/rostest_main.h"
+#include "micromodem_driver/modem_driver.h"
 
 namespace {
 
@@ -101,7 +101,7 @@ void checkDiagnostics() {
   ASSERT_TRUE(waitFor([] { return diagValue("ranges") == 2; }, 10.0));
   std::lock_guard<std::mutex> lk(g_m);
   EXPECT_EQ(1, diagValue("checksum_errors"));
-  EXPECT_EQ(1, diagValue("frame_errors"));   // the oversize line
+  EXPECT_EQ(1, diagValue("frame_errors"));    // the oversize line
   EXPECT_EQ(11, diagValue("garbage_bytes"));  // "\x01\x02\x7f garbage": no '$', not a line
   EXPECT_EQ(1, diagValue("parse_errors"));
   EXPECT_EQ(1, diagValue("can_crc_errors"));

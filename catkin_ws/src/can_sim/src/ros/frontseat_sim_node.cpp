@@ -12,9 +12,9 @@
 #include <string>
 
 #include "can_nav/core/local_frame.h"
-#include "iver3_interface/conversions.h"
 #include "can_sim/core/frontseat_pty_server.h"
 #include "can_sim/core/frontseat_sim_setup.h"
+#include "iver3_interface/conversions.h"
 
 namespace {
 
@@ -117,9 +117,8 @@ int main(int argc, char** argv) {
   ros::WallTimer timer =
       nh.createWallTimer(ros::WallDuration(1.0 / rate_hz), [&](const ros::WallTimerEvent&) {
         SimTruth t;
-        server.withSim([&](fs::FrontseatSim& s) {
-          t = fs::simTruth(s, mo.current_n_mps, mo.current_e_mps);
-        });
+        server.withSim(
+            [&](fs::FrontseatSim& s) { t = fs::simTruth(s, mo.current_n_mps, mo.current_e_mps); });
         const ros::Time stamp(ros::WallTime::now().toSec());
         auto odom = boost::make_shared<nav_msgs::Odometry>();
         toOdometry(t, map, stamp, map_frame, child_frame, odom.get());

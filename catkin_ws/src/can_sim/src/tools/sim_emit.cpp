@@ -6,8 +6,8 @@
 #include <cstring>
 #include <string>
 
-#include "micromodem_driver/protocol/modem_engine.h"
 #include "can_sim/core/modem_sim.h"
+#include "micromodem_driver/protocol/modem_engine.h"
 
 namespace mp = micromodem_driver::protocol;
 namespace ms = can_sim::modem;

@@ -140,8 +140,7 @@ void FrontseatDriver::onLink(marine_io::LinkEvent e, const std::string& detail) 
       }
       emitEvents();
       if (cb_.on_event) {
-        cb_.on_event(
-            {LinkEvent::Level::kWarn, "link to " + io_.describe() + " lost, reopening"});
+        cb_.on_event({LinkEvent::Level::kWarn, "link to " + io_.describe() + " lost, reopening"});
       }
       break;
     }

@@ -315,8 +315,8 @@ ParseResult parseGprmc(const std::vector<std::string>& f) {
     }
     // Two-digit year: RMC has no century; 80-99 -> 19xx keeps old logs sane.
     const int year = yy >= 80 ? 1900 + yy : 2000 + yy;
-    m.utc_sec =
-        static_cast<double>(marine_io::daysFromCivil(year, mon, day)) * 86400.0 + hh * 3600.0 + mm * 60.0 + ss;
+    m.utc_sec = static_cast<double>(marine_io::daysFromCivil(year, mon, day)) * 86400.0 +
+                hh * 3600.0 + mm * 60.0 + ss;
   }
   if (!f[3].empty() || !f[5].empty()) {
     double lat, lon;

@@ -100,7 +100,8 @@ int main(int argc, char** argv) {
   std::string line;
   while (std::getline(*in, line)) {
     const marine_io::LogLine l = marine_io::parseLogLine(line);
-    if (l.kind == marine_io::LogLine::Kind::kBlank || l.kind == marine_io::LogLine::Kind::kComment) {
+    if (l.kind == marine_io::LogLine::Kind::kBlank ||
+        l.kind == marine_io::LogLine::Kind::kComment) {
       continue;
     }
     if (l.kind == marine_io::LogLine::Kind::kBadStamp) {

@@ -95,7 +95,7 @@ class LineLink {
   std::unique_ptr<Transport> transport_;
   LineLinkOptions opt_;
   Callbacks cb_;
-  LineFramer framer_;  // link thread only; stats_ holds a copy
+  LineFramer framer_;      // link thread only; stats_ holds a copy
   mutable std::mutex mu_;  // guards stats_, reconnect_why_
   std::condition_variable cv_;
   LinkStats stats_;

@@ -10,8 +10,7 @@ RawSentencePublisher::RawSentencePublisher(::ros::NodeHandle& nh, const std::str
                                            const std::string& frame_id, uint32_t queue_size)
     : pub_(nh.advertise<can_msgs::RawSentence>(topic, queue_size)), frame_id_(frame_id) {}
 
-void RawSentencePublisher::publish(const std::string& line, bool outgoing,
-                                   double stamp_sec) const {
+void RawSentencePublisher::publish(const std::string& line, bool outgoing, double stamp_sec) const {
   can_msgs::RawSentence::Ptr m(new can_msgs::RawSentence);
   // ros::Time throws on negative values; a bad stamp must not take the driver thread down.
   m->header.stamp = std::isfinite(stamp_sec) && stamp_sec >= 0.0 && stamp_sec < 4.29e9

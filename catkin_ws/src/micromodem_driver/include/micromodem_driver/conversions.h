@@ -11,9 +11,9 @@
 
 #include <string>
 
+#include "marine_io/line_link.h"
 #include "micromodem_driver/protocol/modem_engine.h"
 #include "micromodem_driver/protocol/tdma.h"
-#include "marine_io/line_link.h"
 
 namespace micromodem_driver {
 

@@ -3,9 +3,9 @@
  * @brief ROS glue for one Micro-Modem (ship or vehicle role). The nodelet and the node are thin
  * wrappers around this class.
  *
- * Threads: the link thread (marine_io::LineLink) delivers modem lines, the TDMA runner thread starts
- * slots, a clock thread times the clock-set command; ROS callbacks run on the caller's queue.
- * All engine access is serialised by one mutex. Nothing here blocks the constructor.
+ * Threads: the link thread (marine_io::LineLink) delivers modem lines, the TDMA runner thread
+ * starts slots, a clock thread times the clock-set command; ROS callbacks run on the caller's
+ * queue. All engine access is serialised by one mutex. Nothing here blocks the constructor.
  */
 #pragma once
 

@@ -2,9 +2,9 @@
 
 #include <cstdio>
 
-#include "micromodem_driver/protocol/can_packet.h"
 #include "marine_io/json_writer.h"
 #include "marine_io/log_line.h"
+#include "micromodem_driver/protocol/can_packet.h"
 #include "micromodem_driver/protocol/time_util.h"
 
 namespace micromodem_driver {
@@ -74,7 +74,9 @@ struct JsonVisitor {
   }
   JsonObject operator()(const TmqReply& c) const {
     JsonObject j;
-    return j.addFixed("time", c.time, 6).add("clksrc", c.clock_source).add("pps_source", c.pps_source);
+    return j.addFixed("time", c.time, 6)
+        .add("clksrc", c.clock_source)
+        .add("pps_source", c.pps_source);
   }
   JsonObject operator()(const Cyc& c) const {
     JsonObject j;

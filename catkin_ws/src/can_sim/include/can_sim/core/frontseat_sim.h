@@ -15,9 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "can_sim/core/vehicle_model.h"
 #include "iver3_interface/conversions.h"
 #include "iver3_interface/protocol/messages.h"
-#include "can_sim/core/vehicle_model.h"
 
 namespace can_sim {
 namespace frontseat {

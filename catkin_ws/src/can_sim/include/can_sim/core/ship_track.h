@@ -85,4 +85,3 @@ class NoisyGps {
 
 }  // namespace ship
 }  // namespace can_sim
-

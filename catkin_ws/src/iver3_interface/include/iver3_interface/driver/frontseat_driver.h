@@ -14,8 +14,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
-#include <string>
 #include <optional>
+#include <string>
 
 #include "iver3_interface/protocol/frontseat_link.h"
 #include "marine_io/line_link.h"

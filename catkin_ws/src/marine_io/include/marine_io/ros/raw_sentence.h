@@ -20,8 +20,8 @@ class RawSentencePublisher {
    * @param nh handle the (relative) topic is advertised on.
    * @param frame_id header.frame_id of every message (the device's frame).
    */
-  RawSentencePublisher(::ros::NodeHandle& nh, const std::string& topic,
-                       const std::string& frame_id, uint32_t queue_size = 100);
+  RawSentencePublisher(::ros::NodeHandle& nh, const std::string& topic, const std::string& frame_id,
+                       uint32_t queue_size = 100);
 
   /**
    * @brief Publish one line.

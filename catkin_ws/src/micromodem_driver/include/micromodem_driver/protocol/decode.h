@@ -26,10 +26,11 @@ struct DecodeOptions {
  *
  * The line is a record of the timestamped log format (marine_io/log_line.h): an NMEA sentence
  * or `<UTC epoch seconds> <sentence>`; a bad stamp gives error "bad_timestamp", a blank line
- * "empty", a comment "comment". Output always has `ok`; on success `sentence` (e.g. "CACST") and the typed fields with pyacomms names; on
- * failure `error`. A `$CARXD`/`$CCTXD` whose data is a valid CAN packet v1 also gets a `can`
- * object (seq, tol, lat, lon, depth, flags). Times are UTC epoch seconds with 6 decimals; a time of
- * day whose date is not known is given as seconds of day with `<field>_date_unknown: true`.
+ * "empty", a comment "comment". Output always has `ok`; on success `sentence` (e.g. "CACST") and
+ * the typed fields with pyacomms names; on failure `error`. A `$CARXD`/`$CCTXD` whose data is a
+ * valid CAN packet v1 also gets a `can` object (seq, tol, lat, lon, depth, flags). Times are UTC
+ * epoch seconds with 6 decimals; a time of day whose date is not known is given as seconds of day
+ * with `<field>_date_unknown: true`.
  */
 std::string decodeLineToJson(const std::string& line, const DecodeOptions& opt);
 

@@ -31,8 +31,8 @@ enum class Role { kShip, kVehicle };
 /// Engine parameters (the glue fills these from ROS parameters).
 struct EngineParams {
   Role role = Role::kVehicle;
-  int modem_id = 2;                    ///< own acoustic id (NVRAM SRC)
-  bool require_checksum = true;        ///< reject lines without `*hh`
+  int modem_id = 2;                                                ///< own acoustic id (NVRAM SRC)
+  bool require_checksum = true;                                    ///< reject lines without `*hh`
   std::size_t max_line_length = marine_io::kDefaultMaxLineLength;  ///< bytes
   ClockModeFormat clock_format = ClockModeFormat::kLegacy;
   bool mm2 = false;  ///< MM2: $CCTMS/$CCTMQ instead of $CCCLK/$CCCFQ
