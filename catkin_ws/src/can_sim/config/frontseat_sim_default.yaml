@@ -1,4 +1,4 @@
-# frontseat_sim: simulated Iver3 UVC (iver3_interface). Units on every key.
+# frontseat_sim: simulated Iver3 UVC (can_sim; iver3_interface protocol). Units on every key.
 remote_helm_version: 5        # Remote Helm major version spoken by the simulated UVC
 origin_lat_deg: 41.5          # (deg) where the vehicle starts (north = east = 0)
 origin_lon_deg: -70.6         # (deg)

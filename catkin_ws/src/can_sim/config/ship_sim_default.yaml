@@ -1,7 +1,7 @@
-# ship_sim (can_bringup/ship_sim_node): the simulated surface ship of sim.launch. Units on every key.
+# ship_sim (can_sim/ship_sim_node): the surface ship of can_bringup sim.launch. Units on every key.
 # Required: origin/latitude, origin/longitude, waypoints.
 origin:                     # geodetic origin of the waypoints' local NED frame (deg, WGS-84)
-  latitude: 41.5            # the frontseat simulator's origin (iver3_interface frontseat_sim_default.yaml)
+  latitude: 41.5            # the frontseat simulator's origin (can_sim frontseat_sim_default.yaml)
   longitude: -70.6
 # The vehicle's default mission is a 100 m x 100 m box north-east of the origin; the ship
 # circles around it, 100-150 m outside, so the ranges come from every side over a pass.
