@@ -26,6 +26,7 @@ add_library(${PROJECT_NAME}
   src/pty.cpp
   src/replay.cpp
   src/serial_port.cpp
+  src/transport.cpp
 )
 target_include_directories(${PROJECT_NAME} PUBLIC include)
 target_link_libraries(${PROJECT_NAME} Threads::Threads)

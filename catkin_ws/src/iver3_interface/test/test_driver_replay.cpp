@@ -34,10 +34,10 @@ TEST(Replay, TimestampedFileGoesThroughTheSamePath) {
   };
   DriverConfig dc;
   dc.silence_reconnect_s = 0.0;
+  marine_io::ReplayOptions ro;
+  ro.rate = 0.0;  // as fast as possible
   FrontseatDriver d(
-      dc,
-      std::make_unique<marine_io::ReplayTransport>(TEST_DATA_DIR "/replay_sample.txt",
-                                                   marine_io::ReplayOptions{0.0}),
+      dc, std::make_unique<marine_io::ReplayTransport>(TEST_DATA_DIR "/replay_sample.txt", ro),
       [](const HelmRequest&) { return OmpCommand{}; }, cb);
   d.start();
   ASSERT_TRUE(waitFor([&] { return d.status().finished; }, 5.0));

@@ -11,13 +11,7 @@
 #include <chrono>
 #include <cstring>
 
-#include "marine_io/civil_time.h"
-
 namespace marine_io {
-
-double Transport::now() const {
-  return wallNow();
-}
 
 namespace {
 speed_t baudConstant(int baud) {
