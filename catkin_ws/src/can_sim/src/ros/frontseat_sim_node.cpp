@@ -3,7 +3,6 @@
 // simulators (the modem channel) and system tests can see where the vehicle really is.
 // Nothing on the vehicle may subscribe to these topics.
 #include <nav_msgs/Odometry.h>
-#include <ros/package.h>
 #include <ros/ros.h>
 #include <sensor_msgs/NavSatFix.h>
 
@@ -14,6 +13,7 @@
 #include "can_nav/core/local_frame.h"
 #include "can_sim/core/frontseat_pty_server.h"
 #include "can_sim/core/frontseat_sim_setup.h"
+#include "can_sim/ros/default_model.h"
 #include "iver3_interface/conversions.h"
 
 namespace {
@@ -60,15 +60,11 @@ int main(int argc, char** argv) {
     ROS_FATAL_STREAM(fs::simUsage("frontseat_sim_node"));
     return 2;
   }
-  if (cl.model_file.empty()) {
-    const std::string can_nav = ros::package::getPath("can_nav");
-    if (can_nav.empty()) {
-      ROS_FATAL("frontseat_sim_node: package can_nav not found; pass --model FILE");
-      return 1;
-    }
-    cl.model_file = can_nav + "/config/remus_prior_model.yaml";
-  }
   std::string err;
+  if (cl.model_file.empty() && (cl.model_file = fs::defaultVehicleModelFile(&err)).empty()) {
+    ROS_FATAL_STREAM("frontseat_sim_node: " << err);
+    return 1;
+  }
   fs::CanNavModelOptions mo;
   auto simulator = fs::makeFrontseatSim(cl, &mo, &err);
   if (!simulator) {

@@ -1,6 +1,4 @@
 // frontseat_sim: the simulated Iver3 UVC on a pty. See README "Frontseat simulator".
-#include <ros/package.h>
-
 #include <csignal>
 #include <iostream>
 #include <memory>
@@ -9,6 +7,7 @@
 
 #include "can_sim/core/frontseat_pty_server.h"
 #include "can_sim/core/frontseat_sim_setup.h"
+#include "can_sim/ros/default_model.h"
 
 namespace {
 volatile std::sig_atomic_t g_stop = 0;
@@ -24,17 +23,11 @@ int main(int argc, char** argv) {
     std::cerr << fs::simUsage("frontseat_sim");
     return 2;
   }
-  if (cl.model_file.empty()) {
-    // Looked up at run time so that the default works from devel, install or another machine.
-    const std::string can_nav = ros::package::getPath("can_nav");
-    if (can_nav.empty()) {
-      std::cerr << "frontseat_sim: package can_nav not found (is the workspace sourced?); "
-                   "pass --model FILE\n";
-      return 1;
-    }
-    cl.model_file = can_nav + "/config/remus_prior_model.yaml";
-  }
   std::string err;
+  if (cl.model_file.empty() && (cl.model_file = fs::defaultVehicleModelFile(&err)).empty()) {
+    std::cerr << "frontseat_sim: " << err << "\n";
+    return 1;
+  }
   fs::CanNavModelOptions mo;
   auto simulator = fs::makeFrontseatSim(cl, &mo, &err);
   if (!simulator) {
