@@ -2,9 +2,9 @@
 // replay goes through the real publishing path with known values (protocols.md examples).
 #include <can_msgs/ActuatorState.h>
 #include <can_msgs/Depth.h>
+#include <can_msgs/RawSentence.h>
 #include <gtest/gtest.h>
 #include <iver3_interface/FrontseatStatus.h>
-#include <iver3_interface/RawSentence.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "iver3_interface/ros/iver3_driver_ros.h"
+#include "marine_io/ros/rostest_main.h"
 
 using iver3_interface::Iver3DriverRos;
 
@@ -91,6 +92,7 @@ TEST(GlueReplay, PublishesKnownValues) {
   sensor_msgs::NavSatFix::ConstPtr dr;
   iver3_interface::FrontseatStatus::ConstPtr status;
   int raw = 0;
+  can_msgs::RawSentence::ConstPtr first_raw;
   auto s1 = nh.subscribe<sensor_msgs::Imu>("imu/data", 10,
                                            boost::function<void(const sensor_msgs::Imu::ConstPtr&)>(
                                                [&](const sensor_msgs::Imu::ConstPtr& m) {
@@ -124,11 +126,12 @@ TEST(GlueReplay, PublishesKnownValues) {
             std::lock_guard<std::mutex> l(mu);
             status = m;
           }));
-  auto s6 = nh.subscribe<iver3_interface::RawSentence>(
+  auto s6 = nh.subscribe<can_msgs::RawSentence>(
       "raw", 100,
-      boost::function<void(const iver3_interface::RawSentence::ConstPtr&)>(
-          [&](const iver3_interface::RawSentence::ConstPtr&) {
+      boost::function<void(const can_msgs::RawSentence::ConstPtr&)>(
+          [&](const can_msgs::RawSentence::ConstPtr& m) {
             std::lock_guard<std::mutex> l(mu);
+            if (!first_raw) first_raw = m;
             ++raw;
           }));
   Iver3DriverRos glue(nh, p, "replay");
@@ -156,18 +159,14 @@ TEST(GlueReplay, PublishesKnownValues) {
   EXPECT_NEAR(dr->latitude, 41.123456, 1e-9);
   EXPECT_NEAR(dr->longitude, -70.654321, 1e-9);
   EXPECT_NEAR(dr->altitude, -3.048, 1e-9);
+  // The raw topic carries the line as read, without its line end, stamped with the file time.
+  EXPECT_FALSE(first_raw->outgoing);
+  EXPECT_EQ(first_raw->sentence.rfind("$OSI,8080808080,N,3,", 0), 0u) << first_raw->sentence;
+  EXPECT_EQ(first_raw->sentence.back(), 'A');  // "*3A", no CR LF
+  EXPECT_NEAR(first_raw->header.stamp.toSec(), 1559743387.00, 1e-3);
   EXPECT_EQ(status->mode, "N");
   EXPECT_EQ(status->error, "N");
   EXPECT_DOUBLE_EQ(status->battery_percent, 87.0);
 }
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_glue");
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();
-  return rc;
-}
+MARINE_IO_ROSTEST_MAIN("test_glue")

@@ -1,0 +1,172 @@
+// modem_sim: two or more virtual Micro-Modems on ptys with an acoustic channel between them.
+// Positions come from sensor_msgs/NavSatFix topics (altitude = -depth), one per modem.
+#include <poll.h>
+#include <ros/ros.h>
+#include <sensor_msgs/NavSatFix.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <mutex>
+#include <thread>
+
+#include "can_sim/core/modem_sim.h"
+#include "marine_io/civil_time.h"
+#include "marine_io/line_framer.h"
+#include "marine_io/log_line.h"
+#include "marine_io/pty.h"
+#include "marine_io/ros/params.h"
+
+namespace ms = can_sim::modem;
+
+namespace {
+
+struct Pty {
+  marine_io::PtyPair pair;
+  marine_io::LineFramer framer{4096};
+};
+
+double num(XmlRpc::XmlRpcValue& v, const char* k, double def) {
+  double x = def;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct || !v.hasMember(k)) return def;
+  return marine_io::xmlNumber(v[k], &x) ? x : def;
+}
+
+class SimNode {
+ public:
+  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
+    XmlRpc::XmlRpcValue list;
+    std::vector<ms::SimModemConfig> cfgs;
+    if (!pnh.getParam("modems", list) || list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+      ROS_FATAL("modem_sim: ~modems (list of {id, link, ...}) is required");
+      return;
+    }
+    for (int i = 0; i < list.size(); ++i) {
+      ms::SimModemConfig c;
+      c.id = static_cast<int>(num(list[i], "id", i + 1));
+      c.link = "/tmp/micromodem_sim_" + std::to_string(c.id);
+      if (list[i].getType() == XmlRpc::XmlRpcValue::TypeStruct && list[i].hasMember("link") &&
+          list[i]["link"].getType() == XmlRpc::XmlRpcValue::TypeString) {
+        c.link = static_cast<std::string>(list[i]["link"]);
+      }
+      c.clock_mode = static_cast<int>(num(list[i], "clock_mode", 3));
+      c.clock_offset_sec = num(list[i], "clock_offset", 0.0);
+      c.cst_version = static_cast<int>(num(list[i], "cst_version", 6));
+      c.launch_latency_sec = num(list[i], "launch_latency", 0.0);
+      cfgs.push_back(c);
+    }
+    ms::ChannelParams ch;
+    pnh.param("sound_speed", ch.sound_speed_mps, ch.sound_speed_mps);
+    pnh.param("range_noise_sd", ch.range_noise_sd_m, ch.range_noise_sd_m);
+    pnh.param("loss_probability", ch.loss_probability, ch.loss_probability);
+    pnh.param("max_range", ch.max_range_m, ch.max_range_m);
+    pnh.param("doppler_noise_sd", ch.doppler_noise_sd_mps, ch.doppler_noise_sd_mps);
+    pnh.param("processing_delay", ch.processing_delay_sec, ch.processing_delay_sec);
+    int seed = 1;
+    pnh.param("seed", seed, seed);
+    ch.seed = static_cast<uint32_t>(seed);
+    std::string record;
+    pnh.param<std::string>("record_file", record, "");
+    if (!record.empty()) record_.open(record);
+    core_.reset(new ms::SimCore(cfgs, ch));
+    ptys_ = std::vector<Pty>(cfgs.size());
+    last_fix_.resize(cfgs.size());
+    for (std::size_t i = 0; i < cfgs.size(); ++i) {
+      std::string err;
+      if (!ptys_[i].pair.open(cfgs[i].link, &err)) {
+        ROS_FATAL_STREAM("modem_sim: cannot create pty for " << cfgs[i].link << ": " << err);
+        return;
+      }
+      subs_.push_back(nh.subscribe<sensor_msgs::NavSatFix>(
+          "sim/modem_" + std::to_string(cfgs[i].id) + "/fix", 10,
+          [this, i](const sensor_msgs::NavSatFixConstPtr& m) { onFix(i, *m); }));
+      ROS_INFO_STREAM("modem_sim: modem " << cfgs[i].id << " on " << cfgs[i].link);
+    }
+    core_->boot(marine_io::wallNow());
+    running_ = true;
+    thread_ = std::thread(&SimNode::loop, this);
+  }
+
+  ~SimNode() {
+    running_ = false;
+    if (thread_.joinable()) thread_.join();
+    ptys_.clear();  // closes the ptys and removes their links
+  }
+
+ private:
+  void onFix(std::size_t i, const sensor_msgs::NavSatFix& f) {
+    if (!std::isfinite(f.latitude) || !std::isfinite(f.longitude)) return;
+    const double t = marine_io::wallNow();
+    ms::NodeState s;
+    s.valid = true;
+    s.lat_deg = f.latitude;
+    s.lon_deg = f.longitude;
+    s.depth_m = std::isfinite(f.altitude) ? -f.altitude : 0.0;
+    auto& last = last_fix_[i];
+    if (last.first.valid && t - last.second > 0.2) {
+      // Velocity from successive fixes: enough for the channel's Doppler.
+      const double dt = t - last.second;
+      const double kR = 6371008.8;
+      s.vel_north_mps = (s.lat_deg - last.first.lat_deg) * M_PI / 180.0 * kR / dt;
+      s.vel_east_mps = (s.lon_deg - last.first.lon_deg) * M_PI / 180.0 * kR *
+                       std::cos(s.lat_deg * M_PI / 180.0) / dt;
+      s.vel_down_mps = (s.depth_m - last.first.depth_m) / dt;
+      last = {s, t};
+    } else if (!last.first.valid) {
+      last = {s, t};
+    } else {
+      s.vel_north_mps = last.first.vel_north_mps;
+      s.vel_east_mps = last.first.vel_east_mps;
+      s.vel_down_mps = last.first.vel_down_mps;
+    }
+    std::lock_guard<std::mutex> lk(mtx_);
+    core_->setState(i, s);
+  }
+
+  void loop() {
+    std::vector<struct pollfd> pfds(ptys_.size());
+    std::vector<std::string> lines;
+    char buf[512];
+    while (running_) {
+      for (std::size_t i = 0; i < ptys_.size(); ++i) pfds[i] = {ptys_[i].pair.master(), POLLIN, 0};
+      ::poll(pfds.data(), pfds.size(), 10);
+      const double now = marine_io::wallNow();
+      std::lock_guard<std::mutex> lk(mtx_);
+      for (std::size_t i = 0; i < ptys_.size(); ++i) {
+        if (!(pfds[i].revents & POLLIN)) continue;
+        const long n = ptys_[i].pair.readMaster(buf, sizeof(buf));
+        if (n <= 0) continue;
+        lines.clear();
+        ptys_[i].framer.push(buf, static_cast<std::size_t>(n), &lines);
+        for (const auto& l : lines) core_->onHostLine(i, l, now);
+      }
+      for (const auto& e : core_->poll(now)) {
+        // With nobody reading, the output queues in the pty or is lost, as on a real serial
+        // line with no host attached.
+        (void)ptys_[e.modem].pair.writeMaster(e.line + marine_io::kCrLf);
+        if (record_) record_ << marine_io::formatLogLine(e.due_sec, e.line) << '\n' << std::flush;
+      }
+    }
+  }
+
+  std::unique_ptr<ms::SimCore> core_;
+  std::vector<Pty> ptys_;
+  std::vector<std::pair<ms::NodeState, double>> last_fix_;
+  std::vector<ros::Subscriber> subs_;
+  std::ofstream record_;
+  std::mutex mtx_;
+  std::atomic<bool> running_{false};
+  std::thread thread_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "modem_sim");
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  SimNode node(nh, pnh);
+  ros::spin();
+  return 0;
+}
