@@ -21,6 +21,7 @@ find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -43,7 +44,7 @@ add_library(${PROJECT_NAME}_core
 )
 # GeographicLib's headers live in /usr/include, already on every path.
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(${PROJECT_NAME}_core PUBLIC Ceres::ceres ${GeographicLib_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core PUBLIC Ceres::ceres ${GeographicLib_LIBRARIES} Threads::Threads)
 target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
 
 # YAML files of the estimator (model and parameters); ROS-free as well.

@@ -17,6 +17,7 @@ estimator: can_dyn          # can_dyn | can_kin | can_kin_dvl | can_dyn_dvl | dr
 # current_hypotheses: [changing, steady, none]  # the variant sets it (can_dyn); [] elsewhere
 # current_hypothesis_weights: []  # prior probabilities, one per hypothesis; [] = equal
 hypothesis_switch: 0.001    # probability per range or range-rate that the right hypothesis changes
+parallel_hypotheses: true   # the bank's filters on two threads (the same result, bit for bit)
 ship_position_source: ship_gps  # ship_gps (post-processing) | packet (onboard: position in the CAN packet)
 
 rk4_step: 0.1               # internal RK4 step (s)

@@ -208,6 +208,22 @@ TEST(NavigatorBank, EstimateIsTheMixtureOfTheMembers) {
   EXPECT_TRUE(mix.pose_cov.allFinite() && mix.twist_cov.allFinite() && mix.ship_cov.allFinite());
 }
 
+TEST(NavigatorBank, TwoThreadsGiveTheOneThreadResultExactly) {
+  NavParams serial = bankParams();
+  serial.parallel_hypotheses = false;
+  NavigatorBank a(bankParams(), defaultRemusModel()), b(serial, defaultRemusModel());
+  std::vector<double> reported_a, reported_b;
+  a.setUpdateCallback([&](const UpdateRecord& r) { reported_a.push_back(r.nis); });
+  b.setUpdateCallback([&](const UpdateRecord& r) { reported_b.push_back(r.nis); });
+  const BankRun ra = runBank(Eigen::Vector2d(0.05, 0.15), &a);
+  const BankRun rb = runBank(Eigen::Vector2d(0.05, 0.15), &b);
+  EXPECT_EQ(ra.estimate.position, rb.estimate.position);
+  EXPECT_EQ(ra.estimate.pose_cov, rb.estimate.pose_cov);
+  EXPECT_EQ(ra.weights, rb.weights);
+  EXPECT_EQ(reported_a, reported_b);
+  EXPECT_GT(reported_a.size(), 1000u);
+}
+
 TEST(NavigatorBank, BadInputIsRejectedOnceAndCounted) {
   NavigatorBank bank(bankParams(), defaultRemusModel());
   EXPECT_FALSE(bank.addDepth(kT0, std::nan("")));

@@ -266,6 +266,7 @@ ParamFields paramFields(core::NavParams& p) {
       {"estimate_current", &p.estimate_current},
       {"estimate_model_error", &p.estimate_model_error},
       {"estimate_current_rate", &p.estimate_current_rate},
+      {"parallel_hypotheses", &p.parallel_hypotheses},
   };
   f.ints = {{"range_reject_reopen", &p.range_reject_reopen},
             {"gate_reopen", &p.gate_reopen},

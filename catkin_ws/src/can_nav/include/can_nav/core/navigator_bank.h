@@ -92,6 +92,10 @@ class NavigatorBank {
 
   template <class F>
   bool forEach(F f);
+  /// f on every member, on two threads when parallel_hypotheses (members share nothing until
+  /// reweigh(); only the reporting member calls the update callback).
+  template <class F>
+  void forEachParallel(F f);
   /// Folds the pending likelihoods into the weights, in time order, and picks the best.
   void reweigh();
 

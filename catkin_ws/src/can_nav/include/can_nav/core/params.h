@@ -189,6 +189,9 @@ struct NavParams {
   /// so that no hypothesis's weight falls to zero and a current that starts mid-dive can still
   /// win (unitless, in [0, 0.5)).
   double hypothesis_switch = 0.001;
+  /// Run the bank's filters on two threads (they are independent between measurements; the
+  /// result is the same bit for bit). Off: one thread.
+  bool parallel_hypotheses = true;
 
   /// The parameters of one hypothesis's filter: these with the current flags it implies.
   NavParams forHypothesis(CurrentHypothesis h) const;
