@@ -89,5 +89,5 @@ fi
   echo "|---|---|---|"
   echo "| identify --dataset lawnmower_a, wall (median of $ID_RUNS) | $id_wall s | |"
   printf '%s\n' "${rows[@]}"
-  [ ${#rt_rows[@]} -gt 0 ] && printf '%s\n' "${rt_rows[@]}"
+  if [ ${#rt_rows[@]} -gt 0 ]; then printf '%s\n' "${rt_rows[@]}"; fi
 } | tee "$OUT/bench.md"
