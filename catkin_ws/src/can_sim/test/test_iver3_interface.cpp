@@ -3,11 +3,11 @@
 // path (forwarding, refusal of NaN, watchdog release).
 #include <can_msgs/ActuatorState.h>
 #include <can_msgs/Depth.h>
+#include <can_msgs/RawSentence.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <iver3_interface/FrontseatStatus.h>
 #include <iver3_interface/HelmCommand.h>
-#include <can_msgs/RawSentence.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
@@ -90,8 +90,8 @@ class NodeletInterface : public ::testing::Test {
         nh, "frontseat/status", [](const iver3_interface::FrontseatStatus::ConstPtr& m) {
           keep<iver3_interface::FrontseatStatus>(&g_status, m);
         }));
-    subs_.push_back(sub<can_msgs::RawSentence>(
-        nh, "raw", [](const can_msgs::RawSentence::ConstPtr& m) {
+    subs_.push_back(
+        sub<can_msgs::RawSentence>(nh, "raw", [](const can_msgs::RawSentence::ConstPtr& m) {
           std::lock_guard<std::mutex> l(g_mu);
           (m->outgoing ? g_raw_tx : g_raw_rx)++;
         }));
