@@ -547,8 +547,12 @@ void NavNode::publishEstimate() {
   // A fused range is the correction a helm waits for: it goes out at once, not at the next
   // output_period tick (that alone was 0-100 ms of range -> odometry latency).
   const bool range_fused = !awaiting_odom_.empty();
-  if (est.time <= last_output_time_ ||
-      (!range_fused && !(est.time >= last_output_time_ + node_params_.output_period)))
+  // A range that came after a later-stamped input is re-filtered into the estimate at that
+  // input's stamp, already published: publish the corrected estimate again at the same stamp
+  // (odometry and fix; tf refuses a repeated stamp) rather than wait for the next input.
+  const bool repeat = range_fused && est.time == last_output_time_;
+  if (!repeat && (est.time <= last_output_time_ ||
+                  (!range_fused && !(est.time >= last_output_time_ + node_params_.output_period))))
     return;
   last_output_time_ = est.time;
 
@@ -581,7 +585,7 @@ void NavNode::publishEstimate() {
   // would draw a line that is no ship's path.
   if (nav_->shipInitialized()) ship_track_.add(est.time, shipPoint(est));
   markers_dirty_ = true;
-  if (tf_) {
+  if (tf_ && !repeat) {
     geometry_msgs::TransformStamped tf;
     tf.header = odom->header;
     tf.child_frame_id = odom->child_frame_id;
