@@ -13,8 +13,9 @@ nav:
   estimate_model_error: true
   model_error_sigma_surge: 0.08  # the prior's surge error on the benchmark dives (m/s)
   model_error_tau: 2000.0   # a model error that lasts the dive (s)
-  # One filter, not the bank of current hypotheses: with a model this far off the bank was
-  # overconfident on the depth manoeuvres (why is not yet known). Measured (evaluate,
+  # One filter, not the bank of current hypotheses: with a model this far off, the still-water
+  # member took 92-98 % of the weight on undulate_s while its compass bias ran to 5-7 deg,
+  # absorbing the model's errors, and the mixture was overconfident. Measured (evaluate,
   # no DVL, this overlay): the bank 2.10 / 2.44 / 6.28 m XY RMSE on lawnmower_a /
   # lawnmower_current_a / undulate_s with truth inside 3 sigma 99.9 / 100 / 71.9 %; one filter
   # 2.81 / 3.55 / 4.76 m, 100 / 100 / 99.7 %. Honest first.
