@@ -1,3 +1,7 @@
+#include <memory>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "can_nav/core/geometry.h"
@@ -108,4 +112,53 @@ TEST(ProcessModel, RudderTurnsToStarboard) {
   model->propagate(in, 5.0, x, nullptr);
   EXPECT_GT(x(kRateR), 0.0);
   EXPECT_GT(x(kYaw), 0.0);
+}
+
+// The analytic continuous Jacobian against central differences of the derivative, over states
+// that reach every branch of the model: level cruise, a steep sideslipping turn with stalled
+// fins, reverse flow over the fins (astern), a pitched dive with the propeller reversed, and no
+// flow at all (the fins drop out).
+TEST(ProcessModel, ContinuousJacobianMatchesNumeric) {
+  VehicleModel over_ground = defaultRemusModel();
+  over_ground.geometry.thrust_inflow_over_ground = true;
+  std::vector<std::unique_ptr<ProcessModel>> models;
+  models.push_back(makeKinematicModel(false, 0.1));
+  models.push_back(makeKinematicModel(true, 0.1));
+  models.push_back(makeDynamicModel(defaultRemusModel(), false, 0.1));
+  models.push_back(makeDynamicModel(defaultRemusModel(), true, 0.1));
+  models.push_back(makeDynamicModel(over_ground, true, 0.1));
+  std::vector<std::pair<Eigen::VectorXd, VehicleInput>> cases;
+  Eigen::VectorXd x = typicalState(14);
+  cases.push_back({x, typicalInput()});
+  x.segment<6>(kVelU) << 1.1, 0.45, -0.3, 0.2, -0.15, 0.4;
+  VehicleInput stalled = typicalInput();
+  stalled.fin = {{0.6, 0.6, -0.5, 0.5}};
+  cases.push_back({x, stalled});
+  x.segment<6>(kVelU) << -0.6, 0.1, 0.05, 0.0, 0.02, -0.03;
+  cases.push_back({x, typicalInput()});
+  x.segment<3>(kRoll) << -0.3, 0.6, -2.5;
+  x.segment<6>(kVelU) << 0.9, -0.05, 0.2, -0.1, 0.3, 0.1;
+  VehicleInput astern = typicalInput();
+  astern.prop_speed = -60.0;
+  cases.push_back({x, astern});
+  x.segment<6>(kVelU).setZero();
+  cases.push_back({x, typicalInput()});
+  for (const auto& model : models) {
+    for (const auto& c : cases) {
+      const Eigen::VectorXd x0 = c.first.head(model->dim());
+      Eigen::MatrixXd a;
+      model->continuousJacobian(x0, c.second, &a);
+      auto f = [&](const Eigen::VectorXd& xi) {
+        Eigen::VectorXd d;
+        model->derivative(xi, c.second, &d);
+        return d;
+      };
+      const Eigen::MatrixXd an = numericalJacobian(f, x0);
+      ASSERT_EQ(a.rows(), model->dim());
+      EXPECT_LT((a - an).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + an.cwiseAbs().maxCoeff()))
+          << "dim " << model->dim() << " state " << x0.transpose() << "\nanalytic\n"
+          << a << "\nnumeric\n"
+          << an;
+    }
+  }
 }

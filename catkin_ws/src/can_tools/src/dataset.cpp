@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -83,8 +84,20 @@ RowFault parseRow(const std::string& line, const std::vector<std::string>& colum
   for (size_t c = 0; c < n; ++c) {
     const char* field_end = std::strchr(p, ',');
     if (!field_end) field_end = p + std::strlen(p);
-    char* end = nullptr;
-    const double v = std::strtod(p, &end);
+    // from_chars, not strtod: the same correctly rounded value, without the locale lookups that
+    // made strtod the largest cost of reading a dive. It takes no leading blank or '+'.
+    const char* start = p;
+    while (start < field_end && std::isspace(static_cast<unsigned char>(*start))) ++start;
+    if (start < field_end && *start == '+') ++start;
+    double v = 0.0;
+    const std::from_chars_result parsed = std::from_chars(start, field_end, v);
+    const char* end = p;
+    if (parsed.ec == std::errc()) {
+      end = parsed.ptr;
+    } else if (parsed.ec == std::errc::result_out_of_range) {
+      end = parsed.ptr;
+      v = std::strtod(start, nullptr);  // what it overflows to (inf) or underflows to (0)
+    }
     const char* rest = end;
     while (rest < field_end && std::isspace(static_cast<unsigned char>(*rest))) ++rest;
     if (end == p || end > field_end || rest != field_end) {

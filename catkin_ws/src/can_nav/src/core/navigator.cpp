@@ -13,6 +13,23 @@ namespace can_nav {
 namespace core {
 namespace {
 
+// P <- F P F' for F = blockdiag(F_v, I): only the vehicle's NV rows and columns change. With P
+// symmetric that is [F P_vv F', F P_vr; P_rv F', P_rr]: F times each column's vehicle part
+// (a fixed-size product, no packing), one NV x NV product, and the lower-left block is the
+// transpose of the upper-right. fp: work space, NV x n.
+template <int NV>
+void propagateCovariance(const Eigen::MatrixXd& F, Eigen::MatrixXd* P, Eigen::MatrixXd* fp) {
+  const int n = static_cast<int>(P->rows());
+  const Eigen::Map<const Eigen::Matrix<double, NV, NV>> f(F.data());
+  fp->resize(NV, n);
+  for (int j = 0; j < n; ++j)
+    fp->col(j).template head<NV>().noalias() = f * P->col(j).template head<NV>();
+  P->topRightCorner(NV, n - NV) = fp->rightCols(n - NV);
+  P->bottomLeftCorner(n - NV, NV) = fp->rightCols(n - NV).transpose();
+  const Eigen::Matrix<double, NV, NV> fpv = fp->leftCols(NV);
+  P->template topLeftCorner<NV, NV>() = fpv.lazyProduct(f.transpose());
+}
+
 bool finite(double v) {
   return std::isfinite(v);
 }
@@ -28,6 +45,18 @@ double nextSlot(double t, double cycle, const std::vector<double>& slots) {
     }
   }
   return best;
+}
+
+// P <- (P + P') / 2 in place, against the asymmetry that rounding leaves after an update.
+void symmetrize(Eigen::MatrixXd* P) {
+  const int n = static_cast<int>(P->rows());
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < j; ++i) {
+      const double m = 0.5 * ((*P)(i, j) + (*P)(j, i));
+      (*P)(i, j) = m;
+      (*P)(j, i) = m;
+    }
+  }
 }
 
 }  // namespace
@@ -454,20 +483,24 @@ void Navigator::predictTo(double t) {
 void Navigator::propagate(double dt) {
   if (!(dt > 0.0)) return;
   const int nv = layout_.vehicleBlock();
-  Eigen::MatrixXd F;
-  const Eigen::VectorXd x_before = x_.head(nv);
-  process_->propagate(input_, dt, x_.head(nv), &F);
-  if (!x_.head(nv).allFinite() || !F.allFinite()) {
+  Eigen::Matrix<double, kVehicleWithCurrentDim, 1> x_before;
+  x_before.head(nv) = x_.head(nv);
+  process_->propagate(input_, dt, x_.head(nv), &F_);
+  if (!x_.head(nv).allFinite() || !F_.allFinite()) {
     // The model left its domain (a wild state after bad data): keep the filter alive with a
     // constant-velocity step from the last good state, zero the body rates and say so.
-    x_.head(nv) = x_before;
+    x_.head(nv) = x_before.head(nv);
     x_.segment<3>(kRateP).setZero();
-    fallback_->propagate(input_, dt, x_.head(nv), &F);
+    fallback_->propagate(input_, dt, x_.head(nv), &F_);
     reject("numerical", "propagation");
   }
-  // P <- F P F' with F = blockdiag(F_v, I, F_ship, I): only touched rows and columns change.
-  P_.topRows(nv) = F * P_.topRows(nv);
-  P_.leftCols(nv) = P_.leftCols(nv) * F.transpose();
+  // P <- F P F' with F = blockdiag(F_v, I, ...): only the vehicle's rows and columns change.
+  // With P symmetric, [F P_vv F', F P_vr; P_rv F', P_rr]: one product F P_v. (nv x n) and one
+  // nv x nv, and the lower-left block is the transpose of the upper-right.
+  if (nv == kVehicleWithCurrentDim)
+    propagateCovariance<kVehicleWithCurrentDim>(F_, &P_, &FP_);
+  else
+    propagateCovariance<kVehicleDim>(F_, &P_, &FP_);
   if (layout_.has_model_error) propagateModelError(dt);
   if (layout_.has_current_rate) {
     // c <- c + dt c_rate (an integrated random walk, exact over dt): only the current's rows
@@ -778,28 +811,29 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
   }
   rejected_in_a_row = 0;
   Eigen::MatrixXd K = llt.solve(PHt.transpose()).transpose();
-  const Eigen::VectorXd x_before = x_;
-  const Eigen::MatrixXd P_before = P_;
+  x_backup_ = x_;
+  P_backup_ = P_;  // into kept storage: no allocation
   if (!consider.empty()) {
     // Schmidt update: zero gain on the considered states. The other rows keep the optimal
     // gain, so P+ = P - K PHt' - PHt K' + K S K' leaves the considered states' own block
-    // unchanged and updates only their cross-covariance with the corrected states.
+    // unchanged and updates only their cross-covariance with the corrected states. As two
+    // rank-m products: P+ = P - K PHt' + V K', V = K S - PHt (zero on the optimal rows).
     K(consider, Eigen::all).setZero();
-    x_ += K * y;
-    const Eigen::MatrixXd KPHt = K * PHt.transpose();
-    P_ -= KPHt + KPHt.transpose();
-    P_.noalias() += K * S * K.transpose();
+    x_.noalias() += K * y;
+    const Eigen::MatrixXd V = K * S - PHt;
+    P_.noalias() -= K * PHt.transpose();
+    P_.noalias() += V * K.transpose();
   } else {
-    x_ += K * y;
+    x_.noalias() += K * y;
     P_.noalias() -= K * PHt.transpose();
   }
-  P_ = 0.5 * (P_ + P_.transpose());
+  symmetrize(&P_);
   x_(kRoll) = wrapAngle(x_(kRoll));
   x_(kYaw) = wrapAngle(x_(kYaw));
   if (layout_.has_bias) x_(layout_.bias()) = wrapAngle(x_(layout_.bias()));
   if (!x_.allFinite() || !P_.allFinite() || (P_.diagonal().array() <= 0.0).any()) {
-    x_ = x_before;
-    P_ = P_before;
+    x_.swap(x_backup_);
+    P_.swap(P_backup_);
     return finish("numerical");
   }
   if (sensor == "range") repairCovariance();

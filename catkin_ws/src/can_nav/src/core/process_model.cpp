@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include <ceres/jet.h>
 
@@ -32,7 +33,35 @@ void kinematics(const T* x, bool with_current, T* xdot) {
   }
 }
 
-// RK4 over the models below. Derived provides template <T> void eval(const T*, in, T*).
+// d xdot / dx of the kinematics above into the position and attitude rows of a (zeroed). Both
+// are linear in the velocities; their attitude partials come from a Jet of the three angles.
+template <int N>
+void kinematicsJacobian(const double* x, Eigen::Matrix<double, N, N>* a) {
+  using J3 = ceres::Jet<double, 3>;
+  const J3 roll(x[kRoll], 0), pitch(x[kPitch], 1), yaw(x[kYaw], 2);
+  const Eigen::Matrix<J3, 3, 3> r = bodyToWorld(roll, pitch, yaw);
+  const Eigen::Matrix<J3, 3, 3> l = bodyRatesToEulerRates(roll, pitch);
+  for (int i = 0; i < 3; ++i) {
+    J3 pos_dot(0.0), att_dot(0.0);
+    for (int j = 0; j < 3; ++j) {
+      pos_dot += r(i, j) * x[kVelU + j];
+      att_dot += l(i, j) * x[kRateP + j];
+      (*a)(kPosN + i, kVelU + j) = r(i, j).a;
+      (*a)(kRoll + i, kRateP + j) = l(i, j).a;
+    }
+    a->template block<1, 3>(kPosN + i, kRoll) = pos_dot.v.transpose();
+    a->template block<1, 3>(kRoll + i, kRoll) = att_dot.v.transpose();
+  }
+  if constexpr (N == kVehicleWithCurrentDim) {
+    (*a)(kPosN, kCurrentN) = 1.0;
+    (*a)(kPosE, kCurrentE) = 1.0;
+  }
+}
+
+// RK4 over the models below. Derived provides a StepInput made from the VehicleInput once per
+// prediction (what stays fixed while the input is held), template <T> void eval(const T*,
+// const StepInput&, T*), and void jacobian(const double*, const StepInput&, Matrix<N, N>*), the
+// continuous d xdot / dx.
 template <typename Derived, int N>
 class Rk4Model : public ProcessModel {
  public:
@@ -43,10 +72,17 @@ class Rk4Model : public ProcessModel {
   void derivative(const Eigen::VectorXd& x, const VehicleInput& in,
                   Eigen::VectorXd* xdot) const override {
     xdot->resize(N);
-    static_cast<const Derived*>(this)->eval(x.data(), in, xdot->data());
+    derived().eval(x.data(), derived().stepInput(in), xdot->data());
   }
 
-  void propagate(const VehicleInput& in, double dt, Eigen::Ref<Eigen::VectorXd> x,
+  void continuousJacobian(const Eigen::VectorXd& x, const VehicleInput& in,
+                          Eigen::MatrixXd* a) const override {
+    Eigen::Matrix<double, N, N> af;
+    derived().jacobian(x.data(), derived().stepInput(in), &af);
+    *a = af;
+  }
+
+  void propagate(const VehicleInput& vin, double dt, Eigen::Ref<Eigen::VectorXd> x,
                  Eigen::MatrixXd* jacobian) const override {
     if (!(dt > 0.0)) {
       if (jacobian) jacobian->setIdentity(N, N);
@@ -54,31 +90,24 @@ class Rk4Model : public ProcessModel {
     }
     const int steps = std::max(1, static_cast<int>(std::ceil(dt / max_step_ - 1e-9)));
     const double h = dt / steps;
+    const auto in = derived().stepInput(vin);
     if (jacobian && exact_jacobian_) {
       using J = ceres::Jet<double, N>;
       J xj[N];
       for (int i = 0; i < N; ++i) xj[i] = J(x[i], i);
-      for (int s = 0; s < steps; ++s) rk4Step(xj, in, h);
+      for (int s = 0; s < steps; ++s) rk4Step(xj, in, h, nullptr);
       jacobian->resize(N, N);
       for (int i = 0; i < N; ++i) {
         x[i] = xj[i].a;
         jacobian->row(i) = xj[i].v.transpose();
       }
     } else {
-      Eigen::Matrix<double, N, N> F = Eigen::Matrix<double, N, N>::Identity();
+      Eigen::Matrix<double, N, N> F, f_step;
       double xd[N];
       for (int i = 0; i < N; ++i) xd[i] = x[i];
       for (int s = 0; s < steps; ++s) {
-        // RK4 applied to the linearization at the step's midpoint: F = sum (A h)^k / k!,
-        // k <= 4. One Jet evaluation instead of four; linearizing at the midpoint keeps the
-        // difference to the exact RK4 Jacobian at third order in h.
-        if (jacobian) {
-          double k1[N], xm[N];
-          static_cast<const Derived*>(this)->eval(xd, in, k1);
-          for (int i = 0; i < N; ++i) xm[i] = xd[i] + 0.5 * h * k1[i];
-          F = s == 0 ? taylorJacobian(xm, in, h) : taylorJacobian(xm, in, h) * F;
-        }
-        rk4Step(xd, in, h);
+        rk4Step(xd, in, h, jacobian ? &f_step : nullptr);
+        if (jacobian) F = s == 0 ? f_step : Eigen::Matrix<double, N, N>(f_step * F);
       }
       for (int i = 0; i < N; ++i) x[i] = xd[i];
       if (jacobian) *jacobian = F;
@@ -90,12 +119,21 @@ class Rk4Model : public ProcessModel {
   void setExactJacobian(bool exact) override { exact_jacobian_ = exact; }
 
  private:
-  template <typename T>
-  void rk4Step(T* x, const VehicleInput& in, double h) const {
-    const Derived& d = *static_cast<const Derived*>(this);
+  const Derived& derived() const { return *static_cast<const Derived*>(this); }
+
+  // One RK4 step of x; with f_step (doubles only), also the step's Jacobian: RK4 applied to the
+  // linearization at the step's first midpoint, F = sum (A h)^k / k!, k <= 4. One Jacobian
+  // instead of four model derivatives; linearizing at the midpoint keeps the difference to the
+  // exact RK4 Jacobian at third order in h.
+  template <typename T, typename StepInput>
+  void rk4Step(T* x, const StepInput& in, double h, Eigen::Matrix<double, N, N>* f_step) const {
+    const Derived& d = derived();
     T k1[N], k2[N], k3[N], k4[N], tmp[N];
     d.eval(x, in, k1);
     for (int i = 0; i < N; ++i) tmp[i] = x[i] + k1[i] * (0.5 * h);
+    if constexpr (std::is_same<T, double>::value) {
+      if (f_step) *f_step = taylorJacobian(tmp, in, h);
+    }
     d.eval(tmp, in, k2);
     for (int i = 0; i < N; ++i) tmp[i] = x[i] + k2[i] * (0.5 * h);
     d.eval(tmp, in, k3);
@@ -105,20 +143,46 @@ class Rk4Model : public ProcessModel {
       x[i] = x[i] + (k1[i] + k2[i] * 2.0 + k3[i] * 2.0 + k4[i]) * (h / 6.0);
   }
 
-  Eigen::Matrix<double, N, N> taylorJacobian(const double* x, const VehicleInput& in,
-                                             double h) const {
-    using J = ceres::Jet<double, N>;
-    J xj[N], dj[N];
-    for (int i = 0; i < N; ++i) xj[i] = J(x[i], i);
-    static_cast<const Derived*>(this)->eval(xj, in, dj);
-    Eigen::Matrix<double, N, N> ah;
-    for (int i = 0; i < N; ++i) ah.row(i) = dj[i].v.transpose() * h;
-    // Horner form of I + Ah + (Ah)^2/2 + (Ah)^3/6 + (Ah)^4/24: three products.
-    const Eigen::Matrix<double, N, N> eye = Eigen::Matrix<double, N, N>::Identity();
-    Eigen::Matrix<double, N, N> f = eye + ah * 0.25;
-    f = eye + (ah * f) * (1.0 / 3.0);
-    f = eye + (ah * f) * 0.5;
-    f = eye + ah * f;
+  template <typename StepInput>
+  Eigen::Matrix<double, N, N> taylorJacobian(const double* x, const StepInput& in, double h) const {
+    // F = I + Ah + (Ah)^2/2 + (Ah)^3/6 + (Ah)^4/24 = I + Ah W, W = I + Ah/2 (I + Ah/3 (I + Ah/4)).
+    // Nothing depends on the position and the current does not move, so with the state split
+    // as [p z c] (position; attitude and velocities, 9; current, 2 or none):
+    //   A = [0 A_pz A_pc; 0 A_zz A_zc; 0 0 0],
+    // and the series needs Horner on the 9 x 9 block Z = A_zz h alone (three 9 x 9 products
+    // instead of four 14 x 14 ones):
+    //   W_zz = I + Z/2 (I + Z/3 (I + Z/4)),   W_zc = the same recursion on A_zc h,
+    //   F = [I, P W_zz, P W_zc + A_pc h; 0, I + Z W_zz, Z W_zc + A_zc h; 0, 0, I].
+    constexpr int Z = 9, C = N - kVehicleDim;
+    using MatZ = Eigen::Matrix<double, Z, Z>;
+    Eigen::Matrix<double, N, N> a;
+    derived().jacobian(x, in, &a);
+    a *= h;
+    const MatZ z = a.template block<Z, Z>(3, 3);
+    const Eigen::Matrix<double, 3, Z> p = a.template block<3, Z>(0, 3);
+    const MatZ eye = MatZ::Identity();
+    // Lazy (coefficient-wise) products of small fixed matrices: no aliasing allowed, hence t.
+    MatZ w = eye + z * 0.25;
+    MatZ t = z.lazyProduct(w);
+    w = eye + t * (1.0 / 3.0);
+    t = z.lazyProduct(w);
+    w = eye + t * 0.5;
+    Eigen::Matrix<double, N, N> f = Eigen::Matrix<double, N, N>::Identity();
+    f.template block<3, Z>(0, 3) = p.lazyProduct(w);
+    f.template block<Z, Z>(3, 3) = eye + z.lazyProduct(w);
+    if constexpr (C > 0) {
+      // W_zc: W_zc <- (Z W_zc + A_zc h) / k for k = 4, 3, 2 from W_zc = 0, i.e. the recursion
+      // the block column follows under Horner's steps.
+      const Eigen::Matrix<double, Z, C> zc = a.template block<Z, C>(3, kVehicleDim);
+      Eigen::Matrix<double, Z, C> wc = zc * 0.25;
+      Eigen::Matrix<double, Z, C> tc = z.lazyProduct(wc) + zc;
+      wc = tc * (1.0 / 3.0);
+      tc = z.lazyProduct(wc) + zc;
+      wc = tc * 0.5;
+      f.template block<3, C>(0, kVehicleDim) =
+          p.lazyProduct(wc) + a.template block<3, C>(0, kVehicleDim);
+      f.template block<Z, C>(3, kVehicleDim) = z.lazyProduct(wc) + zc;
+    }
     return f;
   }
 
@@ -130,10 +194,16 @@ template <int N>
 class KinematicModel : public Rk4Model<KinematicModel<N>, N> {
  public:
   explicit KinematicModel(double max_step) : Rk4Model<KinematicModel<N>, N>(max_step) {}
+  struct StepInput {};
+  StepInput stepInput(const VehicleInput&) const { return {}; }
   template <typename T>
-  void eval(const T* x, const VehicleInput&, T* xdot) const {
+  void eval(const T* x, const StepInput&, T* xdot) const {
     kinematics(x, N == kVehicleWithCurrentDim, xdot);
     for (int i = kVelU; i <= kRateR; ++i) xdot[i] = T(0);  // constant velocity, eq. (14)
+  }
+  void jacobian(const double* x, const StepInput&, Eigen::Matrix<double, N, N>* a) const {
+    a->setZero();
+    kinematicsJacobian(x, a);
   }
 };
 
@@ -142,11 +212,29 @@ class DynamicModel : public Rk4Model<DynamicModel<N>, N> {
  public:
   DynamicModel(const VehicleModel& model, double max_step)
       : Rk4Model<DynamicModel<N>, N>(max_step), model_(model) {}
+  struct StepInput {
+    VehicleInput in;
+    FinAxes axes;
+  };
+  StepInput stepInput(const VehicleInput& in) const { return {in, FinAxes(model_.geometry, in)}; }
   template <typename T>
-  void eval(const T* x, const VehicleInput& in, T* xdot) const {
+  void eval(const T* x, const StepInput& s, T* xdot) const {
     kinematics(x, N == kVehicleWithCurrentDim, xdot);
-    bodyAcceleration(model_.geometry, model_.coeffs.data(), x + kRoll, x + kVelU, in, xdot + kVelU,
-                     N == kVehicleWithCurrentDim ? x + kCurrentN : nullptr);
+    bodyAcceleration(model_.geometry, model_.coeffs.data(), x + kRoll, x + kVelU, s.in,
+                     xdot + kVelU, N == kVehicleWithCurrentDim ? x + kCurrentN : nullptr, &s.axes);
+  }
+  void jacobian(const double* x, const StepInput& s, Eigen::Matrix<double, N, N>* a) const {
+    a->setZero();
+    kinematicsJacobian(x, a);
+    double nu_dot[6];
+    BodyAccelerationJacobian j;
+    bodyAccelerationJacobian(model_.geometry, model_.coeffs.data(), x + kRoll, x + kVelU, s.in,
+                             N == kVehicleWithCurrentDim ? x + kCurrentN : nullptr, s.axes, nu_dot,
+                             &j);
+    a->template block<6, 3>(kVelU, kRoll) = j.att;
+    a->template block<6, 6>(kVelU, kVelU) = j.nu;
+    if constexpr (N == kVehicleWithCurrentDim)
+      a->template block<6, 2>(kVelU, kCurrentN) = j.current;
   }
 
  private:

@@ -228,6 +228,11 @@ class Navigator {
   Eigen::MatrixXd P_;
   std::vector<CloneInfo> clones_;
   VehicleInput input_;
+  // Work space of the prediction, kept between steps so that a step allocates nothing.
+  Eigen::MatrixXd F_, FP_;
+  // The state before an update, restored when the update leaves it unusable.
+  Eigen::VectorXd x_backup_;
+  Eigen::MatrixXd P_backup_;
 
   // Latest raw inputs, for initialization and the surface test.
   bool have_attitude_ = false, have_depth_ = false, have_gps_ = false, have_dvl_ = false;

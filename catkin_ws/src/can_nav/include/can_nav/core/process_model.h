@@ -10,9 +10,10 @@
 /// NED). With the current, nu is the velocity relative to the water and position integrates
 /// R(phi) nu + current, i.e. velocity over ground.
 ///
-/// Both models are discretized with fixed-step RK4. The Jacobian of the discrete step comes from
-/// Ceres Jets: by default RK4 applied to the linearized model (fast), or optionally the exact
-/// derivative of the RK4 map. Tests compare both with numerical differences.
+/// Both models are discretized with fixed-step RK4. The Jacobian of the discrete step is by
+/// default RK4 applied to the model linearized at each step's midpoint, with the continuous
+/// Jacobian written out analytically (fast); optionally the exact derivative of the RK4 map
+/// through Ceres Jets. Tests compare both with numerical differences.
 
 #include <memory>
 
@@ -58,6 +59,10 @@ class ProcessModel {
   /// Continuous-time derivative, for tests and tools. @param xdot size dim().
   virtual void derivative(const Eigen::VectorXd& x, const VehicleInput& in,
                           Eigen::VectorXd* xdot) const = 0;
+  /// Continuous-time Jacobian d xdot / dx (analytic), for the filter's step and for tests.
+  /// @param a set to dim() x dim().
+  virtual void continuousJacobian(const Eigen::VectorXd& x, const VehicleInput& in,
+                                  Eigen::MatrixXd* a) const = 0;
   virtual double maxStep() const = 0;
   /// Exact: the Jacobian of the RK4 map itself (four Jet evaluations per step). Default,
   /// false: RK4 of the linearization at each step's start, one Jet evaluation per step.

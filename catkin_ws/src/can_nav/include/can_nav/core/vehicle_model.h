@@ -12,6 +12,7 @@
 /// The identifiable numbers live in one flat coefficient array so that the Ceres identification
 /// tool can differentiate through the same code the filter runs.
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -82,19 +83,63 @@ struct VehicleInput {
   double prop_speed = 0.0;                                 ///< propeller speed (rad/s)
 };
 
+/// A fin's chord and normal axes (unit, body FRD) at a deflection (rad). The chord rotates
+/// toward sign * k0 with a positive deflection (see FinGeometry).
+inline void finAxes(const FinGeometry& fin, double deflection, Eigen::Vector3d* chord,
+                    Eigen::Vector3d* normal) {
+  const double cphi = std::cos(fin.roll_position), sphi = std::sin(fin.roll_position);
+  const Eigen::Vector3d k(0.0, -fin.sign * sphi, fin.sign * cphi);
+  const double cd = std::cos(deflection), sd = std::sin(deflection);
+  *chord = Eigen::Vector3d::UnitX() * cd + k * sd;
+  *normal = Eigen::Vector3d::UnitX() * (-sd) + k * cd;
+}
+
+/// Every fin's axes for one input, in VehicleInput::fin order. They stay fixed while an input
+/// is held, so a prediction computes them once instead of in each of its model evaluations.
+struct FinAxes {
+  std::array<Eigen::Vector3d, VehicleInput::kMaxFins> chord, normal;
+  FinAxes(const ModelGeometry& geo, const VehicleInput& in) {
+    const size_t n = std::min<size_t>(geo.fins.size(), VehicleInput::kMaxFins);
+    for (size_t i = 0; i < n; ++i) finAxes(geo.fins[i], in.fin[i], &chord[i], &normal[i]);
+  }
+};
+
+/// Below this squared flow speed (m^2/s^2) a fin makes no force: keeps atan2 differentiable.
+constexpr double kMinFinFlow2 = 1e-8;
+
+/// Lift and drag of one fin, eq. (30)-(33), as components along its chord and its normal (N),
+/// from the flow through the water along the chord (vx) and the normal (vz) (m/s). The flow
+/// must be above kMinFinFlow2. Shared by the model and its analytic Jacobian.
+template <typename T, typename C>
+void finForce(const T& vx, const T& vz, const C* c, double half_rho_a, double stall, T* a_chord,
+              T* a_normal) {
+  using std::atan2;
+  using std::sqrt;
+  using std::tanh;
+  const T speed = sqrt(vx * vx + vz * vz);
+  const T alpha = atan2(vz, vx);                    // eq. (30)
+  const T alpha_eff = stall * tanh(alpha / stall);  // smooth stall instead of a hard clamp
+  const T cl = c[kFinLiftSlope] * alpha_eff;
+  const T cd = c[kFinDrag0] + c[kFinDragAlpha2] * alpha_eff * alpha_eff;
+  // f = -(D w_x + L w_z), w_x along the flow, w_z normal to it (eq. 31-33), with
+  // |v| w_x = vx chord + vz normal and |v| w_z = -vz chord + vx normal.
+  const T q = half_rho_a * speed;
+  *a_chord = -(cd * vx - cl * vz) * q;
+  *a_normal = -(cd * vz + cl * vx) * q;
+}
+
 /// Body-frame acceleration nu_dot of eq. (15), evaluated in any scalar type.
 /// @param geo fixed geometry; @param c coefficients (type C: double or a Jet)
 /// @param att roll, pitch, yaw (rad); @param nu body velocity relative to water [u v w p q r]
 ///        (m/s, rad/s, FRD); @param in control inputs; @param nu_dot output (m/s^2, rad/s^2).
 /// @param current_ne water current [c_n c_e] (m/s, NED), or null; used only when
 ///        geo.thrust_inflow_over_ground.
+/// @param axes the fins' axes for `in`, or null to compute them here.
 template <typename T, typename C>
 void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const T* nu,
-                      const VehicleInput& in, T* nu_dot, const T* current_ne = nullptr) {
+                      const VehicleInput& in, T* nu_dot, const T* current_ne = nullptr,
+                      const FinAxes* axes = nullptr) {
   using std::abs;
-  using std::atan2;
-  using std::sqrt;
-  using std::tanh;
   using V3 = Eigen::Matrix<T, 3, 1>;
   // Coefficients enter the arithmetic as they are (double or Jet): wrapping a double in a Jet
   // would turn every product into a Jet-Jet product, several times slower in the filter.
@@ -129,26 +174,19 @@ void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const 
     // eq. (27): fin velocity through the water, nu1 + omega x p.
     const V3 vf(nu1(0) + nu2(1) * p(2) - nu2(2) * p(1), nu1(1) + nu2(2) * p(0) - nu2(0) * p(2),
                 nu1(2) + nu2(0) * p(1) - nu2(1) * p(0));
-    const double cphi = std::cos(fin.roll_position), sphi = std::sin(fin.roll_position);
-    const Eigen::Vector3d k(0.0, -fin.sign * sphi, fin.sign * cphi);
-    const double cd_ = std::cos(in.fin[i]), sd_ = std::sin(in.fin[i]);
-    const Eigen::Vector3d chord = Eigen::Vector3d::UnitX() * cd_ + k * sd_;
-    const Eigen::Vector3d normal = Eigen::Vector3d::UnitX() * (-sd_) + k * cd_;
+    Eigen::Vector3d chord, normal;
+    if (axes) {
+      chord = axes->chord[i];
+      normal = axes->normal[i];
+    } else {
+      finAxes(fin, in.fin[i], &chord, &normal);
+    }
     // eq. (28)-(29): components along the chord and the fin normal; span-wise flow dropped.
     const T vx = vf(0) * chord(0) + vf(1) * chord(1) + vf(2) * chord(2);
     const T vz = vf(0) * normal(0) + vf(1) * normal(1) + vf(2) * normal(2);
-    const T speed2 = vx * vx + vz * vz;
-    if (!(speed2 > T(1e-8))) continue;  // no flow, no force; keeps atan2 differentiable
-    const T speed = sqrt(speed2);
-    const T alpha = atan2(vz, vx);                    // eq. (30)
-    const T alpha_eff = stall * tanh(alpha / stall);  // smooth stall instead of a hard clamp
-    const T cl = c[kFinLiftSlope] * alpha_eff;
-    const T cd = c[kFinDrag0] + c[kFinDragAlpha2] * alpha_eff * alpha_eff;
-    // f = -(D w_x + L w_z), w_x along the flow, w_z normal to it (eq. 31-33), with
-    // |v| w_x = vx chord + vz normal and |v| w_z = -vz chord + vx normal.
-    const T q = half_rho_a * speed;
-    const T a_chord = -(cd * vx - cl * vz) * q;
-    const T a_normal = -(cd * vz + cl * vx) * q;
+    if (!(vx * vx + vz * vz > T(kMinFinFlow2))) continue;  // no flow, no force
+    T a_chord, a_normal;
+    finForce(vx, vz, c, half_rho_a, stall, &a_chord, &a_normal);
     const V3 f(a_chord * chord(0) + a_normal * normal(0), a_chord * chord(1) + a_normal * normal(1),
                a_chord * chord(2) + a_normal * normal(2));
     // eq. (34): moment p x f about the body origin.
@@ -175,6 +213,23 @@ void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const 
     nu_dot[3 + i] = (tau[3 + i] - c_ang(i) - d_ang - g_ang(i)) / c[kInertia + 3 + i];
   }
 }
+
+/// Partial derivatives of bodyAcceleration's nu_dot (m/s^2, rad/s^2; rows [u v w p q r] dot)
+/// with respect to its state arguments.
+struct BodyAccelerationJacobian {
+  Eigen::Matrix<double, 6, 3> att;      ///< by roll, pitch, yaw (per rad)
+  Eigen::Matrix<double, 6, 6> nu;       ///< by [u v w p q r] (per m/s, per rad/s)
+  Eigen::Matrix<double, 6, 2> current;  ///< by [c_n c_e] (per m/s); zero unless the inflow is
+                                        ///< over ground
+};
+
+/// nu_dot and its Jacobian, analytic but for each fin's lift and drag, which go through a
+/// two-component Jet of their flow (vx, vz). The filter needs this once per prediction step;
+/// a Jet over the whole 14-state model cost about 45 % of the filter's time.
+/// Arguments as bodyAcceleration's, with double coefficients.
+void bodyAccelerationJacobian(const ModelGeometry& geo, const double* c, const double* att,
+                              const double* nu, const VehicleInput& in, const double* current_ne,
+                              const FinAxes& axes, double* nu_dot, BodyAccelerationJacobian* jac);
 
 /// Steady surge speed (m/s) for a propeller speed (rad/s) with the fins neutral, found by
 /// simulating the model. Used to initialize the surge state without a DVL (paper §5.1.2).
