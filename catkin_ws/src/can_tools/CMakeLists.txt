@@ -4,7 +4,7 @@ project(can_tools)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS can_msgs can_nav rosbag sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS can_msgs can_nav rosbag roslib sensor_msgs)
 # imgcodecs only for the tests that read figures back: linked into a tool it pulls GDAL and
 # about 120 more libraries into its start-up (0.1-0.15 s per run); src/png.cpp writes them.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -101,7 +101,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_${PROJECT_NAME}_corrupt_dive PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>"
-    CAN_TOOLS_IDENTIFY="$<TARGET_FILE:identify>")
+    CAN_TOOLS_IDENTIFY="$<TARGET_FILE:identify>"
+    CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp test/test_main.cpp
     TIMEOUT 300)

@@ -12,6 +12,7 @@
   <depend>libopencv-dev</depend>
   <depend>zlib</depend>
   <depend>rosbag</depend>
+  <depend>roslib</depend>
   <depend>sensor_msgs</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>

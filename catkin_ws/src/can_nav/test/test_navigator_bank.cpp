@@ -224,6 +224,28 @@ TEST(NavigatorBank, TwoThreadsGiveTheOneThreadResultExactly) {
   EXPECT_GT(reported_a.size(), 1000u);
 }
 
+// advanceTo is processUntil then predictTo in one hand-over to the worker thread: stepping a
+// run second by second either way (hundreds of hand-overs) gives the same bits.
+TEST(NavigatorBank, AdvanceToIsProcessThenPredict) {
+  NavigatorBank a(bankParams(), defaultRemusModel()), b(bankParams(), defaultRemusModel());
+  const std::vector<Eigen::Vector2d> water = waterTrack();
+  const Eigen::Vector2d current(0.05, 0.15);
+  for (NavigatorBank* bank : {&a, &b}) {
+    feedVehicle(bank, kT0, kT0 + kDuration);
+    feedRanges(bank, water, current);
+  }
+  for (double t = kT0; t <= kT0 + kDuration; t += 1.0) {
+    a.advanceTo(t);
+    b.processUntil(t);
+    b.predictTo(t);
+    ASSERT_EQ(a.time(), b.time());
+  }
+  EXPECT_TRUE(a.initialized());
+  EXPECT_EQ(a.estimate().position, b.estimate().position);
+  EXPECT_EQ(a.estimate().pose_cov, b.estimate().pose_cov);
+  EXPECT_EQ(a.weights(), b.weights());
+}
+
 TEST(NavigatorBank, BadInputIsRejectedOnceAndCounted) {
   NavigatorBank bank(bankParams(), defaultRemusModel());
   EXPECT_FALSE(bank.addDepth(kT0, std::nan("")));

@@ -2,6 +2,8 @@
 //                           [--model MODEL.yaml]
 //                           [--config NAV.yaml] --out OUTDIR [--no-figures] [--strict]
 // Runs one estimator over a dive as fast as the CPU allows; scores it when truth.csv exists.
+// can_dyn without --model flies the built-in prior with can_nav's config/nav_prior_model.yaml
+// under any --config, as can_nav.launch does.
 // Corrupt rows of a dive folder are skipped with a warning per file (--strict: refused).
 
 #include <sys/stat.h>
@@ -10,6 +12,8 @@
 #include <fstream>
 #include <iostream>
 #include <string>
+
+#include <ros/package.h>
 
 #include "can_nav/config_io.h"
 #include "can_tools/evaluation.h"
@@ -76,6 +80,24 @@ int main(int argc, char** argv) {
     return usage(("unknown estimator " + estimator).c_str());
   params.applyVariant(variant);
   std::string err;
+  if (model_path.empty() && params.dynamic_model && !params.use_dvl) {
+    // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
+    // it the filter trusts a model that is 0.08 m/s off (lawnmower_a: 7.3 m XY RMSE, truth
+    // inside 3 sigma 51 % of the time; with it 2.8 m, 100 %).
+    const std::string pkg = ros::package::getPath("can_nav");
+    const std::string overlay = pkg + "/config/nav_prior_model.yaml";
+    if (pkg.empty()) {
+      std::cerr << "evaluate: warning: can_nav not found (is the workspace sourced?); the prior "
+                   "model runs without its overlay config/nav_prior_model.yaml\n";
+    } else if (!can_nav::loadNavParams(overlay, &params, &err, /*apply_estimator_key=*/false)) {
+      std::cerr << "evaluate: " << err << "\n";
+      return 1;
+    } else {
+      std::cerr << "evaluate: no --model given: the built-in REMUS-class prior, with its filter "
+                   "overlay "
+                << overlay << "\n";
+    }
+  }
   if (!config_path.empty()) {
     // The command line names the variant; the file only tunes it.
     if (!can_nav::loadNavParams(config_path, &params, &err, /*apply_estimator_key=*/false)) {
@@ -88,7 +110,7 @@ int main(int argc, char** argv) {
     std::cerr << "evaluate: " << err << "\n";
     return 1;
   }
-  if (model_path.empty() && params.dynamic_model) {
+  if (model_path.empty() && params.dynamic_model && params.use_dvl) {
     std::cerr << "evaluate: no --model given; using the built-in REMUS-class prior\n";
   }
 

@@ -152,8 +152,7 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
         nav.addDvl((*v_t)[i], Eigen::Vector3d(du[i], dv[i], dw[i]));
       }
     }
-    nav.processUntil(t_out);
-    nav.predictTo(t_out);
+    nav.advanceTo(t_out);
     if (nav.initialized()) {
       const nc::Estimate e = nav.estimate();
       EstimateRow row;

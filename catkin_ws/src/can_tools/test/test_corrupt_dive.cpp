@@ -204,6 +204,27 @@ TEST_F(CorruptDive, ReadSkipsExactlyTheInsertedRows) {
   EXPECT_EQ(corrupt.owtt.data, clean.owtt.data);
 }
 
+// can_dyn without --model flies the built-in prior with the prior's filter overlay, as
+// can_nav.launch does: the same bytes as naming the overlay, and it says so.
+TEST_F(CorruptDive, EvaluateWithoutAModelUsesThePriorOverlay) {
+  ASSERT_TRUE(ok_);
+  const std::string exe = CAN_TOOLS_EVALUATE;
+  const std::string overlay = std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml";
+  const std::string args = " --dataset " + clean_ + " --estimator can_dyn --no-figures --out ";
+  const Process plain = runProcess(exe + args + tmp_ + "/prior_plain", tmp_ + "/prior_plain_log");
+  ASSERT_EQ(plain.rc, 0) << plain.err;
+  EXPECT_NE(plain.err.find("with its filter overlay"), std::string::npos) << plain.err;
+  EXPECT_NE(plain.err.find("nav_prior_model.yaml"), std::string::npos) << plain.err;
+  const Process named =
+      runProcess(exe + args + tmp_ + "/prior_named --config " + overlay, tmp_ + "/prior_named_log");
+  ASSERT_EQ(named.rc, 0) << named.err;
+  const std::string a = slurp(tmp_ + "/prior_plain/estimate.csv");
+  EXPECT_FALSE(a.empty());
+  EXPECT_TRUE(a == slurp(tmp_ + "/prior_named/estimate.csv"));
+  // One filter, as the overlay says (current_hypotheses: []): no bank weights in state.csv.
+  EXPECT_EQ(lines(tmp_ + "/prior_plain/state.csv").at(0).find("weight_"), std::string::npos);
+}
+
 TEST_F(CorruptDive, EvaluateSkipsAndWarnsStrictRefuses) {
   ASSERT_TRUE(ok_);
   const std::string exe = CAN_TOOLS_EVALUATE;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
 #include <thread>
 #include <utility>
 
@@ -19,6 +22,64 @@ void addSpread(double w, const Eigen::Matrix<double, N, 1>& d, const Eigen::Matr
 }
 
 }  // namespace
+
+// Runs one job at a time on its own thread; run() hands one over, wait() returns when it is done
+// and rethrows what it threw.
+class NavigatorBank::Worker {
+ public:
+  Worker() : thread_([this] { loop(); }) {}
+  ~Worker() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      stop_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+  void run(std::function<void()> job) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      job_ = std::move(job);
+      busy_ = true;
+    }
+    wake_.notify_one();
+  }
+  void wait() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    done_.wait(lock, [this] { return !busy_; });
+    if (error_) std::rethrow_exception(std::exchange(error_, nullptr));
+  }
+
+ private:
+  void loop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      wake_.wait(lock, [this] { return stop_ || busy_; });
+      if (stop_) return;
+      std::function<void()> job = std::move(job_);
+      lock.unlock();
+      std::exception_ptr error;
+      try {
+        job();
+      } catch (...) {
+        error = std::current_exception();
+      }
+      lock.lock();
+      error_ = error;
+      busy_ = false;
+      done_.notify_one();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::function<void()> job_;
+  std::exception_ptr error_;
+  bool busy_ = false, stop_ = false;
+  std::thread thread_;  // last: it starts with everything above constructed
+};
+
+NavigatorBank::~NavigatorBank() = default;
 
 NavigatorBank::NavigatorBank(const NavParams& params, const VehicleModel& model) : params_(params) {
   std::vector<CurrentHypothesis> hypotheses =
@@ -87,9 +148,15 @@ void NavigatorBank::forEachParallel(F f) {
   // The first member on its own thread, the rest here: with the variant's bank the changing
   // current (the largest state) against the steady one and still water, 1.23 s instead of
   // 1.55 s for lawnmower_a (alternating members between the threads gave 1.46 s).
-  std::thread first([&] { f(*members_.front().nav); });
-  for (size_t i = 1; i < members_.size(); ++i) f(*members_[i].nav);
-  first.join();
+  if (!worker_) worker_.reset(new Worker);
+  worker_->run([&] { f(*members_.front().nav); });
+  try {
+    for (size_t i = 1; i < members_.size(); ++i) f(*members_[i].nav);
+  } catch (...) {
+    worker_->wait();  // the job refers to this frame
+    throw;
+  }
+  worker_->wait();
 }
 
 bool NavigatorBank::addActuators(double t, const VehicleInput& in) {
@@ -126,6 +193,14 @@ void NavigatorBank::processReady() {
 
 void NavigatorBank::predictTo(double t) {
   forEachParallel([t](Navigator& n) { n.predictTo(t); });
+}
+
+void NavigatorBank::advanceTo(double t) {
+  forEachParallel([t](Navigator& n) {
+    n.processUntil(t);
+    n.predictTo(t);
+  });
+  reweigh();
 }
 
 void NavigatorBank::reweigh() {

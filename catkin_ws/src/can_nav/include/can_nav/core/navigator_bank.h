@@ -25,6 +25,9 @@ namespace core {
 class NavigatorBank {
  public:
   NavigatorBank(const NavParams& params, const VehicleModel& model);
+  ~NavigatorBank();
+  NavigatorBank(const NavigatorBank&) = delete;
+  NavigatorBank& operator=(const NavigatorBank&) = delete;
 
   /// Empty when every member is usable (see Navigator::configError).
   const std::string& configError() const { return config_error_; }
@@ -42,6 +45,9 @@ class NavigatorBank {
   void processUntil(double t);
   void processReady();
   void predictTo(double t);
+  /// processUntil(t) then predictTo(t), in one pass over the members (one hand-over to the
+  /// second thread instead of two).
+  void advanceTo(double t);
 
   bool initialized() const { return members_.front().nav->initialized(); }
   bool shipInitialized() const { return members_.front().nav->shipInitialized(); }
@@ -99,7 +105,12 @@ class NavigatorBank {
   /// Folds the pending likelihoods into the weights, in time order, and picks the best.
   void reweigh();
 
+  /// The second thread of forEachParallel, kept for the bank's life: starting a std::thread
+  /// per call cost more than many of the calls' work.
+  class Worker;
+
   NavParams params_;
+  std::unique_ptr<Worker> worker_;
   std::vector<Member> members_;
   size_t best_ = 0;
   std::string config_error_;
