@@ -37,6 +37,8 @@ target_compile_options(${PROJECT_NAME}_lib PRIVATE -Wall -Wextra)
 
 add_executable(evaluate src/evaluate_main.cpp)
 target_link_libraries(evaluate ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+# Where the prior model's overlay is when ROS_PACKAGE_PATH does not say (an unsourced shell).
+target_compile_definitions(evaluate PRIVATE CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
 add_executable(model_check src/model_check_main.cpp)
 target_link_libraries(model_check ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
 add_executable(identify src/identify_main.cpp)

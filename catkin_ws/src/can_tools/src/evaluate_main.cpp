@@ -84,11 +84,13 @@ int main(int argc, char** argv) {
     // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
     // it the filter trusts a model that is 0.08 m/s off (lawnmower_a: 7.3 m XY RMSE, truth
     // inside 3 sigma 51 % of the time; with it 2.8 m, 100 %).
+    // Found through ROS_PACKAGE_PATH, else where can_nav's sources were at build time.
     const std::string pkg = ros::package::getPath("can_nav");
-    const std::string overlay = pkg + "/config/nav_prior_model.yaml";
-    if (pkg.empty()) {
-      std::cerr << "evaluate: warning: can_nav not found (is the workspace sourced?); the prior "
-                   "model runs without its overlay config/nav_prior_model.yaml\n";
+    const std::string config = pkg.empty() ? std::string(CAN_NAV_CONFIG_DIR) : pkg + "/config";
+    const std::string overlay = config + "/nav_prior_model.yaml";
+    if (!can_tools::fileExists(overlay)) {
+      std::cerr << "evaluate: warning: no " << overlay
+                << " (is the workspace sourced?); the prior model runs without its overlay\n";
     } else if (!can_nav::loadNavParams(overlay, &params, &err, /*apply_estimator_key=*/false)) {
       std::cerr << "evaluate: " << err << "\n";
       return 1;

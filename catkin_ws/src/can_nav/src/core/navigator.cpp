@@ -13,21 +13,32 @@ namespace can_nav {
 namespace core {
 namespace {
 
+// y = A x for a fixed NV x NV matrix A, as NV column updates of a fixed-size accumulator: the
+// compiler vectorizes and unrolls these, where a general matrix-vector product per column of P
+// spent most of its time on dispatch.
+template <int NV, typename M>
+Eigen::Matrix<double, NV, 1> timesColumn(const M& a, const double* x) {
+  Eigen::Matrix<double, NV, 1> y = a.col(0) * x[0];
+  for (int k = 1; k < NV; ++k) y += a.col(k) * x[k];
+  return y;
+}
+
 // P <- F P F' for F = blockdiag(F_v, I): only the vehicle's NV rows and columns change. With P
-// symmetric that is [F P_vv F', F P_vr; P_rv F', P_rr]: F times each column's vehicle part
-// (a fixed-size product, no packing), one NV x NV product, and the lower-left block is the
-// transpose of the upper-right. fp: work space, NV x n.
+// symmetric that is [F P_vv F', F P_vr; P_rv F', P_rr]: F times each column's vehicle part,
+// one NV x NV product, and the lower-left block is the transpose of the upper-right.
+// fp: work space, NV x n.
 template <int NV>
 void propagateCovariance(const Eigen::MatrixXd& F, Eigen::MatrixXd* P, Eigen::MatrixXd* fp) {
   const int n = static_cast<int>(P->rows());
   const Eigen::Map<const Eigen::Matrix<double, NV, NV>> f(F.data());
   fp->resize(NV, n);
-  for (int j = 0; j < n; ++j)
-    fp->col(j).template head<NV>().noalias() = f * P->col(j).template head<NV>();
+  for (int j = 0; j < n; ++j) fp->col(j) = timesColumn<NV>(f, P->col(j).data());
   P->topRightCorner(NV, n - NV) = fp->rightCols(n - NV);
   P->bottomLeftCorner(n - NV, NV) = fp->rightCols(n - NV).transpose();
+  // (F P_vv) F': column j is (F P_vv) times row j of F.
   const Eigen::Matrix<double, NV, NV> fpv = fp->leftCols(NV);
-  P->template topLeftCorner<NV, NV>() = fpv.lazyProduct(f.transpose());
+  const Eigen::Matrix<double, NV, NV> ft = f.transpose();
+  for (int j = 0; j < NV; ++j) P->col(j).template head<NV>() = timesColumn<NV>(fpv, ft.col(j).data());
 }
 
 bool finite(double v) {
@@ -557,15 +568,17 @@ void Navigator::propagateModelError(double dt) {
   const Eigen::Vector3d moved = g * R2 * x_.segment<2>(m);
   x_.segment<3>(kPosN) += moved;
   x_.segment<2>(m) *= a;
-  // Touched states: n e d yaw du dv.
-  const std::vector<int> s = {kPosN, kPosE, kPosD, kYaw, m + kErrU, m + kErrV};
-  Eigen::Matrix<double, 6, 6> phi = Eigen::Matrix<double, 6, 6>::Identity();
-  phi.block<3, 2>(0, 4) = g * R2;
-  phi(0, 3) = -moved(1);  // d(R e)/d yaw = z x (R e)
-  phi(1, 3) = moved(0);
-  phi(4, 4) = phi(5, 5) = a;
-  P_(s, Eigen::all) = phi * P_(s, Eigen::all);
-  P_(Eigen::all, s) = P_(Eigen::all, s) * phi.transpose();
+  // The transition touches the states n e d yaw du dv: position += g R2 e + (d(R e)/d yaw =
+  // z x (R e)) dyaw, e *= a. P <- phi P phi' as row operations, then the same on the columns
+  // (in place: the rows read, yaw and the error, are not the rows written before they are read).
+  const Eigen::Matrix<double, 3, 2> gr = g * R2;
+  const Eigen::Vector3d by_yaw(-moved(1), moved(0), 0.0);
+  static_assert(kErrV == kErrU + 1, "the model error's two states are adjacent");
+  P_.middleRows<3>(kPosN) += gr * P_.middleRows<2>(m + kErrU) + by_yaw * P_.row(kYaw);
+  P_.middleRows<2>(m + kErrU) *= a;
+  P_.middleCols<3>(kPosN) +=
+      P_.middleCols<2>(m + kErrU) * gr.transpose() + P_.col(kYaw) * by_yaw.transpose();
+  P_.middleCols<2>(m + kErrU) *= a;
   // Discrete noise of the pair (position increment, error), per component of variance s^2:
   // Q_ee = s^2 (1 - a^2), Q_pe = (2 s^2 / tau) tau^2 ((1 - a) - (1 - a^2) / 2),
   // Q_pp = (2 s^2 / tau) tau^2 (dt - 2 tau (1 - a) + tau (1 - a^2) / 2).
@@ -574,13 +587,11 @@ void Navigator::propagateModelError(double dt) {
   const double q_pp = 2.0 * tau * (dt - 2.0 * tau * (1.0 - a) + 0.5 * tau * (1.0 - a * a));
   const Eigen::Vector2d var(params_.model_error_sigma_surge * params_.model_error_sigma_surge,
                             params_.model_error_sigma_sway * params_.model_error_sigma_sway);
-  const std::vector<int> pos = {kPosN, kPosE, kPosD};
-  const std::vector<int> err = {m + kErrU, m + kErrV};
   const Eigen::Matrix<double, 3, 2> Qpe = q_pe * R2 * var.asDiagonal();
-  P_(pos, pos) += q_pp * R2 * var.asDiagonal() * R2.transpose();
-  P_(pos, err) += Qpe;
-  P_(err, pos) += Qpe.transpose();
-  P_(err, err) += Eigen::Matrix2d(q_ee * var.asDiagonal());
+  P_.block<3, 3>(kPosN, kPosN) += q_pp * R2 * var.asDiagonal() * R2.transpose();
+  P_.block<3, 2>(kPosN, m + kErrU) += Qpe;
+  P_.block<2, 3>(m + kErrU, kPosN) += Qpe.transpose();
+  P_.block<2, 2>(m + kErrU, m + kErrU) += Eigen::Matrix2d(q_ee * var.asDiagonal());
 }
 
 void Navigator::addClone(double t) {
@@ -831,7 +842,10 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
   x_(kRoll) = wrapAngle(x_(kRoll));
   x_(kYaw) = wrapAngle(x_(kYaw));
   if (layout_.has_bias) x_(layout_.bias()) = wrapAngle(x_(layout_.bias()));
-  if (!x_.allFinite() || !P_.allFinite() || (P_.diagonal().array() <= 0.0).any()) {
+  // P changed by products of K and PHt only: with those finite, so is P (checking them is
+  // n m numbers instead of n^2 per update).
+  if (!x_.allFinite() || !K.allFinite() || !PHt.allFinite() ||
+      !(P_.diagonal().array() > 0.0).all()) {
     x_.swap(x_backup_);
     P_.swap(P_backup_);
     return finish("numerical");
