@@ -84,10 +84,11 @@ int main(int argc, char** argv) {
     // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
     // it the filter trusts a model that is 0.08 m/s off (lawnmower_a: 7.3 m XY RMSE, truth
     // inside 3 sigma 51 % of the time; with it 2.8 m, 100 %).
-    // Found through ROS_PACKAGE_PATH, else where can_nav's sources were at build time.
-    const std::string pkg = ros::package::getPath("can_nav");
-    const std::string config = pkg.empty() ? std::string(CAN_NAV_CONFIG_DIR) : pkg + "/config";
-    const std::string overlay = config + "/nav_prior_model.yaml";
+    // Where can_nav's sources were at build time, else through ROS_PACKAGE_PATH (an installed
+    // workspace). In that order: rospack's crawl costs 25 ms, a tenth of a whole run.
+    std::string overlay = std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml";
+    if (!can_tools::fileExists(overlay))
+      overlay = ros::package::getPath("can_nav") + "/config/nav_prior_model.yaml";
     if (!can_tools::fileExists(overlay)) {
       std::cerr << "evaluate: warning: no " << overlay
                 << " (is the workspace sourced?); the prior model runs without its overlay\n";

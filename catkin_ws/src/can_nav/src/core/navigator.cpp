@@ -38,7 +38,8 @@ void propagateCovariance(const Eigen::MatrixXd& F, Eigen::MatrixXd* P, Eigen::Ma
   // (F P_vv) F': column j is (F P_vv) times row j of F.
   const Eigen::Matrix<double, NV, NV> fpv = fp->leftCols(NV);
   const Eigen::Matrix<double, NV, NV> ft = f.transpose();
-  for (int j = 0; j < NV; ++j) P->col(j).template head<NV>() = timesColumn<NV>(fpv, ft.col(j).data());
+  for (int j = 0; j < NV; ++j)
+    P->col(j).template head<NV>() = timesColumn<NV>(fpv, ft.col(j).data());
 }
 
 bool finite(double v) {
@@ -56,6 +57,13 @@ double nextSlot(double t, double cycle, const std::vector<double>& slots) {
     }
   }
   return best;
+}
+
+// P += s A B' for n x m A and B with m a measurement's size (1-3), as m outer products: a
+// general matrix product packs its operands first, which cost more than the arithmetic here.
+void addOuterProducts(double s, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
+                      Eigen::MatrixXd* P) {
+  for (int k = 0; k < a.cols(); ++k) P->noalias() += (s * a.col(k)) * b.col(k).transpose();
 }
 
 // P <- (P + P') / 2 in place, against the asymmetry that rounding leaves after an update.
@@ -832,11 +840,11 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
     K(consider, Eigen::all).setZero();
     x_.noalias() += K * y;
     const Eigen::MatrixXd V = K * S - PHt;
-    P_.noalias() -= K * PHt.transpose();
-    P_.noalias() += V * K.transpose();
+    addOuterProducts(-1.0, K, PHt, &P_);
+    addOuterProducts(1.0, V, K, &P_);
   } else {
     x_.noalias() += K * y;
-    P_.noalias() -= K * PHt.transpose();
+    addOuterProducts(-1.0, K, PHt, &P_);
   }
   symmetrize(&P_);
   x_(kRoll) = wrapAngle(x_(kRoll));
