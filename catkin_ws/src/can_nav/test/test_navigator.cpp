@@ -74,7 +74,7 @@ TEST(Navigator, RangeUsesShipAtTolNotAtToa) {
   Navigator nav(p, defaultRemusModel());
   std::vector<UpdateRecord> ranges;
   nav.setUpdateCallback([&](const UpdateRecord& r) {
-    if (r.sensor == "range") ranges.push_back(r);
+    if (r.sensor == Sensor::kRange) ranges.push_back(r);
   });
   auto ship_at = [](double t) { return Eigen::Vector2d(200.0, 3000.0 + 5.0 * (t - kT0)); };
   initStill(&nav, kT0);
@@ -510,7 +510,7 @@ TEST(Navigator, InputsSecondsOutOfOrderGiveTheInOrderResultExactly) {
     p.init_surge = 1.0;
     Navigator nav(p, defaultRemusModel());
     nav.setUpdateCallback([reported](const UpdateRecord& r) {
-      reported->push_back(r.sensor + "@" + std::to_string(r.time));
+      reported->push_back(std::string(sensorName(r.sensor)) + "@" + std::to_string(r.time));
     });
     initStill(&nav, kT0);
     struct In {

@@ -46,11 +46,12 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
 
   nav.setUpdateCallback([&](const nc::UpdateRecord& rec) {
-    if (rec.sensor == "range" || rec.sensor == "range_rate" || rec.sensor == "vehicle_gps" ||
-        rec.sensor == "ship_gps") {
+    using nc::Sensor;
+    if (rec.sensor == Sensor::kRange || rec.sensor == Sensor::kRangeRate ||
+        rec.sensor == Sensor::kVehicleGps || rec.sensor == Sensor::kShipGps) {
       InnovationRow row;
       row.t = rec.time;
-      row.sensor = rec.sensor;
+      row.sensor = nc::sensorName(rec.sensor);
       row.accepted = rec.accepted;
       row.reason = rec.reason;
       row.nis = rec.nis;
@@ -61,7 +62,7 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       }
       r.innovations.push_back(row);
     }
-    if (rec.sensor != "range" || !rec.accepted) return;
+    if (rec.sensor != Sensor::kRange || !rec.accepted) return;
     // Inside the update: the reporting member's state right after this range (the other
     // members of a bank may not have reached it yet).
     const nc::Estimate e = nav.best().estimate();

@@ -13,6 +13,22 @@ namespace can_nav {
 namespace core {
 namespace {
 
+// A vehicle GPS fix older than this (s) does not start the filter: the vehicle has moved on.
+constexpr double kInitGpsMaxAge = 5.0;
+// A DVL velocity older than this (s) does not initialize the velocity states.
+constexpr double kInitDvlMaxAge = 1.0;
+// The ship's position before its first fix (m, 1 sigma): anywhere within acoustic range.
+constexpr double kShipPriorSigma = 1000.0;
+// A range whose TOA the filter has passed by more than this (s) is modelled from the vehicle
+// moved back along its velocity; below it the delay is rounding.
+constexpr double kLateRangeMin = 1e-3;
+// The range's line of sight is normalized by at least this distance (m).
+constexpr double kMinRangeForDirection = 1.0;
+// A range-rate's Jacobian points along the bearing, trusted only with the ship farther than
+// kBearingSigmas times the horizontal position sigma plus kBearingMargin (m).
+constexpr double kBearingSigmas = 3.0;
+constexpr double kBearingMargin = 5.0;
+
 // y = A x for a fixed NV x NV matrix A, as NV column updates of a fixed-size accumulator: the
 // compiler vectorizes and unrolls these, where a general matrix-vector product per column of P
 // spent most of its time on dispatch.
@@ -97,8 +113,37 @@ Navigator::Navigator(const NavParams& params, const VehicleModel& model)
   fallback_ = makeKinematicModel(layout_.has_current, params_.rk4_step);
 }
 
-void Navigator::reject(const std::string& reason, const std::string& sensor) {
-  ++(processing_ ? rejections_ : input_rejections_)[reason + ":" + sensor];
+const char* sensorName(Sensor s) {
+  switch (s) {
+    case Sensor::kActuators:
+      return "actuators";
+    case Sensor::kAttitude:
+      return "attitude";
+    case Sensor::kDepth:
+      return "depth";
+    case Sensor::kDvl:
+      return "dvl";
+    case Sensor::kVehicleGps:
+      return "vehicle_gps";
+    case Sensor::kShipGps:
+      return "ship_gps";
+    case Sensor::kRange:
+      return "range";
+    case Sensor::kShipPacket:
+      return "ship_packet";
+    case Sensor::kRangeRate:
+      return "range_rate";
+    case Sensor::kPropagation:
+      return "propagation";
+    case Sensor::kFilter:
+    case Sensor::kCount:
+      break;
+  }
+  return "filter";
+}
+
+void Navigator::reject(const char* reason, Sensor sensor) {
+  ++(processing_ ? rejections_ : input_rejections_)[std::string(reason) + ":" + sensorName(sensor)];
 }
 
 std::map<std::string, uint64_t> Navigator::rejections() const {
@@ -191,7 +236,8 @@ void Navigator::forgetOldHistory() {
   while (!history_.empty() && history_.front().t < oldest) history_.pop_front();
 }
 
-bool Navigator::push(Event e, const char* sensor) {
+bool Navigator::push(Event e) {
+  const Sensor sensor = e.type;
   if (!config_error_.empty()) {
     reject("config", sensor);
     return false;
@@ -206,7 +252,7 @@ bool Navigator::push(Event e, const char* sensor) {
       return false;
     }
     ++refiltered_;
-    if (e.type == Type::kRange) ++late_ranges_;
+    if (e.type == Sensor::kRange) ++late_ranges_;
   }
   newest_input_ = std::max(newest_input_, e.t);
   buffer_.emplace(e.t, std::move(e));
@@ -217,75 +263,75 @@ bool Navigator::addActuators(double t, const VehicleInput& in) {
   bool ok = finite(in.prop_speed);
   for (double f : in.fin) ok = ok && finite(f);
   if (!ok) {
-    reject("nan", "actuators");
+    reject("nan", Sensor::kActuators);
     return false;
   }
-  Event e{Type::kActuators, t, Eigen::Vector3d::Zero(), in, {}};
-  return push(e, "actuators");
+  Event e{Sensor::kActuators, t, Eigen::Vector3d::Zero(), in, {}};
+  return push(e);
 }
 
 bool Navigator::addAttitude(double t, double roll, double pitch, double heading) {
   if (!finite(roll) || !finite(pitch) || !finite(heading)) {
-    reject("nan", "attitude");
+    reject("nan", Sensor::kAttitude);
     return false;
   }
   if (std::abs(pitch) >= 0.5 * kPi) {
-    reject("out_of_range", "attitude");
+    reject("out_of_range", Sensor::kAttitude);
     return false;
   }
-  return push({Type::kAttitude, t, Eigen::Vector3d(roll, pitch, heading), {}, {}}, "attitude");
+  return push({Sensor::kAttitude, t, Eigen::Vector3d(roll, pitch, heading), {}, {}});
 }
 
 bool Navigator::addDepth(double t, double depth) {
   if (!finite(depth)) {
-    reject("nan", "depth");
+    reject("nan", Sensor::kDepth);
     return false;
   }
-  return push({Type::kDepth, t, Eigen::Vector3d(depth, 0, 0), {}, {}}, "depth");
+  return push({Sensor::kDepth, t, Eigen::Vector3d(depth, 0, 0), {}, {}});
 }
 
 bool Navigator::addDvl(double t, const Eigen::Vector3d& v) {
   if (!v.allFinite()) {
-    reject("nan", "dvl");
+    reject("nan", Sensor::kDvl);
     return false;
   }
   if (!params_.use_dvl) {
-    reject("unused", "dvl");
+    reject("unused", Sensor::kDvl);
     return false;
   }
-  return push({Type::kDvl, t, v, {}, {}}, "dvl");
+  return push({Sensor::kDvl, t, v, {}, {}});
 }
 
 bool Navigator::addVehicleGps(double t, double n, double e) {
   if (!finite(n) || !finite(e)) {
-    reject("nan", "vehicle_gps");
+    reject("nan", Sensor::kVehicleGps);
     return false;
   }
-  return push({Type::kVehicleGps, t, Eigen::Vector3d(n, e, 0), {}, {}}, "vehicle_gps");
+  return push({Sensor::kVehicleGps, t, Eigen::Vector3d(n, e, 0), {}, {}});
 }
 
 bool Navigator::addShipGps(double t, double n, double e) {
   if (!finite(n) || !finite(e)) {
-    reject("nan", "ship_gps");
+    reject("nan", Sensor::kShipGps);
     return false;
   }
-  return push({Type::kShipGps, t, Eigen::Vector3d(n, e, 0), {}, {}}, "ship_gps");
+  return push({Sensor::kShipGps, t, Eigen::Vector3d(n, e, 0), {}, {}});
 }
 
 bool Navigator::addRange(const RangeMeasurement& m) {
   if (!params_.use_ranges) {
-    reject("unused", "range");
+    reject("unused", Sensor::kRange);
     return false;
   }
   if (!finite(m.toa) || !finite(m.tol) || !finite(m.range)) {
-    reject("nan", "range");
+    reject("nan", Sensor::kRange);
     return false;
   }
   if (!(m.range > 0.0) || !(m.toa >= m.tol) || m.toa - m.tol > params_.clone_max_age) {
-    reject("out_of_range", "range");
+    reject("out_of_range", Sensor::kRange);
     return false;
   }
-  return push({Type::kRange, m.toa, Eigen::Vector3d::Zero(), {}, m}, "range");
+  return push({Sensor::kRange, m.toa, Eigen::Vector3d::Zero(), {}, m});
 }
 
 void Navigator::processUntil(double t) {
@@ -317,66 +363,66 @@ void Navigator::process(const Event& e) {
   if (!initialized_) {
     // Gather what initialization needs (§5.1.2); measurements before it are not fused.
     switch (e.type) {
-      case Type::kActuators:
+      case Sensor::kActuators:
         input_ = e.input;
         break;
-      case Type::kAttitude:
+      case Sensor::kAttitude:
         have_attitude_ = true;
         last_attitude_ = e.v;
         break;
-      case Type::kDepth:
+      case Sensor::kDepth:
         have_depth_ = true;
         last_depth_ = e.v(0);
         break;
-      case Type::kVehicleGps:
+      case Sensor::kVehicleGps:
         have_gps_ = true;
         last_gps_ = e.v.head<2>();
         last_gps_time_ = e.t;
         break;
-      case Type::kDvl:
+      case Sensor::kDvl:
         have_dvl_ = true;
         last_dvl_ = e.v;
         last_dvl_time_ = e.t;
         break;
       default:
-        reject("not_initialized", e.type == Type::kRange ? "range" : "ship_gps");
+        reject("not_initialized", e.type);
         break;
     }
     tryInitialize(e.t);
-    if (!initialized_ || e.type == Type::kActuators) return;
+    if (!initialized_ || e.type == Sensor::kActuators) return;
   }
 
   predictTo(e.t);
   const StateLayout& L = layout_;
   const double s_att = params_.sigma_attitude;
   switch (e.type) {
-    case Type::kActuators:
+    case Sensor::kActuators:
       input_ = e.input;
       break;
-    case Type::kAttitude: {
+    case Sensor::kAttitude: {
       last_attitude_ = e.v;
       const Eigen::Matrix3d R = Eigen::Vector3d::Constant(s_att * s_att).asDiagonal();
-      update("attitude", e.t, predictAttitude(x_, L), e.v, R, params_.gate_attitude, {0, 1, 2}, 0,
-             consideredBy(Type::kAttitude));
+      update(Sensor::kAttitude, e.t, predictAttitude(x_, L), e.v, R,
+             {params_.gate_attitude, {0, 1, 2}, 0, consideredBy(Sensor::kAttitude)});
       break;
     }
-    case Type::kDepth: {
+    case Sensor::kDepth: {
       last_depth_ = e.v(0);
       const Eigen::Matrix<double, 1, 1> R(params_.sigma_depth * params_.sigma_depth);
-      update("depth", e.t, predictDepth(x_, L), e.v.head<1>(), R, params_.gate_depth, {}, 0,
-             consideredBy(Type::kDepth));
+      update(Sensor::kDepth, e.t, predictDepth(x_, L), e.v.head<1>(), R,
+             {params_.gate_depth, {}, 0, consideredBy(Sensor::kDepth)});
       break;
     }
-    case Type::kDvl: {
+    case Sensor::kDvl: {
       const double s = params_.sigma_dvl;
       const Eigen::Matrix3d R = Eigen::Vector3d::Constant(s * s).asDiagonal();
-      update("dvl", e.t, predictDvl(x_, L), e.v, R, params_.gate_dvl, {});
+      update(Sensor::kDvl, e.t, predictDvl(x_, L), e.v, R, {params_.gate_dvl, {}});
       break;
     }
-    case Type::kVehicleGps: {
+    case Sensor::kVehicleGps: {
       // GPS only reaches an antenna at the surface.
       if (last_depth_ > params_.surface_depth) {
-        reject("submerged", "vehicle_gps");
+        reject("submerged", Sensor::kVehicleGps);
         break;
       }
       const double s = params_.sigma_vehicle_gps;
@@ -397,11 +443,11 @@ void Navigator::process(const Event& e) {
             std::max(s * s, params_.init_sigma_position * params_.init_sigma_position);
         break;
       }
-      update("vehicle_gps", e.t, predictVehiclePosition(x_, L), e.v.head<2>(), R, params_.gate_gps,
-             {}, 0, consideredBy(Type::kVehicleGps));
+      update(Sensor::kVehicleGps, e.t, predictVehiclePosition(x_, L), e.v.head<2>(), R,
+             {params_.gate_gps, {}, 0, consideredBy(Sensor::kVehicleGps)});
       break;
     }
-    case Type::kShipGps: {
+    case Sensor::kShipGps: {
       const int s_idx = L.ship();
       if (!ship_initialized_) {
         x_.segment<2>(s_idx) = e.v.head<2>();
@@ -409,18 +455,18 @@ void Navigator::process(const Event& e) {
       }
       const double s = params_.sigma_ship_gps;
       const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
-      update("ship_gps", e.t, predictShipPosition(x_, L, s_idx), e.v.head<2>(), R, params_.gate_gps,
-             {});
+      update(Sensor::kShipGps, e.t, predictShipPosition(x_, L, s_idx), e.v.head<2>(), R,
+             {params_.gate_gps, {}});
       break;
     }
-    case Type::kRange:
+    case Sensor::kRange:
       processRange(e.range);
       break;
   }
 }
 
 void Navigator::tryInitialize(double t) {
-  if (!(have_attitude_ && have_depth_ && have_gps_) || t - last_gps_time_ > 5.0) return;
+  if (!(have_attitude_ && have_depth_ && have_gps_) || t - last_gps_time_ > kInitGpsMaxAge) return;
   const StateLayout& L = layout_;
   const int n = L.base();
   x_ = Eigen::VectorXd::Zero(n);
@@ -443,8 +489,8 @@ void Navigator::tryInitialize(double t) {
   const int s = L.ship();
   x_(s + kShipN) = last_gps_(0);
   x_(s + kShipE) = last_gps_(1);
-  var(s + kShipN, 1000.0);
-  var(s + kShipE, 1000.0);
+  var(s + kShipN, kShipPriorSigma);
+  var(s + kShipE, kShipPriorSigma);
   var(s + kShipVn, params_.init_sigma_ship_velocity);
   var(s + kShipVe, params_.init_sigma_ship_velocity);
   clones_.clear();
@@ -467,7 +513,7 @@ void Navigator::initializeVehicle(double t) {
   x_(kRoll) = last_attitude_(0);
   x_(kPitch) = last_attitude_(1);
   x_(kYaw) = wrapAngle(last_attitude_(2) - (layout_.has_bias ? x_(layout_.bias()) : 0.0));
-  if (params_.use_dvl && have_dvl_ && t - last_dvl_time_ < 1.0) {
+  if (params_.use_dvl && have_dvl_ && t - last_dvl_time_ < kInitDvlMaxAge) {
     x_(kVelU) = last_dvl_(0);
   } else if (params_.init_surge >= 0.0) {
     x_(kVelU) = params_.init_surge;
@@ -511,7 +557,7 @@ void Navigator::propagate(double dt) {
     x_.head(nv) = x_before.head(nv);
     x_.segment<3>(kRateP).setZero();
     fallback_->propagate(input_, dt, x_.head(nv), &F_);
-    reject("numerical", "propagation");
+    reject("numerical", Sensor::kPropagation);
   }
   // P <- F P F' with F = blockdiag(F_v, I, ...): only the vehicle's rows and columns change.
   // With P symmetric, [F P_vv F', F P_vr; P_rv F', P_rr]: one product F P_v. (nv x n) and one
@@ -680,13 +726,13 @@ bool Navigator::shipAtLaunch(double tol, Eigen::Vector2d* ship_ne) const {
 void Navigator::processRange(const RangeMeasurement& m) {
   if (!ship_initialized_ &&
       !(m.has_ship_position && params_.ship_position_source == ShipPositionSource::kPacket)) {
-    reject("no_ship", "range");
+    reject("no_ship", Sensor::kRange);
     ++ranges_rejected_;
     return;
   }
   int ci = findClone(m.tol);
   if (ci < 0) {
-    reject("no_clone", "range");  // counted, but the range is still used
+    reject("no_clone", Sensor::kRange);  // counted, but the range is still used
     addExtrapolatedClone(m.tol);
     ci = static_cast<int>(clones_.size()) - 1;
   }
@@ -701,8 +747,8 @@ void Navigator::processRange(const RangeMeasurement& m) {
     }
     const double s = params_.sigma_ship_gps;
     const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
-    update("ship_packet", m.toa, predictShipPosition(x_, layout_, c),
-           Eigen::Vector2d(m.ship_n, m.ship_e), R, params_.gate_gps, {});
+    update(Sensor::kShipPacket, m.toa, predictShipPosition(x_, layout_, c),
+           Eigen::Vector2d(m.ship_n, m.ship_e), R, {params_.gate_gps, {}});
   }
 
   double r_var =
@@ -713,7 +759,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
   const double delay = std::max(0.0, time_ - m.toa);
   Eigen::Vector3d back = Eigen::Vector3d::Zero();
   Eigen::Matrix3d P_back = Eigen::Matrix3d::Zero();  // covariance of `back` (m^2)
-  if (delay > 1e-3) {
+  if (delay > kLateRangeMin) {
     // The velocity over ground and its covariance, as a DVL would measure it (body frame).
     const Prediction vg = predictDvl(x_, layout_);
     const Eigen::MatrixXd H = vg.H(Eigen::all, vg.cols);
@@ -730,7 +776,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
   const Eigen::Vector3d d_rel(x_(kPosN) + back(0) - x_(c + kShipN),
                               x_(kPosE) + back(1) - x_(c + kShipE),
                               x_(kPosD) + back(2) - ship_depth);
-  const double r_pred = std::max(d_rel.norm(), 1.0);
+  const double r_pred = std::max(d_rel.norm(), kMinRangeForDirection);
   // Second-order term of the range's expectation: with Hessian (I - u u')/r, the linearization
   // misses 1/2 tr((Hess P)^2) of variance. It matters only when the ship is close compared with
   // the position uncertainty, where a plain EKF would trust a range's bearing it does not have.
@@ -742,8 +788,8 @@ void Navigator::processRange(const RangeMeasurement& m) {
   const Eigen::Matrix<double, 1, 1> R(r_var + r_lin);
   const Eigen::Matrix<double, 1, 1> z(m.range);
   const Prediction pred = predictRange(x_, layout_, c, ship_depth, back);
-  const bool ok =
-      update("range", m.toa, pred, z, R, params_.gate_range, {}, params_.range_reject_reopen);
+  const bool ok = update(Sensor::kRange, m.toa, pred, z, R,
+                         {params_.gate_range, {}, params_.range_reject_reopen});
   if (ok) {
     ++ranges_used_;
   } else {
@@ -753,25 +799,26 @@ void Navigator::processRange(const RangeMeasurement& m) {
   // Range-rate is the velocity along the line of sight; when the ship is so close that the
   // bearing is unknown within the position uncertainty, its Jacobian points anywhere.
   const double sigma_xy = std::sqrt(P_(kPosN, kPosN) + P_(kPosE, kPosE));
-  const bool bearing_known = d_rel.head<2>().norm() > 3.0 * sigma_xy + 5.0;
+  const bool bearing_known = d_rel.head<2>().norm() > kBearingSigmas * sigma_xy + kBearingMargin;
   if (ok && params_.use_range_rate && m.has_range_rate && finite(m.range_rate) && !bearing_known) {
-    reject("geometry", "range_rate");
+    reject("geometry", Sensor::kRangeRate);
   } else if (ok && params_.use_range_rate && m.has_range_rate && finite(m.range_rate)) {
     const double rr_var = m.range_rate_variance > 0.0
                               ? m.range_rate_variance
                               : params_.sigma_range_rate * params_.sigma_range_rate;
-    update("range_rate", m.toa, predictRangeRate(x_, layout_, c, ship_depth),
+    update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth),
            Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
-           params_.gate_range_rate, {});
+           {params_.gate_range_rate, {}});
   }
 }
 
-bool Navigator::update(const std::string& sensor, double t, const Prediction& pred,
-                       const Eigen::VectorXd& z, const Eigen::MatrixXd& R, double gate,
-                       const std::vector<int>& angle_rows, int reopen_after,
-                       const std::vector<int>& consider) {
+bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
+                       const Eigen::MatrixXd& R, const UpdateOptions& options) {
+  const double gate = options.gate;
+  const std::vector<int>& consider = options.consider;
+  int reopen_after = options.reopen_after;
   Eigen::VectorXd y = z - pred.h;
-  for (int r : angle_rows) y(r) = wrapAngle(y(r));
+  for (int r : options.angle_rows) y(r) = wrapAngle(y(r));
   UpdateRecord rec;
   rec.time = t;
   rec.sensor = sensor;
@@ -787,7 +834,7 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
   };
   if (!y.allFinite()) return finish("numerical");
   if (reopen_after <= 0) reopen_after = params_.gate_reopen;
-  int& rejected_in_a_row = consecutive_rejects_[sensor];
+  int& rejected_in_a_row = consecutive_rejects_[static_cast<size_t>(sensor)];
   Eigen::MatrixXd PHt, S;
   Eigen::LLT<Eigen::MatrixXd> llt;
   // H touches only a few states: work on those columns alone.
@@ -799,7 +846,7 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
     if (llt.info() != Eigen::Success) return finish("numerical");
     rec.nis = y.dot(llt.solve(y));
     rec.innovation_variance = S.diagonal();
-    if (attempt == 0 && sensor == "range") {
+    if (attempt == 0 && sensor == Sensor::kRange) {
       range_nis_.push_back(rec.nis);
       while (static_cast<int>(range_nis_.size()) > params_.nis_window) range_nis_.pop_front();
     }
@@ -858,7 +905,7 @@ bool Navigator::update(const std::string& sensor, double t, const Prediction& pr
     P_.swap(P_backup_);
     return finish("numerical");
   }
-  if (sensor == "range") repairCovariance();
+  if (sensor == Sensor::kRange) repairCovariance();
   return finish("");
 }
 
@@ -872,17 +919,17 @@ std::vector<int> Navigator::slowStates(bool with_bias) const {
   return s;
 }
 
-std::vector<int> Navigator::consideredBy(Type sensor) const {
+std::vector<int> Navigator::consideredBy(Sensor sensor) const {
   std::vector<int> s;
   switch (sensor) {
-    case Type::kAttitude:
+    case Sensor::kAttitude:
       if (!params_.current_from_depth_attitude) s = slowStates(false);
       break;
-    case Type::kDepth:
+    case Sensor::kDepth:
       if (!params_.current_from_depth_attitude) s = slowStates(false);
       if (!params_.depth_corrects_horizontal) s.insert(s.end(), {kPosN, kPosE, kVelU, kVelV});
       break;
-    case Type::kVehicleGps:
+    case Sensor::kVehicleGps:
       if (!params_.gps_corrects_slow_states) s = slowStates(true);
       break;
     default:
@@ -905,7 +952,7 @@ void Navigator::repairCovariance() {
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P_);
   Eigen::VectorXd ev = es.eigenvalues().cwiseMax(1e-12);
   P_ = es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
-  reject("covariance_repair", "filter");
+  reject("covariance_repair", Sensor::kFilter);
 }
 
 double Navigator::rangeNisMean() const {

@@ -113,7 +113,8 @@ NavigatorBank::NavigatorBank(const NavParams& params, const VehicleModel& model)
     members_[i].nav->setUpdateCallback([this, i](const UpdateRecord& r) {
       Member& m = members_[i];
       const bool scalar = r.innovation_variance.size() == 1 && r.innovation_variance(0) > 0.0;
-      if (members_.size() > 1 && scalar && (r.sensor == "range" || r.sensor == "range_rate")) {
+      if (members_.size() > 1 && scalar &&
+          (r.sensor == Sensor::kRange || r.sensor == Sensor::kRangeRate)) {
         // Beyond its gate a filter calls the measurement an outlier, and an outlier says
         // nothing about the current: its likelihood stops falling at the gate. So one late
         // multipath arrival that happens to fit a wrong hypothesis moves the odds by at most
@@ -122,7 +123,7 @@ NavigatorBank::NavigatorBank(const NavParams& params, const VehicleModel& model)
         const double s = r.innovation_variance(0);
         const double nis = std::isfinite(r.nis) ? std::min(r.nis, r.gate) : r.gate;
         m.pending.push_back(
-            {r.time, r.sensor == "range_rate", -0.5 * (nis + std::log(2.0 * kPi * s))});
+            {r.time, r.sensor == Sensor::kRangeRate, -0.5 * (nis + std::log(2.0 * kPi * s))});
       }
       if (i == best_ && on_update_) on_update_(r);
     });

@@ -253,7 +253,7 @@ bool toNavSatFix(const core::Estimate& est, const core::LocalFrame& frame,
 
 bool toInnovation(const core::UpdateRecord& rec, can_msgs::Innovation* msg) {
   if (!toRosTime(rec.time, &msg->header.stamp)) return false;
-  msg->sensor = rec.sensor;
+  msg->sensor = core::sensorName(rec.sensor);
   msg->innovation.assign(rec.innovation.data(), rec.innovation.data() + rec.innovation.size());
   msg->innovation_variance.assign(rec.innovation_variance.data(),
                                   rec.innovation_variance.data() + rec.innovation_variance.size());

@@ -496,7 +496,7 @@ void NavNode::handle(const Item& item) {
 }
 
 void NavNode::onUpdate(const core::UpdateRecord& rec) {
-  if (rec.sensor == "range") {
+  if (rec.sensor == core::Sensor::kRange) {
     // Called inside the update, so the state is the one right after this range.
     auto it = std::find_if(pending_ranges_.begin(), pending_ranges_.end(),
                            [&rec](const PendingRange& p) { return p.m.toa == rec.time; });

@@ -9,6 +9,7 @@
 /// without a reorder delay. All inputs are NED/FRD,
 /// SI units, UTC epoch seconds. Bad inputs are rejected and counted by reason, never thrown.
 
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <functional>
@@ -70,9 +71,28 @@ struct Estimate {
 };
 
 /// What one measurement update did, for innovation topics and tuning.
+/// Where an input, a measurement update or a rejection comes from.
+enum class Sensor {
+  kActuators,
+  kAttitude,
+  kDepth,
+  kDvl,
+  kVehicleGps,
+  kShipGps,
+  kRange,
+  kShipPacket,   ///< the ship's position sent in a range's packet
+  kRangeRate,    ///< the Doppler of a range's packet
+  kPropagation,  ///< the prediction step
+  kFilter,       ///< the filter as a whole (covariance repair)
+  kCount
+};
+
+/// "actuators", "attitude", ...: the names in rejections() keys, diagnostics and outputs.
+const char* sensorName(Sensor s);
+
 struct UpdateRecord {
   double time = 0.0;
-  std::string sensor;
+  Sensor sensor = Sensor::kFilter;
   Eigen::VectorXd innovation;
   Eigen::VectorXd innovation_variance;  ///< diagonal of S
   double nis = 0.0;
@@ -146,9 +166,9 @@ class Navigator {
   }
 
  private:
-  enum class Type { kActuators, kAttitude, kDepth, kDvl, kVehicleGps, kShipGps, kRange };
+  static constexpr size_t kNumSensors = static_cast<size_t>(Sensor::kCount);
   struct Event {
-    Type type;
+    Sensor type;
     double t;
     Eigen::Vector3d v;
     VehicleInput input;
@@ -171,12 +191,20 @@ class Navigator {
     double last_depth = 0.0, last_gps_time = 0.0, last_dvl_time = 0.0;
     Eigen::Vector2d last_gps;
     uint64_t ranges_used = 0, ranges_rejected = 0;
-    std::map<std::string, int> consecutive_rejects;
+    std::array<int, kNumSensors> consecutive_rejects;
     std::deque<double> range_nis;
     std::map<std::string, uint64_t> rejections;
   };
 
-  bool push(Event e, const char* sensor);
+  /// How one measurement is fused (see update()).
+  struct UpdateOptions {
+    double gate;                  ///< NIS above which the measurement is rejected
+    std::vector<int> angle_rows;  ///< rows of the innovation wrapped to (-pi, pi]
+    int reopen_after = 0;         ///< gate rejections in a row before a reopen; 0: gate_reopen
+    std::vector<int> consider;    ///< states left uncorrected (Schmidt), ascending
+  };
+
+  bool push(Event e);
   Checkpoint checkpoint(double t) const;
   void restore(const Checkpoint& c);
   /// Rewinds to the newest checkpoint at or before t and re-queues what came after.
@@ -198,12 +226,13 @@ class Navigator {
   void marginalizeOldClones();
   int findClone(double tol) const;
   void processRange(const RangeMeasurement& m);
-  bool update(const std::string& sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
-              const Eigen::MatrixXd& R, double gate, const std::vector<int>& angle_rows,
-              int reopen_after = 0, const std::vector<int>& consider = {});
+  /// The gated (extended) Kalman update of one measurement z with noise R (units of z) at time t
+  /// (s); reports an UpdateRecord. @return accepted.
+  bool update(Sensor sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
+              const Eigen::MatrixXd& R, const UpdateOptions& options);
   /// The states an update from this sensor must leave alone (Schmidt), ascending.
-  std::vector<int> consideredBy(Type sensor) const;
-  void reject(const std::string& reason, const std::string& sensor);
+  std::vector<int> consideredBy(Sensor sensor) const;
+  void reject(const char* reason, Sensor sensor);
   void repairCovariance();
 
   NavParams params_;
@@ -242,7 +271,7 @@ class Navigator {
   Eigen::Vector3d last_dvl_ = Eigen::Vector3d::Zero();
 
   uint64_t ranges_used_ = 0, ranges_rejected_ = 0, late_ranges_ = 0, refiltered_ = 0;
-  std::map<std::string, int> consecutive_rejects_;  ///< gate rejections in a row, per sensor
+  std::array<int, kNumSensors> consecutive_rejects_{};  ///< gate rejections in a row, per sensor
   std::deque<double> range_nis_;
   std::map<std::string, uint64_t> rejections_;        ///< by the filter: rewound with it
   std::map<std::string, uint64_t> input_rejections_;  ///< on entry: never rewound
