@@ -287,6 +287,7 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
   auto& doubles = fields.doubles;
   auto& bools = fields.bools;
   auto& ints = fields.ints;
+  std::string key;  // named in the error when its value does not convert
   try {
     YAML::Node root = load();
     if (!root.IsMap()) {
@@ -314,7 +315,7 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
       p.applyVariant(v);
     }
     for (const auto& kv : root) {
-      const std::string key = kv.first.as<std::string>();
+      key = kv.first.as<std::string>();
       if (key == "estimator") continue;
       if (doubles.count(key)) {
         *doubles[key] = kv.second.as<double>();
@@ -353,7 +354,7 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
       }
     }
   } catch (const YAML::Exception& e) {
-    *error = path + ": " + e.what();
+    *error = path + ": " + (key.empty() ? "" : "'" + key + "': ") + e.what();
     return false;
   }
   const std::string why = p.validate();

@@ -19,8 +19,6 @@
 #include <sensor_msgs/NavSatFix.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include "can_nav/config_io.h"
-
 namespace can_nav {
 namespace ros_glue {
 namespace {
@@ -47,77 +45,6 @@ const Rgba kRejectedRange{1.00f, 0.10f, 0.10f, 0.9f};
 
 double secondsBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
-}
-
-// The filter parameters live on the parameter server as a map. Writing it back out as YAML
-// keeps one parser (loadNavParamsFromYaml), so a typo'd key fails here exactly as it does for
-// the offline evaluator.
-bool xmlRpcToYaml(const XmlRpc::XmlRpcValue& v, std::ostringstream* out) {
-  switch (v.getType()) {
-    case XmlRpc::XmlRpcValue::TypeBoolean:
-      *out << (static_cast<bool>(v) ? "true" : "false");
-      return true;
-    case XmlRpc::XmlRpcValue::TypeInt:
-      *out << static_cast<int>(v);
-      return true;
-    case XmlRpc::XmlRpcValue::TypeDouble:
-      *out << std::setprecision(17) << static_cast<double>(v);
-      return true;
-    case XmlRpc::XmlRpcValue::TypeString: {
-      *out << '"';
-      for (char c : static_cast<std::string>(v)) {
-        if (c == '"' || c == '\\') *out << '\\';
-        *out << c;
-      }
-      *out << '"';
-      return true;
-    }
-    case XmlRpc::XmlRpcValue::TypeArray: {
-      *out << '[';
-      for (int i = 0; i < v.size(); ++i) {
-        if (i) *out << ", ";
-        if (!xmlRpcToYaml(v[i], out)) return false;
-      }
-      *out << ']';
-      return true;
-    }
-    case XmlRpc::XmlRpcValue::TypeStruct: {
-      *out << '{';
-      bool first = true;
-      for (auto it = v.begin(); it != v.end(); ++it) {
-        if (!first) *out << ", ";
-        first = false;
-        *out << '"' << it->first << "\": ";
-        if (!xmlRpcToYaml(it->second, out)) return false;
-      }
-      *out << '}';
-      return true;
-    }
-    default:
-      return false;
-  }
-}
-
-bool navParamsFromXmlRpc(const XmlRpc::XmlRpcValue& v, core::NavParams* params,
-                         std::string* error) {
-  std::ostringstream yaml;
-  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct || !xmlRpcToYaml(v, &yaml)) {
-    *error = "~nav must be a map of filter parameters";
-    return false;
-  }
-  return loadNavParamsFromYaml(yaml.str(), "~nav", params, error);
-}
-
-template <class T>
-T optionalParam(const ::ros::NodeHandle& pnh, const std::string& name, const std::string& key,
-                const T& fallback) {
-  T value = fallback;
-  const bool found = pnh.getParam(key, value);
-  std::ostringstream s;
-  s << value;
-  ROS_INFO_NAMED(name, "param %s = %s%s", pnh.resolveName(key).c_str(), s.str().c_str(),
-                 found ? "" : " (default)");
-  return value;
 }
 
 }  // namespace
@@ -169,93 +96,10 @@ NavNode::~NavNode() {
 }
 
 bool NavNode::loadParams() {
-  NodeParams& p = node_params_;
-  p.frames.map = optionalParam<std::string>(pnh_, name_, "map_frame_id", p.frames.map);
-  p.frames.base = optionalParam<std::string>(pnh_, name_, "base_frame_id", p.frames.base);
-  p.frames.ship = optionalParam<std::string>(pnh_, name_, "ship_frame_id", p.frames.ship);
-  p.publish_tf = optionalParam(pnh_, name_, "publish_tf", p.publish_tf);
-  p.origin_from_first_fix =
-      optionalParam(pnh_, name_, "origin/from_first_fix", p.origin_from_first_fix);
-  if (!p.origin_from_first_fix) {
-    if (!pnh_.getParam("origin/latitude", p.origin_latitude) ||
-        !pnh_.getParam("origin/longitude", p.origin_longitude)) {
-      NODELET_FATAL("%s and %s are required when origin/from_first_fix is false",
-                    pnh_.resolveName("origin/latitude").c_str(),
-                    pnh_.resolveName("origin/longitude").c_str());
-      return false;
-    }
-    p.origin_height = optionalParam(pnh_, name_, "origin/height", p.origin_height);
-    if (!(std::abs(p.origin_latitude) < 90.0) || !(std::abs(p.origin_longitude) <= 360.0) ||
-        !std::isfinite(p.origin_height)) {
-      NODELET_FATAL("origin out of range: %f, %f, %f", p.origin_latitude, p.origin_longitude,
-                    p.origin_height);
-      return false;
-    }
-    NODELET_INFO("origin %.8f, %.8f, %.2f m", p.origin_latitude, p.origin_longitude,
-                 p.origin_height);
-  }
-  p.output_period = optionalParam(pnh_, name_, "output_period", p.output_period);
-  p.time_jump_threshold = optionalParam(pnh_, name_, "time_jump_threshold", p.time_jump_threshold);
-  p.idle_flush_timeout = optionalParam(pnh_, name_, "idle_flush_timeout", p.idle_flush_timeout);
-  p.diagnostics_period = optionalParam(pnh_, name_, "diagnostics_period", p.diagnostics_period);
-  p.input_timeout = optionalParam(pnh_, name_, "input_timeout", p.input_timeout);
-  p.queue_size = optionalParam(pnh_, name_, "queue_size", p.queue_size);
-  p.max_queue = optionalParam(pnh_, name_, "max_queue", p.max_queue);
-  p.publish_markers = optionalParam(pnh_, name_, "publish_markers", p.publish_markers);
-  p.marker_period = optionalParam(pnh_, name_, "marker_period", p.marker_period);
-  p.marker_ellipses = optionalParam(pnh_, name_, "marker_ellipses", p.marker_ellipses);
-  p.marker_range_circles =
-      optionalParam(pnh_, name_, "marker_range_circles", p.marker_range_circles);
-  p.track_period = optionalParam(pnh_, name_, "track_period", p.track_period);
-  p.track_min_distance = optionalParam(pnh_, name_, "track_min_distance", p.track_min_distance);
-  p.track_max_points = optionalParam(pnh_, name_, "track_max_points", p.track_max_points);
-  if (!(p.output_period >= 0.0) || !(p.time_jump_threshold > 0.0) ||
-      !(p.idle_flush_timeout > 0.0) || !(p.diagnostics_period > 0.0) || !(p.input_timeout > 0.0) ||
-      p.queue_size < 1 || p.max_queue < 1) {
-    NODELET_FATAL(
-        "output_period must be >= 0; time_jump_threshold, idle_flush_timeout, "
-        "diagnostics_period, input_timeout > 0; queue_size, max_queue >= 1");
-    return false;
-  }
-  if (!(p.marker_period > 0.0) || p.marker_ellipses < 0 || p.marker_range_circles < 0 ||
-      !(p.track_period >= 0.0) || !(p.track_min_distance >= 0.0) || p.track_max_points < 2) {
-    NODELET_FATAL(
-        "marker_period must be > 0; marker_ellipses, marker_range_circles, track_period, "
-        "track_min_distance >= 0; track_max_points >= 2");
-    return false;
-  }
-
-  XmlRpc::XmlRpcValue nav;
-  if (!pnh_.getParam("nav", nav)) {
-    NODELET_FATAL("%s is required (load config/nav_default.yaml into it)",
-                  pnh_.resolveName("nav").c_str());
-    return false;
-  }
   std::string error;
-  if (!navParamsFromXmlRpc(nav, &nav_params_, &error)) {
+  if (!loadNodeParams(pnh_, name_, &node_params_, &nav_params_, &model_, &error)) {
     NODELET_FATAL("%s", error.c_str());
     return false;
-  }
-  const std::string diff = diffNavParams(nav_params_, core::NavParams());
-  NODELET_INFO("estimator %s; differs from the core defaults in: %s",
-               core::variantName(nav_params_.variant).c_str(), diff.empty() ? "-" : diff.c_str());
-
-  std::string model_file;
-  pnh_.getParam("model_file", model_file);
-  if (nav_params_.dynamic_model) {
-    if (model_file.empty()) {
-      NODELET_FATAL("%s is required by estimator %s", pnh_.resolveName("model_file").c_str(),
-                    core::variantName(nav_params_.variant).c_str());
-      return false;
-    }
-    if (!loadVehicleModel(model_file, &model_, &error)) {
-      NODELET_FATAL("model_file: %s", error.c_str());
-      return false;
-    }
-    NODELET_INFO("vehicle model %s", model_file.c_str());
-  } else if (!model_file.empty()) {
-    NODELET_INFO("model_file %s unused by estimator %s", model_file.c_str(),
-                 core::variantName(nav_params_.variant).c_str());
   }
   return true;
 }

@@ -8,6 +8,7 @@
 #include "can_nav/core/process_model.h"
 #include "can_nav/core/state.h"
 #include "can_nav/ros/conversions.h"
+#include "can_nav/ros/nav_params.h"
 
 namespace cr = can_nav::ros_glue;
 namespace core = can_nav::core;
@@ -338,4 +339,53 @@ TEST(Conversions, EllipseAndCircleMarkers) {
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   return RUN_ALL_TESTS();
+}
+
+// ~nav as the parameter server holds it (an XmlRpc map) goes through the offline tools' YAML
+// parser: values of every type arrive, and a typo'd key or a wrong type is refused by name.
+TEST(NavParams, FromXmlRpcThroughTheYamlParser) {
+  XmlRpc::XmlRpcValue nav;
+  nav["estimator"] = std::string("can_dyn");
+  nav["sigma_range"] = 2.5;
+  nav["nis_window"] = 7;
+  nav["estimate_model_error"] = true;
+  nav["tol_slots"][0] = 1.0;
+  nav["tol_slots"][1] = 6.5;
+  core::NavParams p;
+  std::string error;
+  ASSERT_TRUE(cr::navParamsFromXmlRpc(nav, &p, &error)) << error;
+  EXPECT_EQ(p.variant, core::Variant::kCanDyn);
+  EXPECT_DOUBLE_EQ(p.sigma_range, 2.5);
+  EXPECT_EQ(p.nis_window, 7);
+  EXPECT_TRUE(p.estimate_model_error);
+  ASSERT_EQ(p.tol_slots.size(), 2u);
+  EXPECT_DOUBLE_EQ(p.tol_slots[1], 6.5);
+
+  XmlRpc::XmlRpcValue typo = nav;
+  typo["sigma_rnage"] = 1.0;
+  core::NavParams q;
+  EXPECT_FALSE(cr::navParamsFromXmlRpc(typo, &q, &error));
+  EXPECT_NE(error.find("sigma_rnage"), std::string::npos) << error;
+
+  XmlRpc::XmlRpcValue wrong = nav;
+  wrong["sigma_range"] = std::string("two");
+  EXPECT_FALSE(cr::navParamsFromXmlRpc(wrong, &q, &error));
+  EXPECT_NE(error.find("sigma_range"), std::string::npos) << error;
+
+  XmlRpc::XmlRpcValue not_a_map(3.0);
+  EXPECT_FALSE(cr::navParamsFromXmlRpc(not_a_map, &q, &error));
+  EXPECT_NE(error.find("~nav must be a map"), std::string::npos) << error;
+}
+
+TEST(NavParams, NodeParamsAreChecked) {
+  cr::NodeParams p;
+  EXPECT_EQ(cr::validateNodeParams(p), "");
+  p.queue_size = 0;
+  EXPECT_NE(cr::validateNodeParams(p).find("queue_size"), std::string::npos);
+  p = cr::NodeParams();
+  p.track_max_points = 1;
+  EXPECT_NE(cr::validateNodeParams(p).find("track_max_points"), std::string::npos);
+  p = cr::NodeParams();
+  p.output_period = std::nan("");
+  EXPECT_NE(cr::validateNodeParams(p).find("output_period"), std::string::npos);
 }

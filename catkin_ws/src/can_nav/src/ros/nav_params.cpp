@@ -1,0 +1,175 @@
+#include "can_nav/ros/nav_params.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "can_nav/config_io.h"
+
+namespace can_nav {
+namespace ros_glue {
+namespace {
+
+// The filter parameters live on the parameter server as a map. Writing it back out as YAML
+// keeps one parser (loadNavParamsFromYaml), so a typo'd key fails here exactly as it does for
+// the offline evaluator.
+bool xmlRpcToYaml(const XmlRpc::XmlRpcValue& v, std::ostringstream* out) {
+  switch (v.getType()) {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      *out << (static_cast<bool>(v) ? "true" : "false");
+      return true;
+    case XmlRpc::XmlRpcValue::TypeInt:
+      *out << static_cast<int>(v);
+      return true;
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      *out << std::setprecision(17) << static_cast<double>(v);
+      return true;
+    case XmlRpc::XmlRpcValue::TypeString: {
+      *out << '"';
+      for (char c : static_cast<std::string>(v)) {
+        if (c == '"' || c == '\\') *out << '\\';
+        *out << c;
+      }
+      *out << '"';
+      return true;
+    }
+    case XmlRpc::XmlRpcValue::TypeArray: {
+      *out << '[';
+      for (int i = 0; i < v.size(); ++i) {
+        if (i) *out << ", ";
+        if (!xmlRpcToYaml(v[i], out)) return false;
+      }
+      *out << ']';
+      return true;
+    }
+    case XmlRpc::XmlRpcValue::TypeStruct: {
+      *out << '{';
+      bool first = true;
+      for (auto it = v.begin(); it != v.end(); ++it) {
+        if (!first) *out << ", ";
+        first = false;
+        *out << '"' << it->first << "\": ";
+        if (!xmlRpcToYaml(it->second, out)) return false;
+      }
+      *out << '}';
+      return true;
+    }
+    default:
+      return false;
+  }
+}
+
+}  // namespace
+
+bool navParamsFromXmlRpc(const XmlRpc::XmlRpcValue& v, core::NavParams* params,
+                         std::string* error) {
+  std::ostringstream yaml;
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct || !xmlRpcToYaml(v, &yaml)) {
+    *error = "~nav must be a map of filter parameters";
+    return false;
+  }
+  return loadNavParamsFromYaml(yaml.str(), "~nav", params, error);
+}
+
+template <class T>
+T optionalParam(const ::ros::NodeHandle& pnh, const std::string& name, const std::string& key,
+                const T& fallback) {
+  T value = fallback;
+  const bool found = pnh.getParam(key, value);
+  std::ostringstream s;
+  s << value;
+  ROS_INFO_NAMED(name, "param %s = %s%s", pnh.resolveName(key).c_str(), s.str().c_str(),
+                 found ? "" : " (default)");
+  return value;
+}
+
+bool loadNodeParams(const ::ros::NodeHandle& pnh, const std::string& name, NodeParams* node,
+                    core::NavParams* nav, core::VehicleModel* model, std::string* error) {
+  NodeParams& p = *node;
+  p.frames.map = optionalParam<std::string>(pnh, name, "map_frame_id", p.frames.map);
+  p.frames.base = optionalParam<std::string>(pnh, name, "base_frame_id", p.frames.base);
+  p.frames.ship = optionalParam<std::string>(pnh, name, "ship_frame_id", p.frames.ship);
+  p.publish_tf = optionalParam(pnh, name, "publish_tf", p.publish_tf);
+  p.origin_from_first_fix =
+      optionalParam(pnh, name, "origin/from_first_fix", p.origin_from_first_fix);
+  if (!p.origin_from_first_fix) {
+    if (!pnh.getParam("origin/latitude", p.origin_latitude) ||
+        !pnh.getParam("origin/longitude", p.origin_longitude)) {
+      *error = pnh.resolveName("origin/latitude") + " and " + pnh.resolveName("origin/longitude") +
+               " are required when origin/from_first_fix is false";
+      return false;
+    }
+    p.origin_height = optionalParam(pnh, name, "origin/height", p.origin_height);
+    if (!(std::abs(p.origin_latitude) < 90.0) || !(std::abs(p.origin_longitude) <= 360.0) ||
+        !std::isfinite(p.origin_height)) {
+      std::ostringstream s;
+      s << "origin out of range: " << p.origin_latitude << ", " << p.origin_longitude << ", "
+        << p.origin_height;
+      *error = s.str();
+      return false;
+    }
+    ROS_INFO_NAMED(name, "origin %.8f, %.8f, %.2f m", p.origin_latitude, p.origin_longitude,
+                   p.origin_height);
+  }
+  p.output_period = optionalParam(pnh, name, "output_period", p.output_period);
+  p.time_jump_threshold = optionalParam(pnh, name, "time_jump_threshold", p.time_jump_threshold);
+  p.idle_flush_timeout = optionalParam(pnh, name, "idle_flush_timeout", p.idle_flush_timeout);
+  p.diagnostics_period = optionalParam(pnh, name, "diagnostics_period", p.diagnostics_period);
+  p.input_timeout = optionalParam(pnh, name, "input_timeout", p.input_timeout);
+  p.queue_size = optionalParam(pnh, name, "queue_size", p.queue_size);
+  p.max_queue = optionalParam(pnh, name, "max_queue", p.max_queue);
+  p.publish_markers = optionalParam(pnh, name, "publish_markers", p.publish_markers);
+  p.marker_period = optionalParam(pnh, name, "marker_period", p.marker_period);
+  p.marker_ellipses = optionalParam(pnh, name, "marker_ellipses", p.marker_ellipses);
+  p.marker_range_circles = optionalParam(pnh, name, "marker_range_circles", p.marker_range_circles);
+  p.track_period = optionalParam(pnh, name, "track_period", p.track_period);
+  p.track_min_distance = optionalParam(pnh, name, "track_min_distance", p.track_min_distance);
+  p.track_max_points = optionalParam(pnh, name, "track_max_points", p.track_max_points);
+  *error = validateNodeParams(p);
+  if (!error->empty()) return false;
+
+  XmlRpc::XmlRpcValue nav_value;
+  if (!pnh.getParam("nav", nav_value)) {
+    *error = pnh.resolveName("nav") + " is required (load config/nav_default.yaml into it)";
+    return false;
+  }
+  if (!navParamsFromXmlRpc(nav_value, nav, error)) return false;
+  const std::string diff = diffNavParams(*nav, core::NavParams());
+  ROS_INFO_NAMED(name, "estimator %s; differs from the core defaults in: %s",
+                 core::variantName(nav->variant).c_str(), diff.empty() ? "-" : diff.c_str());
+
+  std::string model_file;
+  pnh.getParam("model_file", model_file);
+  if (nav->dynamic_model) {
+    if (model_file.empty()) {
+      *error = pnh.resolveName("model_file") + " is required by estimator " +
+               core::variantName(nav->variant);
+      return false;
+    }
+    if (!loadVehicleModel(model_file, model, error)) {
+      *error = "model_file: " + *error;
+      return false;
+    }
+    ROS_INFO_NAMED(name, "vehicle model %s", model_file.c_str());
+  } else if (!model_file.empty()) {
+    ROS_INFO_NAMED(name, "model_file %s unused by estimator %s", model_file.c_str(),
+                   core::variantName(nav->variant).c_str());
+  }
+  return true;
+}
+
+std::string validateNodeParams(const NodeParams& p) {
+  if (!(p.output_period >= 0.0) || !(p.time_jump_threshold > 0.0) ||
+      !(p.idle_flush_timeout > 0.0) || !(p.diagnostics_period > 0.0) || !(p.input_timeout > 0.0) ||
+      p.queue_size < 1 || p.max_queue < 1)
+    return "output_period must be >= 0; time_jump_threshold, idle_flush_timeout, "
+           "diagnostics_period, input_timeout > 0; queue_size, max_queue >= 1";
+  if (!(p.marker_period > 0.0) || p.marker_ellipses < 0 || p.marker_range_circles < 0 ||
+      !(p.track_period >= 0.0) || !(p.track_min_distance >= 0.0) || p.track_max_points < 2)
+    return "marker_period must be > 0; marker_ellipses, marker_range_circles, track_period, "
+           "track_min_distance >= 0; track_max_points >= 2";
+  return "";
+}
+
+}  // namespace ros_glue
+}  // namespace can_nav
