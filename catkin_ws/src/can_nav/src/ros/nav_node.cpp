@@ -1,5 +1,7 @@
 #include "can_nav/ros/nav_node.h"
 
+#include "can_nav/ros/nav_diagnostics.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
@@ -548,86 +550,43 @@ void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
 
   diagnostic_msgs::DiagnosticArray::Ptr diag(new diagnostic_msgs::DiagnosticArray);
   diag->header.stamp = ::ros::Time::now();
-  // "can_nav: filter", the usual diagnostic_aggregator form, without the leading slash.
-  const std::string prefix = name_.empty() || name_[0] != '/' ? name_ : name_.substr(1);
-  diagnostic_msgs::DiagnosticStatus filter;
-  filter.name = prefix + ": filter";
-  filter.hardware_id = "can_nav";
-  auto kv = [](diagnostic_msgs::DiagnosticStatus* s, const std::string& k, const std::string& v) {
-    diagnostic_msgs::KeyValue e;
-    e.key = k;
-    e.value = v;
-    s->values.push_back(e);
-  };
-  auto num = [](double v) {
-    std::ostringstream s;
-    s << std::setprecision(6) << v;
-    return s.str();
-  };
-  if (status->diverged) {
-    filter.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    filter.message = "diverged: range NIS window mean " + num(status->nis_window_mean);
-  } else if (!status->initialized) {
-    filter.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    filter.message = "not initialized (needs attitude, depth and a GPS fix)";
-  } else {
-    filter.level = diagnostic_msgs::DiagnosticStatus::OK;
-    filter.message = "ok";
-  }
-  kv(&filter, "estimator", status->estimator);
-  kv(&filter, "filter_time", num(est.time));
-  kv(&filter, "ranges_used", std::to_string(status->ranges_used));
-  kv(&filter, "ranges_rejected", std::to_string(status->ranges_rejected));
-  kv(&filter, "ranges_fused_late", std::to_string(nav_->lateRanges()));
-  // Inputs of any kind that came after later-stamped ones and were re-filtered in time order.
-  kv(&filter, "inputs_refiltered", std::to_string(nav_->refiltered()));
-  kv(&filter, "range_nis_window_mean", num(status->nis_window_mean));
-  kv(&filter, "diverged", status->diverged ? "true" : "false");
-  // The current hypotheses' posterior probabilities, e.g. "changing 0.04 steady 0.95 none 0.01"
-  // (one filter: "single 1").
-  std::ostringstream hypotheses;
-  const std::vector<double> weights = nav_->weights();
-  for (int i = 0; i < nav_->size(); ++i)
-    hypotheses << (i ? " " : "") << nav_->hypothesisName(i) << " " << std::setprecision(3)
-               << weights[i];
-  kv(&filter, "current_hypotheses", hypotheses.str());
-  kv(&filter, "resets", std::to_string(resets_));
-  kv(&filter, "nan_outputs_skipped", std::to_string(nan_outputs_));
-  kv(&filter, "queue_dropped", std::to_string(dropped_));
-  // Wall time from a range's arrival in the subscriber callback to the first ~odom that
-  // includes it, over the last ranges (README: it includes the reorder window).
-  const double ms = 1000.0;
-  kv(&filter, "range_to_odom_latency_p50_ms", num(ms * range_latency_.percentile(50.0)));
-  kv(&filter, "range_to_odom_latency_p99_ms", num(ms * range_latency_.percentile(99.0)));
-  kv(&filter, "range_to_odom_latency_max_ms", num(ms * range_latency_.max()));
-  kv(&filter, "range_to_odom_latency_window", std::to_string(range_latency_.size()));
-  kv(&filter, "range_to_odom_latency_count", std::to_string(range_latency_.total()));
-  kv(&filter, "nan_markers_skipped", std::to_string(nan_markers_));
-  kv(&filter, "range_circles_without_clone", std::to_string(no_clone_circles_));
-  for (const auto& r : all) kv(&filter, "rejected/" + r.first, std::to_string(r.second));
-  diag->status.push_back(filter);
+  FilterReport r;
+  r.node_name = name_;
+  r.estimator = status->estimator;
+  r.initialized = status->initialized;
+  r.diverged = status->diverged;
+  r.filter_time = est.time;
+  r.ranges_used = nav_->rangesUsed();
+  r.ranges_rejected = nav_->rangesRejected();
+  r.ranges_fused_late = nav_->lateRanges();
+  r.inputs_refiltered = nav_->refiltered();
+  r.range_nis_window_mean = status->nis_window_mean;
+  for (int i = 0; i < nav_->size(); ++i) r.hypothesis_names.push_back(nav_->hypothesisName(i));
+  r.hypothesis_weights = nav_->weights();
+  r.resets = resets_;
+  r.nan_outputs = nan_outputs_;
+  r.queue_dropped = dropped_;
+  r.nan_markers = nan_markers_;
+  r.range_circles_without_clone = no_clone_circles_;
+  r.latency_p50 = range_latency_.percentile(50.0);
+  r.latency_p99 = range_latency_.percentile(99.0);
+  r.latency_max = range_latency_.max();
+  r.latency_window = range_latency_.size();
+  r.latency_count = range_latency_.total();
+  r.rejections = all;
+  diag->status.push_back(filterDiagnostics(r));
 
   // The filter cannot run without these three; the others are optional or intermittent.
   const bool required[kNumInputs] = {
       nav_params_.dynamic_model, true, true, nav_params_.use_dvl, false, false, false};
   for (int i = 0; i < kNumInputs; ++i) {
     InputStats& st = stats_[i];
-    diagnostic_msgs::DiagnosticStatus s;
-    s.name = prefix + ": input " + kInputNames[i];
-    s.hardware_id = "can_nav";
     const double rate = dt > 0.0 ? static_cast<double>(st.count - st.count_at_last_report) / dt : 0;
     st.count_at_last_report = st.count;
     const double age = st.seen ? secondsBetween(st.last_received, now) : -1.0;
-    const bool stale = !st.seen || age > node_params_.input_timeout;
-    s.level = required[i] && stale ? diagnostic_msgs::DiagnosticStatus::WARN
-                                   : diagnostic_msgs::DiagnosticStatus::OK;
-    s.message = !st.seen ? "no messages" : (stale ? "stale" : "ok");
-    kv(&s, "topic", st.topic);
-    kv(&s, "count", std::to_string(st.count));
-    kv(&s, "rate_hz", num(rate));
-    kv(&s, "age_wall_s", num(age));
-    kv(&s, "last_stamp", num(st.last_stamp));
-    diag->status.push_back(s);
+    diag->status.push_back(inputDiagnostics(name_, kInputNames[i], st.topic, st.count, rate, age,
+                                            st.last_stamp, required[i],
+                                            node_params_.input_timeout));
   }
   diag_pub_.publish(diag);
 }

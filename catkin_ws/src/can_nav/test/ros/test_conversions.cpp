@@ -8,6 +8,7 @@
 #include "can_nav/core/process_model.h"
 #include "can_nav/core/state.h"
 #include "can_nav/ros/conversions.h"
+#include "can_nav/ros/nav_diagnostics.h"
 #include "can_nav/ros/nav_params.h"
 
 namespace cr = can_nav::ros_glue;
@@ -388,4 +389,54 @@ TEST(NavParams, NodeParamsAreChecked) {
   p = cr::NodeParams();
   p.output_period = std::nan("");
   EXPECT_NE(cr::validateNodeParams(p).find("output_period"), std::string::npos);
+}
+
+namespace {
+std::string valueOf(const diagnostic_msgs::DiagnosticStatus& s, const std::string& key) {
+  for (const auto& kv : s.values)
+    if (kv.key == key) return kv.value;
+  return "<missing>";
+}
+}  // namespace
+
+// The filter's /diagnostics entry: its level follows the filter's health, and what an operator
+// reads there is what the filter reported.
+TEST(NavDiagnostics, FilterStatusLevelsAndValues) {
+  cr::FilterReport r;
+  r.node_name = "/can_nav";
+  r.estimator = "can_dyn";
+  EXPECT_EQ(cr::filterDiagnostics(r).level, diagnostic_msgs::DiagnosticStatus::WARN);
+  EXPECT_EQ(cr::filterDiagnostics(r).name, "can_nav: filter");
+  r.initialized = true;
+  r.ranges_used = 12;
+  r.hypothesis_names = {"changing", "steady", "none"};
+  r.hypothesis_weights = {0.04, 0.95, 0.01};
+  r.latency_p99 = 0.00095;
+  r.rejections = {{"gate:range", 3}};
+  const diagnostic_msgs::DiagnosticStatus ok = cr::filterDiagnostics(r);
+  EXPECT_EQ(ok.level, diagnostic_msgs::DiagnosticStatus::OK);
+  EXPECT_EQ(valueOf(ok, "ranges_used"), "12");
+  EXPECT_EQ(valueOf(ok, "current_hypotheses"), "changing 0.04 steady 0.95 none 0.01");
+  EXPECT_EQ(valueOf(ok, "range_to_odom_latency_p99_ms"), "0.95");
+  EXPECT_EQ(valueOf(ok, "rejected/gate:range"), "3");
+  r.diverged = true;
+  r.range_nis_window_mean = 7.5;
+  const diagnostic_msgs::DiagnosticStatus bad = cr::filterDiagnostics(r);
+  EXPECT_EQ(bad.level, diagnostic_msgs::DiagnosticStatus::ERROR);
+  EXPECT_NE(bad.message.find("7.5"), std::string::npos) << bad.message;
+}
+
+TEST(NavDiagnostics, InputsWarnOnlyWhenRequiredAndStale) {
+  using S = diagnostic_msgs::DiagnosticStatus;
+  EXPECT_EQ(cr::inputDiagnostics("n", "imu", "/imu", 0, 0, -1.0, 0, true, 5.0).level, S::WARN);
+  EXPECT_EQ(cr::inputDiagnostics("n", "imu", "/imu", 0, 0, -1.0, 0, true, 5.0).message,
+            "no messages");
+  EXPECT_EQ(cr::inputDiagnostics("n", "imu", "/imu", 9, 4, 6.0, 0, true, 5.0).message, "stale");
+  EXPECT_EQ(cr::inputDiagnostics("n", "imu", "/imu", 9, 4, 6.0, 0, true, 5.0).level, S::WARN);
+  EXPECT_EQ(cr::inputDiagnostics("n", "gps", "/gps", 9, 0, 60.0, 0, false, 5.0).level, S::OK);
+  const S fresh = cr::inputDiagnostics("n", "imu", "/imu", 40, 10, 0.05, 1.5e9, true, 5.0);
+  EXPECT_EQ(fresh.level, S::OK);
+  EXPECT_EQ(fresh.name, "n: input imu");
+  EXPECT_EQ(valueOf(fresh, "rate_hz"), "10");
+  EXPECT_EQ(valueOf(fresh, "topic"), "/imu");
 }
