@@ -54,7 +54,7 @@ target_compile_options(${PROJECT_NAME}_config PRIVATE -Wall -Wextra)
 
 # ROS glue: conversions + NavNode, wrapped by the nodelet and the node. Only these targets see
 # the catkin include dirs; the two libraries above stay ROS-free.
-add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/nav_diagnostics.cpp
+add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/nav_diagnostics.cpp src/ros/nav_markers.cpp
   src/ros/nav_node.cpp src/ros/nav_params.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_config ${PROJECT_NAME}_core

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "can_nav/core/geometry.h"
+#include "can_nav/core/viz_geometry.h"
 
 namespace can_nav {
 namespace core {
@@ -416,7 +417,7 @@ void Navigator::process(const Event& e) {
     case Sensor::kDvl: {
       const double s = params_.sigma_dvl;
       const Eigen::Matrix3d R = Eigen::Vector3d::Constant(s * s).asDiagonal();
-      update(Sensor::kDvl, e.t, predictDvl(x_, L), e.v, R, {params_.gate_dvl, {}});
+      update(Sensor::kDvl, e.t, predictDvl(x_, L), e.v, R, {params_.gate_dvl, {}, 0, {}});
       break;
     }
     case Sensor::kVehicleGps: {
@@ -456,11 +457,13 @@ void Navigator::process(const Event& e) {
       const double s = params_.sigma_ship_gps;
       const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
       update(Sensor::kShipGps, e.t, predictShipPosition(x_, L, s_idx), e.v.head<2>(), R,
-             {params_.gate_gps, {}});
+             {params_.gate_gps, {}, 0, {}});
       break;
     }
     case Sensor::kRange:
       processRange(e.range);
+      break;
+    default:  // not an input
       break;
   }
 }
@@ -723,6 +726,20 @@ bool Navigator::shipAtLaunch(double tol, Eigen::Vector2d* ship_ne) const {
   return true;
 }
 
+Navigator::RangeGeometry Navigator::rangeGeometry(const RangeMeasurement& m) const {
+  RangeGeometry g;
+  g.vehicle_depth = x_(kPosD);
+  g.position_ne = x_.segment<2>(kPosN);
+  g.position_cov = P_.block<2, 2>(kPosN, kPosN);
+  g.have_ship = shipAtLaunch(m.tol, &g.ship_ne);
+  g.horizontal_range = horizontalRange(m.range, g.vehicle_depth - shipDepth(m));
+  return g;
+}
+
+double Navigator::shipDepth(const RangeMeasurement& m) const {
+  return m.ship_depth >= 0.0 ? m.ship_depth : params_.default_ship_depth;
+}
+
 void Navigator::processRange(const RangeMeasurement& m) {
   if (!ship_initialized_ &&
       !(m.has_ship_position && params_.ship_position_source == ShipPositionSource::kPacket)) {
@@ -737,7 +754,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
     ci = static_cast<int>(clones_.size()) - 1;
   }
   const int c = layout_.clone(ci);
-  const double ship_depth = m.ship_depth >= 0.0 ? m.ship_depth : params_.default_ship_depth;
+  const double ship_depth = shipDepth(m);
 
   if (params_.ship_position_source == ShipPositionSource::kPacket && m.has_ship_position) {
     if (!ship_initialized_) {
@@ -748,7 +765,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
     const double s = params_.sigma_ship_gps;
     const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
     update(Sensor::kShipPacket, m.toa, predictShipPosition(x_, layout_, c),
-           Eigen::Vector2d(m.ship_n, m.ship_e), R, {params_.gate_gps, {}});
+           Eigen::Vector2d(m.ship_n, m.ship_e), R, {params_.gate_gps, {}, 0, {}});
   }
 
   double r_var =
@@ -789,7 +806,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
   const Eigen::Matrix<double, 1, 1> z(m.range);
   const Prediction pred = predictRange(x_, layout_, c, ship_depth, back);
   const bool ok = update(Sensor::kRange, m.toa, pred, z, R,
-                         {params_.gate_range, {}, params_.range_reject_reopen});
+                         {params_.gate_range, {}, params_.range_reject_reopen, {}});
   if (ok) {
     ++ranges_used_;
   } else {
@@ -808,7 +825,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
                               : params_.sigma_range_rate * params_.sigma_range_rate;
     update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth),
            Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
-           {params_.gate_range_rate, {}});
+           {params_.gate_range_rate, {}, 0, {}});
   }
 }
 

@@ -25,25 +25,9 @@ namespace can_nav {
 namespace ros_glue {
 namespace {
 
-// The ship's position for the tracks (NED, on the surface).
-Eigen::Vector3d shipPoint(const core::Estimate& est) {
-  return Eigen::Vector3d(est.ship(0), est.ship(1), 0.0);
-}
-
 using Clock = std::chrono::steady_clock;
 
 const char* const kInputNames[] = {"actuators", "imu", "depth", "dvl", "gps", "ship_gps", "range"};
-
-// Marker look (rviz). Widths in metres: the survey is a few hundred metres across.
-constexpr int kEllipseSegments = 48;
-constexpr int kCircleSegments = 120;
-const Rgba kVehicleTrack{0.10f, 0.45f, 1.00f, 1.0f};
-const Rgba kShipTrack{0.55f, 0.55f, 0.55f, 1.0f};
-const Rgba kUpdateEllipse{0.85f, 0.20f, 0.85f, 0.8f};
-const Rgba kCurrentEllipse{1.00f, 0.10f, 1.00f, 1.0f};
-const Rgba kShipEllipse{1.00f, 0.55f, 0.00f, 1.0f};
-const Rgba kAcceptedRange{0.20f, 0.80f, 0.30f, 0.7f};
-const Rgba kRejectedRange{1.00f, 0.10f, 0.10f, 0.9f};
 
 double secondsBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
@@ -74,9 +58,7 @@ NavNode::NavNode(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh, cons
   // Latched, and every message carries the whole set, so an rviz started late sees it all.
   if (node_params_.publish_markers)
     marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
-  vehicle_track_ = core::TrackDecimator(node_params_.track_period, node_params_.track_min_distance,
-                                        static_cast<size_t>(node_params_.track_max_points));
-  ship_track_ = vehicle_track_;
+  markers_.reset(new NavMarkers(node_params_));
   if (node_params_.publish_tf) tf_.reset(new tf2_ros::TransformBroadcaster());
 
   subscribe();  // before the worker starts: it reads the topic names
@@ -175,7 +157,7 @@ void NavNode::run() {
       flushed_ = true;
     }
     publishEstimate();
-    if (node_params_.publish_markers && markers_dirty_ &&
+    if (node_params_.publish_markers && markers_->dirty() &&
         secondsBetween(last_markers_, now) >= node_params_.marker_period) {
       last_markers_ = now;
       publishMarkers();
@@ -232,12 +214,7 @@ void NavNode::resetFilter(const std::string& why) {
 void NavNode::clearDisplayState() {
   pending_ranges_.clear();
   awaiting_odom_.clear();
-  vehicle_track_.clear();
-  ship_track_.clear();
-  update_ellipses_.clear();
-  accepted_circles_.clear();
-  rejected_circles_.clear();
-  clear_markers_ = markers_dirty_ = true;
+  if (markers_) markers_->clear();
 }
 
 void NavNode::handle(const Item& item) {
@@ -349,30 +326,8 @@ void NavNode::onUpdate(const core::UpdateRecord& rec) {
     if (it != pending_ranges_.end()) {
       awaiting_odom_.push_back(it->received);
       // The reporting member, inside its update: its state right after this range.
-      const core::Navigator& nav = nav_->best();
-      const Eigen::VectorXd& x = nav.state();
-      const double depth = x(core::kPosD);
-      const double ship_depth =
-          it->m.ship_depth >= 0.0 ? it->m.ship_depth : nav_params_.default_ship_depth;
-      Eigen::Vector2d ship_ne;
-      if (!nav.shipAtLaunch(it->m.tol, &ship_ne)) {
-        ++no_clone_circles_;
-      } else {
-        std::deque<CircleRecord>& circles = rec.accepted ? accepted_circles_ : rejected_circles_;
-        circles.push_back(CircleRecord{circle_seq_++, rec.time, ship_ne, depth,
-                                       core::horizontalRange(it->m.range, depth - ship_depth)});
-        while (circles.size() > static_cast<size_t>(node_params_.marker_range_circles))
-          circles.pop_front();
-      }
-      if (rec.accepted) {
-        update_ellipses_.push_back(
-            EllipseRecord{ellipse_seq_++, rec.time, x.segment<2>(core::kPosN), depth,
-                          nav.covariance().block<2, 2>(core::kPosN, core::kPosN)});
-        while (update_ellipses_.size() > static_cast<size_t>(node_params_.marker_ellipses))
-          update_ellipses_.pop_front();
-      }
+      markers_->addRange(rec.time, nav_->best().rangeGeometry(it->m), rec.accepted);
       pending_ranges_.erase(it);
-      markers_dirty_ = true;
     }
   }
   can_msgs::Innovation::Ptr msg(new can_msgs::Innovation);
@@ -426,11 +381,7 @@ void NavNode::publishEstimate() {
     pending_ranges_.pop_front();
   ship_odom_pub_.publish(ship);
   fix_pub_.publish(fix);
-  vehicle_track_.add(est.time, est.position);
-  // Before its first fix the ship sits on the vehicle with a wide prior; a track from there
-  // would draw a line that is no ship's path.
-  if (nav_->shipInitialized()) ship_track_.add(est.time, shipPoint(est));
-  markers_dirty_ = true;
+  markers_->addEstimate(est, nav_->shipInitialized());
   if (tf_ && !repeat) {
     geometry_msgs::TransformStamped tf;
     tf.header = odom->header;
@@ -444,75 +395,9 @@ void NavNode::publishEstimate() {
 }
 
 void NavNode::publishMarkers() {
-  markers_dirty_ = false;
-  visualization_msgs::MarkerArray::Ptr array(new visualization_msgs::MarkerArray);
-  if (clear_markers_) {
-    // After a reset: drop what the old filter drew before drawing the new one.
-    visualization_msgs::Marker clear;
-    clear.header.frame_id = node_params_.frames.map;
-    clear.action = visualization_msgs::Marker::DELETEALL;
-    clear.pose.orientation.w = 1.0;
-    array->markers.push_back(clear);
-    clear_markers_ = false;
-  }
-  auto style = [this](const char* ns, int id, const Rgba& color, double width) {
-    MarkerStyle st;
-    st.ns = ns;
-    st.id = id;
-    st.color = color;
-    st.width = width;
-    st.frame_id = node_params_.frames.map;
-    return st;
-  };
-  // A marker that fails to convert had a non-finite number in it: skip it, never send NaN.
-  auto keep = [this, &array](bool ok, visualization_msgs::Marker* m) {
-    if (ok && isFinite(*m)) {
-      array->markers.push_back(*m);
-    } else {
-      ++nan_markers_;
-    }
-  };
-  visualization_msgs::Marker m;
   const bool have_estimate = nav_->initialized() && last_output_time_ > -1e299;
-  const core::Estimate est = nav_->estimate();
-  auto track = [&](const core::TrackDecimator& t, const Eigen::Vector3d& now, const char* ns,
-                   const Rgba& color, double width) {
-    std::vector<Eigen::Vector3d> pts(t.points().begin(), t.points().end());
-    if (have_estimate) pts.push_back(now);  // the line reaches the vehicle, not the last kept point
-    if (pts.size() >= 2) keep(toLineStrip(pts, est.time, style(ns, 0, color, width), &m), &m);
-  };
-  track(vehicle_track_, est.position, "vehicle_track", kVehicleTrack, 1.5);
-  if (nav_->shipInitialized()) track(ship_track_, shipPoint(est), "ship_track", kShipTrack, 1.0);
-  const int n_ellipses = node_params_.marker_ellipses;
-  for (const EllipseRecord& e : update_ellipses_)
-    keep(toEllipseMarker(
-             e.center_ne, e.depth, e.cov_ne, e.time,
-             style("update_ellipses", static_cast<int>(e.seq % n_ellipses), kUpdateEllipse, 0.8),
-             kEllipseSegments, &m),
-         &m);
-  const int n_circles = node_params_.marker_range_circles;
-  for (const CircleRecord& c : accepted_circles_)
-    keep(toCircleMarker(
-             c.center_ne, c.depth, c.radius, c.time,
-             style("ranges_accepted", static_cast<int>(c.seq % n_circles), kAcceptedRange, 0.8),
-             kCircleSegments, &m),
-         &m);
-  for (const CircleRecord& c : rejected_circles_)
-    keep(toCircleMarker(
-             c.center_ne, c.depth, c.radius, c.time,
-             style("ranges_rejected", static_cast<int>(c.seq % n_circles), kRejectedRange, 1.0),
-             kCircleSegments, &m),
-         &m);
-  if (have_estimate) {
-    keep(toEllipseMarker(est.position.head<2>(), est.position(2),
-                         est.position_cov.topLeftCorner<2, 2>(), est.time,
-                         style("vehicle_ellipse", 0, kCurrentEllipse, 1.0), kEllipseSegments, &m),
-         &m);
-    if (nav_->shipInitialized())
-      keep(toEllipseMarker(est.ship.head<2>(), 0.0, est.ship_position_cov, est.time,
-                           style("ship_ellipse", 0, kShipEllipse, 1.0), kEllipseSegments, &m),
-           &m);
-  }
+  visualization_msgs::MarkerArray::Ptr array(new visualization_msgs::MarkerArray(
+      markers_->build(nav_->estimate(), have_estimate, nav_->shipInitialized())));
   if (!array->markers.empty()) marker_pub_.publish(array);
 }
 
@@ -537,7 +422,7 @@ void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
   for (const auto& kv : glue_rejections_) all[kv.first] += kv.second;
   if (dropped_) all["queue_overflow:input"] = dropped_;
   if (nan_outputs_) all["nan:output"] = nan_outputs_;
-  if (nan_markers_) all["nan:marker"] = nan_markers_;
+  if (markers_->nanMarkers()) all["nan:marker"] = markers_->nanMarkers();
   for (const auto& kv : all)
     status->rejection_reasons.push_back(kv.first + "=" + std::to_string(kv.second));
   if (!std::isfinite(status->nis_window_mean)) status->nis_window_mean = 0.0;
@@ -566,8 +451,8 @@ void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
   r.resets = resets_;
   r.nan_outputs = nan_outputs_;
   r.queue_dropped = dropped_;
-  r.nan_markers = nan_markers_;
-  r.range_circles_without_clone = no_clone_circles_;
+  r.nan_markers = markers_->nanMarkers();
+  r.range_circles_without_clone = markers_->rangesWithoutClone();
   r.latency_p50 = range_latency_.percentile(50.0);
   r.latency_p99 = range_latency_.percentile(99.0);
   r.latency_max = range_latency_.max();

@@ -9,6 +9,7 @@
 #include "can_nav/core/state.h"
 #include "can_nav/ros/conversions.h"
 #include "can_nav/ros/nav_diagnostics.h"
+#include "can_nav/ros/nav_markers.h"
 #include "can_nav/ros/nav_params.h"
 
 namespace cr = can_nav::ros_glue;
@@ -439,4 +440,70 @@ TEST(NavDiagnostics, InputsWarnOnlyWhenRequiredAndStale) {
   EXPECT_EQ(fresh.name, "n: input imu");
   EXPECT_EQ(valueOf(fresh, "rate_hz"), "10");
   EXPECT_EQ(valueOf(fresh, "topic"), "/imu");
+}
+
+namespace {
+int countNs(const visualization_msgs::MarkerArray& a, const std::string& ns) {
+  int n = 0;
+  for (const auto& m : a.markers) n += m.ns == ns;
+  return n;
+}
+core::Estimate estimateAt(double t, double north) {
+  core::Estimate e;
+  e.time = t;
+  e.position = Eigen::Vector3d(north, 0.0, 5.0);
+  e.position_cov = Eigen::Matrix3d::Identity() * 4.0;
+  e.ship = Eigen::Vector4d(north, 300.0, 0.0, 0.0);
+  e.ship_position_cov = Eigen::Matrix2d::Identity();
+  return e;
+}
+}  // namespace
+
+// ~markers without a roscore: what is drawn, how much of it is kept, a reset clears rviz, and a
+// non-finite number never goes out.
+TEST(NavMarkers, DrawsKeepsClearsAndSkipsNan) {
+  cr::NodeParams p;
+  p.marker_ellipses = 3;
+  p.marker_range_circles = 2;
+  cr::NavMarkers markers(p);
+  EXPECT_FALSE(markers.dirty());
+  for (int i = 0; i < 10; ++i) markers.addEstimate(estimateAt(100.0 + 10 * i, 10.0 * i), true);
+  core::Navigator::RangeGeometry g;
+  g.have_ship = true;
+  g.ship_ne = Eigen::Vector2d(0.0, 300.0);
+  g.horizontal_range = 250.0;
+  g.position_ne = Eigen::Vector2d(90.0, 0.0);
+  g.position_cov = Eigen::Matrix2d::Identity() * 9.0;
+  for (int i = 0; i < 5; ++i) markers.addRange(200.0 + i, g, true);
+  markers.addRange(210.0, g, false);
+  core::Navigator::RangeGeometry no_clone = g;
+  no_clone.have_ship = false;
+  markers.addRange(211.0, no_clone, false);
+  EXPECT_TRUE(markers.dirty());
+  const visualization_msgs::MarkerArray a = markers.build(estimateAt(200.0, 95.0), true, true);
+  EXPECT_FALSE(markers.dirty());
+  EXPECT_EQ(countNs(a, "vehicle_track"), 1);
+  EXPECT_EQ(countNs(a, "ship_track"), 1);
+  EXPECT_EQ(countNs(a, "update_ellipses"), 3);  // the newest marker_ellipses
+  EXPECT_EQ(countNs(a, "ranges_accepted"), 2);  // the newest marker_range_circles
+  EXPECT_EQ(countNs(a, "ranges_rejected"), 1);
+  EXPECT_EQ(countNs(a, "vehicle_ellipse"), 1);
+  EXPECT_EQ(countNs(a, "ship_ellipse"), 1);
+  EXPECT_EQ(markers.rangesWithoutClone(), 1u);
+  for (const auto& m : a.markers) EXPECT_EQ(m.header.frame_id, p.frames.map);
+  // Without a ship fix there is no ship to draw.
+  EXPECT_EQ(countNs(markers.build(estimateAt(200.0, 95.0), true, false), "ship_ellipse"), 0);
+
+  markers.clear();
+  const visualization_msgs::MarkerArray c = markers.build(estimateAt(300.0, 0.0), false, false);
+  ASSERT_FALSE(c.markers.empty());
+  EXPECT_EQ(c.markers.front().action, visualization_msgs::Marker::DELETEALL);
+  EXPECT_EQ(countNs(c, "update_ellipses"), 0);
+
+  core::Estimate bad = estimateAt(400.0, 0.0);
+  bad.position_cov(0, 0) = std::nan("");
+  const uint64_t nan_before = markers.nanMarkers();
+  const visualization_msgs::MarkerArray b = markers.build(bad, true, false);
+  EXPECT_EQ(countNs(b, "vehicle_ellipse"), 0);
+  EXPECT_GT(markers.nanMarkers(), nan_before);
 }

@@ -147,6 +147,18 @@ class Navigator {
   /// @param tol (s, UTC); @param ship_ne ship n, e at tol (m, NED).
   /// @return false when no clone matches tol within clone_match_tolerance.
   bool shipAtLaunch(double tol, Eigen::Vector2d* ship_ne) const;
+
+  /// What a display draws for a range, as the filter now believes it (call it inside the
+  /// range's update for the state right after it).
+  struct RangeGeometry {
+    bool have_ship = false;         ///< false when no ship clone matches the launch time
+    Eigen::Vector2d ship_ne;        ///< ship at launch (m, NED)
+    double vehicle_depth = 0.0;     ///< (m, down)
+    double horizontal_range = 0.0;  ///< the range projected on the horizontal (m)
+    Eigen::Vector2d position_ne;    ///< vehicle position (m, NED)
+    Eigen::Matrix2d position_cov;   ///< its covariance (m^2)
+  };
+  RangeGeometry rangeGeometry(const RangeMeasurement& m) const;
   const NavParams& params() const { return params_; }
 
   uint64_t rangesUsed() const { return ranges_used_; }
@@ -226,6 +238,8 @@ class Navigator {
   void marginalizeOldClones();
   int findClone(double tol) const;
   void processRange(const RangeMeasurement& m);
+  /// The ship transducer's depth for a range: its own, else default_ship_depth (m).
+  double shipDepth(const RangeMeasurement& m) const;
   /// The gated (extended) Kalman update of one measurement z with noise R (units of z) at time t
   /// (s); reports an UpdateRecord. @return accepted.
   bool update(Sensor sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,

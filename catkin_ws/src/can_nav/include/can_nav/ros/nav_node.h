@@ -31,6 +31,7 @@
 #include "can_nav/core/vehicle_model.h"
 #include "can_nav/core/viz_geometry.h"
 #include "can_nav/ros/conversions.h"
+#include "can_nav/ros/nav_markers.h"
 #include "can_nav/ros/nav_params.h"
 
 namespace can_nav {
@@ -113,26 +114,7 @@ class NavNode {
   std::vector<std::chrono::steady_clock::time_point> awaiting_odom_;  ///< processed ranges
   core::LatencyWindow range_latency_{1000};                           ///< (s, wall)
 
-  // What ~markers shows; positions local NED (m), times UTC (s).
-  struct EllipseRecord {
-    uint64_t seq;
-    double time;
-    Eigen::Vector2d center_ne;
-    double depth;
-    Eigen::Matrix2d cov_ne;
-  };
-  struct CircleRecord {
-    uint64_t seq;
-    double time;
-    Eigen::Vector2d center_ne;
-    double depth;
-    double radius;
-  };
-  core::TrackDecimator vehicle_track_{1.0, 0.5, 5000}, ship_track_{1.0, 0.5, 5000};
-  std::deque<EllipseRecord> update_ellipses_;
-  std::deque<CircleRecord> accepted_circles_, rejected_circles_;
-  uint64_t ellipse_seq_ = 0, circle_seq_ = 0, nan_markers_ = 0, no_clone_circles_ = 0;
-  bool markers_dirty_ = false, clear_markers_ = false;
+  std::unique_ptr<NavMarkers> markers_;  ///< what ~markers shows
   std::chrono::steady_clock::time_point last_markers_;
 
   ::ros::Publisher odom_pub_, ship_odom_pub_, fix_pub_, innovation_pub_, status_pub_, diag_pub_,
