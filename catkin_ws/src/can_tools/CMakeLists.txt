@@ -4,7 +4,7 @@ project(can_tools)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS can_msgs can_nav rosbag roslib sensor_msgs)
+find_package(catkin REQUIRED COMPONENTS can_msgs can_nav rosbag sensor_msgs)
 # imgcodecs only for the tests that read figures back: linked into a tool it pulls GDAL and
 # about 120 more libraries into its start-up (0.1-0.15 s per run); src/png.cpp writes them.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)

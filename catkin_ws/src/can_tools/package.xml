@@ -12,7 +12,6 @@
   <depend>libopencv-dev</depend>
   <depend>zlib</depend>
   <depend>rosbag</depend>
-  <depend>roslib</depend>
   <depend>sensor_msgs</depend>
   <depend>yaml-cpp</depend>
   <test_depend>rosunit</test_depend>

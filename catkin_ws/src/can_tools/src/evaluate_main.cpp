@@ -9,11 +9,11 @@
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <string>
-
-#include <ros/package.h>
 
 #include "can_nav/config_io.h"
 #include "can_tools/evaluation.h"
@@ -84,11 +84,14 @@ int main(int argc, char** argv) {
     // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
     // it the filter trusts a model that is 0.08 m/s off (lawnmower_a: 7.3 m XY RMSE, truth
     // inside 3 sigma 51 % of the time; with it 2.8 m, 100 %).
-    // Where can_nav's sources were at build time, else through ROS_PACKAGE_PATH (an installed
-    // workspace). In that order: rospack's crawl costs 25 ms, a tenth of a whole run.
+    // Where can_nav's sources were at build time, else in an installed workspace on
+    // CMAKE_PREFIX_PATH (share/can_nav/config). Not rospack: its crawl cost 25 ms, a tenth of a
+    // whole run, and this tool is ROS-free.
     std::string overlay = std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml";
-    if (!can_tools::fileExists(overlay))
-      overlay = ros::package::getPath("can_nav") + "/config/nav_prior_model.yaml";
+    const char* prefixes = std::getenv("CMAKE_PREFIX_PATH");
+    std::stringstream search(prefixes ? prefixes : "");
+    for (std::string prefix; !can_tools::fileExists(overlay) && std::getline(search, prefix, ':');)
+      if (!prefix.empty()) overlay = prefix + "/share/can_nav/config/nav_prior_model.yaml";
     if (!can_tools::fileExists(overlay)) {
       std::cerr << "evaluate: warning: no " << overlay
                 << " (is the workspace sourced?); the prior model runs without its overlay\n";
