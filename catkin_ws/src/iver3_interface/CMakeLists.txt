@@ -21,12 +21,12 @@ catkin_package(
   DEPENDS YAML_CPP
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS})
-
-# ROS-free core: protocol (sentences, helm safety, link state, UVC log, JSON), conversions and
-# the driver thread. Framing, transports and the line link are marine_io's.
+# ROS-free core: protocol (sentences, helm safety, link state, UVC log, JSON), unit/frame/
+# calibration conversions and the driver thread. Framing, transports and the line link are
+# marine_io's. It gets only include/ and yaml-cpp (no catkin include dirs), so a stray ROS
+# include fails to compile here, on top of scripts/lint.sh layering.
 add_library(${PROJECT_NAME}_core
-  src/conversions.cpp
+  src/core/conversions.cpp
   src/driver/frontseat_driver.cpp
   src/protocol/frontseat_link.cpp
   src/protocol/helm_safety.cpp
@@ -34,12 +34,14 @@ add_library(${PROJECT_NAME}_core
   src/protocol/messages.cpp
   src/protocol/uvc_log.cpp
 )
+target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_core marine_io ${YAML_CPP_LIBRARIES}
   Threads::Threads)
 
-# ROS glue shared by the nodelet and the node.
-add_library(${PROJECT_NAME}_ros src/ros/iver3_driver_ros.cpp)
+# ROS glue shared by the nodelet and the node: message conversions and Iver3DriverRos.
+add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/iver3_driver_ros.cpp)
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
 add_dependencies(${PROJECT_NAME}_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
@@ -69,6 +71,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   roslaunch_add_file_check(launch)
 
+  # ROS-free tests link the core only.
   foreach(t conversions driver_replay helm sentence uvc_log)
     catkin_add_gtest(test_${t} test/test_${t}.cpp test/gtest_main.cpp)
     target_link_libraries(test_${t} ${PROJECT_NAME}_core)
@@ -76,6 +79,11 @@ if(CATKIN_ENABLE_TESTING)
       TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
       CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
   endforeach()
+
+  # The ROS message conversions (no roscore needed).
+  catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp test/gtest_main.cpp)
+  target_link_libraries(test_ros_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_compile_definitions(test_ros_conversions PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
   catkin_add_gtest(test_decode_log test/test_decode_log.cpp test/gtest_main.cpp)
   target_link_libraries(test_decode_log ${PROJECT_NAME}_core)

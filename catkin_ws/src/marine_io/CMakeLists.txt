@@ -58,4 +58,10 @@ if(CATKIN_ENABLE_TESTING)
   # Transports against a pty and log files (real threads, wall clock).
   catkin_add_gtest(${PROJECT_NAME}_test_transport test/test_transport.cpp)
   target_link_libraries(${PROJECT_NAME}_test_transport ${PROJECT_NAME} gtest_main)
+
+  # The ROS parameter helpers (renamed keys) against a parameter server.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(${PROJECT_NAME}_test_params test/params.test test/test_params.cpp)
+  target_include_directories(${PROJECT_NAME}_test_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_params ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 endif()

@@ -9,4 +9,5 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>can_msgs</depend>
   <depend>roscpp</depend>
+  <test_depend>rostest</test_depend>
 </package>

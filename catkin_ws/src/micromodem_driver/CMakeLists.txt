@@ -39,21 +39,21 @@ target_include_directories(${PROJECT_NAME}_protocol PUBLIC include)
 target_link_libraries(${PROJECT_NAME}_protocol marine_io Threads::Threads)
 
 # Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
-add_executable(${PROJECT_NAME}_decode_log src/nodes/decode_log.cpp)
+add_executable(${PROJECT_NAME}_decode_log src/tools/decode_log.cpp)
 set_target_properties(${PROJECT_NAME}_decode_log PROPERTIES OUTPUT_NAME decode_log)
 target_link_libraries(${PROJECT_NAME}_decode_log ${PROJECT_NAME}_protocol)
 
-# ROS glue: conversions + driver class, wrapped by the nodelet and the node.
-add_library(${PROJECT_NAME}_ros src/conversions.cpp src/modem_driver.cpp)
+# ROS glue: conversions + ModemDriverRos, wrapped by the nodelet and the node.
+add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/modem_driver_ros.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_protocol ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
-add_library(${PROJECT_NAME}_nodelet src/modem_nodelet.cpp)
+add_library(${PROJECT_NAME}_nodelet src/ros/nodelet.cpp)
 target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
-add_executable(micromodem_node src/nodes/micromodem_node.cpp)
+add_executable(micromodem_node src/ros/node.cpp)
 target_include_directories(micromodem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(micromodem_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 

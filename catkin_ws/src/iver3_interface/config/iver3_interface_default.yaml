@@ -22,7 +22,7 @@ omw_depth_unit_m: -1.0        # (m per wire unit) $OMW depths; <= 0 = same rule 
 require_checksum: false       # refuse input lines without '*hh' (they are counted either way)
 
 # --- Polling and commands --------------------------------------------------------------------------
-poll_rate_hz: 10.0            # (Hz) $OSD poll rate (goby polls at 10 Hz)
+poll_period_s: 0.1            # (s) $OSD poll period, >= 0.02 (goby polls at 10 Hz)
 poll_gps: true                # ask for $GPRMC
 poll_compass: true            # ask for $C
 poll_state: true              # ask for $OSI
@@ -40,11 +40,11 @@ limits:
   min_depth_m: 0.0            # (m) shallowest depth set-point
   max_depth_m: 50.0           # (m) deepest depth set-point; direct-mode dives refused below it
   min_altitude_m: 2.0         # (m) keep this much water under the vehicle (from the altimeter)
-  max_pitch_deg: 25.0         # (deg) largest max-pitch set-point
-  default_pitch_deg: 15.0     # (deg) max pitch used when a command gives 0
+  max_pitch_rad: 0.436332     # (rad) largest max-pitch set-point (25 deg)
+  default_pitch_rad: 0.261799 # (rad) max pitch used when a command gives 0 (15 deg)
   min_speed_mps: 0.0          # (m/s)
   max_speed_mps: 2.5          # (m/s)
-  max_fin_deg: 15.0           # (deg) |fin| in direct mode (also capped by the calibration file)
+  max_fin_rad: 0.261799       # (rad) |fin| in direct mode, 15 deg (also capped by the calibration)
   max_prop_rad_s: 160.0       # (rad/s) |propeller speed| in direct mode
   command_timeout_s: 3.0      # (s) a command older than this is stale: refused, and the watchdog
                               # stops forwarding the active one
@@ -60,8 +60,8 @@ imu_frame_id: base_link       # imu/data (compass frame)
 depth_frame_id: base_link     # depth (pressure sensor frame)
 gps_frame_id: base_link       # gps/fix (antenna frame)
 heading_source: osi           # osi: $OSI true heading (as goby); compass: $C heading + declination
-roll_pitch_stddev_deg: 0.5    # (deg) 1-sigma roll and pitch in imu/data covariance
-yaw_stddev_deg: 2.0           # (deg) 1-sigma heading in imu/data covariance
+roll_pitch_stddev_rad: 0.008727  # (rad) 1-sigma roll and pitch in imu/data covariance (0.5 deg)
+yaw_stddev_rad: 0.034907         # (rad) 1-sigma heading in imu/data covariance (2 deg)
 depth_variance_m2: 0.01       # (m^2) variance written into can_msgs/Depth
 gps_stddev_m: 3.0             # (m) 1-sigma horizontal GPS error in gps/fix covariance
 surface_depth_m: 0.5          # (m) $GPRMC fixes are published only when shallower than this

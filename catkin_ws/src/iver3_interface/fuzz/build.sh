@@ -10,7 +10,7 @@ OUT=${1:-/tmp/iver3_fuzz}
 mkdir -p "$OUT"
 SRCS=(
   "$PKG"/src/protocol/*.cpp
-  "$PKG"/src/conversions.cpp
+  "$PKG"/src/core/conversions.cpp
   "$MARINE_IO"/src/*.cpp
   "$PKG"/fuzz/fuzz_parser.cpp
 )

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "iver3_interface/conversions.h"
+#include "iver3_interface/core/conversions.h"
 
 using namespace iver3_interface;
 

@@ -71,6 +71,29 @@ TEST(GlueParams, RequiredKeysAndRangesFailLoudly) {
   t.setParam("transport", std::string("carrier_pigeon"));
   EXPECT_NE(constructError(t).find("transport"), std::string::npos);
 
+  // Keys renamed to the unit-suffix convention still work under their old names: a 100 Hz
+  // poll_rate_hz is read as a 0.01 s poll_period_s, and refused under the new name.
+  ros::NodeHandle u("~old_name");
+  baseParams(u);
+  u.setParam("poll_rate_hz", 100.0);
+  EXPECT_NE(constructError(u).find("poll_period_s"), std::string::npos);
+  ros::NodeHandle v("~old_names_ok");
+  baseParams(v);
+  v.setParam("poll_rate_hz", 5.0);
+  v.setParam("limits/max_pitch_deg", 30.0);
+  v.setParam("limits/default_pitch_deg", 10.0);
+  v.setParam("yaw_stddev_deg", 1.0);
+  EXPECT_EQ(constructError(v), "");
+  iver3_interface::GlueParams gp;
+  std::string err;
+  ASSERT_TRUE(iver3_interface::loadGlueParams(v, "test", &gp, &err)) << err;
+  EXPECT_NEAR(gp.driver.link.poll_period_s, 0.2, 1e-12);
+  EXPECT_NEAR(gp.driver.link.limits.max_pitch_rad, 30.0 * M_PI / 180.0, 1e-12);
+  EXPECT_NEAR(gp.yaw_stddev_rad, M_PI / 180.0, 1e-12);
+  v.setParam("limits/default_pitch_rad", 0.1);  // the new name wins over the old one
+  ASSERT_TRUE(iver3_interface::loadGlueParams(v, "test", &gp, &err)) << err;
+  EXPECT_NEAR(gp.driver.link.limits.default_pitch_rad, 0.1, 1e-12);
+
   ros::NodeHandle ok("~ok");
   baseParams(ok);
   EXPECT_EQ(constructError(ok), "");  // a missing device is retried, not fatal

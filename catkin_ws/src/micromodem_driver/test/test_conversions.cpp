@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "micromodem_driver/conversions.h"
+#include "micromodem_driver/ros/conversions.h"
 
 using namespace micromodem_driver;
 

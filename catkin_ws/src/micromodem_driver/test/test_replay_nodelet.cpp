@@ -8,7 +8,7 @@
 #include <set>
 
 #include "marine_io/ros/rostest_main.h"
-#include "micromodem_driver/modem_driver.h"
+#include "micromodem_driver/ros/modem_driver_ros.h"
 
 namespace {
 
@@ -129,22 +129,22 @@ TEST(LoadParams, SlotsRequiredKeysAndRanges) {
   EXPECT_EQ(std::set<int>{1}, e.accepted_src);
   XmlRpc::XmlRpcValue slots;
   slots.setSize(2);
-  slots[0]["offset"] = 0.0;
-  slots[0]["duration"] = 2;
+  slots[0]["offset_s"] = 0.0;
+  slots[0]["duration_s"] = 2;
   slots[0]["type"] = std::string("can");
   slots[0]["src"] = 3;
   slots[0]["rate"] = 1;
-  slots[1]["offset"] = 2.0;
-  slots[1]["duration"] = 2.0;
+  slots[1]["offset_s"] = 2.0;
+  slots[1]["duration_s"] = 2.0;
   slots[1]["type"] = std::string("ping");
   slots[1]["src"] = 2;
   slots[1]["dest"] = 3;
   pnh.setParam("tdma/slots", slots);
-  pnh.setParam("tdma/cycle", 4.0);
+  pnh.setParam("tdma/cycle_s", 4.0);
   pnh.setParam("sound_speed/source", "ts");
   pnh.setParam("sound_speed/formula", "unesco");
-  pnh.setParam("sound_speed/temperature", 15.0);
-  pnh.setParam("sound_speed/depth", 0.0);
+  pnh.setParam("sound_speed/temperature_c", 15.0);
+  pnh.setParam("sound_speed/depth_m", 0.0);
   ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
   ASSERT_EQ(2u, t.slots.size());
   EXPECT_EQ(mp::SlotType::kCanDownlink, t.slots[0].type);
@@ -153,21 +153,69 @@ TEST(LoadParams, SlotsRequiredKeysAndRanges) {
   EXPECT_EQ(3, t.slots[1].dest);
   EXPECT_DOUBLE_EQ(4.0, t.cycle_sec);
   EXPECT_NEAR(1506.675, e.sound_speed_mps, 0.002);  // UNESCO, 15 degC, 35, surface
-  slots[1]["offset"] = 1.0;                         // overlaps slot 0
+  slots[1]["offset_s"] = 1.0;                       // overlaps slot 0
   pnh.setParam("tdma/slots", slots);
   EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
   EXPECT_NE(std::string::npos, err.find("overlaps")) << err;
-  slots[1]["offset"] = 2.0;
+  slots[1]["offset_s"] = 2.0;
   slots[1]["type"] = std::string("bogus");
   pnh.setParam("tdma/slots", slots);
   EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
   pnh.deleteParam("tdma/slots");
-  pnh.setParam("vehicle/max_host_error", 0.7);  // must be < 0.5 s
+  pnh.setParam("vehicle/max_host_error_s", 0.7);  // must be < 0.5 s
   EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
-  pnh.setParam("vehicle/max_host_error", 0.45);
+  pnh.setParam("vehicle/max_host_error_s", 0.45);
   pnh.setParam("baud", 12345);
   EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  pnh.deleteParam("baud");
+  EXPECT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
   pnh.deleteParam("/load_params_test");
+}
+
+// Keys renamed to the unit-suffix convention (CONTRIBUTING.md) still work under their old
+// names, slot members included: launch files written before the rename keep their meaning.
+TEST(LoadParams, OldKeyNamesAreStillRead) {
+  using micromodem_driver::DriverOptions;
+  using micromodem_driver::loadParams;
+  namespace mp = micromodem_driver::protocol;
+  ros::NodeHandle pnh("/load_params_old_names");
+  pnh.setParam("role", "vehicle");
+  pnh.setParam("modem_id", 2);
+  XmlRpc::XmlRpcValue slots;
+  slots.setSize(2);
+  slots[0]["offset"] = 0.0;
+  slots[0]["duration"] = 3;
+  slots[0]["type"] = std::string("can");
+  slots[0]["src"] = 1;
+  slots[1]["offset"] = 3.0;
+  slots[1]["duration_s"] = 3.0;  // old and new member names may be mixed
+  slots[1]["type"] = std::string("ping");
+  slots[1]["src"] = 2;
+  pnh.setParam("tdma/slots", slots);
+  pnh.setParam("tdma/cycle", 6.0);
+  pnh.setParam("keepalive_period", 7.0);
+  pnh.setParam("vehicle/max_travel_time", 5.0);
+  pnh.setParam("vehicle/range_sigma", 2.5);
+  pnh.setParam("ship/transducer_depth", 3.0);
+  pnh.setParam("ship/transducer_depth_m", 4.0);  // the new name wins
+  pnh.setParam("sound_speed/value", 1480);       // an int is a number too
+  mp::EngineParams e;
+  mp::TdmaConfig t;
+  DriverOptions o;
+  std::string err;
+  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
+  ASSERT_EQ(2u, t.slots.size());
+  EXPECT_DOUBLE_EQ(3.0, t.slots[0].duration_sec);
+  EXPECT_DOUBLE_EQ(3.0, t.slots[1].offset_sec);
+  EXPECT_DOUBLE_EQ(6.0, t.cycle_sec);
+  EXPECT_DOUBLE_EQ(7.0, o.keepalive_period_sec);
+  EXPECT_DOUBLE_EQ(5.0, e.owtt.max_travel_time_sec);
+  EXPECT_DOUBLE_EQ(2.5, e.range_sigma_m);
+  EXPECT_DOUBLE_EQ(4.0, e.transducer_depth_m);
+  EXPECT_DOUBLE_EQ(1480.0, e.sound_speed_mps);
+  pnh.setParam("vehicle/max_host_error", 0.7);  // range checks apply to an old name too
+  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  pnh.deleteParam("/load_params_old_names");
 }
 
 MARINE_IO_ROSTEST_MAIN("test_replay_nodelet")

@@ -8,7 +8,7 @@
 #include "can_nav/config_io.h"
 #include "can_nav/core/process_model.h"
 #include "can_nav/core/vehicle_model.h"
-#include "iver3_interface/conversions.h"
+#include "iver3_interface/core/conversions.h"
 
 namespace can_sim {
 namespace frontseat {

@@ -14,7 +14,7 @@
 #include "can_sim/core/frontseat_pty_server.h"
 #include "can_sim/core/frontseat_sim_setup.h"
 #include "can_sim/ros/default_model.h"
-#include "iver3_interface/conversions.h"
+#include "iver3_interface/core/conversions.h"
 
 namespace {
 

@@ -9,11 +9,14 @@
 #include <std_msgs/String.h>
 #include <std_msgs/UInt16.h>
 
+#include <boost/make_shared.hpp>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "iver3_interface/FrontseatStatus.h"
 #include "iver3_interface/protocol/messages.h"
+#include "iver3_interface/ros/conversions.h"
 #include "marine_io/fields.h"
 #include "marine_io/replay.h"
 #include "marine_io/ros/params.h"
@@ -30,33 +33,23 @@ T optional(const ros::NodeHandle& pnh, const std::string& log_name, const std::s
   return marine_io::optionalParam<T>(pnh, key, def, log_name);
 }
 
+// A key renamed to the unit-suffix convention (CONTRIBUTING.md): the old name still works.
+template <typename T>
+T renamed(const ros::NodeHandle& pnh, const std::string& log_name, const std::string& key,
+          const std::string& old_key, const T& def,
+          const std::function<double(double)>& from_old = {}) {
+  return marine_io::optionalParam<T>(pnh, marine_io::Renamed{key, old_key, from_old}, def,
+                                     log_name);
+}
+
+using marine_io::degreesToRadians;
 using marine_io::requiredParam;
 
 void check(bool ok, const ros::NodeHandle& pnh, const std::string& key, const std::string& why) {
   marine_io::checkParam(ok, pnh, key, why);
 }
 
-bool finite(std::initializer_list<double> v) {
-  for (double x : v) {
-    if (!std::isfinite(x)) return false;
-  }
-  return true;
-}
-
-const char* modeDescription(const std::string& m) {
-  if (m == "N") return "normal (backseat set-points)";
-  if (m == "S") return "stopped";
-  if (m == "P") return "parking";
-  if (m == "M") return "manual override";
-  if (m == "mP" || m == "Mp") return "manual parking";
-  if (m == "A") return "servo";
-  if (m == "W") return "mission";
-  return "unknown";
-}
-
-}  // namespace
-
-GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
+GlueParams readGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
   GlueParams p;
   auto& link = p.driver.link;
   auto& lim = link.limits;
@@ -92,9 +85,9 @@ GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
   check(link.proto.osi_depth_unit_m > 0, pnh, "osi_depth_unit_m", "must be > 0");
   check(link.proto.compass_depth_unit_m > 0, pnh, "compass_depth_unit_m", "must be > 0");
 
-  const double poll_hz = optional<double>(pnh, n, "poll_rate_hz", 10.0);
-  check(poll_hz > 0 && poll_hz <= 50, pnh, "poll_rate_hz", "must be in (0, 50]");
-  link.poll_period_s = 1.0 / poll_hz;
+  link.poll_period_s =
+      renamed<double>(pnh, n, "poll_period_s", "poll_rate_hz", 0.1, marine_io::hertzToPeriod);
+  check(link.poll_period_s >= 0.02, pnh, "poll_period_s", "must be >= 0.02 (at most 50 Hz)");
   link.osd.gps = optional<bool>(pnh, n, "poll_gps", true);
   link.osd.compass = optional<bool>(pnh, n, "poll_compass", true);
   link.osd.state = optional<bool>(pnh, n, "poll_state", true);
@@ -118,15 +111,15 @@ GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
   lim.min_depth_m = optional<double>(pnh, n, "limits/min_depth_m", lim.min_depth_m);
   lim.max_depth_m = optional<double>(pnh, n, "limits/max_depth_m", lim.max_depth_m);
   lim.min_altitude_m = optional<double>(pnh, n, "limits/min_altitude_m", lim.min_altitude_m);
-  lim.max_pitch_rad =
-      optional<double>(pnh, n, "limits/max_pitch_deg", lim.max_pitch_rad * kRadToDeg) * kDegToRad;
+  lim.max_pitch_rad = renamed<double>(pnh, n, "limits/max_pitch_rad", "limits/max_pitch_deg",
+                                      lim.max_pitch_rad, degreesToRadians);
   lim.default_pitch_rad =
-      optional<double>(pnh, n, "limits/default_pitch_deg", lim.default_pitch_rad * kRadToDeg) *
-      kDegToRad;
+      renamed<double>(pnh, n, "limits/default_pitch_rad", "limits/default_pitch_deg",
+                      lim.default_pitch_rad, degreesToRadians);
   lim.min_speed_mps = optional<double>(pnh, n, "limits/min_speed_mps", lim.min_speed_mps);
   lim.max_speed_mps = optional<double>(pnh, n, "limits/max_speed_mps", lim.max_speed_mps);
-  lim.max_fin_rad =
-      optional<double>(pnh, n, "limits/max_fin_deg", lim.max_fin_rad * kRadToDeg) * kDegToRad;
+  lim.max_fin_rad = renamed<double>(pnh, n, "limits/max_fin_rad", "limits/max_fin_deg",
+                                    lim.max_fin_rad, degreesToRadians);
   lim.max_prop_rad_s = optional<double>(pnh, n, "limits/max_prop_rad_s", lim.max_prop_rad_s);
   lim.command_timeout_s =
       optional<double>(pnh, n, "limits/command_timeout_s", lim.command_timeout_s);
@@ -137,7 +130,7 @@ GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
         "need 0 <= min_depth_m < max_depth_m");
   check(lim.min_altitude_m >= 0, pnh, "limits/min_altitude_m", "must be >= 0");
   check(lim.default_pitch_rad > 0 && lim.default_pitch_rad <= lim.max_pitch_rad, pnh,
-        "limits/default_pitch_deg", "must be in (0, max_pitch_deg]");
+        "limits/default_pitch_rad", "must be in (0, max_pitch_rad]");
   check(lim.max_speed_mps > lim.min_speed_mps, pnh, "limits/max_speed_mps", "must exceed min");
   check(lim.command_timeout_s > 0 && lim.nav_timeout_s > 0, pnh, "limits/command_timeout_s",
         "timeouts must be > 0");
@@ -150,21 +143,37 @@ GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
   const std::string hs = optional<std::string>(pnh, n, "heading_source", "osi");
   check(hs == "osi" || hs == "compass", pnh, "heading_source", "must be osi or compass");
   p.heading_from_osi = hs == "osi";
-  p.roll_pitch_stddev_rad = optional<double>(pnh, n, "roll_pitch_stddev_deg", 0.5) * kDegToRad;
-  p.yaw_stddev_rad = optional<double>(pnh, n, "yaw_stddev_deg", 2.0) * kDegToRad;
+  p.roll_pitch_stddev_rad = renamed<double>(pnh, n, "roll_pitch_stddev_rad", "roll_pitch_stddev_deg",
+                                            p.roll_pitch_stddev_rad, degreesToRadians);
+  p.yaw_stddev_rad = renamed<double>(pnh, n, "yaw_stddev_rad", "yaw_stddev_deg", p.yaw_stddev_rad,
+                                     degreesToRadians);
   p.depth_variance_m2 = optional<double>(pnh, n, "depth_variance_m2", 0.01);
   p.gps_stddev_m = optional<double>(pnh, n, "gps_stddev_m", 3.0);
   p.surface_depth_m = optional<double>(pnh, n, "surface_depth_m", 0.5);
   p.diagnostics_period_s = optional<double>(pnh, n, "diagnostics_period_s", 1.0);
   check(p.roll_pitch_stddev_rad > 0 && p.yaw_stddev_rad > 0 && p.gps_stddev_m > 0, pnh,
-        "yaw_stddev_deg", "noise parameters must be > 0");
+        "yaw_stddev_rad", "noise parameters must be > 0");
   check(p.diagnostics_period_s > 0, pnh, "diagnostics_period_s", "must be > 0");
   return p;
 }
 
+}  // namespace
+
+bool loadGlueParams(const ros::NodeHandle& pnh, const std::string& log_name, GlueParams* out,
+                    std::string* error) {
+  try {
+    *out = readGlueParams(pnh, log_name);
+  } catch (const marine_io::ParamError& e) {
+    *error = e.what();
+    return false;
+  }
+  return true;
+}
+
 Iver3DriverRos::Iver3DriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& log_name)
-    : name_(log_name), p_(loadGlueParams(pnh, log_name)), nh_(nh) {
+    : name_(log_name), nh_(nh) {
   std::string err;
+  if (!loadGlueParams(pnh, log_name, &p_, &err)) throw std::runtime_error(err);
   if (!loadCalibrationFile(p_.calibration_file, &cal_, &err)) {
     throw std::runtime_error("calibration: " + err);
   }
@@ -280,50 +289,15 @@ void Iver3DriverRos::publishOsi(const protocol::Osi& o, const ros::Time& stamp) 
     last_osi_ = o;
     last_osi_sec_ = stamp.toSec();
   }
-  can_msgs::ActuatorState::Ptr a(new can_msgs::ActuatorState);
-  a->header.stamp = stamp;
-  a->header.frame_id = p_.frame_id;
-  a->fin_top = finCountsToRad(cal_, kFinTop, o.fins_raw[0]);
-  a->fin_bottom = finCountsToRad(cal_, kFinBottom, o.fins_raw[1]);
-  a->fin_port = finCountsToRad(cal_, kFinPort, o.fins_raw[2]);
-  a->fin_starboard = finCountsToRad(cal_, kFinStarboard, o.fins_raw[3]);
-  a->prop_speed = motorCountsToRadPerSec(cal_, o.motor_raw);
-  // $OSI reports what the UVC is commanding to the servos, not measured deflections.
-  a->commanded = true;
-  pub_actuators_.publish(a);
-
-  can_msgs::Depth::Ptr d(new can_msgs::Depth);
-  d->header.stamp = stamp;
-  d->header.frame_id = p_.depth_frame_id;
-  d->depth = o.depth_m;
-  d->variance = p_.depth_variance_m2;
-  pub_depth_.publish(d);
-
-  sensor_msgs::NavSatFix::Ptr f(new sensor_msgs::NavSatFix);
-  f->header.stamp = stamp;
-  f->header.frame_id = p_.frame_id;
-  // STATUS_NO_FIX flags this as the UVC's own dead reckoning, not a satellite fix; the GPS fix
-  // at the surface is on gps/fix with STATUS_FIX.
-  f->status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
-  f->status.service = 0;
-  f->latitude = o.lat_deg;
-  f->longitude = o.lon_deg;
-  f->altitude = -o.depth_m;
-  f->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_UNKNOWN;
-  pub_dr_.publish(f);
-
-  FrontseatStatus::Ptr s(new FrontseatStatus);
-  s->header.stamp = stamp;
-  s->mode = o.mode;
-  s->mode_description = modeDescription(o.mode);
-  s->error = o.error;
-  s->error_description = protocol::safetyErrorName(o.error);
-  s->next_waypoint = o.next_wp;
-  s->mission = o.mission;
-  s->battery_percent = o.battery_pct ? *o.battery_pct : -1.0;
+  pub_actuators_.publish(boost::make_shared<can_msgs::ActuatorState>(
+      toActuatorState(o, cal_, stamp, p_.frame_id)));
+  pub_depth_.publish(boost::make_shared<can_msgs::Depth>(
+      toDepth(o, p_.depth_variance_m2, stamp, p_.depth_frame_id)));
+  pub_dr_.publish(
+      boost::make_shared<sensor_msgs::NavSatFix>(toFrontseatFix(o, stamp, p_.frame_id)));
   const auto st = driver_->status();
-  s->backseat_commanding = st.commanding;
-  s->last_release_reason = st.last_release_reason;
+  FrontseatStatus::Ptr s = boost::make_shared<FrontseatStatus>(
+      toFrontseatStatus(o, st.commanding, st.last_release_reason, stamp));
   pub_status_.publish(s);
   if (o.error != "N" && !o.error.empty()) {
     ROS_WARN_STREAM_THROTTLE_NAMED(
@@ -343,23 +317,13 @@ void Iver3DriverRos::publishCompass(const protocol::Compass& c, const ros::Time&
       heading = c.heading_rad + *last_osi_->magdec_rad;
     }
   }
-  const Quaternion q = attitudeNedFrdToEnuFlu(c.roll_rad, c.pitch_rad, heading);
-  if (!finite({q.w, q.x, q.y, q.z})) {
+  sensor_msgs::Imu::Ptr m(new sensor_msgs::Imu);
+  if (!toImu(c.roll_rad, c.pitch_rad, heading, p_.roll_pitch_stddev_rad, p_.yaw_stddev_rad, stamp,
+             p_.imu_frame_id, m.get())) {
     std::lock_guard<std::mutex> l(mu_);
     ++nan_suppressed_;
     return;
   }
-  sensor_msgs::Imu::Ptr m(new sensor_msgs::Imu);
-  m->header.stamp = stamp;
-  m->header.frame_id = p_.imu_frame_id;
-  m->orientation.w = q.w;
-  m->orientation.x = q.x;
-  m->orientation.y = q.y;
-  m->orientation.z = q.z;
-  const double rp = p_.roll_pitch_stddev_rad * p_.roll_pitch_stddev_rad;
-  m->orientation_covariance = {rp, 0, 0, 0, rp, 0, 0, 0, p_.yaw_stddev_rad * p_.yaw_stddev_rad};
-  m->angular_velocity_covariance[0] = -1.0;  // not provided by the UVC
-  m->linear_acceleration_covariance[0] = -1.0;
   pub_imu_.publish(m);
 }
 
@@ -370,17 +334,8 @@ void Iver3DriverRos::publishGps(const protocol::Gprmc& g, const ros::Time& stamp
     // Below the surface the UVC's RMC is stale or dead reckoned: only surface fixes are GPS.
     if (last_osi_ && last_osi_->depth_m > p_.surface_depth_m) return;
   }
-  sensor_msgs::NavSatFix::Ptr f(new sensor_msgs::NavSatFix);
-  f->header.stamp = stamp;
-  f->header.frame_id = p_.gps_frame_id;
-  f->status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
-  f->status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
-  f->latitude = *g.lat_deg;
-  f->longitude = *g.lon_deg;
-  f->altitude = 0.0;
-  const double v = p_.gps_stddev_m * p_.gps_stddev_m;
-  f->position_covariance = {v, 0, 0, 0, v, 0, 0, 0, 4 * v};
-  f->position_covariance_type = sensor_msgs::NavSatFix::COVARIANCE_TYPE_APPROXIMATED;
+  sensor_msgs::NavSatFix::Ptr f = boost::make_shared<sensor_msgs::NavSatFix>(
+      toGpsFix(g, p_.gps_stddev_m, stamp, p_.gps_frame_id));
   pub_gps_.publish(f);
 }
 
@@ -404,18 +359,7 @@ void Iver3DriverRos::onEvent(const protocol::LinkEvent& e) {
 
 void Iver3DriverRos::onHelm(const HelmCommand::ConstPtr& msg) {
   protocol::HelmRequest r;
-  r.stamp_sec = msg->header.stamp.toSec();
-  if (msg->mode == HelmCommand::HEADING_DEPTH_SPEED) {
-    r.kind = protocol::HelmRequest::Kind::kHeadingDepthSpeed;
-    r.heading_rad = std::isfinite(msg->yaw) ? yawEnuToHeadingNed(msg->yaw) : msg->yaw;
-    r.depth_m = msg->depth;
-    r.speed_mps = msg->speed;
-    r.max_pitch_rad = msg->max_pitch;
-  } else if (msg->mode == HelmCommand::FINS_PROP) {
-    r.kind = protocol::HelmRequest::Kind::kFinsProp;
-    r.fins_rad = {{msg->fin_top, msg->fin_bottom, msg->fin_port, msg->fin_starboard}};
-    r.prop_rad_s = msg->prop_speed;
-  } else {
+  if (!fromHelmCommand(*msg, &r)) {
     ROS_WARN_STREAM_NAMED(name_, "refused helm command: unknown mode " << int(msg->mode));
     return;
   }

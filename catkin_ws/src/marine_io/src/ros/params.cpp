@@ -16,4 +16,43 @@ bool xmlNumber(const XmlRpc::XmlRpcValue& v, double* out) {
   return false;
 }
 
+std::string renamedWarning(const ::ros::NodeHandle& pnh, const Renamed& r) {
+  return pnh.resolveName(r.old_key) + " is deprecated: use " + pnh.resolveName(r.key) +
+         (r.from_old ? " (the new name has a different unit, see CONTRIBUTING.md)" : "");
+}
+
+template <>
+bool getRenamedParam<double>(const ::ros::NodeHandle& pnh, const Renamed& r, double* v,
+                             const std::string& log_name) {
+  XmlRpc::XmlRpcValue x;
+  double d = 0.0;
+  if (pnh.getParam(r.key, x) && xmlNumber(x, &d)) {
+    if (pnh.hasParam(r.old_key)) {
+      ROS_WARN_STREAM_NAMED(log_name, pnh.resolveName(r.old_key)
+                                          << " is ignored: " << pnh.resolveName(r.key)
+                                          << " is set (the old name is deprecated)");
+    }
+    *v = d;
+    return true;
+  }
+  if (!pnh.getParam(r.old_key, x) || !xmlNumber(x, &d)) return false;
+  *v = r.from_old ? r.from_old(d) : d;
+  ROS_WARN_STREAM_NAMED(log_name, renamedWarning(pnh, r) << " (read as " << *v << ")");
+  return true;
+}
+
+bool xmlRenamedNumber(const XmlRpc::XmlRpcValue& row, const std::string& key,
+                      const std::string& old_key, const std::string& where,
+                      const std::string& log_name, double* out,
+                      const std::function<double(double)>& from_old) {
+  auto& x = const_cast<XmlRpc::XmlRpcValue&>(row);
+  if (x.getType() != XmlRpc::XmlRpcValue::TypeStruct) return false;
+  if (x.hasMember(key)) return xmlNumber(x[key], out);
+  double d = 0.0;
+  if (!x.hasMember(old_key) || !xmlNumber(x[old_key], &d)) return false;
+  *out = from_old ? from_old(d) : d;
+  ROS_WARN_STREAM_NAMED(log_name, where << ": " << old_key << " is deprecated: use " << key);
+  return true;
+}
+
 }  // namespace marine_io

@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "can_sim/core/vehicle_model.h"
-#include "iver3_interface/conversions.h"
+#include "iver3_interface/core/conversions.h"
 #include "iver3_interface/protocol/messages.h"
 
 namespace can_sim {

@@ -17,7 +17,7 @@
 #include <string>
 
 #include "iver3_interface/HelmCommand.h"
-#include "iver3_interface/conversions.h"
+#include "iver3_interface/core/conversions.h"
 #include "iver3_interface/driver/frontseat_driver.h"
 #include "marine_io/ros/raw_sentence.h"
 
@@ -47,12 +47,16 @@ struct GlueParams {
 };
 
 /**
- * @brief Read and validate parameters. Required keys missing or out of range throw
- *        std::runtime_error naming the key; optional keys log their resolved value.
+ * @brief Read and validate parameters (keys renamed to the unit-suffix convention are also read
+ *        under their old names, with a warning). Optional keys log their resolved value.
  * @param pnh private node handle.
  * @param log_name logger name (the nodelet's getName()).
+ * @param error set to a message naming the key when a required key is missing or a value is
+ *        out of range.
+ * @return false on error; @p out is then unspecified.
  */
-GlueParams loadGlueParams(const ros::NodeHandle& pnh, const std::string& log_name);
+bool loadGlueParams(const ros::NodeHandle& pnh, const std::string& log_name, GlueParams* out,
+                    std::string* error);
 
 /** The glue class. */
 class Iver3DriverRos {

@@ -7,8 +7,10 @@
 
 #include <ros/ros.h>
 
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace marine_io {
 
@@ -48,6 +50,92 @@ T optionalParam(const ::ros::NodeHandle& pnh, const std::string& key, const T& d
   ROS_DEBUG_STREAM_NAMED(log_name, pnh.resolveName(key) << " = " << v);
   return v;
 }
+
+/**
+ * A parameter renamed to the unit-suffix convention (CONTRIBUTING.md). @p key is its name now;
+ * @p old_key, its name before, is still read, with a warning naming @p key, so that launch files
+ * written before the rename keep working. @p from_old converts a value given under the old name
+ * (e.g. degreesToRadians, hertzToPeriod); empty means the same unit.
+ */
+struct Renamed {
+  std::string key;
+  std::string old_key;
+  std::function<double(double)> from_old;
+};
+
+/** @return @p deg (degrees) in radians: the from_old of a `*_deg` key renamed `*_rad`. */
+inline double degreesToRadians(double deg) { return deg * 0.017453292519943295; }
+/** @return the period (s) of a rate @p hz (Hz): the from_old of a `*_rate` key renamed
+ * `*_period_s`; a rate <= 0 gives 0 (the range checks of the new key refuse it). */
+inline double hertzToPeriod(double hz) { return hz > 0.0 ? 1.0 / hz : 0.0; }
+
+/** @return the message logged when @p r is read under its old name (tested). */
+std::string renamedWarning(const ::ros::NodeHandle& pnh, const Renamed& r);
+
+/**
+ * @brief Read a renamed parameter: the new key, else the old key (converted, with a ROS_WARN
+ * naming the new key). When both are set the new key wins and the old one is reported unused.
+ * @return whether either key was set; @p v is unchanged otherwise.
+ */
+template <typename T>
+bool getRenamedParam(const ::ros::NodeHandle& pnh, const Renamed& r, T* v,
+                     const std::string& log_name) {
+  if (pnh.getParam(r.key, *v)) {
+    if (pnh.hasParam(r.old_key)) {
+      ROS_WARN_STREAM_NAMED(log_name, pnh.resolveName(r.old_key)
+                                          << " is ignored: " << pnh.resolveName(r.key)
+                                          << " is set (the old name is deprecated)");
+    }
+    return true;
+  }
+  T old{};
+  if (!pnh.getParam(r.old_key, old)) return false;
+  if constexpr (std::is_floating_point<T>::value) {
+    if (r.from_old) old = static_cast<T>(r.from_old(old));
+  }
+  *v = old;
+  ROS_WARN_STREAM_NAMED(log_name, renamedWarning(pnh, r) << " (read as " << *v << ")");
+  return true;
+}
+
+/** getRenamedParam() for numbers given as int or double in YAML (e.g. `cycle: 30`). */
+template <>
+bool getRenamedParam<double>(const ::ros::NodeHandle& pnh, const Renamed& r, double* v,
+                             const std::string& log_name);
+
+/** optionalParam() for a renamed key: @p def when neither name is set. */
+template <typename T>
+T optionalParam(const ::ros::NodeHandle& pnh, const Renamed& r, const T& def,
+                const std::string& log_name) {
+  T v;
+  if (!getRenamedParam(pnh, r, &v, log_name)) {
+    ROS_INFO_STREAM_NAMED(log_name, pnh.resolveName(r.key) << " not set, using " << def);
+    return def;
+  }
+  ROS_DEBUG_STREAM_NAMED(log_name, pnh.resolveName(r.key) << " = " << v);
+  return v;
+}
+
+/** requiredParam() for a renamed key. @throws ParamError naming the new key. */
+template <typename T>
+T requiredParam(const ::ros::NodeHandle& pnh, const Renamed& r, const std::string& log_name) {
+  T v;
+  if (!getRenamedParam(pnh, r, &v, log_name)) {
+    throw ParamError("required parameter " + pnh.resolveName(r.key) +
+                     " is not set (or has the wrong type)");
+  }
+  return v;
+}
+
+/**
+ * @brief A number in a struct of a list parameter (e.g. a TDMA slot), under its new member name
+ * @p key or its old one @p old_key (converted by @p from_old, with a warning naming @p where).
+ * @return false when the member is missing or not a number; @p out is unchanged then.
+ */
+bool xmlRenamedNumber(const XmlRpc::XmlRpcValue& row, const std::string& key,
+                      const std::string& old_key, const std::string& where,
+                      const std::string& log_name, double* out,
+                      const std::function<double(double)>& from_old = {});
 
 /** @throws ParamError "parameter <resolved key>: <why>" unless @p ok. */
 inline void checkParam(bool ok, const ::ros::NodeHandle& pnh, const std::string& key,

@@ -1,5 +1,5 @@
 /**
- * @file modem_driver.h
+ * @file modem_driver_ros.h
  * @brief ROS glue for one Micro-Modem (ship or vehicle role). The nodelet and the node are thin
  * wrappers around this class.
  *
@@ -57,18 +57,17 @@ bool loadParams(const ros::NodeHandle& pnh, protocol::EngineParams* engine,
                 protocol::TdmaConfig* tdma, DriverOptions* opt, std::string* error);
 
 /// One modem driver instance.
-class ModemDriver {
+class ModemDriverRos {
  public:
   /**
    * @param nh public handle (topics), @param pnh private handle (parameters)
    * @param name logger / diagnostics name (nodelet getName() or node name)
    */
-  ModemDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+  ModemDriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
+  ///< @throws std::runtime_error with loadParams()' message when a parameter is missing or bad;
+  ///< nothing is started then.
   /// Stops and joins all threads before any member is destroyed; publishes nothing.
-  ~ModemDriver();
-
-  /// False when the parameters were invalid and nothing was started.
-  bool ok() const { return ok_; }
+  ~ModemDriverRos();
 
  private:
   void onLine(const std::string& line, double host_sec);
@@ -85,7 +84,6 @@ class ModemDriver {
 
   std::string name_;
   ros::NodeHandle nh_, pnh_;
-  bool ok_ = false;
   DriverOptions opt_;
   protocol::EngineParams eparams_;
   protocol::TdmaConfig tdma_cfg_;

@@ -1,15 +1,16 @@
-#include "micromodem_driver/modem_driver.h"
+#include "micromodem_driver/ros/modem_driver_ros.h"
 
 #include <std_msgs/String.h>
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "marine_io/civil_time.h"
 #include "marine_io/replay.h"
 #include "marine_io/ros/params.h"
 #include "marine_io/serial_port.h"
-#include "micromodem_driver/conversions.h"
+#include "micromodem_driver/ros/conversions.h"
 #include "micromodem_driver/protocol/sentences.h"
 
 namespace micromodem_driver {
@@ -23,9 +24,17 @@ T get(const ros::NodeHandle& n, const std::string& key, const T& def, const std:
   return marine_io::optionalParam<T>(n, key, def, log_name);
 }
 
+// A key renamed to the unit-suffix convention (CONTRIBUTING.md): the old name is still read,
+// with a warning naming the new one.
+double getRenamed(const ros::NodeHandle& n, const std::string& key, const std::string& old_key,
+                  double def, const std::string& log_name) {
+  return marine_io::optionalParam<double>(n, marine_io::Renamed{key, old_key, {}}, def, log_name);
+}
+
 using marine_io::xmlNumber;
 
-bool loadSlots(const ros::NodeHandle& pnh, TdmaConfig* c, std::string* error) {
+bool loadSlots(const ros::NodeHandle& pnh, TdmaConfig* c, const std::string& log_name,
+               std::string* error) {
   XmlRpc::XmlRpcValue list;
   if (!pnh.getParam("tdma/slots", list)) return true;  // keep the Table 2 default
   if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
@@ -35,15 +44,20 @@ bool loadSlots(const ros::NodeHandle& pnh, TdmaConfig* c, std::string* error) {
   c->slots.clear();
   for (int i = 0; i < list.size(); ++i) {
     XmlRpc::XmlRpcValue& s = list[i];
-    if (s.getType() != XmlRpc::XmlRpcValue::TypeStruct || !s.hasMember("offset") ||
-        !s.hasMember("duration") || !s.hasMember("type") || !s.hasMember("src")) {
-      *error = "tdma/slots[" + std::to_string(i) + "] needs offset, duration, type, src";
+    const std::string where = pnh.resolveName("tdma/slots") + "[" + std::to_string(i) + "]";
+    if (s.getType() != XmlRpc::XmlRpcValue::TypeStruct ||
+        !(s.hasMember("offset_s") || s.hasMember("offset")) ||
+        !(s.hasMember("duration_s") || s.hasMember("duration")) || !s.hasMember("type") ||
+        !s.hasMember("src")) {
+      *error = "tdma/slots[" + std::to_string(i) + "] needs offset_s, duration_s, type, src";
       return false;
     }
     Slot slot;
     double src = 0, dest = 0, rate = 1;
-    if (!xmlNumber(s["offset"], &slot.offset_sec) ||
-        !xmlNumber(s["duration"], &slot.duration_sec) || !xmlNumber(s["src"], &src) ||
+    if (!marine_io::xmlRenamedNumber(s, "offset_s", "offset", where, log_name, &slot.offset_sec) ||
+        !marine_io::xmlRenamedNumber(s, "duration_s", "duration", where, log_name,
+                                     &slot.duration_sec) ||
+        !xmlNumber(s["src"], &src) ||
         (s.hasMember("dest") && !xmlNumber(s["dest"], &dest)) ||
         (s.hasMember("rate") && !xmlNumber(s["rate"], &rate)) ||
         s["type"].getType() != XmlRpc::XmlRpcValue::TypeString ||
@@ -77,17 +91,21 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
   o->transport = get<std::string>(pnh, "transport", o->transport, n);
   o->port = get<std::string>(pnh, "port", o->port, n);
   o->baud = get<int>(pnh, "baud", o->baud, n);
-  o->reconnect_period_sec = get<double>(pnh, "reconnect_period", o->reconnect_period_sec, n);
+  o->reconnect_period_sec =
+      getRenamed(pnh, "reconnect_period_s", "reconnect_period", o->reconnect_period_sec, n);
   o->replay_file = get<std::string>(pnh, "replay/file", o->replay_file, n);
   o->replay_realtime = get<bool>(pnh, "replay/realtime", o->replay_realtime, n);
   o->replay_rate = get<double>(pnh, "replay/rate", o->replay_rate, n);
   o->replay_wait_for_subscribers =
       get<bool>(pnh, "replay/wait_for_subscribers", o->replay_wait_for_subscribers, n);
   o->set_clock = get<bool>(pnh, "set_clock", o->set_clock, n);
-  o->allowed_clock_skew_sec = get<double>(pnh, "allowed_clock_skew", o->allowed_clock_skew_sec, n);
-  o->keepalive_period_sec = get<double>(pnh, "keepalive_period", o->keepalive_period_sec, n);
-  o->diagnostics_period_sec = get<double>(pnh, "diagnostics_period", o->diagnostics_period_sec, n);
-  o->toa_age_warn_sec = get<double>(pnh, "toa_age_warn", o->toa_age_warn_sec, n);
+  o->allowed_clock_skew_sec =
+      getRenamed(pnh, "allowed_clock_skew_s", "allowed_clock_skew", o->allowed_clock_skew_sec, n);
+  o->keepalive_period_sec =
+      getRenamed(pnh, "keepalive_period_s", "keepalive_period", o->keepalive_period_sec, n);
+  o->diagnostics_period_sec =
+      getRenamed(pnh, "diagnostics_period_s", "diagnostics_period", o->diagnostics_period_sec, n);
+  o->toa_age_warn_sec = getRenamed(pnh, "toa_age_warn_s", "toa_age_warn", o->toa_age_warn_sec, n);
   o->frame_id = get<std::string>(pnh, "frame_id", o->frame_id, n);
   o->tdma_enabled = get<bool>(pnh, "tdma/enabled", o->tdma_enabled, n);
   if (o->transport != "serial" && o->transport != "replay") {
@@ -134,12 +152,15 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
     e->nvram.emplace_back(kvs.substr(0, c), kvs.substr(c + 1));
   }
 
-  e->snv_launch_delay_sec = get<double>(pnh, "ship/snv_launch_delay", e->snv_launch_delay_sec, n);
-  e->tol_offset_sec = get<double>(pnh, "ship/tol_offset", e->tol_offset_sec, n);
-  e->tol_check_tolerance_sec =
-      get<double>(pnh, "ship/tol_check_tolerance", e->tol_check_tolerance_sec, n);
-  e->transducer_depth_m = get<double>(pnh, "ship/transducer_depth", e->transducer_depth_m, n);
-  e->max_fix_age_sec = get<double>(pnh, "ship/max_fix_age", e->max_fix_age_sec, n);
+  e->snv_launch_delay_sec = getRenamed(pnh, "ship/snv_launch_delay_s", "ship/snv_launch_delay",
+                                       e->snv_launch_delay_sec, n);
+  e->tol_offset_sec = getRenamed(pnh, "ship/tol_offset_s", "ship/tol_offset", e->tol_offset_sec, n);
+  e->tol_check_tolerance_sec = getRenamed(pnh, "ship/tol_check_tolerance_s",
+                                          "ship/tol_check_tolerance", e->tol_check_tolerance_sec, n);
+  e->transducer_depth_m =
+      getRenamed(pnh, "ship/transducer_depth_m", "ship/transducer_depth", e->transducer_depth_m, n);
+  e->max_fix_age_sec =
+      getRenamed(pnh, "ship/max_fix_age_s", "ship/max_fix_age", e->max_fix_age_sec, n);
 
   std::vector<int> acc;
   if (pnh.getParam("vehicle/accepted_src", acc)) {
@@ -150,22 +171,25 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
   e->owtt.require_pps = get<bool>(pnh, "vehicle/require_pps", e->owtt.require_pps, n);
   e->owtt.require_utc_good =
       get<bool>(pnh, "vehicle/require_utc_good", e->owtt.require_utc_good, n);
-  e->owtt.host_rx_latency_sec =
-      get<double>(pnh, "vehicle/host_rx_latency", e->owtt.host_rx_latency_sec, n);
-  e->owtt.max_host_error_sec =
-      get<double>(pnh, "vehicle/max_host_error", e->owtt.max_host_error_sec, n);
-  e->owtt.min_travel_time_sec =
-      get<double>(pnh, "vehicle/min_travel_time", e->owtt.min_travel_time_sec, n);
-  e->owtt.max_travel_time_sec =
-      get<double>(pnh, "vehicle/max_travel_time", e->owtt.max_travel_time_sec, n);
+  e->owtt.host_rx_latency_sec = getRenamed(pnh, "vehicle/host_rx_latency_s",
+                                           "vehicle/host_rx_latency", e->owtt.host_rx_latency_sec, n);
+  e->owtt.max_host_error_sec = getRenamed(pnh, "vehicle/max_host_error_s", "vehicle/max_host_error",
+                                          e->owtt.max_host_error_sec, n);
+  e->owtt.min_travel_time_sec = getRenamed(pnh, "vehicle/min_travel_time_s",
+                                           "vehicle/min_travel_time", e->owtt.min_travel_time_sec, n);
+  e->owtt.max_travel_time_sec = getRenamed(pnh, "vehicle/max_travel_time_s",
+                                           "vehicle/max_travel_time", e->owtt.max_travel_time_sec, n);
   e->require_sender_sync = get<bool>(pnh, "vehicle/require_sender_sync", e->require_sender_sync, n);
   e->doppler_positive_closing =
       get<bool>(pnh, "vehicle/doppler_positive_closing", e->doppler_positive_closing, n);
-  e->max_abs_doppler_mps = get<double>(pnh, "vehicle/max_abs_doppler", e->max_abs_doppler_mps, n);
-  e->range_sigma_m = get<double>(pnh, "vehicle/range_sigma", e->range_sigma_m, n);
-  e->range_rate_sigma_mps =
-      get<double>(pnh, "vehicle/range_rate_sigma", e->range_rate_sigma_mps, n);
-  e->pair_timeout_sec = get<double>(pnh, "vehicle/pair_timeout", e->pair_timeout_sec, n);
+  e->max_abs_doppler_mps = getRenamed(pnh, "vehicle/max_abs_doppler_mps",
+                                       "vehicle/max_abs_doppler", e->max_abs_doppler_mps, n);
+  e->range_sigma_m =
+      getRenamed(pnh, "vehicle/range_sigma_m", "vehicle/range_sigma", e->range_sigma_m, n);
+  e->range_rate_sigma_mps = getRenamed(pnh, "vehicle/range_rate_sigma_mps",
+                                        "vehicle/range_rate_sigma", e->range_rate_sigma_mps, n);
+  e->pair_timeout_sec =
+      getRenamed(pnh, "vehicle/pair_timeout_s", "vehicle/pair_timeout", e->pair_timeout_sec, n);
   if (!(e->owtt.max_travel_time_sec > e->owtt.min_travel_time_sec) ||
       !(e->owtt.max_host_error_sec > 0.0 && e->owtt.max_host_error_sec < 0.5) ||
       e->range_sigma_m < 0.0 || e->range_rate_sigma_mps < 0.0) {
@@ -174,13 +198,15 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
   }
 
   o->sound_speed_source = get<std::string>(pnh, "sound_speed/source", o->sound_speed_source, n);
-  const double c_param = get<double>(pnh, "sound_speed/value", 1500.0, n);
+  const double c_param = getRenamed(pnh, "sound_speed/value_mps", "sound_speed/value", 1500.0, n);
   if (o->sound_speed_source == "ts") {
     const std::string formula = get<std::string>(pnh, "sound_speed/formula", "mackenzie", n);
-    const double tc = get<double>(pnh, "sound_speed/temperature", 10.0, n);
-    const double s = get<double>(pnh, "sound_speed/salinity", 35.0, n);
-    const double d = get<double>(pnh, "sound_speed/depth", 10.0, n);
-    const double lat = get<double>(pnh, "sound_speed/latitude", 45.0, n);
+    const double tc =
+        getRenamed(pnh, "sound_speed/temperature_c", "sound_speed/temperature", 10.0, n);
+    const double s = getRenamed(pnh, "sound_speed/salinity_psu", "sound_speed/salinity", 35.0, n);
+    const double d = getRenamed(pnh, "sound_speed/depth_m", "sound_speed/depth", 10.0, n);
+    const double lat =
+        getRenamed(pnh, "sound_speed/latitude_deg", "sound_speed/latitude", 45.0, n);
     if (formula == "mackenzie") {
       e->sound_speed_mps = soundSpeedMackenzie(tc, s, d);
     } else if (formula == "unesco") {
@@ -203,9 +229,9 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
   const int ship_id = get<int>(pnh, "tdma/ship_id", 1, n);
   const int auv_id = get<int>(pnh, "tdma/vehicle_id", 2, n);
   *t = paperTable2(ship_id, auv_id);
-  t->cycle_sec = get<double>(pnh, "tdma/cycle", t->cycle_sec, n);
-  t->max_skew_sec = get<double>(pnh, "tdma/max_skew", t->max_skew_sec, n);
-  if (!loadSlots(pnh, t, error)) return false;
+  t->cycle_sec = getRenamed(pnh, "tdma/cycle_s", "tdma/cycle", t->cycle_sec, n);
+  t->max_skew_sec = getRenamed(pnh, "tdma/max_skew_s", "tdma/max_skew", t->max_skew_sec, n);
+  if (!loadSlots(pnh, t, n, error)) return false;
   std::string terr;
   if (!validateTdma(*t, &terr)) {
     *error = "tdma: " + terr;
@@ -214,22 +240,19 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
   return true;
 }
 
-ModemDriver::ModemDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
+ModemDriverRos::ModemDriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : name_(name), nh_(nh), pnh_(pnh) {
   std::string err;
-  if (!loadParams(pnh_, &eparams_, &tdma_cfg_, &opt_, &err)) {
-    ROS_FATAL_STREAM_NAMED("driver", name_ << ": " << err << "; driver not started");
-    return;
-  }
+  if (!loadParams(pnh_, &eparams_, &tdma_cfg_, &opt_, &err)) throw std::runtime_error(err);
   const bool vehicle = eparams_.role == Role::kVehicle;
   raw_rx_pub_ = marine_io::RawSentencePublisher(nh_, "modem/raw/rx", opt_.frame_id);
   raw_tx_pub_ = marine_io::RawSentencePublisher(nh_, "modem/raw/tx", opt_.frame_id);
   status_pub_ = nh_.advertise<std_msgs::String>("modem/status", 20);
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   if (vehicle) owtt_pub_ = nh_.advertise<can_msgs::OwttRange>("owtt", 20);
-  if (!vehicle) fix_sub_ = nh_.subscribe("gps/fix", 10, &ModemDriver::onFix, this);
+  if (!vehicle) fix_sub_ = nh_.subscribe("gps/fix", 10, &ModemDriverRos::onFix, this);
   if (opt_.sound_speed_source == "topic") {
-    sound_speed_sub_ = nh_.subscribe("sound_speed", 10, &ModemDriver::onSoundSpeed, this);
+    sound_speed_sub_ = nh_.subscribe("sound_speed", 10, &ModemDriverRos::onSoundSpeed, this);
   }
 
   EngineOutput out;
@@ -264,7 +287,7 @@ ModemDriver::ModemDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
     so.flush_on_open = false;
     so.deassert_rts = true;
     transport = std::make_unique<marine_io::SerialPort>(opt_.port, so);
-    clock_thread_ = std::thread(&ModemDriver::clockLoop, this);
+    clock_thread_ = std::thread(&ModemDriverRos::clockLoop, this);
   } else {
     marine_io::ReplayOptions ro;
     ro.rate = !opt_.replay_realtime ? 0.0 : (opt_.replay_rate > 0.0 ? opt_.replay_rate : 1.0);
@@ -292,12 +315,11 @@ ModemDriver::ModemDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
     tdma_->start();
   }
   diag_timer_ = nh_.createWallTimer(ros::WallDuration(opt_.diagnostics_period_sec),
-                                    &ModemDriver::onDiagTimer, this);
+                                    &ModemDriverRos::onDiagTimer, this);
   if (opt_.transport == "serial") {
     keepalive_timer_ = nh_.createWallTimer(ros::WallDuration(opt_.keepalive_period_sec),
-                                           &ModemDriver::onKeepAlive, this);
+                                           &ModemDriverRos::onKeepAlive, this);
   }
-  ok_ = true;
   ROS_INFO_STREAM_NAMED("driver", name_
                                       << ": " << (vehicle ? "vehicle" : "ship") << " modem id "
                                       << eparams_.modem_id << " on " << opt_.transport << " "
@@ -306,11 +328,11 @@ ModemDriver::ModemDriver(ros::NodeHandle nh, ros::NodeHandle pnh, const std::str
                                       << " TDMA slots, c = " << eparams_.sound_speed_mps << " m/s");
 }
 
-ModemDriver::~ModemDriver() {
+ModemDriverRos::~ModemDriverRos() {
   shutdown();
 }
 
-void ModemDriver::shutdown() {
+void ModemDriverRos::shutdown() {
   diag_timer_.stop();
   keepalive_timer_.stop();
   {
@@ -324,13 +346,13 @@ void ModemDriver::shutdown() {
   if (clock_thread_.joinable()) clock_thread_.join();
 }
 
-void ModemDriver::sendLine(const std::string& line) {
+void ModemDriverRos::sendLine(const std::string& line) {
   ++tx_lines_;
   if (link_) link_->writeLine(line);
   raw_tx_pub_.publish(line, true, link_ ? link_->now() : marine_io::wallNow());
 }
 
-void ModemDriver::onLine(const std::string& line, double host_sec) {
+void ModemDriverRos::onLine(const std::string& line, double host_sec) {
   raw_rx_pub_.publish(line, false, host_sec);
   std::vector<std::string> reconfigure;
   {
@@ -358,7 +380,7 @@ void ModemDriver::onLine(const std::string& line, double host_sec) {
   }
 }
 
-void ModemDriver::onLink(bool up, const std::string& why) {
+void ModemDriverRos::onLink(bool up, const std::string& why) {
   if (!up) {
     ROS_WARN_STREAM_NAMED("driver", name_ << ": modem link lost (" << why << "), reconnecting");
     return;
@@ -379,14 +401,14 @@ void ModemDriver::onLink(bool up, const std::string& why) {
   }
 }
 
-void ModemDriver::requestClockSet() {
+void ModemDriverRos::requestClockSet() {
   std::lock_guard<std::mutex> lk(clock_mtx_);
   if (clock_attempts_ >= 5) return;  // goby gives up too; diagnostics keep showing the skew
   clock_request_ = true;
   clock_cv_.notify_all();
 }
 
-void ModemDriver::clockLoop() {
+void ModemDriverRos::clockLoop() {
   std::unique_lock<std::mutex> lk(clock_mtx_);
   while (running_) {
     clock_cv_.wait(lk, [this] { return clock_request_ || !running_; });
@@ -411,18 +433,18 @@ void ModemDriver::clockLoop() {
   }
 }
 
-void ModemDriver::onSlot(const SlotEvent& ev) {
+void ModemDriverRos::onSlot(const SlotEvent& ev) {
   std::lock_guard<std::mutex> lk(engine_mtx_);
   engine_->onSlot(tdma_cfg_.slots[ev.index], ev, marine_io::wallNow());
 }
 
-void ModemDriver::onFix(const sensor_msgs::NavSatFixConstPtr& msg) {
+void ModemDriverRos::onFix(const sensor_msgs::NavSatFixConstPtr& msg) {
   const ShipFix f = fromNavSatFix(*msg, marine_io::wallNow());
   std::lock_guard<std::mutex> lk(engine_mtx_);
   engine_->setShipFix(f);
 }
 
-void ModemDriver::onSoundSpeed(const std_msgs::Float64ConstPtr& msg) {
+void ModemDriverRos::onSoundSpeed(const std_msgs::Float64ConstPtr& msg) {
   std::lock_guard<std::mutex> lk(engine_mtx_);
   if (!engine_->setSoundSpeed(msg->data)) {
     ROS_WARN_STREAM_NAMED(
@@ -430,7 +452,7 @@ void ModemDriver::onSoundSpeed(const std_msgs::Float64ConstPtr& msg) {
   }
 }
 
-void ModemDriver::onKeepAlive(const ros::WallTimerEvent&) {
+void ModemDriverRos::onKeepAlive(const ros::WallTimerEvent&) {
   std::string line;
   {
     std::lock_guard<std::mutex> lk(engine_mtx_);
@@ -439,7 +461,7 @@ void ModemDriver::onKeepAlive(const ros::WallTimerEvent&) {
   sendLine(line);
 }
 
-void ModemDriver::onDiagTimer(const ros::WallTimerEvent&) {
+void ModemDriverRos::onDiagTimer(const ros::WallTimerEvent&) {
   DiagInput in;
   in.name = name_;
   in.vehicle = eparams_.role == Role::kVehicle;

@@ -1,4 +1,4 @@
-#include "micromodem_driver/conversions.h"
+#include "micromodem_driver/ros/conversions.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "iver3_interface/conversions.h"
+#include "iver3_interface/core/conversions.h"
 
 #include <yaml-cpp/yaml.h>
 
