@@ -17,9 +17,10 @@ catkin_package(
   DEPENDS YAML_CPP
 )
 
-# The cores (src/core) are ROS-free: scripts/lint.sh layering checks that no ROS header is
-# included there.
-include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
+# The cores (src/core) and src/tools are ROS-free: they get only include/ and the ROS-free
+# libraries of the packages they simulate (targets, not catkin_INCLUDE_DIRS / catkin_LIBRARIES),
+# so a stray ROS include fails to compile, on top of scripts/lint.sh layering. Everything that
+# includes ROS is in src/ros/.
 
 # The Iver3 frontseat (UVC side of Remote Helm) flying can_nav's dynamic model, on a pty.
 add_library(${PROJECT_NAME}_frontseat
@@ -28,27 +29,34 @@ add_library(${PROJECT_NAME}_frontseat
   src/core/frontseat_sim.cpp
   src/core/frontseat_sim_setup.cpp
 )
-target_link_libraries(${PROJECT_NAME}_frontseat iver3_interface_core marine_io ${can_nav_LIBRARIES}
-  ${YAML_CPP_LIBRARIES} Threads::Threads)
-add_dependencies(${PROJECT_NAME}_frontseat ${catkin_EXPORTED_TARGETS})
+target_include_directories(${PROJECT_NAME}_frontseat PUBLIC include)
+target_include_directories(${PROJECT_NAME}_frontseat SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
+target_link_libraries(${PROJECT_NAME}_frontseat iver3_interface_core marine_io can_nav_core
+  can_nav_config ${YAML_CPP_LIBRARIES} Threads::Threads)
 
 # The Micro-Modems and the acoustic channel between them (no I/O: the node puts them on ptys).
 add_library(${PROJECT_NAME}_modem src/core/modem_sim.cpp)
+target_include_directories(${PROJECT_NAME}_modem PUBLIC include)
 target_link_libraries(${PROJECT_NAME}_modem micromodem_driver_protocol)
 
 # The ship's track and GPS (can_nav's geodetic frame).
 add_library(${PROJECT_NAME}_ship src/core/ship_track.cpp)
-target_link_libraries(${PROJECT_NAME}_ship ${can_nav_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_ship PUBLIC include)
+target_link_libraries(${PROJECT_NAME}_ship can_nav_core)
 
 # Executables keep their rosrun names (target names are global in a catkin_make workspace).
-add_executable(frontseat_sim src/tools/frontseat_sim_main.cpp)
+# The ROS ones see the catkin include dirs, privately.
+add_executable(frontseat_sim src/ros/frontseat_sim_main.cpp)
+target_include_directories(frontseat_sim SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(frontseat_sim ${PROJECT_NAME}_frontseat ${catkin_LIBRARIES})
 
 add_executable(frontseat_sim_node src/ros/frontseat_sim_node.cpp)
+target_include_directories(frontseat_sim_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(frontseat_sim_node ${PROJECT_NAME}_frontseat ${catkin_LIBRARIES})
 add_dependencies(frontseat_sim_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(modem_sim src/ros/modem_sim_node.cpp)
+target_include_directories(modem_sim SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(modem_sim ${PROJECT_NAME}_modem ${catkin_LIBRARIES})
 add_dependencies(modem_sim ${catkin_EXPORTED_TARGETS})
 
@@ -56,6 +64,7 @@ add_executable(sim_emit src/tools/sim_emit.cpp)
 target_link_libraries(sim_emit ${PROJECT_NAME}_modem)
 
 add_executable(ship_sim_node src/ros/ship_sim_node.cpp)
+target_include_directories(ship_sim_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(ship_sim_node ${PROJECT_NAME}_ship ${catkin_LIBRARIES})
 add_dependencies(ship_sim_node ${catkin_EXPORTED_TARGETS})
 
@@ -83,6 +92,8 @@ if(CATKIN_ENABLE_TESTING)
 
   # The frontseat's vehicle is can_nav's model: flown, checked, and run as the executable.
   catkin_add_gtest(${PROJECT_NAME}_test_can_nav_model test/test_can_nav_model.cpp)
+  target_include_directories(${PROJECT_NAME}_test_can_nav_model SYSTEM PRIVATE
+    ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_can_nav_model ${PROJECT_NAME}_frontseat
     ${catkin_LIBRARIES} gtest_main)
   add_dependencies(${PROJECT_NAME}_test_can_nav_model frontseat_sim)
@@ -99,6 +110,8 @@ if(CATKIN_ENABLE_TESTING)
   # launch file as node and as nodelet.
   add_rostest_gtest(${PROJECT_NAME}_test_iver3_interface test/iver3_nodelet_interface.test
     test/test_iver3_interface.cpp)
+  target_include_directories(${PROJECT_NAME}_test_iver3_interface SYSTEM PRIVATE
+    ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_iver3_interface ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_iver3_interface frontseat_sim iver3_interface_nodelet
     iver3_driver_node ${catkin_EXPORTED_TARGETS})
@@ -108,6 +121,8 @@ if(CATKIN_ENABLE_TESTING)
   # Both Micro-Modem drivers (ship node, vehicle nodelet) against the modem simulator.
   add_rostest_gtest(${PROJECT_NAME}_test_modem_e2e_pty test/modem_e2e_pty.test
     test/test_modem_e2e_pty.cpp)
+  target_include_directories(${PROJECT_NAME}_test_modem_e2e_pty SYSTEM PRIVATE
+    ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_modem_e2e_pty ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_modem_e2e_pty micromodem_driver_nodelet micromodem_node
     modem_sim ${catkin_EXPORTED_TARGETS})

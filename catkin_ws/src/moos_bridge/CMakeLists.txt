@@ -8,6 +8,7 @@ find_package(catkin REQUIRED COMPONENTS
   can_msgs
   diagnostic_msgs
   iver3_interface
+  marine_io
   nav_msgs
   nodelet
   pluginlib
@@ -22,7 +23,7 @@ find_package(GeographicLib REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_protocol ${PROJECT_NAME}_core
-  CATKIN_DEPENDS can_msgs diagnostic_msgs iver3_interface nav_msgs nodelet pluginlib roscpp
+  CATKIN_DEPENDS can_msgs diagnostic_msgs iver3_interface marine_io nav_msgs nodelet pluginlib roscpp
     sensor_msgs std_msgs
   DEPENDS GeographicLib
 )
@@ -39,9 +40,9 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 target_link_libraries(${PROJECT_NAME}_core ${PROJECT_NAME}_protocol ${GeographicLib_LIBRARIES})
 
 # ROS glue: conversions + bridge class, wrapped by the nodelet and the node.
-add_library(${PROJECT_NAME}_ros src/conversions.cpp src/ros/moos_bridge_ros.cpp)
+add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/moos_bridge_ros.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core marine_io_ros ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
 add_library(${PROJECT_NAME}_nodelet src/ros/nodelet.cpp)

@@ -12,6 +12,7 @@
   <depend>diagnostic_msgs</depend>
   <depend>geographiclib</depend>
   <depend>iver3_interface</depend>
+  <depend>marine_io</depend>
   <depend>nav_msgs</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>

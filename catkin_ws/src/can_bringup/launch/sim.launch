@@ -47,10 +47,10 @@
   <node pkg="can_sim" type="frontseat_sim_node" name="frontseat_sim" output="screen"
         required="true"
         args="--link $(arg iver3_link) --config $(arg sim_config) --calibration $(arg calibration) --model $(arg sim_model) --autostart true">
-    <param name="map_origin/latitude" value="$(arg origin_lat)"/>
-    <param name="map_origin/longitude" value="$(arg origin_lon)"/>
+    <param name="map_origin/latitude_deg" value="$(arg origin_lat)"/>
+    <param name="map_origin/longitude_deg" value="$(arg origin_lon)"/>
     <param name="modem_id" value="2"/>
-    <param name="truth_rate" value="10.0"/>
+    <param name="truth_period_s" value="0.1"/>
   </node>
 
   <node pkg="can_sim" type="modem_sim" name="modem_sim" clear_params="true"
@@ -58,18 +58,18 @@
     <rosparam command="load" file="$(arg modem_sim_config)"/>
     <rosparam subst_value="true">
       modems:
-        - {id: 1, link: $(arg ship_modem_link), clock_mode: 3, clock_offset: 0, cst_version: 6}
-        - {id: 2, link: $(arg vehicle_modem_link), clock_mode: 3, clock_offset: 0, cst_version: 6}
+        - {id: 1, link: $(arg ship_modem_link), clock_mode: 3, clock_offset_s: 0, cst_version: 6}
+        - {id: 2, link: $(arg vehicle_modem_link), clock_mode: 3, clock_offset_s: 0, cst_version: 6}
       seed: $(arg modem_sim_seed)
-      processing_delay: $(arg modem_processing_delay)
+      processing_delay_s: $(arg modem_processing_delay)
     </rosparam>
   </node>
 
   <node pkg="can_sim" type="ship_sim_node" name="ship_sim" clear_params="true"
         output="screen" required="true">
     <rosparam command="load" file="$(arg ship_config)"/>
-    <param name="origin/latitude" value="$(arg origin_lat)"/>
-    <param name="origin/longitude" value="$(arg origin_lon)"/>
+    <param name="origin/latitude_deg" value="$(arg origin_lat)"/>
+    <param name="origin/longitude_deg" value="$(arg origin_lon)"/>
     <param name="modem_id" value="1"/>
     <remap from="gps/fix" to="ship/gps/fix"/>
   </node>

@@ -156,8 +156,8 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   double rate = 20.0, duration = 0.0, tolerance = 0.05;
   pnh.param("dive", dive_name, dive_name);
   pnh.param("rate", rate, rate);
-  pnh.param("duration", duration, duration);
-  pnh.param("tolerance", tolerance, tolerance);
+  pnh.param("duration_s", duration, duration);
+  pnh.param("tolerance_m", tolerance, tolerance);
 
   // The benchmark dives ship in data/dives/ and are unpacked into the build tree (<ws>/build/
   // dives, by make build or scripts/dives.sh), unless $CAN_DATASETS names another folder. A

@@ -136,9 +136,9 @@ TEST(SimSystem, NavigatesTheSimulatedMissionWithinBounds) {
   // With the ranges reported this long after TOA (> can_nav's reorder window), every range
   // used was fused late (nav/max_input_delay).
   double min_report_delay = 0.0;
-  pnh.param("min_report_delay", min_report_delay, min_report_delay);
-  pnh.param("duration", duration, duration);
-  pnh.param("max_rmse", max_rmse, max_rmse);
+  pnh.param("min_report_delay_s", min_report_delay, min_report_delay);
+  pnh.param("duration_s", duration, duration);
+  pnh.param("max_rmse_m", max_rmse, max_rmse);
   pnh.param("min_inside_3sigma", min_inside, min_inside);
   pnh.param("min_ranges_used", min_ranges_used, min_ranges_used);
   SystemObserver obs(nh);

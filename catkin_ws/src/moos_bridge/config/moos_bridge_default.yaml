@@ -4,8 +4,8 @@ moos:
   host: localhost          # REQUIRED: MOOSDB host name or address
   port: 9000               # REQUIRED: MOOSDB TCP port, [1, 65535]
   name: can_dyn_bridge     # REQUIRED: client name, unique among the DB's clients
-  lat_origin: 0.0          # REQUIRED: MOOS LatOrigin (deg, WGS-84); the launch sets it
-  long_origin: 0.0         # REQUIRED: MOOS LongOrigin (deg, WGS-84); the launch sets it
+  lat_origin_deg: 0.0      # REQUIRED: MOOS LatOrigin (deg, WGS-84); the launch sets it
+  long_origin_deg: 0.0     # REQUIRED: MOOS LongOrigin (deg, WGS-84); the launch sets it
   grid: local              # NAV_X/NAV_Y grid: local (MOOS-IvP's local grid) | utm (origin's zone)
   skew: auto               # DB clock skew in MOOS time: auto (only for a DB on another host,
                            # as core-moos clients) | always | never

@@ -21,8 +21,8 @@
     <param name="moos/host" type="str" value="$(arg moos_host)"/>
     <param name="moos/port" type="int" value="$(arg moos_port)"/>
     <param name="moos/name" type="str" value="$(arg moos_name)"/>
-    <param name="moos/lat_origin" type="double" value="$(arg lat_origin)"/>
-    <param name="moos/long_origin" type="double" value="$(arg long_origin)"/>
+    <param name="moos/lat_origin_deg" type="double" value="$(arg lat_origin)"/>
+    <param name="moos/long_origin_deg" type="double" value="$(arg long_origin)"/>
   </node>
   <node unless="$(eval manager != '')" pkg="moos_bridge" type="moos_bridge_node"
         name="moos_bridge" output="screen" clear_params="true">
@@ -31,7 +31,7 @@
     <param name="moos/host" type="str" value="$(arg moos_host)"/>
     <param name="moos/port" type="int" value="$(arg moos_port)"/>
     <param name="moos/name" type="str" value="$(arg moos_name)"/>
-    <param name="moos/lat_origin" type="double" value="$(arg lat_origin)"/>
-    <param name="moos/long_origin" type="double" value="$(arg long_origin)"/>
+    <param name="moos/lat_origin_deg" type="double" value="$(arg lat_origin)"/>
+    <param name="moos/long_origin_deg" type="double" value="$(arg long_origin)"/>
   </node>
 </launch>

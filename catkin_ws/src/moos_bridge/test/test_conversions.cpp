@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "moos_bridge/conversions.h"
+#include "moos_bridge/ros/conversions.h"
 
 using namespace moos_bridge;
 

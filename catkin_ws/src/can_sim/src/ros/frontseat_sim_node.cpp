@@ -15,6 +15,7 @@
 #include "can_sim/core/frontseat_sim_setup.h"
 #include "can_sim/ros/default_model.h"
 #include "iver3_interface/core/conversions.h"
+#include "marine_io/ros/params.h"
 
 namespace {
 
@@ -73,23 +74,30 @@ int main(int argc, char** argv) {
   }
   const fs::SimConfig cfg = simulator->config();
 
-  double rate_hz = 10.0;
   int modem_id = 2;
-  double origin_lat = cfg.origin_lat_deg, origin_lon = cfg.origin_lon_deg;
   std::string map_frame = "map", child_frame = "sim_base_link";
-  pnh.param("truth_rate", rate_hz, rate_hz);
+  // Keys renamed to the unit-suffix convention (CONTRIBUTING.md) are read under their old names
+  // too, with a warning naming the new one.
+  const std::string log = "frontseat_sim_node";
+  const double period_s = marine_io::optionalParam<double>(
+      pnh, marine_io::Renamed{"truth_period_s", "truth_rate", marine_io::hertzToPeriod}, 0.1, log);
+  const double origin_lat = marine_io::optionalParam<double>(
+      pnh, marine_io::Renamed{"map_origin/latitude_deg", "map_origin/latitude", {}},
+      cfg.origin_lat_deg, log);
+  const double origin_lon = marine_io::optionalParam<double>(
+      pnh, marine_io::Renamed{"map_origin/longitude_deg", "map_origin/longitude", {}},
+      cfg.origin_lon_deg, log);
   pnh.param("modem_id", modem_id, modem_id);
-  pnh.param("map_origin/latitude", origin_lat, origin_lat);
-  pnh.param("map_origin/longitude", origin_lon, origin_lon);
   pnh.param("map_frame_id", map_frame, map_frame);
   pnh.param("child_frame_id", child_frame, child_frame);
-  if (!(rate_hz > 0.0 && rate_hz <= 1000.0) || !(std::abs(origin_lat) < 90.0) ||
+  if (!(period_s >= 0.001) || !std::isfinite(period_s) || !(std::abs(origin_lat) < 90.0) ||
       !(std::abs(origin_lon) <= 180.0) || modem_id > 127) {
     ROS_FATAL(
-        "frontseat_sim_node: ~truth_rate must be in (0, 1000] Hz, ~map_origin a valid "
-        "latitude/longitude (deg), ~modem_id <= 127 (<= 0: no modem fix)");
+        "frontseat_sim_node: ~truth_period_s must be >= 0.001 s, ~map_origin a valid "
+        "latitude_deg/longitude_deg, ~modem_id <= 127 (<= 0: no modem fix)");
     return 1;
   }
+  const double rate_hz = 1.0 / period_s;
   const std::string fix_topic = "sim/modem_" + std::to_string(modem_id) + "/fix";
   ROS_INFO("frontseat_sim_node: truth at %.1f Hz in %s (origin %.7f, %.7f), modem fix %s", rate_hz,
            map_frame.c_str(), origin_lat, origin_lon, modem_id > 0 ? fix_topic.c_str() : "off");
@@ -111,7 +119,7 @@ int main(int argc, char** argv) {
   // The simulator runs on the wall clock (UTC), like the drivers' stamps: a wall timer, and
   // wall stamps even if someone sets /use_sim_time.
   ros::WallTimer timer =
-      nh.createWallTimer(ros::WallDuration(1.0 / rate_hz), [&](const ros::WallTimerEvent&) {
+      nh.createWallTimer(ros::WallDuration(period_s), [&](const ros::WallTimerEvent&) {
         SimTruth t;
         server.withSim(
             [&](fs::FrontseatSim& s) { t = fs::simTruth(s, mo.current_n_mps, mo.current_e_mps); });

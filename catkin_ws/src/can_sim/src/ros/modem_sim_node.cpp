@@ -22,6 +22,8 @@ namespace ms = can_sim::modem;
 
 namespace {
 
+const char* const kLog = "modem_sim";
+
 struct Pty {
   marine_io::PtyPair pair;
   marine_io::LineFramer framer{4096};
@@ -51,18 +53,27 @@ class SimNode {
         c.link = static_cast<std::string>(list[i]["link"]);
       }
       c.clock_mode = static_cast<int>(num(list[i], "clock_mode", 3));
-      c.clock_offset_sec = num(list[i], "clock_offset", 0.0);
+      // Members renamed to the unit-suffix convention are read under their old names too.
+      const std::string where = pnh.resolveName("modems") + "[" + std::to_string(i) + "]";
+      c.clock_offset_sec = 0.0;
+      marine_io::xmlRenamedNumber(list[i], "clock_offset_s", "clock_offset", where, kLog,
+                                  &c.clock_offset_sec);
       c.cst_version = static_cast<int>(num(list[i], "cst_version", 6));
-      c.launch_latency_sec = num(list[i], "launch_latency", 0.0);
+      c.launch_latency_sec = 0.0;
+      marine_io::xmlRenamedNumber(list[i], "launch_latency_s", "launch_latency", where, kLog,
+                                  &c.launch_latency_sec);
       cfgs.push_back(c);
     }
     ms::ChannelParams ch;
-    pnh.param("sound_speed", ch.sound_speed_mps, ch.sound_speed_mps);
-    pnh.param("range_noise_sd", ch.range_noise_sd_m, ch.range_noise_sd_m);
+    auto renamed = [&pnh](const std::string& key, const std::string& old_key, double* v) {
+      marine_io::getRenamedParam<double>(pnh, marine_io::Renamed{key, old_key, {}}, v, kLog);
+    };
+    renamed("sound_speed_mps", "sound_speed", &ch.sound_speed_mps);
+    renamed("range_noise_sd_m", "range_noise_sd", &ch.range_noise_sd_m);
     pnh.param("loss_probability", ch.loss_probability, ch.loss_probability);
-    pnh.param("max_range", ch.max_range_m, ch.max_range_m);
-    pnh.param("doppler_noise_sd", ch.doppler_noise_sd_mps, ch.doppler_noise_sd_mps);
-    pnh.param("processing_delay", ch.processing_delay_sec, ch.processing_delay_sec);
+    renamed("max_range_m", "max_range", &ch.max_range_m);
+    renamed("doppler_noise_sd_mps", "doppler_noise_sd", &ch.doppler_noise_sd_mps);
+    renamed("processing_delay_s", "processing_delay", &ch.processing_delay_sec);
     int seed = 1;
     pnh.param("seed", seed, seed);
     ch.seed = static_cast<uint32_t>(seed);

@@ -6,6 +6,7 @@
 #include <sensor_msgs/NavSatFix.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "can_sim/core/ship_track.h"
@@ -15,12 +16,22 @@ namespace {
 
 namespace cb = can_sim::ship;
 
-bool loadParams(const ros::NodeHandle& pnh, cb::ShipTrackParams* p, double* gps_sigma,
-                double* gps_rate, double* truth_rate, int* seed, int* modem_id,
-                double* start_offset, std::string* error) {
-  if (!pnh.getParam("origin/latitude", p->origin_lat_deg) ||
-      !pnh.getParam("origin/longitude", p->origin_lon_deg)) {
-    *error = pnh.resolveName("origin/latitude") + " and origin/longitude are required";
+const char* const kLog = "ship_sim";
+
+// A key renamed to the unit-suffix convention (CONTRIBUTING.md): the old name is still read,
+// with a warning naming the new one.
+bool renamed(const ros::NodeHandle& pnh, const std::string& key, const std::string& old_key,
+             double* v, const std::function<double(double)>& from_old = {}) {
+  return marine_io::getRenamedParam<double>(pnh, marine_io::Renamed{key, old_key, from_old}, v,
+                                            kLog);
+}
+
+bool loadParams(const ros::NodeHandle& pnh, cb::ShipTrackParams* p, double* gps_sigma_m,
+                double* gps_period_s, double* truth_period_s, int* seed, int* modem_id,
+                double* start_offset_s, std::string* error) {
+  if (!renamed(pnh, "origin/latitude_deg", "origin/latitude", &p->origin_lat_deg) ||
+      !renamed(pnh, "origin/longitude_deg", "origin/longitude", &p->origin_lon_deg)) {
+    *error = pnh.resolveName("origin/latitude_deg") + " and origin/longitude_deg are required";
     return false;
   }
   XmlRpc::XmlRpcValue wps;
@@ -37,21 +48,21 @@ bool loadParams(const ros::NodeHandle& pnh, cb::ShipTrackParams* p, double* gps_
     }
     p->waypoints_ne.emplace_back(n, e);
   }
-  pnh.param("speed", p->speed_mps, p->speed_mps);
+  renamed(pnh, "speed_mps", "speed", &p->speed_mps);
   pnh.param("loop", p->loop, p->loop);
-  pnh.param("transducer_depth", p->transducer_depth_m, p->transducer_depth_m);
-  pnh.param("gps_sigma", *gps_sigma, *gps_sigma);
-  pnh.param("gps_rate", *gps_rate, *gps_rate);
-  pnh.param("truth_rate", *truth_rate, *truth_rate);
+  renamed(pnh, "transducer_depth_m", "transducer_depth", &p->transducer_depth_m);
+  renamed(pnh, "gps_sigma_m", "gps_sigma", gps_sigma_m);
+  renamed(pnh, "gps_period_s", "gps_rate", gps_period_s, marine_io::hertzToPeriod);
+  renamed(pnh, "truth_period_s", "truth_rate", truth_period_s, marine_io::hertzToPeriod);
   pnh.param("seed", *seed, *seed);
   pnh.param("modem_id", *modem_id, *modem_id);
-  pnh.param("start_offset", *start_offset, *start_offset);
+  renamed(pnh, "start_offset_s", "start_offset", start_offset_s);
   if (!cb::ShipTrack::validate(*p, error)) return false;
-  if (!(*gps_sigma >= 0.0) || !(*gps_rate > 0.0) || !(*truth_rate > 0.0) || *modem_id < 1 ||
-      *modem_id > 127 || !std::isfinite(*start_offset)) {
+  if (!(*gps_sigma_m >= 0.0) || !(*gps_period_s > 0.0) || !(*truth_period_s > 0.0) ||
+      *modem_id < 1 || *modem_id > 127 || !std::isfinite(*start_offset_s)) {
     *error =
-        "gps_sigma must be >= 0 m, gps_rate and truth_rate > 0 Hz, modem_id 1-127, "
-        "start_offset finite (s)";
+        "gps_sigma_m must be >= 0, gps_period_s and truth_period_s > 0, modem_id 1-127, "
+        "start_offset_s finite";
     return false;
   }
   return true;
@@ -84,20 +95,20 @@ int main(int argc, char** argv) {
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
   cb::ShipTrackParams tp;
-  double gps_sigma = 1.5, gps_rate = 1.0, truth_rate = 10.0, start_offset = 0.0;
+  double gps_sigma = 1.5, gps_period = 1.0, truth_period = 0.1, start_offset = 0.0;
   int seed = 1, modem_id = 1;
   std::string frame_id = "ship_gps", error;
   pnh.param("frame_id", frame_id, frame_id);
-  if (!loadParams(pnh, &tp, &gps_sigma, &gps_rate, &truth_rate, &seed, &modem_id, &start_offset,
-                  &error)) {
+  if (!loadParams(pnh, &tp, &gps_sigma, &gps_period, &truth_period, &seed, &modem_id,
+                  &start_offset, &error)) {
     ROS_FATAL("ship_sim: %s", error.c_str());
     return 1;
   }
   const cb::ShipTrack track(tp);
   cb::NoisyGps gps(gps_sigma, static_cast<uint32_t>(seed));
-  ROS_INFO("ship_sim: %zu waypoints, %.0f m per pass at %.2f m/s%s; GPS %.2f m at %.1f Hz",
+  ROS_INFO("ship_sim: %zu waypoints, %.0f m per pass at %.2f m/s%s; GPS %.2f m every %.2f s",
            tp.waypoints_ne.size(), track.length(), tp.speed_mps, tp.loop ? " (loop)" : "",
-           gps_sigma, gps_rate);
+           gps_sigma, gps_period);
 
   const std::string truth_topic = "sim/modem_" + std::to_string(modem_id) + "/fix";
   ros::Publisher truth_pub = nh.advertise<sensor_msgs::NavSatFix>(truth_topic, 10);
@@ -109,7 +120,7 @@ int main(int argc, char** argv) {
   auto stamp = [] { return ros::Time(ros::WallTime::now().toSec()); };
 
   ros::WallTimer truth_timer =
-      nh.createWallTimer(ros::WallDuration(1.0 / truth_rate), [&](const ros::WallTimerEvent&) {
+      nh.createWallTimer(ros::WallDuration(truth_period), [&](const ros::WallTimerEvent&) {
         const cb::ShipSample s = track.at(elapsed());
         const ros::Time now = stamp();
         truth_pub.publish(toFix(s, -tp.transducer_depth_m, 0.0, now, "ship_modem"));
@@ -126,7 +137,7 @@ int main(int argc, char** argv) {
         odom_pub.publish(o);
       });
   ros::WallTimer gps_timer =
-      nh.createWallTimer(ros::WallDuration(1.0 / gps_rate), [&](const ros::WallTimerEvent&) {
+      nh.createWallTimer(ros::WallDuration(gps_period), [&](const ros::WallTimerEvent&) {
         const cb::ShipSample m = gps.measure(track.at(elapsed()), track.frame());
         gps_pub.publish(toFix(m, 0.0, gps_sigma, stamp(), frame_id));
       });

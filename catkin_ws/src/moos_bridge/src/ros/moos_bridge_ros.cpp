@@ -6,8 +6,10 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
-#include "moos_bridge/conversions.h"
+#include "marine_io/ros/params.h"
+#include "moos_bridge/ros/conversions.h"
 
 namespace moos_bridge {
 namespace {
@@ -15,6 +17,18 @@ namespace {
 template <typename T>
 bool required(const ros::NodeHandle& pnh, const std::string& key, T* v, std::string* error) {
   if (!pnh.getParam(key, *v)) {
+    *error = "required parameter " + pnh.resolveName(key) + " is missing or of the wrong type";
+    return false;
+  }
+  return true;
+}
+
+// A required key renamed to the unit-suffix convention (CONTRIBUTING.md): the old name is
+// still read, with a warning naming the new one.
+bool requiredRenamed(const ros::NodeHandle& pnh, const std::string& key, const std::string& old_key,
+                     double* v, std::string* error) {
+  if (!marine_io::getRenamedParam<double>(pnh, marine_io::Renamed{key, old_key, {}}, v,
+                                          "moos_bridge")) {
     *error = "required parameter " + pnh.resolveName(key) + " is missing or of the wrong type";
     return false;
   }
@@ -75,8 +89,13 @@ bool loadParams(const ros::NodeHandle& pnh, BridgeParams* p, std::string* error)
   if (!required(pnh, "moos/host", &c.host, error)) return false;
   if (!required(pnh, "moos/port", &c.port, error)) return false;
   if (!required(pnh, "moos/name", &c.name, error)) return false;
-  if (!required(pnh, "moos/lat_origin", &p->lat_origin_deg, error)) return false;
-  if (!required(pnh, "moos/long_origin", &p->long_origin_deg, error)) return false;
+  if (!requiredRenamed(pnh, "moos/lat_origin_deg", "moos/lat_origin", &p->lat_origin_deg, error)) {
+    return false;
+  }
+  if (!requiredRenamed(pnh, "moos/long_origin_deg", "moos/long_origin", &p->long_origin_deg,
+                       error)) {
+    return false;
+  }
   std::string grid = "local", skew = "auto";
   optional(pnh, "moos/grid", &grid);
   optional(pnh, "moos/skew", &skew);
@@ -108,7 +127,7 @@ bool loadParams(const ros::NodeHandle& pnh, BridgeParams* p, std::string* error)
     return *error = "moos/skew must be auto, always or never", false;
   }
   if (!core::MoosGrid(p->lat_origin_deg, p->long_origin_deg, p->grid).valid()) {
-    return *error = "moos/lat_origin, moos/long_origin out of range for the grid", false;
+    return *error = "moos/lat_origin_deg, moos/long_origin_deg out of range for the grid", false;
   }
   if (!(c.heartbeat_period_s > 0.0 && c.heartbeat_period_s < 5.0)) {
     return *error = "moos/heartbeat_period_s must be in (0, 5) (the DB drops clients silent 5 s)",
@@ -181,10 +200,7 @@ bool loadParams(const ros::NodeHandle& pnh, BridgeParams* p, std::string* error)
 MoosBridgeRos::MoosBridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
     : nh_(nh), pnh_(pnh), name_(name) {
   std::string error;
-  if (!loadParams(pnh_, &p_, &error)) {
-    ROS_FATAL_STREAM_NAMED(name_, name_ << ": " << error);
-    return;
-  }
+  if (!loadParams(pnh_, &p_, &error)) throw std::runtime_error(error);
   mapper_.reset(new core::NavMapper(
       p_.outputs, core::MoosGrid(p_.lat_origin_deg, p_.long_origin_deg, p_.grid)));
   gate_.reset(new core::HelmGate(p_.gate));
@@ -241,7 +257,6 @@ MoosBridgeRos::MoosBridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
   diag_timer_ = nh_.createWallTimer(ros::WallDuration(p_.diagnostics_period_s),
                                     [this](const ros::WallTimerEvent&) { publishDiagnostics(); });
   client_->start();
-  ok_ = true;
   ROS_INFO_STREAM_NAMED(name_,
                         name_ << ": MOOSDB " << p_.client.host << ":" << p_.client.port << " as "
                               << p_.client.name << ", origin " << p_.lat_origin_deg << ", "

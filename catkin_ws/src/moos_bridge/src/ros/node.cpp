@@ -1,3 +1,4 @@
+// Standalone node wrapper: all logic is in MoosBridgeRos.
 #include <ros/ros.h>
 
 #include "moos_bridge/ros/moos_bridge_ros.h"
@@ -6,8 +7,12 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "moos_bridge");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  moos_bridge::MoosBridgeRos bridge(nh, pnh, ros::this_node::getName());
-  if (!bridge.ok()) return 1;
-  ros::spin();
+  try {
+    moos_bridge::MoosBridgeRos bridge(nh, pnh, ros::this_node::getName());
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL_STREAM(ros::this_node::getName() << ": " << e.what() << "; bridge not started");
+    return 1;
+  }
   return 0;
 }

@@ -1,3 +1,4 @@
+// Nodelet wrapper: all logic is in MoosBridgeRos.
 #include <nodelet/nodelet.h>
 #include <pluginlib/class_list_macros.hpp>
 
@@ -7,15 +8,20 @@
 
 namespace moos_bridge {
 
-/// Nodelet wrapper; the bridge's MOOS client runs its own thread, so onInit() returns at once.
+/// Nodelet "moos_bridge/MoosBridgeNodelet"; the bridge's MOOS client runs its own thread, so
+/// onInit() returns at once.
 class MoosBridgeNodelet : public nodelet::Nodelet {
  public:
   ~MoosBridgeNodelet() override { bridge_.reset(); }
 
  private:
   void onInit() override {
-    bridge_.reset(new MoosBridgeRos(getNodeHandle(), getPrivateNodeHandle(), getName()));
-    if (!bridge_->ok()) NODELET_FATAL("moos_bridge not started: bad parameters");
+    try {
+      bridge_ = std::make_unique<MoosBridgeRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
+    } catch (const std::exception& e) {
+      // A misconfigured bridge must not take the other nodelets in the manager down with it.
+      NODELET_FATAL_STREAM("moos_bridge not started: " << e.what());
+    }
   }
   std::unique_ptr<MoosBridgeRos> bridge_;
 };

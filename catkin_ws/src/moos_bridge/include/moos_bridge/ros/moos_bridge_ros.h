@@ -67,9 +67,14 @@ bool loadParams(const ros::NodeHandle& pnh, BridgeParams* p, std::string* error)
 /// The bridge.
 class MoosBridgeRos {
  public:
+  /**
+   * @param nh public handle (topics), @param pnh private handle (parameters)
+   * @param name logger / diagnostics name (nodelet getName() or node name)
+   * @throws std::runtime_error with loadParams()' message on a missing or bad parameter;
+   *         nothing is started then.
+   */
   MoosBridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name);
   ~MoosBridgeRos();
-  bool ok() const { return ok_; }
 
  private:
   void onFix(const sensor_msgs::NavSatFix::ConstPtr& msg);
@@ -84,7 +89,6 @@ class MoosBridgeRos {
 
   ros::NodeHandle nh_, pnh_;
   std::string name_;
-  bool ok_ = false;
   BridgeParams p_;
   std::unique_ptr<core::NavMapper> mapper_;
   std::unique_ptr<core::HelmGate> gate_;

@@ -1,4 +1,4 @@
-#include "moos_bridge/conversions.h"
+#include "moos_bridge/ros/conversions.h"
 
 #include <cmath>
 
