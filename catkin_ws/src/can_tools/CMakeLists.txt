@@ -18,10 +18,10 @@ catkin_package(
   DEPENDS OpenCV YAML_CPP ZLIB
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS})
-include_directories(SYSTEM ${OpenCV_INCLUDE_DIRS})
-
-# Dive reading, the offline runner, scoring and figures: ROS-free.
+# Dive reading, the offline runner, scoring and figures: ROS-free. It gets only include/,
+# OpenCV and can_nav's ROS-free libraries (targets, not catkin_INCLUDE_DIRS or
+# catkin_LIBRARIES), so a stray ROS include fails to compile, on top of scripts/lint.sh
+# layering. Bags are the ROS side's (can_tools_ros).
 add_library(${PROJECT_NAME}_lib
   src/dataset.cpp
   src/evaluation.cpp
@@ -31,27 +31,35 @@ add_library(${PROJECT_NAME}_lib
   src/plot.cpp
   src/png.cpp
 )
-target_link_libraries(${PROJECT_NAME}_lib ${catkin_LIBRARIES} opencv_core opencv_imgproc
-  ZLIB::ZLIB yaml-cpp)
+target_include_directories(${PROJECT_NAME}_lib PUBLIC include)
+target_include_directories(${PROJECT_NAME}_lib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_lib PUBLIC can_nav_core can_nav_config opencv_core
+  opencv_imgproc ZLIB::ZLIB yaml-cpp)
 target_compile_options(${PROJECT_NAME}_lib PRIVATE -Wall -Wextra)
 
-add_executable(evaluate src/evaluate_main.cpp)
-target_link_libraries(evaluate ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
-add_executable(model_check src/model_check_main.cpp)
-target_link_libraries(model_check ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
-add_executable(identify src/identify_main.cpp)
-target_link_libraries(identify ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
-# ROS side: a dive as a bag of the project's topics (can_nav's conversions, rosbag).
+# ROS side: a dive as a bag of the project's topics and back (can_nav's conversions, rosbag).
+# Only this library sees the catkin include dirs, privately: its header is ROS-free.
 add_library(${PROJECT_NAME}_ros src/ros/dive_to_bag.cpp)
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_lib PRIVATE ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE -Wall -Wextra)
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+
+# The tools. evaluate and identify read bags too (through can_tools_ros); their sources stay
+# ROS-free.
+add_executable(evaluate src/evaluate_main.cpp)
+target_link_libraries(evaluate ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib)
+add_executable(model_check src/model_check_main.cpp)
+target_link_libraries(model_check ${PROJECT_NAME}_lib)
+add_executable(identify src/identify_main.cpp)
+target_link_libraries(identify ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib)
 # Target names are global in a catkin_make workspace: prefix, keep the rosrun name.
 add_executable(${PROJECT_NAME}_import src/ros/import_main.cpp)
 set_target_properties(${PROJECT_NAME}_import PROPERTIES OUTPUT_NAME import)
+target_include_directories(${PROJECT_NAME}_import SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_executable(compare src/compare_main.cpp)
-target_link_libraries(compare ${PROJECT_NAME}_lib ${catkin_LIBRARIES} yaml-cpp)
+target_link_libraries(compare ${PROJECT_NAME}_lib yaml-cpp)
 
 install(TARGETS ${PROJECT_NAME}_import ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros compare evaluate identify model_check
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -63,8 +71,9 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME} test/test_dataset.cpp test/test_regression.cpp test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib)
   catkin_add_gtest(test_${PROJECT_NAME}_import test/test_import.cpp test/test_main.cpp)
+  target_include_directories(test_${PROJECT_NAME}_import SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
@@ -72,18 +81,17 @@ if(CATKIN_ENABLE_TESTING)
   # Multi-dive identification on dives simulated by the model itself (a few seconds each).
   catkin_add_gtest(test_${PROJECT_NAME}_identification test/test_identification_multi.cpp
     test/test_main.cpp TIMEOUT 300)
-  target_link_libraries(test_${PROJECT_NAME}_identification ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  target_link_libraries(test_${PROJECT_NAME}_identification ${PROJECT_NAME}_lib)
   # Scoring (accuracy and consistency) against values worked out by hand.
   catkin_add_gtest(test_${PROJECT_NAME}_consistency test/test_consistency_metrics.cpp
     test/test_scoring.cpp test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_lib ${catkin_LIBRARIES}
-    opencv_imgcodecs)
+  target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_lib opencv_imgcodecs)
   catkin_add_gtest(test_${PROJECT_NAME}_png test/test_png.cpp test/test_main.cpp)
   target_link_libraries(test_${PROJECT_NAME}_png ${PROJECT_NAME}_lib opencv_imgcodecs)
   # harder_dive.py current against kinematics worked out by hand (runs python3).
   catkin_add_gtest(test_${PROJECT_NAME}_harder_current test/test_harder_current.cpp
     test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME}_harder_current ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  target_link_libraries(test_${PROJECT_NAME}_harder_current ${PROJECT_NAME}_lib)
   target_compile_definitions(test_${PROJECT_NAME}_harder_current PRIVATE
     CAN_TOOLS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
   # The identification residual's Jacobians against central differences. The test includes
@@ -91,12 +99,13 @@ if(CATKIN_ENABLE_TESTING)
   # instead of can_tools_lib.
   catkin_add_gtest(test_${PROJECT_NAME}_segment_cost test/test_segment_cost.cpp src/dataset.cpp
     test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME}_segment_cost ${catkin_LIBRARIES} yaml-cpp)
+  target_include_directories(test_${PROJECT_NAME}_segment_cost PRIVATE include)
+  target_link_libraries(test_${PROJECT_NAME}_segment_cost can_nav_core can_nav_config yaml-cpp)
   # Corrupt rows through evaluate and identify (--strict or not), and identify twice on a short
   # copy of lawnmower_a giving the same model (about 20 s).
   catkin_add_gtest(test_${PROJECT_NAME}_corrupt_dive test/test_corrupt_dive.cpp
     test/test_main.cpp TIMEOUT 300)
-  target_link_libraries(test_${PROJECT_NAME}_corrupt_dive ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  target_link_libraries(test_${PROJECT_NAME}_corrupt_dive ${PROJECT_NAME}_lib)
   add_dependencies(test_${PROJECT_NAME}_corrupt_dive evaluate identify)
   target_compile_definitions(test_${PROJECT_NAME}_corrupt_dive PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
@@ -105,7 +114,7 @@ if(CATKIN_ENABLE_TESTING)
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp test/test_main.cpp
     TIMEOUT 300)
-  target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_lib ${catkin_LIBRARIES})
+  target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_lib)
   target_compile_definitions(test_${PROJECT_NAME}_workflow PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 endif()

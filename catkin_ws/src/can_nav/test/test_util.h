@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_TEST_UTIL_H
-#define CAN_NAV_TEST_UTIL_H
+#pragma once
 
 #include <functional>
 
@@ -19,5 +18,3 @@ inline Eigen::MatrixXd numericalJacobian(
   }
   return J;
 }
-
-#endif  // CAN_NAV_TEST_UTIL_H

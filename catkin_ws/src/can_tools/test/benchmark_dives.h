@@ -1,5 +1,4 @@
-#ifndef CAN_TOOLS_TEST_BENCHMARK_DIVES_H
-#define CAN_TOOLS_TEST_BENCHMARK_DIVES_H
+#pragma once
 
 // Where the tests find the benchmark dives. The dives ship in data/dives/ and make build (or
 // scripts/dives.sh) unpacks them into the workspace's build tree, <ws>/build/dives. A dive is
@@ -42,5 +41,3 @@ inline std::string benchmarkDive(const std::string& name) {
   std::cerr << " (run make build or scripts/dives.sh <ws>/build/dives, or set CAN_DATASETS)\n";
   return roots.front() + "/" + name;
 }
-
-#endif  // CAN_TOOLS_TEST_BENCHMARK_DIVES_H

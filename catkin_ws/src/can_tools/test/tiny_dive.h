@@ -1,5 +1,4 @@
-#ifndef CAN_TOOLS_TEST_TINY_DIVE_H
-#define CAN_TOOLS_TEST_TINY_DIVE_H
+#pragma once
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -28,5 +27,3 @@ inline std::string makeDive(const std::string& name) {
       << "1513004405.1,1513004405.0,0,1,0.1,38.961,-76.42,1.0,0.0\n";
   return dir;
 }
-
-#endif  // CAN_TOOLS_TEST_TINY_DIVE_H

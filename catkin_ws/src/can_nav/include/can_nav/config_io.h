@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CONFIG_IO_H
-#define CAN_NAV_CONFIG_IO_H
+#pragma once
 
 /// @file
 /// YAML files of the estimator: the vehicle model (written by `identify`, read by `evaluate` and
@@ -39,5 +38,3 @@ bool loadNavParamsFromYaml(const std::string& yaml, const std::string& source,
 std::string diffNavParams(const core::NavParams& a, const core::NavParams& b);
 
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CONFIG_IO_H

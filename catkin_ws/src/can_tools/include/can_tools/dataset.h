@@ -1,5 +1,4 @@
-#ifndef CAN_TOOLS_DATASET_H
-#define CAN_TOOLS_DATASET_H
+#pragma once
 
 /// @file
 /// Reader for the benchmark dives in data/dives/ (see its FORMAT.md). Units are converted to SI
@@ -126,5 +125,3 @@ bool makeDirs(const std::string& path);
 size_t holdIndex(const std::vector<double>& times, double t);
 
 }  // namespace can_tools
-
-#endif  // CAN_TOOLS_DATASET_H

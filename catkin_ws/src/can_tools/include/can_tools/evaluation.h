@@ -1,5 +1,4 @@
-#ifndef CAN_TOOLS_EVALUATION_H
-#define CAN_TOOLS_EVALUATION_H
+#pragma once
 
 /// @file
 /// Runs an estimator over a dive as fast as the CPU allows, then scores it against truth.
@@ -128,5 +127,3 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
                   std::string* error);
 
 }  // namespace can_tools
-
-#endif  // CAN_TOOLS_EVALUATION_H

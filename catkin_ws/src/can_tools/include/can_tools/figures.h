@@ -1,5 +1,4 @@
-#ifndef CAN_TOOLS_FIGURES_H
-#define CAN_TOOLS_FIGURES_H
+#pragma once
 
 /// @file
 /// The paper's figures as PNG: XY track with 3-sigma ellipses, XY error against time, and
@@ -37,5 +36,3 @@ bool consistencyFigure(const RunResult& run, const Metrics* metrics, const std::
                        const std::string& path, std::string* error);
 
 }  // namespace can_tools
-
-#endif  // CAN_TOOLS_FIGURES_H

@@ -1,5 +1,4 @@
-#ifndef CAN_TOOLS_IDENTIFICATION_H
-#define CAN_TOOLS_IDENTIFICATION_H
+#pragma once
 
 /// @file
 /// Identification of the CAN-DYN model parameters from DVL data (Ceres).
@@ -139,5 +138,3 @@ bool identify(const IdentificationData& data, const can_nav::core::VehicleModel&
               const IdentifyOptions& opt, IdentifyResult* result, std::string* error);
 
 }  // namespace can_tools
-
-#endif  // CAN_TOOLS_IDENTIFICATION_H

@@ -1,5 +1,4 @@
-#ifndef CAN_TOOLS_MODEL_CHECK_H
-#define CAN_TOOLS_MODEL_CHECK_H
+#pragma once
 
 /// @file
 /// Open-loop velocity prediction of a vehicle model against the DVL: from the measured state at
@@ -39,5 +38,3 @@ bool openLoopPrediction(const Dive& dive, const can_nav::core::VehicleModel& mod
                         const OpenLoopOptions& opt, OpenLoopResult* out, std::string* error);
 
 }  // namespace can_tools
-
-#endif  // CAN_TOOLS_MODEL_CHECK_H

@@ -1,5 +1,4 @@
-#ifndef CAN_TOOLS_PLOT_H
-#define CAN_TOOLS_PLOT_H
+#pragma once
 
 /// @file
 /// A small OpenCV line-plot canvas: axes with round ticks, lines, markers, covariance ellipses,
@@ -45,5 +44,3 @@ class Plot {
 std::pair<double, double> span(const std::vector<std::vector<double>>& series, double pad = 0.05);
 
 }  // namespace can_tools
-
-#endif  // CAN_TOOLS_PLOT_H

@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_GEOMETRY_H
-#define CAN_NAV_CORE_GEOMETRY_H
+#pragma once
 
 /// @file
 /// Rotations and angle helpers shared by the process and observation models.
@@ -76,5 +75,3 @@ Eigen::Matrix<T, 3, 3> bodyRatesToEulerRates(const T& roll, const T& pitch) {
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_GEOMETRY_H

@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_LATENCY_WINDOW_H
-#define CAN_NAV_CORE_LATENCY_WINDOW_H
+#pragma once
 
 /// @file
 /// A bounded window of latency samples with percentiles, for diagnostics. ROS-free; the unit is
@@ -41,5 +40,3 @@ class LatencyWindow {
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_LATENCY_WINDOW_H

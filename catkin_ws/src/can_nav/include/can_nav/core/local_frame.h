@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_LOCAL_FRAME_H
-#define CAN_NAV_CORE_LOCAL_FRAME_H
+#pragma once
 
 /// @file
 /// WGS-84 <-> local NED tangent plane at a geodetic origin (GeographicLib LocalCartesian).
@@ -35,5 +34,3 @@ class LocalFrame {
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_LOCAL_FRAME_H

@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_NAVIGATOR_H
-#define CAN_NAV_CORE_NAVIGATOR_H
+#pragma once
 
 /// @file
 /// The CAN delayed-state centralized EKF (Harris & Whitcomb 2021, §3). Feed it time-stamped
@@ -246,5 +245,3 @@ class Navigator {
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_NAVIGATOR_H

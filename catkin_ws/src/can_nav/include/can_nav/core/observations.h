@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_OBSERVATIONS_H
-#define CAN_NAV_CORE_OBSERVATIONS_H
+#pragma once
 
 /// @file
 /// Observation models h(x) and their Jacobians H = dh/dx over the full state (see state.h).
@@ -63,5 +62,3 @@ Eigen::Vector3d groundVelocityBody(const Eigen::VectorXd& x, const StateLayout& 
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_OBSERVATIONS_H

@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_PARAMS_H
-#define CAN_NAV_CORE_PARAMS_H
+#pragma once
 
 /// @file
 /// Plain parameter struct of the navigation filter. Defaults start from the paper (§3.3-3.5,
@@ -204,5 +203,3 @@ struct NavParams {
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_PARAMS_H

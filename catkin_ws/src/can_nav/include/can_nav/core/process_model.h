@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_PROCESS_MODEL_H
-#define CAN_NAV_CORE_PROCESS_MODEL_H
+#pragma once
 
 /// @file
 /// Vehicle process models behind one interface: the constant-velocity kinematic model of
@@ -73,5 +72,3 @@ std::unique_ptr<ProcessModel> makeDynamicModel(const VehicleModel& model, bool w
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_PROCESS_MODEL_H

@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_STATE_H
-#define CAN_NAV_CORE_STATE_H
+#pragma once
 
 /// @file
 /// Layout of the filter state, eq. (1), with this project's optional states:
@@ -63,5 +62,3 @@ struct CloneInfo {
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_STATE_H

@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_VEHICLE_MODEL_H
-#define CAN_NAV_CORE_VEHICLE_MODEL_H
+#pragma once
 
 /// @file
 /// The second-order vehicle dynamics of CAN-DYN, eq. (15)-(36) of Harris & Whitcomb (2021):
@@ -186,5 +185,3 @@ VehicleModel defaultRemusModel();
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_VEHICLE_MODEL_H

@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_CORE_VIZ_GEOMETRY_H
-#define CAN_NAV_CORE_VIZ_GEOMETRY_H
+#pragma once
 
 /// @file
 /// Geometry behind the visualization markers, ROS-free so it can be tested on its own:
@@ -72,5 +71,3 @@ class TrackDecimator {
 
 }  // namespace core
 }  // namespace can_nav
-
-#endif  // CAN_NAV_CORE_VIZ_GEOMETRY_H

@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_ROS_CONVERSIONS_H
-#define CAN_NAV_ROS_CONVERSIONS_H
+#pragma once
 
 /// @file
 /// The one place where ROS messages meet the estimator core (DESIGN.md, layering rule 2).
@@ -170,5 +169,3 @@ bool toCircleMarker(const Eigen::Vector2d& center_ne, double depth, double radiu
 
 }  // namespace ros_glue
 }  // namespace can_nav
-
-#endif  // CAN_NAV_ROS_CONVERSIONS_H

@@ -1,5 +1,4 @@
-#ifndef CAN_NAV_ROS_NAV_NODE_H
-#define CAN_NAV_ROS_NAV_NODE_H
+#pragma once
 
 /// @file
 /// ROS glue around core::NavigatorBank (one Navigator per current hypothesis), shared by the
@@ -174,5 +173,3 @@ class NavNode {
 
 }  // namespace ros_glue
 }  // namespace can_nav
-
-#endif  // CAN_NAV_ROS_NAV_NODE_H

@@ -1,5 +1,4 @@
-#ifndef CAN_TOOLS_ROS_DIVE_TO_BAG_H
-#define CAN_TOOLS_ROS_DIVE_TO_BAG_H
+#pragma once
 
 /// @file
 /// Writes a benchmark dive as a bag of the project's topics, stamped with the dive's own times,
@@ -42,5 +41,3 @@ bool diveFromBag(const std::string& path, const BagTopics& topics, const std::st
                  Dive* dive, std::map<std::string, size_t>* skipped, std::string* error);
 
 }  // namespace can_tools
-
-#endif  // CAN_TOOLS_ROS_DIVE_TO_BAG_H
