@@ -3,7 +3,7 @@
 # under `nav:` (can_nav's launch overlay convention).
 nav:
   # The ship driver sends $CCCYC at the TDMA CAN slots (5, 10, 15 s of each 30 s cycle) and the
-  # modem launches (SNV=1) on the next PPS edge: TOL = slot + ship/snv_launch_delay (1.0 s).
+  # modem launches (SNV=1) on the next PPS edge: TOL = slot + ship/snv_launch_delay_s (1.0 s).
   # The filter clones the ship at these times; a TOL without a clone still works but through a
   # rebuilt clone (counted as no_clone:range). Change both together.
   tol_slots: [6.0, 11.0, 16.0]

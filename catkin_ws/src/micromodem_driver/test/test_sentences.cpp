@@ -235,3 +235,32 @@ TEST(Sentences, UnknownPassesThroughRaw) {
   EXPECT_EQ("GPRMC", sentenceId(s));
   EXPECT_EQ(gps, serialize(s));
 }
+
+// Parse failures carry a stable reason (what the engine counts and decode_log prints) and a
+// human-readable detail naming the identifier (CONTRIBUTING.md, errors).
+TEST(Sentences, FailuresHaveStableReasons) {
+  auto reason = [](const std::string& line, std::string* detail = nullptr) {
+    Sentence s;
+    std::string err;
+    EXPECT_FALSE(parseLine(withCs(line), &s, &err, true, detail)) << line;
+    return err;
+  };
+  std::string detail;
+  EXPECT_EQ("field_count", reason("$CCCLK,2026,12,12,12,0", &detail));
+  EXPECT_EQ(0u, detail.rfind("CCCLK: wrong field count", 0)) << detail;
+  EXPECT_EQ("out_of_range", reason("$CCCLK,2026,13,12,12,0,1"));
+  EXPECT_EQ("bad_time", reason("$CACLK,2026,2,29,23,59,59"));  // not a leap year
+  EXPECT_EQ("bad_integer", reason("$CCCLK,2026,x,12,12,0,1"));
+  EXPECT_EQ("empty_field", reason("$CCCFQ,"));
+  EXPECT_EQ("checksum_mismatch", [] {
+    Sentence s;
+    std::string err;
+    EXPECT_FALSE(parseLine(corruptCs(withCs("$CCCFQ,SRC")), &s, &err));
+    return err;
+  }());
+  EXPECT_STREQ("unsupported_version", sentenceErrorName(SentenceError::kUnsupportedVersion));
+  NmeaSentence n;
+  ASSERT_EQ(marine_io::FrameError::kOk, parseNmea(withCs("$CCCLK,2026,12,12,12,0"), &n));
+  Sentence s;
+  EXPECT_EQ(SentenceError::kFieldCount, parseSentence(n, &s));  // detail is optional
+}

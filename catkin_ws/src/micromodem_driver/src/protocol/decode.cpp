@@ -268,8 +268,13 @@ std::string decodeLineToJson(const std::string& in, const DecodeOptions& opt) {
     return fail(marine_io::frameErrorName(marine_io::FrameError::kTooLong));
   }
   Sentence s;
-  std::string err;
-  if (!parseLine(l.text, &s, &err, opt.require_checksum)) return fail(err);
+  std::string err, detail;
+  if (!parseLine(l.text, &s, &err, opt.require_checksum, &detail)) {
+    if (detail.empty() || detail == err) return fail(err);
+    j.add("ok", false);
+    if (l.stamp_sec) j.addFixed("log_time", *l.stamp_sec, 6);
+    return j.add("error", err).add("detail", detail).str();
+  }
   j.add("ok", true).add("sentence", sentenceId(s));
   if (l.stamp_sec) j.addFixed("log_time", *l.stamp_sec, 6);
   j.merge(std::visit(JsonVisitor{ref}, s));

@@ -68,10 +68,12 @@ void ModemEngine::onLine(const std::string& line, double host_sec) {
     return;
   }
   Sentence s;
-  std::string err;
-  if (!parseSentence(ns, &s, &err)) {
+  std::string detail;
+  const SentenceError pe = parseSentence(ns, &s, &detail);
+  if (pe != SentenceError::kOk) {
     ++stats_.parse_errors;
-    if (out_.status) out_.status("warn", "parse error: " + err);
+    ++stats_.parse_error_reasons[sentenceErrorName(pe)];
+    if (out_.status) out_.status("warn", std::string("parse error ") + sentenceErrorName(pe) + ": " + detail);
     return;
   }
   handle(s, host_sec);

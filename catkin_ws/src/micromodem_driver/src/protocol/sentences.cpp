@@ -13,8 +13,10 @@ namespace protocol {
 
 namespace {
 
+// Thrown inside this file only; parseSentence() turns it into a SentenceError and a detail.
 struct ParseFailure : std::runtime_error {
-  explicit ParseFailure(const std::string& m) : std::runtime_error(m) {}
+  ParseFailure(SentenceError r, const std::string& m) : std::runtime_error(m), reason(r) {}
+  SentenceError reason;
 };
 
 constexpr int kMaxId = 127;  // modem ids are 7-bit on the wire; goby uses 0-31
@@ -35,12 +37,12 @@ class FieldReader {
         std::snprintf(buf, sizeof(buf), "wrong field count: %zu, expected %zu-%zu", count(), lo,
                       hi);
       }
-      throw ParseFailure(buf);
+      throw ParseFailure(SentenceError::kFieldCount, buf);
     }
   }
 
   const std::string& str(std::size_t i) const {
-    if (i < 1 || i > count()) throw ParseFailure("missing field " + std::to_string(i));
+    if (i < 1 || i > count()) throw ParseFailure(SentenceError::kMissingField, "missing field " + std::to_string(i));
     return s_.fields[i - 1];
   }
 
@@ -48,12 +50,13 @@ class FieldReader {
 
   long integer(std::size_t i, long lo, long hi, const char* name) const {
     const std::string& f = str(i);
-    if (f.empty()) throw ParseFailure(std::string("empty field ") + name);
+    if (f.empty()) throw ParseFailure(SentenceError::kEmptyField, std::string("empty field ") + name);
     const auto parsed = marine_io::parseInt(f);
-    if (!parsed) throw ParseFailure(std::string("bad integer in ") + name + ": '" + f + "'");
+    if (!parsed) throw ParseFailure(SentenceError::kBadInteger,
+                                   std::string("bad integer in ") + name + ": '" + f + "'");
     const long v = *parsed;
     if (v < lo || v > hi) {
-      throw ParseFailure(std::string("out of range ") + name + ": " + f);
+      throw ParseFailure(SentenceError::kOutOfRange, std::string("out of range ") + name + ": " + f);
     }
     return v;
   }
@@ -64,25 +67,27 @@ class FieldReader {
 
   double real(std::size_t i, double lo, double hi, const char* name) const {
     const std::string& f = str(i);
-    if (f.empty()) throw ParseFailure(std::string("empty field ") + name);
+    if (f.empty()) throw ParseFailure(SentenceError::kEmptyField, std::string("empty field ") + name);
     const auto parsed = marine_io::parseDouble(f);
-    if (!parsed) throw ParseFailure(std::string("bad number in ") + name + ": '" + f + "'");
+    if (!parsed) throw ParseFailure(SentenceError::kBadNumber,
+                                   std::string("bad number in ") + name + ": '" + f + "'");
     const double v = *parsed;
-    if (v < lo || v > hi) throw ParseFailure(std::string("out of range ") + name + ": " + f);
+    if (v < lo || v > hi) throw ParseFailure(SentenceError::kOutOfRange, std::string("out of range ") + name + ": " + f);
     return v;
   }
 
   double hhmmss(std::size_t i, const char* name) const {
     double sod = 0.0;
     if (!parseHhmmss(str(i), &sod)) {
-      throw ParseFailure(std::string("bad time in ") + name + ": '" + str(i) + "'");
+      throw ParseFailure(SentenceError::kBadTime,
+                         std::string("bad time in ") + name + ": '" + str(i) + "'");
     }
     return sod;
   }
 
   std::vector<uint8_t> hex(std::size_t i, const char* name) const {
     std::vector<uint8_t> out;
-    if (!fromHex(str(i), &out)) throw ParseFailure(std::string("bad hex in ") + name);
+    if (!fromHex(str(i), &out)) throw ParseFailure(SentenceError::kBadHex, std::string("bad hex in ") + name);
     return out;
   }
 
@@ -104,7 +109,7 @@ std::string f2s(double v, int decimals) {
 
 Cst parseCst(const FieldReader& r) {
   Cst c;
-  if (r.count() < 1) throw ParseFailure("wrong field count: 0");
+  if (r.count() < 1) throw ParseFailure(SentenceError::kFieldCount, "wrong field count: 0");
   const long first = r.integer(1, 0, 99, "version/mode");
   // v0/3/4 start with the receive mode (0-2); v6+ with the version (protocols.md B.4).
   const std::size_t o = first >= 6 ? 1 : 0;
@@ -113,14 +118,16 @@ Cst parseCst(const FieldReader& r) {
     r.requireCount(c.version_number >= 8 ? 34 : 30, 64);
   } else {
     if (r.count() != 26 && r.count() != 27 && r.count() != 29) {
-      throw ParseFailure("wrong field count: " + std::to_string(r.count()) +
+      throw ParseFailure(SentenceError::kFieldCount, "wrong field count: " + std::to_string(r.count()) +
                          ", expected 26, 27 or 29 (v0/3/4)");
     }
     c.version_number = r.count() == 26 ? 0 : (r.count() == 27 ? 3 : 4);
   }
   c.mode = static_cast<int>(r.integer(1 + o, 0, 2, "mode"));
   if (o == 1) {
-    if (!parseCompactDateTime(r.str(3), &c.toa)) throw ParseFailure("bad toa: '" + r.str(3) + "'");
+    if (!parseCompactDateTime(r.str(3), &c.toa)) {
+      throw ParseFailure(SentenceError::kBadTime, "bad toa: '" + r.str(3) + "'");
+    }
     c.toa_has_date = true;
   } else {
     c.toa = r.hhmmss(2, "toa");
@@ -211,12 +218,15 @@ std::string serializeCst(const Cst& c) {
 
 Xst parseXst(const FieldReader& r) {
   Xst x;
-  if (r.count() < 1) throw ParseFailure("wrong field count: 0");
+  if (r.count() < 1) throw ParseFailure(SentenceError::kFieldCount, "wrong field count: 0");
   // v0 starts with the date (YYYYMMDD > 19700000); v6+ with a small version number.
   const long first = r.integer(1, 0, 99999999, "version/date");
   const std::size_t o = first > 19700000 ? 0 : 1;
   if (o == 1) {
-    if (first < 6) throw ParseFailure("unsupported CAXST version " + std::to_string(first));
+    if (first < 6) {
+      throw ParseFailure(SentenceError::kUnsupportedVersion,
+                         "unsupported CAXST version " + std::to_string(first));
+    }
     x.version_number = static_cast<int>(first);
     r.requireCount(x.version_number >= 7 ? 17 : 16, 64);
   } else {
@@ -225,7 +235,7 @@ Xst parseXst(const FieldReader& r) {
   }
   double midnight = 0.0;
   if (!parseYyyymmdd(r.str(1 + o), &midnight))
-    throw ParseFailure("bad date: '" + r.str(1 + o) + "'");
+    throw ParseFailure(SentenceError::kBadTime, "bad date: '" + r.str(1 + o) + "'");
   x.time = midnight + r.hhmmss(2 + o, "time");
   auto I = [&](std::size_t f, long lo, long hi, const char* n) {
     return static_cast<int>(r.integer(f + o, lo, hi, n));
@@ -265,12 +275,12 @@ Sentence parseTyped(const NmeaSentence& s) {
   const std::string id = s.id();
   if (id == "CCCFG" || id == "CACFG") {
     r.requireCount(2, 2);
-    if (r.str(1).empty()) throw ParseFailure("empty parameter name");
+    if (r.str(1).empty()) throw ParseFailure(SentenceError::kEmptyField, "empty parameter name");
     return Cfg{id == "CACFG", r.str(1), r.str(2)};
   }
   if (id == "CCCFQ") {
     r.requireCount(1, 1);
-    if (r.str(1).empty()) throw ParseFailure("empty parameter name");
+    if (r.str(1).empty()) throw ParseFailure(SentenceError::kEmptyField, "empty parameter name");
     return Cfq{r.str(1)};
   }
   if (id == "CCCLK" || id == "CACLK") {
@@ -282,13 +292,15 @@ Sentence parseTyped(const NmeaSentence& s) {
     c.hour = static_cast<int>(r.integer(4, 0, 23, "hour"));
     c.minute = static_cast<int>(r.integer(5, 0, 59, "minute"));
     c.second = static_cast<double>(r.integer(6, 0, 59, "second"));
-    if (!isValidCivil(c)) throw ParseFailure("invalid calendar date");
+    if (!isValidCivil(c)) throw ParseFailure(SentenceError::kBadTime, "invalid calendar date");
     return Clk{id == "CACLK", civilToEpoch(c)};
   }
   if (id == "CCTMS") {
     r.requireCount(2, 2);
     Tms t;
-    if (!parseIso8601(r.str(1), &t.time)) throw ParseFailure("bad ISO time: '" + r.str(1) + "'");
+    if (!parseIso8601(r.str(1), &t.time)) {
+      throw ParseFailure(SentenceError::kBadTime, "bad ISO time: '" + r.str(1) + "'");
+    }
     t.mode = static_cast<int>(r.integer(2, 0, 9, "mode"));
     return t;
   }
@@ -297,7 +309,9 @@ Sentence parseTyped(const NmeaSentence& s) {
     TmsReply t;
     t.timed_out = static_cast<int>(r.integer(1, 0, 1, "timed_out"));
     if (!r.str(2).empty()) {
-      if (!parseIso8601(r.str(2), &t.time)) throw ParseFailure("bad ISO time: '" + r.str(2) + "'");
+      if (!parseIso8601(r.str(2), &t.time)) {
+      throw ParseFailure(SentenceError::kBadTime, "bad ISO time: '" + r.str(2) + "'");
+    }
       t.has_time = true;
     }
     return t;
@@ -310,7 +324,9 @@ Sentence parseTyped(const NmeaSentence& s) {
     if (id == "CATMG") return Unknown{s};
     r.requireCount(3, 3);
     TmqReply t;
-    if (!parseIso8601(r.str(1), &t.time)) throw ParseFailure("bad ISO time: '" + r.str(1) + "'");
+    if (!parseIso8601(r.str(1), &t.time)) {
+      throw ParseFailure(SentenceError::kBadTime, "bad ISO time: '" + r.str(1) + "'");
+    }
     t.clock_source = r.str(2);
     t.pps_source = r.str(3);
     return t;
@@ -369,7 +385,7 @@ Sentence parseTyped(const NmeaSentence& s) {
   }
   if (id == "CAMSG") {
     r.requireCount(1, 2);
-    if (r.str(1).empty()) throw ParseFailure("empty message type");
+    if (r.str(1).empty()) throw ParseFailure(SentenceError::kEmptyField, "empty message type");
     return Msg{r.str(1), r.count() == 2 ? r.str(2) : ""};
   }
   if (id == "CAERR") {
@@ -382,7 +398,7 @@ Sentence parseTyped(const NmeaSentence& s) {
     e.module = r.str(2);
     e.err_num = r.str(3);
     if (r.count() == 4) e.message = r.str(4);
-    if (e.module.empty()) throw ParseFailure("empty module");
+    if (e.module.empty()) throw ParseFailure(SentenceError::kEmptyField, "empty module");
     return e;
   }
   if (id == "CAREV") {
@@ -394,7 +410,7 @@ Sentence parseTyped(const NmeaSentence& s) {
     }
     v.ident = r.str(2);
     v.version = r.str(3);
-    if (v.ident.empty()) throw ParseFailure("empty identifier");
+    if (v.ident.empty()) throw ParseFailure(SentenceError::kEmptyField, "empty identifier");
     return v;
   }
   if (id == "CACST") return parseCst(r);
@@ -459,24 +475,55 @@ Sentence parseTyped(const NmeaSentence& s) {
 
 }  // namespace
 
-bool parseSentence(const NmeaSentence& s, Sentence* out, std::string* error) {
+const char* sentenceErrorName(SentenceError e) {
+  switch (e) {
+    case SentenceError::kOk:
+      return "ok";
+    case SentenceError::kFieldCount:
+      return "field_count";
+    case SentenceError::kMissingField:
+      return "missing_field";
+    case SentenceError::kEmptyField:
+      return "empty_field";
+    case SentenceError::kBadInteger:
+      return "bad_integer";
+    case SentenceError::kBadNumber:
+      return "bad_number";
+    case SentenceError::kBadTime:
+      return "bad_time";
+    case SentenceError::kBadHex:
+      return "bad_hex";
+    case SentenceError::kOutOfRange:
+      return "out_of_range";
+    case SentenceError::kUnsupportedVersion:
+      return "unsupported_version";
+  }
+  return "unknown";
+}
+
+SentenceError parseSentence(const NmeaSentence& s, Sentence* out, std::string* detail) {
   try {
     *out = parseTyped(s);
-    return true;
+    return SentenceError::kOk;
   } catch (const ParseFailure& e) {
-    if (error) *error = s.id() + ": " + e.what();
-    return false;
+    if (detail) *detail = s.id() + ": " + e.what();
+    return e.reason;
   }
 }
 
-bool parseLine(const std::string& line, Sentence* out, std::string* error, bool require_checksum) {
+bool parseLine(const std::string& line, Sentence* out, std::string* error, bool require_checksum,
+               std::string* detail) {
   NmeaSentence s;
   const marine_io::FrameError fe = parseNmea(line, &s, require_checksum);
   if (fe != marine_io::FrameError::kOk) {
     if (error) *error = marine_io::frameErrorName(fe);
+    if (detail) *detail = marine_io::frameErrorName(fe);
     return false;
   }
-  return parseSentence(s, out, error);
+  const SentenceError pe = parseSentence(s, out, detail);
+  if (pe == SentenceError::kOk) return true;
+  if (error) *error = sentenceErrorName(pe);
+  return false;
 }
 
 namespace {

@@ -98,6 +98,7 @@ diagnostic_msgs::DiagnosticStatus toDiagnostic(const DiagInput& in) {
       e.frame_errors + in.link.framer.overflow_lines + in.link.framer.restarted_lines);
   kvn(&d, "garbage_bytes", in.link.framer.garbage_bytes);
   kvn(&d, "parse_errors", e.parse_errors);
+  for (const auto& r : e.parse_error_reasons) kvn(&d, "parse_error/" + r.first, r.second);
   kvn(&d, "unknown_sentences", e.unknown_sentences);
   kvn(&d, "can_tx", e.can_tx);
   kvn(&d, "can_rx", e.can_rx);

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -92,7 +93,9 @@ struct EngineStats {
   uint64_t tx_lines = 0;
   uint64_t frame_errors = 0;  ///< non-checksum framing failures
   uint64_t checksum_errors = 0;
-  uint64_t parse_errors = 0;  ///< typed parse failures
+  uint64_t parse_errors = 0;  ///< typed parse failures, all reasons
+  /// typed parse failures per sentenceErrorName() (diagnostics `parse_error/<reason>`)
+  std::map<std::string, uint64_t> parse_error_reasons;
   uint64_t unknown_sentences = 0;
   uint64_t can_tx = 0;
   uint64_t can_rx = 0;  ///< valid CAN packets decoded

@@ -249,18 +249,43 @@ struct Unknown {
 using Sentence = std::variant<Cfg, Cfq, Clk, Tms, TmsReply, Tmq, TmqReply, Cyc, Drq, Txd, Rxd, Ack,
                               Msg, Err, Rev, Cst, Xst, Toa, Dop, Mpc, Mpr, Pdt, Tta, Unknown>;
 
+/** Why a framed sentence does not parse (CONTRIBUTING.md, errors: one list, stable names). */
+enum class SentenceError {
+  kOk = 0,
+  kFieldCount,          ///< wrong number of fields for the identifier (or version)
+  kMissingField,        ///< a field the identifier needs is absent
+  kEmptyField,          ///< a field that must have a value is empty
+  kBadInteger,          ///< not a strict integer
+  kBadNumber,           ///< not a strict decimal number
+  kBadTime,             ///< time, date or calendar value that does not parse or exist
+  kBadHex,              ///< odd length or a non-hex digit in a data field
+  kOutOfRange,          ///< a number outside the field's range
+  kUnsupportedVersion,  ///< a statistics version this library does not read
+};
+
+/** @return the stable snake_case name of @p e ("field_count", "bad_number", ...): what the
+ * engine counts (`parse_error/<name>` in diagnostics) and decode_log prints as "error". */
+const char* sentenceErrorName(SentenceError e);
+
 /**
- * @brief Typed parse of a split sentence.
+ * @brief Typed parse of a split sentence. Never throws.
  * @param s framed sentence
  * @param out typed result; Unknown for identifiers the library does not model
- * @param error set to a one-line reason on failure
- * @return false on wrong field count, bad syntax or out-of-range values
+ * @param detail when not null, set on failure to a one-line human-readable account naming the
+ *        identifier and the field (for logs, not for counting)
+ * @return kOk, or why the sentence does not parse
  */
-bool parseSentence(const NmeaSentence& s, Sentence* out, std::string* error);
+SentenceError parseSentence(const NmeaSentence& s, Sentence* out, std::string* detail = nullptr);
 
-/// Frame + typed parse of one raw line. @return false with @p error on any failure.
+/**
+ * @brief Frame + typed parse of one raw line.
+ * @param error set on failure to the stable reason: a marine_io framing name or a
+ *        sentenceErrorName()
+ * @param detail when not null, set on failure to the human-readable account
+ * @return false on any failure
+ */
 bool parseLine(const std::string& line, Sentence* out, std::string* error,
-               bool require_checksum = true);
+               bool require_checksum = true, std::string* detail = nullptr);
 
 /// Identifier the sentence is sent under, e.g. "CACST".
 std::string sentenceId(const Sentence& s);
