@@ -56,7 +56,7 @@ fi
 
 # Lint checks count as tests of their own.
 cd "$ROOT"
-for check in clang_format catkin_lint layering; do
+for check in clang_format catkin_lint layering pragma_once; do
   if scripts/lint.sh "$check" >"$WS/lint_$check.log" 2>&1; then
     passed=$((passed + 1)); echo "[lint] $check ok"
   else
