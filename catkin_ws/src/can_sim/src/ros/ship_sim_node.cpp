@@ -99,8 +99,8 @@ int main(int argc, char** argv) {
   int seed = 1, modem_id = 1;
   std::string frame_id = "ship_gps", error;
   pnh.param("frame_id", frame_id, frame_id);
-  if (!loadParams(pnh, &tp, &gps_sigma, &gps_period, &truth_period, &seed, &modem_id,
-                  &start_offset, &error)) {
+  if (!loadParams(pnh, &tp, &gps_sigma, &gps_period, &truth_period, &seed, &modem_id, &start_offset,
+                  &error)) {
     ROS_FATAL("ship_sim: %s", error.c_str());
     return 1;
   }

@@ -143,8 +143,9 @@ GlueParams readGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
   const std::string hs = optional<std::string>(pnh, n, "heading_source", "osi");
   check(hs == "osi" || hs == "compass", pnh, "heading_source", "must be osi or compass");
   p.heading_from_osi = hs == "osi";
-  p.roll_pitch_stddev_rad = renamed<double>(pnh, n, "roll_pitch_stddev_rad", "roll_pitch_stddev_deg",
-                                            p.roll_pitch_stddev_rad, degreesToRadians);
+  p.roll_pitch_stddev_rad =
+      renamed<double>(pnh, n, "roll_pitch_stddev_rad", "roll_pitch_stddev_deg",
+                      p.roll_pitch_stddev_rad, degreesToRadians);
   p.yaw_stddev_rad = renamed<double>(pnh, n, "yaw_stddev_rad", "yaw_stddev_deg", p.yaw_stddev_rad,
                                      degreesToRadians);
   p.depth_variance_m2 = optional<double>(pnh, n, "depth_variance_m2", 0.01);
@@ -289,8 +290,8 @@ void Iver3DriverRos::publishOsi(const protocol::Osi& o, const ros::Time& stamp) 
     last_osi_ = o;
     last_osi_sec_ = stamp.toSec();
   }
-  pub_actuators_.publish(boost::make_shared<can_msgs::ActuatorState>(
-      toActuatorState(o, cal_, stamp, p_.frame_id)));
+  pub_actuators_.publish(
+      boost::make_shared<can_msgs::ActuatorState>(toActuatorState(o, cal_, stamp, p_.frame_id)));
   pub_depth_.publish(boost::make_shared<can_msgs::Depth>(
       toDepth(o, p_.depth_variance_m2, stamp, p_.depth_frame_id)));
   pub_dr_.publish(

@@ -73,7 +73,8 @@ void ModemEngine::onLine(const std::string& line, double host_sec) {
   if (pe != SentenceError::kOk) {
     ++stats_.parse_errors;
     ++stats_.parse_error_reasons[sentenceErrorName(pe)];
-    if (out_.status) out_.status("warn", std::string("parse error ") + sentenceErrorName(pe) + ": " + detail);
+    if (out_.status)
+      out_.status("warn", std::string("parse error ") + sentenceErrorName(pe) + ": " + detail);
     return;
   }
   handle(s, host_sec);

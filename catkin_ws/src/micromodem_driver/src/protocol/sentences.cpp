@@ -42,7 +42,8 @@ class FieldReader {
   }
 
   const std::string& str(std::size_t i) const {
-    if (i < 1 || i > count()) throw ParseFailure(SentenceError::kMissingField, "missing field " + std::to_string(i));
+    if (i < 1 || i > count())
+      throw ParseFailure(SentenceError::kMissingField, "missing field " + std::to_string(i));
     return s_.fields[i - 1];
   }
 
@@ -50,13 +51,16 @@ class FieldReader {
 
   long integer(std::size_t i, long lo, long hi, const char* name) const {
     const std::string& f = str(i);
-    if (f.empty()) throw ParseFailure(SentenceError::kEmptyField, std::string("empty field ") + name);
+    if (f.empty())
+      throw ParseFailure(SentenceError::kEmptyField, std::string("empty field ") + name);
     const auto parsed = marine_io::parseInt(f);
-    if (!parsed) throw ParseFailure(SentenceError::kBadInteger,
-                                   std::string("bad integer in ") + name + ": '" + f + "'");
+    if (!parsed)
+      throw ParseFailure(SentenceError::kBadInteger,
+                         std::string("bad integer in ") + name + ": '" + f + "'");
     const long v = *parsed;
     if (v < lo || v > hi) {
-      throw ParseFailure(SentenceError::kOutOfRange, std::string("out of range ") + name + ": " + f);
+      throw ParseFailure(SentenceError::kOutOfRange,
+                         std::string("out of range ") + name + ": " + f);
     }
     return v;
   }
@@ -67,12 +71,16 @@ class FieldReader {
 
   double real(std::size_t i, double lo, double hi, const char* name) const {
     const std::string& f = str(i);
-    if (f.empty()) throw ParseFailure(SentenceError::kEmptyField, std::string("empty field ") + name);
+    if (f.empty())
+      throw ParseFailure(SentenceError::kEmptyField, std::string("empty field ") + name);
     const auto parsed = marine_io::parseDouble(f);
-    if (!parsed) throw ParseFailure(SentenceError::kBadNumber,
-                                   std::string("bad number in ") + name + ": '" + f + "'");
+    if (!parsed)
+      throw ParseFailure(SentenceError::kBadNumber,
+                         std::string("bad number in ") + name + ": '" + f + "'");
     const double v = *parsed;
-    if (v < lo || v > hi) throw ParseFailure(SentenceError::kOutOfRange, std::string("out of range ") + name + ": " + f);
+    if (v < lo || v > hi)
+      throw ParseFailure(SentenceError::kOutOfRange,
+                         std::string("out of range ") + name + ": " + f);
     return v;
   }
 
@@ -87,7 +95,8 @@ class FieldReader {
 
   std::vector<uint8_t> hex(std::size_t i, const char* name) const {
     std::vector<uint8_t> out;
-    if (!fromHex(str(i), &out)) throw ParseFailure(SentenceError::kBadHex, std::string("bad hex in ") + name);
+    if (!fromHex(str(i), &out))
+      throw ParseFailure(SentenceError::kBadHex, std::string("bad hex in ") + name);
     return out;
   }
 
@@ -118,8 +127,9 @@ Cst parseCst(const FieldReader& r) {
     r.requireCount(c.version_number >= 8 ? 34 : 30, 64);
   } else {
     if (r.count() != 26 && r.count() != 27 && r.count() != 29) {
-      throw ParseFailure(SentenceError::kFieldCount, "wrong field count: " + std::to_string(r.count()) +
-                         ", expected 26, 27 or 29 (v0/3/4)");
+      throw ParseFailure(
+          SentenceError::kFieldCount,
+          "wrong field count: " + std::to_string(r.count()) + ", expected 26, 27 or 29 (v0/3/4)");
     }
     c.version_number = r.count() == 26 ? 0 : (r.count() == 27 ? 3 : 4);
   }
@@ -310,8 +320,8 @@ Sentence parseTyped(const NmeaSentence& s) {
     t.timed_out = static_cast<int>(r.integer(1, 0, 1, "timed_out"));
     if (!r.str(2).empty()) {
       if (!parseIso8601(r.str(2), &t.time)) {
-      throw ParseFailure(SentenceError::kBadTime, "bad ISO time: '" + r.str(2) + "'");
-    }
+        throw ParseFailure(SentenceError::kBadTime, "bad ISO time: '" + r.str(2) + "'");
+      }
       t.has_time = true;
     }
     return t;

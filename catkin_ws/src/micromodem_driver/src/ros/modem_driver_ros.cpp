@@ -10,8 +10,8 @@
 #include "marine_io/replay.h"
 #include "marine_io/ros/params.h"
 #include "marine_io/serial_port.h"
-#include "micromodem_driver/ros/conversions.h"
 #include "micromodem_driver/protocol/sentences.h"
+#include "micromodem_driver/ros/conversions.h"
 
 namespace micromodem_driver {
 
@@ -57,8 +57,7 @@ bool loadSlots(const ros::NodeHandle& pnh, TdmaConfig* c, const std::string& log
     if (!marine_io::xmlRenamedNumber(s, "offset_s", "offset", where, log_name, &slot.offset_sec) ||
         !marine_io::xmlRenamedNumber(s, "duration_s", "duration", where, log_name,
                                      &slot.duration_sec) ||
-        !xmlNumber(s["src"], &src) ||
-        (s.hasMember("dest") && !xmlNumber(s["dest"], &dest)) ||
+        !xmlNumber(s["src"], &src) || (s.hasMember("dest") && !xmlNumber(s["dest"], &dest)) ||
         (s.hasMember("rate") && !xmlNumber(s["rate"], &rate)) ||
         s["type"].getType() != XmlRpc::XmlRpcValue::TypeString ||
         !slotTypeFromName(static_cast<std::string>(s["type"]), &slot.type)) {
@@ -155,8 +154,8 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
   e->snv_launch_delay_sec = getRenamed(pnh, "ship/snv_launch_delay_s", "ship/snv_launch_delay",
                                        e->snv_launch_delay_sec, n);
   e->tol_offset_sec = getRenamed(pnh, "ship/tol_offset_s", "ship/tol_offset", e->tol_offset_sec, n);
-  e->tol_check_tolerance_sec = getRenamed(pnh, "ship/tol_check_tolerance_s",
-                                          "ship/tol_check_tolerance", e->tol_check_tolerance_sec, n);
+  e->tol_check_tolerance_sec = getRenamed(
+      pnh, "ship/tol_check_tolerance_s", "ship/tol_check_tolerance", e->tol_check_tolerance_sec, n);
   e->transducer_depth_m =
       getRenamed(pnh, "ship/transducer_depth_m", "ship/transducer_depth", e->transducer_depth_m, n);
   e->max_fix_age_sec =
@@ -171,23 +170,23 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
   e->owtt.require_pps = get<bool>(pnh, "vehicle/require_pps", e->owtt.require_pps, n);
   e->owtt.require_utc_good =
       get<bool>(pnh, "vehicle/require_utc_good", e->owtt.require_utc_good, n);
-  e->owtt.host_rx_latency_sec = getRenamed(pnh, "vehicle/host_rx_latency_s",
-                                           "vehicle/host_rx_latency", e->owtt.host_rx_latency_sec, n);
+  e->owtt.host_rx_latency_sec = getRenamed(
+      pnh, "vehicle/host_rx_latency_s", "vehicle/host_rx_latency", e->owtt.host_rx_latency_sec, n);
   e->owtt.max_host_error_sec = getRenamed(pnh, "vehicle/max_host_error_s", "vehicle/max_host_error",
                                           e->owtt.max_host_error_sec, n);
-  e->owtt.min_travel_time_sec = getRenamed(pnh, "vehicle/min_travel_time_s",
-                                           "vehicle/min_travel_time", e->owtt.min_travel_time_sec, n);
-  e->owtt.max_travel_time_sec = getRenamed(pnh, "vehicle/max_travel_time_s",
-                                           "vehicle/max_travel_time", e->owtt.max_travel_time_sec, n);
+  e->owtt.min_travel_time_sec = getRenamed(
+      pnh, "vehicle/min_travel_time_s", "vehicle/min_travel_time", e->owtt.min_travel_time_sec, n);
+  e->owtt.max_travel_time_sec = getRenamed(
+      pnh, "vehicle/max_travel_time_s", "vehicle/max_travel_time", e->owtt.max_travel_time_sec, n);
   e->require_sender_sync = get<bool>(pnh, "vehicle/require_sender_sync", e->require_sender_sync, n);
   e->doppler_positive_closing =
       get<bool>(pnh, "vehicle/doppler_positive_closing", e->doppler_positive_closing, n);
-  e->max_abs_doppler_mps = getRenamed(pnh, "vehicle/max_abs_doppler_mps",
-                                       "vehicle/max_abs_doppler", e->max_abs_doppler_mps, n);
+  e->max_abs_doppler_mps = getRenamed(pnh, "vehicle/max_abs_doppler_mps", "vehicle/max_abs_doppler",
+                                      e->max_abs_doppler_mps, n);
   e->range_sigma_m =
       getRenamed(pnh, "vehicle/range_sigma_m", "vehicle/range_sigma", e->range_sigma_m, n);
   e->range_rate_sigma_mps = getRenamed(pnh, "vehicle/range_rate_sigma_mps",
-                                        "vehicle/range_rate_sigma", e->range_rate_sigma_mps, n);
+                                       "vehicle/range_rate_sigma", e->range_rate_sigma_mps, n);
   e->pair_timeout_sec =
       getRenamed(pnh, "vehicle/pair_timeout_s", "vehicle/pair_timeout", e->pair_timeout_sec, n);
   if (!(e->owtt.max_travel_time_sec > e->owtt.min_travel_time_sec) ||
@@ -205,8 +204,7 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
         getRenamed(pnh, "sound_speed/temperature_c", "sound_speed/temperature", 10.0, n);
     const double s = getRenamed(pnh, "sound_speed/salinity_psu", "sound_speed/salinity", 35.0, n);
     const double d = getRenamed(pnh, "sound_speed/depth_m", "sound_speed/depth", 10.0, n);
-    const double lat =
-        getRenamed(pnh, "sound_speed/latitude_deg", "sound_speed/latitude", 45.0, n);
+    const double lat = getRenamed(pnh, "sound_speed/latitude_deg", "sound_speed/latitude", 45.0, n);
     if (formula == "mackenzie") {
       e->sound_speed_mps = soundSpeedMackenzie(tc, s, d);
     } else if (formula == "unesco") {

@@ -17,7 +17,8 @@ class ModemNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      driver_ = std::make_unique<ModemDriverRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
+      driver_ =
+          std::make_unique<ModemDriverRos>(getNodeHandle(), getPrivateNodeHandle(), getName());
     } catch (const std::exception& e) {
       // A misconfigured driver must not take the other nodelets in the manager down with it.
       NODELET_FATAL_STREAM("micromodem driver not started: " << e.what());

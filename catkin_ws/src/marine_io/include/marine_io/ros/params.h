@@ -64,10 +64,14 @@ struct Renamed {
 };
 
 /** @return @p deg (degrees) in radians: the from_old of a `*_deg` key renamed `*_rad`. */
-inline double degreesToRadians(double deg) { return deg * 0.017453292519943295; }
+inline double degreesToRadians(double deg) {
+  return deg * 0.017453292519943295;
+}
 /** @return the period (s) of a rate @p hz (Hz): the from_old of a `*_rate` key renamed
  * `*_period_s`; a rate <= 0 gives 0 (the range checks of the new key refuse it). */
-inline double hertzToPeriod(double hz) { return hz > 0.0 ? 1.0 / hz : 0.0; }
+inline double hertzToPeriod(double hz) {
+  return hz > 0.0 ? 1.0 / hz : 0.0;
+}
 
 /** @return the message logged when @p r is read under its old name (tested). */
 std::string renamedWarning(const ::ros::NodeHandle& pnh, const Renamed& r);
