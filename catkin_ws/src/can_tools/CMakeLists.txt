@@ -19,7 +19,7 @@ catkin_package(
 )
 
 # Dive reading, the offline runner, scoring and figures: ROS-free. It gets only include/,
-# OpenCV and can_nav's ROS-free libraries (targets, not catkin_INCLUDE_DIRS or
+# OpenCV (its imported targets carry the include dirs) and can_nav's ROS-free libraries (targets, not catkin_INCLUDE_DIRS or
 # catkin_LIBRARIES), so a stray ROS include fails to compile, on top of scripts/lint.sh
 # layering. Bags are the ROS side's (can_tools_ros).
 add_library(${PROJECT_NAME}_lib
@@ -32,7 +32,6 @@ add_library(${PROJECT_NAME}_lib
   src/png.cpp
 )
 target_include_directories(${PROJECT_NAME}_lib PUBLIC include)
-target_include_directories(${PROJECT_NAME}_lib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_lib PUBLIC can_nav_core can_nav_config opencv_core
   opencv_imgproc ZLIB::ZLIB yaml-cpp)
 target_compile_options(${PROJECT_NAME}_lib PRIVATE -Wall -Wextra)

@@ -41,14 +41,16 @@ target_link_libraries(${PROJECT_NAME}_core marine_io ${YAML_CPP_LIBRARIES}
 
 # ROS glue shared by the nodelet and the node: message conversions and Iver3DriverRos.
 add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/iver3_driver_ros.cpp)
-target_include_directories(${PROJECT_NAME}_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 add_dependencies(${PROJECT_NAME}_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
 add_library(${PROJECT_NAME}_nodelet src/ros/nodelet.cpp)
+target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
 add_executable(iver3_driver_node src/ros/node.cpp)
+target_include_directories(iver3_driver_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(iver3_driver_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
 # Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
@@ -82,6 +84,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # The ROS message conversions (no roscore needed).
   catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp test/gtest_main.cpp)
+  target_include_directories(test_ros_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_ros_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
   target_compile_definitions(test_ros_conversions PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
@@ -95,6 +98,7 @@ if(CATKIN_ENABLE_TESTING)
   # The glue in-process: parameters and a replay through the publishing path. The driver
   # against the frontseat simulator (pty, nodelet, launch file) is tested in can_sim.
   add_rostest_gtest(test_glue test/glue.test test/test_glue.cpp)
+  target_include_directories(test_glue SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_glue ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
   target_compile_definitions(test_glue PRIVATE
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
