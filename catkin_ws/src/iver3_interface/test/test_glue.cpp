@@ -90,9 +90,10 @@ TEST(GlueParams, RequiredKeysAndRangesFailLoudly) {
   EXPECT_NEAR(gp.driver.link.poll_period_s, 0.2, 1e-12);
   EXPECT_NEAR(gp.driver.link.limits.max_pitch_rad, 30.0 * M_PI / 180.0, 1e-12);
   EXPECT_NEAR(gp.yaw_stddev_rad, M_PI / 180.0, 1e-12);
-  v.setParam("limits/default_pitch_rad", 0.1);  // the new name wins over the old one
+  // An old name in a user's overlay wins over the default file's new name.
+  v.setParam("limits/default_pitch_rad", 0.1);
   ASSERT_TRUE(iver3_interface::loadGlueParams(v, "test", &gp, &err)) << err;
-  EXPECT_NEAR(gp.driver.link.limits.default_pitch_rad, 0.1, 1e-12);
+  EXPECT_NEAR(gp.driver.link.limits.default_pitch_rad, 10.0 * M_PI / 180.0, 1e-12);
 
   ros::NodeHandle ok("~ok");
   baseParams(ok);

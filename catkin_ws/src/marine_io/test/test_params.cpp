@@ -33,13 +33,20 @@ TEST(RenamedParam, OldNameIsStillReadAndConverted) {
   EXPECT_NE(w.find("old_only/max_fin_rad"), std::string::npos) << w;
 }
 
-TEST(RenamedParam, NewNameWinsOverTheOldOne) {
+// An old name can only come from a user's file loaded over the (new-name) defaults: it wins.
+TEST(RenamedParam, OldNameWinsOverTheDefaultsNewOne) {
   ros::NodeHandle p("~both");
   p.setParam("transducer_depth_m", 2.0);
   p.setParam("transducer_depth", 5.0);
-  EXPECT_DOUBLE_EQ(marine_io::optionalParam<double>(
-                       p, Renamed{"transducer_depth_m", "transducer_depth", {}}, 1.0, "t"),
-                   2.0);
+  const Renamed r{"transducer_depth_m", "transducer_depth", {}};
+  EXPECT_DOUBLE_EQ(marine_io::optionalParam<double>(p, r, 1.0, "t"), 5.0);
+  EXPECT_NE(marine_io::renamedWarning(p, r).find("overrides"), std::string::npos);
+  XmlRpc::XmlRpcValue row;
+  row["offset_s"] = 1.0;
+  row["offset"] = 2.0;
+  double offset = 0.0;
+  EXPECT_TRUE(marine_io::xmlRenamedNumber(row, "offset_s", "offset", "slot 0", "t", &offset));
+  EXPECT_DOUBLE_EQ(offset, 2.0);
 }
 
 TEST(RenamedParam, DefaultWhenNeitherIsSetAndRequiredThrowsNamingTheNewKey) {

@@ -196,8 +196,8 @@ TEST(LoadParams, OldKeyNamesAreStillRead) {
   pnh.setParam("keepalive_period", 7.0);
   pnh.setParam("vehicle/max_travel_time", 5.0);
   pnh.setParam("vehicle/range_sigma", 2.5);
-  pnh.setParam("ship/transducer_depth", 3.0);
-  pnh.setParam("ship/transducer_depth_m", 4.0);  // the new name wins
+  pnh.setParam("ship/transducer_depth", 3.0);    // a user's overlay over the defaults:
+  pnh.setParam("ship/transducer_depth_m", 4.0);  // the old name wins
   pnh.setParam("sound_speed/value", 1480);       // an int is a number too
   mp::EngineParams e;
   mp::TdmaConfig t;
@@ -211,7 +211,7 @@ TEST(LoadParams, OldKeyNamesAreStillRead) {
   EXPECT_DOUBLE_EQ(7.0, o.keepalive_period_sec);
   EXPECT_DOUBLE_EQ(5.0, e.owtt.max_travel_time_sec);
   EXPECT_DOUBLE_EQ(2.5, e.range_sigma_m);
-  EXPECT_DOUBLE_EQ(4.0, e.transducer_depth_m);
+  EXPECT_DOUBLE_EQ(3.0, e.transducer_depth_m);
   EXPECT_DOUBLE_EQ(1480.0, e.sound_speed_mps);
   pnh.setParam("vehicle/max_host_error", 0.7);  // range checks apply to an old name too
   EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));

@@ -18,7 +18,8 @@ bool xmlNumber(const XmlRpc::XmlRpcValue& v, double* out) {
 
 std::string renamedWarning(const ::ros::NodeHandle& pnh, const Renamed& r) {
   return pnh.resolveName(r.old_key) + " is deprecated: use " + pnh.resolveName(r.key) +
-         (r.from_old ? " (the new name has a different unit, see CONTRIBUTING.md)" : "");
+         (r.from_old ? " (the new name has a different unit, see CONTRIBUTING.md)" : "") +
+         (pnh.hasParam(r.key) ? "; it overrides " + pnh.resolveName(r.key) + " until renamed" : "");
 }
 
 template <>
@@ -26,16 +27,11 @@ bool getRenamedParam<double>(const ::ros::NodeHandle& pnh, const Renamed& r, dou
                              const std::string& log_name) {
   XmlRpc::XmlRpcValue x;
   double d = 0.0;
-  if (pnh.getParam(r.key, x) && xmlNumber(x, &d)) {
-    if (pnh.hasParam(r.old_key)) {
-      ROS_WARN_STREAM_NAMED(log_name, pnh.resolveName(r.old_key)
-                                          << " is ignored: " << pnh.resolveName(r.key)
-                                          << " is set (the old name is deprecated)");
-    }
+  if (!pnh.getParam(r.old_key, x) || !xmlNumber(x, &d)) {
+    if (!pnh.getParam(r.key, x) || !xmlNumber(x, &d)) return false;
     *v = d;
     return true;
   }
-  if (!pnh.getParam(r.old_key, x) || !xmlNumber(x, &d)) return false;
   *v = r.from_old ? r.from_old(d) : d;
   ROS_WARN_STREAM_NAMED(log_name, renamedWarning(pnh, r) << " (read as " << *v << ")");
   return true;
@@ -47,9 +43,10 @@ bool xmlRenamedNumber(const XmlRpc::XmlRpcValue& row, const std::string& key,
                       const std::function<double(double)>& from_old) {
   auto& x = const_cast<XmlRpc::XmlRpcValue&>(row);
   if (x.getType() != XmlRpc::XmlRpcValue::TypeStruct) return false;
-  if (x.hasMember(key)) return xmlNumber(x[key], out);
   double d = 0.0;
-  if (!x.hasMember(old_key) || !xmlNumber(x[old_key], &d)) return false;
+  if (!x.hasMember(old_key) || !xmlNumber(x[old_key], &d)) {
+    return x.hasMember(key) && xmlNumber(x[key], out);
+  }
   *out = from_old ? from_old(d) : d;
   ROS_WARN_STREAM_NAMED(log_name, where << ": " << old_key << " is deprecated: use " << key);
   return true;

@@ -77,23 +77,17 @@ inline double hertzToPeriod(double hz) {
 std::string renamedWarning(const ::ros::NodeHandle& pnh, const Renamed& r);
 
 /**
- * @brief Read a renamed parameter: the new key, else the old key (converted, with a ROS_WARN
- * naming the new key). When both are set the new key wins and the old one is reported unused.
+ * @brief Read a renamed parameter: the old key when it is set (converted, with a ROS_WARN naming
+ * the new key), else the new key. The old key wins when both are set: the shipped default files
+ * use the new names only, so an old name comes from the user's own launch or overlay file,
+ * loaded on top of the defaults, and must not be overridden by a default.
  * @return whether either key was set; @p v is unchanged otherwise.
  */
 template <typename T>
 bool getRenamedParam(const ::ros::NodeHandle& pnh, const Renamed& r, T* v,
                      const std::string& log_name) {
-  if (pnh.getParam(r.key, *v)) {
-    if (pnh.hasParam(r.old_key)) {
-      ROS_WARN_STREAM_NAMED(log_name, pnh.resolveName(r.old_key)
-                                          << " is ignored: " << pnh.resolveName(r.key)
-                                          << " is set (the old name is deprecated)");
-    }
-    return true;
-  }
   T old{};
-  if (!pnh.getParam(r.old_key, old)) return false;
+  if (!pnh.getParam(r.old_key, old)) return pnh.getParam(r.key, *v);
   if constexpr (std::is_floating_point<T>::value) {
     if (r.from_old) old = static_cast<T>(r.from_old(old));
   }
