@@ -34,6 +34,9 @@ add_library(${PROJECT_NAME}_core
   src/protocol/messages.cpp
   src/protocol/uvc_log.cpp
 )
+# generate_messages() puts the devel space's include dir (generated message headers) on the
+# whole directory: take it off this target before giving it its own.
+set_target_properties(${PROJECT_NAME}_core PROPERTIES INCLUDE_DIRECTORIES "")
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_core marine_io ${YAML_CPP_LIBRARIES}
