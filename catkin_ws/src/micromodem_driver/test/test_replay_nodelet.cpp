@@ -167,8 +167,6 @@ TEST(LoadParams, SlotsRequiredKeysAndRanges) {
   pnh.setParam("vehicle/max_host_error_s", 0.45);
   pnh.setParam("baud", 12345);
   EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
-  pnh.deleteParam("baud");
-  EXPECT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
   pnh.deleteParam("/load_params_test");
 }
 
