@@ -40,11 +40,11 @@ limits:
   min_depth_m: 0.0            # (m) shallowest depth set-point
   max_depth_m: 50.0           # (m) deepest depth set-point; direct-mode dives refused below it
   min_altitude_m: 2.0         # (m) keep this much water under the vehicle (from the altimeter)
-  max_pitch_rad: 0.436332     # (rad) largest max-pitch set-point (25 deg)
-  default_pitch_rad: 0.261799 # (rad) max pitch used when a command gives 0 (15 deg)
+  max_pitch_rad: 0.4363323130 # (rad) largest max-pitch set-point (25 deg)
+  default_pitch_rad: 0.2617993878 # (rad) max pitch used when a command gives 0 (15 deg)
   min_speed_mps: 0.0          # (m/s)
   max_speed_mps: 2.5          # (m/s)
-  max_fin_rad: 0.261799       # (rad) |fin| in direct mode, 15 deg (also capped by the calibration)
+  max_fin_rad: 0.2617993878   # (rad) |fin| in direct mode, 15 deg (also capped by the calibration)
   max_prop_rad_s: 160.0       # (rad/s) |propeller speed| in direct mode
   command_timeout_s: 3.0      # (s) a command older than this is stale: refused, and the watchdog
                               # stops forwarding the active one
@@ -60,8 +60,8 @@ imu_frame_id: base_link       # imu/data (compass frame)
 depth_frame_id: base_link     # depth (pressure sensor frame)
 gps_frame_id: base_link       # gps/fix (antenna frame)
 heading_source: osi           # osi: $OSI true heading (as goby); compass: $C heading + declination
-roll_pitch_stddev_rad: 0.008727  # (rad) 1-sigma roll and pitch in imu/data covariance (0.5 deg)
-yaw_stddev_rad: 0.034907         # (rad) 1-sigma heading in imu/data covariance (2 deg)
+roll_pitch_stddev_rad: 0.00872664626 # (rad) 1-sigma roll and pitch in imu/data covariance (0.5 deg)
+yaw_stddev_rad: 0.0349065850  # (rad) 1-sigma heading in imu/data covariance (2 deg)
 depth_variance_m2: 0.01       # (m^2) variance written into can_msgs/Depth
 gps_stddev_m: 3.0             # (m) 1-sigma horizontal GPS error in gps/fix covariance
 surface_depth_m: 0.5          # (m) $GPRMC fixes are published only when shallower than this
