@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <fstream>
 #include <mutex>
+#include <stdexcept>
 #include <thread>
 
 #include "can_sim/core/modem_sim.h"
@@ -41,8 +42,7 @@ class SimNode {
     XmlRpc::XmlRpcValue list;
     std::vector<ms::SimModemConfig> cfgs;
     if (!pnh.getParam("modems", list) || list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-      ROS_FATAL("modem_sim: ~modems (list of {id, link, ...}) is required");
-      return;
+      throw std::runtime_error("~modems (list of {id, link, ...}) is required");
     }
     for (int i = 0; i < list.size(); ++i) {
       ms::SimModemConfig c;
@@ -86,8 +86,7 @@ class SimNode {
     for (std::size_t i = 0; i < cfgs.size(); ++i) {
       std::string err;
       if (!ptys_[i].pair.open(cfgs[i].link, &err)) {
-        ROS_FATAL_STREAM("modem_sim: cannot create pty for " << cfgs[i].link << ": " << err);
-        return;
+        throw std::runtime_error("cannot create pty for " + cfgs[i].link + ": " + err);
       }
       subs_.push_back(nh.subscribe<sensor_msgs::NavSatFix>(
           "sim/modem_" + std::to_string(cfgs[i].id) + "/fix", 10,
@@ -177,7 +176,13 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "modem_sim");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  SimNode node(nh, pnh);
-  ros::spin();
+  try {
+    SimNode node(nh, pnh);
+    ros::spin();
+  } catch (const std::exception& e) {
+    // Nothing is served: a simulator without its modems must not look alive.
+    ROS_FATAL_STREAM("modem_sim: " << e.what());
+    return 1;
+  }
   return 0;
 }
