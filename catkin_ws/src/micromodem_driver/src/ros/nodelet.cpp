@@ -8,11 +8,11 @@
 
 namespace micromodem_driver {
 
-/// Nodelet "micromodem_driver/ModemNodelet"; the driver starts its own threads, so onInit()
-/// returns at once.
-class ModemNodelet : public nodelet::Nodelet {
+/// Nodelet "micromodem_driver/ModemNodelet" (the plugin keeps its name, which launch files
+/// use); the driver starts its own threads, so onInit() returns at once.
+class ModemDriverNodelet : public nodelet::Nodelet {
  public:
-  ~ModemNodelet() override { driver_.reset(); }
+  ~ModemDriverNodelet() override { driver_.reset(); }
 
  private:
   void onInit() override {
@@ -29,4 +29,4 @@ class ModemNodelet : public nodelet::Nodelet {
 
 }  // namespace micromodem_driver
 
-PLUGINLIB_EXPORT_CLASS(micromodem_driver::ModemNodelet, nodelet::Nodelet)
+PLUGINLIB_EXPORT_CLASS(micromodem_driver::ModemDriverNodelet, nodelet::Nodelet)
