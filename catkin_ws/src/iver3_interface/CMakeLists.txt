@@ -21,6 +21,11 @@ catkin_package(
   DEPENDS YAML_CPP
 )
 
+# generate_messages() puts the devel space's include dir (generated message headers) on the
+# whole directory, hence on every target: take it off, so that the ROS-free targets below get
+# only what they ask for. The ROS targets get it back with the catkin include dirs.
+set_directory_properties(PROPERTIES INCLUDE_DIRECTORIES "")
+
 # ROS-free core: protocol (sentences, helm safety, link state, UVC log, JSON), unit/frame/
 # calibration conversions and the driver thread. Framing, transports and the line link are
 # marine_io's. It gets only include/ and yaml-cpp (no catkin include dirs), so a stray ROS
@@ -34,9 +39,6 @@ add_library(${PROJECT_NAME}_core
   src/protocol/messages.cpp
   src/protocol/uvc_log.cpp
 )
-# generate_messages() puts the devel space's include dir (generated message headers) on the
-# whole directory: take it off this target before giving it its own.
-set_target_properties(${PROJECT_NAME}_core PROPERTIES INCLUDE_DIRECTORIES "")
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_core marine_io ${YAML_CPP_LIBRARIES}
