@@ -62,6 +62,7 @@ add_dependencies(modem_sim ${catkin_EXPORTED_TARGETS})
 
 add_executable(sim_emit src/tools/sim_emit.cpp)
 target_link_libraries(sim_emit ${PROJECT_NAME}_modem)
+marine_io_ros_free(${PROJECT_NAME}_frontseat ${PROJECT_NAME}_modem ${PROJECT_NAME}_ship sim_emit)
 
 add_executable(ship_sim_node src/ros/ship_sim_node.cpp)
 target_include_directories(ship_sim_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS can_msgs can_nav rosbag sensor_msgs)
+# marine_io only for marine_io_ros_free() (CMake): nothing here links it.
+find_package(marine_io REQUIRED)
 # imgcodecs only for the tests that read figures back: linked into a tool it pulls GDAL and
 # about 120 more libraries into its start-up (0.1-0.15 s per run); src/png.cpp writes them.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
@@ -59,6 +61,9 @@ target_include_directories(${PROJECT_NAME}_import SYSTEM PRIVATE ${catkin_INCLUD
 target_link_libraries(${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_executable(compare src/compare_main.cpp)
 target_link_libraries(compare ${PROJECT_NAME}_lib yaml-cpp)
+# Every target built from sources outside src/ros/ (evaluate and identify read bags through
+# can_tools_ros, but their own sources are ROS-free).
+marine_io_ros_free(${PROJECT_NAME}_lib compare evaluate identify model_check)
 
 install(TARGETS ${PROJECT_NAME}_import ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros compare evaluate identify model_check
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -43,6 +43,7 @@ target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIR})
 target_link_libraries(${PROJECT_NAME}_core marine_io ${YAML_CPP_LIBRARIES}
   Threads::Threads)
+marine_io_ros_free(${PROJECT_NAME}_core)
 
 # ROS glue shared by the nodelet and the node: message conversions and Iver3DriverRos.
 add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/iver3_driver_ros.cpp)
@@ -62,6 +63,7 @@ target_link_libraries(iver3_driver_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_executable(${PROJECT_NAME}_decode_log src/tools/decode_log.cpp)
 set_target_properties(${PROJECT_NAME}_decode_log PROPERTIES OUTPUT_NAME decode_log)
 target_link_libraries(${PROJECT_NAME}_decode_log ${PROJECT_NAME}_core)
+marine_io_ros_free(${PROJECT_NAME}_decode_log)
 
 install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -11,7 +11,9 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_ros
   CATKIN_DEPENDS can_msgs roscpp
+  CFG_EXTRAS ${PROJECT_NAME}-extras.cmake
 )
+include(cmake/${PROJECT_NAME}-extras.cmake)
 
 # ROS-free: only include/ (no catkin include dirs), so a stray ROS include fails to compile here,
 # on top of the layering check (scripts/lint.sh layering).
@@ -30,6 +32,7 @@ add_library(${PROJECT_NAME}
 )
 target_include_directories(${PROJECT_NAME} PUBLIC include)
 target_link_libraries(${PROJECT_NAME} Threads::Threads)
+marine_io_ros_free(${PROJECT_NAME})
 
 # The ROS glue helpers: parameters and the raw-sentence topic.
 add_library(${PROJECT_NAME}_ros src/ros/params.cpp src/ros/raw_sentence.cpp)

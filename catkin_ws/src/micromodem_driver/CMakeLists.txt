@@ -37,11 +37,13 @@ add_library(${PROJECT_NAME}_protocol
 target_include_directories(${PROJECT_NAME}_protocol PUBLIC include)
 # marine_io's ROS-free library only (its include dir carries no ROS headers).
 target_link_libraries(${PROJECT_NAME}_protocol marine_io Threads::Threads)
+marine_io_ros_free(${PROJECT_NAME}_protocol)
 
 # Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
 add_executable(${PROJECT_NAME}_decode_log src/tools/decode_log.cpp)
 set_target_properties(${PROJECT_NAME}_decode_log PROPERTIES OUTPUT_NAME decode_log)
 target_link_libraries(${PROJECT_NAME}_decode_log ${PROJECT_NAME}_protocol)
+marine_io_ros_free(${PROJECT_NAME}_decode_log)
 
 # ROS glue: conversions + ModemDriverRos, wrapped by the nodelet and the node.
 add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/modem_driver_ros.cpp)

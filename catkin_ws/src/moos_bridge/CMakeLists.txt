@@ -38,6 +38,7 @@ add_library(${PROJECT_NAME}_core src/core/helm_gate.cpp src/core/mapping.cpp
   src/core/moos_grid.cpp)
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
 target_link_libraries(${PROJECT_NAME}_core ${PROJECT_NAME}_protocol ${GeographicLib_LIBRARIES})
+marine_io_ros_free(${PROJECT_NAME}_protocol ${PROJECT_NAME}_core)
 
 # ROS glue: conversions + bridge class, wrapped by the nodelet and the node.
 add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/moos_bridge_ros.cpp)
