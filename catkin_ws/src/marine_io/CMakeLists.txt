@@ -11,7 +11,9 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_ros
   CATKIN_DEPENDS can_msgs roscpp
+  CFG_EXTRAS ${PROJECT_NAME}-extras.cmake
 )
+include(cmake/${PROJECT_NAME}-extras.cmake)
 
 # ROS-free: only include/ (no catkin include dirs), so a stray ROS include fails to compile here,
 # on top of the layering check (scripts/lint.sh layering).
@@ -30,6 +32,7 @@ add_library(${PROJECT_NAME}
 )
 target_include_directories(${PROJECT_NAME} PUBLIC include)
 target_link_libraries(${PROJECT_NAME} Threads::Threads)
+marine_io_ros_free(${PROJECT_NAME})
 
 # The ROS glue helpers: parameters and the raw-sentence topic.
 add_library(${PROJECT_NAME}_ros src/ros/params.cpp src/ros/raw_sentence.cpp)
@@ -58,4 +61,10 @@ if(CATKIN_ENABLE_TESTING)
   # Transports against a pty and log files (real threads, wall clock).
   catkin_add_gtest(${PROJECT_NAME}_test_transport test/test_transport.cpp)
   target_link_libraries(${PROJECT_NAME}_test_transport ${PROJECT_NAME} gtest_main)
+
+  # The ROS parameter helpers (renamed keys) against a parameter server.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(${PROJECT_NAME}_test_params test/params.test test/test_params.cpp)
+  target_include_directories(${PROJECT_NAME}_test_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_params ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 endif()
