@@ -427,9 +427,19 @@ bool identify(const std::vector<IdentificationData>& dives, const nc::VehicleMod
     const double t_first = data.dvl_t.front(), t_last = data.dvl_t.back();
     const double fit_end = t_first + opt.fit_fraction * (t_last - t_first);
     auto segs = cutSegments(data, fit_end, opt);
-    if (segs.size() < 10) {
-      *error = diveLabel(dives, d) + ": only " + std::to_string(segs.size()) +
-               " usable segments (need 10): too short, too shallow, or too many DVL dropouts";
+    double seg_time = 0.0;  // (s)
+    for (const auto& s : segs) {
+      double h = 0.0;
+      for (const auto& st : s->steps) h += st.h;
+      seg_time += h;
+    }
+    if (segs.size() < 2 || seg_time < opt.min_fit_s) {
+      char buf[160];
+      std::snprintf(buf, sizeof(buf),
+                    ": only %zu usable segments (%.0f s of data, need %.0f s): too short, too "
+                    "shallow, or too many DVL dropouts",
+                    segs.size(), seg_time, opt.min_fit_s);
+      *error = diveLabel(dives, d) + buf;
       return false;
     }
     DiveIdentification& di = r.dives[d];

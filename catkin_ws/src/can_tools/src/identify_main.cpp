@@ -40,6 +40,8 @@ int usage(const std::string& why) {
                "             REMUS-class prior, fin area from meta.json)\n"
                "  --bag FILE: a bag of the project's topics (as can_tools import writes) instead\n"
                "             of a dive folder\n"
+               "  --segment S: multiple-shooting segment length (s, default 30: long against\n"
+               "             the slow sway mode near zero sideslip; one TDMA cycle)\n"
                "  --thrust-inflow water|ground: the propeller's advance speed (default: the\n"
                "             --vehicle file's, else water, as a real propeller; ground only\n"
                "             for simulators that feed it the speed over ground)\n"

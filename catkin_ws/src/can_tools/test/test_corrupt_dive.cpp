@@ -269,7 +269,7 @@ TEST_F(CorruptDive, IdentifyTwiceGivesTheSameModel) {
   ASSERT_TRUE(identify(data, prior, opt, &a, &err)) << err;
   ASSERT_TRUE(identify(data, prior, opt, &b, &err)) << err;
   // A real fit, not two copies of the prior.
-  EXPECT_GE(a.segments, 10);
+  EXPECT_GE(a.segments, 5);  // 180 s of fit data in 30 s segments
   EXPECT_GE(a.iterations, 2);
   EXPECT_LT(a.final_cost, 0.7 * a.initial_cost);
   double moved = 0.0;

@@ -135,7 +135,9 @@ TEST(IdentificationMulti, TwoDivesTwoCurrentsOneParameterSet) {
   // Per-dive entries: segments add up, each dive's fit ends at 75 % of its own record.
   EXPECT_EQ(r.dives[0].segments + r.dives[1].segments, r.segments);
   for (size_t k = 0; k < 2; ++k) {
-    EXPECT_GE(r.dives[k].segments, 10);
+    // 135 s of fit data in segments of 30 s (the default): four whole ones and the remainder.
+    EXPECT_EQ(quietOptions().segment_s, 30.0);
+    EXPECT_EQ(r.dives[k].segments, 5);
     const double t_first = dives[k].dvl_t.front(), t_last = dives[k].dvl_t.back();
     EXPECT_NEAR(r.dives[k].fit_end_t, t_first + 0.75 * (t_last - t_first), 1e-6);
     // Noise-free data from the model family: the fit is nearly exact.

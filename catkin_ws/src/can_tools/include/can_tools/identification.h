@@ -45,7 +45,14 @@ struct IdentificationData {
 bool identificationDataFromDive(const Dive& dive, IdentificationData* data, std::string* error);
 
 struct IdentifyOptions {
-  double segment_s = 10.0;       ///< multiple-shooting segment length (s)
+  /// Multiple-shooting segment length (s). Long against the slowest velocity mode the filter
+  /// relies on: sway near zero sideslip, where the quadratic drag vanishes, decays in 10-20 s,
+  /// so in a 10 s segment its free initial state carried the steady sway the filter integrates
+  /// without a DVL; 30 s is also one TDMA cycle, the horizon over which the filter's velocity
+  /// comes from the model alone. Measured in can_tools/README.md ("Segment length").
+  double segment_s = 30.0;
+  /// Least segmented fit data a dive must give (s): the 10 segments of 10 s required before.
+  double min_fit_s = 100.0;
   double step_s = 0.1;           ///< RK4 step inside a segment (s)
   double fit_fraction = 0.75;    ///< first part of the dive used to fit; the rest is held out
   double min_depth_m = 1.0;      ///< segments only while this deep (m)
