@@ -116,7 +116,10 @@ TEST(Workflow, ModelFromLawnmowerANavigatesAllThreeDivesHonestly) {
 TEST(Workflow, ModelFromLawnmowerAAndUndulateSNavigatesTheCurrentDiveHonestly) {
   const IdentifyResult id = identifyOn({"lawnmower_a", "undulate_s"});
   ASSERT_EQ(id.dives.size(), 2u);
+  // The bound of the model from lawnmower_a alone: with 30 s segments the joint fit keeps the
+  // steady sway of level flight (it was 2.85 / 12.2 m with 10 s segments: a cross-track drift on
+  // the second leg); the rest is the first 100 s, as with that model. Measured 2.00 / 6.28 m.
   expectHonest("lawnmower_current_a (model a+u)", navigate("lawnmower_current_a", id.model),
-               {3.4, 14.5});
+               {2.4, 7.5});
   expectHonest("undulate_s (model a+u)", navigate("undulate_s", id.model), {3.0, 7.0});
 }
