@@ -325,13 +325,14 @@ std::vector<std::unique_ptr<Segment>> cutSegments(const IdentificationData& data
 // of a single dive's wall time and grows with the square of the number of dives.
 bool globalCovariance(ceres::Problem* problem, std::vector<std::array<double, 6>>& nu0,
                       double* theta, int n_free, std::vector<std::array<double, 2>>& currents,
-                      bool with_currents, Eigen::MatrixXd* cov) {
+                      bool with_currents, int threads, Eigen::MatrixXd* cov) {
   ceres::Problem::EvaluateOptions eo;
   for (auto& v : nu0) eo.parameter_blocks.push_back(v.data());
   eo.parameter_blocks.push_back(theta);
   if (with_currents)
     for (auto& c : currents) eo.parameter_blocks.push_back(c.data());
-  eo.num_threads = 1;
+  // Each residual block's Jacobian is computed on its own, so threads change no entry of it.
+  eo.num_threads = std::max(1, threads);
   ceres::CRSMatrix jac;
   double cost = 0.0;
   if (!problem->Evaluate(eo, &cost, nullptr, nullptr, &jac)) return false;
@@ -600,8 +601,14 @@ bool identify(const std::vector<IdentificationData>& dives, const nc::VehicleMod
   // Parameter uncertainty and correlations from the Jacobian at the solution.
   const int nt = static_cast<int>(free.size());
   Eigen::MatrixXd cg;
+  const auto cov_start = std::chrono::steady_clock::now();
   const bool have_cov =
-      globalCovariance(&problem, nu0, theta.data(), nt, currents, opt.estimate_current, &cg);
+      globalCovariance(&problem, nu0, theta.data(), nt, currents, opt.estimate_current,
+                       opt.threads, &cg);
+  if (opt.verbose)
+    std::fprintf(stderr, "[identify] parameter covariance: %.1f s\n",
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - cov_start)
+                     .count());
   // Tangent-space order is the free indices in ascending order.
   std::vector<int> free_sorted;
   for (const auto& f : free) free_sorted.push_back(f.index);
