@@ -602,13 +602,12 @@ bool identify(const std::vector<IdentificationData>& dives, const nc::VehicleMod
   const int nt = static_cast<int>(free.size());
   Eigen::MatrixXd cg;
   const auto cov_start = std::chrono::steady_clock::now();
-  const bool have_cov =
-      globalCovariance(&problem, nu0, theta.data(), nt, currents, opt.estimate_current,
-                       opt.threads, &cg);
+  const bool have_cov = globalCovariance(&problem, nu0, theta.data(), nt, currents,
+                                         opt.estimate_current, opt.threads, &cg);
   if (opt.verbose)
-    std::fprintf(stderr, "[identify] parameter covariance: %.1f s\n",
-                 std::chrono::duration<double>(std::chrono::steady_clock::now() - cov_start)
-                     .count());
+    std::fprintf(
+        stderr, "[identify] parameter covariance: %.1f s\n",
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - cov_start).count());
   // Tangent-space order is the free indices in ascending order.
   std::vector<int> free_sorted;
   for (const auto& f : free) free_sorted.push_back(f.index);
