@@ -1,5 +1,6 @@
 #include "can_tools/evaluation.h"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -306,63 +307,106 @@ RangeNis rangeNis(const RunResult& run) {
   return r;
 }
 
-bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string* error) {
-  std::ofstream out(path);
-  if (!out) {
-    *error = "cannot write " + path;
-    return false;
+namespace {
+
+// A CSV written through to_chars into one buffer: the same text as an ostream in std::fixed
+// with that precision (both round correctly), without the locale and printf machinery that
+// cost as much as reading the dive.
+class CsvText {
+ public:
+  CsvText& fixed(double v, int precision) {
+    char buf[64];
+    const std::to_chars_result r =
+        std::to_chars(buf, buf + sizeof(buf), v, std::chars_format::fixed, precision);
+    text_.append(buf, r.ec == std::errc() ? r.ptr : buf);
+    return *this;
   }
+  CsvText& operator<<(const std::string& s) {
+    text_ += s;
+    return *this;
+  }
+  CsvText& operator<<(const char* s) {
+    text_ += s;
+    return *this;
+  }
+  CsvText& operator<<(char c) {
+    text_ += c;
+    return *this;
+  }
+  bool write(const std::string& path, std::string* error) const {
+    std::ofstream out(path, std::ios::binary);
+    out.write(text_.data(), static_cast<std::streamsize>(text_.size()));
+    if (!out) *error = "cannot write " + path;
+    return static_cast<bool>(out);
+  }
+
+ private:
+  std::string text_;
+};
+
+}  // namespace
+
+bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string* error) {
+  CsvText out;
   out << "t,lat_deg,lon_deg,depth_m,north_m,east_m,var_north_m2,var_east_m2,cov_north_east_m2,"
          "u_mps,v_mps,w_mps\n";
-  out << std::fixed;
   for (const auto& r : run.rows) {
-    out << std::setprecision(3) << r.t << ',' << std::setprecision(8) << r.lat_deg << ','
-        << r.lon_deg << ',' << std::setprecision(3) << r.depth_m << ',' << r.north_m << ','
-        << r.east_m << ',' << std::setprecision(5) << r.var_n << ',' << r.var_e << ',' << r.cov_ne
-        << ',' << std::setprecision(4) << r.u << ',' << r.v << ',' << r.w << '\n';
+    out.fixed(r.t, 3) << ',';
+    out.fixed(r.lat_deg, 8) << ',';
+    out.fixed(r.lon_deg, 8) << ',';
+    out.fixed(r.depth_m, 3) << ',';
+    out.fixed(r.north_m, 3) << ',';
+    out.fixed(r.east_m, 3) << ',';
+    out.fixed(r.var_n, 5) << ',';
+    out.fixed(r.var_e, 5) << ',';
+    out.fixed(r.cov_ne, 5) << ',';
+    out.fixed(r.u, 4) << ',';
+    out.fixed(r.v, 4) << ',';
+    out.fixed(r.w, 4) << '\n';
   }
-  return static_cast<bool>(out);
+  return out.write(path, error);
 }
 
 bool writeStateCsv(const std::string& path, const RunResult& run, std::string* error) {
-  std::ofstream out(path);
-  if (!out) {
-    *error = "cannot write " + path;
-    return false;
-  }
+  CsvText out;
   // A bank's weights follow, one column per current hypothesis (weight_changing, ...).
   out << "t,heading_bias_deg,current_n_mps,current_e_mps,ship_north_m,ship_east_m";
   const bool bank = run.hypotheses.size() > 1;
   if (bank) {
     for (const std::string& h : run.hypotheses) out << ",weight_" << h;
   }
-  out << '\n' << std::fixed;
+  out << '\n';
   for (const auto& r : run.rows) {
-    out << std::setprecision(3) << r.t << ',' << r.heading_bias * nc::kRadToDeg << ','
-        << std::setprecision(4) << r.current_n << ',' << r.current_e << ',' << std::setprecision(2)
-        << r.ship_n << ',' << r.ship_e;
+    out.fixed(r.t, 3) << ',';
+    out.fixed(r.heading_bias * nc::kRadToDeg, 3) << ',';
+    out.fixed(r.current_n, 4) << ',';
+    out.fixed(r.current_e, 4) << ',';
+    out.fixed(r.ship_n, 2) << ',';
+    out.fixed(r.ship_e, 2);
     if (bank) {
-      out << std::setprecision(4);
-      for (double w : r.hypothesis_weights) out << ',' << w;
+      for (double w : r.hypothesis_weights) {
+        out << ',';
+        out.fixed(w, 4);
+      }
     }
     out << '\n';
   }
-  return static_cast<bool>(out);
+  return out.write(path, error);
 }
 
 bool writeInnovationCsv(const std::string& path, const RunResult& run, std::string* error) {
-  std::ofstream out(path);
-  if (!out) {
-    *error = "cannot write " + path;
-    return false;
-  }
-  out << "t,sensor,accepted,reason,nis,innovation_0,innovation_1,sigma_0,sigma_1\n" << std::fixed;
+  CsvText out;
+  out << "t,sensor,accepted,reason,nis,innovation_0,innovation_1,sigma_0,sigma_1\n";
   for (const auto& r : run.innovations) {
-    out << std::setprecision(3) << r.t << ',' << r.sensor << ',' << (r.accepted ? 1 : 0) << ','
-        << r.reason << ',' << std::setprecision(4) << r.nis << ',' << r.innovation[0] << ','
-        << r.innovation[1] << ',' << r.sigma[0] << ',' << r.sigma[1] << '\n';
+    out.fixed(r.t, 3) << ',' << r.sensor << ',' << (r.accepted ? "1" : "0") << ',' << r.reason
+                      << ',';
+    out.fixed(r.nis, 4) << ',';
+    out.fixed(r.innovation[0], 4) << ',';
+    out.fixed(r.innovation[1], 4) << ',';
+    out.fixed(r.sigma[0], 4) << ',';
+    out.fixed(r.sigma[1], 4) << '\n';
   }
-  return static_cast<bool>(out);
+  return out.write(path, error);
 }
 
 bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run, const Metrics* m,

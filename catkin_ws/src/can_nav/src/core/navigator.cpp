@@ -76,23 +76,11 @@ double nextSlot(double t, double cycle, const std::vector<double>& slots) {
   return best;
 }
 
-// P += s A B' for n x m A and B with m a measurement's size (1-3), as m outer products: a
-// general matrix product packs its operands first, which cost more than the arithmetic here.
-void addOuterProducts(double s, const Eigen::MatrixXd& a, const Eigen::MatrixXd& b,
-                      Eigen::MatrixXd* P) {
-  for (int k = 0; k < a.cols(); ++k) P->noalias() += (s * a.col(k)) * b.col(k).transpose();
-}
-
-// P <- (P + P') / 2 in place, against the asymmetry that rounding leaves after an update.
-void symmetrize(Eigen::MatrixXd* P) {
+// P's lower triangle from its upper one: the update writes the upper triangle only.
+void mirrorUpper(Eigen::MatrixXd* P) {
   const int n = static_cast<int>(P->rows());
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < j; ++i) {
-      const double m = 0.5 * ((*P)(i, j) + (*P)(j, i));
-      (*P)(i, j) = m;
-      (*P)(j, i) = m;
-    }
-  }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < j; ++i) (*P)(j, i) = (*P)(i, j);
 }
 
 }  // namespace
@@ -901,16 +889,21 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
     // gain, so P+ = P - K PHt' - PHt K' + K S K' leaves the considered states' own block
     // unchanged and updates only their cross-covariance with the corrected states. As two
     // rank-m products: P+ = P - K PHt' + V K', V = K S - PHt (zero on the optimal rows).
+    // On P's upper triangle only (symmetric rank updates), then mirrored:
+    // -(K PHt' + PHt K') as m rank-2 updates, + K S K' = (K L)(K L)' with S = L L'.
     K(consider, Eigen::all).setZero();
     x_.noalias() += K * y;
-    const Eigen::MatrixXd V = K * S - PHt;
-    addOuterProducts(-1.0, K, PHt, &P_);
-    addOuterProducts(1.0, V, K, &P_);
+    for (int k = 0; k < K.cols(); ++k)
+      P_.selfadjointView<Eigen::Upper>().rankUpdate(K.col(k), PHt.col(k), -1.0);
+    const Eigen::MatrixXd KL = K * llt.matrixL();
+    P_.selfadjointView<Eigen::Upper>().rankUpdate(KL, 1.0);
   } else {
+    // K PHt' = PHt S^-1 PHt' = G G' with G = PHt L^-T: one symmetric rank-m update.
     x_.noalias() += K * y;
-    addOuterProducts(-1.0, K, PHt, &P_);
+    const Eigen::MatrixXd G = llt.matrixL().solve(PHt.transpose()).transpose();
+    P_.selfadjointView<Eigen::Upper>().rankUpdate(G, -1.0);
   }
-  symmetrize(&P_);
+  mirrorUpper(&P_);
   x_(kRoll) = wrapAngle(x_(kRoll));
   x_(kYaw) = wrapAngle(x_(kYaw));
   if (layout_.has_bias) x_(layout_.bias()) = wrapAngle(x_(layout_.bias()));
