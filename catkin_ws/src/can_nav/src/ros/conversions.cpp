@@ -152,10 +152,14 @@ bool fromNavSatFix(const sensor_msgs::NavSatFix& msg, const core::LocalFrame& fr
   return true;
 }
 
+double toaOf(const can_msgs::OwttRange& msg) {
+  return (msg.toa.isZero() ? msg.header.stamp : msg.toa).toSec();
+}
+
 bool fromOwttRange(const can_msgs::OwttRange& msg, const core::LocalFrame* frame,
                    core::RangeMeasurement* m) {
   core::RangeMeasurement r;
-  r.toa = msg.toa.isZero() ? msg.header.stamp.toSec() : msg.toa.toSec();
+  r.toa = toaOf(msg);
   r.tol = msg.tol.toSec();
   r.range = msg.range;
   r.range_variance = msg.range_variance > 0.0 ? msg.range_variance : 0.0;

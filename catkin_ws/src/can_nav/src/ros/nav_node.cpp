@@ -170,7 +170,7 @@ void NavNode::run() {
 double NavNode::stampOf(const Item& item) const {
   if (item.type == kRange) {
     const auto& m = *boost::static_pointer_cast<const can_msgs::OwttRange>(item.msg);
-    return (m.toa.isZero() ? m.header.stamp : m.toa).toSec();
+    return toaOf(m);
   }
   // Every other input type starts with a Header; read it through the concrete type.
   switch (item.type) {

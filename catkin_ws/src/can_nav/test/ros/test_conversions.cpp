@@ -507,3 +507,13 @@ TEST(NavMarkers, DrawsKeepsClearsAndSkipsNan) {
   EXPECT_EQ(countNs(b, "vehicle_ellipse"), 0);
   EXPECT_GT(markers.nanMarkers(), nan_before);
 }
+
+// One TOA rule for the queue's ordering and the range itself: the modem's TOA when it has one,
+// else the message stamp.
+TEST(Conversions, ToaIsTheModemsElseTheStamp) {
+  can_msgs::OwttRange msg;
+  msg.header.stamp = ros::Time(1500000000.25);
+  EXPECT_DOUBLE_EQ(cr::toaOf(msg), 1500000000.25);
+  msg.toa = ros::Time(1499999999.5);
+  EXPECT_DOUBLE_EQ(cr::toaOf(msg), 1499999999.5);
+}

@@ -94,7 +94,9 @@ bool isUsableFix(const sensor_msgs::NavSatFix& msg);
 ///        !isUsableFix(msg).
 bool fromNavSatFix(const sensor_msgs::NavSatFix& msg, const core::LocalFrame& frame,
                    Eigen::Vector3d* ned);
-/// OWTT range: TOA from msg.toa (msg.header.stamp when toa is zero), TOL from msg.tol.
+/// A range's time of arrival (s, UTC): msg.toa, or msg.header.stamp when toa is zero.
+double toaOf(const can_msgs::OwttRange& msg);
+/// OWTT range: TOA from toaOf(msg), TOL from msg.tol.
 /// @param frame local frame for the ship position; nullptr (no origin yet) drops the position.
 /// @return false when the times or the range are not finite or the range is not positive.
 bool fromOwttRange(const can_msgs::OwttRange& msg, const core::LocalFrame* frame,
