@@ -112,18 +112,16 @@ visualization_msgs::MarkerArray NavMarkers::build(const core::Estimate& est, boo
              kEllipseSegments, &m),
          &m);
   const int n_circles = params_.marker_range_circles;
-  for (const CircleRecord& c : accepted_circles_)
-    keep(toCircleMarker(
-             c.center_ne, c.depth, c.radius, c.time,
-             style("ranges_accepted", static_cast<int>(c.seq % n_circles), kAcceptedRange, 0.8),
-             kCircleSegments, &m),
-         &m);
-  for (const CircleRecord& c : rejected_circles_)
-    keep(toCircleMarker(
-             c.center_ne, c.depth, c.radius, c.time,
-             style("ranges_rejected", static_cast<int>(c.seq % n_circles), kRejectedRange, 1.0),
-             kCircleSegments, &m),
-         &m);
+  auto circles = [&](const std::deque<CircleRecord>& kept, const char* ns, const Rgba& color,
+                     double width) {
+    for (const CircleRecord& c : kept)
+      keep(toCircleMarker(c.center_ne, c.depth, c.radius, c.time,
+                          style(ns, static_cast<int>(c.seq % n_circles), color, width),
+                          kCircleSegments, &m),
+           &m);
+  };
+  circles(accepted_circles_, "ranges_accepted", kAcceptedRange, 0.8);
+  circles(rejected_circles_, "ranges_rejected", kRejectedRange, 1.0);
   if (have_estimate) {
     keep(toEllipseMarker(est.position.head<2>(), est.position(2),
                          est.position_cov.topLeftCorner<2, 2>(), est.time,
