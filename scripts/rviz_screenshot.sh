@@ -87,12 +87,12 @@ rosparam set /use_sim_time true
 origin=$(python3 -c 'import json, sys; o = json.load(open(sys.argv[1]))["origin"]
 print(o["lat_deg"], o["lon_deg"])' "$dataset/meta.json")
 cat >"$work/overlay.yaml" <<EOF
-marker_period: 0.5
-time_jump_threshold: 300.0
+marker_period_s: 0.5
+time_jump_threshold_s: 300.0
 origin:
   from_first_fix: false
-  latitude: ${origin% *}
-  longitude: ${origin#* }
+  latitude_deg: ${origin% *}
+  longitude_deg: ${origin#* }
 nav:
   reorder_window: 5.0
 EOF

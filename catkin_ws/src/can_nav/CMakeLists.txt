@@ -8,6 +8,7 @@ find_package(catkin REQUIRED COMPONENTS
   can_msgs
   diagnostic_msgs
   geometry_msgs
+  marine_io
   nav_msgs
   nodelet
   pluginlib
@@ -26,7 +27,7 @@ find_package(Threads REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_config ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS can_msgs diagnostic_msgs geometry_msgs nav_msgs nodelet pluginlib roscpp
+  CATKIN_DEPENDS can_msgs diagnostic_msgs geometry_msgs marine_io nav_msgs nodelet pluginlib roscpp
     sensor_msgs tf2_ros visualization_msgs
   DEPENDS CERES EIGEN3 GeographicLib YAML_CPP
 )
@@ -52,23 +53,28 @@ add_library(${PROJECT_NAME}_config src/config/config_io.cpp)
 target_link_libraries(${PROJECT_NAME}_config PUBLIC ${PROJECT_NAME}_core yaml-cpp)
 target_compile_options(${PROJECT_NAME}_config PRIVATE -Wall -Wextra)
 
-# ROS glue: conversions + NavNode, wrapped by the nodelet and the node. Only these targets see
+# ROS glue: conversions + CanNavRos, wrapped by the nodelet and the node. Only these targets see
 # the catkin include dirs; the two libraries above stay ROS-free.
-add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/nav_diagnostics.cpp src/ros/nav_markers.cpp
-  src/ros/nav_node.cpp src/ros/nav_params.cpp)
+add_library(${PROJECT_NAME}_ros
+  src/ros/can_nav_ros.cpp
+  src/ros/conversions.cpp
+  src/ros/nav_diagnostics.cpp
+  src/ros/nav_markers.cpp
+  src/ros/nav_params.cpp
+)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_config ${PROJECT_NAME}_core
   ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE -Wall -Wextra)
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
-add_library(${PROJECT_NAME}_nodelet src/ros/nav_nodelet.cpp)
+add_library(${PROJECT_NAME}_nodelet src/ros/nodelet.cpp)
 target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_nodelet PRIVATE -Wall -Wextra)
 
 # Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
-add_executable(${PROJECT_NAME}_node_exe src/ros/can_nav_node.cpp)
+add_executable(${PROJECT_NAME}_node_exe src/ros/node.cpp)
 set_target_properties(${PROJECT_NAME}_node_exe PROPERTIES OUTPUT_NAME ${PROJECT_NAME}_node)
 target_include_directories(${PROJECT_NAME}_node_exe SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_node_exe ${PROJECT_NAME}_ros ${catkin_LIBRARIES})

@@ -14,6 +14,7 @@
   <depend>can_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <depend>geometry_msgs</depend>
+  <depend>marine_io</depend>
   <depend>nav_msgs</depend>
   <depend>nodelet</depend>
   <depend>pluginlib</depend>

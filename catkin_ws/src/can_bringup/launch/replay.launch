@@ -3,7 +3,7 @@
      from a dive folder, see can_tools/README.md, or a recording of the vehicle stack's
      inputs). The launch ENDS when the bag has played: the player is required,
      and it waits `tail` seconds of wall time after the last message so that can_nav flushes
-     its reorder buffer (after its idle_flush_timeout, 2 s of wall time by default) and its last
+     its reorder buffer (after its idle_flush_timeout_s, 2 s of wall time by default) and its last
      outputs are published and recorded before everything is torn down.
 
      roslaunch can_bringup replay.launch bag:=dive.bag [rate:=10] [gui:=true] [record:=out.bag]
@@ -51,8 +51,8 @@
   <param name="can_nav/nav/reorder_window" value="$(arg reorder_window)"/>
   <group if="$(eval origin_lat != '' and origin_lon != '')">
     <param name="can_nav/origin/from_first_fix" value="false"/>
-    <param name="can_nav/origin/latitude" value="$(arg origin_lat)"/>
-    <param name="can_nav/origin/longitude" value="$(arg origin_lon)"/>
+    <param name="can_nav/origin/latitude_deg" value="$(arg origin_lat)"/>
+    <param name="can_nav/origin/longitude_deg" value="$(arg origin_lon)"/>
   </group>
 
   <node pkg="can_bringup" type="play_bag" name="replay_player" output="screen"

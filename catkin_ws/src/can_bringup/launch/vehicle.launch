@@ -103,8 +103,8 @@
   <param name="can_nav/nav/ship_position_source" value="$(arg ship_position_source)"/>
   <group if="$(eval origin_lat != '' and origin_lon != '')">
     <param name="can_nav/origin/from_first_fix" value="false"/>
-    <param name="can_nav/origin/latitude" value="$(arg origin_lat)"/>
-    <param name="can_nav/origin/longitude" value="$(arg origin_lon)"/>
+    <param name="can_nav/origin/latitude_deg" value="$(arg origin_lat)"/>
+    <param name="can_nav/origin/longitude_deg" value="$(arg origin_lon)"/>
   </group>
 
   <group if="$(arg moos)">

@@ -16,15 +16,15 @@ publish_tf: true            # broadcast map -> base_link with every odometry mes
 # Geodetic origin of `map` (local NED/ENU tangent plane, GeographicLib LocalCartesian).
 origin:
   from_first_fix: true      # true: the first valid vehicle or ship GPS fix; false: the keys below
-  # latitude: 41.5          # (deg, WGS-84); required when from_first_fix is false
-  # longitude: -70.6        # (deg, WGS-84); required when from_first_fix is false
-  # height: 0.0             # ellipsoid height of the origin (m)
+  # latitude_deg: 41.5      # (WGS-84); required when from_first_fix is false
+  # longitude_deg: -70.6    # (WGS-84); required when from_first_fix is false
+  # height_m: 0.0           # ellipsoid height of the origin
 
-output_period: 0.1          # minimum message time between outputs (s); 0 = every filter step
-time_jump_threshold: 10.0   # an input stamped this far behind the newest one resets the filter (s)
-idle_flush_timeout: 2.0     # wall time without any input before the reorder buffer is flushed (s)
-diagnostics_period: 1.0     # wall time between /diagnostics and ~status messages (s)
-input_timeout: 5.0          # wall age after which a required input is reported stale (s)
+output_period_s: 0.1        # minimum message time between outputs (s); 0 = every filter step
+time_jump_threshold_s: 10.0 # an input stamped this far behind the newest one resets the filter (s)
+idle_flush_timeout_s: 2.0   # wall time without any input before the reorder buffer is flushed (s)
+diagnostics_period_s: 1.0   # wall time between /diagnostics and ~status messages (s)
+input_timeout_s: 5.0        # wall age after which a required input is reported stale (s)
 queue_size: 100             # subscriber queue per input topic (messages)
 max_queue: 10000            # messages waiting for the filter thread; the oldest are dropped beyond
 
@@ -32,9 +32,9 @@ max_queue: 10000            # messages waiting for the filter thread; the oldest
 # message): vehicle and ship tracks, 3-sigma ellipses (Mahalanobis distance 3, 98.9 %) at range
 # updates and now, range circles around the ship at TOL (accepted green, rejected red).
 publish_markers: true
-marker_period: 1.0          # wall time between ~markers messages (s)
+marker_period_s: 1.0        # wall time between ~markers messages (s)
 marker_ellipses: 20         # ellipses kept from past accepted range updates (ids cycle)
 marker_range_circles: 10    # range circles kept, accepted and rejected each (ids cycle)
-track_period: 1.0           # message time between kept track points (s)
-track_min_distance: 0.5     # distance between kept track points (m)
+track_period_s: 1.0         # message time between kept track points (s)
+track_min_distance_m: 0.5   # distance between kept track points (m)
 track_max_points: 5000      # points per track; the oldest are dropped beyond (bounded memory)

@@ -4,11 +4,26 @@
 #include <iomanip>
 #include <sstream>
 
+#include <marine_io/ros/params.h>
+
 #include "can_nav/config_io.h"
 
 namespace can_nav {
 namespace ros_glue {
 namespace {
+
+// A parameter renamed to carry its unit (CONTRIBUTING.md): the old name is still read, with a
+// warning naming the new one (marine_io::getRenamedParam; the old name wins, it can only come
+// from a user's file over the new-name defaults). Logged like optionalParam.
+double renamedParam(const ::ros::NodeHandle& pnh, const std::string& name, const std::string& key,
+                    const std::string& old_key, double fallback) {
+  double value = fallback;
+  const bool found =
+      marine_io::getRenamedParam(pnh, marine_io::Renamed{key, old_key, {}}, &value, name);
+  ROS_INFO_NAMED(name, "param %s = %g%s", pnh.resolveName(key).c_str(), value,
+                 found ? "" : " (default)");
+  return value;
+}
 
 // The filter parameters live on the parameter server as a map. Writing it back out as YAML
 // keeps one parser (loadNavParamsFromYaml), so a typo'd key fails here exactly as it does for
@@ -93,13 +108,15 @@ bool loadNodeParams(const ::ros::NodeHandle& pnh, const std::string& name, NodeP
   p.origin_from_first_fix =
       optionalParam(pnh, name, "origin/from_first_fix", p.origin_from_first_fix);
   if (!p.origin_from_first_fix) {
-    if (!pnh.getParam("origin/latitude", p.origin_latitude) ||
-        !pnh.getParam("origin/longitude", p.origin_longitude)) {
-      *error = pnh.resolveName("origin/latitude") + " and " + pnh.resolveName("origin/longitude") +
+    const marine_io::Renamed lat{"origin/latitude_deg", "origin/latitude", {}};
+    const marine_io::Renamed lon{"origin/longitude_deg", "origin/longitude", {}};
+    if (!marine_io::getRenamedParam(pnh, lat, &p.origin_latitude, name) ||
+        !marine_io::getRenamedParam(pnh, lon, &p.origin_longitude, name)) {
+      *error = pnh.resolveName(lat.key) + " and " + pnh.resolveName(lon.key) +
                " are required when origin/from_first_fix is false";
       return false;
     }
-    p.origin_height = optionalParam(pnh, name, "origin/height", p.origin_height);
+    p.origin_height = renamedParam(pnh, name, "origin/height_m", "origin/height", p.origin_height);
     if (!(std::abs(p.origin_latitude) < 90.0) || !(std::abs(p.origin_longitude) <= 360.0) ||
         !std::isfinite(p.origin_height)) {
       std::ostringstream s;
@@ -111,19 +128,23 @@ bool loadNodeParams(const ::ros::NodeHandle& pnh, const std::string& name, NodeP
     ROS_INFO_NAMED(name, "origin %.8f, %.8f, %.2f m", p.origin_latitude, p.origin_longitude,
                    p.origin_height);
   }
-  p.output_period = optionalParam(pnh, name, "output_period", p.output_period);
-  p.time_jump_threshold = optionalParam(pnh, name, "time_jump_threshold", p.time_jump_threshold);
-  p.idle_flush_timeout = optionalParam(pnh, name, "idle_flush_timeout", p.idle_flush_timeout);
-  p.diagnostics_period = optionalParam(pnh, name, "diagnostics_period", p.diagnostics_period);
-  p.input_timeout = optionalParam(pnh, name, "input_timeout", p.input_timeout);
+  p.output_period = renamedParam(pnh, name, "output_period_s", "output_period", p.output_period);
+  p.time_jump_threshold = renamedParam(pnh, name, "time_jump_threshold_s", "time_jump_threshold",
+                                       p.time_jump_threshold);
+  p.idle_flush_timeout =
+      renamedParam(pnh, name, "idle_flush_timeout_s", "idle_flush_timeout", p.idle_flush_timeout);
+  p.diagnostics_period =
+      renamedParam(pnh, name, "diagnostics_period_s", "diagnostics_period", p.diagnostics_period);
+  p.input_timeout = renamedParam(pnh, name, "input_timeout_s", "input_timeout", p.input_timeout);
   p.queue_size = optionalParam(pnh, name, "queue_size", p.queue_size);
   p.max_queue = optionalParam(pnh, name, "max_queue", p.max_queue);
   p.publish_markers = optionalParam(pnh, name, "publish_markers", p.publish_markers);
-  p.marker_period = optionalParam(pnh, name, "marker_period", p.marker_period);
+  p.marker_period = renamedParam(pnh, name, "marker_period_s", "marker_period", p.marker_period);
   p.marker_ellipses = optionalParam(pnh, name, "marker_ellipses", p.marker_ellipses);
   p.marker_range_circles = optionalParam(pnh, name, "marker_range_circles", p.marker_range_circles);
-  p.track_period = optionalParam(pnh, name, "track_period", p.track_period);
-  p.track_min_distance = optionalParam(pnh, name, "track_min_distance", p.track_min_distance);
+  p.track_period = renamedParam(pnh, name, "track_period_s", "track_period", p.track_period);
+  p.track_min_distance =
+      renamedParam(pnh, name, "track_min_distance_m", "track_min_distance", p.track_min_distance);
   p.track_max_points = optionalParam(pnh, name, "track_max_points", p.track_max_points);
   *error = validateNodeParams(p);
   if (!error->empty()) return false;
@@ -162,12 +183,12 @@ std::string validateNodeParams(const NodeParams& p) {
   if (!(p.output_period >= 0.0) || !(p.time_jump_threshold > 0.0) ||
       !(p.idle_flush_timeout > 0.0) || !(p.diagnostics_period > 0.0) || !(p.input_timeout > 0.0) ||
       p.queue_size < 1 || p.max_queue < 1)
-    return "output_period must be >= 0; time_jump_threshold, idle_flush_timeout, "
-           "diagnostics_period, input_timeout > 0; queue_size, max_queue >= 1";
+    return "output_period_s must be >= 0; time_jump_threshold_s, idle_flush_timeout_s, "
+           "diagnostics_period_s, input_timeout_s > 0; queue_size, max_queue >= 1";
   if (!(p.marker_period > 0.0) || p.marker_ellipses < 0 || p.marker_range_circles < 0 ||
       !(p.track_period >= 0.0) || !(p.track_min_distance >= 0.0) || p.track_max_points < 2)
-    return "marker_period must be > 0; marker_ellipses, marker_range_circles, track_period, "
-           "track_min_distance >= 0; track_max_points >= 2";
+    return "marker_period_s must be > 0; marker_ellipses, marker_range_circles, track_period_s, "
+           "track_min_distance_m >= 0; track_max_points >= 2";
   return "";
 }
 

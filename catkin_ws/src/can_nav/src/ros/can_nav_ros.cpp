@@ -1,4 +1,4 @@
-#include "can_nav/ros/nav_node.h"
+#include "can_nav/ros/can_nav_ros.h"
 
 #include "can_nav/ros/nav_diagnostics.h"
 
@@ -6,6 +6,7 @@
 #include <cmath>
 #include <iomanip>
 #include <sstream>
+#include <stdexcept>
 
 #include <can_msgs/ActuatorState.h>
 #include <can_msgs/Depth.h>
@@ -35,14 +36,15 @@ double secondsBetween(Clock::time_point a, Clock::time_point b) {
 
 }  // namespace
 
-NavNode::NavNode(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh, const std::string& name)
+CanNavRos::CanNavRos(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh,
+                     const std::string& name)
     : name_(name), nh_(nh), pnh_(pnh) {
-  if (!loadParams()) return;
+  std::string error;
+  if (!loadNodeParams(pnh_, name_, &node_params_, &nav_params_, &model_, &error))
+    throw std::runtime_error(error);
   nav_.reset(new core::NavigatorBank(nav_params_, model_));
-  if (!nav_->configError().empty()) {
-    NODELET_FATAL("filter configuration: %s", nav_->configError().c_str());
-    return;
-  }
+  if (!nav_->configError().empty())
+    throw std::runtime_error("filter configuration: " + nav_->configError());
   nav_->setUpdateCallback([this](const core::UpdateRecord& r) { onUpdate(r); });
   if (!node_params_.origin_from_first_fix) {
     frame_.reset(new core::LocalFrame(node_params_.origin_latitude, node_params_.origin_longitude,
@@ -64,14 +66,13 @@ NavNode::NavNode(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh, cons
   subscribe();  // before the worker starts: it reads the topic names
   last_report_ = last_markers_ = Clock::now();
   running_ = true;
-  worker_ = std::thread(&NavNode::run, this);
-  ok_ = true;
+  worker_ = std::thread(&CanNavRos::run, this);
   NODELET_INFO("can_nav running: estimator %s, origin %s",
                core::variantName(nav_params_.variant).c_str(),
                frame_ ? "from parameters" : "from the first GPS fix");
 }
 
-NavNode::~NavNode() {
+CanNavRos::~CanNavRos() {
   // Subscribers first, so no callback can queue while the worker winds down.
   for (auto& s : subs_) s.shutdown();
   running_ = false;
@@ -79,17 +80,8 @@ NavNode::~NavNode() {
   if (worker_.joinable()) worker_.join();
 }
 
-bool NavNode::loadParams() {
-  std::string error;
-  if (!loadNodeParams(pnh_, name_, &node_params_, &nav_params_, &model_, &error)) {
-    NODELET_FATAL("%s", error.c_str());
-    return false;
-  }
-  return true;
-}
-
 template <class M>
-void NavNode::enqueue(Input type, const boost::shared_ptr<const M>& msg) {
+void CanNavRos::enqueue(Input type, const boost::shared_ptr<const M>& msg) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (queue_.size() >= static_cast<size_t>(node_params_.max_queue)) {
@@ -101,7 +93,7 @@ void NavNode::enqueue(Input type, const boost::shared_ptr<const M>& msg) {
   cv_.notify_one();
 }
 
-void NavNode::subscribe() {
+void CanNavRos::subscribe() {
   const int q = node_params_.queue_size;
   auto topic = [this](Input in, const std::string& name) {
     stats_[in].topic = nh_.resolveName(name);
@@ -131,7 +123,7 @@ void NavNode::subscribe() {
     NODELET_INFO("input %s: %s", kInputNames[i], stats_[i].topic.c_str());
 }
 
-void NavNode::run() {
+void CanNavRos::run() {
   Clock::time_point last_input = Clock::now();
   while (running_) {
     std::deque<Item> batch;
@@ -167,7 +159,7 @@ void NavNode::run() {
   }
 }
 
-double NavNode::stampOf(const Item& item) const {
+double CanNavRos::stampOf(const Item& item) const {
   if (item.type == kRange) {
     const auto& m = *boost::static_pointer_cast<const can_msgs::OwttRange>(item.msg);
     return toaOf(m);
@@ -189,11 +181,11 @@ double NavNode::stampOf(const Item& item) const {
   }
 }
 
-void NavNode::glueReject(const std::string& reason, const std::string& sensor) {
+void CanNavRos::glueReject(const std::string& reason, const std::string& sensor) {
   ++glue_rejections_[reason + ":" + sensor];
 }
 
-bool NavNode::ensureOrigin(const sensor_msgs::NavSatFix& fix) {
+bool CanNavRos::ensureOrigin(const sensor_msgs::NavSatFix& fix) {
   if (frame_) return true;
   if (!isUsableFix(fix)) return false;
   frame_.reset(new core::LocalFrame(fix.latitude, fix.longitude, 0.0));
@@ -201,7 +193,7 @@ bool NavNode::ensureOrigin(const sensor_msgs::NavSatFix& fix) {
   return true;
 }
 
-void NavNode::resetFilter(const std::string& why) {
+void CanNavRos::resetFilter(const std::string& why) {
   NODELET_WARN("resetting the filter: %s", why.c_str());
   nav_.reset(new core::NavigatorBank(nav_params_, model_));
   nav_->setUpdateCallback([this](const core::UpdateRecord& r) { onUpdate(r); });
@@ -211,13 +203,13 @@ void NavNode::resetFilter(const std::string& why) {
   clearDisplayState();
 }
 
-void NavNode::clearDisplayState() {
+void CanNavRos::clearDisplayState() {
   pending_ranges_.clear();
   awaiting_odom_.clear();
   if (markers_) markers_->clear();
 }
 
-void NavNode::handle(const Item& item) {
+void CanNavRos::handle(const Item& item) {
   InputStats& st = stats_[item.type];
   const char* sensor = kInputNames[item.type];
   ++st.count;
@@ -318,7 +310,7 @@ void NavNode::handle(const Item& item) {
   }
 }
 
-void NavNode::onUpdate(const core::UpdateRecord& rec) {
+void CanNavRos::onUpdate(const core::UpdateRecord& rec) {
   if (rec.sensor == core::Sensor::kRange) {
     // Called inside the update, so the state is the one right after this range.
     auto it = std::find_if(pending_ranges_.begin(), pending_ranges_.end(),
@@ -342,7 +334,7 @@ void NavNode::onUpdate(const core::UpdateRecord& rec) {
   innovation_pub_.publish(msg);
 }
 
-void NavNode::publishEstimate() {
+void CanNavRos::publishEstimate() {
   if (!nav_->initialized() || !frame_) return;
   const core::Estimate est = nav_->estimate();
   // A fused range is the correction a helm waits for: it goes out at once, not at the next
@@ -394,14 +386,14 @@ void NavNode::publishEstimate() {
   }
 }
 
-void NavNode::publishMarkers() {
+void CanNavRos::publishMarkers() {
   const bool have_estimate = nav_->initialized() && last_output_time_ > -1e299;
   visualization_msgs::MarkerArray::Ptr array(new visualization_msgs::MarkerArray(
       markers_->build(nav_->estimate(), have_estimate, nav_->shipInitialized())));
   if (!array->markers.empty()) marker_pub_.publish(array);
 }
 
-void NavNode::publishStatusAndDiagnostics(Clock::time_point now) {
+void CanNavRos::publishStatusAndDiagnostics(Clock::time_point now) {
   const double dt = secondsBetween(last_report_, now);
   last_report_ = now;
   const core::Estimate est = nav_->estimate();

@@ -36,19 +36,18 @@
 namespace can_nav {
 namespace ros_glue {
 
-class NavNode {
+class CanNavRos {
  public:
-  /// Reads parameters and, when they are valid, subscribes and starts the worker. Never waits.
+  /// Reads and checks the parameters, subscribes and starts the worker. Never waits.
   /// @param nh inputs are subscribed relative to it; @param pnh parameters and outputs;
   /// @param name the nodelet's (or node's) name, for logging.
-  NavNode(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh, const std::string& name);
+  /// @throws std::runtime_error naming the parameter and why, when they are unusable.
+  CanNavRos(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh, const std::string& name);
   /// Stops and joins the worker; publishes nothing.
-  ~NavNode();
-  NavNode(const NavNode&) = delete;
-  NavNode& operator=(const NavNode&) = delete;
+  ~CanNavRos();
+  CanNavRos(const CanNavRos&) = delete;
+  CanNavRos& operator=(const CanNavRos&) = delete;
 
-  /// False when the parameters were unusable; the node then does nothing.
-  bool ok() const { return ok_; }
   /// For the NODELET_* logging macros.
   const std::string& getName() const { return name_; }
 
@@ -68,7 +67,6 @@ class NavNode {
     double last_stamp = 0.0;
   };
 
-  bool loadParams();
   void subscribe();
   template <class M>
   void enqueue(Input type, const boost::shared_ptr<const M>& msg);
@@ -87,7 +85,6 @@ class NavNode {
 
   const std::string name_;
   ::ros::NodeHandle nh_, pnh_;
-  bool ok_ = false;
 
   NodeParams node_params_;
   core::NavParams nav_params_;
