@@ -37,6 +37,9 @@ add_library(${PROJECT_NAME}_core
   src/core/latency_window.cpp
   src/core/navigator.cpp
   src/core/navigator_bank.cpp
+  src/core/navigator_clones.cpp
+  src/core/navigator_predict.cpp
+  src/core/navigator_update.cpp
   src/core/observations.cpp
   src/core/params.cpp
   src/core/process_model.cpp

@@ -1,0 +1,101 @@
+// Navigator: the set of ship clones taken at launch times (delayed states for the ranges).
+#include "can_nav/core/navigator.h"
+
+#include <cmath>
+
+#include "can_nav/core/viz_geometry.h"
+
+namespace can_nav {
+namespace core {
+
+void Navigator::addClone(double t) {
+  const int n = static_cast<int>(x_.size());
+  const int s = layout_.ship();
+  x_.conservativeResize(n + kShipDim);
+  x_.tail<kShipDim>() = x_.segment<kShipDim>(s);
+  Eigen::MatrixXd P(n + kShipDim, n + kShipDim);
+  P.topLeftCorner(n, n) = P_;
+  P.topRightCorner(n, kShipDim) = P_.middleCols(s, kShipDim);
+  P.bottomLeftCorner(kShipDim, n) = P_.middleRows(s, kShipDim);
+  P.bottomRightCorner<kShipDim, kShipDim>() = P_.block<kShipDim, kShipDim>(s, s);
+  P_.swap(P);
+  clones_.push_back({t});
+}
+
+void Navigator::addExtrapolatedClone(double tol) {
+  // No clone was taken at this TOL (an off-schedule launch): reconstruct the ship at TOL from
+  // the constant-velocity model run backwards, with the process noise of that interval.
+  addClone(tol);
+  const int c = layout_.clone(static_cast<int>(clones_.size()) - 1);
+  const double dt = time_ - tol;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Identity(x_.size(), x_.size());
+  J(c + kShipN, c + kShipVn) = -dt;
+  J(c + kShipE, c + kShipVe) = -dt;
+  x_(c + kShipN) -= dt * x_(c + kShipVn);
+  x_(c + kShipE) -= dt * x_(c + kShipVe);
+  P_ = J * P_ * J.transpose();
+  const double q = params_.q_ship_accel * params_.q_ship_accel * dt * dt * dt / 3.0 +
+                   params_.q_ship_position * params_.q_ship_position * dt;
+  P_(c + kShipN, c + kShipN) += q;
+  P_(c + kShipE, c + kShipE) += q;
+}
+
+void Navigator::removeClone(size_t i) {
+  const int c = layout_.clone(static_cast<int>(i));
+  const int n = static_cast<int>(x_.size());
+  const int tail = n - c - kShipDim;
+  Eigen::VectorXd x(n - kShipDim);
+  x << x_.head(c), x_.tail(tail);
+  Eigen::MatrixXd P(n - kShipDim, n - kShipDim);
+  P.topLeftCorner(c, c) = P_.topLeftCorner(c, c);
+  P.topRightCorner(c, tail) = P_.topRightCorner(c, tail);
+  P.bottomLeftCorner(tail, c) = P_.bottomLeftCorner(tail, c);
+  P.bottomRightCorner(tail, tail) = P_.bottomRightCorner(tail, tail);
+  x_.swap(x);
+  P_.swap(P);
+  clones_.erase(clones_.begin() + static_cast<long>(i));
+}
+
+void Navigator::marginalizeOldClones() {
+  // Marginalizing a Gaussian is dropping its rows and columns; no pending range can use a
+  // clone older than the longest travel time we accept.
+  for (size_t i = 0; i < clones_.size();) {
+    if (time_ - clones_[i].time > params_.clone_max_age) {
+      removeClone(i);
+    } else {
+      ++i;
+    }
+  }
+}
+
+int Navigator::findClone(double tol) const {
+  for (size_t i = 0; i < clones_.size(); ++i) {
+    if (std::abs(clones_[i].time - tol) <= params_.clone_match_tolerance)
+      return static_cast<int>(i);
+  }
+  return -1;
+}
+
+bool Navigator::shipAtLaunch(double tol, Eigen::Vector2d* ship_ne) const {
+  const int i = findClone(tol);
+  if (i < 0) return false;
+  *ship_ne = x_.segment<2>(layout_.clone(i) + kShipN);
+  return true;
+}
+
+Navigator::RangeGeometry Navigator::rangeGeometry(const RangeMeasurement& m) const {
+  RangeGeometry g;
+  g.vehicle_depth = x_(kPosD);
+  g.position_ne = x_.segment<2>(kPosN);
+  g.position_cov = P_.block<2, 2>(kPosN, kPosN);
+  g.have_ship = shipAtLaunch(m.tol, &g.ship_ne);
+  g.horizontal_range = horizontalRange(m.range, g.vehicle_depth - shipDepth(m));
+  return g;
+}
+
+double Navigator::shipDepth(const RangeMeasurement& m) const {
+  return m.ship_depth >= 0.0 ? m.ship_depth : params_.default_ship_depth;
+}
+
+}  // namespace core
+}  // namespace can_nav

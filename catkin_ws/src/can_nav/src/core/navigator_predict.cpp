@@ -1,0 +1,176 @@
+// Navigator: the prediction step (process model, covariance, the slow states' noise, clones at
+// TDMA slots).
+#include "can_nav/core/navigator.h"
+
+#include <cmath>
+#include <limits>
+
+#include "can_nav/core/geometry.h"
+
+namespace can_nav {
+namespace core {
+namespace {
+
+// y = A x for a fixed NV x NV matrix A, as NV column updates of a fixed-size accumulator: the
+// compiler vectorizes and unrolls these, where a general matrix-vector product per column of P
+// spent most of its time on dispatch.
+template <int NV, typename M>
+Eigen::Matrix<double, NV, 1> timesColumn(const M& a, const double* x) {
+  Eigen::Matrix<double, NV, 1> y = a.col(0) * x[0];
+  for (int k = 1; k < NV; ++k) y += a.col(k) * x[k];
+  return y;
+}
+
+// P <- F P F' for F = blockdiag(F_v, I): only the vehicle's NV rows and columns change. With P
+// symmetric that is [F P_vv F', F P_vr; P_rv F', P_rr]: F times each column's vehicle part,
+// one NV x NV product, and the lower-left block is the transpose of the upper-right.
+// fp: work space, NV x n.
+template <int NV>
+void propagateCovariance(const Eigen::MatrixXd& F, Eigen::MatrixXd* P, Eigen::MatrixXd* fp) {
+  const int n = static_cast<int>(P->rows());
+  const Eigen::Map<const Eigen::Matrix<double, NV, NV>> f(F.data());
+  fp->resize(NV, n);
+  for (int j = 0; j < n; ++j) fp->col(j) = timesColumn<NV>(f, P->col(j).data());
+  P->topRightCorner(NV, n - NV) = fp->rightCols(n - NV);
+  P->bottomLeftCorner(n - NV, NV) = fp->rightCols(n - NV).transpose();
+  // (F P_vv) F': column j is (F P_vv) times row j of F.
+  const Eigen::Matrix<double, NV, NV> fpv = fp->leftCols(NV);
+  const Eigen::Matrix<double, NV, NV> ft = f.transpose();
+  for (int j = 0; j < NV; ++j)
+    P->col(j).template head<NV>() = timesColumn<NV>(fpv, ft.col(j).data());
+}
+
+// Next TDMA launch time strictly after t, or +inf when there are no slots.
+double nextSlot(double t, double cycle, const std::vector<double>& slots) {
+  double best = std::numeric_limits<double>::infinity();
+  const double start = std::floor(t / cycle) * cycle;
+  for (int k = 0; k < 2; ++k) {
+    for (double s : slots) {
+      const double ts = start + k * cycle + s;
+      if (ts > t + 1e-9 && ts < best) best = ts;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+void Navigator::predictTo(double t) {
+  if (!initialized_ || !(t > time_)) return;
+  const bool clones = params_.use_ranges && !params_.tol_slots.empty();
+  while (time_ < t) {
+    const double slot = clones ? nextSlot(time_, params_.tdma_cycle, params_.tol_slots)
+                               : std::numeric_limits<double>::infinity();
+    const double stop = std::min(t, slot);
+    propagate(stop - time_);
+    time_ = stop;
+    if (stop == slot) addClone(slot);
+  }
+  marginalizeOldClones();
+}
+
+void Navigator::propagate(double dt) {
+  if (!(dt > 0.0)) return;
+  const int nv = layout_.vehicleBlock();
+  Eigen::Matrix<double, kVehicleWithCurrentDim, 1> x_before;
+  x_before.head(nv) = x_.head(nv);
+  process_->propagate(input_, dt, x_.head(nv), &F_);
+  if (!x_.head(nv).allFinite() || !F_.allFinite()) {
+    // The model left its domain (a wild state after bad data): keep the filter alive with a
+    // constant-velocity step from the last good state, zero the body rates and say so.
+    x_.head(nv) = x_before.head(nv);
+    x_.segment<3>(kRateP).setZero();
+    fallback_->propagate(input_, dt, x_.head(nv), &F_);
+    reject("numerical", Sensor::kPropagation);
+  }
+  // P <- F P F' with F = blockdiag(F_v, I, ...): only the vehicle's rows and columns change.
+  // With P symmetric, [F P_vv F', F P_vr; P_rv F', P_rr]: one product F P_v. (nv x n) and one
+  // nv x nv, and the lower-left block is the transpose of the upper-right.
+  if (nv == kVehicleWithCurrentDim)
+    propagateCovariance<kVehicleWithCurrentDim>(F_, &P_, &FP_);
+  else
+    propagateCovariance<kVehicleDim>(F_, &P_, &FP_);
+  if (layout_.has_model_error) propagateModelError(dt);
+  if (layout_.has_current_rate) {
+    // c <- c + dt c_rate (an integrated random walk, exact over dt): only the current's rows
+    // and columns change, and the rate's noise enters the current as dt^3/3 and dt^2/2.
+    const int r = layout_.currentRate();
+    x_.segment<2>(kCurrentN) += dt * x_.segment<2>(r);
+    P_.middleRows<2>(kCurrentN) += dt * P_.middleRows<2>(r);
+    P_.middleCols<2>(kCurrentN) += dt * P_.middleCols<2>(r);
+    const double q = params_.q_current_rate * params_.q_current_rate;
+    for (int i = 0; i < 2; ++i) {
+      P_(kCurrentN + i, kCurrentN + i) += q * dt * dt * dt / 3.0;
+      P_(kCurrentN + i, r + i) += q * dt * dt / 2.0;
+      P_(r + i, kCurrentN + i) += q * dt * dt / 2.0;
+      P_(r + i, r + i) += q * dt;
+    }
+  }
+  const int s = layout_.ship();
+  x_.segment<2>(s) += dt * x_.segment<2>(s + 2);
+  P_.middleRows(s, 2) += dt * P_.middleRows(s + 2, 2);
+  P_.middleCols(s, 2) += dt * P_.middleCols(s + 2, 2);
+
+  auto addQ = [&](int i, double q) { P_(i, i) += q * q * dt; };
+  for (int i = kPosN; i <= kPosD; ++i) addQ(i, params_.q_position);
+  for (int i = kRoll; i <= kYaw; ++i) addQ(i, params_.q_attitude);
+  addQ(kVelU, params_.q_accel_linear);
+  const double q_lat =
+      params_.q_accel_lateral >= 0.0 ? params_.q_accel_lateral : params_.q_accel_linear;
+  addQ(kVelV, q_lat);
+  addQ(kVelW, q_lat);
+  for (int i = kRateP; i <= kRateR; ++i) addQ(i, params_.q_accel_angular);
+  if (layout_.has_current) {
+    addQ(kCurrentN, params_.q_current);
+    addQ(kCurrentE, params_.q_current);
+  }
+  if (layout_.has_bias) addQ(layout_.bias(), params_.q_heading_bias);
+  addQ(s + kShipN, params_.q_ship_position);
+  addQ(s + kShipE, params_.q_ship_position);
+  addQ(s + kShipVn, params_.q_ship_accel);
+  addQ(s + kShipVe, params_.q_ship_accel);
+}
+
+void Navigator::propagateModelError(double dt) {
+  // The error e decays as a first-order Gauss-Markov process, e' = -e / tau + w with
+  // E[w w'] = 2 s^2 / tau, and moves the vehicle by R [e 0] beyond what the model says. Exact
+  // discretization over dt (the filter may predict several seconds in one step), with the
+  // attitude held: a = exp(-dt / tau), position += tau (1 - a) R e. The transition touches
+  // the position rows (through the error and, at first order, the yaw that rotates it) and
+  // the error rows only.
+  const int m = layout_.modelError();
+  const double tau = params_.model_error_tau;
+  const double a = std::exp(-dt / tau);
+  const double g = tau * (1.0 - a);
+  const Eigen::Matrix<double, 3, 2> R2 = bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw)).leftCols<2>();
+  const Eigen::Vector3d moved = g * R2 * x_.segment<2>(m);
+  x_.segment<3>(kPosN) += moved;
+  x_.segment<2>(m) *= a;
+  // The transition touches the states n e d yaw du dv: position += g R2 e + (d(R e)/d yaw =
+  // z x (R e)) dyaw, e *= a. P <- phi P phi' as row operations, then the same on the columns
+  // (in place: the rows read, yaw and the error, are not the rows written before they are read).
+  const Eigen::Matrix<double, 3, 2> gr = g * R2;
+  const Eigen::Vector3d by_yaw(-moved(1), moved(0), 0.0);
+  static_assert(kErrV == kErrU + 1, "the model error's two states are adjacent");
+  P_.middleRows<3>(kPosN) += gr * P_.middleRows<2>(m + kErrU) + by_yaw * P_.row(kYaw);
+  P_.middleRows<2>(m + kErrU) *= a;
+  P_.middleCols<3>(kPosN) +=
+      P_.middleCols<2>(m + kErrU) * gr.transpose() + P_.col(kYaw) * by_yaw.transpose();
+  P_.middleCols<2>(m + kErrU) *= a;
+  // Discrete noise of the pair (position increment, error), per component of variance s^2:
+  // Q_ee = s^2 (1 - a^2), Q_pe = (2 s^2 / tau) tau^2 ((1 - a) - (1 - a^2) / 2),
+  // Q_pp = (2 s^2 / tau) tau^2 (dt - 2 tau (1 - a) + tau (1 - a^2) / 2).
+  const double q_ee = 1.0 - a * a;
+  const double q_pe = 2.0 * tau * ((1.0 - a) - 0.5 * (1.0 - a * a));
+  const double q_pp = 2.0 * tau * (dt - 2.0 * tau * (1.0 - a) + 0.5 * tau * (1.0 - a * a));
+  const Eigen::Vector2d var(params_.model_error_sigma_surge * params_.model_error_sigma_surge,
+                            params_.model_error_sigma_sway * params_.model_error_sigma_sway);
+  const Eigen::Matrix<double, 3, 2> Qpe = q_pe * R2 * var.asDiagonal();
+  P_.block<3, 3>(kPosN, kPosN) += q_pp * R2 * var.asDiagonal() * R2.transpose();
+  P_.block<3, 2>(kPosN, m + kErrU) += Qpe;
+  P_.block<2, 3>(m + kErrU, kPosN) += Qpe.transpose();
+  P_.block<2, 2>(m + kErrU, m + kErrU) += Eigen::Matrix2d(q_ee * var.asDiagonal());
+}
+
+}  // namespace core
+}  // namespace can_nav

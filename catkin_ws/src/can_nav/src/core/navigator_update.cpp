@@ -1,0 +1,275 @@
+// Navigator: the range model and the one gated measurement update, with its Schmidt option and
+// covariance repair.
+#include "can_nav/core/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "can_nav/core/geometry.h"
+
+namespace can_nav {
+namespace core {
+namespace {
+
+// A range whose TOA the filter has passed by more than this (s) is modelled from the vehicle
+// moved back along its velocity; below it the delay is rounding.
+constexpr double kLateRangeMin = 1e-3;
+// The range's line of sight is normalized by at least this distance (m).
+constexpr double kMinRangeForDirection = 1.0;
+// A range-rate's Jacobian points along the bearing, trusted only with the ship farther than
+// kBearingSigmas times the horizontal position sigma plus kBearingMargin (m).
+constexpr double kBearingSigmas = 3.0;
+constexpr double kBearingMargin = 5.0;
+
+// P's lower triangle from its upper one: the update writes the upper triangle only.
+void mirrorUpper(Eigen::MatrixXd* P) {
+  const int n = static_cast<int>(P->rows());
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < j; ++i) (*P)(j, i) = (*P)(i, j);
+}
+
+}  // namespace
+
+void Navigator::processRange(const RangeMeasurement& m) {
+  if (!ship_initialized_ &&
+      !(m.has_ship_position && params_.ship_position_source == ShipPositionSource::kPacket)) {
+    reject("no_ship", Sensor::kRange);
+    ++ranges_rejected_;
+    return;
+  }
+  int ci = findClone(m.tol);
+  if (ci < 0) {
+    reject("no_clone", Sensor::kRange);  // counted, but the range is still used
+    addExtrapolatedClone(m.tol);
+    ci = static_cast<int>(clones_.size()) - 1;
+  }
+  const int c = layout_.clone(ci);
+  const double ship_depth = shipDepth(m);
+
+  if (params_.ship_position_source == ShipPositionSource::kPacket && m.has_ship_position) {
+    if (!ship_initialized_) {
+      x_.segment<2>(layout_.ship()) = Eigen::Vector2d(m.ship_n, m.ship_e);
+      x_.segment<2>(c) = Eigen::Vector2d(m.ship_n, m.ship_e);
+      ship_initialized_ = true;
+    }
+    const double s = params_.sigma_ship_gps;
+    const Eigen::Matrix2d R = Eigen::Vector2d::Constant(s * s).asDiagonal();
+    update(Sensor::kShipPacket, m.toa, predictShipPosition(x_, layout_, c),
+           Eigen::Vector2d(m.ship_n, m.ship_e), R, {params_.gate_gps, {}, 0, {}});
+  }
+
+  double r_var =
+      m.range_variance > 0.0 ? m.range_variance : params_.sigma_range * params_.sigma_range;
+  // Inputs are fused in time order (a late one re-filters), so the filter is at TOA unless a
+  // caller's predictTo() took it past: then the vehicle was where it is now less its estimated
+  // velocity over the delay, whose uncertainty goes into the variance, not into the Jacobian.
+  const double delay = std::max(0.0, time_ - m.toa);
+  Eigen::Vector3d back = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d P_back = Eigen::Matrix3d::Zero();  // covariance of `back` (m^2)
+  if (delay > kLateRangeMin) {
+    // The velocity over ground and its covariance, as a DVL would measure it (body frame).
+    const Prediction vg = predictDvl(x_, layout_);
+    const Eigen::MatrixXd H = vg.H(Eigen::all, vg.cols);
+    const Eigen::Matrix3d Rwb = bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw));
+    back = -delay * (Rwb * vg.h);
+    P_back = delay * delay * Rwb * (H * P_(vg.cols, vg.cols) * H.transpose()) * Rwb.transpose();
+  }
+  // Covariance of the relative position vehicle - ship clone (m^2).
+  const std::vector<int> rel = {kPosN, kPosE, kPosD, c + kShipN, c + kShipE};
+  Eigen::Matrix<double, 3, 5> D = Eigen::Matrix<double, 3, 5>::Zero();
+  D.leftCols<3>().setIdentity();
+  D(0, 3) = D(1, 4) = -1.0;
+  const Eigen::Matrix3d P_rel = D * P_(rel, rel) * D.transpose();
+  const Eigen::Vector3d d_rel(x_(kPosN) + back(0) - x_(c + kShipN),
+                              x_(kPosE) + back(1) - x_(c + kShipE),
+                              x_(kPosD) + back(2) - ship_depth);
+  const double r_pred = std::max(d_rel.norm(), kMinRangeForDirection);
+  // Second-order term of the range's expectation: with Hessian (I - u u')/r, the linearization
+  // misses 1/2 tr((Hess P)^2) of variance. It matters only when the ship is close compared with
+  // the position uncertainty, where a plain EKF would trust a range's bearing it does not have.
+  const Eigen::Vector3d u = d_rel / r_pred;
+  r_var += u.dot(P_back * u);
+  const Eigen::Matrix3d hess = (Eigen::Matrix3d::Identity() - u * u.transpose()) / r_pred;
+  const Eigen::Matrix3d hp = hess * P_rel;
+  const double r_lin = 0.5 * (hp * hp).trace();
+  const Eigen::Matrix<double, 1, 1> R(r_var + r_lin);
+  const Eigen::Matrix<double, 1, 1> z(m.range);
+  const Prediction pred = predictRange(x_, layout_, c, ship_depth, back);
+  const bool ok = update(Sensor::kRange, m.toa, pred, z, R,
+                         {params_.gate_range, {}, params_.range_reject_reopen, {}});
+  if (ok) {
+    ++ranges_used_;
+  } else {
+    ++ranges_rejected_;
+  }
+
+  // Range-rate is the velocity along the line of sight; when the ship is so close that the
+  // bearing is unknown within the position uncertainty, its Jacobian points anywhere.
+  const double sigma_xy = std::sqrt(P_(kPosN, kPosN) + P_(kPosE, kPosE));
+  const bool bearing_known = d_rel.head<2>().norm() > kBearingSigmas * sigma_xy + kBearingMargin;
+  if (ok && params_.use_range_rate && m.has_range_rate && std::isfinite(m.range_rate) &&
+      !bearing_known) {
+    reject("geometry", Sensor::kRangeRate);
+  } else if (ok && params_.use_range_rate && m.has_range_rate && std::isfinite(m.range_rate)) {
+    const double rr_var = m.range_rate_variance > 0.0
+                              ? m.range_rate_variance
+                              : params_.sigma_range_rate * params_.sigma_range_rate;
+    update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth),
+           Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
+           {params_.gate_range_rate, {}, 0, {}});
+  }
+}
+
+bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
+                       const Eigen::MatrixXd& R, const UpdateOptions& options) {
+  const double gate = options.gate;
+  const std::vector<int>& consider = options.consider;
+  int reopen_after = options.reopen_after;
+  Eigen::VectorXd y = z - pred.h;
+  for (int r : options.angle_rows) y(r) = wrapAngle(y(r));
+  UpdateRecord rec;
+  rec.time = t;
+  rec.sensor = sensor;
+  rec.innovation = y;
+  rec.gate = gate;
+  auto finish = [&](const char* reason) {
+    rec.reason = reason;
+    if (*reason) reject(reason, sensor);
+    rec.accepted = !*reason;
+    // A re-filtered input was reported when it first came; report only the late one.
+    if (on_update_ && !replaying_) on_update_(rec);
+    return rec.accepted;
+  };
+  if (!y.allFinite()) return finish("numerical");
+  if (reopen_after <= 0) reopen_after = params_.gate_reopen;
+  int& rejected_in_a_row = consecutive_rejects_[static_cast<size_t>(sensor)];
+  Eigen::MatrixXd PHt, S;
+  Eigen::LLT<Eigen::MatrixXd> llt;
+  // H touches only a few states: work on those columns alone.
+  const Eigen::MatrixXd Hs = pred.H(Eigen::all, pred.cols);
+  for (int attempt = 0;; ++attempt) {
+    PHt = P_(Eigen::all, pred.cols) * Hs.transpose();
+    S = Hs * PHt(pred.cols, Eigen::all) + R;
+    llt.compute(S);
+    if (llt.info() != Eigen::Success) return finish("numerical");
+    rec.nis = y.dot(llt.solve(y));
+    rec.innovation_variance = S.diagonal();
+    if (attempt == 0 && sensor == Sensor::kRange) {
+      range_nis_.push_back(rec.nis);
+      while (static_cast<int>(range_nis_.size()) > params_.nis_window) range_nis_.pop_front();
+    }
+    if (rec.nis <= gate) break;
+    if (attempt > 0 || rejected_in_a_row + 1 < reopen_after) {
+      ++rejected_in_a_row;
+      return finish("gate");
+    }
+    // This sensor has disagreed several times in a row: the filter is more likely wrong than
+    // the sensor. Widen the states it observes by the innovation and take it. The slow states
+    // (compass bias, water current) are left alone: widening them on a transient would let one
+    // burst of innovations rewrite what the whole dive has taught them.
+    // Each row gets variance only along the direction it observes, and only as much as makes
+    // its innovation a one-sigma one: P += (y^2 - S) h h' / |h|^4 (h: that row of H without
+    // the slow states). Widening every touched state by y^2 / h_i^2 instead would blow up the
+    // directions a range barely sees.
+    reject("gate_reopen", sensor);
+    for (int r = 0; r < Hs.rows(); ++r) {
+      Eigen::VectorXd h = Hs.row(r).transpose();
+      for (size_t k = 0; k < pred.cols.size(); ++k) {
+        if (isSlowState(pred.cols[k])) h(k) = 0.0;
+      }
+      const double h2 = h.squaredNorm();
+      const double excess = y(r) * y(r) - S(r, r);
+      if (h2 > 1e-12 && excess > 0.0)
+        P_(pred.cols, pred.cols) += (excess / (h2 * h2)) * h * h.transpose();
+    }
+  }
+  rejected_in_a_row = 0;
+  Eigen::MatrixXd K = llt.solve(PHt.transpose()).transpose();
+  x_backup_ = x_;
+  P_backup_ = P_;  // into kept storage: no allocation
+  if (!consider.empty()) {
+    // Schmidt update: zero gain on the considered states. The other rows keep the optimal
+    // gain, so P+ = P - K PHt' - PHt K' + K S K' leaves the considered states' own block
+    // unchanged and updates only their cross-covariance with the corrected states. As two
+    // rank-m products: P+ = P - K PHt' + V K', V = K S - PHt (zero on the optimal rows).
+    // On P's upper triangle only (symmetric rank updates), then mirrored:
+    // -(K PHt' + PHt K') as m rank-2 updates, + K S K' = (K L)(K L)' with S = L L'.
+    K(consider, Eigen::all).setZero();
+    x_.noalias() += K * y;
+    for (int k = 0; k < K.cols(); ++k)
+      P_.selfadjointView<Eigen::Upper>().rankUpdate(K.col(k), PHt.col(k), -1.0);
+    const Eigen::MatrixXd KL = K * llt.matrixL();
+    P_.selfadjointView<Eigen::Upper>().rankUpdate(KL, 1.0);
+  } else {
+    // K PHt' = PHt S^-1 PHt' = G G' with G = PHt L^-T: one symmetric rank-m update.
+    x_.noalias() += K * y;
+    const Eigen::MatrixXd G = llt.matrixL().solve(PHt.transpose()).transpose();
+    P_.selfadjointView<Eigen::Upper>().rankUpdate(G, -1.0);
+  }
+  mirrorUpper(&P_);
+  x_(kRoll) = wrapAngle(x_(kRoll));
+  x_(kYaw) = wrapAngle(x_(kYaw));
+  if (layout_.has_bias) x_(layout_.bias()) = wrapAngle(x_(layout_.bias()));
+  // P changed by products of K and PHt only: with those finite, so is P (checking them is
+  // n m numbers instead of n^2 per update).
+  if (!x_.allFinite() || !K.allFinite() || !PHt.allFinite() ||
+      !(P_.diagonal().array() > 0.0).all()) {
+    x_.swap(x_backup_);
+    P_.swap(P_backup_);
+    return finish("numerical");
+  }
+  if (sensor == Sensor::kRange) repairCovariance();
+  return finish("");
+}
+
+std::vector<int> Navigator::slowStates(bool with_bias) const {
+  const StateLayout& L = layout_;
+  std::vector<int> s;
+  if (with_bias && L.has_bias) s.push_back(L.bias());
+  if (L.has_current) s.insert(s.end(), {kCurrentN, kCurrentE});
+  if (L.has_model_error) s.insert(s.end(), {L.modelError() + kErrU, L.modelError() + kErrV});
+  if (L.has_current_rate) s.insert(s.end(), {L.currentRate(), L.currentRate() + 1});
+  return s;
+}
+
+std::vector<int> Navigator::consideredBy(Sensor sensor) const {
+  std::vector<int> s;
+  switch (sensor) {
+    case Sensor::kAttitude:
+      if (!params_.current_from_depth_attitude) s = slowStates(false);
+      break;
+    case Sensor::kDepth:
+      if (!params_.current_from_depth_attitude) s = slowStates(false);
+      if (!params_.depth_corrects_horizontal) s.insert(s.end(), {kPosN, kPosE, kVelU, kVelV});
+      break;
+    case Sensor::kVehicleGps:
+      if (!params_.gps_corrects_slow_states) s = slowStates(true);
+      break;
+    default:
+      break;
+  }
+  std::sort(s.begin(), s.end());
+  return s;
+}
+
+bool Navigator::isSlowState(int i) const {
+  const std::vector<int> s = slowStates(true);
+  return std::find(s.begin(), s.end(), i) != s.end();
+}
+
+void Navigator::repairCovariance() {
+  // The short-form update can lose positive-definiteness to rounding; check at each range
+  // (the largest update) and clamp eigenvalues when it happened.
+  Eigen::LLT<Eigen::MatrixXd> llt(P_);
+  if (llt.info() == Eigen::Success) return;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P_);
+  Eigen::VectorXd ev = es.eigenvalues().cwiseMax(1e-12);
+  P_ = es.eigenvectors() * ev.asDiagonal() * es.eigenvectors().transpose();
+  reject("covariance_repair", Sensor::kFilter);
+}
+
+}  // namespace core
+}  // namespace can_nav
