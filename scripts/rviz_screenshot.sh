@@ -94,7 +94,7 @@ origin:
   latitude_deg: ${origin% *}
   longitude_deg: ${origin#* }
 nav:
-  reorder_window: 5.0
+  reorder_window_s: 5.0
 EOF
 # The window fills the virtual screen, top left.
 sed -e 's/^  X: 60$/  X: 0/' -e 's/^  Y: 60$/  Y: 0/' -e 's/^  Width: 1200$/  Width: 1100/' \

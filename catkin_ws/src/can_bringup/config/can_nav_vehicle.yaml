@@ -6,4 +6,4 @@ nav:
   # modem launches (SNV=1) on the next PPS edge: TOL = slot + ship/snv_launch_delay_s (1.0 s).
   # The filter clones the ship at these times; a TOL without a clone still works but through a
   # rebuilt clone (counted as no_clone:range). Change both together.
-  tol_slots: [6.0, 11.0, 16.0]
+  tol_slots_s: [6.0, 11.0, 16.0]

@@ -31,7 +31,7 @@
   <!-- can_nav's reorder buffer (s of message time); 0 = none. Inputs on different topics reach
        the subscriber callbacks with tens of ms of wall jitter, so at rate R some arrive a few
        tenths of a second of message time late: can_nav re-filters them in time order
-       (nav/max_input_delay, 10 s of message time, 0.5 s of wall time at 20x) instead of
+       (nav/max_input_delay_s, 10 s of message time, 0.5 s of wall time at 20x) instead of
        holding every input back. -->
   <arg name="reorder_window" default="0.0"/>
   <!-- Geodetic origin of can_nav's map frame (deg); empty: the first GPS fix. -->
@@ -48,7 +48,7 @@
   </include>
   <!-- After can_nav.launch's files, so the argument wins over them. -->
   <param name="can_nav/nav/estimator" value="$(arg estimator)"/>
-  <param name="can_nav/nav/reorder_window" value="$(arg reorder_window)"/>
+  <param name="can_nav/nav/reorder_window_s" value="$(arg reorder_window)"/>
   <group if="$(eval origin_lat != '' and origin_lon != '')">
     <param name="can_nav/origin/from_first_fix" value="false"/>
     <param name="can_nav/origin/latitude_deg" value="$(arg origin_lat)"/>

@@ -31,7 +31,7 @@
   <arg name="modem_sim_seed" default="1"/>
   <!-- Seconds from a packet's arrival (TOA) to the modem reporting it. A real Micromodem reports
        a CAN packet once it has decoded the whole frame, seconds after its TOA; can_nav then
-       fuses the range late (nav/max_input_delay). 3 s exercises that path. -->
+       fuses the range late (nav/max_input_delay_s). 3 s exercises that path. -->
   <arg name="modem_processing_delay" default="3.0"/>
   <!-- The vehicle stack. -->
   <arg name="standalone" default="false"/>

@@ -20,7 +20,7 @@ hypothesis_switch: 0.001    # probability per range or range-rate that the right
 parallel_hypotheses: true   # the bank's filters on two threads (the same result, bit for bit)
 ship_position_source: ship_gps  # ship_gps (post-processing) | packet (onboard: position in the CAN packet)
 
-rk4_step: 0.1               # internal RK4 step (s)
+rk4_step_s: 0.1               # internal RK4 step (s)
 exact_jacobian: false       # true: Jacobian of the RK4 map itself (4x the model evaluations)
 
 # Process noise, continuous white-noise standard deviations (paper §3.3-3.5 as a start).
@@ -37,20 +37,20 @@ q_ship_position: 0.05       # ship position random walk (m/sqrt(s))
 q_heading_bias: 2.0e-5      # compass bias random walk (rad/sqrt(s))
 q_current: 3.0e-4           # water current random walk (m/s/sqrt(s))
 q_current_rate: 3.0e-6      # random walk of the current's rate (m/s^2/sqrt(s))
-init_sigma_current_rate: 5.0e-5  # (m/s^2): 0.09 m/s in half an hour
+init_sigma_current_rate_mps2: 5.0e-5  # (m/s^2): 0.09 m/s in half an hour
 # Model velocity error (estimate_model_error): first-order Gauss-Markov, body frame.
-model_error_sigma_surge: 0.03  # stationary standard deviation of the surge error (m/s)
-model_error_sigma_sway: 0.02   # the same for sway (m/s)
-model_error_tau: 300.0      # its correlation time (s)
+model_error_sigma_surge_mps: 0.03  # stationary standard deviation of the surge error (m/s)
+model_error_sigma_sway_mps: 0.02   # the same for sway (m/s)
+model_error_tau_s: 300.0      # its correlation time (s)
 
 # Measurement standard deviations (paper Table 1).
-sigma_range: 1.0            # (m)
-sigma_range_rate: 0.1       # (m/s)
-sigma_depth: 0.1            # (m)
-sigma_attitude: 0.01745     # roll, pitch, heading (rad), 1 deg
-sigma_dvl: 0.014            # per axis (m/s)
-sigma_ship_gps: 1.5         # per axis (m)
-sigma_vehicle_gps: 2.0      # per axis (m)
+sigma_range_m: 1.0            # (m)
+sigma_range_rate_mps: 0.1       # (m/s)
+sigma_depth_m: 0.1            # (m)
+sigma_attitude_rad: 0.01745     # roll, pitch, heading (rad), 1 deg
+sigma_dvl_mps: 0.014            # per axis (m/s)
+sigma_ship_gps_m: 1.5         # per axis (m)
+sigma_vehicle_gps_m: 2.0      # per axis (m)
 
 # Chi-square gates on the normalized innovation squared (unitless).
 gate_range: 9.0             # 1 dof, 3 sigma: multipath late arrivals fail it
@@ -63,32 +63,32 @@ range_reject_reopen: 4      # consecutive rejected ranges before the filter wide
 gate_reopen: 3              # the same for attitude, depth, DVL and GPS
 
 # Initialization (paper §5.1.2): last GPS fix, surge from DVL or the commanded speed.
-init_sigma_position: 3.0    # (m)
-init_sigma_depth: 0.3       # (m)
-init_sigma_attitude: 0.035  # (rad)
-init_sigma_surge: 0.3       # (m/s)
-init_sigma_sway_heave: 0.1  # (m/s)
-init_sigma_rate: 0.05       # (rad/s)
-init_sigma_heading_bias: 0.1  # (rad)
-init_sigma_current: 0.07    # (m/s); wider lets the first leg's ranges invent a current
-init_sigma_ship_position: 3.0  # (m)
-init_sigma_ship_velocity: 1.0  # (m/s)
-init_surge: -1.0            # (m/s); negative = the model's steady speed at the propeller command
+init_sigma_position_m: 3.0    # (m)
+init_sigma_depth_m: 0.3       # (m)
+init_sigma_attitude_rad: 0.035  # (rad)
+init_sigma_surge_mps: 0.3       # (m/s)
+init_sigma_sway_heave_mps: 0.1  # (m/s)
+init_sigma_rate_rad_s: 0.05       # (rad/s)
+init_sigma_heading_bias_rad: 0.1  # (rad)
+init_sigma_current_mps: 0.07    # (m/s); wider lets the first leg's ranges invent a current
+init_sigma_ship_position_m: 3.0  # (m)
+init_sigma_ship_velocity_mps: 1.0  # (m/s)
+init_surge_mps: -1.0            # (m/s); negative = the model's steady speed at the propeller command
 
 # Acoustics and TDMA (paper Table 2).
-tdma_cycle: 30.0            # (s), cycles start at UTC :00 and :30
-tol_slots: [5.0, 10.0, 15.0]  # ship CAN launch offsets within the cycle (s)
-clone_max_age: 20.0         # ship clones older than this are marginalized (s)
-clone_match_tolerance: 0.005  # |TOL - clone time| to use a clone (s)
-default_ship_depth: 1.0     # ship transducer depth when the packet has none (m)
-max_input_delay: 10.0       # an input (a range: after its TOA) may arrive this late and be fused in order (s)
-checkpoint_period: 1.0      # filter time between the checkpoints a late input re-filters from (s)
+tdma_cycle_s: 30.0            # (s), cycles start at UTC :00 and :30
+tol_slots_s: [5.0, 10.0, 15.0]  # ship CAN launch offsets within the cycle (s)
+clone_max_age_s: 20.0         # ship clones older than this are marginalized (s)
+clone_match_tolerance_s: 0.005  # |TOL - clone time| to use a clone (s)
+default_ship_depth_m: 1.0     # ship transducer depth when the packet has none (m)
+max_input_delay_s: 10.0       # an input (a range: after its TOA) may arrive this late and be fused in order (s)
+checkpoint_period_s: 1.0      # filter time between the checkpoints a late input re-filters from (s)
 
 surface_reinit: false       # true: restart the vehicle from each surface fix instead of fusing them
 # gps_corrects_slow_states: false  # the variant sets it (true with a DVL): surface fixes may correct bias, current
 current_from_depth_attitude: false  # false: depth and attitude never correct the current or the model error (Schmidt)
 depth_corrects_horizontal: false  # false: depth never corrects north/east position, surge or sway (Schmidt)
-surface_depth: 0.5          # vehicle GPS fixes are used only shallower than this (m)
-reorder_window: 0.0         # hold inputs this long before processing (s); 0: at once, late ones re-filtered
+surface_depth_m: 0.5          # vehicle GPS fixes are used only shallower than this (m)
+reorder_window_s: 0.0         # hold inputs this long before processing (s); 0: at once, late ones re-filtered
 nis_window: 20              # ranges in the divergence monitor
 nis_diverged: 4.0           # mean range NIS above this flags divergence

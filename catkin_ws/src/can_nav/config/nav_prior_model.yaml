@@ -11,8 +11,8 @@ nav:
   q_accel_linear: 0.01      # surge (m/s^2/sqrt(Hz)); the defaults say 0.03
   q_ship_accel: 0.3         # ship acceleration (m/s^2/sqrt(Hz)); the defaults say 0.1
   estimate_model_error: true
-  model_error_sigma_surge: 0.08  # the prior's surge error on the benchmark dives (m/s)
-  model_error_tau: 2000.0   # a model error that lasts the dive (s)
+  model_error_sigma_surge_mps: 0.08  # the prior's surge error on the benchmark dives (m/s)
+  model_error_tau_s: 2000.0   # a model error that lasts the dive (s)
   # One filter, not the bank of current hypotheses: with a model this far off, the still-water
   # member took 92-98 % of the weight on undulate_s while its compass bias ran to 5-7 deg,
   # absorbing the model's errors, and the mixture was overconfident. Measured (evaluate,

@@ -163,3 +163,51 @@ TEST(ConfigIo, LaunchOverlayFormAndTheShippedOverlaysLoad) {
   EXPECT_DOUBLE_EQ(prior.q_accel_linear, 0.01);
   EXPECT_DOUBLE_EQ(prior.q_ship_accel, 0.3);
 }
+
+// The keys carry their unit; a file written before that still loads, each old name reported
+// once and naming the new one, and the old name wins when a file has both (it is the user's).
+TEST(ConfigIo, OldKeyNamesStillLoadWithAWarning) {
+  core::NavParams p;
+  std::string err;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(loadNavParamsFromYaml("{sigma_range_m: 2.0, tdma_cycle_s: 20.0, tol_slots_s: [1.0]}",
+                                    "new.yaml", &p, &err, true, &warnings))
+      << err;
+  EXPECT_DOUBLE_EQ(p.sigma_range, 2.0);
+  EXPECT_DOUBLE_EQ(p.tdma_cycle, 20.0);
+  EXPECT_TRUE(warnings.empty());
+
+  core::NavParams q;
+  ASSERT_TRUE(loadNavParamsFromYaml(
+      "{sigma_range: 3.0, max_input_delay: 4.0, tol_slots: [2.0, 7.0], sigma_depth_m: 0.2}",
+      "old.yaml", &q, &err, true, &warnings))
+      << err;
+  EXPECT_DOUBLE_EQ(q.sigma_range, 3.0);
+  EXPECT_DOUBLE_EQ(q.max_input_delay, 4.0);
+  ASSERT_EQ(q.tol_slots.size(), 2u);
+  EXPECT_DOUBLE_EQ(q.sigma_depth, 0.2);
+  ASSERT_EQ(warnings.size(), 3u);
+  EXPECT_NE(warnings[0].find("old.yaml"), std::string::npos) << warnings[0];
+  bool named = false;
+  for (const std::string& w : warnings)
+    named |= w.find("'sigma_range' is now 'sigma_range_m'") != std::string::npos;
+  EXPECT_TRUE(named);
+
+  core::NavParams both;
+  warnings.clear();
+  ASSERT_TRUE(loadNavParamsFromYaml("{sigma_range_m: 1.5, sigma_range: 4.0}", "both.yaml", &both,
+                                    &err, true, &warnings));
+  EXPECT_DOUBLE_EQ(both.sigma_range, 4.0);
+  EXPECT_EQ(warnings.size(), 1u);
+  // The shipped files use the new names only.
+  core::NavParams shipped;
+  warnings.clear();
+  ASSERT_TRUE(loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/nav_default.yaml", &shipped, &err,
+                            true, &warnings))
+      << err;
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  ASSERT_TRUE(loadNavParams(std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml", &shipped,
+                            &err, true, &warnings))
+      << err;
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+}

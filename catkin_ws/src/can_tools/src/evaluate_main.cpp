@@ -14,6 +14,7 @@
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "can_nav/config_io.h"
 #include "can_tools/evaluation.h"
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
     return usage(("unknown estimator " + estimator).c_str());
   params.applyVariant(variant);
   std::string err;
+  std::vector<std::string> renamed;  // keys of a config read under their old names
   if (model_path.empty() && params.dynamic_model && !params.use_dvl) {
     // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
     // it the filter trusts a model that is 0.08 m/s off (lawnmower_a: 7.3 m XY RMSE, truth
@@ -95,7 +97,8 @@ int main(int argc, char** argv) {
     if (!can_tools::fileExists(overlay)) {
       std::cerr << "evaluate: warning: no " << overlay
                 << " (is the workspace sourced?); the prior model runs without its overlay\n";
-    } else if (!can_nav::loadNavParams(overlay, &params, &err, /*apply_estimator_key=*/false)) {
+    } else if (!can_nav::loadNavParams(overlay, &params, &err, /*apply_estimator_key=*/false,
+                                       &renamed)) {
       std::cerr << "evaluate: " << err << "\n";
       return 1;
     } else {
@@ -106,11 +109,13 @@ int main(int argc, char** argv) {
   }
   if (!config_path.empty()) {
     // The command line names the variant; the file only tunes it.
-    if (!can_nav::loadNavParams(config_path, &params, &err, /*apply_estimator_key=*/false)) {
+    if (!can_nav::loadNavParams(config_path, &params, &err, /*apply_estimator_key=*/false,
+                                &renamed)) {
       std::cerr << "evaluate: " << err << "\n";
       return 1;
     }
   }
+  for (const std::string& w : renamed) std::cerr << "evaluate: warning: " << w << "\n";
   nc::VehicleModel model = nc::defaultRemusModel();
   if (!model_path.empty() && !can_nav::loadVehicleModel(model_path, &model, &err)) {
     std::cerr << "evaluate: " << err << "\n";

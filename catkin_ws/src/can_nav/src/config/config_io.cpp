@@ -5,6 +5,7 @@
 #include <functional>
 #include <iomanip>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -202,7 +203,7 @@ struct ParamFields {
 ParamFields paramFields(core::NavParams& p) {
   ParamFields f;
   f.doubles = {
-      {"rk4_step", &p.rk4_step},
+      {"rk4_step_s", &p.rk4_step},
       {"q_accel_linear", &p.q_accel_linear},
       {"q_accel_lateral", &p.q_accel_lateral},
       {"q_accel_angular", &p.q_accel_angular},
@@ -213,42 +214,42 @@ ParamFields paramFields(core::NavParams& p) {
       {"q_heading_bias", &p.q_heading_bias},
       {"q_current", &p.q_current},
       {"q_current_rate", &p.q_current_rate},
-      {"init_sigma_current_rate", &p.init_sigma_current_rate},
-      {"model_error_sigma_surge", &p.model_error_sigma_surge},
-      {"model_error_sigma_sway", &p.model_error_sigma_sway},
-      {"model_error_tau", &p.model_error_tau},
-      {"sigma_range", &p.sigma_range},
-      {"sigma_range_rate", &p.sigma_range_rate},
-      {"sigma_depth", &p.sigma_depth},
-      {"sigma_attitude", &p.sigma_attitude},
-      {"sigma_dvl", &p.sigma_dvl},
-      {"sigma_ship_gps", &p.sigma_ship_gps},
-      {"sigma_vehicle_gps", &p.sigma_vehicle_gps},
+      {"init_sigma_current_rate_mps2", &p.init_sigma_current_rate},
+      {"model_error_sigma_surge_mps", &p.model_error_sigma_surge},
+      {"model_error_sigma_sway_mps", &p.model_error_sigma_sway},
+      {"model_error_tau_s", &p.model_error_tau},
+      {"sigma_range_m", &p.sigma_range},
+      {"sigma_range_rate_mps", &p.sigma_range_rate},
+      {"sigma_depth_m", &p.sigma_depth},
+      {"sigma_attitude_rad", &p.sigma_attitude},
+      {"sigma_dvl_mps", &p.sigma_dvl},
+      {"sigma_ship_gps_m", &p.sigma_ship_gps},
+      {"sigma_vehicle_gps_m", &p.sigma_vehicle_gps},
       {"gate_range", &p.gate_range},
       {"gate_range_rate", &p.gate_range_rate},
       {"gate_attitude", &p.gate_attitude},
       {"gate_dvl", &p.gate_dvl},
       {"gate_depth", &p.gate_depth},
       {"gate_gps", &p.gate_gps},
-      {"init_sigma_position", &p.init_sigma_position},
-      {"init_sigma_depth", &p.init_sigma_depth},
-      {"init_sigma_attitude", &p.init_sigma_attitude},
-      {"init_sigma_surge", &p.init_sigma_surge},
-      {"init_sigma_sway_heave", &p.init_sigma_sway_heave},
-      {"init_sigma_rate", &p.init_sigma_rate},
-      {"init_sigma_heading_bias", &p.init_sigma_heading_bias},
-      {"init_sigma_current", &p.init_sigma_current},
-      {"init_sigma_ship_position", &p.init_sigma_ship_position},
-      {"init_sigma_ship_velocity", &p.init_sigma_ship_velocity},
-      {"init_surge", &p.init_surge},
-      {"tdma_cycle", &p.tdma_cycle},
-      {"clone_max_age", &p.clone_max_age},
-      {"clone_match_tolerance", &p.clone_match_tolerance},
-      {"default_ship_depth", &p.default_ship_depth},
-      {"max_input_delay", &p.max_input_delay},
-      {"checkpoint_period", &p.checkpoint_period},
-      {"surface_depth", &p.surface_depth},
-      {"reorder_window", &p.reorder_window},
+      {"init_sigma_position_m", &p.init_sigma_position},
+      {"init_sigma_depth_m", &p.init_sigma_depth},
+      {"init_sigma_attitude_rad", &p.init_sigma_attitude},
+      {"init_sigma_surge_mps", &p.init_sigma_surge},
+      {"init_sigma_sway_heave_mps", &p.init_sigma_sway_heave},
+      {"init_sigma_rate_rad_s", &p.init_sigma_rate},
+      {"init_sigma_heading_bias_rad", &p.init_sigma_heading_bias},
+      {"init_sigma_current_mps", &p.init_sigma_current},
+      {"init_sigma_ship_position_m", &p.init_sigma_ship_position},
+      {"init_sigma_ship_velocity_mps", &p.init_sigma_ship_velocity},
+      {"init_surge_mps", &p.init_surge},
+      {"tdma_cycle_s", &p.tdma_cycle},
+      {"clone_max_age_s", &p.clone_max_age},
+      {"clone_match_tolerance_s", &p.clone_match_tolerance},
+      {"default_ship_depth_m", &p.default_ship_depth},
+      {"max_input_delay_s", &p.max_input_delay},
+      {"checkpoint_period_s", &p.checkpoint_period},
+      {"surface_depth_m", &p.surface_depth},
+      {"reorder_window_s", &p.reorder_window},
       {"nis_diverged", &p.nis_diverged},
       {"hypothesis_switch", &p.hypothesis_switch},
   };
@@ -278,10 +279,51 @@ ParamFields paramFields(core::NavParams& p) {
 
 namespace {
 
+// Filter keys renamed to carry their unit (CONTRIBUTING.md), old -> new. A file may still use
+// the old names: they are read, and each one is reported as a warning naming the new key.
+const std::map<std::string, std::string>& renamedKeys() {
+  static const std::map<std::string, std::string> renamed = {
+      {"rk4_step", "rk4_step_s"},
+      {"init_sigma_current_rate", "init_sigma_current_rate_mps2"},
+      {"model_error_sigma_surge", "model_error_sigma_surge_mps"},
+      {"model_error_sigma_sway", "model_error_sigma_sway_mps"},
+      {"model_error_tau", "model_error_tau_s"},
+      {"sigma_range", "sigma_range_m"},
+      {"sigma_range_rate", "sigma_range_rate_mps"},
+      {"sigma_depth", "sigma_depth_m"},
+      {"sigma_attitude", "sigma_attitude_rad"},
+      {"sigma_dvl", "sigma_dvl_mps"},
+      {"sigma_ship_gps", "sigma_ship_gps_m"},
+      {"sigma_vehicle_gps", "sigma_vehicle_gps_m"},
+      {"init_sigma_position", "init_sigma_position_m"},
+      {"init_sigma_depth", "init_sigma_depth_m"},
+      {"init_sigma_attitude", "init_sigma_attitude_rad"},
+      {"init_sigma_surge", "init_sigma_surge_mps"},
+      {"init_sigma_sway_heave", "init_sigma_sway_heave_mps"},
+      {"init_sigma_rate", "init_sigma_rate_rad_s"},
+      {"init_sigma_heading_bias", "init_sigma_heading_bias_rad"},
+      {"init_sigma_current", "init_sigma_current_mps"},
+      {"init_sigma_ship_position", "init_sigma_ship_position_m"},
+      {"init_sigma_ship_velocity", "init_sigma_ship_velocity_mps"},
+      {"init_surge", "init_surge_mps"},
+      {"tdma_cycle", "tdma_cycle_s"},
+      {"clone_max_age", "clone_max_age_s"},
+      {"clone_match_tolerance", "clone_match_tolerance_s"},
+      {"default_ship_depth", "default_ship_depth_m"},
+      {"max_input_delay", "max_input_delay_s"},
+      {"checkpoint_period", "checkpoint_period_s"},
+      {"surface_depth", "surface_depth_m"},
+      {"reorder_window", "reorder_window_s"},
+      {"tol_slots", "tol_slots_s"},
+  };
+  return renamed;
+}
+
 // The one parser behind loadNavParams and loadNavParamsFromYaml. `load` yields the root node;
 // `path` names the source in error messages.
 bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::string& path,
-                       core::NavParams* params, std::string* error, bool apply_estimator_key) {
+                       core::NavParams* params, std::string* error, bool apply_estimator_key,
+                       std::vector<std::string>* warnings) {
   core::NavParams p = *params;
   ParamFields fields = paramFields(p);
   auto& doubles = fields.doubles;
@@ -314,16 +356,31 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
       }
       p.applyVariant(v);
     }
+    std::set<std::string> present;
+    for (const auto& kv : root) present.insert(kv.first.as<std::string>());
     for (const auto& kv : root) {
       key = kv.first.as<std::string>();
       if (key == "estimator") continue;
+      const auto renamed = renamedKeys().find(key);
+      if (renamed != renamedKeys().end()) {
+        if (warnings)
+          warnings->push_back(path + ": '" + key + "' is now '" + renamed->second +
+                              "' (read under its old name)");
+        key = renamed->second;
+      } else {
+        // Both names set: the old one wins. The shipped defaults use the new names only, so an
+        // old name comes from the user's own file over them (as marine_io::getRenamedParam).
+        bool old_also = false;
+        for (const auto& r : renamedKeys()) old_also |= r.second == key && present.count(r.first);
+        if (old_also) continue;
+      }
       if (doubles.count(key)) {
         *doubles[key] = kv.second.as<double>();
       } else if (bools.count(key)) {
         *bools[key] = kv.second.as<bool>();
       } else if (ints.count(key)) {
         *ints[key] = kv.second.as<int>();
-      } else if (key == "tol_slots") {
+      } else if (key == "tol_slots_s") {
         p.tol_slots = kv.second.as<std::vector<double>>();
       } else if (key == "current_hypothesis_weights") {
         p.current_hypothesis_weights = kv.second.as<std::vector<double>>();
@@ -369,15 +426,16 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
 }  // namespace
 
 bool loadNavParams(const std::string& path, core::NavParams* params, std::string* error,
-                   bool apply_estimator_key) {
+                   bool apply_estimator_key, std::vector<std::string>* warnings) {
   return navParamsFromNode([&] { return YAML::LoadFile(path); }, path, params, error,
-                           apply_estimator_key);
+                           apply_estimator_key, warnings);
 }
 
 bool loadNavParamsFromYaml(const std::string& yaml, const std::string& source,
-                           core::NavParams* params, std::string* error, bool apply_estimator_key) {
+                           core::NavParams* params, std::string* error, bool apply_estimator_key,
+                           std::vector<std::string>* warnings) {
   return navParamsFromNode([&] { return YAML::Load(yaml); }, source, params, error,
-                           apply_estimator_key);
+                           apply_estimator_key, warnings);
 }
 
 std::string diffNavParams(const core::NavParams& a, const core::NavParams& b) {

@@ -130,7 +130,7 @@ std::string NavParams::validate() const {
   auto non_negative = [&](double value, const char* name) {
     if (!(value >= 0.0) || !std::isfinite(value)) why << name << " must be >= 0; ";
   };
-  positive(rk4_step, "rk4_step");
+  positive(rk4_step, "rk4_step_s");
   non_negative(q_accel_linear, "q_accel_linear");
   non_negative(q_accel_angular, "q_accel_angular");
   positive(q_position, "q_position");
@@ -141,44 +141,44 @@ std::string NavParams::validate() const {
   non_negative(q_current, "q_current");
   if (estimate_current && estimate_current_rate) {
     non_negative(q_current_rate, "q_current_rate");
-    positive(init_sigma_current_rate, "init_sigma_current_rate");
+    positive(init_sigma_current_rate, "init_sigma_current_rate_mps2");
   }
   if (estimate_model_error) {
-    positive(model_error_sigma_surge, "model_error_sigma_surge");
-    positive(model_error_sigma_sway, "model_error_sigma_sway");
-    positive(model_error_tau, "model_error_tau");
+    positive(model_error_sigma_surge, "model_error_sigma_surge_mps");
+    positive(model_error_sigma_sway, "model_error_sigma_sway_mps");
+    positive(model_error_tau, "model_error_tau_s");
   }
-  positive(sigma_range, "sigma_range");
-  positive(sigma_range_rate, "sigma_range_rate");
-  positive(sigma_depth, "sigma_depth");
-  positive(sigma_attitude, "sigma_attitude");
-  positive(sigma_dvl, "sigma_dvl");
-  positive(sigma_ship_gps, "sigma_ship_gps");
-  positive(sigma_vehicle_gps, "sigma_vehicle_gps");
+  positive(sigma_range, "sigma_range_m");
+  positive(sigma_range_rate, "sigma_range_rate_mps");
+  positive(sigma_depth, "sigma_depth_m");
+  positive(sigma_attitude, "sigma_attitude_rad");
+  positive(sigma_dvl, "sigma_dvl_mps");
+  positive(sigma_ship_gps, "sigma_ship_gps_m");
+  positive(sigma_vehicle_gps, "sigma_vehicle_gps_m");
   positive(gate_range, "gate_range");
   positive(gate_range_rate, "gate_range_rate");
   positive(gate_attitude, "gate_attitude");
   positive(gate_dvl, "gate_dvl");
   positive(gate_depth, "gate_depth");
   positive(gate_gps, "gate_gps");
-  positive(init_sigma_position, "init_sigma_position");
-  positive(init_sigma_depth, "init_sigma_depth");
-  positive(init_sigma_attitude, "init_sigma_attitude");
-  positive(init_sigma_surge, "init_sigma_surge");
-  positive(init_sigma_sway_heave, "init_sigma_sway_heave");
-  positive(init_sigma_rate, "init_sigma_rate");
-  positive(init_sigma_heading_bias, "init_sigma_heading_bias");
-  positive(init_sigma_current, "init_sigma_current");
-  positive(init_sigma_ship_position, "init_sigma_ship_position");
-  positive(init_sigma_ship_velocity, "init_sigma_ship_velocity");
-  positive(tdma_cycle, "tdma_cycle");
-  positive(clone_max_age, "clone_max_age");
-  positive(clone_match_tolerance, "clone_match_tolerance");
-  non_negative(reorder_window, "reorder_window");
-  non_negative(max_input_delay, "max_input_delay");
-  positive(checkpoint_period, "checkpoint_period");
+  positive(init_sigma_position, "init_sigma_position_m");
+  positive(init_sigma_depth, "init_sigma_depth_m");
+  positive(init_sigma_attitude, "init_sigma_attitude_rad");
+  positive(init_sigma_surge, "init_sigma_surge_mps");
+  positive(init_sigma_sway_heave, "init_sigma_sway_heave_mps");
+  positive(init_sigma_rate, "init_sigma_rate_rad_s");
+  positive(init_sigma_heading_bias, "init_sigma_heading_bias_rad");
+  positive(init_sigma_current, "init_sigma_current_mps");
+  positive(init_sigma_ship_position, "init_sigma_ship_position_m");
+  positive(init_sigma_ship_velocity, "init_sigma_ship_velocity_mps");
+  positive(tdma_cycle, "tdma_cycle_s");
+  positive(clone_max_age, "clone_max_age_s");
+  positive(clone_match_tolerance, "clone_match_tolerance_s");
+  non_negative(reorder_window, "reorder_window_s");
+  non_negative(max_input_delay, "max_input_delay_s");
+  positive(checkpoint_period, "checkpoint_period_s");
   for (double s : tol_slots) {
-    if (!(s >= 0.0 && s < tdma_cycle)) why << "tol_slots must lie in [0, tdma_cycle); ";
+    if (!(s >= 0.0 && s < tdma_cycle)) why << "tol_slots_s must lie in [0, tdma_cycle_s); ";
   }
   if (nis_window < 1) why << "nis_window must be >= 1; ";
   if (!current_hypothesis_weights.empty() &&

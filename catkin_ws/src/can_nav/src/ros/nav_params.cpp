@@ -76,14 +76,14 @@ bool xmlRpcToYaml(const XmlRpc::XmlRpcValue& v, std::ostringstream* out) {
 
 }  // namespace
 
-bool navParamsFromXmlRpc(const XmlRpc::XmlRpcValue& v, core::NavParams* params,
-                         std::string* error) {
+bool navParamsFromXmlRpc(const XmlRpc::XmlRpcValue& v, core::NavParams* params, std::string* error,
+                         std::vector<std::string>* warnings) {
   std::ostringstream yaml;
   if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct || !xmlRpcToYaml(v, &yaml)) {
     *error = "~nav must be a map of filter parameters";
     return false;
   }
-  return loadNavParamsFromYaml(yaml.str(), "~nav", params, error);
+  return loadNavParamsFromYaml(yaml.str(), "~nav", params, error, true, warnings);
 }
 
 template <class T>
@@ -154,7 +154,9 @@ bool loadNodeParams(const ::ros::NodeHandle& pnh, const std::string& name, NodeP
     *error = pnh.resolveName("nav") + " is required (load config/nav_default.yaml into it)";
     return false;
   }
-  if (!navParamsFromXmlRpc(nav_value, nav, error)) return false;
+  std::vector<std::string> renamed;
+  if (!navParamsFromXmlRpc(nav_value, nav, error, &renamed)) return false;
+  for (const std::string& w : renamed) ROS_WARN_NAMED(name, "%s", w.c_str());
   const std::string diff = diffNavParams(*nav, core::NavParams());
   ROS_INFO_NAMED(name, "estimator %s; differs from the core defaults in: %s",
                  core::variantName(nav->variant).c_str(), diff.empty() ? "-" : diff.c_str());

@@ -7,4 +7,4 @@ origin:
 idle_flush_timeout_s: 1.0   # (wall)
 diagnostics_period_s: 0.5   # (wall)
 # The test publishes at 10x real time: a topic lagging behind the others is re-filtered
-# (nav/max_input_delay, 10 s of stamps: 1 s of wall time here), no reorder window needed.
+# (nav/max_input_delay_s, 10 s of stamps: 1 s of wall time here), no reorder window needed.
