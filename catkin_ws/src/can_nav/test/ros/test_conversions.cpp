@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "can_nav/core/process_model.h"
 #include "can_nav/core/state.h"
@@ -355,7 +356,10 @@ TEST(NavParams, FromXmlRpcThroughTheYamlParser) {
   nav["tol_slots"][1] = 6.5;
   core::NavParams p;
   std::string error;
-  ASSERT_TRUE(cr::navParamsFromXmlRpc(nav, &p, &error)) << error;
+  std::vector<std::string> renamed;  // sigma_range and tol_slots are the old names
+  ASSERT_TRUE(cr::navParamsFromXmlRpc(nav, &p, &error, &renamed)) << error;
+  ASSERT_EQ(renamed.size(), 2u);
+  EXPECT_NE(renamed[0].find("is now"), std::string::npos) << renamed[0];
   EXPECT_EQ(p.variant, core::Variant::kCanDyn);
   EXPECT_DOUBLE_EQ(p.sigma_range, 2.5);
   EXPECT_EQ(p.nis_window, 7);

@@ -8,6 +8,7 @@
 /// config/can_nav_node_default.yaml.
 
 #include <string>
+#include <vector>
 
 #include <ros/ros.h>
 
@@ -48,8 +49,10 @@ std::string validateNodeParams(const NodeParams& p);
 
 /// The filter's parameters from the parameter server's ~nav map, through the same YAML parser
 /// as the offline tools (a typo'd key fails here exactly as it does for evaluate).
+/// @param warnings if not null, gets one line per key read under its old name.
 /// @return false with *error saying which key and why.
-bool navParamsFromXmlRpc(const XmlRpc::XmlRpcValue& v, core::NavParams* params, std::string* error);
+bool navParamsFromXmlRpc(const XmlRpc::XmlRpcValue& v, core::NavParams* params, std::string* error,
+                         std::vector<std::string>* warnings = nullptr);
 
 /// Reads every parameter from pnh (logging each, and whether it was the default, under the
 /// logger `name`). @return false with *error saying which parameter and why; the outputs are
