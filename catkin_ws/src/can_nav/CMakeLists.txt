@@ -55,6 +55,9 @@ target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
 add_library(${PROJECT_NAME}_config src/config/config_io.cpp)
 target_link_libraries(${PROJECT_NAME}_config PUBLIC ${PROJECT_NAME}_core yaml-cpp)
 target_compile_options(${PROJECT_NAME}_config PRIVATE -Wall -Wextra)
+# A ROS header in either ROS-free library fails to compile (marine_io's CMake extras), on top of
+# scripts/lint.sh layering.
+marine_io_ros_free(${PROJECT_NAME}_core ${PROJECT_NAME}_config)
 
 # ROS glue: conversions + CanNavRos, wrapped by the nodelet and the node. Only these targets see
 # the catkin include dirs; the two libraries above stay ROS-free.
