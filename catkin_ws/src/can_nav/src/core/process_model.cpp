@@ -226,11 +226,9 @@ class DynamicModel : public Rk4Model<DynamicModel<N>, N> {
   void jacobian(const double* x, const StepInput& s, Eigen::Matrix<double, N, N>* a) const {
     a->setZero();
     kinematicsJacobian(x, a);
-    double nu_dot[6];
     BodyAccelerationJacobian j;
     bodyAccelerationJacobian(model_.geometry, model_.coeffs.data(), x + kRoll, x + kVelU, s.in,
-                             N == kVehicleWithCurrentDim ? x + kCurrentN : nullptr, s.axes, nu_dot,
-                             &j);
+                             N == kVehicleWithCurrentDim ? x + kCurrentN : nullptr, s.axes, &j);
     a->template block<6, 3>(kVelU, kRoll) = j.att;
     a->template block<6, 6>(kVelU, kVelU) = j.nu;
     if constexpr (N == kVehicleWithCurrentDim)

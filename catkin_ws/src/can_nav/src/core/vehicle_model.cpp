@@ -69,10 +69,9 @@ std::string VehicleModel::validate() const {
 
 void bodyAccelerationJacobian(const ModelGeometry& geo, const double* c, const double* att,
                               const double* nu, const VehicleInput& in, const double* current_ne,
-                              const FinAxes& axes, double* nu_dot, BodyAccelerationJacobian* jac) {
+                              const FinAxes& axes, BodyAccelerationJacobian* jac) {
   using M3 = Eigen::Matrix3d;
   using V3 = Eigen::Vector3d;
-  bodyAcceleration(geo, c, att, nu, in, nu_dot, current_ne, &axes);
   // Partials of the generalized force on the right of eq. (15), tau - C nu - D nu - g, by
   // attitude, velocity and current; nu_dot's follow by dividing each row by its inertia.
   Eigen::Matrix<double, 6, 3> f_att = Eigen::Matrix<double, 6, 3>::Zero();

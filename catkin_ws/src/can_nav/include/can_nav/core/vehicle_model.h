@@ -222,13 +222,13 @@ struct BodyAccelerationJacobian {
                                         ///< over ground
 };
 
-/// nu_dot and its Jacobian, analytic but for each fin's lift and drag, which go through a
-/// two-component Jet of their flow (vx, vz). The filter needs this once per prediction step;
-/// a Jet over the whole 14-state model cost about 45 % of the filter's time.
-/// Arguments as bodyAcceleration's, with double coefficients.
+/// The Jacobian of bodyAcceleration's nu_dot, analytic but for each fin's lift and drag, which go
+/// through a two-component Jet of their flow (vx, vz). The filter needs this once per prediction
+/// step; a Jet over the whole 14-state model cost about 45 % of the filter's time.
+/// Arguments as bodyAcceleration's, with double coefficients and the fins' axes for `in`.
 void bodyAccelerationJacobian(const ModelGeometry& geo, const double* c, const double* att,
                               const double* nu, const VehicleInput& in, const double* current_ne,
-                              const FinAxes& axes, double* nu_dot, BodyAccelerationJacobian* jac);
+                              const FinAxes& axes, BodyAccelerationJacobian* jac);
 
 /// Steady surge speed (m/s) for a propeller speed (rad/s) with the fins neutral, found by
 /// simulating the model. Used to initialize the surge state without a DVL (paper §5.1.2).
