@@ -22,10 +22,19 @@ for d in lawnmower_a lawnmower_current_a undulate_s; do
     dive_missing=1
   fi
 done
-catkin_make run_tests -j2 >run_tests.log 2>&1
+# One test at a time: the system tests run in real time (sim_system, moos_system) or at 20x
+# (replay_regression) and judge timing and message counts. Run beside each other, or beside
+# moos_system's MOOSDB compile, on a 2-core machine they starved each other (a replay or a
+# pymoos client falling behind) and failed at random. The tests are already built by make build.
+catkin_make run_tests -j1 >run_tests.log 2>&1
 run_rc=$?
 summary=$(catkin_test_results build/test_results 2>&1)
 results_rc=$?
+if [ "$results_rc" -ne 0 ]; then
+  # What failed and why, short: a CI log may show only the end of this script's output.
+  catkin_test_results --verbose build/test_results 2>&1 |
+    grep -E -A8 '<(failure|error)[ >]' | grep -v -E '^\s+(File "/usr/lib|yield|\^+$)' | head -60
+fi
 echo "$summary" | grep -v -E '^build/test_results/.*: [0-9]+ tests, 0 errors, 0 failures' | tail -40
 
 line=$(echo "$summary" | grep -E '^Summary:' | tail -1)

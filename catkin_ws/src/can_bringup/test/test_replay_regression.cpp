@@ -261,7 +261,9 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   ASSERT_TRUE(can_tools::scoreRun(dive, replay_all, p.surface_depth, &m_all, &err)) << err;
   ASSERT_TRUE(can_tools::scoreRun(dive, replay_1hz, p.surface_depth, &m_1hz, &err)) << err;
 
-  std::printf(
+  char line[1024];
+  std::snprintf(
+      line, sizeof(line),
       "[replay] %s at %.1fx, %.0f s of data in %.1f s wall: %zu odometry messages, %zu ranges "
       "in the bag\n"
       "[replay] XY RMSE replay %.3f m (1 Hz, %d samples; all %d samples %.3f m), offline %.3f m "
@@ -273,26 +275,33 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
       std::abs(m_1hz.xy_rmse - m_off.xy_rmse), tolerance, m_1hz.xy_max, m_off.xy_max,
       100 * m_1hz.inside_3sigma, 100 * m_off.inside_3sigma, got.status->ranges_used,
       offline_ranges);
-  std::printf(
+  std::string summary = line;
+  std::snprintf(
+      line, sizeof(line),
       "[replay] first output %.1f s after the start of the data, last %.1f s before its end\n",
       got.odom.front()->header.stamp.toSec() - dive.meta.start_utc,
       dive.meta.start_utc + span - t_last);
-  for (const auto& r : got.status->rejection_reasons)
-    std::printf("[replay] rejected %s\n", r.c_str());
+  summary += line;
+  for (const auto& r : got.status->rejection_reasons) summary += "[replay] rejected " + r + "\n";
+  // Printed, and attached to every failure below: the test's stdout goes to a rostest log file,
+  // the failure text to the results a CI run shows.
+  std::fputs(summary.c_str(), stdout);
 
-  EXPECT_NEAR(m_1hz.xy_rmse, m_off.xy_rmse, tolerance);
+  EXPECT_NEAR(m_1hz.xy_rmse, m_off.xy_rmse, tolerance) << summary;
   // The last output is the end of the data: the reorder buffer was flushed before the launch
   // went down (the last input is a second or less before the dive's end).
   const double data_end = dive.meta.start_utc + (duration > 0.0 ? duration : dive.meta.duration_s);
   EXPECT_GT(t_last, data_end - 2.0)
-      << "the last replayed output is " << data_end - t_last << " s before the end of the data";
+      << "the last replayed output is " << data_end - t_last << " s before the end of the data\n"
+      << summary;
   // Every range in the bag reached the filter and the same number were used.
   if (duration <= 0.0) {
-    EXPECT_EQ(got.owtt, dive.owtt.rows()) << "ranges lost on the way";
+    EXPECT_EQ(got.owtt, dive.owtt.rows()) << "ranges lost on the way\n" << summary;
   }
   EXPECT_NEAR(static_cast<double>(got.status->ranges_used), static_cast<double>(offline_ranges),
-              2.0);
-  EXPECT_FALSE(got.status->diverged);
+              2.0)
+      << summary;
+  EXPECT_FALSE(got.status->diverged) << summary;
 }
 
 int main(int argc, char** argv) {
