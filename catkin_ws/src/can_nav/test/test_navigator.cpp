@@ -204,6 +204,36 @@ TEST(Navigator, BadInputIsRejectedAndCounted) {
   EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
 }
 
+TEST(Navigator, HugeFiniteInputsNeverPoisonTheState) {
+  // Finite but absurd depths (a sensor's garbage that passed its parser): the gate refuses
+  // them, and its reopening after a run of refusals must not widen P by an innovation whose
+  // square is infinite. Nothing is fused, everything is counted, and the next good depth is
+  // fused again.
+  for (const double huge : {1e200, 1e300, -1e308}) {
+    SCOPED_TRACE(huge);
+    NavParams p = kinParams();
+    p.gate_reopen = 2;
+    Navigator nav(p, defaultRemusModel());
+    initStill(&nav, kT0);
+    const Eigen::VectorXd x0 = nav.state();
+    for (int k = 1; k <= 6; ++k) EXPECT_TRUE(nav.addDepth(kT0 + 0.25 * k, huge));
+    nav.processUntil(kT0 + 2.0);
+    ASSERT_TRUE(nav.state().allFinite());
+    ASSERT_TRUE(nav.covariance().allFinite());
+    EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
+    EXPECT_LT((nav.state() - x0).norm(), 1e-6) << "nothing was fused";
+    const auto count = [&](const std::string& key) {
+      const auto r = nav.rejections();
+      return r.count(key) ? r.at(key) : 0u;
+    };
+    EXPECT_EQ(count("gate:depth") + count("numerical:depth"), 6u);
+    nav.addDepth(kT0 + 2.25, 0.1);
+    nav.processUntil(kT0 + 2.25);
+    EXPECT_EQ(count("gate:depth") + count("numerical:depth"), 6u) << "a good depth is fused";
+    EXPECT_GT(nav.state()(kPosD), 1e-3);
+  }
+}
+
 TEST(Navigator, ReorderBufferGivesTheInOrderResult) {
   auto run = [](bool shuffled) {
     NavParams p = kinParams();

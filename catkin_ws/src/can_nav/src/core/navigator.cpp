@@ -485,13 +485,14 @@ Estimate Navigator::estimate() const {
   e.attitude = x_.segment<3>(kRoll);
   e.velocity_water = x_.segment<3>(kVelU);
   if (L.has_model_error) e.velocity_water.head<2>() += x_.segment<2>(L.modelError());
-  e.velocity_ground = groundVelocityBody(x_, L);
+  const Prediction ground_velocity = predictDvl(x_, L);
+  e.velocity_ground = ground_velocity.h;
   e.rates = x_.segment<3>(kRateP);
   e.ship = x_.segment<4>(L.ship());
   e.ship_position_cov = P_.block<2, 2>(L.ship(), L.ship());
   e.ship_cov = P_.block<4, 4>(L.ship(), L.ship());
   e.pose_cov = P_.block<6, 6>(kPosN, kPosN);
-  e.twist_cov = twistCovariance(x_, P_, L);
+  e.twist_cov = twistCovariance(ground_velocity, P_);
   if (L.has_bias) {
     e.heading_bias = x_(L.bias());
     e.heading_bias_sigma = std::sqrt(P_(L.bias(), L.bias()));

@@ -11,13 +11,14 @@ namespace can_nav {
 namespace core {
 namespace {
 
-// y = A x for a fixed NV x NV matrix A, as NV column updates of a fixed-size accumulator: the
-// compiler vectorizes and unrolls these, where a general matrix-vector product per column of P
-// spent most of its time on dispatch.
-template <int NV, typename M>
-Eigen::Matrix<double, NV, 1> timesColumn(const M& a, const double* x) {
-  Eigen::Matrix<double, NV, 1> y = a.col(0) * x[0];
-  for (int k = 1; k < NV; ++k) y += a.col(k) * x[k];
+// y = A x for a fixed Rows x Cols matrix A, as Cols column updates of a fixed-size
+// accumulator: the compiler vectorizes and unrolls these, where a general matrix-vector product
+// per column of P spent most of its time on dispatch.
+template <int Rows, int Cols = Rows, typename M>
+Eigen::Matrix<double, Rows, 1> timesColumn(const M& a, const double* x) {
+  static_assert(M::RowsAtCompileTime == Rows && M::ColsAtCompileTime == Cols, "A is Rows x Cols");
+  Eigen::Matrix<double, Rows, 1> y = a.col(0) * x[0];
+  for (int k = 1; k < Cols; ++k) y += a.col(k) * x[k];
   return y;
 }
 
@@ -26,7 +27,7 @@ Eigen::Matrix<double, NV, 1> timesColumn(const M& a, const double* x) {
 // one NV x NV product, and the lower-left block is the transpose of the upper-right.
 // fp: work space, NV x n.
 template <int NV>
-void propagateCovariance(const Eigen::MatrixXd& F, Eigen::MatrixXd* P, Eigen::MatrixXd* fp) {
+void propagateGeneral(const Eigen::MatrixXd& F, Eigen::MatrixXd* P, Eigen::MatrixXd* fp) {
   const int n = static_cast<int>(P->rows());
   const Eigen::Map<const Eigen::Matrix<double, NV, NV>> f(F.data());
   fp->resize(NV, n);
@@ -38,6 +39,47 @@ void propagateCovariance(const Eigen::MatrixXd& F, Eigen::MatrixXd* P, Eigen::Ma
   const Eigen::Matrix<double, NV, NV> ft = f.transpose();
   for (int j = 0; j < NV; ++j)
     P->col(j).template head<NV>() = timesColumn<NV>(fpv, ft.col(j).data());
+}
+
+// The same product for the F every process model gives: nothing depends on the position and
+// the current does not move, so F is the identity in the three position columns and in the
+// current's rows. So F - I is zero outside its block D of the first NV - C rows and the last
+// NV - 3 columns (C: the current's 2 states or none), F x = x + [D x(3:); 0], and D is 12 x 11
+// where F is 14 x 14: a third fewer products. The same result up to rounding.
+// @return false (P untouched) when F lacks that structure.
+template <int NV>
+bool propagateStructured(const Eigen::MatrixXd& F, Eigen::MatrixXd* P, Eigen::MatrixXd* fp) {
+  constexpr int C = NV - kVehicleDim, R = NV - C, K = NV - 3;
+  const Eigen::Map<const Eigen::Matrix<double, NV, NV>> f(F.data());
+  using MatV = Eigen::Matrix<double, NV, NV>;
+  if (!(f.template leftCols<3>() == MatV::Identity().template leftCols<3>()) ||
+      !(f.template bottomRows<C>() == MatV::Identity().template bottomRows<C>()))
+    return false;
+  Eigen::Matrix<double, R, K> d = f.template topRightCorner<R, K>();
+  for (int i = 3; i < R; ++i) d(i, i - 3) -= 1.0;
+  const int n = static_cast<int>(P->rows());
+  fp->resize(NV, n);
+  for (int j = 0; j < n; ++j) {
+    const double* col = P->col(j).data();
+    fp->col(j) = P->col(j).template head<NV>();
+    fp->col(j).template head<R>() += timesColumn<R, K>(d, col + 3);
+  }
+  P->topRightCorner(NV, n - NV) = fp->rightCols(n - NV);
+  P->bottomLeftCorner(n - NV, NV) = fp->rightCols(n - NV).transpose();
+  // (F P_vv) F' = G + (G(:, 3:) D') on the first R columns, G on the current's: row j of F is
+  // e_j + [0 D(j, :)] for j < R and e_j beyond.
+  const MatV g = fp->leftCols(NV);
+  const Eigen::Matrix<double, NV, K> g_tail = g.template rightCols<K>();
+  const Eigen::Matrix<double, K, R> d_t = d.transpose();
+  for (int j = 0; j < R; ++j)
+    P->col(j).template head<NV>() = g.col(j) + timesColumn<NV, K>(g_tail, d_t.col(j).data());
+  for (int j = R; j < NV; ++j) P->col(j).template head<NV>() = g.col(j);
+  return true;
+}
+
+template <int NV>
+void propagateCovariance(const Eigen::MatrixXd& F, Eigen::MatrixXd* P, Eigen::MatrixXd* fp) {
+  if (!propagateStructured<NV>(F, P, fp)) propagateGeneral<NV>(F, P, fp);
 }
 
 // Next TDMA launch time strictly after t, or +inf when there are no slots.

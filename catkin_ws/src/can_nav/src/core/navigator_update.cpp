@@ -127,13 +127,14 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
                        const Eigen::MatrixXd& R, const UpdateOptions& options) {
   const double gate = options.gate;
   const std::vector<int>& consider = options.consider;
+  const std::vector<int>& cols = pred.cols;
+  const int n = static_cast<int>(P_.rows());
+  const int m = static_cast<int>(z.size());
+  const int k = static_cast<int>(cols.size());
   int reopen_after = options.reopen_after;
-  Eigen::VectorXd y = z - pred.h;
-  for (int r : options.angle_rows) y(r) = wrapAngle(y(r));
   UpdateRecord rec;
   rec.time = t;
   rec.sensor = sensor;
-  rec.innovation = y;
   rec.gate = gate;
   auto finish = [&](const char* reason) {
     rec.reason = reason;
@@ -143,16 +144,36 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
     if (on_update_ && !replaying_) on_update_(rec);
     return rec.accepted;
   };
+  if (m > kMaxMeasurementDim || k > kMaxObservedStates) return finish("numerical");
+  SmallVector y = z - pred.h;
+  for (int r : options.angle_rows) y(r) = wrapAngle(y(r));
+  rec.innovation = y;
   if (!y.allFinite()) return finish("numerical");
   if (reopen_after <= 0) reopen_after = params_.gate_reopen;
   int& rejected_in_a_row = consecutive_rejects_[static_cast<size_t>(sensor)];
-  Eigen::MatrixXd PHt, S;
-  Eigen::LLT<Eigen::MatrixXd> llt;
-  // H touches only a few states: work on those columns alone.
-  const Eigen::MatrixXd Hs = pred.H(Eigen::all, pred.cols);
+  // H touches only a few states: work on those columns alone. The n x m products go into
+  // kept work space (an update allocates nothing once the state has its size).
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMeasurementDim, kMaxObservedStates>
+      Hs(m, k);
+  for (int c = 0; c < k; ++c) Hs.col(c) = pred.H.col(cols[c]);
+  if (update_work_.size() < static_cast<size_t>(3 * n * m + n)) update_work_.resize(3 * n * m + n);
+  Eigen::Map<Eigen::MatrixXd> PHt(update_work_.data(), n, m);
+  Eigen::Map<Eigen::MatrixXd> K(PHt.data() + n * m, n, m);
+  Eigen::Map<Eigen::MatrixXd> W(K.data() + n * m, n, m);  // G or K L, below
+  Eigen::Map<Eigen::VectorXd> dx(W.data() + n * m, n);
+  SmallMatrix S(m, m);
+  Eigen::LLT<SmallMatrix> llt;
   for (int attempt = 0;; ++attempt) {
-    PHt = P_(Eigen::all, pred.cols) * Hs.transpose();
-    S = Hs * PHt(pred.cols, Eigen::all) + R;
+    // PHt = P(:, cols) Hs', column by column of P.
+    PHt.setZero();
+    for (int c = 0; c < k; ++c)
+      for (int r = 0; r < m; ++r) PHt.col(r) += P_.col(cols[c]) * Hs(r, c);
+    for (int r = 0; r < m; ++r)
+      for (int q = 0; q < m; ++q) {
+        double v = R(r, q);
+        for (int c = 0; c < k; ++c) v += Hs(r, c) * PHt(cols[c], q);
+        S(r, q) = v;
+      }
     llt.compute(S);
     if (llt.info() != Eigen::Success) return finish("numerical");
     rec.nis = y.dot(llt.solve(y));
@@ -174,53 +195,62 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
     // its innovation a one-sigma one: P += (y^2 - S) h h' / |h|^4 (h: that row of H without
     // the slow states). Widening every touched state by y^2 / h_i^2 instead would blow up the
     // directions a range barely sees.
+    // An innovation too large to square is garbage, not a filter that is wrong.
+    if (!(y.array() * y.array()).allFinite()) return finish("numerical");
     reject("gate_reopen", sensor);
-    for (int r = 0; r < Hs.rows(); ++r) {
+    for (int r = 0; r < m; ++r) {
       Eigen::VectorXd h = Hs.row(r).transpose();
-      for (size_t k = 0; k < pred.cols.size(); ++k) {
-        if (isSlowState(pred.cols[k])) h(k) = 0.0;
+      for (int c = 0; c < k; ++c) {
+        if (isSlowState(cols[c])) h(c) = 0.0;
       }
       const double h2 = h.squaredNorm();
       const double excess = y(r) * y(r) - S(r, r);
-      if (h2 > 1e-12 && excess > 0.0)
-        P_(pred.cols, pred.cols) += (excess / (h2 * h2)) * h * h.transpose();
+      if (h2 > 1e-12 && excess > 0.0) P_(cols, cols) += (excess / (h2 * h2)) * h * h.transpose();
     }
   }
   rejected_in_a_row = 0;
-  Eigen::MatrixXd K = llt.solve(PHt.transpose()).transpose();
-  x_backup_ = x_;
-  P_backup_ = P_;  // into kept storage: no allocation
-  if (!consider.empty()) {
+  // K = PHt S^-1 (S symmetric).
+  const SmallMatrix s_inv = llt.solve(SmallMatrix::Identity(m, m));
+  K.noalias() = PHt * s_inv;
+  const bool schmidt = !consider.empty();
+  if (schmidt) {
     // Schmidt update: zero gain on the considered states. The other rows keep the optimal
     // gain, so P+ = P - K PHt' - PHt K' + K S K' leaves the considered states' own block
-    // unchanged and updates only their cross-covariance with the corrected states. As two
-    // rank-m products: P+ = P - K PHt' + V K', V = K S - PHt (zero on the optimal rows).
-    // On P's upper triangle only (symmetric rank updates), then mirrored:
-    // -(K PHt' + PHt K') as m rank-2 updates, + K S K' = (K L)(K L)' with S = L L'.
-    K(consider, Eigen::all).setZero();
-    x_.noalias() += K * y;
-    for (int k = 0; k < K.cols(); ++k)
-      P_.selfadjointView<Eigen::Upper>().rankUpdate(K.col(k), PHt.col(k), -1.0);
-    const Eigen::MatrixXd KL = K * llt.matrixL();
-    P_.selfadjointView<Eigen::Upper>().rankUpdate(KL, 1.0);
+    // unchanged and updates only their cross-covariance with the corrected states:
+    // -(K PHt' + PHt K') as m rank-2 updates, + K S K' = W W' with W = K L, S = L L'.
+    for (int i : consider) K.row(i).setZero();
+    W.noalias() = K * SmallMatrix(llt.matrixL());
   } else {
-    // K PHt' = PHt S^-1 PHt' = G G' with G = PHt L^-T: one symmetric rank-m update.
-    x_.noalias() += K * y;
-    const Eigen::MatrixXd G = llt.matrixL().solve(PHt.transpose()).transpose();
-    P_.selfadjointView<Eigen::Upper>().rankUpdate(G, -1.0);
+    // K PHt' = PHt S^-1 PHt' = W W' with W = PHt L^-T: one symmetric rank-m update.
+    const SmallMatrix l_inv_t = SmallMatrix(llt.matrixL())
+                                    .triangularView<Eigen::Lower>()
+                                    .solve(SmallMatrix::Identity(m, m))
+                                    .transpose();
+    W.noalias() = PHt * l_inv_t;
+  }
+  dx.noalias() = K * y;
+  // P changes by products of K, PHt and W only. Its new diagonal, from those, decides whether
+  // the update is usable before anything is written (n m numbers instead of a copy of P).
+  bool usable = dx.allFinite() && K.allFinite() && PHt.allFinite() && W.allFinite();
+  for (int i = 0; usable && i < n; ++i) {
+    double d = P_(i, i) + (schmidt ? W.row(i).squaredNorm() - 2.0 * K.row(i).dot(PHt.row(i))
+                                   : -W.row(i).squaredNorm());
+    usable = d > 0.0;
+  }
+  if (!usable) return finish("numerical");
+  x_ += dx;
+  // On P's upper triangle only (symmetric rank updates), then mirrored.
+  if (schmidt) {
+    for (int c = 0; c < m; ++c)
+      P_.selfadjointView<Eigen::Upper>().rankUpdate(K.col(c), PHt.col(c), -1.0);
+    P_.selfadjointView<Eigen::Upper>().rankUpdate(W, 1.0);
+  } else {
+    P_.selfadjointView<Eigen::Upper>().rankUpdate(W, -1.0);
   }
   mirrorUpper(&P_);
   x_(kRoll) = wrapAngle(x_(kRoll));
   x_(kYaw) = wrapAngle(x_(kYaw));
   if (layout_.has_bias) x_(layout_.bias()) = wrapAngle(x_(layout_.bias()));
-  // P changed by products of K and PHt only: with those finite, so is P (checking them is
-  // n m numbers instead of n^2 per update).
-  if (!x_.allFinite() || !K.allFinite() || !PHt.allFinite() ||
-      !(P_.diagonal().array() > 0.0).all()) {
-    x_.swap(x_backup_);
-    P_.swap(P_backup_);
-    return finish("numerical");
-  }
   if (sensor == Sensor::kRange) repairCovariance();
   return finish("");
 }

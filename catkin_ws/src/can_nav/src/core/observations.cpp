@@ -136,12 +136,21 @@ Prediction predictDvl(const Eigen::VectorXd& x, const StateLayout& layout) {
   });
 }
 
+Eigen::Matrix<double, 6, 6> twistCovariance(const Prediction& ground_velocity,
+                                            const Eigen::MatrixXd& P) {
+  // Only the states the velocity reads and the rates: J P J' on those, not on all of P.
+  std::vector<int> idx = ground_velocity.cols;
+  const int nv = static_cast<int>(idx.size());
+  idx.insert(idx.end(), {kRateP, kRateQ, kRateR});
+  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, nv + 3);
+  for (int c = 0; c < nv; ++c) j.block<3, 1>(0, c) = ground_velocity.H.col(idx[c]);
+  j.block<3, 3>(3, nv).setIdentity();
+  return j * P(idx, idx) * j.transpose();
+}
+
 Eigen::Matrix<double, 6, 6> twistCovariance(const Eigen::VectorXd& x, const Eigen::MatrixXd& P,
                                             const StateLayout& layout) {
-  Eigen::MatrixXd j = Eigen::MatrixXd::Zero(6, x.size());
-  j.topRows<3>() = predictDvl(x, layout).H;
-  j.block<3, 3>(3, kRateP).setIdentity();
-  return j * P * j.transpose();
+  return twistCovariance(predictDvl(x, layout), P);
 }
 
 Prediction predictVehiclePosition(const Eigen::VectorXd& x, const StateLayout&) {

@@ -272,9 +272,15 @@ class Navigator {
   VehicleInput input_;
   // Work space of the prediction, kept between steps so that a step allocates nothing.
   Eigen::MatrixXd F_, FP_;
-  // The state before an update, restored when the update leaves it unusable.
-  Eigen::VectorXd x_backup_;
-  Eigen::MatrixXd P_backup_;
+  // Work space of the update: its n x m products and the state change.
+  std::vector<double> update_work_;
+  // A measurement has at most this many rows and its prediction reads at most this many
+  // states (observations.h): the update's small matrices live on the stack.
+  static constexpr int kMaxMeasurementDim = 4;
+  static constexpr int kMaxObservedStates = 24;
+  using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMeasurementDim,
+                                    kMaxMeasurementDim>;
+  using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxMeasurementDim, 1>;
 
   // Latest raw inputs, for initialization and the surface test.
   bool have_attitude_ = false, have_depth_ = false, have_gps_ = false, have_dvl_ = false;

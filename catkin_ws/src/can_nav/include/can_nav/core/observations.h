@@ -50,6 +50,9 @@ Prediction predictDvl(const Eigen::VectorXd& x, const StateLayout& layout);
 /// P propagated through predictDvl's model (water velocity plus the current) and the rates.
 Eigen::Matrix<double, 6, 6> twistCovariance(const Eigen::VectorXd& x, const Eigen::MatrixXd& P,
                                             const StateLayout& layout);
+/// The same from predictDvl(x, layout) already evaluated (`ground_velocity`).
+Eigen::Matrix<double, 6, 6> twistCovariance(const Prediction& ground_velocity,
+                                            const Eigen::MatrixXd& P);
 
 /// Horizontal position [n e] (m) of the vehicle.
 Prediction predictVehiclePosition(const Eigen::VectorXd& x, const StateLayout& layout);
