@@ -12,12 +12,13 @@ find_package(marine_io REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(ZLIB REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(Ceres REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros
+  LIBRARIES ${PROJECT_NAME}_lib ${PROJECT_NAME}_identification ${PROJECT_NAME}_ros
   CATKIN_DEPENDS can_msgs can_nav rosbag sensor_msgs
-  DEPENDS OpenCV YAML_CPP ZLIB
+  DEPENDS CERES OpenCV YAML_CPP ZLIB
 )
 
 # Dive reading, the offline runner, scoring and figures: ROS-free. It gets only include/,
@@ -28,7 +29,6 @@ add_library(${PROJECT_NAME}_lib
   src/dataset.cpp
   src/evaluation.cpp
   src/figures.cpp
-  src/identification.cpp
   src/model_check.cpp
   src/plot.cpp
   src/png.cpp
@@ -37,6 +37,10 @@ target_include_directories(${PROJECT_NAME}_lib PUBLIC include)
 target_link_libraries(${PROJECT_NAME}_lib PUBLIC can_nav_core can_nav_config opencv_core
   opencv_imgproc ZLIB::ZLIB yaml-cpp)
 target_compile_options(${PROJECT_NAME}_lib PRIVATE -Wall -Wextra)
+# Identification (Ceres and its solvers) apart, so that evaluate does not load them.
+add_library(${PROJECT_NAME}_identification src/identification.cpp)
+target_link_libraries(${PROJECT_NAME}_identification PUBLIC ${PROJECT_NAME}_lib Ceres::ceres)
+target_compile_options(${PROJECT_NAME}_identification PRIVATE -Wall -Wextra)
 
 # ROS side: a dive as a bag of the project's topics and back (can_nav's conversions, rosbag).
 # Only this library sees the catkin include dirs, privately: its header is ROS-free.
@@ -47,16 +51,23 @@ target_compile_options(${PROJECT_NAME}_ros PRIVATE -Wall -Wextra)
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
 # The tools. evaluate and identify read bags too (through can_tools_ros); their sources stay
-# ROS-free.
+# ROS-free. evaluate itself links no ROS: for --bag it becomes evaluate_bag, the same source
+# with can_tools_ros (loading ROS took a quarter of a whole run on a dive folder).
 add_executable(evaluate src/evaluate_main.cpp)
-target_link_libraries(evaluate ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib)
+target_link_libraries(evaluate ${PROJECT_NAME}_lib)
+add_executable(evaluate_bag src/evaluate_main.cpp)
+target_link_libraries(evaluate_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib)
+target_compile_definitions(evaluate_bag PRIVATE CAN_TOOLS_EVALUATE_BAGS)
+add_dependencies(evaluate evaluate_bag)
 # Where the prior model's overlay is (evaluate without --model); an install space is searched
 # on CMAKE_PREFIX_PATH.
-target_compile_definitions(evaluate PRIVATE CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
+foreach(tool evaluate evaluate_bag)
+  target_compile_definitions(${tool} PRIVATE CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
+endforeach()
 add_executable(model_check src/model_check_main.cpp)
 target_link_libraries(model_check ${PROJECT_NAME}_lib)
 add_executable(identify src/identify_main.cpp)
-target_link_libraries(identify ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib)
+target_link_libraries(identify ${PROJECT_NAME}_ros ${PROJECT_NAME}_identification)
 # Target names are global in a catkin_make workspace: prefix, keep the rosrun name.
 add_executable(${PROJECT_NAME}_import src/ros/import_main.cpp)
 set_target_properties(${PROJECT_NAME}_import PROPERTIES OUTPUT_NAME import)
@@ -64,11 +75,13 @@ target_include_directories(${PROJECT_NAME}_import SYSTEM PRIVATE ${catkin_INCLUD
 target_link_libraries(${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_executable(compare src/compare_main.cpp)
 target_link_libraries(compare ${PROJECT_NAME}_lib yaml-cpp)
-# Every target built from sources outside src/ros/ (evaluate and identify read bags through
+# Every target built from sources outside src/ros/ (evaluate_bag and identify read bags through
 # can_tools_ros, but their own sources are ROS-free).
-marine_io_ros_free(${PROJECT_NAME}_lib compare evaluate identify model_check)
+marine_io_ros_free(${PROJECT_NAME}_lib ${PROJECT_NAME}_identification compare evaluate
+  evaluate_bag identify model_check)
 
-install(TARGETS ${PROJECT_NAME}_import ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros compare evaluate identify model_check
+install(TARGETS ${PROJECT_NAME}_identification ${PROJECT_NAME}_import ${PROJECT_NAME}_lib
+  ${PROJECT_NAME}_ros compare evaluate evaluate_bag identify model_check
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -82,13 +95,17 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}_import test/test_import.cpp test/test_main.cpp)
   target_include_directories(test_${PROJECT_NAME}_import SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  add_dependencies(test_${PROJECT_NAME}_import evaluate evaluate_bag)
+  target_compile_definitions(test_${PROJECT_NAME}_import PRIVATE
+    CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>")
   target_compile_definitions(test_${PROJECT_NAME} PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
   # Multi-dive identification on dives simulated by the model itself (a few seconds each).
   catkin_add_gtest(test_${PROJECT_NAME}_identification test/test_identification_multi.cpp
     test/test_main.cpp TIMEOUT 300)
-  target_link_libraries(test_${PROJECT_NAME}_identification ${PROJECT_NAME}_lib)
+  target_link_libraries(test_${PROJECT_NAME}_identification ${PROJECT_NAME}_identification)
   # Scoring (accuracy and consistency) against values worked out by hand.
   catkin_add_gtest(test_${PROJECT_NAME}_consistency test/test_consistency_metrics.cpp
     test/test_scoring.cpp test/test_main.cpp)
@@ -112,8 +129,8 @@ if(CATKIN_ENABLE_TESTING)
   # copy of lawnmower_a giving the same model (about 20 s).
   catkin_add_gtest(test_${PROJECT_NAME}_corrupt_dive test/test_corrupt_dive.cpp
     test/test_main.cpp TIMEOUT 300)
-  target_link_libraries(test_${PROJECT_NAME}_corrupt_dive ${PROJECT_NAME}_lib)
-  add_dependencies(test_${PROJECT_NAME}_corrupt_dive evaluate identify)
+  target_link_libraries(test_${PROJECT_NAME}_corrupt_dive ${PROJECT_NAME}_identification)
+  add_dependencies(test_${PROJECT_NAME}_corrupt_dive evaluate evaluate_bag identify)
   target_compile_definitions(test_${PROJECT_NAME}_corrupt_dive PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>"
@@ -122,7 +139,7 @@ if(CATKIN_ENABLE_TESTING)
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp test/test_main.cpp
     TIMEOUT 300)
-  target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_lib)
+  target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_identification)
   target_compile_definitions(test_${PROJECT_NAME}_workflow PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
 endif()

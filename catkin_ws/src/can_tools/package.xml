@@ -10,6 +10,7 @@
   <depend>can_msgs</depend>
   <depend>can_nav</depend>
   <build_depend>marine_io</build_depend>
+  <depend>libceres-dev</depend>
   <depend>libopencv-dev</depend>
   <depend>zlib</depend>
   <depend>rosbag</depend>

@@ -5,8 +5,16 @@
 // can_dyn without --model flies the built-in prior with can_nav's config/nav_prior_model.yaml
 // under any --config, as can_nav.launch does.
 // Corrupt rows of a dive folder are skipped with a warning per file (--strict: refused).
+// Built twice: `evaluate` without ROS, which hands a --bag run to `evaluate_bag` beside it (the
+// same source with can_tools_ros), so that a dive folder's run does not load rosbag and the ~40
+// ROS libraries behind it: that loading was a quarter of a whole run on lawnmower_a.
 
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <climits>
+#include <cstring>
 
 #include <cstdio>
 #include <cstdlib>
@@ -19,7 +27,9 @@
 #include "can_nav/config_io.h"
 #include "can_tools/evaluation.h"
 #include "can_tools/figures.h"
+#ifdef CAN_TOOLS_EVALUATE_BAGS
 #include "can_tools/ros/dive_to_bag.h"
+#endif
 
 namespace {
 
@@ -33,6 +43,24 @@ int usage(const char* why) {
                "            and warn; refuse only an unusable file)\n";
   return 2;
 }
+
+#ifndef CAN_TOOLS_EVALUATE_BAGS
+// Replaces this process with the executable `name` in this one's folder, same arguments.
+// @return only on failure: the exit code, after saying why.
+int execSibling(const char* name, char** argv) {
+  char self[PATH_MAX];
+  const ssize_t len = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
+  std::string path = name;
+  if (len > 0) {
+    const std::string exe(self, static_cast<size_t>(len));
+    path = exe.substr(0, exe.find_last_of('/') + 1) + name;
+  }
+  ::execv(path.c_str(), argv);
+  std::cerr << "evaluate: cannot start " << path << " to read the bag: " << std::strerror(errno)
+            << "\n";
+  return 1;
+}
+#endif
 
 }  // namespace
 
@@ -73,6 +101,9 @@ int main(int argc, char** argv) {
   }
   if (dataset.empty() == bag.empty() || estimator.empty() || out.empty())
     return usage("one of --dataset and --bag, and --estimator and --out, are required");
+#ifndef CAN_TOOLS_EVALUATE_BAGS
+  if (!bag.empty()) return execSibling("evaluate_bag", argv);
+#endif
 
   namespace nc = can_nav::core;
   nc::NavParams params;
@@ -126,6 +157,7 @@ int main(int argc, char** argv) {
   }
 
   can_tools::Dive dive;
+#ifdef CAN_TOOLS_EVALUATE_BAGS
   if (!bag.empty()) {
     std::map<std::string, size_t> skipped;
     if (!can_tools::diveFromBag(bag, can_tools::BagTopics(), truth_dir, &dive, &skipped, &err)) {
@@ -141,7 +173,9 @@ int main(int argc, char** argv) {
       return 1;
     }
     dataset = truth_dir;
-  } else {
+  } else
+#endif
+  {
     std::vector<can_tools::SkippedRows> skipped;
     if (!can_tools::readDive(dataset, params.use_dvl, read_opt, &dive, &skipped, &err)) {
       std::cerr << "evaluate: " << err << "\n";

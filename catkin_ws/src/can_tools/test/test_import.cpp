@@ -6,6 +6,13 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
 
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "benchmark_dives.h"
 #include "can_tools/ros/dive_to_bag.h"
 #include "tiny_dive.h"
 
@@ -93,4 +100,40 @@ TEST(Import, BagWithoutRangesIsAnError) {
   Dive back;
   EXPECT_FALSE(diveFromBag(path, BagTopics(), "", &back, &skipped, &err));
   EXPECT_NE(err.find("/owtt"), std::string::npos) << err;
+}
+
+// evaluate links no ROS and becomes evaluate_bag (beside it) for a bag: the whole path, as a
+// user runs it, on the benchmark dive imported into a bag, scored against the dive's truth.
+TEST(Import, EvaluateReadsABagThroughItsRosSibling) {
+  Dive dive;
+  std::string err;
+  const std::string dir = benchmarkDive("lawnmower_a");
+  ASSERT_TRUE(readDive(dir, false, &dive, &err)) << err;
+  const std::string tmp = std::string(::testing::TempDir()) + "/can_tools_test_evaluate_bag";
+  ASSERT_EQ(std::system(("rm -rf '" + tmp + "' && mkdir -p '" + tmp + "'").c_str()), 0);
+  std::map<std::string, size_t> counts;
+  ASSERT_TRUE(writeDiveBag(dive, tmp + "/dive.bag", BagTopics(), &counts, &err)) << err;
+  // The XY RMSE evaluate writes to OUT/metrics.json, or -1.
+  auto run = [&](const std::string& input, const std::string& out) {
+    const std::string cmd = std::string(CAN_TOOLS_EVALUATE) + " " + input +
+                            " --estimator can_kin --no-figures --out " + tmp + "/" + out + " 2>" +
+                            tmp + "/" + out + ".log";
+    const int status = std::system(cmd.c_str());
+    std::stringstream log, metrics;
+    log << std::ifstream(tmp + "/" + out + ".log").rdbuf();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log.str();
+    metrics << std::ifstream(tmp + "/" + out + "/metrics.json").rdbuf();
+    const std::string key = "\"xy_rmse_m\": ";
+    const size_t at = metrics.str().find(key);
+    return at == std::string::npos ? -1.0
+                                   : std::strtod(metrics.str().c_str() + at + key.size(), nullptr);
+  };
+  const double from_bag = run("--bag " + tmp + "/dive.bag --truth " + dir, "bag");
+  const double from_folder = run("--dataset " + dir, "folder");
+  ASSERT_GT(from_folder, 0.0);
+  EXPECT_NEAR(from_bag, from_folder, 0.01) << "the same filter on the same data";
+  std::ifstream est(tmp + "/bag/estimate.csv");
+  size_t rows = 0;
+  for (std::string line; std::getline(est, line);) ++rows;
+  EXPECT_GT(rows, 1500u) << "lawnmower_a is 1713 s long, one row a second";
 }
