@@ -15,8 +15,9 @@ namespace {
 // Shared kinematics of eq. (7): position and attitude rates. nu is [u v w p q r].
 template <typename T>
 void kinematics(const T* x, bool with_current, T* xdot) {
-  const Eigen::Matrix<T, 3, 3> r = bodyToWorld(x[kRoll], x[kPitch], x[kYaw]);
-  const Eigen::Matrix<T, 3, 3> l = bodyRatesToEulerRates(x[kRoll], x[kPitch]);
+  const EulerTrig<T> trig(x[kRoll], x[kPitch], x[kYaw]);
+  const Eigen::Matrix<T, 3, 3> r = bodyToWorld(trig);
+  const Eigen::Matrix<T, 3, 3> l = bodyRatesToEulerRates(trig);
   const Eigen::Matrix<T, 3, 1> v(x[kVelU], x[kVelV], x[kVelW]);
   const Eigen::Matrix<T, 3, 1> w(x[kRateP], x[kRateQ], x[kRateR]);
   Eigen::Matrix<T, 3, 1> pos_dot = r * v;
@@ -39,8 +40,9 @@ template <int N>
 void kinematicsJacobian(const double* x, Eigen::Matrix<double, N, N>* a) {
   using J3 = ceres::Jet<double, 3>;
   const J3 roll(x[kRoll], 0), pitch(x[kPitch], 1), yaw(x[kYaw], 2);
-  const Eigen::Matrix<J3, 3, 3> r = bodyToWorld(roll, pitch, yaw);
-  const Eigen::Matrix<J3, 3, 3> l = bodyRatesToEulerRates(roll, pitch);
+  const EulerTrig<J3> trig(roll, pitch, yaw);
+  const Eigen::Matrix<J3, 3, 3> r = bodyToWorld(trig);
+  const Eigen::Matrix<J3, 3, 3> l = bodyRatesToEulerRates(trig);
   for (int i = 0; i < 3; ++i) {
     J3 pos_dot(0.0), att_dot(0.0);
     for (int j = 0; j < 3; ++j) {

@@ -34,16 +34,28 @@ Eigen::Matrix<T, 3, 3> skew(const Eigen::Matrix<T, 3, 1>& a) {
   return s;
 }
 
+/// Sines and cosines of the Euler angles, for the functions below that share them (a model
+/// evaluation needs R(phi) and L(phi) from the same angles).
+template <typename T>
+struct EulerTrig {
+  EulerTrig(const T& roll, const T& pitch, const T& yaw) {
+    using std::cos;
+    using std::sin;
+    cr = cos(roll);
+    sr = sin(roll);
+    cp = cos(pitch);
+    sp = sin(pitch);
+    cy = cos(yaw);
+    sy = sin(yaw);
+  }
+  T cr, sr, cp, sp, cy, sy;
+};
+
 /// Body (FRD) to world (NED) rotation R(phi) = Rz(psi)^T Ry(theta)^T Rx(phi)^T, eq. (9)-(10)
 /// with the paper's passive elementary matrices. World velocity = R * body velocity.
-/// @param roll, pitch, yaw Euler angles (rad).
 template <typename T>
-Eigen::Matrix<T, 3, 3> bodyToWorld(const T& roll, const T& pitch, const T& yaw) {
-  using std::cos;
-  using std::sin;
-  const T cr = cos(roll), sr = sin(roll);
-  const T cp = cos(pitch), sp = sin(pitch);
-  const T cy = cos(yaw), sy = sin(yaw);
+Eigen::Matrix<T, 3, 3> bodyToWorld(const EulerTrig<T>& a) {
+  const T &cr = a.cr, &sr = a.sr, &cp = a.cp, &sp = a.sp, &cy = a.cy, &sy = a.sy;
   Eigen::Matrix<T, 3, 3> r;
   r << cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr,  //
       sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
@@ -51,26 +63,34 @@ Eigen::Matrix<T, 3, 3> bodyToWorld(const T& roll, const T& pitch, const T& yaw) 
   return r;
 }
 
+/// The same from the angles. @param roll, pitch, yaw Euler angles (rad).
+template <typename T>
+Eigen::Matrix<T, 3, 3> bodyToWorld(const T& roll, const T& pitch, const T& yaw) {
+  return bodyToWorld(EulerTrig<T>(roll, pitch, yaw));
+}
+
 /// Minimum |cos(pitch)| used in L(phi): eq. (13) is singular at pitch = +-90 deg.
 constexpr double kMinCosPitch = 1e-3;
 
 /// Body rates [p q r] to Euler-angle rates, L(phi) of eq. (13), guarded near pitch = +-90 deg.
-/// @param roll, pitch Euler angles (rad).
 template <typename T>
-Eigen::Matrix<T, 3, 3> bodyRatesToEulerRates(const T& roll, const T& pitch) {
-  using std::cos;
-  using std::sin;
-  const T cr = cos(roll), sr = sin(roll);
-  T cp = cos(pitch);
+Eigen::Matrix<T, 3, 3> bodyRatesToEulerRates(const EulerTrig<T>& a) {
+  const T &cr = a.cr, &sr = a.sr, &sp = a.sp;
+  T cp = a.cp;
   if (cp < T(kMinCosPitch) && cp > T(-kMinCosPitch))
     cp = cp < T(0) ? T(-kMinCosPitch) : T(kMinCosPitch);
-  const T sp = sin(pitch);
   const T tp = sp / cp;
   Eigen::Matrix<T, 3, 3> l;
   l << T(1), sr * tp, cr * tp,  //
       T(0), cr, -sr,            //
       T(0), sr / cp, cr / cp;
   return l;
+}
+
+/// The same from the angles. @param roll, pitch Euler angles (rad).
+template <typename T>
+Eigen::Matrix<T, 3, 3> bodyRatesToEulerRates(const T& roll, const T& pitch) {
+  return bodyRatesToEulerRates(EulerTrig<T>(roll, pitch, T(0)));
 }
 
 }  // namespace core

@@ -154,9 +154,12 @@ void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const 
   const V3 c_ang = -a1.cross(nu1) - a2.cross(nu2);
 
   // Restoring forces, eq. (21) in its standard form: g = -[f_g + f_b; r_g x f_g + r_b x f_b].
-  // down_b is the world down axis in body coordinates, the last row of R(phi).
-  const Eigen::Matrix<T, 3, 3> r_wb = bodyToWorld(att[0], att[1], att[2]);
-  const V3 down_b = r_wb.row(2).transpose();
+  // down_b is the world down axis in body coordinates, the last row of R(phi): roll and pitch
+  // only (the yaw's sine and cosine only for an inflow over ground, below).
+  using std::cos;
+  using std::sin;
+  const T cr = cos(att[0]), sr = sin(att[0]), cp = cos(att[1]), sp = sin(att[1]);
+  const V3 down_b(-sp, cp * sr, cp * cr);
   const V3 f_net = down_b * (c[kWeight] - c[kBuoyancy]);
   const V3 r_g = V3(T(c[kCg]), T(c[kCg + 1]), T(c[kCg + 2]));
   const V3 r_b = V3(T(c[kCb]), T(c[kCb + 1]), T(c[kCb + 2]));
@@ -201,8 +204,8 @@ void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const 
   const double w_p = in.prop_speed;
   const double abs_w = std::abs(w_p);
   T inflow = nu[0];
-  if (geo.thrust_inflow_over_ground && current_ne)
-    inflow += r_wb(0, 0) * current_ne[0] + r_wb(1, 0) * current_ne[1];
+  if (geo.thrust_inflow_over_ground && current_ne)  // R(0, 0) c_n + R(1, 0) c_e
+    inflow += cos(att[2]) * cp * current_ne[0] + sin(att[2]) * cp * current_ne[1];
   tau[0] += c[kThrust] * (w_p * abs_w) - c[kThrustAdvance] * abs_w * inflow;
 
   for (int i = 0; i < 3; ++i) {
