@@ -24,9 +24,31 @@ constexpr double kMinRangeForDirection = 1.0;
 constexpr double kBearingSigmas = 3.0;
 constexpr double kBearingMargin = 5.0;
 
-// P's lower triangle from its upper one: the update writes the upper triangle only.
-void mirrorUpper(Eigen::MatrixXd* P) {
+using WorkMatrix = Eigen::Map<Eigen::MatrixXd>;
+
+// out = a b for a tall a (n x m) and a small b (m x p, m and p at most a few): column updates.
+// Eigen's general product, blocked for large inner dimensions, spent its time on that blocking.
+template <typename Small>
+void timesSmall(const WorkMatrix& a, const Small& b, WorkMatrix* out) {
+  for (int j = 0; j < b.cols(); ++j) {
+    out->col(j) = a.col(0) * b(0, j);
+    for (int q = 1; q < b.rows(); ++q) out->col(j) += a.col(q) * b(q, j);
+  }
+}
+
+// P += s_w W W' - (K PHt' + PHt K') (the latter only with k_pht), on the upper triangle, then
+// mirrored: one pass over P, column by column, instead of one per rank update.
+void symmetricUpdate(const WorkMatrix& W, double s_w, const WorkMatrix* K, const WorkMatrix* PHt,
+                     Eigen::MatrixXd* P) {
   const int n = static_cast<int>(P->rows());
+  const int m = static_cast<int>(W.cols());
+  for (int j = 0; j < n; ++j) {
+    auto col = P->col(j).head(j + 1);
+    for (int r = 0; r < m; ++r) {
+      col += W.col(r).head(j + 1) * (s_w * W(j, r));
+      if (K) col -= K->col(r).head(j + 1) * (*PHt)(j, r) + PHt->col(r).head(j + 1) * (*K)(j, r);
+    }
+  }
   for (int j = 0; j < n; ++j)
     for (int i = 0; i < j; ++i) (*P)(j, i) = (*P)(i, j);
 }
@@ -211,7 +233,7 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
   rejected_in_a_row = 0;
   // K = PHt S^-1 (S symmetric).
   const SmallMatrix s_inv = llt.solve(SmallMatrix::Identity(m, m));
-  K.noalias() = PHt * s_inv;
+  timesSmall(PHt, s_inv, &K);
   const bool schmidt = !consider.empty();
   if (schmidt) {
     // Schmidt update: zero gain on the considered states. The other rows keep the optimal
@@ -219,14 +241,14 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
     // unchanged and updates only their cross-covariance with the corrected states:
     // -(K PHt' + PHt K') as m rank-2 updates, + K S K' = W W' with W = K L, S = L L'.
     for (int i : consider) K.row(i).setZero();
-    W.noalias() = K * SmallMatrix(llt.matrixL());
+    timesSmall(K, SmallMatrix(llt.matrixL()), &W);
   } else {
     // K PHt' = PHt S^-1 PHt' = W W' with W = PHt L^-T: one symmetric rank-m update.
     const SmallMatrix l_inv_t = SmallMatrix(llt.matrixL())
                                     .triangularView<Eigen::Lower>()
                                     .solve(SmallMatrix::Identity(m, m))
                                     .transpose();
-    W.noalias() = PHt * l_inv_t;
+    timesSmall(PHt, l_inv_t, &W);
   }
   dx.noalias() = K * y;
   // P changes by products of K, PHt and W only. Its new diagonal, from those, decides whether
@@ -239,15 +261,11 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
   }
   if (!usable) return finish("numerical");
   x_ += dx;
-  // On P's upper triangle only (symmetric rank updates), then mirrored.
   if (schmidt) {
-    for (int c = 0; c < m; ++c)
-      P_.selfadjointView<Eigen::Upper>().rankUpdate(K.col(c), PHt.col(c), -1.0);
-    P_.selfadjointView<Eigen::Upper>().rankUpdate(W, 1.0);
+    symmetricUpdate(W, 1.0, &K, &PHt, &P_);
   } else {
-    P_.selfadjointView<Eigen::Upper>().rankUpdate(W, -1.0);
+    symmetricUpdate(W, -1.0, nullptr, nullptr, &P_);
   }
-  mirrorUpper(&P_);
   x_(kRoll) = wrapAngle(x_(kRoll));
   x_(kYaw) = wrapAngle(x_(kYaw));
   if (layout_.has_bias) x_(layout_.bias()) = wrapAngle(x_(layout_.bias()));
