@@ -239,11 +239,11 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
     // Schmidt update: zero gain on the considered states. The other rows keep the optimal
     // gain, so P+ = P - K PHt' - PHt K' + K S K' leaves the considered states' own block
     // unchanged and updates only their cross-covariance with the corrected states:
-    // -(K PHt' + PHt K') as m rank-2 updates, + K S K' = W W' with W = K L, S = L L'.
+    // -(K PHt' + PHt K') + K S K', with K S K' = W W' for W = K L, S = L L'.
     for (int i : consider) K.row(i).setZero();
     timesSmall(K, SmallMatrix(llt.matrixL()), &W);
   } else {
-    // K PHt' = PHt S^-1 PHt' = W W' with W = PHt L^-T: one symmetric rank-m update.
+    // K PHt' = PHt S^-1 PHt' = W W' with W = PHt L^-T.
     const SmallMatrix l_inv_t = SmallMatrix(llt.matrixL())
                                     .triangularView<Eigen::Lower>()
                                     .solve(SmallMatrix::Identity(m, m))
