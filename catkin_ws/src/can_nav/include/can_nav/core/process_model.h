@@ -52,7 +52,10 @@ class ProcessModel {
   /// Propagates the vehicle block over dt (s) with the inputs held constant, in RK4 steps of at
   /// most maxStep(). Roll and yaw come back wrapped to (-pi, pi].
   /// @param x vehicle block, size dim(), updated in place.
-  /// @param jacobian if not null, set to d x(t+dt) / d x(t), dim() x dim().
+  /// @param jacobian if not null, set to d x(t+dt) / d x(t), dim() x dim(). Nothing in the
+  ///        models depends on the position and the current is constant over a step, so its
+  ///        position columns and current rows are the identity's; the filter's covariance
+  ///        prediction uses that (and checks it, falling back to the general product).
   virtual void propagate(const VehicleInput& in, double dt, Eigen::Ref<Eigen::VectorXd> x,
                          Eigen::MatrixXd* jacobian) const = 0;
   /// Continuous-time derivative, for tests and tools. @param xdot size dim().
