@@ -67,6 +67,34 @@ TEST(ProcessModel, LinearizedJacobianIsCloseToTheExactOne) {
   expectJacobianMatchesNumeric(*makeDynamicModel(defaultRemusModel(), true, 0.1), 0.1, false);
 }
 
+// The covariance prediction relies on this (navigator_predict.cpp): the state moves with the
+// position and the current only additively, so d x / d position and the current's own rows are
+// exactly the identity's, for every model and both Jacobians, over several RK4 steps.
+TEST(ProcessModel, JacobianIsTheIdentityInThePositionColumnsAndTheCurrentRows) {
+  for (bool with_current : {false, true}) {
+    for (bool exact : {false, true}) {
+      std::unique_ptr<ProcessModel> models[] = {
+          makeKinematicModel(with_current, 0.1),
+          makeDynamicModel(defaultRemusModel(), with_current, 0.1)};
+      for (auto& model : models) {
+        model->setExactJacobian(exact);
+        Eigen::VectorXd x = typicalState(model->dim());
+        Eigen::MatrixXd F;
+        model->propagate(typicalInput(), 0.35, x, &F);
+        const int n = model->dim();
+        EXPECT_TRUE(F.leftCols(3) == Eigen::MatrixXd::Identity(n, n).leftCols(3))
+            << "current " << with_current << ", exact " << exact << "\n"
+            << F.leftCols(3);
+        if (with_current) {
+          EXPECT_TRUE(F.bottomRows(2) == Eigen::MatrixXd::Identity(n, n).bottomRows(2));
+        }
+        // and the rest is not the identity: the structure is not vacuous
+        EXPECT_GT((F - Eigen::MatrixXd::Identity(n, n)).cwiseAbs().maxCoeff(), 1e-3);
+      }
+    }
+  }
+}
+
 TEST(ProcessModel, KinematicStraightLineIsExact) {
   auto model = makeKinematicModel(true, 0.1);
   Eigen::VectorXd x = Eigen::VectorXd::Zero(14);
