@@ -274,8 +274,9 @@ class Navigator {
   Eigen::MatrixXd F_, FP_;
   // Work space of the update: its n x m products and the state change.
   std::vector<double> update_work_;
-  // A measurement has at most this many rows and its prediction reads at most this many
-  // states (observations.h): the update's small matrices live on the stack.
+  // A measurement has at most this many rows, and its prediction reads at most this many
+  // states (observations.cpp's Jets carry 20): the update's small matrices live on the stack.
+  // A larger one is refused as "numerical", never written past.
   static constexpr int kMaxMeasurementDim = 4;
   static constexpr int kMaxObservedStates = 24;
   using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxMeasurementDim,
