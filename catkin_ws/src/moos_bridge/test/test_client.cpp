@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
 
 #include "fake_moosdb.h"
@@ -84,6 +85,37 @@ TEST(Client, HandshakeRegisterNotifyAndMail) {
   EXPECT_EQ(mail[0].key, "DESIRED_HEADING");
   EXPECT_EQ(mail[0].value, 90.0);
   EXPECT_EQ(mail[1].text, "DRIVE");
+}
+
+TEST(Client, PostingsOfOneInstantCarryOneTimeEvenWhenQueuedApart) {
+  FakeMoosDb db;
+  MoosClient c(config(db.port()));
+  c.start();
+  ASSERT_TRUE(waitFor([&] { return c.connected(); }, 3.0));
+  const double t = c.moosTime();
+  EXPECT_TRUE(c.notifyAt("NAV_X", 1.5, t));
+  // A preempted bridge: the second posting is queued well after the first.
+  std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  EXPECT_TRUE(c.notifyAt("NAV_Y", -2.5, t));
+  EXPECT_TRUE(c.notify("NAV_DEPTH", 3.0));
+  ASSERT_TRUE(waitFor(
+      [&] {
+        int n = 0;
+        for (const auto& r : db.received()) n += r.type == kNotify;
+        return n >= 3;
+      },
+      3.0));
+  double tx = NAN, ty = NAN, td = NAN;
+  for (const auto& r : db.received()) {
+    if (r.type != kNotify) continue;
+    if (r.key == "NAV_X") tx = r.time_sec;
+    if (r.key == "NAV_Y") ty = r.time_sec;
+    if (r.key == "NAV_DEPTH") td = r.time_sec;
+  }
+  EXPECT_EQ(tx, t);
+  EXPECT_EQ(ty, t);
+  // notify() stamps its own time, 30 ms or more later.
+  EXPECT_GE(td - t, 0.025);
 }
 
 TEST(Client, ReconnectsAndReRegistersAfterTheDbDropsIt) {

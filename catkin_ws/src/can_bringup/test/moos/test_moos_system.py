@@ -179,11 +179,12 @@ class MoosSystem(unittest.TestCase):
             odom = list(self.odom)
         xs = [d for d in mail if d["key"] == "NAV_X"]
         ys = {round(d["t"], 6): d for d in mail if d["key"] == "NAV_Y"}
-        errs, bridge_errs = [], []
+        errs, bridge_errs, n_pairs = [], [], 0
         for dx in xs:
             dy = ys.get(round(dx["t"], 6))
             if dy is None:
                 continue
+            n_pairs += 1
             tr = self.truth_at(dx["t"])  # MOOS time = UNIX time here (same host, skew off)
             if tr:
                 errs.append(math.hypot(dx["v"] - tr[1], dy["v"] - tr[2]))
@@ -191,7 +192,19 @@ class MoosSystem(unittest.TestCase):
             if prior:
                 o = prior[-1]
                 bridge_errs.append(math.hypot(dx["v"] - o[1], dy["v"] - o[2]))
-        self.assertGreater(len(errs), 100, "too few NAV_X/NAV_Y pairs matched to truth")
+        with self.lock:
+            n_truth = sum(1 for r in self.truth if r[0] >= t_nav)
+        lags = sorted(d["rx"] - d["t"] for d in xs)
+        counts = ("in %.0f s: %d NAV_X, %d NAV_Y, %d pairs, %d matched to truth (%d truth "
+                  "messages, %d odometry); NAV_X receipt lag p50 %.3f s, max %.3f s"
+                  % (time.time() - t_nav, len(xs), len(ys), n_pairs, len(errs), n_truth,
+                     sum(1 for o in odom if o[0] >= t_nav),
+                     lags[len(lags) // 2] if lags else float("nan"),
+                     lags[-1] if lags else float("nan")))
+        print("[moos_system] " + counts)
+        self.assertGreater(len(errs), 100, "too few NAV_X/NAV_Y pairs matched to truth: " + counts)
+        # The bridge stamps one fix's postings with one time (a reader pairs them by it).
+        self.assertGreaterEqual(n_pairs, len(xs) - 2, "NAV_X without a NAV_Y of its time: " + counts)
         rmse = math.sqrt(sum(e * e for e in errs) / len(errs))
         bridge_p95 = sorted(bridge_errs)[int(0.95 * len(bridge_errs))]
         print("[moos_system] NAV_X/NAV_Y vs truth: %d samples, RMSE %.2f m, max %.2f m; vs "

@@ -98,6 +98,14 @@ bool MoosClient::notify(const std::string& key, const std::string& text) {
   return queue(makeNotify(key, text, moosTime()));
 }
 
+bool MoosClient::notifyAt(const std::string& key, double value, double moos_time_s) {
+  return queue(makeNotify(key, value, moos_time_s));
+}
+
+bool MoosClient::notifyAt(const std::string& key, const std::string& text, double moos_time_s) {
+  return queue(makeNotify(key, text, moos_time_s));
+}
+
 bool MoosClient::queue(MoosMessage m) {
   std::lock_guard<std::mutex> lk(mutex_);
   if (!connected_) {

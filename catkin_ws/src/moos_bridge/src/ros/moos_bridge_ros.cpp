@@ -272,11 +272,13 @@ MoosBridgeRos::~MoosBridgeRos() {
 }
 
 void MoosBridgeRos::post(const std::vector<core::Posting>& ps) {
+  // One time for one message's postings: NAV_X and NAV_Y of a fix must pair up by time.
+  const double t = client_->moosTime();
   for (const auto& p : ps) {
     if (p.is_string) {
-      client_->notify(p.var, p.text);
+      client_->notifyAt(p.var, p.text, t);
     } else {
-      client_->notify(p.var, p.value);
+      client_->notifyAt(p.var, p.value, t);
     }
   }
 }

@@ -102,6 +102,11 @@ class MoosClient {
   bool notify(const std::string& key, double value);
   /// Queue a notification of a string (binary-safe).
   bool notify(const std::string& key, const std::string& text);
+  /// The same, stamped @p moos_time_s (s, MOOS time, as moosTime() returns) instead of now:
+  /// postings that describe one instant (NAV_X and NAV_Y of one fix) carry one time, so a
+  /// reader can pair them even when the process is preempted between the two calls.
+  bool notifyAt(const std::string& key, double value, double moos_time_s);
+  bool notifyAt(const std::string& key, const std::string& text, double moos_time_s);
 
   /// MOOS time now: local UNIX time plus the DB's skew (s).
   double moosTime() const;
