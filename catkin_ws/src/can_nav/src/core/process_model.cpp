@@ -64,6 +64,9 @@ void kinematicsJacobian(const double* x, Eigen::Matrix<double, N, N>* a) {
 // prediction (what stays fixed while the input is held), template <T> void eval(const T*,
 // const StepInput&, T*), and void jacobian(const double*, const StepInput&, Matrix<N, N>*), the
 // continuous d xdot / dx.
+// How far (as a fraction of max_step) a prediction may exceed max_step and still be one step.
+constexpr double kStepSlack = 1e-4;
+
 template <typename Derived, int N>
 class Rk4Model : public ProcessModel {
  public:
@@ -90,7 +93,10 @@ class Rk4Model : public ProcessModel {
       if (jacobian) jacobian->setIdentity(N, N);
       return;
     }
-    const int steps = std::max(1, static_cast<int>(std::ceil(dt / max_step_ - 1e-9)));
+    // Stamps near 1.5e9 s (UTC) are good to 2.4e-7 s, so a 0.1 s actuator period arrives as
+    // 0.1 s +- 2.4e-7: that is one step of max_step, not two of half (which cost a third more
+    // model evaluations on 10 Hz data). A step may exceed max_step by 1e-4 of itself.
+    const int steps = std::max(1, static_cast<int>(std::ceil(dt / max_step_ - kStepSlack)));
     const double h = dt / steps;
     const auto in = derived().stepInput(vin);
     if (jacobian && exact_jacobian_) {

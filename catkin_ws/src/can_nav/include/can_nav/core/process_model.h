@@ -50,7 +50,8 @@ class ProcessModel {
   /// 12 without current, 14 with it.
   virtual int dim() const = 0;
   /// Propagates the vehicle block over dt (s) with the inputs held constant, in RK4 steps of at
-  /// most maxStep(). Roll and yaw come back wrapped to (-pi, pi].
+  /// most maxStep() (a step may exceed it by 1e-4 of itself: time stamps near 1.5e9 s carry
+  /// 2.4e-7 s of rounding). Roll and yaw come back wrapped to (-pi, pi].
   /// @param x vehicle block, size dim(), updated in place.
   /// @param jacobian if not null, set to d x(t+dt) / d x(t), dim() x dim(). Nothing in the
   ///        models depends on the position and the current is constant over a step, so its
