@@ -105,6 +105,36 @@ TEST(Navigator, RangeUsesShipAtTolNotAtToa) {
   EXPECT_EQ(nav.rejections().count("no_clone:range"), 0u);
 }
 
+TEST(Navigator, AFusedRangeMarginalizesItsCloneAndADuplicateExtrapolates) {
+  Navigator nav(kinParams(), defaultRemusModel());
+  initStill(&nav, kT0);
+  for (double t = kT0 + 1; t <= kT0 + 4; t += 1.0) nav.addShipGps(t, 500.0, 0.0);
+  nav.processUntil(kT0 + 4.0);
+  const int base = nav.layout().base();
+  RangeMeasurement m;
+  m.tol = kT0 + 5.0;  // the first TDMA slot: a clone is taken there
+  m.toa = m.tol + 0.33;
+  m.range = std::hypot(500.0, 1.0);
+  nav.predictTo(kT0 + 5.2);
+  ASSERT_EQ(nav.numClones(), 1);
+  nav.addRange(m);
+  nav.processUntil(kT0 + 5.4);
+  EXPECT_EQ(nav.rangesUsed(), 1u);
+  // Used once, then gone (long before clone_max_age): P is back to the base state's size.
+  EXPECT_EQ(nav.numClones(), 0);
+  EXPECT_EQ(nav.covariance().rows(), base);
+  EXPECT_EQ(nav.rejections().count("no_clone:range"), 0u);
+  // The same launch again (a duplicate packet): no clone is left for it, so it is fused
+  // against the ship extrapolated back to its launch, and counted.
+  RangeMeasurement dup = m;
+  dup.toa = m.toa + 0.5;
+  nav.addRange(dup);
+  nav.processUntil(kT0 + 6.0);
+  EXPECT_EQ(nav.rejections().at("no_clone:range"), 1u);
+  EXPECT_EQ(nav.numClones(), 0);
+  EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
+}
+
 TEST(Navigator, OffScheduleLaunchUsesExtrapolatedClone) {
   Navigator nav(kinParams(), defaultRemusModel());
   initStill(&nav, kT0);

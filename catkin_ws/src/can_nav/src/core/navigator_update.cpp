@@ -143,6 +143,12 @@ void Navigator::processRange(const RangeMeasurement& m) {
            Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
            {params_.gate_range_rate, {}, 0, {}});
   }
+  // One launch, one range: nothing uses this clone again, so marginalize it now rather than at
+  // clone_max_age. Dropping a Gaussian's rows and columns is exact, and until then every
+  // prediction and update carried its 4 rows through P (a third of P's size on 10 Hz data). A
+  // second range of the same launch (a duplicate) gets an extrapolated clone, as an
+  // off-schedule one does. A late range re-filters from a checkpoint that still holds it.
+  removeClone(static_cast<size_t>(ci));
 }
 
 bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
