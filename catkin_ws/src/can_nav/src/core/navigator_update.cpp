@@ -30,27 +30,52 @@ using WorkMatrix = Eigen::Map<Eigen::MatrixXd>;
 // Eigen's general product, blocked for large inner dimensions, spent its time on that blocking.
 template <typename Small>
 void timesSmall(const WorkMatrix& a, const Small& b, WorkMatrix* out) {
+  const int n = static_cast<int>(a.rows());
   for (int j = 0; j < b.cols(); ++j) {
-    out->col(j) = a.col(0) * b(0, j);
-    for (int q = 1; q < b.rows(); ++q) out->col(j) += a.col(q) * b(q, j);
+    double* o = out->col(j).data();
+    const double* a0 = a.col(0).data();
+    const double b0 = b(0, j);
+    for (int i = 0; i < n; ++i) o[i] = a0[i] * b0;
+    for (int q = 1; q < b.rows(); ++q) {
+      const double* aq = a.col(q).data();
+      const double bq = b(q, j);
+      for (int i = 0; i < n; ++i) o[i] += aq[i] * bq;
+    }
   }
 }
 
-// P += s_w W W' - (K PHt' + PHt K') (the latter only with k_pht), on the upper triangle, then
-// mirrored: one pass over P, column by column, instead of one per rank update.
-void symmetricUpdate(const WorkMatrix& W, double s_w, const WorkMatrix* K, const WorkMatrix* PHt,
-                     Eigen::MatrixXd* P) {
+// P -= W W' (W: n x M, column-major) on the upper triangle, then mirrored: one pass over P.
+// Plain loops with M fixed: P's columns are short (n ~ 25), where an expression per column and
+// rank spent more on setting up than on arithmetic. The subtractions run in rank order.
+template <int M>
+void symmetricDowndate(const double* w, Eigen::MatrixXd* P) {
   const int n = static_cast<int>(P->rows());
-  const int m = static_cast<int>(W.cols());
+  double* p = P->data();
   for (int j = 0; j < n; ++j) {
-    auto col = P->col(j).head(j + 1);
-    for (int r = 0; r < m; ++r) {
-      col += W.col(r).head(j + 1) * (s_w * W(j, r));
-      if (K) col -= K->col(r).head(j + 1) * (*PHt)(j, r) + PHt->col(r).head(j + 1) * (*K)(j, r);
+    double wj[M];
+    for (int r = 0; r < M; ++r) wj[r] = w[r * n + j];
+    double* pj = p + static_cast<size_t>(j) * n;
+    for (int i = 0; i <= j; ++i) {
+      double v = pj[i];
+      for (int r = 0; r < M; ++r) v -= w[r * n + i] * wj[r];
+      pj[i] = v;
     }
   }
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i < j; ++i) (*P)(j, i) = (*P)(i, j);
+    for (int i = 0; i < j; ++i) p[static_cast<size_t>(i) * n + j] = p[static_cast<size_t>(j) * n + i];
+}
+
+void symmetricDowndate(const WorkMatrix& W, Eigen::MatrixXd* P) {
+  switch (W.cols()) {
+    case 1:
+      return symmetricDowndate<1>(W.data(), P);
+    case 2:
+      return symmetricDowndate<2>(W.data(), P);
+    case 3:
+      return symmetricDowndate<3>(W.data(), P);
+    default:  // 4: update() refuses larger measurements before any product
+      return symmetricDowndate<4>(W.data(), P);
+  }
 }
 
 }  // namespace
@@ -192,10 +217,16 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
   SmallMatrix S(m, m);
   Eigen::LLT<SmallMatrix> llt;
   for (int attempt = 0;; ++attempt) {
-    // PHt = P(:, cols) Hs', column by column of P.
-    PHt.setZero();
-    for (int c = 0; c < k; ++c)
-      for (int r = 0; r < m; ++r) PHt.col(r) += P_.col(cols[c]) * Hs(r, c);
+    // PHt = P(:, cols) Hs', a column of P at a time (plain loops: the columns are short).
+    for (int r = 0; r < m; ++r) {
+      double* out = PHt.col(r).data();
+      std::fill(out, out + n, 0.0);
+      for (int c = 0; c < k; ++c) {
+        const double* pc = P_.col(cols[c]).data();
+        const double h = Hs(r, c);
+        for (int i = 0; i < n; ++i) out[i] += pc[i] * h;
+      }
+    }
     for (int r = 0; r < m; ++r)
       for (int q = 0; q < m; ++q) {
         double v = R(r, q);
@@ -240,37 +271,41 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
   // K = PHt S^-1 (S symmetric).
   const SmallMatrix s_inv = llt.solve(SmallMatrix::Identity(m, m));
   timesSmall(PHt, s_inv, &K);
-  const bool schmidt = !consider.empty();
-  if (schmidt) {
-    // Schmidt update: zero gain on the considered states. The other rows keep the optimal
-    // gain, so P+ = P - K PHt' - PHt K' + K S K' leaves the considered states' own block
-    // unchanged and updates only their cross-covariance with the corrected states:
-    // -(K PHt' + PHt K') + K S K', with K S K' = W W' for W = K L, S = L L'.
-    for (int i : consider) K.row(i).setZero();
-    timesSmall(K, SmallMatrix(llt.matrixL()), &W);
-  } else {
-    // K PHt' = PHt S^-1 PHt' = W W' with W = PHt L^-T.
-    const SmallMatrix l_inv_t = SmallMatrix(llt.matrixL())
-                                    .triangularView<Eigen::Lower>()
-                                    .solve(SmallMatrix::Identity(m, m))
-                                    .transpose();
-    timesSmall(PHt, l_inv_t, &W);
-  }
+  // Schmidt update: zero gain on the considered states, the optimal gain on the others.
+  for (int i : consider) K.row(i).setZero();
   dx.noalias() = K * y;
-  // P changes by products of K, PHt and W only. Its new diagonal, from those, decides whether
-  // the update is usable before anything is written (n m numbers instead of a copy of P).
-  bool usable = dx.allFinite() && K.allFinite() && PHt.allFinite() && W.allFinite();
-  for (int i = 0; usable && i < n; ++i) {
-    double d = P_(i, i) + (schmidt ? W.row(i).squaredNorm() - 2.0 * K.row(i).dot(PHt.row(i))
-                                   : -W.row(i).squaredNorm());
-    usable = d > 0.0;
+  // With S = L L' and G = PHt L^-T, the optimal update is P - G G'. Schmidt's
+  // P - K PHt' - PHt K' + K S K' is, with W = G without the considered rows (K L) and V = G - W
+  // (those rows alone): P - W W' - W V' - V W'. So the considered states' own block stays, their
+  // cross-covariance with the others changes by -V W', and the rest is the optimal update.
+  // One rank-m pass over P plus a row per considered state, not three rank-m passes.
+  const SmallMatrix l_inv_t = SmallMatrix(llt.matrixL())
+                                  .triangularView<Eigen::Lower>()
+                                  .solve(SmallMatrix::Identity(m, m))
+                                  .transpose();
+  timesSmall(PHt, l_inv_t, &W);
+  // V's rows go into K's space, which dx no longer needs.
+  for (int i : consider) {
+    K.row(i) = W.row(i);
+    W.row(i).setZero();
   }
+  // P changes by products of W (and V) only. Its new diagonal, P_ii - |W_i|^2, decides whether
+  // the update is usable before anything is written (n m numbers instead of a copy of P).
+  bool usable = dx.allFinite() && K.allFinite() && W.allFinite();
+  for (int i = 0; usable && i < n; ++i) usable = P_(i, i) - W.row(i).squaredNorm() > 0.0;
   if (!usable) return finish("numerical");
   x_ += dx;
-  if (schmidt) {
-    symmetricUpdate(W, 1.0, &K, &PHt, &P_);
-  } else {
-    symmetricUpdate(W, -1.0, nullptr, nullptr, &P_);
+  symmetricDowndate(W, &P_);
+  for (int i : consider) {
+    // Row and column i: -V_i W' (zero where W is, so the considered block keeps its values).
+    double vi[kMaxMeasurementDim];
+    for (int r = 0; r < m; ++r) vi[r] = K(i, r);
+    for (int j = 0; j < n; ++j) {
+      double d = 0.0;
+      for (int r = 0; r < m; ++r) d += vi[r] * W(j, r);
+      P_(i, j) -= d;
+      P_(j, i) -= d;
+    }
   }
   x_(kRoll) = wrapAngle(x_(kRoll));
   x_(kYaw) = wrapAngle(x_(kYaw));
