@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -64,6 +65,40 @@ bool fileExists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
 }
 
+std::from_chars_result parseNumber(const char* first, const char* last, double* value) {
+  // Powers of ten that doubles hold exactly.
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  constexpr uint64_t kExact = uint64_t(1) << 53;  // integers below this are exact doubles
+  const char* p = first;
+  const bool negative = p < last && *p == '-';
+  if (negative) ++p;
+  uint64_t mantissa = 0;
+  int digits = 0, after_point = 0;
+  const char* digits_start = p;
+  for (; p < last && *p >= '0' && *p <= '9'; ++p, ++digits)
+    if (digits < 19) mantissa = mantissa * 10 + static_cast<uint64_t>(*p - '0');
+  const bool integer_digits = p > digits_start;
+  bool fraction_digits = false;
+  if (p < last && *p == '.') {
+    const char* f = ++p;
+    for (; p < last && *p >= '0' && *p <= '9'; ++p, ++digits, ++after_point)
+      if (digits < 19) mantissa = mantissa * 10 + static_cast<uint64_t>(*p - '0');
+    fraction_digits = p > f;
+  }
+  // Anything else (an exponent, inf, nan, too many digits, no digits) is from_chars's.
+  const bool plain = (integer_digits || fraction_digits) && digits <= 19 && mantissa < kExact &&
+                     after_point <= 22 && !(p < last && (*p == 'e' || *p == 'E'));
+  if (!plain) return std::from_chars(first, last, *value);
+  // Both operands exact, so the quotient is the correctly rounded value of the decimal: the one
+  // from_chars returns.
+  double v = static_cast<double>(mantissa);
+  if (after_point > 0) v /= kPow10[after_point];
+  *value = negative ? -v : v;
+  return {p, std::errc()};
+}
+
 namespace {
 
 // Why one data line is not a row of numbers; kNone when it is.
@@ -90,7 +125,7 @@ RowFault parseRow(const std::string& line, const std::vector<std::string>& colum
     while (start < field_end && std::isspace(static_cast<unsigned char>(*start))) ++start;
     if (start < field_end && *start == '+') ++start;
     double v = 0.0;
-    const std::from_chars_result parsed = std::from_chars(start, field_end, v);
+    const std::from_chars_result parsed = parseNumber(start, field_end, &v);
     const char* end = p;
     if (parsed.ec == std::errc()) {
       end = parsed.ptr;

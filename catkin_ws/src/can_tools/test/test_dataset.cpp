@@ -1,7 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "can_tools/dataset.h"
 
@@ -326,4 +331,35 @@ TEST(CorruptRows, NonFiniteMetaIsRefused) {
   std::string err;
   EXPECT_FALSE(readDive(dir, false, ReadOptions(), &d, &skipped, &err));
   EXPECT_NE(err.find("not a finite number"), std::string::npos) << err;
+}
+
+TEST(Dataset, ParseNumberIsFromCharsBitForBit) {
+  // The fast path must give std::from_chars's value and end on everything a log may hold.
+  std::vector<std::string> cases = {
+      "0", "-0", "0.0", "-0.000", "1513004400.000000", "1513004407.100000", "38.961200",
+      "-76.423009", "780.000000", "0.1", "0.3", ".5", "-.5", "5.", "-5.", "123456789012345678",
+      "9007199254740991", "9007199254740993", "0.12345678901234567890123", "1e5", "1.5E3",
+      "1.5e", "-", ".", "", "nan", "inf", "-inf", "12abc", "0x1p3", "1.2.3", "00012.50",
+      "1" + std::string(25, '0'), "0." + std::string(21, '0') + "1", "0." + std::string(23, '0') + "1"};
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> len(1, 18), digit(0, 9), pt(0, 20), sign(0, 3);
+  for (int i = 0; i < 20000; ++i) {
+    std::string s = sign(rng) == 0 ? "-" : "";
+    const int n = len(rng), at = pt(rng);
+    for (int d = 0; d < n; ++d) {
+      if (d == at) s += '.';
+      s += static_cast<char>('0' + digit(rng));
+    }
+    cases.push_back(s);
+  }
+  for (const auto& s : cases) {
+    double a = -1.0, b = -1.0;
+    const auto ra = parseNumber(s.data(), s.data() + s.size(), &a);
+    const auto rb = std::from_chars(s.data(), s.data() + s.size(), b);
+    ASSERT_EQ(ra.ec, rb.ec) << "'" << s << "'";
+    ASSERT_EQ(ra.ptr, rb.ptr) << "'" << s << "'";
+    if (rb.ec == std::errc()) {
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << "'" << s << "': " << a << " vs " << b;
+    }
+  }
 }

@@ -194,11 +194,25 @@ void Navigator::propagateModelError(double dt) {
   const Eigen::Matrix<double, 3, 2> gr = g * R2;
   const Eigen::Vector3d by_yaw(-moved(1), moved(0), 0.0);
   static_assert(kErrV == kErrU + 1, "the model error's two states are adjacent");
-  P_.middleRows<3>(kPosN) += gr * P_.middleRows<2>(m + kErrU) + by_yaw * P_.row(kYaw);
-  P_.middleRows<2>(m + kErrU) *= a;
-  P_.middleCols<3>(kPosN) +=
-      P_.middleCols<2>(m + kErrU) * gr.transpose() + P_.col(kYaw) * by_yaw.transpose();
-  P_.middleCols<2>(m + kErrU) *= a;
+  // Plain loops over P's columns: the row expressions made a temporary (two allocations) and
+  // walked P across its storage.
+  const int n = static_cast<int>(P_.rows());
+  for (int j = 0; j < n; ++j) {
+    double* c = P_.col(j).data();
+    for (int i = 0; i < 3; ++i)
+      c[kPosN + i] += (gr(i, 0) * c[m + kErrU] + gr(i, 1) * c[m + kErrV]) + by_yaw(i) * c[kYaw];
+    c[m + kErrU] *= a;
+    c[m + kErrV] *= a;
+  }
+  const double* e_u = P_.col(m + kErrU).data();
+  const double* e_v = P_.col(m + kErrV).data();
+  const double* yaw = P_.col(kYaw).data();
+  for (int i = 0; i < 3; ++i) {
+    double* c = P_.col(kPosN + i).data();
+    for (int j = 0; j < n; ++j) c[j] += (e_u[j] * gr(i, 0) + e_v[j] * gr(i, 1)) + yaw[j] * by_yaw(i);
+  }
+  P_.col(m + kErrU) *= a;
+  P_.col(m + kErrV) *= a;
   // Discrete noise of the pair (position increment, error), per component of variance s^2:
   // Q_ee = s^2 (1 - a^2), Q_pe = (2 s^2 / tau) tau^2 ((1 - a) - (1 - a^2) / 2),
   // Q_pp = (2 s^2 / tau) tau^2 (dt - 2 tau (1 - a) + tau (1 - a^2) / 2).

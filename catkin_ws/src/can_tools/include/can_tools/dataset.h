@@ -14,6 +14,7 @@
 /// row with a non-finite value is ever kept.
 
 #include <map>
+#include <charconv>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,12 @@ struct SkippedRows {
   /// "PATH: skipped N of M rows (...); first at line L: WHY".
   std::string describe() const;
 };
+
+/// Parses a number as std::from_chars(first, last, *value) does (general format), with the same
+/// value bit for bit and the same end: plain decimals ("-12.3456", "1513004400.000000") whose
+/// digits fit 2^53 and with at most 22 after the point take a fast path (one correctly rounded
+/// division of two exact doubles); everything else goes to std::from_chars.
+std::from_chars_result parseNumber(const char* first, const char* last, double* value);
 
 /// Reads a CSV file with a header line. @param required columns that must exist; the first one
 /// is the time column and must be strictly increasing (or non-decreasing when allow_equal_time).
