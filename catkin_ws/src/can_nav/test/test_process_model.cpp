@@ -65,6 +65,11 @@ TEST(ProcessModel, LinearizedJacobianIsCloseToTheExactOne) {
   expectJacobianMatchesNumeric(*makeKinematicModel(true, 0.1), 0.25, false);
   expectJacobianMatchesNumeric(*makeDynamicModel(defaultRemusModel(), false, 0.1), 0.1, false);
   expectJacobianMatchesNumeric(*makeDynamicModel(defaultRemusModel(), true, 0.1), 0.1, false);
+  // With the thrust's inflow over ground the rates depend on the yaw: the series then takes the
+  // dense products instead of the ones that skip the yaw column.
+  VehicleModel over_ground = defaultRemusModel();
+  over_ground.geometry.thrust_inflow_over_ground = true;
+  expectJacobianMatchesNumeric(*makeDynamicModel(over_ground, true, 0.1), 0.1, false);
 }
 
 // The covariance prediction relies on this (navigator_predict.cpp): the state moves with the

@@ -60,6 +60,25 @@ void kinematicsJacobian(const double* x, Eigen::Matrix<double, N, N>* a) {
   }
 }
 
+// z w for the Taylor series below: z is A h on the attitude and velocity block (rows and columns
+// roll pitch yaw u v w p q r), where the models leave two parts structurally zero: nothing
+// depends on the yaw (column 2; unless the thrust sees the current over ground) and the Euler
+// rates do not depend on u v w (rows 0-2 of columns 3-5). Skipping those terms saves a fifth of
+// each product; z without that structure takes the dense product.
+template <int C>
+Eigen::Matrix<double, 9, C> zTimes(const Eigen::Matrix<double, 9, 9>& z, bool sparse,
+                                   const Eigen::Matrix<double, 9, C>& w) {
+  if (!sparse) return z.lazyProduct(w);
+  Eigen::Matrix<double, 9, C> t;
+  for (int j = 0; j < C; ++j) {
+    Eigen::Matrix<double, 9, 1> col = z.col(0) * w(0, j) + z.col(1) * w(1, j);
+    for (int k = 6; k < 9; ++k) col += z.col(k) * w(k, j);
+    for (int k = 3; k < 6; ++k) col.tail<6>() += z.col(k).tail<6>() * w(k, j);
+    t.col(j) = col;
+  }
+  return t;
+}
+
 // RK4 over the models below. Derived provides a StepInput made from the VehicleInput once per
 // prediction (what stays fixed while the input is held), template <T> void eval(const T*,
 // const StepInput&, T*), and void jacobian(const double*, const StepInput&, Matrix<N, N>*), the
@@ -169,27 +188,27 @@ class Rk4Model : public ProcessModel {
     const MatZ z = a.template block<Z, Z>(3, 3);
     const Eigen::Matrix<double, 3, Z> p = a.template block<3, Z>(0, 3);
     const MatZ eye = MatZ::Identity();
-    // Lazy (coefficient-wise) products of small fixed matrices: no aliasing allowed, hence t.
+    const bool sparse = z.col(2).isZero(0.0) && z.template block<3, 3>(0, 3).isZero(0.0);
     MatZ w = eye + z * 0.25;
-    MatZ t = z.lazyProduct(w);
+    MatZ t = zTimes<Z>(z, sparse, w);
     w = eye + t * (1.0 / 3.0);
-    t = z.lazyProduct(w);
+    t = zTimes<Z>(z, sparse, w);
     w = eye + t * 0.5;
     Eigen::Matrix<double, N, N> f = Eigen::Matrix<double, N, N>::Identity();
     f.template block<3, Z>(0, 3) = p.lazyProduct(w);
-    f.template block<Z, Z>(3, 3) = eye + z.lazyProduct(w);
+    f.template block<Z, Z>(3, 3) = eye + zTimes<Z>(z, sparse, w);
     if constexpr (C > 0) {
       // W_zc: W_zc <- (Z W_zc + A_zc h) / k for k = 4, 3, 2 from W_zc = 0, i.e. the recursion
       // the block column follows under Horner's steps.
       const Eigen::Matrix<double, Z, C> zc = a.template block<Z, C>(3, kVehicleDim);
       Eigen::Matrix<double, Z, C> wc = zc * 0.25;
-      Eigen::Matrix<double, Z, C> tc = z.lazyProduct(wc) + zc;
+      Eigen::Matrix<double, Z, C> tc = zTimes<C>(z, sparse, wc) + zc;
       wc = tc * (1.0 / 3.0);
-      tc = z.lazyProduct(wc) + zc;
+      tc = zTimes<C>(z, sparse, wc) + zc;
       wc = tc * 0.5;
       f.template block<3, C>(0, kVehicleDim) =
           p.lazyProduct(wc) + a.template block<3, C>(0, kVehicleDim);
-      f.template block<Z, C>(3, kVehicleDim) = z.lazyProduct(wc) + zc;
+      f.template block<Z, C>(3, kVehicleDim) = zTimes<C>(z, sparse, wc) + zc;
     }
     return f;
   }
