@@ -209,7 +209,8 @@ void Navigator::propagateModelError(double dt) {
   const double* yaw = P_.col(kYaw).data();
   for (int i = 0; i < 3; ++i) {
     double* c = P_.col(kPosN + i).data();
-    for (int j = 0; j < n; ++j) c[j] += (e_u[j] * gr(i, 0) + e_v[j] * gr(i, 1)) + yaw[j] * by_yaw(i);
+    for (int j = 0; j < n; ++j)
+      c[j] += (e_u[j] * gr(i, 0) + e_v[j] * gr(i, 1)) + yaw[j] * by_yaw(i);
   }
   P_.col(m + kErrU) *= a;
   P_.col(m + kErrV) *= a;

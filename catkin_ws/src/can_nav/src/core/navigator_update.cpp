@@ -62,7 +62,8 @@ void symmetricDowndate(const double* w, Eigen::MatrixXd* P) {
     }
   }
   for (int j = 0; j < n; ++j)
-    for (int i = 0; i < j; ++i) p[static_cast<size_t>(i) * n + j] = p[static_cast<size_t>(j) * n + i];
+    for (int i = 0; i < j; ++i)
+      p[static_cast<size_t>(i) * n + j] = p[static_cast<size_t>(j) * n + i];
 }
 
 void symmetricDowndate(const WorkMatrix& W, Eigen::MatrixXd* P) {

@@ -14,8 +14,7 @@ namespace {
 
 // Shared kinematics of eq. (7): position and attitude rates. nu is [u v w p q r].
 template <typename T>
-void kinematics(const T* x, bool with_current, T* xdot) {
-  const EulerTrig<T> trig(x[kRoll], x[kPitch], x[kYaw]);
+void kinematics(const T* x, const EulerTrig<T>& trig, bool with_current, T* xdot) {
   const Eigen::Matrix<T, 3, 3> r = bodyToWorld(trig);
   const Eigen::Matrix<T, 3, 3> l = bodyRatesToEulerRates(trig);
   const Eigen::Matrix<T, 3, 1> v(x[kVelU], x[kVelV], x[kVelW]);
@@ -225,7 +224,7 @@ class KinematicModel : public Rk4Model<KinematicModel<N>, N> {
   StepInput stepInput(const VehicleInput&) const { return {}; }
   template <typename T>
   void eval(const T* x, const StepInput&, T* xdot) const {
-    kinematics(x, N == kVehicleWithCurrentDim, xdot);
+    kinematics(x, EulerTrig<T>(x[kRoll], x[kPitch], x[kYaw]), N == kVehicleWithCurrentDim, xdot);
     for (int i = kVelU; i <= kRateR; ++i) xdot[i] = T(0);  // constant velocity, eq. (14)
   }
   void jacobian(const double* x, const StepInput&, Eigen::Matrix<double, N, N>* a) const {
@@ -246,9 +245,11 @@ class DynamicModel : public Rk4Model<DynamicModel<N>, N> {
   StepInput stepInput(const VehicleInput& in) const { return {in, FinAxes(model_.geometry, in)}; }
   template <typename T>
   void eval(const T* x, const StepInput& s, T* xdot) const {
-    kinematics(x, N == kVehicleWithCurrentDim, xdot);
+    const EulerTrig<T> trig(x[kRoll], x[kPitch], x[kYaw]);
+    kinematics(x, trig, N == kVehicleWithCurrentDim, xdot);
     bodyAcceleration(model_.geometry, model_.coeffs.data(), x + kRoll, x + kVelU, s.in,
-                     xdot + kVelU, N == kVehicleWithCurrentDim ? x + kCurrentN : nullptr, &s.axes);
+                     xdot + kVelU, N == kVehicleWithCurrentDim ? x + kCurrentN : nullptr, &s.axes,
+                     &trig);
   }
   void jacobian(const double* x, const StepInput& s, Eigen::Matrix<double, N, N>* a) const {
     a->setZero();

@@ -13,8 +13,8 @@
 /// the file at its first corrupt row. A refusal names the file, the line and the reason. No
 /// row with a non-finite value is ever kept.
 
-#include <map>
 #include <charconv>
+#include <map>
 #include <string>
 #include <vector>
 

@@ -134,10 +134,12 @@ void finForce(const T& vx, const T& vz, const C* c, double half_rho_a, double st
 /// @param current_ne water current [c_n c_e] (m/s, NED), or null; used only when
 ///        geo.thrust_inflow_over_ground.
 /// @param axes the fins' axes for `in`, or null to compute them here.
+/// @param trig the sines and cosines of att, or null to compute them here (the process model
+///        has them already for the kinematics).
 template <typename T, typename C>
 void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const T* nu,
                       const VehicleInput& in, T* nu_dot, const T* current_ne = nullptr,
-                      const FinAxes* axes = nullptr) {
+                      const FinAxes* axes = nullptr, const EulerTrig<T>* trig = nullptr) {
   using std::abs;
   using V3 = Eigen::Matrix<T, 3, 1>;
   // Coefficients enter the arithmetic as they are (double or Jet): wrapping a double in a Jet
@@ -158,7 +160,8 @@ void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const 
   // only (the yaw's sine and cosine only for an inflow over ground, below).
   using std::cos;
   using std::sin;
-  const T cr = cos(att[0]), sr = sin(att[0]), cp = cos(att[1]), sp = sin(att[1]);
+  const T cr = trig ? trig->cr : cos(att[0]), sr = trig ? trig->sr : sin(att[0]);
+  const T cp = trig ? trig->cp : cos(att[1]), sp = trig ? trig->sp : sin(att[1]);
   const V3 down_b(-sp, cp * sr, cp * cr);
   const V3 f_net = down_b * (c[kWeight] - c[kBuoyancy]);
   const V3 r_g = V3(T(c[kCg]), T(c[kCg + 1]), T(c[kCg + 2]));
@@ -205,7 +208,8 @@ void bodyAcceleration(const ModelGeometry& geo, const C* c, const T* att, const 
   const double abs_w = std::abs(w_p);
   T inflow = nu[0];
   if (geo.thrust_inflow_over_ground && current_ne)  // R(0, 0) c_n + R(1, 0) c_e
-    inflow += cos(att[2]) * cp * current_ne[0] + sin(att[2]) * cp * current_ne[1];
+    inflow += (trig ? trig->cy : cos(att[2])) * cp * current_ne[0] +
+              (trig ? trig->sy : sin(att[2])) * cp * current_ne[1];
   tau[0] += c[kThrust] * (w_p * abs_w) - c[kThrustAdvance] * abs_w * inflow;
 
   for (int i = 0; i < 3; ++i) {
