@@ -68,12 +68,18 @@ template <int C>
 Eigen::Matrix<double, 9, C> zTimes(const Eigen::Matrix<double, 9, 9>& z, bool sparse,
                                    const Eigen::Matrix<double, 9, C>& w) {
   if (!sparse) return z.lazyProduct(w);
+  // Plain loops: Eigen leaves 9-row columns unvectorized; the compiler does them 2 at a time.
   Eigen::Matrix<double, 9, C> t;
+  const double* zd = z.data();
   for (int j = 0; j < C; ++j) {
-    Eigen::Matrix<double, 9, 1> col = z.col(0) * w(0, j) + z.col(1) * w(1, j);
-    for (int k = 6; k < 9; ++k) col += z.col(k) * w(k, j);
-    for (int k = 3; k < 6; ++k) col.tail<6>() += z.col(k).tail<6>() * w(k, j);
-    t.col(j) = col;
+    const double* wj = w.data() + 9 * j;
+    double col[9];
+    for (int i = 0; i < 9; ++i) col[i] = zd[i] * wj[0] + zd[9 + i] * wj[1];
+    for (int k = 6; k < 9; ++k)
+      for (int i = 0; i < 9; ++i) col[i] += zd[9 * k + i] * wj[k];
+    for (int k = 3; k < 6; ++k)
+      for (int i = 3; i < 9; ++i) col[i] += zd[9 * k + i] * wj[k];
+    for (int i = 0; i < 9; ++i) t(i, j) = col[i];
   }
   return t;
 }
