@@ -16,7 +16,8 @@ find_package(Ceres REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_lib ${PROJECT_NAME}_identification ${PROJECT_NAME}_ros
+  LIBRARIES ${PROJECT_NAME}_lib ${PROJECT_NAME}_figures ${PROJECT_NAME}_identification
+    ${PROJECT_NAME}_ros
   CATKIN_DEPENDS can_msgs can_nav rosbag sensor_msgs
   DEPENDS CERES OpenCV YAML_CPP ZLIB
 )
@@ -28,15 +29,17 @@ catkin_package(
 add_library(${PROJECT_NAME}_lib
   src/dataset.cpp
   src/evaluation.cpp
-  src/figures.cpp
   src/model_check.cpp
-  src/plot.cpp
-  src/png.cpp
 )
 target_include_directories(${PROJECT_NAME}_lib PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_lib PUBLIC can_nav_core can_nav_config opencv_core
-  opencv_imgproc ZLIB::ZLIB yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_lib PUBLIC can_nav_core can_nav_config yaml-cpp)
 target_compile_options(${PROJECT_NAME}_lib PRIVATE -Wall -Wextra)
+# Figures (OpenCV drawing, our PNG writer) apart: mapping OpenCV and the BLAS, TBB and X11
+# libraries behind it was 8 of evaluate's 13 ms of start-up, paid by every --no-figures run.
+add_library(${PROJECT_NAME}_figures src/figures.cpp src/plot.cpp src/png.cpp)
+target_link_libraries(${PROJECT_NAME}_figures PUBLIC ${PROJECT_NAME}_lib opencv_core
+  opencv_imgproc ZLIB::ZLIB)
+target_compile_options(${PROJECT_NAME}_figures PRIVATE -Wall -Wextra)
 # Identification (Ceres and its solvers) apart, so that evaluate does not load them.
 add_library(${PROJECT_NAME}_identification src/identification.cpp)
 target_link_libraries(${PROJECT_NAME}_identification PUBLIC ${PROJECT_NAME}_lib Ceres::ceres)
@@ -46,42 +49,48 @@ target_compile_options(${PROJECT_NAME}_identification PRIVATE -Wall -Wextra)
 # Only this library sees the catkin include dirs, privately: its header is ROS-free.
 add_library(${PROJECT_NAME}_ros src/ros/dive_to_bag.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_lib PRIVATE ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros PUBLIC ${PROJECT_NAME}_figures PRIVATE ${catkin_LIBRARIES})
 target_compile_options(${PROJECT_NAME}_ros PRIVATE -Wall -Wextra)
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
 # The tools. evaluate and identify read bags too (through can_tools_ros); their sources stay
-# ROS-free. evaluate itself links no ROS: for --bag it becomes evaluate_bag, the same source
+# ROS-free. evaluate itself links neither ROS nor OpenCV: it becomes evaluate_figures (the same
+# source with the figures) unless --no-figures, and for --bag evaluate_bag, the same source
 # with can_tools_ros (loading ROS took a quarter of a whole run on a dive folder).
 add_executable(evaluate src/evaluate_main.cpp)
 target_link_libraries(evaluate ${PROJECT_NAME}_lib)
 add_executable(evaluate_bag src/evaluate_main.cpp)
-target_link_libraries(evaluate_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib)
-target_compile_definitions(evaluate_bag PRIVATE CAN_TOOLS_EVALUATE_BAGS)
-add_dependencies(evaluate evaluate_bag)
+target_link_libraries(evaluate_bag ${PROJECT_NAME}_ros ${PROJECT_NAME}_figures)
+target_compile_definitions(evaluate_bag PRIVATE CAN_TOOLS_EVALUATE_BAGS CAN_TOOLS_EVALUATE_FIGURES)
+add_executable(evaluate_figures src/evaluate_main.cpp)
+target_link_libraries(evaluate_figures ${PROJECT_NAME}_figures)
+target_compile_definitions(evaluate_figures PRIVATE CAN_TOOLS_EVALUATE_FIGURES)
+add_dependencies(evaluate evaluate_bag evaluate_figures)
 # Where the prior model's overlay is (evaluate without --model); an install space is searched
 # on CMAKE_PREFIX_PATH.
-foreach(tool evaluate evaluate_bag)
+foreach(tool evaluate evaluate_bag evaluate_figures)
   target_compile_definitions(${tool} PRIVATE CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
 endforeach()
 add_executable(model_check src/model_check_main.cpp)
 target_link_libraries(model_check ${PROJECT_NAME}_lib)
 add_executable(identify src/identify_main.cpp)
-target_link_libraries(identify ${PROJECT_NAME}_ros ${PROJECT_NAME}_identification)
+target_link_libraries(identify ${PROJECT_NAME}_ros ${PROJECT_NAME}_identification
+  ${PROJECT_NAME}_figures)
 # Target names are global in a catkin_make workspace: prefix, keep the rosrun name.
 add_executable(${PROJECT_NAME}_import src/ros/import_main.cpp)
 set_target_properties(${PROJECT_NAME}_import PROPERTIES OUTPUT_NAME import)
 target_include_directories(${PROJECT_NAME}_import SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_executable(compare src/compare_main.cpp)
-target_link_libraries(compare ${PROJECT_NAME}_lib yaml-cpp)
+target_link_libraries(compare ${PROJECT_NAME}_figures yaml-cpp)
 # Every target built from sources outside src/ros/ (evaluate_bag and identify read bags through
 # can_tools_ros, but their own sources are ROS-free).
-marine_io_ros_free(${PROJECT_NAME}_lib ${PROJECT_NAME}_identification compare evaluate
-  evaluate_bag identify model_check)
+marine_io_ros_free(${PROJECT_NAME}_lib ${PROJECT_NAME}_figures ${PROJECT_NAME}_identification
+  compare evaluate evaluate_bag evaluate_figures identify model_check)
 
-install(TARGETS ${PROJECT_NAME}_identification ${PROJECT_NAME}_import ${PROJECT_NAME}_lib
-  ${PROJECT_NAME}_ros compare evaluate evaluate_bag identify model_check
+install(TARGETS ${PROJECT_NAME}_figures ${PROJECT_NAME}_identification ${PROJECT_NAME}_import
+  ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros compare evaluate evaluate_bag evaluate_figures
+  identify model_check
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -95,7 +104,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}_import test/test_import.cpp test/test_main.cpp)
   target_include_directories(test_${PROJECT_NAME}_import SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-  add_dependencies(test_${PROJECT_NAME}_import evaluate evaluate_bag)
+  add_dependencies(test_${PROJECT_NAME}_import evaluate evaluate_bag evaluate_figures)
   target_compile_definitions(test_${PROJECT_NAME}_import PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>")
@@ -109,9 +118,9 @@ if(CATKIN_ENABLE_TESTING)
   # Scoring (accuracy and consistency) against values worked out by hand.
   catkin_add_gtest(test_${PROJECT_NAME}_consistency test/test_consistency_metrics.cpp
     test/test_scoring.cpp test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_lib opencv_imgcodecs)
+  target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_figures opencv_imgcodecs)
   catkin_add_gtest(test_${PROJECT_NAME}_png test/test_png.cpp test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME}_png ${PROJECT_NAME}_lib opencv_imgcodecs)
+  target_link_libraries(test_${PROJECT_NAME}_png ${PROJECT_NAME}_figures opencv_imgcodecs)
   # harder_dive.py current against kinematics worked out by hand (runs python3).
   catkin_add_gtest(test_${PROJECT_NAME}_harder_current test/test_harder_current.cpp
     test/test_main.cpp)
@@ -130,7 +139,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_${PROJECT_NAME}_corrupt_dive test/test_corrupt_dive.cpp
     test/test_main.cpp TIMEOUT 300)
   target_link_libraries(test_${PROJECT_NAME}_corrupt_dive ${PROJECT_NAME}_identification)
-  add_dependencies(test_${PROJECT_NAME}_corrupt_dive evaluate evaluate_bag identify)
+  add_dependencies(test_${PROJECT_NAME}_corrupt_dive evaluate evaluate_bag evaluate_figures
+    identify)
   target_compile_definitions(test_${PROJECT_NAME}_corrupt_dive PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>"

@@ -5,9 +5,11 @@
 // can_dyn without --model flies the built-in prior with can_nav's config/nav_prior_model.yaml
 // under any --config, as can_nav.launch does.
 // Corrupt rows of a dive folder are skipped with a warning per file (--strict: refused).
-// Built twice: `evaluate` without ROS, which hands a --bag run to `evaluate_bag` beside it (the
-// same source with can_tools_ros), so that a dive folder's run does not load rosbag and the ~40
-// ROS libraries behind it: that loading was a quarter of a whole run on lawnmower_a.
+// Built three times: `evaluate` without ROS and without figures, which hands a --bag run to
+// `evaluate_bag` beside it (the same source with can_tools_ros) and a run with figures to
+// `evaluate_figures` (with OpenCV), so that a dive folder's run loads neither rosbag and the ~40
+// ROS libraries behind it (a quarter of a whole run on lawnmower_a) nor, with --no-figures,
+// OpenCV and its BLAS, TBB and X11 (8 ms of start-up).
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -26,7 +28,9 @@
 
 #include "can_nav/config_io.h"
 #include "can_tools/evaluation.h"
+#ifdef CAN_TOOLS_EVALUATE_FIGURES
 #include "can_tools/figures.h"
+#endif
 #ifdef CAN_TOOLS_EVALUATE_BAGS
 #include "can_tools/ros/dive_to_bag.h"
 #endif
@@ -45,9 +49,9 @@ int usage(const char* why) {
 }
 
 #ifndef CAN_TOOLS_EVALUATE_BAGS
-// Replaces this process with the executable `name` in this one's folder, same arguments.
-// @return only on failure: the exit code, after saying why.
-int execSibling(const char* name, char** argv) {
+// Replaces this process with the executable `name` in this one's folder, same arguments, for
+// `what` (the failure message's words). @return only on failure: the exit code, after saying why.
+int execSibling(const char* name, const char* what, char** argv) {
   char self[PATH_MAX];
   const ssize_t len = ::readlink("/proc/self/exe", self, sizeof(self) - 1);
   std::string path = name;
@@ -56,7 +60,7 @@ int execSibling(const char* name, char** argv) {
     path = exe.substr(0, exe.find_last_of('/') + 1) + name;
   }
   ::execv(path.c_str(), argv);
-  std::cerr << "evaluate: cannot start " << path << " to read the bag: " << std::strerror(errno)
+  std::cerr << "evaluate: cannot start " << path << " " << what << ": " << std::strerror(errno)
             << "\n";
   return 1;
 }
@@ -102,7 +106,10 @@ int main(int argc, char** argv) {
   if (dataset.empty() == bag.empty() || estimator.empty() || out.empty())
     return usage("one of --dataset and --bag, and --estimator and --out, are required");
 #ifndef CAN_TOOLS_EVALUATE_BAGS
-  if (!bag.empty()) return execSibling("evaluate_bag", argv);
+  if (!bag.empty()) return execSibling("evaluate_bag", "to read the bag", argv);
+#endif
+#ifndef CAN_TOOLS_EVALUATE_FIGURES
+  if (figures) return execSibling("evaluate_figures", "to draw the figures", argv);
 #endif
 
   namespace nc = can_nav::core;
@@ -220,6 +227,7 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < metrics.t.size(); ++i)
       e << std::fixed << metrics.t[i] << ',' << metrics.err[i] << '\n';
   }
+#ifdef CAN_TOOLS_EVALUATE_FIGURES
   if (figures) {
     bool ok = can_tools::trackFigure(dive, run, out + "/track.png", &err) &&
               can_tools::velocityFigure(dive, run, out + "/velocity.png", &err);
@@ -238,6 +246,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
+#endif
   std::printf("%s on %s: ", run.estimator.c_str(), dive.meta.name.c_str());
   if (has_truth) {
     std::printf(

@@ -137,3 +137,37 @@ TEST(Import, EvaluateReadsABagThroughItsRosSibling) {
   for (std::string line; std::getline(est, line);) ++rows;
   EXPECT_GT(rows, 1500u) << "lawnmower_a is 1713 s long, one row a second";
 }
+
+// evaluate links no OpenCV either: a run with figures becomes evaluate_figures (beside it), one
+// with --no-figures stays itself. Both give the same scores; only the first draws.
+TEST(Import, EvaluateDrawsThroughItsFiguresSiblingAndLoadsNoOpenCvWithout) {
+  const std::string dir = benchmarkDive("lawnmower_a");
+  const std::string tmp = std::string(::testing::TempDir()) + "/can_tools_test_evaluate_figures";
+  ASSERT_EQ(std::system(("rm -rf '" + tmp + "' && mkdir -p '" + tmp + "'").c_str()), 0);
+  auto run = [&](const std::string& flags, const std::string& out) {
+    const std::string cmd = std::string(CAN_TOOLS_EVALUATE) + " --dataset " + dir +
+                            " --estimator can_kin " + flags + " --out " + tmp + "/" + out + " > " +
+                            tmp + "/" + out + ".log 2>&1";
+    const int status = std::system(cmd.c_str());
+    std::stringstream log;
+    log << std::ifstream(tmp + "/" + out + ".log").rdbuf();
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log.str();
+    std::stringstream metrics;
+    metrics << std::ifstream(tmp + "/" + out + "/metrics.json").rdbuf();
+    return metrics.str().substr(0, metrics.str().find("\"wall_time_s\""));
+  };
+  const std::string with = run("", "with"), without = run("--no-figures", "without");
+  EXPECT_FALSE(with.empty());
+  EXPECT_EQ(with, without) << "the same run, drawn or not";
+  for (const char* png : {"track.png", "velocity.png", "consistency.png", "error.png"}) {
+    EXPECT_GT(std::ifstream(tmp + "/with/" + png).peek(), -1) << png;
+    EXPECT_EQ(std::ifstream(tmp + "/without/" + png).peek(), -1) << png << " drawn anyway";
+  }
+  // The dynamic loader's view of evaluate itself: no OpenCV among its libraries.
+  const std::string ldd = "ldd " + std::string(CAN_TOOLS_EVALUATE) + " > " + tmp + "/ldd.txt";
+  ASSERT_EQ(std::system(ldd.c_str()), 0);
+  std::stringstream libs;
+  libs << std::ifstream(tmp + "/ldd.txt").rdbuf();
+  EXPECT_EQ(libs.str().find("opencv"), std::string::npos) << libs.str();
+  EXPECT_NE(libs.str().find("can_nav_core"), std::string::npos) << libs.str();
+}
