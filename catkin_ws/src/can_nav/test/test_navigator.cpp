@@ -363,6 +363,24 @@ TEST(Navigator, DepthAndAttitudeUpdatesLeaveTheCurrentAlone) {
   EXPECT_LT((a.covariance()(rest, rest) - b.covariance()(rest, rest)).cwiseAbs().maxCoeff(), 1e-9);
   EXPECT_GT((a.state()(2) - x_before(2)), 0.05);  // depth itself was corrected
   EXPECT_TRUE(isSymmetricPositiveDefinite(a.covariance()));
+  // All of it against the textbook Schmidt update, written out densely: K = P H' S^-1 with the
+  // considered rows zeroed, x+ = x + K y, P+ = P - K H P - P H' K' + K S K'.
+  std::vector<int> considered = slow;
+  if (!a.params().depth_corrects_horizontal)
+    considered.insert(considered.end(), {kPosN, kPosE, kVelU, kVelV});
+  const Prediction pred = predictDepth(x_before, L);
+  const Eigen::MatrixXd& H = pred.H;
+  const double s =
+      (H * P_before * H.transpose())(0, 0) + a.params().sigma_depth * a.params().sigma_depth;
+  Eigen::VectorXd K = P_before * H.transpose() / s;
+  for (int i : considered) K(i) = 0.0;
+  const Eigen::VectorXd x_expected = x_before + K * (z - pred.h(0));
+  const Eigen::MatrixXd PHt = P_before * H.transpose();
+  const Eigen::MatrixXd P_expected =
+      P_before - K * PHt.transpose() - PHt * K.transpose() + s * K * K.transpose();
+  EXPECT_LT((a.state() - x_expected).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((a.covariance() - P_expected).cwiseAbs().maxCoeff(),
+            1e-12 * P_before.cwiseAbs().maxCoeff());
 }
 
 // Pitched, the depth rate is -u sin(pitch) + w cos(pitch): depth would correct the surge through
