@@ -34,6 +34,13 @@ bool waitFor(F f, double seconds) {
   return f();
 }
 
+// Notifications the fake DB has received so far.
+int notifications(FakeMoosDb& db) {
+  int n = 0;
+  for (const auto& r : db.received()) n += r.type == kNotify;
+  return n;
+}
+
 }  // namespace
 
 TEST(Client, HandshakeRegisterNotifyAndMail) {
@@ -52,13 +59,7 @@ TEST(Client, HandshakeRegisterNotifyAndMail) {
   EXPECT_EQ(c.status().community, "fake");
   EXPECT_TRUE(c.notify("NAV_X", 12.5));
   EXPECT_TRUE(c.notify("BIN", std::string("x\0y", 3)));
-  ASSERT_TRUE(waitFor(
-      [&] {
-        int n = 0;
-        for (const auto& r : db.received()) n += r.type == kNotify;
-        return n >= 2;
-      },
-      3.0));
+  ASSERT_TRUE(waitFor([&] { return notifications(db) >= 2; }, 3.0));
   bool reg = false, timing = false;
   for (const auto& r : db.received()) {
     reg |= r.type == kRegister && r.key == "DESIRED_HEADING";
@@ -98,13 +99,7 @@ TEST(Client, PostingsOfOneInstantCarryOneTimeEvenWhenQueuedApart) {
   std::this_thread::sleep_for(std::chrono::milliseconds(30));
   EXPECT_TRUE(c.notifyAt("NAV_Y", -2.5, t));
   EXPECT_TRUE(c.notify("NAV_DEPTH", 3.0));
-  ASSERT_TRUE(waitFor(
-      [&] {
-        int n = 0;
-        for (const auto& r : db.received()) n += r.type == kNotify;
-        return n >= 3;
-      },
-      3.0));
+  ASSERT_TRUE(waitFor([&] { return notifications(db) >= 3; }, 3.0));
   double tx = NAN, ty = NAN, td = NAN;
   for (const auto& r : db.received()) {
     if (r.type != kNotify) continue;
