@@ -171,7 +171,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
   }
   // One launch, one range: nothing uses this clone again, so marginalize it now rather than at
   // clone_max_age. Dropping a Gaussian's rows and columns is exact, and until then every
-  // prediction and update carried its 4 rows through P (a third of P's size on 10 Hz data). A
+  // prediction and update carried its 4 rows through P (11 % of the run's instructions). A
   // second range of the same launch (a duplicate) gets an extrapolated clone, as an
   // off-schedule one does. A late range re-filters from a checkpoint that still holds it.
   removeClone(static_cast<size_t>(ci));

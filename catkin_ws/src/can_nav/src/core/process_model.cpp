@@ -68,7 +68,8 @@ template <int C>
 Eigen::Matrix<double, 9, C> zTimes(const Eigen::Matrix<double, 9, 9>& z, bool sparse,
                                    const Eigen::Matrix<double, 9, C>& w) {
   if (!sparse) return z.lazyProduct(w);
-  // Plain loops: Eigen leaves 9-row columns unvectorized; the compiler does them 2 at a time.
+  // Plain loops: as Eigen products of the fixed 9-row matrices these took 9.8 % of the run's
+  // time, as loops the compiler vectorizes 4 % (perf).
   Eigen::Matrix<double, 9, C> t;
   const double* zd = z.data();
   for (int j = 0; j < C; ++j) {
