@@ -135,6 +135,120 @@ TEST(Navigator, AFusedRangeMarginalizesItsCloneAndADuplicateExtrapolates) {
   EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
 }
 
+namespace {
+
+// A still vehicle at the origin and a ship 400 m east steaming north at 1 m/s with exact 1 Hz
+// fixes; ranges and range-rates from each TDMA launch of the first two cycles, exact too.
+// Returns the filter at kT0 + 60 s and the range-rate update records.
+struct RangeRateRun {
+  Eigen::VectorXd x;
+  Eigen::MatrixXd P;
+  std::vector<UpdateRecord> range_rates;
+  std::vector<double> reported_after;  ///< the filter's time when each record came
+  std::vector<int> clones_after_range;  ///< numClones() right after each range
+};
+
+RangeRateRun runRangeRates(double lag) {
+  NavParams p = kinParams();
+  p.use_range_rate = true;
+  p.range_rate_lag = lag;
+  Navigator nav(p, defaultRemusModel());
+  RangeRateRun out;
+  nav.setUpdateCallback([&](const UpdateRecord& r) {
+    if (r.sensor != Sensor::kRangeRate) return;
+    out.range_rates.push_back(r);
+    out.reported_after.push_back(nav.time());
+  });
+  auto ship_at = [](double t) { return Eigen::Vector3d(100.0 + (t - kT0), 400.0, 1.0); };
+  const Eigen::Vector3d ship_velocity(1.0, 0.0, 0.0);
+  initStill(&nav, kT0);
+  for (double t = kT0 + 1; t <= kT0 + 60; t += 1.0) {
+    const Eigen::Vector3d s = ship_at(t);
+    nav.addShipGps(t, s(0), s(1));
+    nav.addAttitude(t, 0, 0, 0);
+    nav.addDepth(t, 0.0);
+    for (double slot : {5.0, 10.0, 15.0, 35.0, 40.0, 45.0}) {
+      if (t != kT0 + slot + 1.0) continue;
+      RangeMeasurement m;
+      m.tol = kT0 + slot;
+      const Eigen::Vector3d dp = -ship_at(m.tol);  // vehicle at the origin, depth 0
+      m.range = dp.norm();
+      m.toa = m.tol + m.range / 1500.0;
+      m.has_range_rate = true;
+      m.range_rate = dp.dot(-ship_velocity) / m.range;
+      nav.addRange(m);
+      nav.processUntil(m.toa);
+      out.clones_after_range.push_back(nav.numClones());
+    }
+  }
+  nav.processUntil(kT0 + 60.0);
+  nav.predictTo(kT0 + 60.0);
+  out.x = nav.state();
+  out.P = nav.covariance();
+  return out;
+}
+
+}  // namespace
+
+TEST(Navigator, ARangeRateFusedLaterSeesTheShipVelocityTheLaterFixesTeach) {
+  const RangeRateRun now = runRangeRates(0.0);
+  const RangeRateRun later = runRangeRates(10.0);
+  ASSERT_EQ(now.range_rates.size(), 6u);
+  ASSERT_EQ(later.range_rates.size(), 6u);
+  for (size_t i = 0; i < 6; ++i) {
+    EXPECT_TRUE(now.range_rates[i].accepted);
+    EXPECT_TRUE(later.range_rates[i].accepted);
+    // Reported under its TOA, fused once the filter has passed TOA + lag.
+    EXPECT_DOUBLE_EQ(later.range_rates[i].time, now.range_rates[i].time);
+    EXPECT_GE(later.reported_after[i], later.range_rates[i].time + 10.0);
+    EXPECT_LT(now.reported_after[i], now.range_rates[i].time + 1e-6);
+    // Ten more ship fixes pin the ship's velocity at TOL down: the range-rate's predicted
+    // spread shrinks toward its own 0.1 m/s.
+    EXPECT_LT(later.range_rates[i].innovation_variance(0),
+              0.8 * now.range_rates[i].innovation_variance(0));
+  }
+  // While a range-rate waits, its ship clone and the vehicle clone stay (the slot clones of
+  // later launches come on top); at once they are gone.
+  for (int n : now.clones_after_range) EXPECT_EQ(n, 0);
+  EXPECT_EQ(later.clones_after_range[0], 2);
+  // Bayesian updates commute: with the geometry this linear, fusing the range-rates later ends
+  // where fusing them at once does (to a small fraction of sigma), with every clone gone.
+  ASSERT_EQ(later.x.size(), now.x.size());
+  for (int i = 0; i < now.x.size(); ++i) {
+    const double sigma = std::sqrt(now.P(i, i));
+    EXPECT_LT(std::abs(later.x(i) - now.x(i)), 0.05 * sigma + 1e-9) << "state " << i;
+    EXPECT_NEAR(std::sqrt(later.P(i, i)), sigma, 0.05 * sigma + 1e-9) << "state " << i;
+  }
+  EXPECT_TRUE(isSymmetricPositiveDefinite(later.P));
+}
+
+TEST(Navigator, ARangeRateWhoseClonesAreGoneIsCountedNotFused) {
+  // A lag beyond clone_max_age is refused as a configuration; within it, the travel time can
+  // still age the ship clone out first.
+  NavParams bad = kinParams();
+  bad.range_rate_lag = bad.clone_max_age;
+  EXPECT_NE(Navigator(bad, defaultRemusModel()).configError().find("range_rate_lag_s"),
+            std::string::npos);
+  NavParams p = kinParams();
+  p.use_range_rate = true;
+  p.clone_max_age = 12.0;
+  p.range_rate_lag = 11.5;
+  Navigator nav(p, defaultRemusModel());
+  initStill(&nav, kT0);
+  for (double t = kT0 + 1; t <= kT0 + 30; t += 1.0) nav.addShipGps(t, 100.0, 400.0);
+  RangeMeasurement m;
+  m.tol = kT0 + 5.0;
+  m.toa = m.tol + 0.8;  // the ship clone is 12.3 s old when the range-rate is due
+  m.range = std::hypot(std::hypot(100.0, 400.0), 1.0);
+  m.has_range_rate = true;
+  m.range_rate = 0.0;
+  nav.addRange(m);
+  nav.processUntil(kT0 + 30.0);
+  EXPECT_EQ(nav.rangesUsed(), 1u);
+  EXPECT_EQ(nav.rejections().at("no_clone:range_rate"), 1u);
+  EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
+}
+
 TEST(Navigator, OffScheduleLaunchUsesExtrapolatedClone) {
   Navigator nav(kinParams(), defaultRemusModel());
   initStill(&nav, kT0);

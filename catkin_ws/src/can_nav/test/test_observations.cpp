@@ -54,6 +54,12 @@ TEST(Observations, JacobiansMatchNumeric) {
       expectJacobian([&](const Eigen::VectorXd& x) { return predictVehiclePosition(x, L); }, f.x);
       expectJacobian([&](const Eigen::VectorXd& x) { return predictShipPosition(x, L, L.ship()); },
                      f.x);
+      expectJacobian([&](const Eigen::VectorXd& x) { return predictVehicleMotion(x, L); }, f.x);
+      expectJacobian(
+          [&](const Eigen::VectorXd& x) {
+            return predictClonedRangeRate(x, L.clone(0), c1, 1.5, -0.2);
+          },
+          f.x);
     }
   }
 }
@@ -94,6 +100,29 @@ TEST(Observations, RangeRateSignOpening) {
   EXPECT_NEAR(predictRangeRate(f.x, f.layout, f.layout.clone(0), 0.0).h(0), 1.0, 1e-6);
   f.x(kYaw) = kPi;  // now heading south: closing
   EXPECT_NEAR(predictRangeRate(f.x, f.layout, f.layout.clone(0), 0.0).h(0), -1.0, 1e-6);
+}
+
+TEST(Observations, ClonedRangeRateIsTheRangeRateOfTheClonedMotion) {
+  // A vehicle clone holding predictVehicleMotion's first rows, with its depth and vertical
+  // velocity passed as known, gives the range-rate predictRangeRate gives from the live state.
+  for (bool current : {false, true}) {
+    Fixture f(current, true, current, current);
+    const StateLayout L = f.layout;
+    const double ship_depth = 1.0;
+    const Prediction motion = predictVehicleMotion(f.x, L);
+    Eigen::VectorXd x = f.x;
+    x.segment<kShipDim>(L.clone(0)) = motion.h.head<kShipDim>();
+    const double cloned = predictClonedRangeRate(x, L.clone(0), L.clone(1),
+                                                 motion.h(4) - ship_depth, motion.h(5))
+                              .h(0);
+    EXPECT_NEAR(cloned, predictRangeRate(f.x, L, L.clone(1), ship_depth).h(0), 1e-12);
+    // And the motion is the position and the world velocity over ground.
+    EXPECT_EQ(motion.h.head<2>(), f.x.head<2>());
+    const Eigen::Vector3d v_world =
+        bodyToWorld(f.x(kRoll), f.x(kPitch), f.x(kYaw)) * groundVelocityBody(f.x, L);
+    EXPECT_LT((Eigen::Vector3d(motion.h(2), motion.h(3), motion.h(5)) - v_world).norm(), 1e-12);
+    EXPECT_DOUBLE_EQ(motion.h(4), f.x(kPosD));
+  }
 }
 
 TEST(Observations, HeadingIncludesBias) {

@@ -92,6 +92,7 @@ Navigator::Checkpoint Navigator::checkpoint(double t) const {
   c.x = x_;
   c.P = P_;
   c.clones = clones_;
+  c.deferred = deferred_;
   c.input = input_;
   c.have_attitude = have_attitude_;
   c.have_depth = have_depth_;
@@ -119,6 +120,7 @@ void Navigator::restore(const Checkpoint& c) {
   x_ = c.x;
   P_ = c.P;
   clones_ = c.clones;
+  deferred_ = c.deferred;
   input_ = c.input;
   have_attitude_ = c.have_attitude;
   have_depth_ = c.have_depth;
@@ -395,6 +397,7 @@ void Navigator::process(const Event& e) {
     default:  // not an input
       break;
   }
+  if (!deferred_.empty()) fuseDueRangeRates();
 }
 
 void Navigator::tryInitialize(double t) {
@@ -426,6 +429,7 @@ void Navigator::tryInitialize(double t) {
   var(s + kShipVn, params_.init_sigma_ship_velocity);
   var(s + kShipVe, params_.init_sigma_ship_velocity);
   clones_.clear();
+  deferred_.clear();
   time_ = t;
   initialized_ = true;
   initializeVehicle(t);

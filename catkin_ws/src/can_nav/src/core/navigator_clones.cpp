@@ -1,4 +1,5 @@
-// Navigator: the set of ship clones taken at launch times (delayed states for the ranges).
+// Navigator: the clones (delayed states): the ship at launch times for the ranges, and the
+// vehicle at arrival times for the range-rates fused later.
 #include "can_nav/core/navigator.h"
 
 #include <cmath>
@@ -19,7 +20,29 @@ void Navigator::addClone(double t) {
   P.bottomLeftCorner(kShipDim, n) = P_.middleRows(s, kShipDim);
   P.bottomRightCorner<kShipDim, kShipDim>() = P_.block<kShipDim, kShipDim>(s, s);
   P_.swap(P);
-  clones_.push_back({t});
+  clones_.push_back({t, CloneKind::kShip, next_clone_id_++});
+}
+
+uint64_t Navigator::addVehicleClone(double toa, const Prediction& motion,
+                                    const Eigen::Vector2d& position_offset) {
+  // The clone is g(x), linear to first order: [x; g] has covariance [P, P G'; G P, G P G'].
+  const int n = static_cast<int>(x_.size());
+  const std::vector<int>& cols = motion.cols;
+  const Eigen::MatrixXd G = motion.H.topRows(kShipDim)(Eigen::all, cols);
+  const Eigen::MatrixXd PGt = P_(Eigen::all, cols) * G.transpose();  // n x kShipDim
+  x_.conservativeResize(n + kShipDim);
+  x_.tail<kShipDim>() = motion.h.head<kShipDim>();
+  x_(n + kShipN) += position_offset(0);
+  x_(n + kShipE) += position_offset(1);
+  Eigen::MatrixXd P(n + kShipDim, n + kShipDim);
+  P.topLeftCorner(n, n) = P_;
+  P.topRightCorner(n, kShipDim) = PGt;
+  P.bottomLeftCorner(kShipDim, n) = PGt.transpose();
+  const Eigen::Matrix4d GPGt = G * PGt(cols, Eigen::all);
+  P.bottomRightCorner<kShipDim, kShipDim>() = 0.5 * (GPGt + GPGt.transpose());
+  P_.swap(P);
+  clones_.push_back({toa, CloneKind::kVehicle, next_clone_id_});
+  return next_clone_id_++;
 }
 
 void Navigator::addExtrapolatedClone(double tol) {
@@ -56,6 +79,21 @@ void Navigator::removeClone(size_t i) {
   clones_.erase(clones_.begin() + static_cast<long>(i));
 }
 
+void Navigator::releaseClone(uint64_t id) {
+  for (const DeferredRangeRate& d : deferred_) {
+    if (d.vehicle_clone == id || d.ship_clone == id) return;
+  }
+  const int i = cloneById(id);
+  if (i >= 0) removeClone(static_cast<size_t>(i));
+}
+
+int Navigator::cloneById(uint64_t id) const {
+  for (size_t i = 0; i < clones_.size(); ++i) {
+    if (clones_[i].id == id) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 void Navigator::marginalizeOldClones() {
   // Marginalizing a Gaussian is dropping its rows and columns; no pending range can use a
   // clone older than the longest travel time we accept.
@@ -70,7 +108,8 @@ void Navigator::marginalizeOldClones() {
 
 int Navigator::findClone(double tol) const {
   for (size_t i = 0; i < clones_.size(); ++i) {
-    if (std::abs(clones_[i].time - tol) <= params_.clone_match_tolerance)
+    if (clones_[i].kind == CloneKind::kShip &&
+        std::abs(clones_[i].time - tol) <= params_.clone_match_tolerance)
       return static_cast<int>(i);
   }
   return -1;

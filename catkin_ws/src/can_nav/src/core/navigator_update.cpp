@@ -165,16 +165,67 @@ void Navigator::processRange(const RangeMeasurement& m) {
     const double rr_var = m.range_rate_variance > 0.0
                               ? m.range_rate_variance
                               : params_.sigma_range_rate * params_.sigma_range_rate;
-    update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth),
-           Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
-           {params_.gate_range_rate, {}, 0, {}});
+    if (params_.range_rate_lag > 0.0) {
+      deferRangeRate(m, ci, ship_depth, back, rr_var);
+    } else {
+      update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth),
+             Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
+             {params_.gate_range_rate, {}, 0, {}});
+    }
   }
-  // One launch, one range: nothing uses this clone again, so marginalize it now rather than at
-  // clone_max_age. Dropping a Gaussian's rows and columns is exact, and until then every
-  // prediction and update carried its 4 rows through P (11 % of the run's instructions). A
-  // second range of the same launch (a duplicate) gets an extrapolated clone, as an
-  // off-schedule one does. A late range re-filters from a checkpoint that still holds it.
-  removeClone(static_cast<size_t>(ci));
+  // One launch, one range: unless its range-rate waits for it, nothing uses this clone again,
+  // so marginalize it now rather than at clone_max_age. Dropping a Gaussian's rows and columns
+  // is exact, and until then every prediction and update carried its 4 rows through P (11 % of
+  // the run's instructions). A second range of the same launch (a duplicate) gets an
+  // extrapolated clone, as an off-schedule one does. A late range re-filters from a checkpoint
+  // that still holds it.
+  releaseClone(clones_[static_cast<size_t>(ci)].id);
+}
+
+void Navigator::deferRangeRate(const RangeMeasurement& m, int ship_clone, double ship_depth,
+                               const Eigen::Vector3d& back, double variance) {
+  const Prediction motion = predictVehicleMotion(x_, layout_);
+  DeferredRangeRate d;
+  d.fuse_at = m.toa + params_.range_rate_lag;
+  d.toa = m.toa;
+  d.z = m.range_rate;
+  d.vertical_offset = motion.h(4) + back(2) - ship_depth;
+  d.vertical_velocity = motion.h(5);
+  // The vertical term dp_d v_d / r is taken as known: the depths differ by metres where the
+  // ranges are hundreds, and the two clones stay four states each. Its first-order variance goes
+  // into the noise instead.
+  const int s = layout_.clone(ship_clone);
+  const Eigen::Vector2d dp(motion.h(0) + back(0) - x_(s + kShipN),
+                           motion.h(1) + back(1) - x_(s + kShipE));
+  const double r = std::max(std::hypot(dp.norm(), d.vertical_offset), kMinRangeForDirection);
+  const std::vector<int>& cols = motion.cols;
+  const Eigen::MatrixXd hv = motion.H.bottomRows(2)(Eigen::all, cols);  // [d; v_d]
+  const Eigen::Matrix2d cov = hv * P_(cols, cols) * hv.transpose();
+  const Eigen::Vector2d g(d.vertical_velocity / r, d.vertical_offset / r);
+  d.variance = variance + g.dot(cov * g);
+  d.ship_clone = clones_[static_cast<size_t>(ship_clone)].id;
+  d.vehicle_clone = addVehicleClone(m.toa, motion, back.head<2>());
+  deferred_.push_back(d);
+}
+
+void Navigator::fuseDueRangeRates() {
+  // In TOA order, and the lag is the same for every one: the due ones are at the front.
+  while (!deferred_.empty() && deferred_.front().fuse_at <= time_) {
+    const DeferredRangeRate d = deferred_.front();
+    deferred_.erase(deferred_.begin());
+    const int v = cloneById(d.vehicle_clone), s = cloneById(d.ship_clone);
+    if (v < 0 || s < 0) {
+      reject("no_clone", Sensor::kRangeRate);  // marginalized at clone_max_age
+    } else {
+      update(Sensor::kRangeRate, d.toa,
+             predictClonedRangeRate(x_, layout_.clone(v), layout_.clone(s), d.vertical_offset,
+                                    d.vertical_velocity),
+             Eigen::Matrix<double, 1, 1>(d.z), Eigen::Matrix<double, 1, 1>(d.variance),
+             {params_.gate_range_rate, {}, 0, {}});
+    }
+    releaseClone(d.vehicle_clone);
+    releaseClone(d.ship_clone);
+  }
 }
 
 bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,

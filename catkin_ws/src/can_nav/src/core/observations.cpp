@@ -100,6 +100,36 @@ Prediction predictRangeRate(const Eigen::VectorXd& x, const StateLayout& layout,
   });
 }
 
+Prediction predictVehicleMotion(const Eigen::VectorXd& x, const StateLayout& layout) {
+  // relativeIndices with the live ship block in the clone's place: the ship's columns stay zero.
+  return evaluate<6>(x, relativeIndices(layout, layout.ship()), [&](const Jet* l, Jet* out) {
+    const Eigen::Matrix<Jet, 3, 1> v = worldVelocity(l, layout);
+    out[0] = l[0];
+    out[1] = l[1];
+    out[2] = v(0);
+    out[3] = v(1);
+    out[4] = l[2];
+    out[5] = v(2);
+  });
+}
+
+Prediction predictClonedRangeRate(const Eigen::VectorXd& x, int vehicle_clone_index,
+                                  int ship_clone_index, double vertical_offset,
+                                  double vertical_velocity) {
+  std::vector<int> idx;
+  for (int i = 0; i < kShipDim; ++i) idx.push_back(vehicle_clone_index + i);
+  for (int i = 0; i < kShipDim; ++i) idx.push_back(ship_clone_index + i);
+  return evaluate<1>(x, idx, [&](const Jet* l, Jet* out) {
+    const Jet* ship = l + kShipDim;
+    const Eigen::Matrix<Jet, 3, 1> dp(l[kShipN] - ship[kShipN], l[kShipE] - ship[kShipE],
+                                      Jet(vertical_offset));
+    const Eigen::Matrix<Jet, 3, 1> dv(l[kShipVn] - ship[kShipVn], l[kShipVe] - ship[kShipVe],
+                                      Jet(vertical_velocity));
+    const Jet r = sqrt(dp.squaredNorm() + Jet(1e-6));  // as predictRangeRate
+    out[0] = dp.dot(dv) / r;
+  });
+}
+
 Prediction predictDepth(const Eigen::VectorXd& x, const StateLayout&) {
   return evaluate<1>(x, {kPosD}, [](const Jet* l, Jet* out) { out[0] = l[0]; });
 }

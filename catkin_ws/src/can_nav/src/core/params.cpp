@@ -174,6 +174,9 @@ std::string NavParams::validate() const {
   positive(tdma_cycle, "tdma_cycle_s");
   positive(clone_max_age, "clone_max_age_s");
   positive(clone_match_tolerance, "clone_match_tolerance_s");
+  non_negative(range_rate_lag, "range_rate_lag_s");
+  if (range_rate_lag >= clone_max_age)
+    why << "range_rate_lag_s must be below clone_max_age_s (its clones would be gone); ";
   non_negative(reorder_window, "reorder_window_s");
   non_negative(max_input_delay, "max_input_delay_s");
   positive(checkpoint_period, "checkpoint_period_s");

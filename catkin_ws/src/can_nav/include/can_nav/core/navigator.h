@@ -186,6 +186,17 @@ class Navigator {
     RangeMeasurement range;
     bool replay = false;  ///< re-filtered after a late input: already reported once
   };
+  /// A range-rate waiting for the ship fixes after its TOL (NavParams::range_rate_lag).
+  struct DeferredRangeRate {
+    double fuse_at = 0.0;  ///< filter time at which to fuse it (s, UTC)
+    double toa = 0.0;      ///< its time of arrival (s, UTC)
+    double z = 0.0;        ///< the range-rate (m/s)
+    double variance = 0.0;  ///< its noise plus that of the vertical part taken as known (m^2/s^2)
+    double vertical_offset = 0.0;    ///< vehicle depth minus ship depth at TOA (m)
+    double vertical_velocity = 0.0;  ///< vehicle velocity down at TOA (m/s)
+    uint64_t vehicle_clone = 0, ship_clone = 0;  ///< CloneInfo::id of the two clones
+  };
+
   /// Everything processing an input changes, taken before the first input at or after `time`:
   /// it holds every input stamped before `time` and none after.
   struct Checkpoint {
@@ -196,6 +207,7 @@ class Navigator {
     Eigen::VectorXd x;
     Eigen::MatrixXd P;
     std::vector<CloneInfo> clones;
+    std::vector<DeferredRangeRate> deferred;
     VehicleInput input;
     bool have_attitude = false, have_depth = false, have_gps = false, have_dvl = false;
     Eigen::Vector3d last_attitude, last_dvl;
@@ -231,11 +243,28 @@ class Navigator {
   /// states that only many measurements together teach. Never widened by a gate reopen.
   std::vector<int> slowStates(bool with_bias) const;
   bool isSlowState(int i) const;
+  /// Appends a clone of the ship block taken now, at launch time t.
   void addClone(double t);
   void addExtrapolatedClone(double tol);
+  /// Appends a vehicle clone: predictVehicleMotion's first kShipDim rows, shifted by
+  /// position_offset (m, NED; a late range's vehicle at TOA). @return its id.
+  uint64_t addVehicleClone(double toa, const Prediction& motion,
+                           const Eigen::Vector2d& position_offset);
   void removeClone(size_t i);
+  /// Removes the clone with this id unless a deferred range-rate still refers to it.
+  void releaseClone(uint64_t id);
   void marginalizeOldClones();
+  /// The ship clone taken at tol, or -1.
   int findClone(double tol) const;
+  /// The clone with this id, or -1 (marginalized).
+  int cloneById(uint64_t id) const;
+  /// Defers the range-rate of a fused range: clones the vehicle at TOA (the filter is there, or
+  /// `back` (m, NED) after it, as in processRange) and keeps the ship clone at index ship_clone.
+  /// @param ship_depth (m, down); @param variance the range-rate's noise (m^2/s^2).
+  void deferRangeRate(const RangeMeasurement& m, int ship_clone, double ship_depth,
+                      const Eigen::Vector3d& back, double variance);
+  /// Fuses the deferred range-rates that are due at the filter's time.
+  void fuseDueRangeRates();
   void processRange(const RangeMeasurement& m);
   /// The ship transducer's depth for a range: its own, else default_ship_depth (m).
   double shipDepth(const RangeMeasurement& m) const;
@@ -269,6 +298,8 @@ class Navigator {
   Eigen::VectorXd x_;
   Eigen::MatrixXd P_;
   std::vector<CloneInfo> clones_;
+  uint64_t next_clone_id_ = 0;
+  std::vector<DeferredRangeRate> deferred_;  ///< in TOA order
   VehicleInput input_;
   // Work space of the prediction, kept between steps so that a step allocates nothing.
   Eigen::MatrixXd F_, FP_;

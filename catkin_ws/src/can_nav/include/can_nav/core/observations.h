@@ -36,6 +36,19 @@ Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int
 Prediction predictRangeRate(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
                             double ship_depth);
 
+/// The vehicle's motion now, as a vehicle clone holds it and a deferred range-rate needs it:
+/// rows [n e v_n v_e d v_d], position (m) and velocity over ground (m/s), world NED. The first
+/// four are a CloneKind::kVehicle block.
+Prediction predictVehicleMotion(const Eigen::VectorXd& x, const StateLayout& layout);
+
+/// Range-rate (m/s, positive when opening) from a vehicle clone taken at TOA and a ship clone
+/// taken at TOL, both kShipDim blocks [n e v_n v_e]. The vertical part is taken as known:
+/// @param vertical_offset vehicle depth at TOA minus ship transducer depth (m, down).
+/// @param vertical_velocity vehicle's velocity over ground, down, at TOA (m/s); the ship's is 0.
+Prediction predictClonedRangeRate(const Eigen::VectorXd& x, int vehicle_clone_index,
+                                  int ship_clone_index, double vertical_offset,
+                                  double vertical_velocity);
+
 /// Depth, positive down (m).
 Prediction predictDepth(const Eigen::VectorXd& x, const StateLayout& layout);
 

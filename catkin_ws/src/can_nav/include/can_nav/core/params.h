@@ -132,6 +132,13 @@ struct NavParams {
   double tdma_cycle = 30.0;                           ///< (s), aligned to UTC :00 and :30
   std::vector<double> tol_slots = {5.0, 10.0, 15.0};  ///< ship CAN launch offsets (s)
   double clone_max_age = 20.0;                        ///< marginalize clones older than this (s)
+  /// Fuse a range-rate this long after its TOA (s; 0: at TOA, with the range). The range-rate
+  /// sees the ship's velocity at TOL, which 1 Hz fixes of 1.5 m pin down only once fixes on
+  /// both sides of TOL are in: with q_ship_accel 0.1 its sigma is 0.22 m/s at TOL and 0.12 m/s
+  /// 10 s later, against the range-rate's own 0.1 m/s. The vehicle's position and velocity over
+  /// ground at TOA are cloned for it and the ship clone is kept; the range itself is fused at
+  /// TOA. Must be below clone_max_age minus the longest travel time.
+  double range_rate_lag = 0.0;
   double clone_match_tolerance = 0.005;               ///< |TOL - clone time| to use a clone (s)
   double default_ship_depth = 1.0;                    ///< transducer depth when unknown (m)
   /// An input may reach the filter this long after its stamp (s; a range: after its TOA, since a

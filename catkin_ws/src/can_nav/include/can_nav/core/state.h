@@ -5,11 +5,14 @@
 ///   [ vehicle (12) | current c_n c_e (2, optional) | heading bias (1, optional) |
 ///     model velocity error du dv (2, optional) | current rate dc_n dc_e (2, optional) |
 ///     ship n e v_n v_e (4) |
-///     ship clone 1 (4) | ... | ship clone k (4) ]
+///     clone 1 (4) | ... | clone k (4) ]
 /// Units: m, rad, m/s, rad/s; world NED, body FRD. The vehicle's delayed state at TOA is the
-/// current state, because measurements are processed in time order (TOA = now); only the ship
-/// needs clones at TOL (delayed-state augmentation, Webster et al. 2012).
+/// current state, because measurements are processed in time order (TOA = now); the ship
+/// needs clones at TOL (delayed-state augmentation, Webster et al. 2012). A range-rate fused
+/// after its TOA (NavParams::range_rate_lag) also clones the vehicle's horizontal position and
+/// velocity over ground at TOA.
 
+#include <cstdint>
 #include <vector>
 
 #include "can_nav/core/process_model.h"
@@ -55,9 +58,17 @@ struct StateLayout {
   int clone(int i) const { return base() + kShipDim * i; }
 };
 
-/// A ship clone: the ship block copied at a time of launch.
+/// What a clone block holds. Both kinds are kShipDim long, so every clone has the same layout.
+enum class CloneKind {
+  kShip,     ///< the ship block [n e v_n v_e] at a time of launch (m, m/s, NED)
+  kVehicle,  ///< the vehicle's [n e] and horizontal velocity over ground [v_n v_e] at a TOA
+};
+
+/// A clone: a block of kShipDim states frozen at `time`, correlated with the rest through P.
 struct CloneInfo {
-  double time = 0.0;  ///< the TOL it was taken at (s, UTC)
+  double time = 0.0;  ///< the TOL (ship) or TOA (vehicle) it was taken at (s, UTC)
+  CloneKind kind = CloneKind::kShip;
+  uint64_t id = 0;  ///< unique within a Navigator: what a deferred range-rate refers to
 };
 
 }  // namespace core
