@@ -20,3 +20,7 @@ nav:
   # lawnmower_current_a / undulate_s with truth inside 3 sigma 99.9 / 100 / 71.9 %; one filter
   # 2.81 / 3.55 / 4.76 m, 100 / 100 / 99.7 %. Honest first.
   current_hypotheses: []
+  # The range-rates at their TOA: the lag (10 s for can_dyn) pays where it sharpens the bank's
+  # weights; one filter with this model measured 2.81 / 3.55 / 4.76 m at once against
+  # 2.85 / 3.70 / 4.83 m with it.
+  range_rate_lag_s: 0.0

@@ -108,6 +108,15 @@ void NavParams::applyVariant(Variant v) {
     current_hypotheses.clear();
   }
   current_hypothesis_weights.clear();
+  // A range-rate sees the ship's velocity at TOL, which the fixes before TOL alone leave
+  // uncertain (0.22 m/s with q_ship_accel 0.1, against the range-rate's own 0.1 m/s). Fused
+  // 10 s later, once ten more fixes are in, its prediction is sharper (0.16 m/s) and the bank
+  // weighs its hypotheses on range-rates that mean something: over the 16 dives of
+  // `make robustness` and both identified models, mean XY RMSE 2.63 -> 2.41 m, the worst
+  // (the ship holding station on the legs' axis) 6.13 -> 3.02 m (can_nav/README.md). With a
+  // DVL the velocity is measured and it changed nothing (within 0.01 m); can_kin, whose
+  // constant-velocity model has only the ranges to hold its velocity, got worse.
+  range_rate_lag = (v == Variant::kCanDyn) ? 10.0 : 0.0;
   // Process noise on the body velocity. The paper's 0.05 m/s^2 suits the constant-velocity
   // model. Without a DVL the dynamic model is the velocity sensor: 0.03 m/s^2 surge (the
   // thrust and the current trade along the track) and 0.005 sway and heave. Measured with the
