@@ -144,7 +144,7 @@ struct RangeRateRun {
   Eigen::VectorXd x;
   Eigen::MatrixXd P;
   std::vector<UpdateRecord> range_rates;
-  std::vector<double> reported_after;  ///< the filter's time when each record came
+  std::vector<double> reported_after;   ///< the filter's time when each record came
   std::vector<int> clones_after_range;  ///< numClones() right after each range
 };
 

@@ -112,9 +112,9 @@ TEST(Observations, ClonedRangeRateIsTheRangeRateOfTheClonedMotion) {
     const Prediction motion = predictVehicleMotion(f.x, L);
     Eigen::VectorXd x = f.x;
     x.segment<kShipDim>(L.clone(0)) = motion.h.head<kShipDim>();
-    const double cloned = predictClonedRangeRate(x, L.clone(0), L.clone(1),
-                                                 motion.h(4) - ship_depth, motion.h(5))
-                              .h(0);
+    const double cloned =
+        predictClonedRangeRate(x, L.clone(0), L.clone(1), motion.h(4) - ship_depth, motion.h(5))
+            .h(0);
     EXPECT_NEAR(cloned, predictRangeRate(f.x, L, L.clone(1), ship_depth).h(0), 1e-12);
     // And the motion is the position and the world velocity over ground.
     EXPECT_EQ(motion.h.head<2>(), f.x.head<2>());

@@ -188,12 +188,12 @@ class Navigator {
   };
   /// A range-rate waiting for the ship fixes after its TOL (NavParams::range_rate_lag).
   struct DeferredRangeRate {
-    double fuse_at = 0.0;  ///< filter time at which to fuse it (s, UTC)
-    double toa = 0.0;      ///< its time of arrival (s, UTC)
-    double z = 0.0;        ///< the range-rate (m/s)
+    double fuse_at = 0.0;   ///< filter time at which to fuse it (s, UTC)
+    double toa = 0.0;       ///< its time of arrival (s, UTC)
+    double z = 0.0;         ///< the range-rate (m/s)
     double variance = 0.0;  ///< its noise plus that of the vertical part taken as known (m^2/s^2)
-    double vertical_offset = 0.0;    ///< vehicle depth minus ship depth at TOA (m)
-    double vertical_velocity = 0.0;  ///< vehicle velocity down at TOA (m/s)
+    double vertical_offset = 0.0;                ///< vehicle depth minus ship depth at TOA (m)
+    double vertical_velocity = 0.0;              ///< vehicle velocity down at TOA (m/s)
     uint64_t vehicle_clone = 0, ship_clone = 0;  ///< CloneInfo::id of the two clones
   };
 
