@@ -30,6 +30,13 @@ void initStill(Navigator* nav, double t) {
   nav->processUntil(t);
 }
 
+// One second of a still, level vehicle heading north at the surface, and a ship fix at (n, e).
+void feedStill(Navigator* nav, double t, double ship_n, double ship_e) {
+  nav->addShipGps(t, ship_n, ship_e);
+  nav->addAttitude(t, 0, 0, 0);
+  nav->addDepth(t, 0.0);
+}
+
 bool isSymmetricPositiveDefinite(const Eigen::MatrixXd& P) {
   if ((P - P.transpose()).cwiseAbs().maxCoeff() > 1e-9) return false;
   Eigen::LLT<Eigen::MatrixXd> llt(P);
@@ -78,12 +85,7 @@ TEST(Navigator, RangeUsesShipAtTolNotAtToa) {
   });
   auto ship_at = [](double t) { return Eigen::Vector2d(200.0, 3000.0 + 5.0 * (t - kT0)); };
   initStill(&nav, kT0);
-  for (double t = kT0 + 1; t <= kT0 + 8; t += 1.0) {
-    const Eigen::Vector2d s = ship_at(t);
-    nav.addShipGps(t, s(0), s(1));
-    nav.addAttitude(t, 0, 0, 0);
-    nav.addDepth(t, 0.0);
-  }
+  for (double t = kT0 + 1; t <= kT0 + 8; t += 1.0) feedStill(&nav, t, ship_at(t)(0), ship_at(t)(1));
   const double tol = kT0 + 5.0, ship_depth = 1.0;
   const Eigen::Vector2d s_tol = ship_at(tol);
   const double range = std::hypot(std::hypot(s_tol(0), s_tol(1)), ship_depth);
@@ -163,10 +165,7 @@ RangeRateRun runRangeRates(double lag) {
   const Eigen::Vector3d ship_velocity(1.0, 0.0, 0.0);
   initStill(&nav, kT0);
   for (double t = kT0 + 1; t <= kT0 + 60; t += 1.0) {
-    const Eigen::Vector3d s = ship_at(t);
-    nav.addShipGps(t, s(0), s(1));
-    nav.addAttitude(t, 0, 0, 0);
-    nav.addDepth(t, 0.0);
+    feedStill(&nav, t, ship_at(t)(0), ship_at(t)(1));
     for (double slot : {5.0, 10.0, 15.0, 35.0, 40.0, 45.0}) {
       if (t != kT0 + slot + 1.0) continue;
       RangeMeasurement m;
