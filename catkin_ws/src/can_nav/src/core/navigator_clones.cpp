@@ -96,7 +96,8 @@ int Navigator::cloneById(uint64_t id) const {
 
 void Navigator::marginalizeOldClones() {
   // Marginalizing a Gaussian is dropping its rows and columns; no pending range can use a
-  // clone older than the longest travel time we accept.
+  // clone older than the longest travel time we accept, and a range-rate that waits longer
+  // than clone_max_age minus its travel time finds its clones gone (counted, not fused).
   for (size_t i = 0; i < clones_.size();) {
     if (time_ - clones_[i].time > params_.clone_max_age) {
       removeClone(i);
