@@ -66,7 +66,7 @@ gate_reopen: 3              # the same for attitude, depth, DVL and GPS
 init_sigma_position_m: 3.0    # (m)
 init_sigma_depth_m: 0.3       # (m)
 init_sigma_attitude_rad: 0.035  # (rad)
-init_sigma_surge_mps: 0.3       # (m/s)
+init_sigma_surge_mps: 0.8       # (m/s): from rest to cruise, a dive starts from a surface transient
 init_sigma_sway_heave_mps: 0.1  # (m/s)
 init_sigma_rate_rad_s: 0.05       # (rad/s)
 init_sigma_heading_bias_rad: 0.1  # (rad)

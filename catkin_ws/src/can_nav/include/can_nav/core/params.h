@@ -115,7 +115,12 @@ struct NavParams {
   double init_sigma_position = 3.0;      ///< (m)
   double init_sigma_depth = 0.3;         ///< (m)
   double init_sigma_attitude = 0.035;    ///< roll/pitch/yaw (rad)
-  double init_sigma_surge = 0.3;         ///< (m/s)
+  /// (m/s). Without a DVL the surge starts at the commanded speed (init_surge), but a dive
+  /// starts from a surface transient: the benchmark vehicles submerge at 0.3 m/s and reach
+  /// 1.3 m/s in 5 s, and a vehicle that waited at the surface starts from rest. 0.8 puts rest
+  /// within 1.6 sigma of the commanded 1.3 m/s; 0.3 made the start a 3.4-sigma surprise
+  /// (can_nav/README.md, "Consistency").
+  double init_sigma_surge = 0.8;
   double init_sigma_sway_heave = 0.1;    ///< (m/s)
   double init_sigma_rate = 0.05;         ///< (rad/s)
   double init_sigma_heading_bias = 0.1;  ///< (rad), about 6 deg
