@@ -3,8 +3,9 @@
 # open-loop surge RMSE): the filter carries that as a model velocity error (a body-frame surge and
 # sway error, Gauss-Markov, see can_nav/README.md), trusts the model's surge dynamics more and
 # lets the ship move more freely. With these, can_dyn on lawnmower_a / lawnmower_current_a /
-# undulate_s is 2.81 / 3.55 / 4.76 m XY RMSE with truth inside 3 sigma 100 / 100 / 99.7 % of the
-# time (mean NEES 1.39 / 1.78 / 4.08); without the model error 3.63 / 3.02 / 7.87 m, 91 / 99 / 65 %.
+# undulate_s is 2.91 / 3.52 / 4.71 m XY RMSE with truth inside 3 sigma 100 / 100 / 99.7 % of the
+# time (mean NEES 1.42 / 1.75 / 3.96; 2.81 / 3.55 / 4.76 m with the narrower surge prior at the
+# start of before 2026-12-24); without the model error 3.63 / 3.02 / 7.87 m, 91 / 99 / 65 %.
 # Usage: evaluate --config config/nav_prior_model.yaml, or as a launch overlay
 # (can_nav.launch overlay:=..., can_bringup's nav_overlay:=...).
 nav:
@@ -21,6 +22,6 @@ nav:
   # 2.81 / 3.55 / 4.76 m, 100 / 100 / 99.7 %. Honest first.
   current_hypotheses: []
   # The range-rates at their TOA: the lag (10 s for can_dyn) pays where it sharpens the bank's
-  # weights; one filter with this model measured 2.81 / 3.55 / 4.76 m at once against
-  # 2.85 / 3.70 / 4.83 m with it.
+  # weights; one filter with this model measured 2.91 / 3.52 / 4.71 m at once against
+  # 2.96 / 3.67 / 4.77 m with it.
   range_rate_lag_s: 0.0

@@ -112,9 +112,9 @@ struct NavParams {
   int gate_reopen = 3;
 
   // Initialization, §5.1.2.
-  double init_sigma_position = 3.0;      ///< (m)
-  double init_sigma_depth = 0.3;         ///< (m)
-  double init_sigma_attitude = 0.035;    ///< roll/pitch/yaw (rad)
+  double init_sigma_position = 3.0;    ///< (m)
+  double init_sigma_depth = 0.3;       ///< (m)
+  double init_sigma_attitude = 0.035;  ///< roll/pitch/yaw (rad)
   /// (m/s). Without a DVL the surge starts at the commanded speed (init_surge), but a dive
   /// starts from a surface transient: the benchmark vehicles submerge at 0.3 m/s and reach
   /// 1.3 m/s in 5 s, and a vehicle that waited at the surface starts from rest. 0.8 puts rest
