@@ -222,7 +222,7 @@ TEST(Navigator, ARangeRateFusedLaterSeesTheShipVelocityTheLaterFixesTeach) {
 }
 
 TEST(Navigator, ARangeRateWhoseClonesAreGoneIsCountedNotFused) {
-  // A lag beyond clone_max_age is refused as a configuration; within it, the travel time can
+  // A lag not below clone_max_age is refused as a configuration; below it, the travel time can
   // still age the ship clone out first.
   NavParams bad = kinParams();
   bad.range_rate_lag = bad.clone_max_age;

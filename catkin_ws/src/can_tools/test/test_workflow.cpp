@@ -120,8 +120,9 @@ TEST(Workflow, ModelFromLawnmowerAAndUndulateSNavigatesTheCurrentDiveHonestly) {
   // steady sway of level flight (it was 2.85 / 12.2 m with 10 s segments: a cross-track drift on
   // the second leg); the rest is the first 100 s, as with that model. Measured 2.00 / 6.28 m;
   // 2.10 / 7.99 m since the range-rate lag and the wider surge prior at the start (2026-12-24),
-  // which took the 16-dive mean from 2.63 to 2.34 m but moved this dive's maximum to the end of
-  // its second leg (395 s, across the line of sight; can_nav/README.md, "Consistency").
+  // which took the mean of make robustness's 32 runs from 2.63 to 2.34 m but moved this dive's
+  // maximum to the end of its second leg (395 s, across the line of sight; can_nav/README.md,
+  // "Consistency").
   expectHonest("lawnmower_current_a (model a+u)", navigate("lawnmower_current_a", id.model),
                {2.4, 9.5});
   expectHonest("undulate_s (model a+u)", navigate("undulate_s", id.model), {3.0, 7.0});
