@@ -43,6 +43,7 @@ add_library(${PROJECT_NAME}_core
   src/core/observations.cpp
   src/core/params.cpp
   src/core/process_model.cpp
+  src/core/ship_manoeuvre.cpp
   src/core/vehicle_model.cpp
   src/core/viz_geometry.cpp
 )
@@ -105,6 +106,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_observations.cpp
     test/test_navigator.cpp
     test/test_navigator_bank.cpp
+    test/test_ship_manoeuvre.cpp
     test/test_config_io.cpp
     test/test_viz_geometry.cpp
     test/test_main.cpp

@@ -32,7 +32,16 @@ exact_jacobian: false       # true: Jacobian of the RK4 map itself (4x the model
 q_accel_angular: 0.0873     # body angular acceleration (rad/s^2/sqrt(Hz)), 5 deg/s^2
 # q_position: 0.01          # position random walk (m/sqrt(s)); the variant sets it: 0.08 with a DVL
 q_attitude: 0.0005          # attitude random walk (rad/sqrt(s))
-q_ship_accel: 0.1           # ship acceleration (m/s^2/sqrt(Hz)), the paper's
+q_ship_accel: 0.1           # ship acceleration (m/s^2/sqrt(Hz)), the paper's; only without manoeuvre detection
+# The ship's straight runs told from its manoeuvres by its 1 Hz fixes (core/ship_manoeuvre.h);
+# each gets its own noise. Off with ship_position_source: packet (three positions per cycle).
+ship_manoeuvre_detection: true
+q_ship_accel_straight: 0.03   # on a straight run (m/s^2/sqrt(Hz)): 0.1 m/s in 10 s
+q_ship_accel_manoeuvre: 0.4   # in a turn, start or stop (m/s^2/sqrt(Hz))
+ship_manoeuvre_window: 5      # ship fixes whose summed NIS is tested
+ship_manoeuvre_gate: 29.6     # chi-square bound on it (2 x window dof, 0.1 %)
+ship_manoeuvre_lookback_s: 10.0  # a manoeuvre starts this long before the fix that fails (s; re-filtered, at most max_input_delay_s back)
+ship_manoeuvre_hold_s: 10.0   # and ends after this long without a failure (s)
 q_ship_position: 0.05       # ship position random walk (m/sqrt(s))
 q_heading_bias: 2.0e-5      # compass bias random walk (rad/sqrt(s))
 q_current: 3.0e-4           # water current random walk (m/s/sqrt(s))

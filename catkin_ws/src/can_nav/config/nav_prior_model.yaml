@@ -11,6 +11,9 @@
 nav:
   q_accel_linear: 0.01      # surge (m/s^2/sqrt(Hz)); the defaults say 0.03
   q_ship_accel: 0.3         # ship acceleration (m/s^2/sqrt(Hz)); the defaults say 0.1
+  # One ship noise, not the manoeuvre detector's two: with it on, 2.86 / 3.23 / 4.53 m but
+  # undulate_s 95.0 % inside 3 sigma (mean NEES 4.4) instead of 99.7 % (measured 2026-12-24).
+  ship_manoeuvre_detection: false
   estimate_model_error: true
   model_error_sigma_surge_mps: 0.08  # the prior's surge error on the benchmark dives (m/s)
   model_error_tau_s: 2000.0   # a model error that lasts the dive (s)

@@ -154,6 +154,9 @@ RangeRateRun runRangeRates(double lag) {
   NavParams p = kinParams();
   p.use_range_rate = true;
   p.range_rate_lag = lag;
+  // The ship's one noise level of the paper (0.1): what the lag is for. The manoeuvre detector
+  // would hold this straight ship stiffer and leave the lag less to do.
+  p.ship_manoeuvre_detection = false;
   Navigator nav(p, defaultRemusModel());
   RangeRateRun out;
   nav.setUpdateCallback([&](const UpdateRecord& r) {

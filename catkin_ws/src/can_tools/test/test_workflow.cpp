@@ -92,7 +92,8 @@ TEST(Workflow, ModelFromLawnmowerANavigatesAllThreeDivesHonestly) {
 
   expectHonest("lawnmower_a", navigate("lawnmower_a", id.model), {2.0, 6.0});
   const Navigated c = navigate("lawnmower_current_a", id.model);
-  expectHonest("lawnmower_current_a", c, {2.4, 7.5});
+  // Issue 10's bound; measured 1.75 / 5.81 m with the ship's manoeuvre detector (2026-12-24).
+  expectHonest("lawnmower_current_a", c, {2.0, 6.0});
   EXPECT_GE(c.metrics.current_error_final, 0.0);
   EXPECT_LE(c.metrics.current_error_final, 0.03);
   // Depth manoeuvres the model never saw.
@@ -116,14 +117,12 @@ TEST(Workflow, ModelFromLawnmowerANavigatesAllThreeDivesHonestly) {
 TEST(Workflow, ModelFromLawnmowerAAndUndulateSNavigatesTheCurrentDiveHonestly) {
   const IdentifyResult id = identifyOn({"lawnmower_a", "undulate_s"});
   ASSERT_EQ(id.dives.size(), 2u);
-  // The bound of the model from lawnmower_a alone: with 30 s segments the joint fit keeps the
-  // steady sway of level flight (it was 2.85 / 12.2 m with 10 s segments: a cross-track drift on
-  // the second leg); the rest is the first 100 s, as with that model. Measured 2.00 / 6.28 m;
-  // 2.10 / 7.99 m since the range-rate lag and the wider surge prior at the start (2026-12-24),
-  // which took the mean of make robustness's 32 runs from 2.63 to 2.34 m but moved this dive's
-  // maximum to the end of its second leg (395 s, across the line of sight; can_nav/README.md,
-  // "Consistency").
+  // Issue 10's bound. With 30 s segments the joint fit keeps the steady sway of level flight
+  // (2.85 / 12.2 m with 10 s segments: a cross-track drift on the second leg). Measured 2.10 /
+  // 7.99 m with one ship noise, the maximum at the end of the second leg (395 s, across the line
+  // of sight); 1.65 / 5.87 m once the ship's manoeuvre detector held the ship stiff on its
+  // straight runs (2026-12-24; can_nav/README.md, "Consistency").
   expectHonest("lawnmower_current_a (model a+u)", navigate("lawnmower_current_a", id.model),
-               {2.4, 9.5});
+               {2.0, 6.0});
   expectHonest("undulate_s (model a+u)", navigate("undulate_s", id.model), {3.0, 7.0});
 }

@@ -211,6 +211,11 @@ ParamFields paramFields(core::NavParams& p) {
       {"q_attitude", &p.q_attitude},
       {"q_ship_accel", &p.q_ship_accel},
       {"q_ship_position", &p.q_ship_position},
+      {"q_ship_accel_straight", &p.q_ship_accel_straight},
+      {"q_ship_accel_manoeuvre", &p.q_ship_accel_manoeuvre},
+      {"ship_manoeuvre_gate", &p.ship_manoeuvre_gate},
+      {"ship_manoeuvre_lookback_s", &p.ship_manoeuvre_lookback},
+      {"ship_manoeuvre_hold_s", &p.ship_manoeuvre_hold},
       {"q_heading_bias", &p.q_heading_bias},
       {"q_current", &p.q_current},
       {"q_current_rate", &p.q_current_rate},
@@ -269,10 +274,12 @@ ParamFields paramFields(core::NavParams& p) {
       {"estimate_model_error", &p.estimate_model_error},
       {"estimate_current_rate", &p.estimate_current_rate},
       {"parallel_hypotheses", &p.parallel_hypotheses},
+      {"ship_manoeuvre_detection", &p.ship_manoeuvre_detection},
   };
   f.ints = {{"range_reject_reopen", &p.range_reject_reopen},
             {"gate_reopen", &p.gate_reopen},
-            {"nis_window", &p.nis_window}};
+            {"nis_window", &p.nis_window},
+            {"ship_manoeuvre_window", &p.ship_manoeuvre_window}};
   return f;
 }
 

@@ -26,8 +26,25 @@ bool finite(double v) {
 
 }  // namespace
 
+namespace {
+ShipManoeuvreDetector::Config detectorConfig(const NavParams& p) {
+  ShipManoeuvreDetector::Config c;
+  c.q_straight = p.q_ship_accel_straight;
+  c.q_manoeuvre = p.q_ship_accel_manoeuvre;
+  c.sigma_fix = p.sigma_ship_gps;
+  c.window = p.ship_manoeuvre_window;
+  c.gate = p.ship_manoeuvre_gate;
+  c.lookback = p.ship_manoeuvre_lookback;
+  c.hold = p.ship_manoeuvre_hold;
+  c.init_sigma_velocity = p.init_sigma_ship_velocity;
+  return c;
+}
+}  // namespace
+
 Navigator::Navigator(const NavParams& params, const VehicleModel& model)
-    : params_(params), model_(model) {
+    : params_(params), model_(model), ship_manoeuvres_(detectorConfig(params)) {
+  detect_ship_manoeuvres_ = params_.ship_manoeuvre_detection &&
+                            params_.ship_position_source == ShipPositionSource::kShipGps;
   config_error_ = params_.validate();
   if (params_.dynamic_model) config_error_ += model_.validate();
   layout_.has_current = params_.estimate_current;
@@ -247,7 +264,17 @@ bool Navigator::addShipGps(double t, double n, double e) {
     reject("nan", Sensor::kShipGps);
     return false;
   }
-  return push({Sensor::kShipGps, t, Eigen::Vector3d(n, e, 0), {}, {}});
+  if (!push({Sensor::kShipGps, t, Eigen::Vector3d(n, e, 0), {}, {}})) return false;
+  double changed_from = 0.0;
+  if (detect_ship_manoeuvres_ && ship_manoeuvres_.addFix(t, n, e, &changed_from) &&
+      changed_from < processed_until_ && !checkpoints_.empty()) {
+    // The filter has run straight through the start of this manoeuvre: run it again with the
+    // manoeuvre's noise, from as far back as the checkpoints reach.
+    const double from = std::max(
+        {changed_from, checkpoints_.front().time, processed_until_ - params_.max_input_delay});
+    if (rewindTo(from)) ++ship_manoeuvre_refilters_;
+  }
+  return true;
 }
 
 bool Navigator::addRange(const RangeMeasurement& m) {

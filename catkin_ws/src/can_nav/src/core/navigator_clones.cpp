@@ -57,8 +57,9 @@ void Navigator::addExtrapolatedClone(double tol) {
   x_(c + kShipN) -= dt * x_(c + kShipVn);
   x_(c + kShipE) -= dt * x_(c + kShipVe);
   P_ = J * P_ * J.transpose();
-  const double q = params_.q_ship_accel * params_.q_ship_accel * dt * dt * dt / 3.0 +
-                   params_.q_ship_position * params_.q_ship_position * dt;
+  const double q_ship = shipAccelNoise(tol, time_);
+  const double q =
+      q_ship * q_ship * dt * dt * dt / 3.0 + params_.q_ship_position * params_.q_ship_position * dt;
   P_(c + kShipN, c + kShipN) += q;
   P_(c + kShipE, c + kShipE) += q;
 }

@@ -169,8 +169,15 @@ void Navigator::propagate(double dt) {
   if (layout_.has_bias) addQ(layout_.bias(), params_.q_heading_bias);
   addQ(s + kShipN, params_.q_ship_position);
   addQ(s + kShipE, params_.q_ship_position);
-  addQ(s + kShipVn, params_.q_ship_accel);
-  addQ(s + kShipVe, params_.q_ship_accel);
+  const double q_ship = shipAccelNoise(time_, time_ + dt);
+  addQ(s + kShipVn, q_ship);
+  addQ(s + kShipVe, q_ship);
+}
+
+double Navigator::shipAccelNoise(double t0, double t1) const {
+  if (!detect_ship_manoeuvres_) return params_.q_ship_accel;
+  return ship_manoeuvres_.overlaps(t0, t1) ? params_.q_ship_accel_manoeuvre
+                                           : params_.q_ship_accel_straight;
 }
 
 void Navigator::propagateModelError(double dt) {

@@ -145,6 +145,14 @@ std::string NavParams::validate() const {
   positive(q_position, "q_position");
   positive(q_attitude, "q_attitude");
   non_negative(q_ship_accel, "q_ship_accel");
+  if (ship_manoeuvre_detection) {
+    non_negative(q_ship_accel_straight, "q_ship_accel_straight");
+    non_negative(q_ship_accel_manoeuvre, "q_ship_accel_manoeuvre");
+    if (ship_manoeuvre_window < 1) why << "ship_manoeuvre_window must be >= 1; ";
+    positive(ship_manoeuvre_gate, "ship_manoeuvre_gate");
+    non_negative(ship_manoeuvre_lookback, "ship_manoeuvre_lookback_s");
+    non_negative(ship_manoeuvre_hold, "ship_manoeuvre_hold_s");
+  }
   positive(q_ship_position, "q_ship_position");
   non_negative(q_heading_bias, "q_heading_bias");
   non_negative(q_current, "q_current");

@@ -22,6 +22,7 @@
 #include "can_nav/core/observations.h"
 #include "can_nav/core/params.h"
 #include "can_nav/core/process_model.h"
+#include "can_nav/core/ship_manoeuvre.h"
 #include "can_nav/core/state.h"
 #include "can_nav/core/vehicle_model.h"
 
@@ -166,6 +167,10 @@ class Navigator {
   /// Inputs of any kind that arrived late and were fused by re-filtering.
   uint64_t refiltered() const { return refiltered_; }
   uint64_t rangesRejected() const { return ranges_rejected_; }
+  /// The ship's manoeuvres seen so far (NavParams::ship_manoeuvre_detection), and how many
+  /// times a new one re-filtered the past.
+  const ShipManoeuvreDetector& shipManoeuvres() const { return ship_manoeuvres_; }
+  uint64_t shipManoeuvreRefilters() const { return ship_manoeuvre_refilters_; }
   /// Counts of every rejected input, keyed "reason:sensor".
   std::map<std::string, uint64_t> rejections() const;
   /// Mean NIS of the last nis_window ranges (1 when consistent), and the divergence flag.
@@ -239,6 +244,9 @@ class Navigator {
   void initializeVehicle(double t);
   void propagate(double dt);
   void propagateModelError(double dt);
+  /// The ship's acceleration noise over [t0, t1] (m/s^2 / sqrt(Hz)): the manoeuvre's when the
+  /// interval touches one, else the straight run's; q_ship_accel without detection.
+  double shipAccelNoise(double t0, double t1) const;
   /// The compass bias (when with_bias), the current, its rate and the model's velocity error:
   /// states that only many measurements together teach. Never widened by a gate reopen.
   std::vector<int> slowStates(bool with_bias) const;
@@ -283,6 +291,10 @@ class Navigator {
   std::unique_ptr<ProcessModel> process_;
   std::unique_ptr<ProcessModel> fallback_;  ///< kinematic, for a step the model cannot take
   StateLayout layout_;
+  /// Runs on ship fixes as they arrive, never rewound: what it has seen of the ship stays seen.
+  ShipManoeuvreDetector ship_manoeuvres_;
+  bool detect_ship_manoeuvres_ = false;
+  uint64_t ship_manoeuvre_refilters_ = 0;
 
   std::multimap<double, Event> buffer_;
   double newest_input_ = -1e300;

@@ -71,10 +71,25 @@ struct NavParams {
   double q_attitude = 0.0005;  ///< attitude random walk (rad / sqrt(s))
   /// Ship acceleration (m/s^2 / sqrt(Hz)). §3.3 used 0.1; a ship that starts and turns between
   /// 1 Hz fixes lags behind that, and the lag leaks into the vehicle through the ranges.
+  /// Used as it is without ship_manoeuvre_detection (and with packet positions).
   double q_ship_accel = 0.1;
-  double q_ship_position = 0.05;  ///< ship position random walk (m / sqrt(s))
-  double q_heading_bias = 2e-5;   ///< compass bias random walk (rad / sqrt(s))
-  double q_current = 3e-4;        ///< water current random walk (m/s / sqrt(s))
+  /// Tell the ship's straight runs from its manoeuvres from its own fixes (ship_manoeuvre.h)
+  /// and give each its acceleration noise, q_ship_accel_straight and q_ship_accel_manoeuvre,
+  /// instead of q_ship_accel. A newly seen manoeuvre re-filters from ship_manoeuvre_lookback
+  /// before the fix that revealed it. Needs 1 Hz ship fixes: with ship_position_source packet
+  /// (three positions per TDMA cycle) it is off.
+  bool ship_manoeuvre_detection = true;
+  double q_ship_accel_straight = 0.03;  ///< on a straight run (m/s^2 / sqrt(Hz))
+  double q_ship_accel_manoeuvre = 0.4;  ///< in a turn, start or stop (m/s^2 / sqrt(Hz))
+  int ship_manoeuvre_window = 5;        ///< ship fixes in the detector's NIS test
+  double ship_manoeuvre_gate = 29.6;    ///< bound on their summed NIS (chi-square, 2 x window dof)
+  /// A manoeuvre starts this long before the fix that fails the test (s); the re-filter reaches
+  /// back at most max_input_delay.
+  double ship_manoeuvre_lookback = 10.0;
+  double ship_manoeuvre_hold = 10.0;  ///< and ends after this long without a failure (s)
+  double q_ship_position = 0.05;      ///< ship position random walk (m / sqrt(s))
+  double q_heading_bias = 2e-5;       ///< compass bias random walk (rad / sqrt(s))
+  double q_current = 3e-4;            ///< water current random walk (m/s / sqrt(s))
   /// A rate-of-change state for the current (an integrated random walk): a tide turns the
   /// current smoothly, about 0.1 m/s and 90 deg in half an hour, which a random walk can follow
   /// only by being loose enough to wander on every leg. Ignored without estimate_current, so

@@ -1,0 +1,166 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <random>
+
+#include "can_nav/core/navigator.h"
+#include "can_nav/core/ship_manoeuvre.h"
+
+using namespace can_nav::core;
+
+namespace {
+
+constexpr double kT0 = 1513004400.0;
+
+// A ship at 1 m/s, heading north, that from turn_start turns at turn_rate (rad/s) for
+// turn_duration, then runs straight again: its position at t (m, NED).
+struct Track {
+  double turn_start = 1e300, turn_duration = 0.0, turn_rate = 0.0;
+  Eigen::Vector2d at(double t) const {
+    const double s = t - kT0;
+    const double a = std::min(std::max(s - turn_start, 0.0), turn_duration);  // time turning
+    const double straight_before = std::min(s, turn_start);
+    Eigen::Vector2d p(straight_before, 0.0);
+    if (a > 0.0) {
+      // Arc of radius 1 / turn_rate from heading 0 to heading turn_rate * a.
+      const double r = 1.0 / turn_rate;
+      p += Eigen::Vector2d(r * std::sin(turn_rate * a), r * (1.0 - std::cos(turn_rate * a)));
+    }
+    const double after = s - turn_start - turn_duration;
+    if (after > 0.0) {
+      const double h = turn_rate * turn_duration;
+      p += after * Eigen::Vector2d(std::cos(h), std::sin(h));
+    }
+    return p;
+  }
+};
+
+ShipManoeuvreDetector::Config config() {
+  return ShipManoeuvreDetector::Config();
+}
+
+}  // namespace
+
+TEST(ShipManoeuvre, AStraightRunRaisesFewAlarms) {
+  // An hour of 1 Hz fixes with 1.5 m noise on a straight line. Each fix tests a window whose
+  // summed NIS is chi-square with 10 dof: 0.1 % above the gate, so about 3.6 alarms an hour.
+  ShipManoeuvreDetector d(config());
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1.5);
+  const Track straight;
+  int alarms = 0;
+  for (int k = 0; k < 3600; ++k) {
+    const double t = kT0 + k;
+    const Eigen::Vector2d p = straight.at(t);
+    if (d.addFix(t, p(0) + noise(rng), p(1) + noise(rng))) ++alarms;
+  }
+  // The first fix opens a manoeuvre (the velocity is unknown); it ends once the fixes have
+  // taught the velocity: the window plus the hold after the start.
+  ASSERT_GE(d.intervals().size(), 1u);
+  EXPECT_DOUBLE_EQ(d.intervals().front().first, kT0 - config().lookback);
+  EXPECT_LE(d.intervals().front().second, kT0 + 30.0);
+  EXPECT_LE(alarms - 1, 10);
+  EXPECT_FALSE(d.inManoeuvre() && d.intervals().size() == 1u);
+}
+
+TEST(ShipManoeuvre, AReversalIsSeenAndDatedNearItsStart) {
+  // 180 deg at 6 deg/s from 300 s: a survey ship turning onto its next line.
+  Track track;
+  track.turn_start = 300.0;
+  track.turn_rate = 6.0 * kPi / 180.0;
+  track.turn_duration = 30.0;
+  ShipManoeuvreDetector d(config());
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 1.5);
+  double seen_at = -1.0, changed_from = 0.0;
+  for (int k = 0; k < 600; ++k) {
+    const double t = kT0 + k;
+    const Eigen::Vector2d p = track.at(t);
+    double from = 0.0;
+    if (d.addFix(t, p(0) + noise(rng), p(1) + noise(rng), &from) && k > 250 && seen_at < 0) {
+      seen_at = k;
+      changed_from = from - kT0;
+    }
+  }
+  ASSERT_GT(seen_at, 0.0) << "the turn was not seen";
+  // A 0.1 m/s^2 turn takes the window some seconds to see (13 s here), and the look-back dates
+  // it 10 s earlier: the manoeuvre's noise covers the turn from at most 5 s after its start,
+  // when the ship is 1.3 m off its line, less than one fix's noise.
+  std::printf("turn at 300 s seen at %.0f s, dated from %.0f s\n", seen_at, changed_from);
+  EXPECT_GT(seen_at, 300.0);
+  EXPECT_LE(seen_at, 300.0 + 20.0);
+  EXPECT_LE(changed_from, 305.0);
+  EXPECT_TRUE(d.overlaps(kT0 + 305.0, kT0 + 305.0));
+  EXPECT_TRUE(d.overlaps(kT0 + 329.0, kT0 + 329.0));
+  // Straight again after the turn: the manoeuvre ends, at most a window and a hold later.
+  EXPECT_FALSE(d.overlaps(kT0 + 380.0, kT0 + 600.0));
+  EXPECT_FALSE(d.overlaps(kT0 + 200.0, kT0 + 280.0));
+}
+
+TEST(ShipManoeuvre, OldAndNonFiniteFixesAreIgnoredAndCounted) {
+  ShipManoeuvreDetector d(config());
+  EXPECT_TRUE(d.addFix(kT0, 0.0, 0.0));  // the first fix: velocity unknown
+  EXPECT_FALSE(d.addFix(kT0 + 1.0, std::nan(""), 0.0));
+  EXPECT_FALSE(d.addFix(kT0 + 1.0, 0.0, std::numeric_limits<double>::infinity()));
+  EXPECT_FALSE(d.addFix(kT0, 1.0, 0.0));        // not after the last one
+  EXPECT_FALSE(d.addFix(kT0 - 5.0, 1.0, 0.0));  // time went backwards
+  EXPECT_EQ(d.ignoredFixes(), 4u);
+  EXPECT_TRUE(d.inManoeuvre());
+  EXPECT_TRUE(d.overlaps(kT0 + 1e6, kT0 + 2e6));  // open until the fixes say otherwise
+}
+
+namespace {
+
+// The navigator's ship through the reversal above (from 100 s), with fixes of 1.5 m: the mean
+// NEES of its position (2 dof: 2 when its covariance is right) from the turn's start to 20 s
+// after its end.
+double shipNeesThroughTurn(bool detect, uint64_t* refilters) {
+  NavParams p;
+  p.applyVariant(Variant::kCanKin);
+  p.use_range_rate = false;
+  p.init_surge = 0.0;
+  p.ship_manoeuvre_detection = detect;
+  p.q_ship_accel = p.q_ship_accel_straight;  // without detection: stiff everywhere
+  Navigator nav(p, defaultRemusModel());
+  Track track;
+  track.turn_start = 100.0;
+  track.turn_rate = 6.0 * kPi / 180.0;
+  track.turn_duration = 30.0;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.5);
+  double nees = 0.0;
+  int n = 0;
+  for (int k = 0; k <= 150; ++k) {
+    const double t = kT0 + k;
+    nav.addAttitude(t, 0, 0, 0);
+    nav.addDepth(t, 0.0);
+    if (k == 0) nav.addVehicleGps(t, 0.0, 0.0);
+    const Eigen::Vector2d s = track.at(t);
+    nav.addShipGps(t, s(0) + noise(rng), s(1) + noise(rng));
+    nav.processUntil(t);
+    if (k < 100) continue;
+    const Estimate e = nav.estimate();
+    const Eigen::Vector2d err = e.ship.head<2>() - s;
+    nees += err.dot(e.ship_position_cov.inverse() * err);
+    ++n;
+  }
+  *refilters = nav.shipManoeuvreRefilters();
+  return nees / n;
+}
+
+}  // namespace
+
+TEST(ShipManoeuvre, TheNavigatorReFiltersATurnWithTheManoeuvreNoise) {
+  uint64_t with_refilters = 0, without_refilters = 0;
+  const double with = shipNeesThroughTurn(true, &with_refilters);
+  const double without = shipNeesThroughTurn(false, &without_refilters);
+  std::printf("ship position NEES through the turn: %.2f with detection, %.2f without\n", with,
+              without);
+  EXPECT_EQ(without_refilters, 0u);
+  EXPECT_GE(with_refilters, 1u);
+  // Stiff through the turn, the ship lags behind its fixes and claims it does not.
+  EXPECT_GT(without, 6.0);
+  EXPECT_LT(with, 4.0);
+}
