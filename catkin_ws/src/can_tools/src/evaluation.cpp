@@ -190,6 +190,8 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   r.rejections = nav.rejections();
   r.ranges_used = nav.rangesUsed();
   r.ranges_rejected = nav.rangesRejected();
+  r.ship_manoeuvres = nav.shipManoeuvres();
+  r.ship_manoeuvre_refilters = nav.shipManoeuvreRefilters();
   r.diverged = nav.diverged();
   const nc::Estimate e = nav.estimate();
   r.final_heading_bias = e.heading_bias;
@@ -450,6 +452,8 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   js << "  \"ranges_total\": " << run.ranges_total << ",\n";
   js << "  \"ranges_used\": " << run.ranges_used << ",\n";
   js << "  \"ranges_rejected\": " << run.ranges_rejected << ",\n";
+  js << "  \"ship_manoeuvres\": " << run.ship_manoeuvres << ",\n";
+  js << "  \"ship_manoeuvre_refilters\": " << run.ship_manoeuvre_refilters << ",\n";
   js << "  \"diverged\": " << (run.diverged ? "true" : "false") << ",\n";
   js << "  \"rejections\": {";
   bool first = true;
@@ -490,6 +494,8 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   md << "| mean range NIS, accepted only | " << nis.mean_accepted << " |\n";
   md << "| ranges used / rejected / received | " << run.ranges_used << " / " << run.ranges_rejected
      << " / " << run.ranges_total << " |\n";
+  md << "| ship manoeuvres seen / re-filtered | " << run.ship_manoeuvres << " / "
+     << run.ship_manoeuvre_refilters << " |\n";
   md << "| wall time (s) | " << std::setprecision(3) << run.wall_s << " |\n";
   md << "| real-time factor | " << std::setprecision(0) << rtf << " |\n";
   return static_cast<bool>(js) && static_cast<bool>(md);

@@ -437,6 +437,7 @@ void CanNavRos::publishStatusAndDiagnostics(Clock::time_point now) {
   r.ranges_rejected = nav_->rangesRejected();
   r.ranges_fused_late = nav_->lateRanges();
   r.inputs_refiltered = nav_->refiltered();
+  r.ship_manoeuvres = nav_->shipManoeuvres();
   r.range_nis_window_mean = status->nis_window_mean;
   for (int i = 0; i < nav_->size(); ++i) r.hypothesis_names.push_back(nav_->hypothesisName(i));
   r.hypothesis_weights = nav_->weights();

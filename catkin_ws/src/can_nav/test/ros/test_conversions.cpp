@@ -418,9 +418,11 @@ TEST(NavDiagnostics, FilterStatusLevelsAndValues) {
   r.hypothesis_weights = {0.04, 0.95, 0.01};
   r.latency_p99 = 0.00095;
   r.rejections = {{"gate:range", 3}};
+  r.ship_manoeuvres = 4;
   const diagnostic_msgs::DiagnosticStatus ok = cr::filterDiagnostics(r);
   EXPECT_EQ(ok.level, diagnostic_msgs::DiagnosticStatus::OK);
   EXPECT_EQ(valueOf(ok, "ranges_used"), "12");
+  EXPECT_EQ(valueOf(ok, "ship_manoeuvres"), "4");
   EXPECT_EQ(valueOf(ok, "current_hypotheses"), "changing 0.04 steady 0.95 none 0.01");
   EXPECT_EQ(valueOf(ok, "range_to_odom_latency_p99_ms"), "0.95");
   EXPECT_EQ(valueOf(ok, "rejected/gate:range"), "3");

@@ -74,6 +74,9 @@ class NavigatorBank {
   uint64_t rangesRejected() const { return best().rangesRejected(); }
   std::map<std::string, uint64_t> rejections() const { return best().rejections(); }
   uint64_t refiltered() const { return best().refiltered(); }
+  /// The ship's manoeuvres seen so far (every member sees the same fixes).
+  size_t shipManoeuvres() const { return best().shipManoeuvres().intervals().size(); }
+  uint64_t shipManoeuvreRefilters() const { return best().shipManoeuvreRefilters(); }
   double rangeNisMean() const { return best().rangeNisMean(); }
   bool diverged() const { return best().diverged(); }
 
