@@ -164,3 +164,57 @@ TEST(ShipManoeuvre, TheNavigatorReFiltersATurnWithTheManoeuvreNoise) {
   EXPECT_GT(without, 6.0);
   EXPECT_LT(with, 4.0);
 }
+
+TEST(ShipManoeuvre, AGapInTheFixesIsAManoeuvre) {
+  // A GPS dropout from 100 s to 160 s: while it lasts, beyond the hold the ship is unknown;
+  // once the fixes resume, the gap stays on record as a manoeuvre for any re-filter.
+  ShipManoeuvreDetector d(config());
+  const Track straight;
+  for (int k = 0; k <= 100; ++k) d.addFix(kT0 + k, straight.at(kT0 + k)(0), 0.0);
+  EXPECT_FALSE(d.overlaps(kT0 + 100.0, kT0 + 105.0));
+  EXPECT_TRUE(d.overlaps(kT0 + 115.0, kT0 + 116.0));
+  for (int k = 160; k <= 200; ++k) d.addFix(kT0 + k, straight.at(kT0 + k)(0), 0.0);
+  EXPECT_FALSE(d.overlaps(kT0 + 100.0, kT0 + 105.0));
+  EXPECT_TRUE(d.overlaps(kT0 + 115.0, kT0 + 116.0));
+  EXPECT_TRUE(d.overlaps(kT0 + 159.0, kT0 + 159.5));
+  EXPECT_FALSE(d.overlaps(kT0 + 180.0, kT0 + 200.0));
+}
+
+namespace {
+
+// The navigator's ship across a 60 s dropout of its fixes, during which it turns back onto a
+// reciprocal line: how many fixes after the dropout the gate refused.
+uint64_t shipFixesGatedAfterDropout(bool detect) {
+  NavParams p;
+  p.applyVariant(Variant::kCanKin);
+  p.use_range_rate = false;
+  p.init_surge = 0.0;
+  p.ship_manoeuvre_detection = detect;
+  p.q_ship_accel = p.q_ship_accel_straight;
+  Navigator nav(p, defaultRemusModel());
+  Track track;
+  track.turn_start = 110.0;
+  track.turn_rate = 6.0 * kPi / 180.0;
+  track.turn_duration = 30.0;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = kT0 + k;
+    nav.addAttitude(t, 0, 0, 0);
+    nav.addDepth(t, 0.0);
+    if (k == 0) nav.addVehicleGps(t, 0.0, 0.0);
+    const Eigen::Vector2d s = track.at(t);
+    if (k <= 100 || k >= 160) nav.addShipGps(t, s(0), s(1));
+    nav.processUntil(t);
+  }
+  const auto r = nav.rejections();
+  const auto it = r.find("gate:ship_gps");
+  return it == r.end() ? 0 : it->second;
+}
+
+}  // namespace
+
+TEST(ShipManoeuvre, AfterADropoutTheShipFixesAreTakenAtOnce) {
+  // Held stiff through the dropout, the ship is 8 m sure of a position 50 m off; the manoeuvre
+  // noise from the hold on lets the first fix after it in.
+  EXPECT_GE(shipFixesGatedAfterDropout(false), 1u);
+  EXPECT_EQ(shipFixesGatedAfterDropout(true), 0u);
+}

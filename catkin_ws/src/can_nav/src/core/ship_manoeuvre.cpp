@@ -32,6 +32,7 @@ bool ShipManoeuvreDetector::addFix(double t, double n, double e, double* changed
     return true;
   }
   const double dt = t - last_t_;
+  const double gap_start = last_t_ + config_.hold;
   last_t_ = t;
   // Constant velocity with white-noise acceleration of the straight run: the test is always
   // against "the ship runs straight", also inside a manoeuvre (that is how one ends).
@@ -45,6 +46,19 @@ bool ShipManoeuvreDetector::addFix(double t, double n, double e, double* changed
     P_(i, i + 2) += q * dt * dt / 2.0;
     P_(i + 2, i) += q * dt * dt / 2.0;
     P_(i + 2, i + 2) += q * dt;
+  }
+  if (t > gap_start) {
+    // No fix for longer than the hold (a GPS dropout, a cable): what the ship did meanwhile is
+    // unknown, so the gap was a manoeuvre. overlaps() said so while it lasted; record it, so a
+    // re-filter through it says the same, and let the velocity go as a manoeuvre would.
+    P_.bottomRightCorner<2, 2>() +=
+        config_.q_manoeuvre * config_.q_manoeuvre * (t - gap_start) * Eigen::Matrix2d::Identity();
+    if (!in_manoeuvre_) {
+      in_manoeuvre_ = true;
+      intervals_.push_back({gap_start, kOpen});
+    }
+    last_failure_ = t;
+    window_.clear();
   }
   const Eigen::Vector2d y(n - x_(0), e - x_(1));
   const Eigen::Matrix2d S = P_.topLeftCorner<2, 2>() + r * Eigen::Matrix2d::Identity();
@@ -89,6 +103,8 @@ bool ShipManoeuvreDetector::addFix(double t, double n, double e, double* changed
 }
 
 bool ShipManoeuvreDetector::overlaps(double t0, double t1) const {
+  // Before the first fix, and beyond the hold after the newest one, the ship is unknown.
+  if (!started_ || t1 > last_t_ + config_.hold) return true;
   // Newest first: the filter asks about recent times.
   for (auto it = intervals_.rbegin(); it != intervals_.rend(); ++it) {
     if (t1 >= it->first && t0 <= it->second) return true;

@@ -14,7 +14,8 @@
 /// after it starts, so the manoeuvre is dated `lookback` before the failing fix; the navigator
 /// re-filters from there. The filter's velocity is then widened so that it follows the turn,
 /// and the test runs again on fresh fixes; the manoeuvre ends once `hold` seconds pass without
-/// a failure. ROS-free. Positions in a local NED frame (m), times in UTC epoch seconds.
+/// a failure. A gap of more than `hold` between fixes counts as a manoeuvre too. ROS-free.
+/// Positions in a local NED frame (m), times in UTC epoch seconds.
 
 #include <cstdint>
 #include <deque>
@@ -53,7 +54,8 @@ class ShipManoeuvreDetector {
   /// is unknown until the fixes have taught it.
   const std::vector<Interval>& intervals() const { return intervals_; }
   bool inManoeuvre() const { return in_manoeuvre_; }
-  /// True when [t0, t1] (s, UTC) overlaps a manoeuvre.
+  /// True when [t0, t1] (s, UTC) overlaps a manoeuvre, or reaches beyond `hold` after the
+  /// newest fix (or there is none yet): a ship not seen for that long may be doing anything.
   bool overlaps(double t0, double t1) const;
   uint64_t ignoredFixes() const { return ignored_; }
 
