@@ -58,8 +58,8 @@ bool allFinite(const RunResult& r) {
 }  // namespace
 
 // CAN-KIN with a DVL: accurate, and honest about it (its DVL's scale factor integrates into
-// position; NavParams::applyVariant). Measured 1.01 / 2.13 / 1.39 m RMSE, 100 % inside 3 sigma,
-// mean NEES 1.34 / 2.20 / 1.50 (2026-12-24); the 2.5 m bound allows for the current dive's 2.1 m.
+// position; NavParams::applyVariant). Measured 1.05 / 2.10 / 1.31 m RMSE, 100 % inside 3 sigma,
+// mean NEES 1.31 / 2.22 / 1.42 (2026-12-24); the 2.5 m bound allows for the current dive's 2.1 m.
 TEST(Regression, CanKinDvlIsAccurateAndHonest) {
   for (const char* dive : {"lawnmower_a", "lawnmower_current_a", "undulate_s"}) {
     const Outcome o = evaluate(dive, nc::Variant::kCanKinDvl);
