@@ -41,6 +41,34 @@ ShipManoeuvreDetector::Config config() {
   return ShipManoeuvreDetector::Config();
 }
 
+// 180 deg at 6 deg/s (0.1 m/s^2) from `start` s: a survey ship turning onto its next line.
+Track reversal(double start) {
+  Track track;
+  track.turn_start = start;
+  track.turn_rate = 6.0 * kPi / 180.0;
+  track.turn_duration = 30.0;
+  return track;
+}
+
+// The navigator tests' filter: a still vehicle, the ship with the detector or stiff everywhere.
+NavParams shipParams(bool detect) {
+  NavParams p;
+  p.applyVariant(Variant::kCanKin);
+  p.use_range_rate = false;
+  p.init_surge = 0.0;
+  p.ship_manoeuvre_detection = detect;
+  p.q_ship_accel = p.q_ship_accel_straight;  // without detection: stiff everywhere
+  return p;
+}
+
+// Second k of a still vehicle at the surface (its GPS fix at k = 0).
+void feedVehicle(Navigator* nav, int k) {
+  const double t = kT0 + k;
+  nav->addAttitude(t, 0, 0, 0);
+  nav->addDepth(t, 0.0);
+  if (k == 0) nav->addVehicleGps(t, 0.0, 0.0);
+}
+
 }  // namespace
 
 TEST(ShipManoeuvre, AStraightRunRaisesFewAlarms) {
@@ -66,11 +94,7 @@ TEST(ShipManoeuvre, AStraightRunRaisesFewAlarms) {
 }
 
 TEST(ShipManoeuvre, AReversalIsSeenAndDatedNearItsStart) {
-  // 180 deg at 6 deg/s from 300 s: a survey ship turning onto its next line.
-  Track track;
-  track.turn_start = 300.0;
-  track.turn_rate = 6.0 * kPi / 180.0;
-  track.turn_duration = 30.0;
+  const Track track = reversal(300.0);
   ShipManoeuvreDetector d(config());
   std::mt19937 rng(3);
   std::normal_distribution<double> noise(0.0, 1.5);
@@ -117,26 +141,15 @@ namespace {
 // NEES of its position (2 dof: 2 when its covariance is right) from the turn's start to 20 s
 // after its end.
 double shipNeesThroughTurn(bool detect, uint64_t* refilters) {
-  NavParams p;
-  p.applyVariant(Variant::kCanKin);
-  p.use_range_rate = false;
-  p.init_surge = 0.0;
-  p.ship_manoeuvre_detection = detect;
-  p.q_ship_accel = p.q_ship_accel_straight;  // without detection: stiff everywhere
-  Navigator nav(p, defaultRemusModel());
-  Track track;
-  track.turn_start = 100.0;
-  track.turn_rate = 6.0 * kPi / 180.0;
-  track.turn_duration = 30.0;
+  Navigator nav(shipParams(detect), defaultRemusModel());
+  const Track track = reversal(100.0);
   std::mt19937 rng(11);
   std::normal_distribution<double> noise(0.0, 1.5);
   double nees = 0.0;
   int n = 0;
   for (int k = 0; k <= 150; ++k) {
     const double t = kT0 + k;
-    nav.addAttitude(t, 0, 0, 0);
-    nav.addDepth(t, 0.0);
-    if (k == 0) nav.addVehicleGps(t, 0.0, 0.0);
+    feedVehicle(&nav, k);
     const Eigen::Vector2d s = track.at(t);
     nav.addShipGps(t, s(0) + noise(rng), s(1) + noise(rng));
     nav.processUntil(t);
@@ -185,22 +198,11 @@ namespace {
 // The navigator's ship across a 60 s dropout of its fixes, during which it turns back onto a
 // reciprocal line: how many fixes after the dropout the gate refused.
 uint64_t shipFixesGatedAfterDropout(bool detect) {
-  NavParams p;
-  p.applyVariant(Variant::kCanKin);
-  p.use_range_rate = false;
-  p.init_surge = 0.0;
-  p.ship_manoeuvre_detection = detect;
-  p.q_ship_accel = p.q_ship_accel_straight;
-  Navigator nav(p, defaultRemusModel());
-  Track track;
-  track.turn_start = 110.0;
-  track.turn_rate = 6.0 * kPi / 180.0;
-  track.turn_duration = 30.0;
+  Navigator nav(shipParams(detect), defaultRemusModel());
+  const Track track = reversal(110.0);
   for (int k = 0; k <= 200; ++k) {
     const double t = kT0 + k;
-    nav.addAttitude(t, 0, 0, 0);
-    nav.addDepth(t, 0.0);
-    if (k == 0) nav.addVehicleGps(t, 0.0, 0.0);
+    feedVehicle(&nav, k);
     const Eigen::Vector2d s = track.at(t);
     if (k <= 100 || k >= 160) nav.addShipGps(t, s(0), s(1));
     nav.processUntil(t);
