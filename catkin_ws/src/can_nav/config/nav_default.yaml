@@ -45,7 +45,7 @@ ship_manoeuvre_hold_s: 10.0   # and ends after this long without a failure (s)
 q_ship_position: 0.05       # ship position random walk (m/sqrt(s))
 q_heading_bias: 2.0e-5      # compass bias random walk (rad/sqrt(s))
 q_current: 3.0e-4           # water current random walk (m/s/sqrt(s))
-q_current_rate: 3.0e-6      # random walk of the current's rate (m/s^2/sqrt(s))
+q_current_rate: 6.0e-6       # random walk of the current's rate (m/s^2/sqrt(s)): it can turn within half an hour
 init_sigma_current_rate_mps2: 5.0e-5  # (m/s^2): 0.09 m/s in half an hour
 # Model velocity error (estimate_model_error): first-order Gauss-Markov, body frame.
 model_error_sigma_surge_mps: 0.03  # stationary standard deviation of the surge error (m/s)
@@ -78,7 +78,7 @@ init_sigma_attitude_rad: 0.035  # (rad)
 init_sigma_surge_mps: 0.8       # (m/s): from rest to cruise, a dive starts from a surface transient
 init_sigma_sway_heave_mps: 0.1  # (m/s)
 init_sigma_rate_rad_s: 0.05       # (rad/s)
-init_sigma_heading_bias_rad: 0.1  # (rad)
+init_sigma_heading_bias_rad: 0.035  # (rad): 2 deg, a compass calibrated on the vehicle
 init_sigma_current_mps: 0.07    # (m/s); wider lets the first leg's ranges invent a current
 init_sigma_ship_position_m: 3.0  # (m)
 init_sigma_ship_velocity_mps: 1.0  # (m/s)

@@ -758,3 +758,25 @@ TEST(Navigator, CheckpointsStayBoundedOverALongRun) {
   EXPECT_EQ(nav.rejections().at("out_of_order:depth"), 1u);
   EXPECT_TRUE(nav.addDepth(kT0 + 0.25 * 4000 - 4.0, 0.0));
 }
+
+TEST(Navigator, TheCompassAloneTeachesNothingAboutItsBias) {
+  // The yaw starts from the compass (yaw = heading - bias), so its error carries the bias's and
+  // is anti-correlated with it. Compass readings alone, however many, then leave the bias's
+  // variance at its prior: they measure yaw + bias, which the start already knew.
+  NavParams p;
+  p.applyVariant(Variant::kCanDyn);
+  p.current_hypotheses.clear();
+  Navigator nav(p, defaultRemusModel());
+  initStill(&nav, kT0);
+  ASSERT_TRUE(nav.initialized());
+  const int b = nav.layout().bias();
+  const double prior = p.init_sigma_heading_bias * p.init_sigma_heading_bias;
+  EXPECT_NEAR(nav.covariance()(b, b), prior, 1e-12);
+  EXPECT_NEAR(nav.covariance()(kYaw, b), -prior, 1e-12);
+  EXPECT_NEAR(nav.covariance()(kYaw, kYaw), p.init_sigma_attitude * p.init_sigma_attitude + prior,
+              1e-12);
+  for (int k = 1; k <= 20; ++k) nav.addAttitude(kT0 + 0.1 * k, 0.0, 0.0, 0.0);
+  nav.processUntil(kT0 + 2.0);
+  EXPECT_NEAR(nav.covariance()(b, b), prior, 1e-3 * prior);
+  EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
+}

@@ -73,7 +73,9 @@ void feedVehicle(Navigator* nav, int k) {
 
 TEST(ShipManoeuvre, AStraightRunRaisesFewAlarms) {
   // An hour of 1 Hz fixes with 1.5 m noise on a straight line. Each fix tests a window whose
-  // summed NIS is chi-square with 10 dof: 0.1 % above the gate, so about 3.6 alarms an hour.
+  // summed NIS is chi-square with 10 dof for a ship that accelerates as the straight-run noise
+  // says: 0.1 % above the gate, at most 3.6 alarms an hour (overlapping windows cluster them).
+  // A ship exactly on its line stays further below the gate.
   ShipManoeuvreDetector d(config());
   std::mt19937 rng(7);
   std::normal_distribution<double> noise(0.0, 1.5);
@@ -84,13 +86,9 @@ TEST(ShipManoeuvre, AStraightRunRaisesFewAlarms) {
     const Eigen::Vector2d p = straight.at(t);
     if (d.addFix(t, p(0) + noise(rng), p(1) + noise(rng))) ++alarms;
   }
-  // The first fix opens a manoeuvre (the velocity is unknown); it ends once the fixes have
-  // taught the velocity: the window plus the hold after the start.
-  ASSERT_GE(d.intervals().size(), 1u);
-  EXPECT_DOUBLE_EQ(d.intervals().front().first, kT0 - config().lookback);
-  EXPECT_LE(d.intervals().front().second, kT0 + 30.0);
-  EXPECT_LE(alarms - 1, 10);
-  EXPECT_FALSE(d.inManoeuvre() && d.intervals().size() == 1u);
+  std::printf("straight hour: %d alarms (3.6 expected)\n", alarms);
+  EXPECT_LE(alarms, 10);
+  EXPECT_EQ(d.intervals().size(), static_cast<size_t>(alarms));
 }
 
 TEST(ShipManoeuvre, AReversalIsSeenAndDatedNearItsStart) {
@@ -125,14 +123,15 @@ TEST(ShipManoeuvre, AReversalIsSeenAndDatedNearItsStart) {
 
 TEST(ShipManoeuvre, OldAndNonFiniteFixesAreIgnoredAndCounted) {
   ShipManoeuvreDetector d(config());
-  EXPECT_TRUE(d.addFix(kT0, 0.0, 0.0));  // the first fix: velocity unknown
+  EXPECT_FALSE(d.addFix(kT0, 0.0, 0.0));  // the first fix: nothing to test yet
   EXPECT_FALSE(d.addFix(kT0 + 1.0, std::nan(""), 0.0));
   EXPECT_FALSE(d.addFix(kT0 + 1.0, 0.0, std::numeric_limits<double>::infinity()));
   EXPECT_FALSE(d.addFix(kT0, 1.0, 0.0));        // not after the last one
   EXPECT_FALSE(d.addFix(kT0 - 5.0, 1.0, 0.0));  // time went backwards
   EXPECT_EQ(d.ignoredFixes(), 4u);
-  EXPECT_TRUE(d.inManoeuvre());
-  EXPECT_TRUE(d.overlaps(kT0 + 1e6, kT0 + 2e6));  // open until the fixes say otherwise
+  EXPECT_FALSE(d.inManoeuvre());
+  EXPECT_FALSE(d.overlaps(kT0, kT0 + 5.0));
+  EXPECT_TRUE(d.overlaps(kT0 + 1e6, kT0 + 2e6));  // no fix for that long: unknown
 }
 
 namespace {

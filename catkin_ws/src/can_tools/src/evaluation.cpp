@@ -176,6 +176,9 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       row.heading_bias = e.heading_bias;
       row.current_n = e.current(0);
       row.current_e = e.current(1);
+      row.heading_bias_sigma = e.heading_bias_sigma;
+      row.current_sigma_n = std::sqrt(std::max(0.0, e.current_cov(0, 0)));
+      row.current_sigma_e = std::sqrt(std::max(0.0, e.current_cov(1, 1)));
       row.hypothesis_weights = nav.weights();
       r.rows.push_back(row);
     }
@@ -372,7 +375,8 @@ bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string
 bool writeStateCsv(const std::string& path, const RunResult& run, std::string* error) {
   CsvText out;
   // A bank's weights follow, one column per current hypothesis (weight_changing, ...).
-  out << "t,heading_bias_deg,current_n_mps,current_e_mps,ship_north_m,ship_east_m";
+  out << "t,heading_bias_deg,current_n_mps,current_e_mps,ship_north_m,ship_east_m,"
+         "heading_bias_sigma_deg,current_sigma_n_mps,current_sigma_e_mps";
   const bool bank = run.hypotheses.size() > 1;
   if (bank) {
     for (const std::string& h : run.hypotheses) out << ",weight_" << h;
@@ -384,7 +388,10 @@ bool writeStateCsv(const std::string& path, const RunResult& run, std::string* e
     out.fixed(r.current_n, 4) << ',';
     out.fixed(r.current_e, 4) << ',';
     out.fixed(r.ship_n, 2) << ',';
-    out.fixed(r.ship_e, 2);
+    out.fixed(r.ship_e, 2) << ',';
+    out.fixed(r.heading_bias_sigma * nc::kRadToDeg, 3) << ',';
+    out.fixed(r.current_sigma_n, 4) << ',';
+    out.fixed(r.current_sigma_e, 4);
     if (bank) {
       for (double w : r.hypothesis_weights) {
         out << ',';

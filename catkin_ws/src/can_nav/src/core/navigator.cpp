@@ -492,6 +492,18 @@ void Navigator::initializeVehicle(double t) {
   var(kVelV, params_.init_sigma_sway_heave);
   var(kVelW, params_.init_sigma_sway_heave);
   for (int i = kRateP; i <= kRateR; ++i) var(i, params_.init_sigma_rate);
+  if (layout_.has_bias) {
+    // The yaw comes from the compass: yaw = heading - bias. Its error is the compass's noise
+    // minus the bias's error, so it carries the bias's variance and is anti-correlated with
+    // it (and with whatever the bias is correlated with). Started independent of the bias, the
+    // first compass reading (heading = yaw + bias) would pin the bias to the attitude prior,
+    // 2 deg, before anything had observed it.
+    const int b = layout_.bias();
+    const Eigen::VectorXd cross = -P_.row(b).transpose();
+    P_.row(kYaw) = cross.transpose();
+    P_.col(kYaw) = cross;
+    P_(kYaw, kYaw) = params_.init_sigma_attitude * params_.init_sigma_attitude + P_(b, b);
+  }
 }
 
 double Navigator::rangeNisMean() const {

@@ -26,10 +26,7 @@ bool ShipManoeuvreDetector::addFix(double t, double n, double e, double* changed
     x_ << n, e, 0.0, 0.0;
     const double v = config_.init_sigma_velocity * config_.init_sigma_velocity;
     P_ = Eigen::Vector4d(r, r, v, v).asDiagonal();
-    in_manoeuvre_ = true;
-    intervals_.push_back({t - config_.lookback, kOpen});
-    if (changed_from) *changed_from = intervals_.back().first;
-    return true;
+    return false;
   }
   const double dt = t - last_t_;
   const double gap_start = last_t_ + config_.hold;
@@ -85,7 +82,7 @@ bool ShipManoeuvreDetector::addFix(double t, double n, double e, double* changed
     if (in_manoeuvre_) return false;
     in_manoeuvre_ = true;
     const double start = t - config_.lookback;
-    if (start <= intervals_.back().second) {
+    if (!intervals_.empty() && start <= intervals_.back().second) {
       // Back into the manoeuvre that just ended: it goes on.
       if (changed_from) *changed_from = intervals_.back().second;
       intervals_.back().second = kOpen;

@@ -25,7 +25,9 @@ struct EstimateRow {
   double ship_n = 0.0, ship_e = 0.0;              ///< (m)
   double heading_bias = 0.0;                      ///< (rad)
   double current_n = 0.0, current_e = 0.0;        ///< (m/s)
-  std::vector<double> hypothesis_weights;         ///< one per RunResult::hypotheses
+  /// 1-sigma of the compass bias (rad) and of the current's components (m/s).
+  double heading_bias_sigma = 0.0, current_sigma_n = 0.0, current_sigma_e = 0.0;
+  std::vector<double> hypothesis_weights;  ///< one per RunResult::hypotheses
 };
 
 /// The estimate right after an accepted range, for the 3-sigma ellipses.

@@ -95,7 +95,11 @@ struct NavParams {
   /// only by being loose enough to wander on every leg. Ignored without estimate_current, so
   /// an overlay that turns the current off needs no second key.
   bool estimate_current_rate = true;
-  double q_current_rate = 3e-6;           ///< random walk of the rate (m/s^2 / sqrt(s))
+  /// Random walk of the rate (m/s^2 / sqrt(s)). 6e-6: a current that grows from 0.08 to
+  /// 0.25 m/s while turning 90 deg in half an hour (issue 10's example) turns its rate too, by
+  /// about 2e-4 m/s^2 in 1000 s; 3e-6 held the rate so stiff that such a dive was 71 % inside
+  /// 3 sigma (can_nav/README.md, "Consistency").
+  double q_current_rate = 6e-6;
   double init_sigma_current_rate = 5e-5;  ///< (m/s^2): 0.09 m/s in half an hour
   /// Model velocity error: stationary standard deviations (m/s) and correlation time (s) of
   /// its surge and sway components. A model identified on one kind of dive mispredicts another
@@ -136,9 +140,11 @@ struct NavParams {
   /// within 1.6 sigma of the commanded 1.3 m/s; 0.3 made the start a 3.4-sigma surprise
   /// (can_nav/README.md, "Consistency").
   double init_sigma_surge = 0.8;
-  double init_sigma_sway_heave = 0.1;    ///< (m/s)
-  double init_sigma_rate = 0.05;         ///< (rad/s)
-  double init_sigma_heading_bias = 0.1;  ///< (rad), about 6 deg
+  double init_sigma_sway_heave = 0.1;  ///< (m/s)
+  double init_sigma_rate = 0.05;       ///< (rad/s)
+  /// (rad), 2 deg: a compass calibrated on the vehicle. The yaw starts from the compass and so
+  /// carries this variance too, anti-correlated with the bias.
+  double init_sigma_heading_bias = 0.035;
   /// Water current (m/s). 0.1: a wide prior let the first ranges, on a straight first leg,
   /// set a current that then lingered (measured on both shared dives).
   double init_sigma_current = 0.07;

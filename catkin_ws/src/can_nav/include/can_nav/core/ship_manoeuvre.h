@@ -50,8 +50,9 @@ class ShipManoeuvreDetector {
   /// manoeuvring: what a filter re-filters from).
   bool addFix(double t, double n, double e, double* changed_from = nullptr);
 
-  /// Every manoeuvre so far, oldest first and apart. The first fix starts one: the ship's velocity
-  /// is unknown until the fixes have taught it.
+  /// Every manoeuvre so far, oldest first and apart. The first fix starts none: the filter's ship
+  /// starts with a velocity prior wide enough for any motion, and the first window of fixes
+  /// tests it like any other.
   const std::vector<Interval>& intervals() const { return intervals_; }
   bool inManoeuvre() const { return in_manoeuvre_; }
   /// True when [t0, t1] (s, UTC) overlaps a manoeuvre, or reaches beyond `hold` after the
