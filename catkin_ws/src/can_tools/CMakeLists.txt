@@ -151,5 +151,6 @@ if(CATKIN_ENABLE_TESTING)
     TIMEOUT 300)
   target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_identification)
   target_compile_definitions(test_${PROJECT_NAME}_workflow PRIVATE
-    CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+    CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    CAN_TOOLS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
 endif()

@@ -30,13 +30,15 @@ struct Navigated {
   Dive dive;
 };
 
+// `dir`: a dive folder; a bare name is a benchmark dive.
 Navigated navigate(const std::string& name, const nc::VehicleModel& model) {
   Navigated n;
   std::string err;
   nc::NavParams p;
   p.applyVariant(nc::Variant::kCanDyn);
+  const std::string dir = name.find('/') == std::string::npos ? benchmarkDive(name) : name;
   // No DVL file is read: the dive is loaded without it.
-  EXPECT_TRUE(readDive(benchmarkDive(name), false, &n.dive, &err)) << err;
+  EXPECT_TRUE(readDive(dir, false, &n.dive, &err)) << err;
   EXPECT_FALSE(n.dive.has_dvl());
   p.tol_slots = n.dive.meta.can_slots_s;
   EXPECT_TRUE(runDive(n.dive, p, model, 1.0, &n.run, &err)) << err;
@@ -131,4 +133,43 @@ TEST(Workflow, ModelFromLawnmowerAAndUndulateSNavigatesTheCurrentDiveHonestly) {
   expectHonest("lawnmower_current_a (model a+u)", navigate("lawnmower_current_a", id.model),
                {2.0, 6.5});
   expectHonest("undulate_s (model a+u)", navigate("undulate_s", id.model), {3.0, 7.0});
+}
+
+// Two copies made the way make robustness makes its own, after the defaults were chosen, to see
+// whether they generalize: issue 10's growing, turning current (0.08 -> 0.25 m/s, 90 deg over the
+// dive) across lawnmower_a's legs, and lawnmower_current_a with the ship holding station on the
+// legs' axis, where a range sees nothing across the line of sight. Before the yaw started
+// anti-correlated with the compass bias and the current's rate could turn, they were 8.7 m with
+// truth inside 3 sigma 71 % of the time and 15.2 m with 89 %; measured now 6.0 m, 92.1 % and
+// 12.9 m, 95.7 %. The issue asks >= 90 % on unseen dives; the RMSE bounds carry 20 %.
+TEST(Workflow, ModelFromLawnmowerAStaysHonestOnHarderCopies) {
+  const IdentifyResult id = identifyOn({"lawnmower_a"});
+  const std::string tmp = ::testing::TempDir();
+  struct Copy {
+    const char* name;
+    const char* kind;     // harder_dive.py's subcommand
+    const char* source;   // the benchmark dive it copies
+    const char* options;  // the rest of its command line
+    double rmse;          // bound (m)
+  };
+  const Copy copies[] = {
+      {"turning_current", "current", "lawnmower_a",
+       "--seed 41 --profile turning --from 0.08 --to 0.25 --dir-deg 300 --turn-deg 90", 7.5},
+      {"ship_holding_station", "ship", "lawnmower_current_a", "--seed 33 --track drift", 16.0},
+  };
+  for (const Copy& c : copies) {
+    const std::string dst = tmp + "/workflow_" + c.name;
+    const std::string cmd = "rm -rf " + dst + " && python3 " + CAN_TOOLS_SCRIPTS_DIR +
+                            "/harder_dive.py " + c.kind + " " + benchmarkDive(c.source) + " " +
+                            dst + " " + c.options + " >/dev/null";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const Navigated n = navigate(dst, id.model);
+    std::printf("%s: RMSE %.2f m, max %.2f m, inside 3-sigma %.1f %%, mean NEES %.2f\n", c.name,
+                n.metrics.xy_rmse, n.metrics.xy_max, 100.0 * n.metrics.inside_3sigma,
+                n.metrics.nees_mean);
+    EXPECT_LE(n.metrics.xy_rmse, c.rmse) << c.name;
+    EXPECT_GE(n.metrics.inside_3sigma, 0.90) << c.name;
+    EXPECT_GE(n.metrics.nees_mean, 0.5) << c.name;
+    EXPECT_LE(n.metrics.nees_mean, 4.0) << c.name;
+  }
 }
