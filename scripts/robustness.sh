@@ -60,6 +60,25 @@ harder current "$U" "$DIVES/u_current_tide_tmp" --seed 24 --profile tide --to 0.
 harder acoustic "$DIVES/u_current_tide_tmp" "$DIVES/u_current_tide_loss_bias-3" --seed 25 \
   --bias-deg -3
 rm -rf "$DIVES/u_current_tide_tmp"
+# A second batch, made on 2026-12-24 after the defaults of the first were chosen, to see whether
+# they generalize (they did not: the first two ship copies in a current were 15-21 m with truth
+# inside 3 sigma 85-89 % of the time, the turning current across the legs 71 %; can_nav/README.md,
+# "Consistency"). Other seeds, ship tracks, current directions and combinations.
+harder ship "$A" "$DIVES/a_ship_circle_2" --seed 31 --track circle
+harder ship "$A" "$DIVES/a_ship_line" --seed 32 --track line
+harder ship "$C" "$DIVES/current_ship_drift" --seed 33 --track drift
+harder ship "$U" "$DIVES/u_ship_circle" --seed 34 --track circle
+harder ship "$U" "$DIVES/u_ship_drift" --seed 35 --track drift
+harder current "$A" "$DIVES/a_current_turning_across" --seed 41 --profile turning --from 0.08 \
+  --to 0.25 --dir-deg 300 --turn-deg 90
+harder current "$U" "$DIVES/u_current_tide_2" --seed 42 --profile tide --to 0.12 --minor 0.05 \
+  --dir-deg 250 --period-s 7200
+harder current "$DIVES/a_ship_line" "$DIVES/a_ship_line_current_turning" --seed 43 \
+  --profile turning --from 0.05 --to 0.2 --dir-deg 80 --turn-deg -90
+harder acoustic "$DIVES/current_ship_drift" "$DIVES/current_ship_drift_loss_bias+2" --seed 44 \
+  --bias-deg 2
+harder current "$DIVES/u_ship_circle" "$DIVES/u_ship_circle_current" --seed 45 --profile turning \
+  --from 0.2 --to 0.2 --dir-deg 160 --turn-deg 0
 echo "[robustness] $(find "$DIVES" -mindepth 1 -maxdepth 1 -type d | wc -l) harder copies in $DIVES ($(($(date +%s) - start)) s)"
 
 identify_model() {  # name, then identify's --dataset arguments
