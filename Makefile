@@ -4,7 +4,7 @@
 #   make test   every gtest and rostest plus lint; ends with "N passed, N failed"
 #   make demo   navigate the bundled dive with every estimator variant; table + figures
 #               (GUI=1: then replay it through the can_nav nodelet in rviz; RATE=10)
-#   make robustness  can_dyn with two identified models on the dives and 13 harder copies
+#   make robustness  can_dyn with two identified models on the dives and 23 harder copies
 #   make bench  a benchmark, not a test: evaluate and identify wall times, the nodelet at real
 #               time (CPU, RSS, latency); one table (REALTIME=0 skips the 5 min real-time part)
 #   make dives  unpack the dives shipped in data/dives/ into $(WS)/build/dives (make build does it)
