@@ -205,6 +205,12 @@ uint64_t shipFixesGatedAfterDropout(bool detect) {
     const Eigen::Vector2d s = track.at(t);
     if (k <= 100 || k >= 160) nav.addShipGps(t, s(0), s(1));
     nav.processUntil(t);
+    if (k == 159) {
+      const Estimate e = nav.estimate();
+      std::printf("%s: ship at the end of the dropout %.1f m off, 1-sigma %.1f m\n",
+                  detect ? "detector" : "stiff", (e.ship.head<2>() - s).norm(),
+                  std::sqrt(e.ship_position_cov.trace()));
+    }
   }
   const auto r = nav.rejections();
   const auto it = r.find("gate:ship_gps");
@@ -214,8 +220,8 @@ uint64_t shipFixesGatedAfterDropout(bool detect) {
 }  // namespace
 
 TEST(ShipManoeuvre, AfterADropoutTheShipFixesAreTakenAtOnce) {
-  // Held stiff through the dropout, the ship is 8 m sure of a position 50 m off; the manoeuvre
-  // noise from the hold on lets the first fix after it in.
+  // Held stiff through the dropout, the ship ends it 71 m off with a 1-sigma of 14 m (measured
+  // here); with the manoeuvre noise from the hold on, 111 m, and the first fix after it is in.
   EXPECT_GE(shipFixesGatedAfterDropout(false), 1u);
   EXPECT_EQ(shipFixesGatedAfterDropout(true), 0u);
 }

@@ -24,9 +24,6 @@ bool finite(double v) {
   return std::isfinite(v);
 }
 
-}  // namespace
-
-namespace {
 ShipManoeuvreDetector::Config detectorConfig(const NavParams& p) {
   ShipManoeuvreDetector::Config c;
   c.q_straight = p.q_ship_accel_straight;
