@@ -86,7 +86,7 @@ TEST(ShipManoeuvre, AStraightRunRaisesFewAlarms) {
     const Eigen::Vector2d p = straight.at(t);
     if (d.addFix(t, p(0) + noise(rng), p(1) + noise(rng))) ++alarms;
   }
-  std::printf("straight hour: %d alarms (3.6 expected)\n", alarms);
+  std::printf("straight hour: %d alarms (at most 3.6 expected)\n", alarms);
   EXPECT_LE(alarms, 10);
   EXPECT_EQ(d.intervals().size(), static_cast<size_t>(alarms));
 }
