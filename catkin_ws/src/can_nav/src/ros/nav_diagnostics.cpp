@@ -48,7 +48,7 @@ diagnostic_msgs::DiagnosticStatus filterDiagnostics(const FilterReport& r) {
   add(&filter, "ranges_fused_late", std::to_string(r.ranges_fused_late));
   // Inputs of any kind that came after later-stamped ones and were re-filtered in time order.
   add(&filter, "inputs_refiltered", std::to_string(r.inputs_refiltered));
-  // Turns, starts and stops of the ship its fixes showed; each re-filters up to 10 s.
+  // Turns, starts and stops of the ship its fixes showed; each re-filters up to max_input_delay.
   add(&filter, "ship_manoeuvres", std::to_string(r.ship_manoeuvres));
   add(&filter, "range_nis_window_mean", num(r.range_nis_window_mean));
   add(&filter, "diverged", r.diverged ? "true" : "false");

@@ -57,7 +57,8 @@ struct RunResult {
   std::vector<InnovationRow> innovations;  ///< range, range-rate and GPS updates in time order
   std::map<std::string, uint64_t> rejections;
   uint64_t ranges_used = 0, ranges_rejected = 0, ranges_total = 0;
-  /// The ship's manoeuvres the filter saw (the first fix opens one), and its re-filters for them.
+  /// The ship's manoeuvres the filter saw (turns, starts, stops, fix dropouts), and its re-filters
+  /// for them.
   uint64_t ship_manoeuvres = 0, ship_manoeuvre_refilters = 0;
   double wall_s = 0.0;    ///< wall time of the run alone (s)
   double data_s = 0.0;    ///< span of the dive that was navigated (s)

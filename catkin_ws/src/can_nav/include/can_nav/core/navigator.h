@@ -168,7 +168,7 @@ class Navigator {
   uint64_t refiltered() const { return refiltered_; }
   uint64_t rangesRejected() const { return ranges_rejected_; }
   /// The ship's manoeuvres seen so far (NavParams::ship_manoeuvre_detection), and how many
-  /// times a new one re-filtered the past.
+  /// times one began or resumed and re-filtered the past (a resumed one adds no interval).
   const ShipManoeuvreDetector& shipManoeuvres() const { return ship_manoeuvres_; }
   uint64_t shipManoeuvreRefilters() const { return ship_manoeuvre_refilters_; }
   /// Counts of every rejected input, keyed "reason:sensor".
