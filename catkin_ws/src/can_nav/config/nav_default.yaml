@@ -64,6 +64,7 @@ sigma_vehicle_gps_m: 2.0      # per axis (m)
 # Chi-square gates on the normalized innovation squared (unitless).
 gate_range: 9.0             # 1 dof, 3 sigma: multipath late arrivals fail it
 gate_range_rate: 9.0        # 1 dof
+gate_soft: 25.0             # a range or range-rate past its gate but within this NIS is fused as a gate-sized surprise (variance x NIS/gate); <= the gate: a hard gate
 gate_attitude: 100.0        # 3 dof; loose: the AHRS is the attitude reference
 gate_dvl: 30.0              # 3 dof
 gate_depth: 25.0            # 1 dof

@@ -283,12 +283,82 @@ TEST(Navigator, GateRejectsMultipathOutlierAndCountsIt) {
   EXPECT_LT(before.head<2>().norm(), 3.0);
 }
 
+namespace {
+
+// A still vehicle at the origin ranged from a ship at (400, 300) with a range `miss` metres
+// longer than the geometry's; returns the range's update record and leaves the filter after it.
+UpdateRecord rangeBeyondTheGate(Navigator* nav, double miss) {
+  UpdateRecord last;
+  nav->setUpdateCallback([&last](const UpdateRecord& r) {
+    if (r.sensor == Sensor::kRange) last = r;
+  });
+  initStill(nav, kT0);
+  for (double t = kT0 + 1; t <= kT0 + 6; t += 1.0) nav->addShipGps(t, 400.0, 300.0);
+  RangeMeasurement m;
+  m.tol = kT0 + 5.0;
+  m.range = std::hypot(500.0, 10.0 - 1.0) + miss;
+  m.toa = m.tol + m.range / 1500.0;
+  nav->addRange(m);
+  nav->processUntil(kT0 + 6.0);
+  return last;
+}
+
+}  // namespace
+
+TEST(Navigator, ARangeJustBeyondTheGateIsFusedAsAGateSizedSurprise) {
+  // Between gate_range and gate_soft a range is more likely a filter a little too sure of
+  // itself than a reflection (tens of metres long): it is fused with its innovation variance
+  // scaled by NIS / gate. The expectation is a plain update with that larger range variance.
+  NavParams p = kinParams();
+  p.init_sigma_position = 1.0;
+  p.gate_soft = 25.0;
+  Navigator soft(p, defaultRemusModel());
+  const UpdateRecord r = rangeBeyondTheGate(&soft, 15.0);
+  ASSERT_GT(r.nis, p.gate_range);
+  ASSERT_LT(r.nis, p.gate_soft);
+  EXPECT_TRUE(r.accepted);
+  EXPECT_EQ(soft.rangesUsed(), 1u);
+  EXPECT_EQ(soft.rejections().at("gate_soft:range"), 1u);
+
+  NavParams plain = p;
+  plain.gate_soft = 0.0;
+  plain.gate_range = 1e6;
+  const double S = r.innovation_variance(0);
+  plain.sigma_range = std::sqrt(p.sigma_range * p.sigma_range + (r.nis / p.gate_range - 1.0) * S);
+  Navigator reference(plain, defaultRemusModel());
+  rangeBeyondTheGate(&reference, 15.0);
+  EXPECT_LT((soft.state() - reference.state()).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((soft.covariance() - reference.covariance()).cwiseAbs().maxCoeff(), 1e-9);
+  // It moved the vehicle toward the ship's far side by less than the full update would.
+  NavParams full = plain;
+  full.sigma_range = p.sigma_range;
+  Navigator trusting(full, defaultRemusModel());
+  rangeBeyondTheGate(&trusting, 15.0);
+  const double moved = soft.estimate().position.head<2>().norm();
+  EXPECT_GT(moved, 0.5);
+  EXPECT_LT(moved, 0.8 * trusting.estimate().position.head<2>().norm());
+
+  // A hard gate (gate_soft <= gate) rejects the same range; a reflection beyond gate_soft is
+  // rejected either way.
+  p.gate_soft = 0.0;
+  Navigator hard(p, defaultRemusModel());
+  EXPECT_FALSE(rangeBeyondTheGate(&hard, 15.0).accepted);
+  EXPECT_EQ(hard.rejections().at("gate:range"), 1u);
+  p.gate_soft = 25.0;
+  Navigator reflected(p, defaultRemusModel());
+  const UpdateRecord far = rangeBeyondTheGate(&reflected, 40.0);
+  EXPECT_GT(far.nis, p.gate_soft);
+  EXPECT_FALSE(far.accepted);
+  EXPECT_EQ(reflected.rangesRejected(), 1u);
+}
+
 TEST(Navigator, GateReopensAfterConsecutiveRejections) {
   // The filter, not the ranges, is wrong: after range_reject_reopen rejections it recovers.
   NavParams p = kinParams();
   p.init_sigma_position = 0.5;
   p.q_position = 1e-4;
   p.range_reject_reopen = 3;
+  p.gate_soft = 0.0;  // the hard gate alone: some of these ranges would fall in the soft band
   Navigator nav(p, defaultRemusModel());
   initStill(&nav, kT0);  // believes it is at the origin; it is really 40 m north
   for (int k = 0; k < 6; ++k) {

@@ -232,6 +232,7 @@ ParamFields paramFields(core::NavParams& p) {
       {"sigma_vehicle_gps_m", &p.sigma_vehicle_gps},
       {"gate_range", &p.gate_range},
       {"gate_range_rate", &p.gate_range_rate},
+      {"gate_soft", &p.gate_soft},
       {"gate_attitude", &p.gate_attitude},
       {"gate_dvl", &p.gate_dvl},
       {"gate_depth", &p.gate_depth},

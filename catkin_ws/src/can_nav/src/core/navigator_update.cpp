@@ -146,8 +146,9 @@ void Navigator::processRange(const RangeMeasurement& m) {
   const Eigen::Matrix<double, 1, 1> R(r_var + r_lin);
   const Eigen::Matrix<double, 1, 1> z(m.range);
   const Prediction pred = predictRange(x_, layout_, c, ship_depth, back);
-  const bool ok = update(Sensor::kRange, m.toa, pred, z, R,
-                         {params_.gate_range, {}, params_.range_reject_reopen, {}});
+  const bool ok =
+      update(Sensor::kRange, m.toa, pred, z, R,
+             {params_.gate_range, {}, params_.range_reject_reopen, {}, params_.gate_soft});
   if (ok) {
     ++ranges_used_;
   } else {
@@ -170,7 +171,7 @@ void Navigator::processRange(const RangeMeasurement& m) {
     } else {
       update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth),
              Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
-             {params_.gate_range_rate, {}, 0, {}});
+             {params_.gate_range_rate, {}, 0, {}, params_.gate_soft});
     }
   }
   // One launch, one range: unless its range-rate waits for it, nothing uses this clone again,
@@ -221,7 +222,7 @@ void Navigator::fuseDueRangeRates() {
              predictClonedRangeRate(x_, layout_.clone(v), layout_.clone(s), d.vertical_offset,
                                     d.vertical_velocity),
              Eigen::Matrix<double, 1, 1>(d.z), Eigen::Matrix<double, 1, 1>(d.variance),
-             {params_.gate_range_rate, {}, 0, {}});
+             {params_.gate_range_rate, {}, 0, {}, params_.gate_soft});
     }
     releaseClone(d.vehicle_clone);
     releaseClone(d.ship_clone);
@@ -294,6 +295,13 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
       while (static_cast<int>(range_nis_.size()) > params_.nis_window) range_nis_.pop_front();
     }
     if (rec.nis <= gate) break;
+    if (attempt == 0 && rec.nis <= options.soft_gate) {
+      S *= rec.nis / gate;
+      llt.compute(S);
+      if (llt.info() != Eigen::Success) return finish("numerical");
+      reject("gate_soft", sensor);
+      break;
+    }
     if (attempt > 0 || rejected_in_a_row + 1 < reopen_after) {
       ++rejected_in_a_row;
       return finish("gate");

@@ -230,6 +230,7 @@ class Navigator {
     std::vector<int> angle_rows;  ///< rows of the innovation wrapped to (-pi, pi]
     int reopen_after = 0;         ///< gate rejections in a row before a reopen; 0: gate_reopen
     std::vector<int> consider;    ///< states left uncorrected (Schmidt), ascending
+    double soft_gate = 0.0;       ///< NIS up to which a gate miss is fused, down-weighted
   };
 
   bool push(Event e);

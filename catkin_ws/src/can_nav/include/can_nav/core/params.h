@@ -120,6 +120,10 @@ struct NavParams {
   // Innovation gates: chi-square thresholds on the NIS.
   double gate_range = 9.0;       ///< 1 dof; 9 = 3 sigma
   double gate_range_rate = 9.0;  ///< 1 dof
+  /// A range or range-rate beyond its gate but within this NIS is fused, with its innovation
+  /// variance scaled by NIS / gate so that it counts as a gate-sized surprise; beyond it, it is
+  /// rejected. <= the gate: no soft band (a hard gate).
+  double gate_soft = 25.0;
   double gate_attitude = 100.0;  ///< 3 dof; loose: the AHRS is the attitude reference
   double gate_dvl = 30.0;        ///< 3 dof
   double gate_depth = 25.0;      ///< 1 dof
