@@ -91,6 +91,7 @@ tol_slots_s: [5.0, 10.0, 15.0]  # ship CAN launch offsets within the cycle (s)
 clone_max_age_s: 20.0         # ship clones older than this are marginalized (s)
 clone_match_tolerance_s: 0.005  # |TOL - clone time| to use a clone (s)
 # range_rate_lag_s: 0.0       # fuse a range-rate this long after its TOA, once ship fixes after TOL are in (s; 0 = at TOA); the variant sets it: 10 for can_dyn
+# range_rate_split: 0.0       # with a lag, the share of a range-rate's information fused at TOA (variance / share; the rest, variance / (1 - share), after the lag); the variant sets it: 0.1 for can_dyn
 default_ship_depth_m: 1.0     # ship transducer depth when the packet has none (m)
 max_input_delay_s: 10.0       # an input (a range: after its TOA) may arrive this late and be fused in order (s)
 checkpoint_period_s: 1.0      # filter time between the checkpoints a late input re-filters from (s)

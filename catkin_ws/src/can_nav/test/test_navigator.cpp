@@ -146,20 +146,27 @@ struct RangeRateRun {
   Eigen::VectorXd x;
   Eigen::MatrixXd P;
   std::vector<UpdateRecord> range_rates;
-  std::vector<double> reported_after;   ///< the filter's time when each record came
+  std::vector<double> reported_after;  ///< the filter's time when each record came
+  std::vector<UpdateRecord> at_toa;    ///< the shares fused at TOA (range_rate_split)
+  std::vector<double> at_toa_after;
   std::vector<int> clones_after_range;  ///< numClones() right after each range
 };
 
-RangeRateRun runRangeRates(double lag) {
+RangeRateRun runRangeRates(double lag, double split = 0.0) {
   NavParams p = kinParams();
   p.use_range_rate = true;
   p.range_rate_lag = lag;
+  p.range_rate_split = split;
   // The ship's one noise level of the paper (0.1): what the lag is for. The manoeuvre detector
   // would hold this straight ship stiffer and leave the lag less to do.
   p.ship_manoeuvre_detection = false;
   Navigator nav(p, defaultRemusModel());
   RangeRateRun out;
   nav.setUpdateCallback([&](const UpdateRecord& r) {
+    if (r.sensor == Sensor::kRangeRateAtToa) {
+      out.at_toa.push_back(r);
+      out.at_toa_after.push_back(nav.time());
+    }
     if (r.sensor != Sensor::kRangeRate) return;
     out.range_rates.push_back(r);
     out.reported_after.push_back(nav.time());
@@ -222,6 +229,41 @@ TEST(Navigator, ARangeRateFusedLaterSeesTheShipVelocityTheLaterFixesTeach) {
     EXPECT_NEAR(std::sqrt(later.P(i, i)), sigma, 0.05 * sigma + 1e-9) << "state " << i;
   }
   EXPECT_TRUE(isSymmetricPositiveDefinite(later.P));
+}
+
+TEST(Navigator, ASplitRangeRateFusesItsShareAtToaAndEndsWhereTheWholeOneDoes) {
+  // range_rate_split f: the range-rate fused at TOA with variance R / f, and again after the lag
+  // with R / (1 - f). Information adds (f / R + (1 - f) / R = 1 / R), so in a linear filter the
+  // two halves end where the whole one does, at TOA or later.
+  const double f = 0.25, R = 0.1 * 0.1;
+  const RangeRateRun now = runRangeRates(0.0);
+  const RangeRateRun split = runRangeRates(10.0, f);
+  ASSERT_EQ(split.at_toa.size(), 6u);
+  ASSERT_EQ(split.range_rates.size(), 6u);
+  EXPECT_TRUE(now.at_toa.empty());
+  for (size_t i = 0; i < 6; ++i) {
+    EXPECT_TRUE(split.at_toa[i].accepted);
+    EXPECT_TRUE(split.range_rates[i].accepted);
+    EXPECT_DOUBLE_EQ(split.at_toa[i].time, now.range_rates[i].time);
+    EXPECT_LT(split.at_toa_after[i], split.at_toa[i].time + 1e-6);
+    EXPECT_GE(split.reported_after[i], split.range_rates[i].time + 10.0);
+    EXPECT_GT(split.range_rates[i].innovation_variance(0), R / (1.0 - f));
+  }
+  // The first share sees the filter the whole one saw at TOA: the same prediction, the noise
+  // R / f instead of R.
+  EXPECT_NEAR(split.at_toa[0].innovation_variance(0) - R / f,
+              now.range_rates[0].innovation_variance(0) - R, 1e-9);
+  EXPECT_NEAR(split.at_toa[0].innovation(0), now.range_rates[0].innovation(0), 1e-9);
+  for (int i = 0; i < now.x.size(); ++i) {
+    const double sigma = std::sqrt(now.P(i, i));
+    EXPECT_LT(std::abs(split.x(i) - now.x(i)), 0.05 * sigma + 1e-9) << "state " << i;
+    EXPECT_NEAR(std::sqrt(split.P(i, i)), sigma, 0.05 * sigma + 1e-9) << "state " << i;
+  }
+  EXPECT_TRUE(isSymmetricPositiveDefinite(split.P));
+  NavParams bad = kinParams();
+  bad.range_rate_split = 1.0;
+  EXPECT_NE(Navigator(bad, defaultRemusModel()).configError().find("range_rate_split"),
+            std::string::npos);
 }
 
 TEST(Navigator, ARangeRateWhoseClonesAreGoneIsCountedNotFused) {

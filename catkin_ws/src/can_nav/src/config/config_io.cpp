@@ -251,6 +251,7 @@ ParamFields paramFields(core::NavParams& p) {
       {"tdma_cycle_s", &p.tdma_cycle},
       {"clone_max_age_s", &p.clone_max_age},
       {"range_rate_lag_s", &p.range_rate_lag},
+      {"range_rate_split", &p.range_rate_split},
       {"clone_match_tolerance_s", &p.clone_match_tolerance},
       {"default_ship_depth_m", &p.default_ship_depth},
       {"max_input_delay_s", &p.max_input_delay},

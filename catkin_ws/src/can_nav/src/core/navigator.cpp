@@ -77,6 +77,8 @@ const char* sensorName(Sensor s) {
       return "ship_packet";
     case Sensor::kRangeRate:
       return "range_rate";
+    case Sensor::kRangeRateAtToa:
+      return "range_rate_toa";
     case Sensor::kPropagation:
       return "propagation";
     case Sensor::kFilter:

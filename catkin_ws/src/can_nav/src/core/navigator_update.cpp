@@ -163,10 +163,17 @@ void Navigator::processRange(const RangeMeasurement& m) {
       !bearing_known) {
     reject("geometry", Sensor::kRangeRate);
   } else if (ok && params_.use_range_rate && m.has_range_rate && std::isfinite(m.range_rate)) {
-    const double rr_var = m.range_rate_variance > 0.0
-                              ? m.range_rate_variance
-                              : params_.sigma_range_rate * params_.sigma_range_rate;
+    double rr_var = m.range_rate_variance > 0.0
+                        ? m.range_rate_variance
+                        : params_.sigma_range_rate * params_.sigma_range_rate;
     if (params_.range_rate_lag > 0.0) {
+      const double f = params_.range_rate_split;
+      if (f > 0.0 && f < 1.0) {
+        update(Sensor::kRangeRateAtToa, m.toa, predictRangeRate(x_, layout_, c, ship_depth),
+               Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var / f),
+               {params_.gate_range_rate, {}, 0, {}, params_.gate_soft});
+        rr_var /= 1.0 - f;
+      }
       deferRangeRate(m, ci, ship_depth, back, rr_var);
     } else {
       update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth),

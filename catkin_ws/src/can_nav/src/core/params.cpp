@@ -117,6 +117,12 @@ void NavParams::applyVariant(Variant v) {
   // DVL the velocity is measured and it changed nothing (within 0.01 m); can_kin, whose
   // constant-velocity model has only the ranges to hold its velocity, got worse.
   range_rate_lag = (v == Variant::kCanDyn) ? 10.0 : 0.0;
+  // The wait has a price: for 10 s the estimate lacks what the range-rate knows, and at the
+  // dive's start, before the ranges have told the currents apart, that is the one measure of
+  // the current there is (lawnmower_current_a: 6.0 m at 79 s, 4.5 m once the range-rate of
+  // 70 s is in). A tenth of its information is fused at TOA, the rest after the lag; the bank
+  // scores the rest. Linear theory gives the same final estimate for any split.
+  range_rate_split = (v == Variant::kCanDyn) ? 0.1 : 0.0;
   // Process noise on the body velocity. The paper's 0.05 m/s^2 suits the constant-velocity
   // model. Without a DVL the dynamic model is the velocity sensor: 0.03 m/s^2 surge (the
   // thrust and the current trade along the track) and 0.005 sway and heave. Measured with the
@@ -192,6 +198,8 @@ std::string NavParams::validate() const {
   positive(clone_max_age, "clone_max_age_s");
   positive(clone_match_tolerance, "clone_match_tolerance_s");
   non_negative(range_rate_lag, "range_rate_lag_s");
+  if (!(range_rate_split >= 0.0 && range_rate_split < 1.0))
+    why << "range_rate_split must be in [0, 1); ";
   if (range_rate_lag >= clone_max_age)
     why << "range_rate_lag_s must be below clone_max_age_s (its clones would be gone); ";
   non_negative(reorder_window, "reorder_window_s");

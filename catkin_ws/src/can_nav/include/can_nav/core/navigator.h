@@ -80,8 +80,11 @@ enum class Sensor {
   kVehicleGps,
   kShipGps,
   kRange,
-  kShipPacket,   ///< the ship's position sent in a range's packet
-  kRangeRate,    ///< the Doppler of a range's packet
+  kShipPacket,  ///< the ship's position sent in a range's packet
+  kRangeRate,   ///< the Doppler of a range's packet
+  /// The share of a range-rate fused at its TOA when the rest waits (range_rate_split); the
+  /// bank scores its hypotheses on the rest, so this one is a sensor of its own.
+  kRangeRateAtToa,
   kPropagation,  ///< the prediction step
   kFilter,       ///< the filter as a whole (covariance repair)
   kCount

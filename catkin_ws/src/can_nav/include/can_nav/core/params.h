@@ -169,6 +169,9 @@ struct NavParams {
   /// ground at TOA are cloned for it and the ship clone is kept; the range itself is fused at
   /// TOA. Must be below clone_max_age minus the longest travel time.
   double range_rate_lag = 0.0;
+  /// With a lag: the share of a range-rate's information fused at TOA (variance / share), the
+  /// rest (variance / (1 - share)) after the lag. 0: all of it after the lag.
+  double range_rate_split = 0.0;
   double clone_match_tolerance = 0.005;  ///< |TOL - clone time| to use a clone (s)
   double default_ship_depth = 1.0;       ///< transducer depth when unknown (m)
   /// An input may reach the filter this long after its stamp (s; a range: after its TOA, since a
