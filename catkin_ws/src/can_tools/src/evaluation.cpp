@@ -49,7 +49,8 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   nav.setUpdateCallback([&](const nc::UpdateRecord& rec) {
     using nc::Sensor;
     if (rec.sensor == Sensor::kRange || rec.sensor == Sensor::kRangeRate ||
-        rec.sensor == Sensor::kVehicleGps || rec.sensor == Sensor::kShipGps) {
+        rec.sensor == Sensor::kRangeRateAtToa || rec.sensor == Sensor::kVehicleGps ||
+        rec.sensor == Sensor::kShipGps) {
       InnovationRow row;
       row.t = rec.time;
       row.sensor = nc::sensorName(rec.sensor);
