@@ -302,6 +302,10 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
       while (static_cast<int>(range_nis_.size()) > params_.nis_window) range_nis_.pop_front();
     }
     if (rec.nis <= gate) break;
+    // Just past the gate, a good measurement and a filter a little too sure of itself are more
+    // likely than an outlier (multipath arrivals are tens of metres late): fuse it as a
+    // gate-sized surprise, its innovation variance scaled until its NIS is the gate's. The gain
+    // and the covariance update both follow from that variance.
     if (attempt == 0 && rec.nis <= options.soft_gate) {
       S *= rec.nis / gate;
       llt.compute(S);
