@@ -342,6 +342,7 @@ UpdateRecord rangeBeyondTheGate(Navigator* nav, double miss) {
   m.toa = m.tol + m.range / 1500.0;
   nav->addRange(m);
   nav->processUntil(kT0 + 6.0);
+  nav->setUpdateCallback(nullptr);  // `last` does not outlive this call
   return last;
 }
 

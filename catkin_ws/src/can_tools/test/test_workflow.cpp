@@ -96,8 +96,8 @@ TEST(Workflow, ModelFromLawnmowerANavigatesAllThreeDivesHonestly) {
   const Navigated c = navigate("lawnmower_current_a", id.model);
   // Issue 10's bounds. Measured 1.66 / 5.82 m; 1.70 / 6.10 m before the soft band past the gates
   // and a tenth of each range-rate fused at its TOA (the maximum then at 402 s, across the line
-  // of sight at the end of the second leg, and at 79 s, before the ranges tell the currents
-  // apart; can_nav/README.md, "Consistency").
+  // of sight at the end of the second leg, with 6.0 m at 79 s too, before the ranges tell the
+  // currents apart; can_nav/README.md, "Consistency").
   expectHonest("lawnmower_current_a", c, {2.0, 6.0});
   EXPECT_GE(c.metrics.current_error_final, 0.0);
   EXPECT_LE(c.metrics.current_error_final, 0.03);
