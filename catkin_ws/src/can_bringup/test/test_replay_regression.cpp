@@ -265,7 +265,7 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   std::snprintf(
       line, sizeof(line),
       "[replay] %s at %.1fx, %.0f s of data in %.1f s wall: %zu odometry messages, %zu ranges "
-      "in the bag\n"
+      "seen by the test node\n"
       "[replay] XY RMSE replay %.3f m (1 Hz, %d samples; all %d samples %.3f m), offline %.3f m "
       "(%d samples), |diff| %.3f m (tolerance %.2f m)\n"
       "[replay] XY max replay %.2f m, offline %.2f m; inside 3 sigma replay %.0f %%, offline "
@@ -294,9 +294,15 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   EXPECT_GT(t_last, data_end - 2.0)
       << "the last replayed output is " << data_end - t_last << " s before the end of the data\n"
       << summary;
-  // Every range in the bag reached the filter and the same number were used.
+  // Every range in the bag reached the filter (used or rejected, by its own count) and the same
+  // number were used. The test's own /owtt count (printed above) is not the measure: rosbag
+  // play waits for the first subscriber only, and at 20x the first ranges can go out before
+  // this node's connection is up (164 of 166 once, on a clean CI run).
   if (duration <= 0.0) {
-    EXPECT_EQ(got.owtt, dive.owtt.rows()) << "ranges lost on the way\n" << summary;
+    EXPECT_EQ(static_cast<long>(got.status->ranges_used + got.status->ranges_rejected),
+              static_cast<long>(dive.owtt.rows()))
+        << "ranges lost on the way to the filter\n"
+        << summary;
   }
   EXPECT_NEAR(static_cast<double>(got.status->ranges_used), static_cast<double>(offline_ranges),
               2.0)
