@@ -28,6 +28,7 @@ add_library(${PROJECT_NAME}
   src/pty.cpp
   src/replay.cpp
   src/serial_port.cpp
+  src/sound_speed.cpp
   src/transport.cpp
 )
 target_include_directories(${PROJECT_NAME} PUBLIC include)
