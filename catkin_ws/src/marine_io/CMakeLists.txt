@@ -56,6 +56,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_line_framer.cpp
     test/test_log_line.cpp
     test/test_nmea.cpp
+    test/test_sound_speed.cpp
   )
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} gtest_main)
 
