@@ -26,6 +26,7 @@ catkin_package(
 # to compile here, on top of the CI grep.
 add_library(${PROJECT_NAME}_protocol
   src/protocol/can_packet.cpp
+  src/protocol/clock_sync.cpp
   src/protocol/decode.cpp
   src/protocol/modem_engine.cpp
   src/protocol/nmea.cpp
@@ -80,6 +81,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_protocol
     test/gtest_main.cpp
     test/test_can_packet.cpp
+    test/test_clock_sync.cpp
     test/test_decode.cpp
     test/test_engine.cpp
     test/test_nmea.cpp

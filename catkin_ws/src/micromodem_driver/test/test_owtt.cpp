@@ -67,6 +67,9 @@ TEST(Owtt, WholeSecondFromHostWhenModemUtcBad) {
 TEST(Owtt, ClockModeRejectionAndLimits) {
   OwttParams p;
   double tt = 0;
+  // Not strict by default: an unsynced receiver is the engine's to inflate (test_clock_sync).
+  EXPECT_FALSE(p.require_pps);
+  p.require_pps = true;
   EXPECT_EQ(OwttError::kNotPpsSynced,
             resolveTravelTime(kTol, kTol + 0.5, kTol + 0.6, kNoPps, p, &tt));
   p.require_utc_good = true;

@@ -48,6 +48,25 @@ std::string ModemEngine::keepAliveLine() const {
   return serialize(Cfq{"SRC"});
 }
 
+void ModemEngine::onClockSetSent() {
+  if (!own_clock_.lastObservedSynced()) {
+    own_clock_.forgetSync();
+    stats_.clock_last_sync_sec = 0.0;
+  }
+}
+
+// Every $CAXST (own), $CACST and $CATOA reports this modem's clock mode.
+void ModemEngine::observeOwnClock(int raw_mode, double host_sec) {
+  own_clock_mode_ = raw_mode;
+  stats_.last_clock_mode = raw_mode;
+  const ClockStatus cs = decodeClockMode(raw_mode, p_.clock_format);
+  if (own_clock_.observe(cs.pps_synced, host_sec) && out_.status) {
+    out_.status("warn", fmt("modem clock lost PPS sync (mode %.0f); ranges are inflated for drift",
+                            raw_mode));
+  }
+  if (own_clock_.lastSyncSec()) stats_.clock_last_sync_sec = *own_clock_.lastSyncSec();
+}
+
 void ModemEngine::send(const std::string& line) {
   ++stats_.tx_lines;
   if (out_.send) out_.send(line);
@@ -89,8 +108,7 @@ void ModemEngine::handle(const Sentence& s, double host_sec) {
     onDrq(*d, host_sec);
   } else if (const auto* x = std::get_if<Xst>(&s)) {
     if (x->src == p_.modem_id) {
-      own_clock_mode_ = x->toa_mode;
-      stats_.last_clock_mode = x->toa_mode;
+      observeOwnClock(x->toa_mode, host_sec);
       if (predicted_tol_ && p_.role == Role::kShip) {
         stats_.last_xst_tol_error_sec = x->time - *predicted_tol_;
         if (std::fabs(stats_.last_xst_tol_error_sec) > p_.tol_check_tolerance_sec) {
@@ -111,6 +129,9 @@ void ModemEngine::handle(const Sentence& s, double host_sec) {
   } else if (const auto* v = std::get_if<Rev>(&s)) {
     if (v->ident == "INIT") {
       ++stats_.reboots;
+      // A restarted modem clock does not descend from the last sync.
+      own_clock_.forgetSync();
+      stats_.clock_last_sync_sec = 0.0;
       if (out_.status) out_.status("warn", "modem rebooted ($CAREV,INIT)");
     } else if (v->ident == "AUV") {
       stats_.firmware = v->version;
@@ -121,7 +142,7 @@ void ModemEngine::handle(const Sentence& s, double host_sec) {
     // goby: the MM2 answers about half a second after the second it reports.
     stats_.modem_clock_skew_sec = q->time + 0.5 - host_sec;
   } else if (const auto* t = std::get_if<Toa>(&s)) {
-    stats_.last_clock_mode = t->toa_mode;
+    observeOwnClock(t->toa_mode, host_sec);
   } else if (std::get_if<Unknown>(&s)) {
     ++stats_.unknown_sentences;
   }
@@ -204,21 +225,30 @@ void ModemEngine::onRxd(const Rxd& r, double host_sec) {
     ++stats_.can_wrong_src;
     return;
   }
-  if (p_.require_sender_sync && (pkt.flags & kFlagPpsSynced) == 0) {
+  // The sender's own reading of its clock mode (the flag), not ours of its raw byte: the two
+  // modems may run firmware with different clock-mode formats.
+  const bool sender_synced = (pkt.flags & kFlagPpsSynced) != 0;
+  ClockSyncTracker& sc = sender_clocks_[pkt.src];
+  if (sc.observe(sender_synced, host_sec) && out_.status) {
+    out_.status("warn",
+                fmt("sender %.0f clock lost PPS sync; ranges are inflated for drift", pkt.src));
+  }
+  if (sc.lastSyncSec()) stats_.sender_clock_last_sync_sec[pkt.src] = *sc.lastSyncSec();
+  if (p_.require_sender_sync && !sender_synced) {
     ++stats_.rejected_clock;
     return;
   }
   ++stats_.can_rx;
-  pending_pkt_ = PendingPacket{pkt, r.dest, host_sec};
+  pending_pkt_ = PendingPacket{pkt, r.dest, host_sec, sc.lastSyncSec()};
   tryPair();
 }
 
 void ModemEngine::onCst(const Cst& c, double host_sec) {
-  stats_.last_clock_mode = c.toa_mode;
+  observeOwnClock(c.toa_mode, host_sec);
   if (c.mode == 1) ++stats_.modem_bad_crc;
   if (c.mode == 2) ++stats_.packet_timeouts;
   if (p_.role != Role::kVehicle || c.mode != 0) return;
-  pending_cst_ = PendingCst{c, host_sec};
+  pending_cst_ = PendingCst{c, host_sec, own_clock_.lastSyncSec()};
   tryPair();
 }
 
@@ -242,16 +272,42 @@ void ModemEngine::tryPair() {
   const double toa_modem =
       pc.cst.toa_has_date ? pc.cst.toa : resolveTimeOfDay(pc.cst.toa, pc.host_sec);
   const ClockStatus clock = decodeClockMode(pc.cst.toa_mode, p_.clock_format);
-  double tt = 0.0;
-  const OwttError oe =
-      resolveTravelTime(pp.pkt.tolSec(), toa_modem, pc.host_sec, clock, p_.owtt, &tt);
+  const bool sender_synced = (pp.pkt.flags & kFlagPpsSynced) != 0;
+  // Clocks first, so a clock that cannot time the range is counted as such, not as the
+  // ambiguous or out-of-range travel time it may produce. Each clock's age is taken at the
+  // line that reported it. The strict require_pps keeps its own reason and counter.
+  double var_rx = 0.0, var_tx = 0.0, tt = 0.0;
+  const char* which = "";  // which clock, for the status line
+  OwttError oe = OwttError::kNone;
+  if (p_.owtt.require_pps && !clock.pps_synced) {
+    oe = OwttError::kNotPpsSynced;  // its name says "receiver" already
+  } else {
+    which = "receiver ";
+    oe = clockRangeVariance(clock.pps_synced, pc.receiver_last_sync_sec, pc.host_sec, sound_speed_,
+                            p_.owtt, &var_rx);
+  }
+  if (oe == OwttError::kNone) {
+    which = "sender ";
+    oe = clockRangeVariance(sender_synced, pp.sender_last_sync_sec, pp.host_sec, sound_speed_,
+                            p_.owtt, &var_tx);
+  }
+  if (oe == OwttError::kNone) {
+    which = "";
+    oe = resolveTravelTime(pp.pkt.tolSec(), toa_modem, pc.host_sec, clock, p_.owtt, &tt);
+  }
   if (oe != OwttError::kNone) {
     if (oe == OwttError::kNotPpsSynced || oe == OwttError::kUtcBad) {
       ++stats_.rejected_clock;
+    } else if (oe == OwttError::kClockNeverSynced) {
+      ++stats_.rejected_clock_never_synced;
+    } else if (oe == OwttError::kClockStale) {
+      ++stats_.rejected_clock_stale;
     } else {
       ++stats_.rejected_other;
     }
-    if (out_.status) out_.status("warn", std::string("ping rejected: ") + owttErrorName(oe));
+    if (out_.status) {
+      out_.status("warn", std::string("ping rejected: ") + which + owttErrorName(oe));
+    }
     return;
   }
   OwttResult r;
@@ -262,7 +318,12 @@ void ModemEngine::tryPair() {
   r.travel_time_sec = tt;
   r.sound_speed_mps = sound_speed_;
   r.range_m = tt * sound_speed_;
-  r.range_variance = p_.range_sigma_m * p_.range_sigma_m;
+  // The two clocks' errors are independent: their variances add.
+  r.clock_degraded = !clock.pps_synced || !sender_synced;
+  r.clock_variance = var_rx + var_tx;
+  const double base_sigma_m =
+      r.clock_degraded && p_.range_sigma_m == 0.0 ? p_.unsynced_range_sigma_m : p_.range_sigma_m;
+  r.range_variance = base_sigma_m * base_sigma_m + r.clock_variance;
   r.range_rate_valid = pc.cst.dop_valid && std::fabs(pc.cst.dop) <= p_.max_abs_doppler_mps;
   // "+ 0.0" turns a -0.0 from negating a zero Doppler into +0.0.
   r.range_rate_mps =
@@ -275,6 +336,7 @@ void ModemEngine::tryPair() {
   r.clock_mode = pc.cst.toa_mode;
   r.seq = pp.pkt.seq;
   ++stats_.ranges;
+  if (r.clock_degraded) ++stats_.ranges_clock_degraded;
   stats_.last_toa_host_sec = pc.host_sec;
   if (out_.range) out_.range(r);
 }

@@ -34,6 +34,10 @@ const char* owttErrorName(OwttError e) {
       return "travel time out of range";
     case OwttError::kNotFinite:
       return "non-finite input";
+    case OwttError::kClockNeverSynced:
+      return "clock never PPS-synced";
+    case OwttError::kClockStale:
+      return "clock unsynced for too long";
   }
   return "unknown";
 }

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "micromodem_driver/protocol/can_packet.h"
+#include "micromodem_driver/protocol/clock_sync.h"
 #include "micromodem_driver/protocol/nmea.h"
 #include "micromodem_driver/protocol/owtt.h"
 #include "micromodem_driver/protocol/sentences.h"
@@ -48,14 +49,21 @@ struct EngineParams {
 
   // Vehicle role.
   std::set<int> accepted_src;  ///< CAN packets from other ids are dropped; empty = none
-  OwttParams owtt;
-  bool require_sender_sync = false;      ///< drop packets whose sender flags lack PPS sync
+  OwttParams owtt;  ///< travel-time limits and the clock model (require_pps, clock_drift, ...)
+  /// Drop packets whose sender flags lack PPS sync (the sender's strict mode). When false, a
+  /// sender that lost PPS is treated like the receiver: inflated, or refused when too old.
+  bool require_sender_sync = false;
   bool doppler_positive_closing = true;  ///< sign of the modem's Doppler, see README
   double max_abs_doppler_mps = 3.0;      ///< |dop| above this marks range-rate invalid (m/s)
   double range_sigma_m = 0.0;            ///< published range SD (m); 0 = estimator default
   double range_rate_sigma_mps = 0.0;     ///< published range-rate SD (m/s); 0 = estimator default
   double pair_timeout_sec = 3.0;         ///< max gap between $CARXD and its $CACST (s)
   double sound_speed_mps = 1500.0;       ///< initial sound speed (m/s)
+
+  /// Base range SD (m) under the clock term of a range from an unsynced clock when
+  /// range_sigma_m is 0: "estimator default" (variance 0) cannot be added to. Keep it equal to
+  /// the estimator's (can_nav sigma_range_m, 1 m).
+  double unsynced_range_sigma_m = 1.0;
 };
 
 /// One OWTT range ready to publish.
@@ -67,7 +75,9 @@ struct OwttResult {
   double travel_time_sec = 0.0;
   double sound_speed_mps = 0.0;
   double range_m = 0.0;
-  double range_variance = 0.0;  ///< m^2
+  double range_variance = 0.0;  ///< m^2; 0 = estimator default (synced clocks, range_sigma_m 0)
+  double clock_variance = 0.0;  ///< m^2, the clocks' drift share of range_variance (0 if synced)
+  bool clock_degraded = false;  ///< a clock was not PPS-synced; range_variance is inflated
   double range_rate_mps = 0.0;  ///< positive opening
   double range_rate_variance = 0.0;
   bool range_rate_valid = false;
@@ -105,7 +115,7 @@ struct EngineStats {
   uint64_t modem_bad_crc = 0;  ///< $CAMSG,BAD_CRC and $CACST mode 1
   uint64_t packet_timeouts = 0;
   uint64_t ranges = 0;
-  uint64_t rejected_clock = 0;  ///< pings rejected for clock mode
+  uint64_t rejected_clock = 0;  ///< strict: require_pps, require_utc_good, require_sender_sync
   uint64_t rejected_other = 0;  ///< ambiguous / out of range / unpaired
   uint64_t tol_mismatch = 0;    ///< ship: $CAXST time != predicted TOL
   uint64_t modem_errors = 0;    ///< $CAERR
@@ -115,6 +125,14 @@ struct EngineStats {
   double last_xst_tol_error_sec = 0.0;
   double modem_clock_skew_sec = 0.0;  ///< modem minus host, from the last clock reply
   std::string firmware;
+
+  // Clock faults (clock_sync.h), either clock: this modem's or the sender's.
+  uint64_t rejected_clock_never_synced = 0;  ///< a clock not synced and never seen synced
+  uint64_t rejected_clock_stale = 0;         ///< unsynced longer than owtt.max_unsynced_age_sec
+  uint64_t ranges_clock_degraded = 0;        ///< ranges published with a clock-inflated variance
+  double clock_last_sync_sec = 0.0;  ///< host UTC (s) this modem was last seen synced; 0 = never
+  /// sender id -> host UTC (s) of its last packet flagged PPS-synced (vehicle)
+  std::map<int, double> sender_clock_last_sync_sec;
 };
 
 /// Callbacks the engine uses.
@@ -137,6 +155,15 @@ class ModemEngine {
 
   /// Keep-alive query line.
   std::string keepAliveLine() const;
+
+  /**
+   * @brief Tell the engine a clock-set line was written to the modem.
+   *
+   * A modem last seen without PPS takes the set from the host's timing, not from the PPS grid,
+   * so its last sync no longer bounds its error and is forgotten (ranges timed by it are then
+   * refused until it syncs again). A synced modem applies the set on a PPS edge: kept.
+   */
+  void onClockSetSent();
 
   /**
    * @brief Handle one raw line from the modem.
@@ -166,14 +193,20 @@ class ModemEngine {
   void tryPair();
   void onDrq(const Drq& d, double host_sec);
 
+  void observeOwnClock(int raw_mode, double host_sec);
+
+  // Each keeps its clock's last sync as of the line itself: a later line must not change the
+  // age of the clock that timed this one.
   struct PendingPacket {
     CanPacket pkt;
     int dest = 0;
     double host_sec = 0.0;
+    std::optional<double> sender_last_sync_sec;
   };
   struct PendingCst {
     Cst cst;
     double host_sec = 0.0;
+    std::optional<double> receiver_last_sync_sec;
   };
 
   EngineParams p_;
@@ -185,7 +218,9 @@ class ModemEngine {
   std::optional<PendingPacket> pending_pkt_;
   std::optional<PendingCst> pending_cst_;
   std::optional<double> predicted_tol_;  // ship: TOL of the packet in flight
-  int own_clock_mode_ = -1;              // ship: clock mode from the last $CAXST
+  int own_clock_mode_ = -1;              // last clock mode of this modem ($CAXST/$CACST/$CATOA)
+  ClockSyncTracker own_clock_;
+  std::map<int, ClockSyncTracker> sender_clocks_;  // by sender id
 };
 
 }  // namespace protocol

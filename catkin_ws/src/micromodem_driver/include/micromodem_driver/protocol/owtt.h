@@ -30,20 +30,33 @@ ClockStatus decodeClockMode(int raw, ClockModeFormat fmt);
 struct OwttParams {
   double min_travel_time_sec = 0.0;  ///< reject below this (s)
   double max_travel_time_sec = 7.0;  ///< reject above this (s); ~10 km at 1500 m/s
-  bool require_pps = true;           ///< reject when the receiver clock is not PPS-synced
+  /// Reject when the receiver clock is not PPS-synced (the strict mode). When false, a range
+  /// from a clock that lost PPS is kept with its variance inflated by the drift since its last
+  /// sync (clock_sync.h), and refused past max_unsynced_age_sec or when it never synced.
+  bool require_pps = false;
   bool require_utc_good = false;     ///< reject when the receiver clock's whole second is bad
   double host_rx_latency_sec = 0.1;  ///< typical delay from TOA to the host reading $CACST (s)
   double max_host_error_sec = 0.45;  ///< reject when host and modem disagree by more than this
+  /// Rate error of a clock that lost PPS (s/s, dimensionless), taken as one standard deviation.
+  /// 1e-6: a temperature-compensated crystal (TCXO) is specified to about +-1 ppm over
+  /// temperature; an oven-controlled or atomic clock is 1e-8 or better.
+  double clock_drift = 1e-6;
+  /// Refuse ranges from a clock last PPS-synced longer ago than this (s). 600 s: at 1e-6 the
+  /// clock term (0.9 m SD at 1500 m/s) has grown to about the 1 m range SD, and a constant-rate
+  /// drift model is a guess that gets worse with time (the crystal warms or cools on a dive).
+  double max_unsynced_age_sec = 600.0;
 };
 
 /// Why a TOA/TOL pair did not give a travel time.
 enum class OwttError {
   kNone = 0,
-  kNotPpsSynced,  ///< receiver clock mode says no PPS
-  kUtcBad,        ///< require_utc_good and the receiver's UTC is not good
-  kAmbiguous,     ///< the host-clock estimate is too far from a whole-second candidate
-  kOutOfRange,    ///< travel time outside [min, max]
-  kNotFinite,     ///< NaN or Inf input
+  kNotPpsSynced,      ///< receiver clock mode says no PPS
+  kUtcBad,            ///< require_utc_good and the receiver's UTC is not good
+  kAmbiguous,         ///< the host-clock estimate is too far from a whole-second candidate
+  kOutOfRange,        ///< travel time outside [min, max]
+  kNotFinite,         ///< NaN or Inf input
+  kClockNeverSynced,  ///< a clock is not PPS-synced and was never seen synced
+  kClockStale,        ///< a clock is not PPS-synced and its last sync is too old
 };
 
 /// Stable name of an OwttError.
