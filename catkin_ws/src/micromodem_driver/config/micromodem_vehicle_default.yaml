@@ -19,13 +19,19 @@ toa_age_warn_s: 120.0         # s without a TOA before diagnostics go WARN
 nvram: ["SRC,2", "SNV,1", "CST,1", "XST,1", "REV,1", "TOA,0"]
 vehicle:
   accepted_src: [1]           # CAN packets are accepted only from these modem ids
-  require_pps: true           # reject pings whose receiver clock mode says not PPS-synced
+  # Clocks that lost PPS (README "Clock faults"): a range is kept with its variance inflated by
+  # (c * clock_drift * age)^2 per unsynced clock, age = time since that clock was last seen
+  # PPS-synced; refused past max_unsynced_age_s or when the clock was never seen synced.
+  require_pps: false          # true: reject every ping whose receiver clock is not PPS-synced
+  clock_drift: 1.0e-6         # s/s, rate error of a free-running clock (TCXO ~1 ppm; OCXO 1e-8)
+  max_unsynced_age_s: 600.0   # s; older last sync = refused (0.9 m clock SD at 1e-6 and 1500 m/s)
+  unsynced_range_sigma_m: 1.0 # m, base SD under the clock term when range_sigma_m is 0 (= can_nav sigma_range_m)
   require_utc_good: false     # true: also reject when the modem's whole second is not UTC
   host_rx_latency_s: 0.1      # s, TOA to the host reading $CACST; used when UTC is not good
   max_host_error_s: 0.45      # s (< 0.5), refuse whole-second resolution beyond this
   min_travel_time_s: 0.0      # s
   max_travel_time_s: 7.0      # s (about 10 km at 1500 m/s)
-  require_sender_sync: false  # true: drop packets whose sender flags lack PPS sync
+  require_sender_sync: false  # true: drop packets whose sender flags lack PPS sync (else inflated)
   doppler_positive_closing: true  # modem Doppler sign assumption, see README (uncertain)
   max_abs_doppler_mps: 3.0    # m/s; larger |dop| marks range-rate invalid
   range_sigma_m: 0.0          # m, published range SD; 0 = let the estimator decide

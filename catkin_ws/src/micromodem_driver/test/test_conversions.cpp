@@ -95,6 +95,24 @@ TEST(Conversions, DiagnosticLevels) {
   }
   EXPECT_TRUE(found);
   EXPECT_TRUE(found_age);
+  auto value = [](const diagnostic_msgs::DiagnosticStatus& st, const std::string& k) {
+    for (const auto& kv : st.values) {
+      if (kv.key == k) return kv.value;
+    }
+    return std::string("missing");
+  };
+  EXPECT_EQ("-1", value(d, "clock_sync_age_sec"));  // never seen synced
+  in.engine.clock_last_sync_sec = 970.0;
+  in.engine.sender_clock_last_sync_sec[1] = 995.0;
+  in.engine.ranges_clock_degraded = 2;
+  in.engine.rejected_clock_never_synced = 3;
+  in.engine.rejected_clock_stale = 4;
+  const auto d2 = toDiagnostic(in);
+  EXPECT_EQ("30", value(d2, "clock_sync_age_sec"));
+  EXPECT_EQ("5", value(d2, "sender_clock_sync_age_sec/1"));
+  EXPECT_EQ("2", value(d2, "ranges_clock_degraded"));
+  EXPECT_EQ("3", value(d2, "rejected_clock_never_synced"));
+  EXPECT_EQ("4", value(d2, "rejected_clock_stale"));
   in.vehicle = false;
   in.engine.last_toa_host_sec = 0.0;
   EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::OK, toDiagnostic(in).level);  // ship: no TOA needed

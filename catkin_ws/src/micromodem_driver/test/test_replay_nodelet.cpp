@@ -58,7 +58,7 @@ TEST(ReplayNodelet, RangesAndCountersFromRecordedLog) {
               for (const auto& kv : st.values) g_diag[kv.key] = kv.value;
             }
           }));
-  ASSERT_TRUE(waitFor([] { return g_ranges.size() >= 2; }, 20.0)) << "no ranges from the nodelet";
+  ASSERT_TRUE(waitFor([] { return g_ranges.size() >= 3; }, 20.0)) << "no ranges from the nodelet";
   // Let any extra (wrong) range arrive before counting.
   ros::WallDuration(0.5).sleep();
   checkRanges();
@@ -68,7 +68,7 @@ TEST(ReplayNodelet, RangesAndCountersFromRecordedLog) {
 
 void checkRanges() {
   std::lock_guard<std::mutex> lk(g_m);
-  ASSERT_EQ(2u, g_ranges.size());
+  ASSERT_EQ(3u, g_ranges.size());
   // Sound speed from T/S/depth (Mackenzie 25 degC, 35, 1000 m = 1550.744 m/s).
   const double c = 1550.744;
   const auto& r1 = g_ranges[0];
@@ -89,16 +89,25 @@ void checkRanges() {
   EXPECT_TRUE(r1.ship_position_valid);
   EXPECT_EQ(3, r1.clock_mode);
   EXPECT_DOUBLE_EQ(1.0, r1.range_variance);  // range_sigma 1 m in the test params
-  // Second: v0 CST, clock mode 2 with the modem 17 s off, 1.2 s travel time.
+  // Second: receiver clock mode 1 (PPS lost) 5 s after its last synced $CACST (host 1797076816.82,
+  // for the packet from the wrong source): kept, the variance inflated by the default drift
+  // 1e-6 s/s over 5 s (require_pps false in the default YAML).
   const auto& r2 = g_ranges[1];
-  EXPECT_NEAR(1.2, r2.travel_time, 1e-6);
-  EXPECT_NEAR(1.2 * c, r2.range, 2e-3);
-  EXPECT_DOUBLE_EQ(1.2, r2.range_rate);
-  EXPECT_EQ(2, r2.clock_mode);
+  EXPECT_EQ(1, r2.clock_mode);
+  EXPECT_NEAR(0.6, r2.travel_time, 1e-6);
+  const double clock_sd = c * 1e-6 * 5.0;
+  EXPECT_NEAR(1.0 + clock_sd * clock_sd, r2.range_variance, 1e-9);
+  // Third: v0 CST, clock mode 2 with the modem 17 s off, 1.2 s travel time.
+  const auto& r3 = g_ranges[2];
+  EXPECT_NEAR(1.2, r3.travel_time, 1e-6);
+  EXPECT_NEAR(1.2 * c, r3.range, 2e-3);
+  EXPECT_DOUBLE_EQ(1.2, r3.range_rate);
+  EXPECT_EQ(2, r3.clock_mode);
+  EXPECT_DOUBLE_EQ(1.0, r3.range_variance);  // PPS-synced: not inflated
 }
 
 void checkDiagnostics() {
-  ASSERT_TRUE(waitFor([] { return diagValue("ranges") == 2; }, 10.0));
+  ASSERT_TRUE(waitFor([] { return diagValue("ranges") == 3; }, 10.0));
   std::lock_guard<std::mutex> lk(g_m);
   EXPECT_EQ(1, diagValue("checksum_errors"));
   EXPECT_EQ(1, diagValue("frame_errors"));    // the oversize line
@@ -106,7 +115,10 @@ void checkDiagnostics() {
   EXPECT_EQ(1, diagValue("parse_errors"));
   EXPECT_EQ(1, diagValue("can_crc_errors"));
   EXPECT_EQ(1, diagValue("can_wrong_src"));
-  EXPECT_EQ(1, diagValue("rejected_clock_mode"));
+  EXPECT_EQ(0, diagValue("rejected_clock_mode"));  // strict require_pps is off by default
+  EXPECT_EQ(1, diagValue("ranges_clock_degraded"));
+  EXPECT_EQ(0, diagValue("rejected_clock_never_synced"));
+  EXPECT_EQ(0, diagValue("rejected_clock_stale"));
   EXPECT_EQ(1, diagValue("connected"));
 }
 
@@ -127,6 +139,25 @@ TEST(LoadParams, SlotsRequiredKeysAndRanges) {
   ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
   EXPECT_EQ(6u, t.slots.size());  // paper Table 2 default
   EXPECT_EQ(std::set<int>{1}, e.accepted_src);
+  EXPECT_FALSE(e.owtt.require_pps);
+  EXPECT_DOUBLE_EQ(1e-6, e.owtt.clock_drift);
+  EXPECT_DOUBLE_EQ(600.0, e.owtt.max_unsynced_age_sec);
+  EXPECT_DOUBLE_EQ(1.0, e.unsynced_range_sigma_m);
+  pnh.setParam("vehicle/clock_drift", -1e-6);
+  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_NE(std::string::npos, err.find("clock_drift")) << err;
+  pnh.setParam("vehicle/clock_drift", 1e-4);  // x 600 s: too much for the whole second
+  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  pnh.setParam("vehicle/max_unsynced_age_s", 60);  // 1e-4 x 60 s = 6 ms: fine
+  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
+  EXPECT_DOUBLE_EQ(60.0, e.owtt.max_unsynced_age_sec);
+  pnh.setParam("vehicle/unsynced_range_sigma_m", 0.0);
+  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  pnh.deleteParam("vehicle/unsynced_range_sigma_m");
+  e = mp::EngineParams();  // loadParams defaults to what *e holds
+  pnh.setParam("vehicle/require_pps", true);
+  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
+  EXPECT_TRUE(e.owtt.require_pps);
   XmlRpc::XmlRpcValue slots;
   slots.setSize(2);
   slots[0]["offset_s"] = 0.0;

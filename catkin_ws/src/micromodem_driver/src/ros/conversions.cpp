@@ -109,6 +109,9 @@ diagnostic_msgs::DiagnosticStatus toDiagnostic(const DiagInput& in) {
   kvn(&d, "packet_timeouts", e.packet_timeouts);
   kvn(&d, "ranges", e.ranges);
   kvn(&d, "rejected_clock_mode", e.rejected_clock);
+  kvn(&d, "rejected_clock_never_synced", e.rejected_clock_never_synced);
+  kvn(&d, "rejected_clock_stale", e.rejected_clock_stale);
+  kvn(&d, "ranges_clock_degraded", e.ranges_clock_degraded);
   kvn(&d, "rejected_other", e.rejected_other);
   kvn(&d, "tol_mismatch", e.tol_mismatch);
   kvn(&d, "modem_errors", e.modem_errors);
@@ -116,6 +119,12 @@ diagnostic_msgs::DiagnosticStatus toDiagnostic(const DiagInput& in) {
   kvn(&d, "clock_mode", e.last_clock_mode);
   kvn(&d, "last_toa_age_sec", toa_age);
   kvn(&d, "modem_clock_skew_sec", e.modem_clock_skew_sec);
+  // -1 = never seen PPS-synced (as last_toa_age_sec).
+  kvn(&d, "clock_sync_age_sec",
+      e.clock_last_sync_sec > 0.0 ? in.now_sec - e.clock_last_sync_sec : -1.0);
+  for (const auto& s : e.sender_clock_last_sync_sec) {
+    kvn(&d, "sender_clock_sync_age_sec/" + std::to_string(s.first), in.now_sec - s.second);
+  }
   kvn(&d, "tdma_slots_fired", in.tdma.fired);
   kvn(&d, "tdma_resyncs", in.tdma.resyncs);
   kvn(&d, "sound_speed_mps", in.sound_speed_mps);

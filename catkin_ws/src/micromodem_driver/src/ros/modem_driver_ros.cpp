@@ -10,6 +10,7 @@
 #include "marine_io/replay.h"
 #include "marine_io/ros/params.h"
 #include "marine_io/serial_port.h"
+#include "micromodem_driver/protocol/clock_sync.h"
 #include "micromodem_driver/protocol/sentences.h"
 #include "micromodem_driver/ros/conversions.h"
 
@@ -178,6 +179,11 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
       pnh, "vehicle/min_travel_time_s", "vehicle/min_travel_time", e->owtt.min_travel_time_sec, n);
   e->owtt.max_travel_time_sec = getRenamed(
       pnh, "vehicle/max_travel_time_s", "vehicle/max_travel_time", e->owtt.max_travel_time_sec, n);
+  e->owtt.clock_drift = get<double>(pnh, "vehicle/clock_drift", e->owtt.clock_drift, n);
+  e->owtt.max_unsynced_age_sec =
+      get<double>(pnh, "vehicle/max_unsynced_age_s", e->owtt.max_unsynced_age_sec, n);
+  e->unsynced_range_sigma_m =
+      get<double>(pnh, "vehicle/unsynced_range_sigma_m", e->unsynced_range_sigma_m, n);
   e->require_sender_sync = get<bool>(pnh, "vehicle/require_sender_sync", e->require_sender_sync, n);
   e->doppler_positive_closing =
       get<bool>(pnh, "vehicle/doppler_positive_closing", e->doppler_positive_closing, n);
@@ -193,6 +199,11 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
       !(e->owtt.max_host_error_sec > 0.0 && e->owtt.max_host_error_sec < 0.5) ||
       e->range_sigma_m < 0.0 || e->range_rate_sigma_mps < 0.0) {
     *error = "vehicle/* limits out of range (max_host_error must be in (0, 0.5))";
+    return false;
+  }
+  if (!checkClockParams(e->owtt, error)) return false;
+  if (!(e->unsynced_range_sigma_m > 0.0)) {
+    *error = "vehicle/unsynced_range_sigma_m must be > 0 (m)";
     return false;
   }
 
@@ -425,6 +436,7 @@ void ModemDriverRos::clockLoop() {
     {
       std::lock_guard<std::mutex> elk(engine_mtx_);
       line = engine_->clockSetLine(boundary + 1.0);
+      engine_->onClockSetSent();
     }
     sendLine(line);
     lk.lock();
