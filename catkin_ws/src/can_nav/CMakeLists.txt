@@ -49,7 +49,8 @@ add_library(${PROJECT_NAME}_core
 )
 # GeographicLib's headers live in /usr/include, already on every path.
 target_include_directories(${PROJECT_NAME}_core PUBLIC include ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(${PROJECT_NAME}_core PUBLIC Ceres::ceres ${GeographicLib_LIBRARIES} Threads::Threads)
+target_link_libraries(${PROJECT_NAME}_core PUBLIC marine_io Ceres::ceres ${GeographicLib_LIBRARIES}
+  Threads::Threads)
 target_compile_options(${PROJECT_NAME}_core PRIVATE -Wall -Wextra)
 
 # YAML files of the estimator (model and parameters); ROS-free as well.

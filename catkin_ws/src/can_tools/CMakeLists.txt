@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS can_msgs can_nav rosbag sensor_msgs)
-# marine_io only for marine_io_ros_free() (CMake): nothing here links it.
+# marine_io for marine_io_ros_free() (CMake) and, through can_nav_core, its sound-speed profiles.
 find_package(marine_io REQUIRED)
 # imgcodecs only for the tests that read figures back: linked into a tool it pulls GDAL and
 # about 120 more libraries into its start-up (0.1-0.15 s per run); src/png.cpp writes them.

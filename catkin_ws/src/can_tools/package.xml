@@ -9,7 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>can_msgs</depend>
   <depend>can_nav</depend>
-  <build_depend>marine_io</build_depend>
+  <depend>marine_io</depend>
   <depend>libceres-dev</depend>
   <depend>libopencv-dev</depend>
   <depend>zlib</depend>

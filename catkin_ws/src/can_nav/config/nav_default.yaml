@@ -47,6 +47,11 @@ q_heading_bias: 2.0e-5      # compass bias random walk (rad/sqrt(s))
 q_current: 3.0e-4           # water current random walk (m/s/sqrt(s))
 q_current_rate: 6.0e-6       # random walk of the current's rate (m/s^2/sqrt(s)): it can turn within half an hour
 init_sigma_current_rate_mps2: 5.0e-5  # (m/s^2): 0.09 m/s in half an hour
+# The ranges' scale error (a sound speed that is wrong): a state, or each range's variance.
+estimate_range_scale: true
+sigma_sound_speed_constant: 0.015  # prior sigma of the scale with one configured speed (fraction: 1.5 %)
+sigma_sound_speed_profile: 0.003   # the same with a sound-speed profile (0.3 %)
+q_range_scale: 1.0e-5              # its random walk (1/sqrt(s)): ~1 m/s of drift in an hour
 # Model velocity error (estimate_model_error): first-order Gauss-Markov, body frame.
 model_error_sigma_surge_mps: 0.03  # stationary standard deviation of the surge error (m/s)
 model_error_sigma_sway_mps: 0.02   # the same for sway (m/s)
@@ -90,6 +95,9 @@ tdma_cycle_s: 30.0            # (s), cycles start at UTC :00 and :30
 tol_slots_s: [5.0, 10.0, 15.0]  # ship CAN launch offsets within the cycle (s)
 clone_max_age_s: 20.0         # ship clones older than this are marginalized (s)
 clone_match_tolerance_s: 0.005  # |TOL - clone time| to use a clone (s)
+clock_second_check: true      # repair a range whose TOA second is wrong (it misses the prior by whole seconds of sound), refuse it when ambiguous
+clock_second_sigmas: 5.0      # the miss less the whole seconds must be within this many prior sigmas
+clock_second_max: 2           # and at most this many seconds
 # range_rate_lag_s: 0.0       # fuse a range-rate this long after its TOA, once ship fixes after TOL are in (s; 0 = at TOA); the variant sets it: 10 for can_dyn
 # range_rate_split: 0.0       # with a lag, the share of a range-rate's information fused at TOA (variance / share; the rest, variance / (1 - share), after the lag); the variant sets it: 0.1 for can_dyn
 default_ship_depth_m: 1.0     # ship transducer depth when the packet has none (m)

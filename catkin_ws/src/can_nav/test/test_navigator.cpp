@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 #include <Eigen/Cholesky>
 
@@ -19,6 +20,19 @@ NavParams kinParams() {
   p.applyVariant(Variant::kCanKin);
   p.init_surge = 0.0;
   p.use_range_rate = false;
+  // The ranges of these tests are exact up to their noise: the sound speed is known. The
+  // scale's own tests use scaleParams().
+  p.estimate_range_scale = false;
+  p.sigma_sound_speed_constant = 1e-9;
+  return p;
+}
+
+// kinParams with the range-scale state and its default prior (a speed from one constant).
+NavParams scaleParams() {
+  NavParams p = kinParams();
+  const NavParams defaults;
+  p.estimate_range_scale = defaults.estimate_range_scale;
+  p.sigma_sound_speed_constant = defaults.sigma_sound_speed_constant;
   return p;
 }
 
@@ -892,4 +906,200 @@ TEST(Navigator, TheCompassAloneTeachesNothingAboutItsBias) {
   nav.processUntil(kT0 + 2.0);
   EXPECT_NEAR(nav.covariance()(b, b), prior, 1e-3 * prior);
   EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
+}
+
+namespace {
+
+// A still vehicle at the origin, ship fixes every second, and ranges from a ship that circles
+// 200 m around a point 250 m north of it (one turn in `turn_s`: its bearing swings +-53 deg),
+// read with a sound speed (1 + scale) times the water's. `edit` may change each range before
+// it is added. Runs `cycles` TDMA cycles.
+struct RangedStill {
+  double scale = 0.0;
+  double turn_s = 600.0;
+  int cycles = 20;
+  std::function<void(int, RangeMeasurement*)> edit;
+  Eigen::Vector2d ship(double t) const {
+    const double a = 2.0 * kPi * (t - kT0) / turn_s;
+    return Eigen::Vector2d(250.0 + 200.0 * std::cos(a), 200.0 * std::sin(a));
+  }
+  void run(Navigator* nav) const {
+    initStill(nav, kT0);
+    const double c = 1500.0, ship_depth = 1.0;
+    int k = 0;
+    for (int cycle = 0; cycle < cycles; ++cycle) {
+      for (double slot : {5.0, 10.0, 15.0}) {
+        const double tol = kT0 + 30.0 * cycle + slot;
+        const double distance = std::hypot(ship(tol).norm(), ship_depth);
+        RangeMeasurement m;
+        m.tol = tol;
+        m.toa = tol + distance / (c / (1.0 + scale));  // the water's speed
+        m.range = (m.toa - tol) * c;                    // the speed the range was told
+        m.sound_speed = c;
+        m.ship_depth = ship_depth;
+        if (edit) edit(k, &m);
+        ++k;
+        nav->addRange(m);
+      }
+      for (double t = kT0 + 30.0 * cycle + 1.0; t <= kT0 + 30.0 * (cycle + 1); t += 1.0) {
+        const Eigen::Vector2d s = ship(t);
+        feedStill(nav, t, s(0), s(1));
+        nav->processUntil(t);
+      }
+    }
+  }
+};
+
+double nees2(const Estimate& e) {
+  const Eigen::Vector2d d = e.position.head<2>();  // the truth is the origin
+  return d.dot(e.position_cov.topLeftCorner<2, 2>().inverse() * d);
+}
+
+}  // namespace
+
+TEST(Navigator, TheRangeScaleStateLearnsASoundSpeedOnePercentOff) {
+  // Told 1 % too fast a speed, every range reads 1 % long: 0.5-4.5 m here. A ship whose bearing
+  // swings tells that from a position error (a scale moves the vehicle away from every bearing
+  // at once); the filter must find the scale and stay honest about the position.
+  RangedStill dive;
+  dive.scale = 0.01;
+  dive.cycles = 40;
+  NavParams p = scaleParams();
+  // A vehicle that holds still and knows it: what is left to learn is the ranges' scale.
+  p.q_accel_linear = 0.002;
+  p.q_position = 1e-3;
+  Navigator nav(p, defaultRemusModel());
+  dive.run(&nav);
+  const Estimate e = nav.estimate();
+  EXPECT_NEAR(e.range_scale, 0.01, 3.0 * e.range_scale_sigma);
+  EXPECT_LT(e.range_scale_sigma, 0.003);  // from 0.015: the circling ship teaches it
+  EXPECT_LT(nees2(e), 11.83);             // truth inside the 3-sigma ellipse
+  EXPECT_EQ(nav.rangesUsed(), 120u);
+
+  // Told the speed is exact (the filter before the state), it is confidently wrong: the ranges
+  // pull the vehicle 3 m south, away from the ship, with a sigma of a metre.
+  NavParams exact = p;
+  exact.estimate_range_scale = false;
+  exact.sigma_sound_speed_constant = 1e-9;
+  Navigator trusting(exact, defaultRemusModel());
+  dive.run(&trusting);
+  EXPECT_GT(nees2(trusting.estimate()), 11.83);
+  EXPECT_GT(nees2(trusting.estimate()), 4.0 * nees2(e));
+}
+
+TEST(Navigator, WithoutTheScaleStateARangeCarriesTheSpeedsUncertainty) {
+  // The first range's innovation variance grows by (r sigma_c / c)^2 and by nothing else.
+  auto first_range_variance = [](double sigma) {
+    NavParams p = scaleParams();
+    p.estimate_range_scale = false;
+    p.sigma_sound_speed_constant = sigma;
+    Navigator nav(p, defaultRemusModel());
+    double s = 0.0, r = 0.0;
+    nav.setUpdateCallback([&](const UpdateRecord& rec) {
+      if (rec.sensor == Sensor::kRange && s == 0.0) s = rec.innovation_variance(0);
+    });
+    RangedStill dive;
+    dive.cycles = 1;
+    dive.edit = [&](int k, RangeMeasurement* m) {
+      if (k == 0) r = m->range;
+    };
+    dive.run(&nav);
+    nav.setUpdateCallback(nullptr);
+    return std::make_pair(s, r);
+  };
+  const auto tight = first_range_variance(1e-9);
+  const auto wide = first_range_variance(0.015);
+  // The filter's own prediction of the range differs from the measured one by its innovation
+  // only, far below a metre here, so r is the measured range to 1e-3.
+  EXPECT_NEAR(wide.first - tight.first, std::pow(wide.second * 0.015, 2),
+              1e-2 * std::pow(wide.second * 0.015, 2));
+}
+
+TEST(Navigator, ARangeWhoseToaSecondIsWrongIsRepairedAndCounted) {
+  // The TOA's whole second comes from a host clock; one second off, the range is 1500 m
+  // long. The filter must move it back to its real TOA and fuse it as the right range.
+  RangedStill clean, faulty;
+  faulty.edit = [](int k, RangeMeasurement* m) {
+    if (k == 7 || k == 20 || k == 31) {
+      m->toa += 1.0;
+      m->range += 1500.0;
+    }
+  };
+  Navigator a(scaleParams(), defaultRemusModel()), b(scaleParams(), defaultRemusModel());
+  clean.run(&a);
+  faulty.run(&b);
+  EXPECT_EQ(b.clockSecondRepairs(), 3u);
+  EXPECT_EQ(b.rejections().at("clock_second_repaired:range"), 3u);
+  EXPECT_EQ(b.rangesUsed(), a.rangesUsed());
+  // A still vehicle is where it was a second earlier: the repaired ranges are the clean ones.
+  EXPECT_LT((b.estimate().position - a.estimate().position).norm(), 0.05);
+  EXPECT_EQ(a.clockSecondRepairs(), 0u);
+}
+
+TEST(Navigator, AWrongSecondThePriorCannotPlaceIsRefused) {
+  // With the vehicle known only to 280 m, a range 1500 m long could be a second off or the
+  // vehicle could be far away: neither is certain, so the range is refused and counted.
+  NavParams p = scaleParams();
+  p.init_sigma_position = 400.0;
+  p.sigma_vehicle_gps = 400.0;  // the one fix that starts it is as vague
+  Navigator nav(p, defaultRemusModel());
+  RangedStill dive;
+  dive.cycles = 1;
+  dive.edit = [](int k, RangeMeasurement* m) {
+    if (k == 0) {
+      m->toa += 1.0;
+      m->range += 1500.0;
+    }
+  };
+  dive.run(&nav);
+  EXPECT_EQ(nav.rejections().count("clock_second_ambiguous:range"), 1u);
+  EXPECT_EQ(nav.clockSecondRepairs(), 0u);
+  EXPECT_EQ(nav.rangesUsed(), 2u);
+}
+
+TEST(Navigator, AProfileRescalesEachRangeToItsSpeed) {
+  // Ranges told 1500 m/s in 1482 m/s water, with a profile of that water, give the filter
+  // what ranges told 1482 m/s give it (and the profile's narrower prior in both).
+  marine_io::SoundSpeedProfile water;
+  water.depth_m = {0.0, 100.0};
+  water.sound_speed_mps = {1482.0, 1482.0};
+  RangedStill told_1500, told_right;
+  told_1500.scale = 1500.0 / 1482.0 - 1.0;
+  told_right.scale = told_1500.scale;  // the same water
+  told_right.edit = [](int, RangeMeasurement* m) {
+    m->range = (m->toa - m->tol) * 1482.0;
+    m->sound_speed = 1482.0;
+  };
+  Navigator a(scaleParams(), defaultRemusModel()), b(scaleParams(), defaultRemusModel());
+  ASSERT_TRUE(a.setSoundSpeedProfile(water));
+  ASSERT_TRUE(b.setSoundSpeedProfile(water));
+  told_1500.run(&a);
+  told_right.run(&b);
+  EXPECT_LT((a.estimate().position - b.estimate().position).norm(), 1e-6);
+  EXPECT_NEAR(a.estimate().range_scale_sigma, b.estimate().range_scale_sigma, 1e-9);
+  EXPECT_LT(std::abs(a.estimate().range_scale), 3.0 * a.estimate().range_scale_sigma);
+  // A profile that is not one is refused, counted, and changes nothing.
+  marine_io::SoundSpeedProfile bad;
+  bad.depth_m = {10.0, 5.0};
+  bad.sound_speed_mps = {1482.0, 1482.0};
+  EXPECT_FALSE(a.setSoundSpeedProfile(bad));
+  EXPECT_EQ(a.rejections().at("bad_profile:range"), 1u);
+  EXPECT_TRUE(a.hasSoundSpeedProfile());
+}
+
+TEST(Navigator, AProfileArrivingMidDiveRestartsTheScaleFromItsPrior) {
+  RangedStill dive;
+  dive.cycles = 4;
+  Navigator nav(scaleParams(), defaultRemusModel());
+  dive.run(&nav);
+  ASSERT_LT(nav.estimate().range_scale_sigma, 0.015);
+  marine_io::SoundSpeedProfile water;
+  water.depth_m = {0.0};
+  water.sound_speed_mps = {1500.0};
+  ASSERT_TRUE(nav.setSoundSpeedProfile(water));
+  const int k = nav.layout().rangeScale();
+  EXPECT_DOUBLE_EQ(nav.state()(k), 0.0);
+  EXPECT_DOUBLE_EQ(nav.covariance()(k, k), std::pow(scaleParams().sigma_sound_speed_profile, 2));
+  EXPECT_DOUBLE_EQ(nav.covariance().row(k).norm(), scaleParams().sigma_sound_speed_profile *
+                                                       scaleParams().sigma_sound_speed_profile);
 }

@@ -93,6 +93,11 @@ void feedRanges(Filter* f, const std::vector<Eigen::Vector2d>& water,
 NavParams bankParams() {
   NavParams p;
   p.applyVariant(Variant::kCanDyn);  // the three hypotheses
+  // These ranges are exact up to their noise: the sound speed is known, not a 1.5 % guess
+  // (on one straight leg from a ship holding station a scale error and a current look alike;
+  // the scale's own tests are in test_navigator.cpp).
+  p.estimate_range_scale = false;
+  p.sigma_sound_speed_constant = 1e-9;
   return p;
 }
 

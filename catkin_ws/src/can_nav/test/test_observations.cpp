@@ -11,17 +11,20 @@ namespace {
 struct Fixture {
   StateLayout layout;
   Eigen::VectorXd x;
-  Fixture(bool current, bool bias, bool model_error = false, bool current_rate = false) {
+  Fixture(bool current, bool bias, bool model_error = false, bool current_rate = false,
+          bool range_scale = false) {
     layout.has_current = current;
     layout.has_bias = bias;
     layout.has_model_error = model_error;
     layout.has_current_rate = current_rate;
+    layout.has_range_scale = range_scale;
     x = Eigen::VectorXd::Zero(layout.clone(2));  // two clones
     x.head<12>() << 120.0, -40.0, 2.5, 0.03, -0.05, 2.9, 1.3, 0.04, -0.02, 0.0, 0.01, 0.03;
     if (current) x.segment<2>(kCurrentN) << 0.1, -0.12;
     if (bias) x(layout.bias()) = 0.05;
     if (model_error) x.segment<2>(layout.modelError()) << -0.04, 0.02;
     if (current_rate) x.segment<2>(layout.currentRate()) << 1e-4, -2e-4;
+    if (range_scale) x(layout.rangeScale()) = 0.012;
     x.segment<4>(layout.ship()) << 300.0, 200.0, 1.0, -0.5;
     x.segment<4>(layout.clone(0)) << 290.0, 205.0, 1.1, -0.4;
     x.segment<4>(layout.clone(1)) << 295.0, 202.0, 1.0, -0.45;
@@ -39,10 +42,11 @@ void expectJacobian(const std::function<Prediction(const Eigen::VectorXd&)>& pre
 }  // namespace
 
 TEST(Observations, JacobiansMatchNumeric) {
-  for (int extra = 0; extra < 4; ++extra) {
+  for (int extra = 0; extra < 5; ++extra) {
     for (bool bias : {false, true}) {
-      // 0: nothing, 1: current, 2: current + model error, 3: current + rate + model error.
-      Fixture f(extra > 0, bias, extra >= 2, extra == 3);
+      // 0: nothing, 1: current, 2: current + model error, 3: current + rate + model error,
+      // 4: all of those and the range scale.
+      Fixture f(extra > 0, bias, extra >= 2, extra >= 3, extra == 4);
       const StateLayout L = f.layout;
       const int c1 = L.clone(1);
       expectJacobian([&](const Eigen::VectorXd& x) { return predictRange(x, L, c1, 1.0); }, f.x);
@@ -60,8 +64,38 @@ TEST(Observations, JacobiansMatchNumeric) {
             return predictClonedRangeRate(x, L.clone(0), c1, 1.5, -0.2);
           },
           f.x);
+      expectJacobian(
+          [&](const Eigen::VectorXd& x) { return predictRangeRate(x, L, c1, 1.0, false); }, f.x);
+      expectJacobian(
+          [&](const Eigen::VectorXd& x) {
+            return predictClonedRangeRate(x, L.clone(0), c1, 1.5, -0.2, L.rangeScale());
+          },
+          f.x);
     }
   }
+}
+
+TEST(Observations, TheRangeScaleStretchesRangesAndDopplerRangeRates) {
+  // A range reads (1 + s) times the distance; so does a range-rate from a Doppler shift turned
+  // into m/s with the same sound speed, and a d(range)/dt that is not one does not.
+  Fixture plain(true, true, false, true, false);
+  Fixture scaled(true, true, false, true, true);
+  const double s = scaled.x(scaled.layout.rangeScale());
+  const int cp = plain.layout.clone(0), cs = scaled.layout.clone(0);
+  const double r = predictRange(plain.x, plain.layout, cp, 1.0).h(0);
+  EXPECT_NEAR(predictRange(scaled.x, scaled.layout, cs, 1.0).h(0), (1.0 + s) * r, 1e-9);
+  const double rr = predictRangeRate(plain.x, plain.layout, cp, 1.0).h(0);
+  ASSERT_GT(std::abs(rr), 0.1);
+  EXPECT_NEAR(predictRangeRate(scaled.x, scaled.layout, cs, 1.0).h(0), (1.0 + s) * rr, 1e-12);
+  const Prediction independent = predictRangeRate(scaled.x, scaled.layout, cs, 1.0, false);
+  EXPECT_NEAR(independent.h(0), rr, 1e-12);
+  EXPECT_EQ(independent.H(0, scaled.layout.rangeScale()), 0.0);
+  // d range / d s is the distance itself: a 1 % error of the speed is 1 % of the range.
+  EXPECT_NEAR(predictRange(scaled.x, scaled.layout, cs, 1.0).H(0, scaled.layout.rangeScale()), r,
+              1e-9);
+  // The state sits between the current's rate and the ship, and moves the ship by one.
+  EXPECT_EQ(scaled.layout.rangeScale(), plain.layout.ship());
+  EXPECT_EQ(scaled.layout.ship(), plain.layout.ship() + 1);
 }
 
 TEST(Observations, RangeIsBetweenVehicleAndTheChosenClone) {

@@ -33,6 +33,17 @@
                   position; the relative velocity along the (turned) line of sight, with the
                   ship's velocity from a +-15 s fit of its GPS; toa follows.
       ship_gps.csv is unchanged. --seed only sets the tide's phase: the copy is deterministic.
+  harder_dive.py soundspeed SRC DST --percent P [--profile right|none]
+      tells the estimator a sound speed P % off the water's: meta.json's sound_speed_mps becomes
+      (1 + P/100) times the water's (the travel times are the water's, so every range the
+      estimator computes is P % long). --profile right also writes sound_speed_profile.csv
+      with the water's true speed (the dives' water is uniform), as a CTD cast would give it.
+  harder_dive.py clock SRC DST --seed N [--wrong-second 0.03] [--offset-ms 0]
+      clock faults of the vehicle's modem: on a share --wrong-second of the packets the TOA's
+      whole second is one off (+1 s, or -1 s when that keeps toa > tol: toa and
+      travel_time_s both move, as a TOA second read from a wrong host clock does); and a
+      constant ship-to-vehicle clock offset --offset-ms added to every travel time (a range
+      bias of offset x c). The ids of the wrong-second packets go into meta.json.
 
 The copy keeps every other file. It reads truth.csv to make data, as a simulator does; the
 estimators never read it. Standard library only.
@@ -349,6 +360,51 @@ def current(a):
           (a.dst, a.profile, cur[0][0], cur[0][1], c_end[0], c_end[1], math.hypot(dn[-1], de[-1])))
 
 
+def soundspeed(a):
+    meta = copy_dive(a.src, a.dst)
+    water = meta['sound_speed_mps']
+    meta['sound_speed_mps'] = round(water * (1.0 + a.percent / 100.0), 4)
+    profile = os.path.join(a.dst, 'sound_speed_profile.csv')
+    if os.path.exists(profile):
+        os.remove(profile)
+    if a.profile == 'right':
+        # Uniform water: the same speed from the surface to below the deepest point of the dive.
+        write(profile, [{'depth_m': 0.0, 'sound_speed_mps': water},
+                        {'depth_m': 100.0, 'sound_speed_mps': water}],
+              ['depth_m', 'sound_speed_mps'])
+    meta['harder'] = {'kind': 'soundspeed', 'percent': a.percent, 'water_sound_speed_mps': water,
+                      'profile': a.profile}
+    json.dump(meta, open(os.path.join(a.dst, 'meta.json'), 'w'), indent=2)
+    print('%s: sound_speed_mps %.2f for water of %.2f (%+.2f %%), profile %s' %
+          (a.dst, meta['sound_speed_mps'], water, a.percent, a.profile))
+
+
+def clock(a):
+    rnd = random.Random(a.seed)
+    meta = copy_dive(a.src, a.dst)
+    rows = read(os.path.join(a.src, 'owtt.csv'))
+    fields = list(rows[0].keys())
+    wrong = []
+    for i, r in enumerate(rows):
+        tt = float(r['travel_time_s']) + a.offset_ms / 1000.0
+        toa = float(r['tol']) + tt
+        if rnd.random() < a.wrong_second:
+            k = 1.0 if rnd.random() < 0.5 or tt < 1.0 else -1.0
+            toa += k
+            tt += k
+            wrong.append(i)
+        r['travel_time_s'] = '%.6f' % tt
+        r['toa'] = '%.6f' % toa
+    # toa is the file's time column: keep it sorted.
+    order = sorted(range(len(rows)), key=lambda i: float(rows[i]['toa']))
+    write(os.path.join(a.dst, 'owtt.csv'), [rows[i] for i in order], fields)
+    meta['harder'] = {'kind': 'clock', 'seed': a.seed, 'wrong_second': a.wrong_second,
+                      'offset_ms': a.offset_ms, 'wrong_second_rows': wrong}
+    json.dump(meta, open(os.path.join(a.dst, 'meta.json'), 'w'), indent=2)
+    print('%s: %d of %d packets with a wrong TOA second, offset %.3f ms' %
+          (a.dst, len(wrong), len(rows), a.offset_ms))
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     sub = p.add_subparsers(dest='kind', required=True)
@@ -378,6 +434,20 @@ def main():
     c.add_argument('--period-s', type=float, default=7200.0, help='tide: period (s)')
     c.add_argument('--minor', type=float, default=0.08, help='tide: minor semi-axis (m/s)')
     c.set_defaults(run=current)
+    v = sub.add_parser('soundspeed')
+    v.add_argument('src'), v.add_argument('dst')
+    v.add_argument('--percent', type=float, required=True,
+                   help='the told sound speed minus the water\'s, in % of the water\'s')
+    v.add_argument('--profile', choices=['none', 'right'], default='none')
+    v.set_defaults(run=soundspeed)
+    k = sub.add_parser('clock')
+    k.add_argument('src'), k.add_argument('dst')
+    k.add_argument('--seed', type=int, required=True)
+    k.add_argument('--wrong-second', type=float, default=0.03,
+                   help='share of packets whose TOA second is one off')
+    k.add_argument('--offset-ms', type=float, default=0.0,
+                   help='constant clock offset added to every travel time (ms)')
+    k.set_defaults(run=clock)
     a = p.parse_args()
     a.run(a)
 

@@ -475,6 +475,14 @@ bool readDive(const std::string& dir, bool with_dvl, const ReadOptions& opt, Div
   scale(&d.ahrs, "heading_deg", kDeg);
   scale(&d.ahrs, "pitch_deg", kDeg);
   scale(&d.ahrs, "roll_deg", kDeg);
+  // A profile that cannot be read is not a reason to refuse the dive: its ranges still have
+  // meta.json's speed, and the filter a prior wide enough for it.
+  const std::string profile = dir + "/sound_speed_profile.csv";
+  if (fileExists(profile) &&
+      !marine_io::loadSoundSpeedProfile(profile, d.meta.origin_lat_deg, &d.sound_speed_profile,
+                                        &d.sound_speed_profile_error)) {
+    d.sound_speed_profile = marine_io::SoundSpeedProfile();
+  }
   *dive = std::move(d);
   if (skipped) *skipped = std::move(skips);
   return true;

@@ -189,6 +189,11 @@ int main(int argc, char** argv) {
       return 1;
     }
     for (const auto& s : skipped) std::cerr << "evaluate: warning: " << s.describe() << "\n";
+    if (!dive.sound_speed_profile_error.empty()) {
+      std::cerr << "evaluate: warning: " << dive.sound_speed_profile_error
+                << "; the ranges use meta.json's sound_speed_mps " << dive.meta.sound_speed_mps
+                << " m/s with the prior of a constant speed\n";
+    }
   }
   if (!dive.meta.can_slots_s.empty()) {
     params.tol_slots = dive.meta.can_slots_s;

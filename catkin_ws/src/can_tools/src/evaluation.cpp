@@ -41,6 +41,9 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
     *error = nc::variantName(params.variant) + " needs vehicle_dvl.csv";
     return false;
   }
+  // readDive checked the profile; one the filter still refuses is counted in its rejections
+  // ("bad_profile:range") and the ranges keep meta.json's speed.
+  if (!dive.sound_speed_profile.depth_m.empty()) nav.setSoundSpeedProfile(dive.sound_speed_profile);
   RunResult r;
   r.estimator = nc::variantName(params.variant);
   for (int i = 0; i < nav.size(); ++i) r.hypotheses.push_back(nav.hypothesisName(i));
@@ -137,8 +140,12 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       m.toa = o_toa[i];
       m.tol = o_tol[i];
       m.range = o_tt[i] * dive.meta.sound_speed_mps;
+      m.sound_speed = dive.meta.sound_speed_mps;
       m.has_range_rate = true;
       m.range_rate = o_rr[i];
+      // The dive's range_rate_mps is d(range)/dt (FORMAT.md), not a Doppler shift turned into
+      // m/s with sound_speed_mps: a sound speed that is wrong leaves it right.
+      m.range_rate_scaled = false;
       const Eigen::Vector3d p = frame.toNed(o_lat[i], o_lon[i]);
       m.has_ship_position = true;
       m.ship_n = p(0);
@@ -180,6 +187,8 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       row.heading_bias_sigma = e.heading_bias_sigma;
       row.current_sigma_n = std::sqrt(std::max(0.0, e.current_cov(0, 0)));
       row.current_sigma_e = std::sqrt(std::max(0.0, e.current_cov(1, 1)));
+      row.range_scale = e.range_scale;
+      row.range_scale_sigma = e.range_scale_sigma;
       row.hypothesis_weights = nav.weights();
       r.rows.push_back(row);
     }
@@ -201,6 +210,8 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   r.final_heading_bias = e.heading_bias;
   r.final_heading_bias_sigma = e.heading_bias_sigma;
   r.final_current = e.current;
+  r.final_range_scale = e.range_scale;
+  r.final_range_scale_sigma = e.range_scale_sigma;
   *result = std::move(r);
   return true;
 }
@@ -377,7 +388,8 @@ bool writeStateCsv(const std::string& path, const RunResult& run, std::string* e
   CsvText out;
   // A bank's weights follow, one column per current hypothesis (weight_changing, ...).
   out << "t,heading_bias_deg,current_n_mps,current_e_mps,ship_north_m,ship_east_m,"
-         "heading_bias_sigma_deg,current_sigma_n_mps,current_sigma_e_mps";
+         "heading_bias_sigma_deg,current_sigma_n_mps,current_sigma_e_mps,range_scale,"
+         "range_scale_sigma";
   const bool bank = run.hypotheses.size() > 1;
   if (bank) {
     for (const std::string& h : run.hypotheses) out << ",weight_" << h;
@@ -392,7 +404,9 @@ bool writeStateCsv(const std::string& path, const RunResult& run, std::string* e
     out.fixed(r.ship_e, 2) << ',';
     out.fixed(r.heading_bias_sigma * nc::kRadToDeg, 3) << ',';
     out.fixed(r.current_sigma_n, 4) << ',';
-    out.fixed(r.current_sigma_e, 4);
+    out.fixed(r.current_sigma_e, 4) << ',';
+    out.fixed(r.range_scale, 6) << ',';
+    out.fixed(r.range_scale_sigma, 6);
     if (bank) {
       for (double w : r.hypothesis_weights) {
         out << ',';
@@ -453,6 +467,8 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   js << "  \"heading_bias_sigma_deg\": " << run.final_heading_bias_sigma * nc::kRadToDeg << ",\n";
   js << "  \"current_n_mps\": " << run.final_current(0) << ",\n";
   js << "  \"current_e_mps\": " << run.final_current(1) << ",\n";
+  js << "  \"range_scale\": " << run.final_range_scale << ",\n";
+  js << "  \"range_scale_sigma\": " << run.final_range_scale_sigma << ",\n";
   const RangeNis nis = rangeNis(run);
   js << "  \"range_nis_mean\": " << nis.mean << ",\n";
   js << "  \"range_nis_mean_accepted\": " << nis.mean_accepted << ",\n";

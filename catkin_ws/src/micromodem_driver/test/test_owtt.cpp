@@ -85,35 +85,6 @@ TEST(Owtt, ClockModeRejectionAndLimits) {
   EXPECT_EQ(OwttError::kNone, resolveTravelTime(kTol, kTol + 0.5, kTol + 0.6, kNoPps, p, &tt));
 }
 
-// Check values: modeling_notes.md section 5 (recomputed there with independent code).
-TEST(SoundSpeed, MackenzieCheckValues) {
-  EXPECT_NEAR(1550.744, soundSpeedMackenzie(25.0, 35.0, 1000.0), 0.0005);
-  EXPECT_NEAR(1490.619, soundSpeedMackenzie(10.0, 35.0, 50.0), 0.0005);
-  EXPECT_NEAR(1515.951, soundSpeedMackenzie(20.0, 30.0, 10.0), 0.0005);
-  EXPECT_NEAR(1506.692, soundSpeedMackenzie(15.0, 35.0, 0.0), 0.0005);
-  EXPECT_NEAR(1482.955, soundSpeedMackenzie(4.0, 35.0, 1000.0), 0.0005);
-}
-
-TEST(SoundSpeed, UnescoCheckValue) {
-  EXPECT_NEAR(1731.995, soundSpeedUnesco(40.0, 40.0, 10000.0), 0.0005);
-  // Shallow: UNESCO agrees with Mackenzie to ~0.1 m/s (modeling_notes.md cross-comparison).
-  EXPECT_NEAR(soundSpeedMackenzie(15.0, 35.0, 0.0), soundSpeedUnescoDepth(15.0, 35.0, 0.0, 45.0),
-              0.1);
-  EXPECT_NEAR(0.0, depthToPressureDbar(0.0, 45.0), 1e-9);
-  // Saunders (1981): 1000 m is ~1010 dbar at mid latitude.
-  EXPECT_NEAR(1010.0, depthToPressureDbar(1000.0, 45.0), 2.0);
-}
-
-TEST(SoundSpeed, UnescoCrossComparisonTable) {
-  // modeling_notes.md cross-comparison, UNESCO (T68) column. The notes converted depth with
-  // gsw; Saunders (1981) at 45 deg differs by < 0.03 m/s at 1000 m and < 0.002 m/s shallow.
-  EXPECT_NEAR(1490.661, soundSpeedUnescoDepth(10.0, 35.0, 50.0, 45.0), 0.002);
-  EXPECT_NEAR(1516.061, soundSpeedUnescoDepth(20.0, 30.0, 10.0, 45.0), 0.002);
-  EXPECT_NEAR(1506.675, soundSpeedUnescoDepth(15.0, 35.0, 0.0, 45.0), 0.002);
-  EXPECT_NEAR(1483.256, soundSpeedUnescoDepth(4.0, 35.0, 1000.0, 45.0), 0.03);
-  EXPECT_NEAR(1551.313, soundSpeedUnescoDepth(25.0, 35.0, 1000.0, 45.0), 0.03);
-}
-
 TEST(Doppler, SignConvention) {
   // Default: positive modem Doppler = closing = range shrinking = negative range-rate.
   EXPECT_DOUBLE_EQ(-1.2, dopplerToRangeRate(1.2, true));

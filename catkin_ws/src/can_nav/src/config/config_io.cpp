@@ -220,6 +220,10 @@ ParamFields paramFields(core::NavParams& p) {
       {"q_current", &p.q_current},
       {"q_current_rate", &p.q_current_rate},
       {"init_sigma_current_rate_mps2", &p.init_sigma_current_rate},
+      {"sigma_sound_speed_constant", &p.sigma_sound_speed_constant},
+      {"sigma_sound_speed_profile", &p.sigma_sound_speed_profile},
+      {"q_range_scale", &p.q_range_scale},
+      {"clock_second_sigmas", &p.clock_second_sigmas},
       {"model_error_sigma_surge_mps", &p.model_error_sigma_surge},
       {"model_error_sigma_sway_mps", &p.model_error_sigma_sway},
       {"model_error_tau_s", &p.model_error_tau},
@@ -275,13 +279,16 @@ ParamFields paramFields(core::NavParams& p) {
       {"estimate_current", &p.estimate_current},
       {"estimate_model_error", &p.estimate_model_error},
       {"estimate_current_rate", &p.estimate_current_rate},
+      {"estimate_range_scale", &p.estimate_range_scale},
+      {"clock_second_check", &p.clock_second_check},
       {"parallel_hypotheses", &p.parallel_hypotheses},
       {"ship_manoeuvre_detection", &p.ship_manoeuvre_detection},
   };
   f.ints = {{"range_reject_reopen", &p.range_reject_reopen},
             {"gate_reopen", &p.gate_reopen},
             {"nis_window", &p.nis_window},
-            {"ship_manoeuvre_window", &p.ship_manoeuvre_window}};
+            {"ship_manoeuvre_window", &p.ship_manoeuvre_window},
+            {"clock_second_max", &p.clock_second_max}};
   return f;
 }
 

@@ -48,6 +48,7 @@ Navigator::Navigator(const NavParams& params, const VehicleModel& model)
   layout_.has_bias = params_.estimate_heading_bias;
   layout_.has_model_error = params_.estimate_model_error;
   layout_.has_current_rate = params_.estimate_current && params_.estimate_current_rate;
+  layout_.has_range_scale = params_.estimate_range_scale && params_.use_ranges;
   if (params_.dynamic_model) {
     process_ = makeDynamicModel(model_, layout_.has_current, params_.rk4_step);
   } else {
@@ -90,6 +91,12 @@ const char* sensorName(Sensor s) {
 
 void Navigator::reject(const char* reason, Sensor sensor) {
   ++(processing_ ? rejections_ : input_rejections_)[std::string(reason) + ":" + sensorName(sensor)];
+}
+
+uint64_t Navigator::clockSecondRepairs() const {
+  // From the filter's own counts: they are rewound with it, so a re-filter counts once.
+  const auto it = rejections_.find("clock_second_repaired:range");
+  return it == rejections_.end() ? 0 : it->second;
 }
 
 std::map<std::string, uint64_t> Navigator::rejections() const {
@@ -446,6 +453,7 @@ void Navigator::tryInitialize(double t) {
     var(L.modelError() + kErrU, params_.model_error_sigma_surge);
     var(L.modelError() + kErrV, params_.model_error_sigma_sway);
   }
+  if (L.has_range_scale) var(L.rangeScale(), soundSpeedSigma());
   // The ship is unknown until its first fix: start it on the vehicle with a wide prior.
   const int s = L.ship();
   x_(s + kShipN) = last_gps_(0);
@@ -546,6 +554,12 @@ Estimate Navigator::estimate() const {
   if (L.has_model_error) {
     e.model_error = x_.segment<2>(L.modelError());
     e.model_error_cov = P_.block<2, 2>(L.modelError(), L.modelError());
+  }
+  if (L.has_range_scale) {
+    e.range_scale = x_(L.rangeScale());
+    e.range_scale_sigma = std::sqrt(P_(L.rangeScale(), L.rangeScale()));
+  } else {
+    e.range_scale_sigma = soundSpeedSigma();
   }
   return e;
 }

@@ -130,12 +130,43 @@ Navigator::RangeGeometry Navigator::rangeGeometry(const RangeMeasurement& m) con
   g.position_ne = x_.segment<2>(kPosN);
   g.position_cov = P_.block<2, 2>(kPosN, kPosN);
   g.have_ship = shipAtLaunch(m.tol, &g.ship_ne);
-  g.horizontal_range = horizontalRange(m.range, g.vehicle_depth - shipDepth(m));
+  const double scale = layout_.has_range_scale ? 1.0 + x_(layout_.rangeScale()) : 1.0;
+  g.horizontal_range = horizontalRange(m.range / scale, g.vehicle_depth - shipDepth(m));
   return g;
 }
 
 double Navigator::shipDepth(const RangeMeasurement& m) const {
   return m.ship_depth >= 0.0 ? m.ship_depth : params_.default_ship_depth;
+}
+
+double Navigator::soundSpeedSigma() const {
+  return profile_ ? params_.sigma_sound_speed_profile : params_.sigma_sound_speed_constant;
+}
+
+bool Navigator::setSoundSpeedProfile(const marine_io::SoundSpeedProfile& profile) {
+  std::shared_ptr<const marine_io::SoundSpeedProfile> next;
+  if (!profile.depth_m.empty()) {
+    auto checked = std::make_shared<marine_io::SoundSpeedProfile>();
+    std::string why;
+    if (!marine_io::makeSoundSpeedProfile(profile.depth_m, profile.sound_speed_mps, checked.get(),
+                                          &why)) {
+      reject("bad_profile", Sensor::kRange);
+      return false;
+    }
+    checked->source = profile.source;
+    next = std::move(checked);
+  }
+  const bool had = profile_ != nullptr;
+  profile_ = std::move(next);
+  if (initialized_ && layout_.has_range_scale && (had || profile_)) {
+    // The state was the old speed's error; the new speed's is another, known to its own prior.
+    const int k = layout_.rangeScale();
+    x_(k) = 0.0;
+    P_.row(k).setZero();
+    P_.col(k).setZero();
+    P_(k, k) = soundSpeedSigma() * soundSpeedSigma();
+  }
+  return true;
 }
 
 }  // namespace core

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "can_nav/core/geometry.h"
+#include "marine_io/sound_speed.h"
 
 namespace can_nav {
 namespace core {
@@ -81,7 +82,51 @@ void symmetricDowndate(const WorkMatrix& W, Eigen::MatrixXd* P) {
 
 }  // namespace
 
-void Navigator::processRange(const RangeMeasurement& m) {
+bool Navigator::checkTravelSecond(RangeMeasurement* m, int clone) {
+  // A Micromodem's TOA carries only the fraction of its second (protocols.md, $CATOA): the
+  // whole second comes from a host clock, and one that is a second off makes the range
+  // longer or shorter by a whole sound speed, about 1.5 km. Such a range misses its prediction
+  // by k c, k a non-zero integer, far beyond any other error; a multipath arrival is tens of
+  // metres late. So it is recognized against the prior and, when one k alone explains it,
+  // moved to its real TOA.
+  if (!(m->sound_speed > 0.0)) return true;  // not a travel time: nothing to repair with
+  const Eigen::Vector3d d(x_(kPosN) - x_(clone + kShipN), x_(kPosE) - x_(clone + kShipE),
+                          x_(kPosD) - shipDepth(*m));
+  const double scale = layout_.has_range_scale ? 1.0 + x_(layout_.rangeScale()) : 1.0;
+  const double y = m->range - scale * d.norm();
+  // The prior's spread along the line of sight, generously: position and ship clone, a
+  // second of motion, the scale, and the range's own noise.
+  const Eigen::Vector3d u = d / std::max(d.norm(), kMinRangeForDirection);
+  const Eigen::Vector2d uh = u.head<2>();
+  const double var_vehicle = uh.dot(P_.block<2, 2>(kPosN, kPosN) * uh);
+  const double var_ship = uh.dot(P_.block<2, 2>(clone + kShipN, clone + kShipN) * uh);
+  const double var_scale = layout_.has_range_scale
+                               ? P_(layout_.rangeScale(), layout_.rangeScale()) * d.squaredNorm()
+                               : std::pow(soundSpeedSigma() * d.norm(), 2);
+  const double sigma = std::sqrt(var_vehicle + var_ship + var_scale +
+                                 params_.sigma_range * params_.sigma_range + 4.0);
+  const double c = m->sound_speed;
+  const double k = std::round(y / c);
+  if (k == 0.0) return true;
+  // Unambiguous only when the prior places the range within a small part of a second of sound.
+  const double miss = std::abs(y - k * c);
+  if (miss > params_.clock_second_sigmas * sigma || sigma > 0.1 * c ||
+      std::abs(k) > params_.clock_second_max) {
+    reject("clock_second_ambiguous", Sensor::kRange);
+    return false;
+  }
+  m->toa -= k;
+  m->range -= k * c;
+  if (m->toa < m->tol) {
+    reject("clock_second_ambiguous", Sensor::kRange);
+    return false;
+  }
+  reject("clock_second_repaired", Sensor::kRange);  // counted; the range is used
+  return true;
+}
+
+void Navigator::processRange(const RangeMeasurement& measured) {
+  RangeMeasurement m = measured;
   if (!ship_initialized_ &&
       !(m.has_ship_position && params_.ship_position_source == ShipPositionSource::kPacket)) {
     reject("no_ship", Sensor::kRange);
@@ -96,6 +141,22 @@ void Navigator::processRange(const RangeMeasurement& m) {
   }
   const int c = layout_.clone(ci);
   const double ship_depth = shipDepth(m);
+  if (profile_ && m.sound_speed > 0.0) {
+    // Straight-ray travel: the mean of 1/c over the depths between the two transducers.
+    const double c_path =
+        marine_io::harmonicMeanSoundSpeed(*profile_, ship_depth, std::max(0.0, x_(kPosD)));
+    if (std::isfinite(c_path) && c_path > 0.0) {
+      const double f = c_path / m.sound_speed;
+      m.range *= f;
+      if (m.range_rate_scaled) m.range_rate *= f;
+      m.sound_speed = c_path;
+    }
+  }
+  if (params_.clock_second_check && ship_initialized_ && !checkTravelSecond(&m, c)) {
+    ++ranges_rejected_;
+    releaseClone(clones_[static_cast<size_t>(ci)].id);
+    return;
+  }
 
   if (params_.ship_position_source == ShipPositionSource::kPacket && m.has_ship_position) {
     if (!ship_initialized_) {
@@ -112,12 +173,14 @@ void Navigator::processRange(const RangeMeasurement& m) {
   double r_var =
       m.range_variance > 0.0 ? m.range_variance : params_.sigma_range * params_.sigma_range;
   // Inputs are fused in time order (a late one re-filters), so the filter is at TOA unless a
-  // caller's predictTo() took it past: then the vehicle was where it is now less its estimated
-  // velocity over the delay, whose uncertainty goes into the variance, not into the Jacobian.
-  const double delay = std::max(0.0, time_ - m.toa);
+  // caller's predictTo() took it past, or the TOA was a whole second off (checkTravelSecond):
+  // then the vehicle was where it is now less its estimated velocity over the delay (plus,
+  // for a TOA a second later than stamped), whose uncertainty goes into the variance, not
+  // into the Jacobian.
+  const double delay = time_ - m.toa;
   Eigen::Vector3d back = Eigen::Vector3d::Zero();
   Eigen::Matrix3d P_back = Eigen::Matrix3d::Zero();  // covariance of `back` (m^2)
-  if (delay > kLateRangeMin) {
+  if (std::abs(delay) > kLateRangeMin) {
     // The velocity over ground and its covariance, as a DVL would measure it (body frame).
     const Prediction vg = predictDvl(x_, layout_);
     const Eigen::MatrixXd H = vg.H(Eigen::all, vg.cols);
@@ -143,6 +206,8 @@ void Navigator::processRange(const RangeMeasurement& m) {
   const Eigen::Matrix3d hess = (Eigen::Matrix3d::Identity() - u * u.transpose()) / r_pred;
   const Eigen::Matrix3d hp = hess * P_rel;
   const double r_lin = 0.5 * (hp * hp).trace();
+  // Without the scale state, each range carries the sound speed's uncertainty on its own.
+  if (!layout_.has_range_scale) r_var += std::pow(r_pred * soundSpeedSigma(), 2);
   const Eigen::Matrix<double, 1, 1> R(r_var + r_lin);
   const Eigen::Matrix<double, 1, 1> z(m.range);
   const Prediction pred = predictRange(x_, layout_, c, ship_depth, back);
@@ -166,17 +231,19 @@ void Navigator::processRange(const RangeMeasurement& m) {
     double rr_var = m.range_rate_variance > 0.0
                         ? m.range_rate_variance
                         : params_.sigma_range_rate * params_.sigma_range_rate;
+    if (!layout_.has_range_scale && m.range_rate_scaled)
+      rr_var += std::pow(m.range_rate * soundSpeedSigma(), 2);
     if (params_.range_rate_lag > 0.0) {
       const double f = params_.range_rate_split;
       if (f > 0.0 && f < 1.0) {
-        update(Sensor::kRangeRateAtToa, m.toa, predictRangeRate(x_, layout_, c, ship_depth),
+        update(Sensor::kRangeRateAtToa, m.toa, predictRangeRate(x_, layout_, c, ship_depth, m.range_rate_scaled),
                Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var / f),
                {params_.gate_range_rate, {}, 0, {}, params_.gate_soft});
         rr_var /= 1.0 - f;
       }
       deferRangeRate(m, ci, ship_depth, back, rr_var);
     } else {
-      update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth),
+      update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth, m.range_rate_scaled),
              Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
              {params_.gate_range_rate, {}, 0, {}, params_.gate_soft});
     }
@@ -199,6 +266,7 @@ void Navigator::deferRangeRate(const RangeMeasurement& m, int ship_clone, double
   d.z = m.range_rate;
   d.vertical_offset = motion.h(4) + back(2) - ship_depth;
   d.vertical_velocity = motion.h(5);
+  d.scaled = m.range_rate_scaled;
   // The vertical term dp_d v_d / r is taken as known: the depths differ by metres where the
   // ranges are hundreds, and the two clones stay four states each. Its first-order variance goes
   // into the noise instead.
@@ -227,7 +295,7 @@ void Navigator::fuseDueRangeRates() {
     } else {
       update(Sensor::kRangeRate, d.toa,
              predictClonedRangeRate(x_, layout_.clone(v), layout_.clone(s), d.vertical_offset,
-                                    d.vertical_velocity),
+                                    d.vertical_velocity, d.scaled ? layout_.rangeScale() : -1),
              Eigen::Matrix<double, 1, 1>(d.z), Eigen::Matrix<double, 1, 1>(d.variance),
              {params_.gate_range_rate, {}, 0, {}, params_.gate_soft});
     }
@@ -392,6 +460,7 @@ std::vector<int> Navigator::slowStates(bool with_bias) const {
   if (L.has_current) s.insert(s.end(), {kCurrentN, kCurrentE});
   if (L.has_model_error) s.insert(s.end(), {L.modelError() + kErrU, L.modelError() + kErrV});
   if (L.has_current_rate) s.insert(s.end(), {L.currentRate(), L.currentRate() + 1});
+  if (L.has_range_scale) s.push_back(L.rangeScale());
   return s;
 }
 

@@ -37,7 +37,8 @@ Prediction evaluate(const Eigen::VectorXd& x, const std::vector<int>& idx, F f) 
 }
 
 // Local layout shared by the range and range-rate models:
-// [n e d roll pitch yaw u v w | ship n e vn ve | c_n c_e (optional) | du dv (optional)].
+// [n e d roll pitch yaw u v w | ship n e vn ve | c_n c_e (optional) | du dv (optional) |
+//  range scale (optional, last)].
 std::vector<int> relativeIndices(const StateLayout& layout, int clone_index) {
   std::vector<int> idx = {kPosN, kPosE, kPosD, kRoll, kPitch, kYaw, kVelU, kVelV, kVelW};
   for (int i = 0; i < kShipDim; ++i) idx.push_back(clone_index + i);
@@ -49,7 +50,14 @@ std::vector<int> relativeIndices(const StateLayout& layout, int clone_index) {
     idx.push_back(layout.modelError() + kErrU);
     idx.push_back(layout.modelError() + kErrV);
   }
+  if (layout.has_range_scale) idx.push_back(layout.rangeScale());
   return idx;
+}
+
+// (1 + s) from the relativeIndices layout (`n` locals), or 1 without the scale state.
+template <typename T>
+T scaleFactor(const T* l, size_t n, const StateLayout& layout) {
+  return layout.has_range_scale ? T(1.0) + l[n - 1] : T(1.0);
 }
 
 // Body velocity through the water, the model's plus its error when estimated.
@@ -80,23 +88,29 @@ Eigen::Matrix<T, 3, 1> worldVelocity(const T* l, const StateLayout& layout) {
 
 Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
                         double ship_depth, const Eigen::Vector3d& vehicle_offset) {
-  return evaluate<1>(x, relativeIndices(layout, clone_index), [&](const Jet* l, Jet* out) {
+  const std::vector<int> idx = relativeIndices(layout, clone_index);
+  return evaluate<1>(x, idx, [&](const Jet* l, Jet* out) {
     const Jet dn = l[0] + vehicle_offset(0) - l[9], de = l[1] + vehicle_offset(1) - l[10],
               dd = l[2] + vehicle_offset(2) - Jet(ship_depth);
-    out[0] = sqrt(dn * dn + de * de + dd * dd);
+    out[0] = scaleFactor(l, idx.size(), layout) * sqrt(dn * dn + de * de + dd * dd);
   });
 }
 
 Prediction predictRangeRate(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
-                            double ship_depth) {
-  return evaluate<1>(x, relativeIndices(layout, clone_index), [&](const Jet* l, Jet* out) {
+                            double ship_depth, bool scaled) {
+  StateLayout local = layout;
+  local.has_range_scale = layout.has_range_scale && scaled;
+  // The scale's column goes last in relativeIndices and the ship's clone keeps its index.
+  const std::vector<int> idx = relativeIndices(local, clone_index);
+  return evaluate<1>(x, idx, [&](const Jet* l, Jet* out) {
     const Eigen::Matrix<Jet, 3, 1> dp(l[0] - l[9], l[1] - l[10], l[2] - Jet(ship_depth));
-    Eigen::Matrix<Jet, 3, 1> dv = worldVelocity(l, layout);
+    Eigen::Matrix<Jet, 3, 1> dv = worldVelocity(l, local);
     dv(0) -= l[11];
     dv(1) -= l[12];
     // A tiny floor keeps the model finite when the vehicle sits right under the ship.
     const Jet r = sqrt(dp.squaredNorm() + Jet(1e-6));
-    out[0] = dp.dot(dv) / r;
+    // The modem turns its Doppler shift into m/s with the same sound speed as the range.
+    out[0] = scaleFactor(l, idx.size(), local) * dp.dot(dv) / r;
   });
 }
 
@@ -115,10 +129,11 @@ Prediction predictVehicleMotion(const Eigen::VectorXd& x, const StateLayout& lay
 
 Prediction predictClonedRangeRate(const Eigen::VectorXd& x, int vehicle_clone_index,
                                   int ship_clone_index, double vertical_offset,
-                                  double vertical_velocity) {
+                                  double vertical_velocity, int scale_index) {
   std::vector<int> idx;
   for (int i = 0; i < kShipDim; ++i) idx.push_back(vehicle_clone_index + i);
   for (int i = 0; i < kShipDim; ++i) idx.push_back(ship_clone_index + i);
+  if (scale_index >= 0) idx.push_back(scale_index);
   return evaluate<1>(x, idx, [&](const Jet* l, Jet* out) {
     const Jet* ship = l + kShipDim;
     const Eigen::Matrix<Jet, 3, 1> dp(l[kShipN] - ship[kShipN], l[kShipE] - ship[kShipE],
@@ -126,7 +141,8 @@ Prediction predictClonedRangeRate(const Eigen::VectorXd& x, int vehicle_clone_in
     const Eigen::Matrix<Jet, 3, 1> dv(l[kShipVn] - ship[kShipVn], l[kShipVe] - ship[kShipVe],
                                       Jet(vertical_velocity));
     const Jet r = sqrt(dp.squaredNorm() + Jet(1e-6));  // as predictRangeRate
-    out[0] = dp.dot(dv) / r;
+    const Jet scale = scale_index >= 0 ? Jet(1.0) + l[2 * kShipDim] : Jet(1.0);
+    out[0] = scale * dp.dot(dv) / r;
   });
 }
 

@@ -166,6 +166,15 @@ std::string NavParams::validate() const {
     non_negative(q_current_rate, "q_current_rate");
     positive(init_sigma_current_rate, "init_sigma_current_rate_mps2");
   }
+  positive(sigma_sound_speed_constant, "sigma_sound_speed_constant");
+  positive(sigma_sound_speed_profile, "sigma_sound_speed_profile");
+  if (sigma_sound_speed_constant > 0.2 || sigma_sound_speed_profile > 0.2)
+    why << "sigma_sound_speed_* is a fraction of the speed (0.015 = 1.5 %), not m/s; ";
+  if (estimate_range_scale) non_negative(q_range_scale, "q_range_scale");
+  if (clock_second_check) {
+    positive(clock_second_sigmas, "clock_second_sigmas");
+    if (clock_second_max < 1) why << "clock_second_max must be >= 1; ";
+  }
   if (estimate_model_error) {
     positive(model_error_sigma_surge, "model_error_sigma_surge_mps");
     positive(model_error_sigma_sway, "model_error_sigma_sway_mps");

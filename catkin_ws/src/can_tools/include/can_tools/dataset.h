@@ -18,6 +18,8 @@
 #include <string>
 #include <vector>
 
+#include "marine_io/sound_speed.h"
+
 namespace can_tools {
 
 /// A CSV table: named columns of doubles.
@@ -100,6 +102,11 @@ struct Dive {
   Table vehicle_gps;  ///< t, lat_deg, lon_deg
   Table ship_gps;     ///< t, lat_deg, lon_deg
   Table owtt;         ///< toa, tol, src, dest, travel_time_s, ship_*, range_rate_mps
+  /// sound_speed_profile.csv (optional): the water's speed by depth. Empty when the file is
+  /// absent or unusable; then sound_speed_profile_error says why (empty when absent) and the
+  /// ranges use meta.sound_speed_mps, with the wider prior of a constant speed.
+  marine_io::SoundSpeedProfile sound_speed_profile;
+  std::string sound_speed_profile_error;
   bool has_dvl() const { return dvl.rows() > 0; }
 };
 

@@ -27,6 +27,8 @@ struct EstimateRow {
   double current_n = 0.0, current_e = 0.0;        ///< (m/s)
   /// 1-sigma of the compass bias (rad) and of the current's components (m/s).
   double heading_bias_sigma = 0.0, current_sigma_n = 0.0, current_sigma_e = 0.0;
+  /// The ranges' scale error and its 1-sigma (unitless; Estimate::range_scale).
+  double range_scale = 0.0, range_scale_sigma = 0.0;
   std::vector<double> hypothesis_weights;  ///< one per RunResult::hypotheses
 };
 
@@ -64,6 +66,7 @@ struct RunResult {
   double data_s = 0.0;    ///< span of the dive that was navigated (s)
   bool diverged = false;  ///< the divergence monitor's flag at the end
   double final_heading_bias = 0.0, final_heading_bias_sigma = 0.0;  ///< (rad)
+  double final_range_scale = 0.0, final_range_scale_sigma = 0.0;    ///< (unitless)
   Eigen::Vector2d final_current = Eigen::Vector2d::Zero();          ///< (m/s)
 };
 

@@ -10,6 +10,7 @@
 #include "marine_io/replay.h"
 #include "marine_io/ros/params.h"
 #include "marine_io/serial_port.h"
+#include "marine_io/sound_speed.h"
 #include "micromodem_driver/protocol/clock_sync.h"
 #include "micromodem_driver/protocol/sentences.h"
 #include "micromodem_driver/ros/conversions.h"
@@ -217,9 +218,9 @@ bool loadParams(const ros::NodeHandle& pnh, EngineParams* e, TdmaConfig* t, Driv
     const double d = getRenamed(pnh, "sound_speed/depth_m", "sound_speed/depth", 10.0, n);
     const double lat = getRenamed(pnh, "sound_speed/latitude_deg", "sound_speed/latitude", 45.0, n);
     if (formula == "mackenzie") {
-      e->sound_speed_mps = soundSpeedMackenzie(tc, s, d);
+      e->sound_speed_mps = marine_io::soundSpeedMackenzie(tc, s, d);
     } else if (formula == "unesco") {
-      e->sound_speed_mps = soundSpeedUnescoDepth(tc, s, d, lat);
+      e->sound_speed_mps = marine_io::soundSpeedUnescoDepth(tc, s, d, lat);
     } else {
       *error = "~sound_speed/formula must be 'mackenzie' or 'unesco'";
       return false;

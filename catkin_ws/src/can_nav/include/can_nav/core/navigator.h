@@ -25,6 +25,7 @@
 #include "can_nav/core/ship_manoeuvre.h"
 #include "can_nav/core/state.h"
 #include "can_nav/core/vehicle_model.h"
+#include "marine_io/sound_speed.h"
 
 namespace can_nav {
 namespace core {
@@ -35,9 +36,16 @@ struct RangeMeasurement {
   double tol = 0.0;             ///< time of launch (s, UTC)
   double range = 0.0;           ///< slant range (m)
   double range_variance = 0.0;  ///< (m^2); 0 = NavParams::sigma_range^2
+  /// The sound speed the range was computed with (m/s): range / sound_speed is the travel time.
+  /// 0 = unknown, the range is used as it is (and a sound-speed profile cannot re-scale it).
+  double sound_speed = 0.0;
   bool has_range_rate = false;
   double range_rate = 0.0;           ///< positive when opening (m/s)
   double range_rate_variance = 0.0;  ///< (m^2/s^2); 0 = NavParams::sigma_range_rate^2
+  /// True when the range-rate is a Doppler shift the modem turned into m/s with the ranges'
+  /// sound speed, so that the same scale error is in it; false for a d(range)/dt that does not
+  /// depend on it (a simulator's, a dive file's range_rate_mps).
+  bool range_rate_scaled = true;
   bool has_ship_position = false;
   double ship_n = 0.0;       ///< ship transducer at TOL, local NED (m)
   double ship_e = 0.0;       ///< (m)
@@ -68,6 +76,11 @@ struct Estimate {
   /// predicts velocity_water - [du dv 0]. Zero when not estimated.
   Eigen::Vector2d model_error = Eigen::Vector2d::Zero();
   Eigen::Matrix2d model_error_cov = Eigen::Matrix2d::Zero();  ///< (m^2/s^2)
+  /// The ranges' scale error s (unitless; a range reads (1 + s) times the distance, so the
+  /// sound speed used was (1 + s) times the water's) and its sigma; without the state, 0 and
+  /// the sigma each range's variance carries.
+  double range_scale = 0.0;
+  double range_scale_sigma = 0.0;
 };
 
 /// What one measurement update did, for innovation topics and tuning.
@@ -126,6 +139,16 @@ class Navigator {
   bool addVehicleGps(double t, double n, double e);
   bool addShipGps(double t, double n, double e);
   bool addRange(const RangeMeasurement& m);
+  /// The water's sound-speed profile, for the ranges processed from now on: each is re-scaled
+  /// from the speed it was computed with (RangeMeasurement::sound_speed) to the profile's
+  /// harmonic mean between the ship's transducer and the vehicle's estimated depth, and the
+  /// range scale's prior becomes sigma_sound_speed_profile. A profile that arrives after the
+  /// filter started restarts the scale state from that prior (its old estimate was of the old
+  /// speed's error). An empty profile goes back to the ranges' own speed and
+  /// sigma_sound_speed_constant. @return false (counted, nothing changed) when the profile is
+  /// not valid (marine_io::makeSoundSpeedProfile's checks).
+  bool setSoundSpeedProfile(const marine_io::SoundSpeedProfile& profile);
+  bool hasSoundSpeedProfile() const { return profile_ != nullptr; }
 
   /// Processes every buffered input with a time <= t, in time order.
   void processUntil(double t);
@@ -170,6 +193,8 @@ class Navigator {
   /// Inputs of any kind that arrived late and were fused by re-filtering.
   uint64_t refiltered() const { return refiltered_; }
   uint64_t rangesRejected() const { return ranges_rejected_; }
+  /// Ranges whose TOA was a whole second off and was repaired (NavParams::clock_second_check).
+  uint64_t clockSecondRepairs() const;
   /// The ship's manoeuvres seen so far (NavParams::ship_manoeuvre_detection), and how many
   /// times one began or resumed and re-filtered the past (a resumed one adds no interval).
   const ShipManoeuvreDetector& shipManoeuvres() const { return ship_manoeuvres_; }
@@ -202,6 +227,7 @@ class Navigator {
     double variance = 0.0;  ///< its noise plus that of the vertical part taken as known (m^2/s^2)
     double vertical_offset = 0.0;                ///< vehicle depth minus ship depth at TOA (m)
     double vertical_velocity = 0.0;              ///< vehicle velocity down at TOA (m/s)
+    bool scaled = true;                          ///< RangeMeasurement::range_rate_scaled
     uint64_t vehicle_clone = 0, ship_clone = 0;  ///< CloneInfo::id of the two clones
   };
 
@@ -278,8 +304,15 @@ class Navigator {
   /// Fuses the deferred range-rates that are due at the filter's time.
   void fuseDueRangeRates();
   void processRange(const RangeMeasurement& m);
+  /// Recognizes a range whose TOA second is wrong from its miss of the prior at the ship clone
+  /// whose state starts at `clone`, and repairs its TOA and range when one whole second
+  /// explains it. @return false when it is refused (counted) as ambiguous.
+  bool checkTravelSecond(RangeMeasurement* m, int clone);
   /// The ship transducer's depth for a range: its own, else default_ship_depth (m).
   double shipDepth(const RangeMeasurement& m) const;
+  /// The relative uncertainty of the sound speed the ranges use (unitless): the profile's when
+  /// one is set, else the configured constant's.
+  double soundSpeedSigma() const;
   /// The gated (extended) Kalman update of one measurement z with noise R (units of z) at time t
   /// (s); reports an UpdateRecord. @return accepted.
   bool update(Sensor sensor, double t, const Prediction& pred, const Eigen::VectorXd& z,
@@ -343,6 +376,7 @@ class Navigator {
   std::map<std::string, uint64_t> rejections_;        ///< by the filter: rewound with it
   std::map<std::string, uint64_t> input_rejections_;  ///< on entry: never rewound
   std::function<void(const UpdateRecord&)> on_update_;
+  std::shared_ptr<const marine_io::SoundSpeedProfile> profile_;
 };
 
 }  // namespace core

@@ -41,6 +41,9 @@ class NavigatorBank {
   bool addVehicleGps(double t, double n, double e);
   bool addShipGps(double t, double n, double e);
   bool addRange(const RangeMeasurement& m);
+  /// Navigator::setSoundSpeedProfile for every member.
+  bool setSoundSpeedProfile(const marine_io::SoundSpeedProfile& profile);
+  bool hasSoundSpeedProfile() const;
 
   void processUntil(double t);
   void processReady();

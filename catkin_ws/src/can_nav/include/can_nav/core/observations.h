@@ -23,7 +23,7 @@ struct Prediction {
 };
 
 /// OWTT range, eq. (37)-(41): the 3-D distance between the vehicle now (TOA) and the ship clone
-/// taken at TOL. @param clone_index index of the clone's first state (StateLayout::clone).
+/// taken at TOL, times (1 + s) with the range-scale state s (StateLayout::has_range_scale). @param clone_index index of the clone's first state (StateLayout::clone).
 /// @param ship_depth ship transducer depth, positive down (m).
 /// @param vehicle_offset a constant added to the vehicle's position (m, NED): for a range fused
 ///        after its TOA, where the vehicle was then relative to where it is now.
@@ -32,9 +32,12 @@ Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int
                         const Eigen::Vector3d& vehicle_offset = Eigen::Vector3d::Zero());
 
 /// Range-rate, eq. (42)-(46): d(range)/dt = (dp . dv) / |dp|, positive when opening. dv is the
-/// vehicle's world velocity over ground (R (nu + [du dv 0]) + current) minus the ship clone's.
+/// vehicle's world velocity over ground (R (nu + [du dv 0]) + current) minus the ship clone's;
+/// times (1 + s) with the range-scale state, as the range.
+/// @param scaled false for a range-rate that is not a Doppler shift turned into m/s with the
+///        ranges' sound speed (then the scale state does not touch it).
 Prediction predictRangeRate(const Eigen::VectorXd& x, const StateLayout& layout, int clone_index,
-                            double ship_depth);
+                            double ship_depth, bool scaled = true);
 
 /// The vehicle's motion now, as a vehicle clone holds it and a deferred range-rate needs it:
 /// rows [n e v_n v_e d v_d], position (m) and velocity over ground (m/s), world NED. The first
@@ -45,9 +48,10 @@ Prediction predictVehicleMotion(const Eigen::VectorXd& x, const StateLayout& lay
 /// taken at TOL, both kShipDim blocks [n e v_n v_e]. The vertical part is taken as known:
 /// @param vertical_offset vehicle depth at TOA minus ship transducer depth (m, down).
 /// @param vertical_velocity vehicle's velocity over ground, down, at TOA (m/s); the ship's is 0.
+/// @param scale_index the range-scale state's index (StateLayout::rangeScale), or -1 for none.
 Prediction predictClonedRangeRate(const Eigen::VectorXd& x, int vehicle_clone_index,
                                   int ship_clone_index, double vertical_offset,
-                                  double vertical_velocity);
+                                  double vertical_velocity, int scale_index = -1);
 
 /// Depth, positive down (m).
 Prediction predictDepth(const Eigen::VectorXd& x, const StateLayout& layout);

@@ -101,6 +101,20 @@ struct NavParams {
   /// 3 sigma (can_nav/README.md, "Consistency").
   double q_current_rate = 6e-6;
   double init_sigma_current_rate = 5e-5;  ///< (m/s^2): 0.09 m/s in half an hour
+  /// A state for the ranges' scale error s (state.h): every range is the travel time times a
+  /// sound speed nobody knows to better than a percent at sea (the driver's 1500 m/s default
+  /// is 1.2 % off in 1482 m/s water), and a scale error the filter does not know of moves the
+  /// vehicle radially from the ship with a covariance that claims metres. Off: each range's
+  /// variance carries the scale's uncertainty instead, (r sigma)^2, range by range.
+  bool estimate_range_scale = true;
+  /// The scale's prior standard deviation (unitless) when the ranges come from one configured
+  /// sound speed (a modem default, a dive's meta.json value, a CTD cast of some hours ago).
+  double sigma_sound_speed_constant = 0.015;
+  /// The same when a sound-speed profile gives each range its harmonic-mean speed.
+  double sigma_sound_speed_profile = 0.003;
+  /// Random walk of the scale (1/sqrt(s)): the water's speed drifts by about 1 m/s in an hour
+  /// (7e-4), which this allows in about 1.2 sigma.
+  double q_range_scale = 1e-5;
   /// Model velocity error: stationary standard deviations (m/s) and correlation time (s) of
   /// its surge and sway components. A model identified on one kind of dive mispredicts another
   /// by a slowly changing, body-fixed amount (a slower surge when undulating, a sway in turns).
@@ -173,6 +187,14 @@ struct NavParams {
   /// rest (variance / (1 - share)) after the lag. 0: all of it after the lag.
   double range_rate_split = 0.0;
   double clone_match_tolerance = 0.005;  ///< |TOL - clone time| to use a clone (s)
+  /// Recognize a range whose TOA second is wrong (it misses the prior by a whole second of
+  /// sound) and move it to its real TOA, or refuse it when the prior cannot tell which second.
+  /// Needs RangeMeasurement::sound_speed.
+  bool clock_second_check = true;
+  /// A repair needs the miss, less the whole seconds, within this many prior sigmas (unitless).
+  double clock_second_sigmas = 5.0;
+  /// And at most this many seconds (unitless count): beyond, the TOA is garbage.
+  int clock_second_max = 2;
   double default_ship_depth = 1.0;       ///< transducer depth when unknown (m)
   /// An input may reach the filter this long after its stamp (s; a range: after its TOA, since a
   /// modem reports it only once the packet is decoded, seconds later) and still be fused

@@ -4,7 +4,7 @@
 /// Layout of the filter state, eq. (1), with this project's optional states:
 ///   [ vehicle (12) | current c_n c_e (2, optional) | heading bias (1, optional) |
 ///     model velocity error du dv (2, optional) | current rate dc_n dc_e (2, optional) |
-///     ship n e v_n v_e (4) |
+///     range scale (1, optional) | ship n e v_n v_e (4) |
 ///     clone 1 (4) | ... | clone k (4) ]
 /// Units: m, rad, m/s, rad/s; world NED, body FRD. The vehicle's delayed state at TOA is the
 /// current state, because measurements are processed in time order (TOA = now); the ship
@@ -33,6 +33,9 @@ struct StateLayout {
   bool has_bias = false;
   bool has_model_error = false;
   bool has_current_rate = false;  ///< only with has_current
+  /// The ranges' scale error s: a range measures (1 + s) times the distance (a sound speed
+  /// that is wrong by -s c), and a range-rate (1 + s) times the range's rate of change.
+  bool has_range_scale = false;
   /// Size of the vehicle block that the process model propagates (12 or 14 with current).
   int vehicleBlock() const { return has_current ? kVehicleWithCurrentDim : kVehicleDim; }
   /// Index of c_n (c_e follows), or -1.
@@ -47,15 +50,20 @@ struct StateLayout {
                ? vehicleBlock() + (has_bias ? 1 : 0) + (has_model_error ? kModelErrorDim : 0)
                : -1;
   }
+  /// Index of the range scale s (dimensionless), or -1.
+  int rangeScale() const { return has_range_scale ? afterCurrentRate() : -1; }
   /// Index of the ship block.
-  int ship() const {
-    return vehicleBlock() + (has_bias ? 1 : 0) + (has_model_error ? kModelErrorDim : 0) +
-           (has_current_rate ? 2 : 0);
-  }
+  int ship() const { return afterCurrentRate() + (has_range_scale ? 1 : 0); }
   /// Size of the state without clones.
   int base() const { return ship() + kShipDim; }
   /// Index of clone i (0-based, in creation order).
   int clone(int i) const { return base() + kShipDim * i; }
+
+ private:
+  int afterCurrentRate() const {
+    return vehicleBlock() + (has_bias ? 1 : 0) + (has_model_error ? kModelErrorDim : 0) +
+           (has_current_rate ? 2 : 0);
+  }
 };
 
 /// What a clone block holds. Both kinds are kShipDim long, so every clone has the same layout.

@@ -1,7 +1,7 @@
 /**
  * @file owtt.h
- * @brief Clock modes, one-way travel time with whole-second ambiguity resolution, sound speed
- * and Doppler to range-rate (ROS-free). protocols.md B.2, B.8; modeling_notes.md section 5.
+ * @brief Clock modes, one-way travel time with whole-second ambiguity resolution and Doppler to
+ * range-rate (ROS-free). protocols.md B.2, B.8; modeling_notes.md section 5.
  */
 #pragma once
 
@@ -80,19 +80,7 @@ const char* owttErrorName(OwttError e);
 OwttError resolveTravelTime(double tol_sec, double toa_modem_sec, double host_rx_sec,
                             const ClockStatus& clock, const OwttParams& p, double* travel_time_sec);
 
-/// Mackenzie (1981) nine-term sound speed (m/s). @param t_c temperature degC, @param s_psu
-/// salinity, @param depth_m depth in metres, positive down. Valid 2-30 degC, 25-40, 0-8000 m.
-double soundSpeedMackenzie(double t_c, double s_psu, double depth_m);
-
-/// UNESCO (Chen & Millero 1977, Fofonoff & Millard 1983) sound speed (m/s).
-/// @param s_psu salinity, @param t68_c temperature IPTS-68 degC, @param p_dbar pressure in dbar
-double soundSpeedUnesco(double s_psu, double t68_c, double p_dbar);
-
-/// Saunders (1981) depth (m, positive down) to pressure (dbar) at latitude @p lat_deg.
-double depthToPressureDbar(double depth_m, double lat_deg);
-
-/// UNESCO sound speed from ITS-90 temperature (degC), salinity and depth (m) at @p lat_deg.
-double soundSpeedUnescoDepth(double t90_c, double s_psu, double depth_m, double lat_deg);
+// The sound-speed equations (Mackenzie, UNESCO) are marine_io's (marine_io/sound_speed.h).
 
 /**
  * @brief Modem Doppler (m/s) to range-rate (m/s, positive when the range is opening).
