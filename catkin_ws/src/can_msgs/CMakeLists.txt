@@ -12,6 +12,7 @@ add_message_files(
   NavStatus.msg
   OwttRange.msg
   RawSentence.msg
+  SoundSpeedProfile.msg
 )
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 

@@ -49,6 +49,10 @@
   <!-- After can_nav.launch's files, so the argument wins over them. -->
   <param name="can_nav/nav/estimator" value="$(arg estimator)"/>
   <param name="can_nav/nav/reorder_window_s" value="$(arg reorder_window)"/>
+  <!-- A bag that can_tools' import made from a dive folder carries the dive's range_rate_mps,
+       a d(range)/dt that no sound speed touched (a recording of a real modem: set true). -->
+  <arg name="range_rate_from_doppler" default="false"/>
+  <param name="can_nav/range_rate_from_doppler" value="$(arg range_rate_from_doppler)"/>
   <group if="$(eval origin_lat != '' and origin_lon != '')">
     <param name="can_nav/origin/from_first_fix" value="false"/>
     <param name="can_nav/origin/latitude_deg" value="$(arg origin_lat)"/>

@@ -38,3 +38,12 @@ marker_range_circles: 10    # range circles kept, accepted and rejected each (id
 track_period_s: 1.0         # message time between kept track points (s)
 track_min_distance_m: 0.5   # distance between kept track points (m)
 track_max_points: 5000      # points per track; the oldest are dropped beyond (bounded memory)
+
+# Sound speed (can_nav/README.md, "Sound speed and clock faults"). Each range comes with the
+# speed it was computed with; a profile re-scales it to the harmonic mean between the ship's
+# transducer and the vehicle. Also ~sound_speed_profile/depth_m and .../sound_speed_mps (lists),
+# and the sound_speed_profile topic (can_msgs/SoundSpeedProfile). An unreadable profile is a
+# warning: the ranges keep their own speed, with the wider prior of a constant.
+sound_speed_profile_file: ""       # CSV: depth_m,sound_speed_mps or depth_m,temperature_c,salinity_psu
+# sound_speed_profile_latitude_deg: 45.0  # for T/S profiles (depth -> pressure); default the origin's, else 45
+range_rate_from_doppler: true      # the modem's range-rate is a Doppler shift in m/s at the ranges' speed

@@ -934,7 +934,7 @@ struct RangedStill {
         RangeMeasurement m;
         m.tol = tol;
         m.toa = tol + distance / (c / (1.0 + scale));  // the water's speed
-        m.range = (m.toa - tol) * c;                    // the speed the range was told
+        m.range = (m.toa - tol) * c;                   // the speed the range was told
         m.sound_speed = c;
         m.ship_depth = ship_depth;
         if (edit) edit(k, &m);

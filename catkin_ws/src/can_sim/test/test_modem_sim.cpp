@@ -132,7 +132,12 @@ TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
     for (const auto& m : q) sim.onHostLine(m.first, m.second, t);
     q.clear();
   }
-  ASSERT_EQ(3u, ranges.size());
+  // The ship learns its own clock mode from the $CAXST of its first launch: until then its
+  // packet cannot claim PPS sync, and the vehicle refuses a range from a sender it has never
+  // seen synced (micromodem_driver README, "Clock faults"). Nothing uplinks here to tell it
+  // sooner, so the first of the three launches is refused, and counted.
+  EXPECT_EQ(1u, vehe.stats().rejected_clock_never_synced);
+  ASSERT_EQ(2u, ranges.size());
   EXPECT_GT(ranges[0].travel_time_sec, 1.0);
   EXPECT_NEAR(ms::slantRange(ship, veh), ranges[0].range_m, 0.01);
 }

@@ -236,14 +236,16 @@ void Navigator::processRange(const RangeMeasurement& measured) {
     if (params_.range_rate_lag > 0.0) {
       const double f = params_.range_rate_split;
       if (f > 0.0 && f < 1.0) {
-        update(Sensor::kRangeRateAtToa, m.toa, predictRangeRate(x_, layout_, c, ship_depth, m.range_rate_scaled),
+        update(Sensor::kRangeRateAtToa, m.toa,
+               predictRangeRate(x_, layout_, c, ship_depth, m.range_rate_scaled),
                Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var / f),
                {params_.gate_range_rate, {}, 0, {}, params_.gate_soft});
         rr_var /= 1.0 - f;
       }
       deferRangeRate(m, ci, ship_depth, back, rr_var);
     } else {
-      update(Sensor::kRangeRate, m.toa, predictRangeRate(x_, layout_, c, ship_depth, m.range_rate_scaled),
+      update(Sensor::kRangeRate, m.toa,
+             predictRangeRate(x_, layout_, c, ship_depth, m.range_rate_scaled),
              Eigen::Matrix<double, 1, 1>(m.range_rate), Eigen::Matrix<double, 1, 1>(rr_var),
              {params_.gate_range_rate, {}, 0, {}, params_.gate_soft});
     }
@@ -453,14 +455,14 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
   return finish("");
 }
 
-std::vector<int> Navigator::slowStates(bool with_bias) const {
+std::vector<int> Navigator::slowStates(bool with_bias, bool with_scale) const {
   const StateLayout& L = layout_;
   std::vector<int> s;
   if (with_bias && L.has_bias) s.push_back(L.bias());
   if (L.has_current) s.insert(s.end(), {kCurrentN, kCurrentE});
   if (L.has_model_error) s.insert(s.end(), {L.modelError() + kErrU, L.modelError() + kErrV});
   if (L.has_current_rate) s.insert(s.end(), {L.currentRate(), L.currentRate() + 1});
-  if (L.has_range_scale) s.push_back(L.rangeScale());
+  if (with_scale && L.has_range_scale) s.push_back(L.rangeScale());
   return s;
 }
 
@@ -475,7 +477,10 @@ std::vector<int> Navigator::consideredBy(Sensor sensor) const {
       if (!params_.depth_corrects_horizontal) s.insert(s.end(), {kPosN, kPosE, kVelU, kVelV});
       break;
     case Sensor::kVehicleGps:
-      if (!params_.gps_corrects_slow_states) s = slowStates(true);
+      // The surface transient that must not leak into the bias, the current or the model error
+      // says nothing about the sound speed: a fix beside a range is the best calibration of
+      // the range scale there is.
+      if (!params_.gps_corrects_slow_states) s = slowStates(true, false);
       break;
     default:
       break;

@@ -14,6 +14,7 @@
 #include <can_msgs/Innovation.h>
 #include <can_msgs/NavStatus.h>
 #include <can_msgs/OwttRange.h>
+#include <can_msgs/SoundSpeedProfile.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
@@ -46,6 +47,8 @@ CanNavRos::CanNavRos(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh,
   if (!nav_->configError().empty())
     throw std::runtime_error("filter configuration: " + nav_->configError());
   nav_->setUpdateCallback([this](const core::UpdateRecord& r) { onUpdate(r); });
+  profile_ = node_params_.sound_speed_profile;
+  applySoundSpeedProfile();
   if (!node_params_.origin_from_first_fix) {
     frame_.reset(new core::LocalFrame(node_params_.origin_latitude, node_params_.origin_longitude,
                                       node_params_.origin_height));
@@ -119,8 +122,36 @@ void CanNavRos::subscribe() {
   subs_.push_back(nh_.subscribe<can_msgs::OwttRange>(
       topic(kRange, "owtt"), q,
       [this](const can_msgs::OwttRange::ConstPtr& m) { enqueue(kRange, m); }));
+  // A CTD on the vehicle (or a cast from the ship) may send a new profile at any time; the
+  // worker takes the newest at its next batch.
+  subs_.push_back(nh_.subscribe<can_msgs::SoundSpeedProfile>(
+      "sound_speed_profile", 1, [this](const can_msgs::SoundSpeedProfile::ConstPtr& m) {
+        std::unique_ptr<marine_io::SoundSpeedProfile> p(new marine_io::SoundSpeedProfile);
+        std::string why;
+        const bool ok = marine_io::makeSoundSpeedProfile(m->depth, m->sound_speed, p.get(), &why);
+        std::lock_guard<std::mutex> lock(mutex_);
+        if (!ok) {
+          ++profiles_rejected_;
+          NODELET_WARN_THROTTLE(10.0, "sound_speed_profile refused (%s): kept the last one",
+                                why.c_str());
+          return;
+        }
+        p->source = nh_.resolveName("sound_speed_profile");
+        incoming_profile_ = std::move(p);
+        cv_.notify_one();
+      }));
   for (int i = 0; i < kNumInputs; ++i)
     NODELET_INFO("input %s: %s", kInputNames[i], stats_[i].topic.c_str());
+}
+
+void CanNavRos::applySoundSpeedProfile() {
+  if (!nav_->setSoundSpeedProfile(profile_)) {
+    NODELET_WARN("the filter refused the sound-speed profile from %s", profile_.source.c_str());
+    profile_ = marine_io::SoundSpeedProfile();
+  } else if (!profile_.depth_m.empty()) {
+    NODELET_INFO("sound speed from the profile %s (%zu depths)", profile_.source.c_str(),
+                 profile_.depth_m.size());
+  }
 }
 
 void CanNavRos::run() {
@@ -134,6 +165,11 @@ void CanNavRos::run() {
       batch.swap(queue_);
       dropped_ += dropped_in_queue_;
       dropped_in_queue_ = 0;
+      if (incoming_profile_) {
+        profile_ = std::move(*incoming_profile_);
+        incoming_profile_.reset();
+        applySoundSpeedProfile();
+      }
     }
     if (!running_) break;
     const Clock::time_point now = Clock::now();
@@ -197,6 +233,7 @@ void CanNavRos::resetFilter(const std::string& why) {
   NODELET_WARN("resetting the filter: %s", why.c_str());
   nav_.reset(new core::NavigatorBank(nav_params_, model_));
   nav_->setUpdateCallback([this](const core::UpdateRecord& r) { onUpdate(r); });
+  applySoundSpeedProfile();
   newest_stamp_ = -1e300;
   last_output_time_ = -1e300;
   ++resets_;
@@ -296,6 +333,7 @@ void CanNavRos::handle(const Item& item) {
         glueReject("invalid", sensor);
         return;
       }
+      m.range_rate_scaled = node_params_.range_rate_from_doppler;
       if (msg.ship_position_valid && !m.has_ship_position) glueReject("no_origin", sensor);
       if (nav_->addRange(m)) {
         // Bounded: entries the filter processes without an update are pruned in
@@ -415,6 +453,11 @@ void CanNavRos::publishStatusAndDiagnostics(Clock::time_point now) {
   if (dropped_) all["queue_overflow:input"] = dropped_;
   if (nan_outputs_) all["nan:output"] = nan_outputs_;
   if (markers_->nanMarkers()) all["nan:marker"] = markers_->nanMarkers();
+  if (!node_params_.sound_speed_profile_error.empty()) all["bad_profile:param"] = 1;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (profiles_rejected_) all["bad_profile:topic"] = profiles_rejected_;
+  }
   for (const auto& kv : all)
     status->rejection_reasons.push_back(kv.first + "=" + std::to_string(kv.second));
   if (!std::isfinite(status->nis_window_mean)) status->nis_window_mean = 0.0;
@@ -438,6 +481,10 @@ void CanNavRos::publishStatusAndDiagnostics(Clock::time_point now) {
   r.ranges_fused_late = nav_->lateRanges();
   r.inputs_refiltered = nav_->refiltered();
   r.ship_manoeuvres = nav_->shipManoeuvres();
+  r.clock_second_repairs = nav_->best().clockSecondRepairs();
+  r.range_scale = est.range_scale;
+  r.range_scale_sigma = est.range_scale_sigma;
+  r.sound_speed_source = profile_.depth_m.empty() ? "ranges" : profile_.source;
   r.range_nis_window_mean = status->nis_window_mean;
   for (int i = 0; i < nav_->size(); ++i) r.hypothesis_names.push_back(nav_->hypothesisName(i));
   r.hypothesis_weights = nav_->weights();

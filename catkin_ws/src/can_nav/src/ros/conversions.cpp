@@ -163,6 +163,8 @@ bool fromOwttRange(const can_msgs::OwttRange& msg, const core::LocalFrame* frame
   r.tol = msg.tol.toSec();
   r.range = msg.range;
   r.range_variance = msg.range_variance > 0.0 ? msg.range_variance : 0.0;
+  // What the range was computed with, so a profile can re-scale it (0: unknown, used as is).
+  r.sound_speed = finite(msg.sound_speed) && msg.sound_speed > 0.0 ? msg.sound_speed : 0.0;
   if (!finite(r.range) || r.range <= 0.0 || !(r.tol > 0.0) || r.tol > r.toa) return false;
   if (msg.range_rate_valid && finite(msg.range_rate)) {
     r.has_range_rate = true;

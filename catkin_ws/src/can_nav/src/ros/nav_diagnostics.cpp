@@ -50,6 +50,12 @@ diagnostic_msgs::DiagnosticStatus filterDiagnostics(const FilterReport& r) {
   add(&filter, "inputs_refiltered", std::to_string(r.inputs_refiltered));
   // Turns, starts and stops of the ship its fixes showed; each re-filters up to max_input_delay.
   add(&filter, "ship_manoeuvres", std::to_string(r.ship_manoeuvres));
+  // A TOA whose whole second came from a wrong host clock: moved back to its real TOA.
+  add(&filter, "clock_second_repairs", std::to_string(r.clock_second_repairs));
+  // How far the sound speed the ranges use seems off (0.01: ranges 1 % long), and how sure.
+  add(&filter, "range_scale", num(r.range_scale));
+  add(&filter, "range_scale_sigma", num(r.range_scale_sigma));
+  add(&filter, "sound_speed_source", r.sound_speed_source);
   add(&filter, "range_nis_window_mean", num(r.range_nis_window_mean));
   add(&filter, "diverged", r.diverged ? "true" : "false");
   // The current hypotheses' posterior probabilities, e.g. "changing 0.04 steady 0.95 none 0.01"

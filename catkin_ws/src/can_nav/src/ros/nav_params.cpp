@@ -98,6 +98,42 @@ T optionalParam(const ::ros::NodeHandle& pnh, const std::string& name, const std
   return value;
 }
 
+namespace {
+
+void loadSoundSpeedProfileParams(const ::ros::NodeHandle& pnh, const std::string& name,
+                                 NodeParams* p) {
+  const std::string file = optionalParam<std::string>(pnh, name, "sound_speed_profile_file", "");
+  std::vector<double> depth, speed;
+  const bool listed = pnh.getParam("sound_speed_profile/depth_m", depth) |
+                      pnh.getParam("sound_speed_profile/sound_speed_mps", speed);
+  marine_io::SoundSpeedProfile profile;
+  std::string why;
+  bool ok = true;
+  if (!file.empty()) {
+    ok = marine_io::loadSoundSpeedProfile(file, p->sound_speed_profile_latitude, &profile, &why);
+  } else if (listed) {
+    ok = marine_io::makeSoundSpeedProfile(depth, speed, &profile, &why);
+    profile.source = pnh.resolveName("sound_speed_profile");
+    if (!ok) why = pnh.resolveName("sound_speed_profile") + ": " + why;
+  } else {
+    return;  // none: the ranges' own speed
+  }
+  if (!ok) {
+    // A profile at sea comes from a cast that may be missing or garbled: navigate without it.
+    p->sound_speed_profile_error = why;
+    ROS_WARN_NAMED(name,
+                   "sound-speed profile unusable (%s): the ranges keep their own sound speed, "
+                   "with the wider prior of a constant",
+                   why.c_str());
+    return;
+  }
+  p->sound_speed_profile = profile;
+  ROS_INFO_NAMED(name, "sound-speed profile %s: %zu depths, %.1f-%.1f m", profile.source.c_str(),
+                 profile.depth_m.size(), profile.depth_m.front(), profile.depth_m.back());
+}
+
+}  // namespace
+
 bool loadNodeParams(const ::ros::NodeHandle& pnh, const std::string& name, NodeParams* node,
                     core::NavParams* nav, core::VehicleModel* model, std::string* error) {
   NodeParams& p = *node;
@@ -146,6 +182,12 @@ bool loadNodeParams(const ::ros::NodeHandle& pnh, const std::string& name, NodeP
   p.track_min_distance =
       renamedParam(pnh, name, "track_min_distance_m", "track_min_distance", p.track_min_distance);
   p.track_max_points = optionalParam(pnh, name, "track_max_points", p.track_max_points);
+  p.range_rate_from_doppler =
+      optionalParam(pnh, name, "range_rate_from_doppler", p.range_rate_from_doppler);
+  p.sound_speed_profile_latitude =
+      optionalParam(pnh, name, "sound_speed_profile_latitude_deg",
+                    p.origin_from_first_fix ? p.sound_speed_profile_latitude : p.origin_latitude);
+  loadSoundSpeedProfileParams(pnh, name, &p);
   *error = validateNodeParams(p);
   if (!error->empty()) return false;
 

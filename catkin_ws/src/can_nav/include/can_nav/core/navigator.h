@@ -279,7 +279,9 @@ class Navigator {
   double shipAccelNoise(double t0, double t1) const;
   /// The compass bias (when with_bias), the current, its rate and the model's velocity error:
   /// states that only many measurements together teach. Never widened by a gate reopen.
-  std::vector<int> slowStates(bool with_bias) const;
+  /// With with_scale, the range scale too (a gate reopen must not widen it; a surface fix may
+  /// correct it).
+  std::vector<int> slowStates(bool with_bias, bool with_scale = true) const;
   bool isSlowState(int i) const;
   /// Appends a clone of the ship block taken now, at launch time t.
   void addClone(double t);

@@ -23,7 +23,8 @@ struct Prediction {
 };
 
 /// OWTT range, eq. (37)-(41): the 3-D distance between the vehicle now (TOA) and the ship clone
-/// taken at TOL, times (1 + s) with the range-scale state s (StateLayout::has_range_scale). @param clone_index index of the clone's first state (StateLayout::clone).
+/// taken at TOL, times (1 + s) with the range-scale state s (StateLayout::has_range_scale). @param
+/// clone_index index of the clone's first state (StateLayout::clone).
 /// @param ship_depth ship transducer depth, positive down (m).
 /// @param vehicle_offset a constant added to the vehicle's position (m, NED): for a range fused
 ///        after its TOA, where the vehicle was then relative to where it is now.

@@ -195,7 +195,7 @@ struct NavParams {
   double clock_second_sigmas = 5.0;
   /// And at most this many seconds (unitless count): beyond, the TOA is garbage.
   int clock_second_max = 2;
-  double default_ship_depth = 1.0;       ///< transducer depth when unknown (m)
+  double default_ship_depth = 1.0;  ///< transducer depth when unknown (m)
   /// An input may reach the filter this long after its stamp (s; a range: after its TOA, since a
   /// modem reports it only once the packet is decoded, seconds later) and still be fused
   /// exactly in time order: the filter rewinds to its newest checkpoint before the stamp and

@@ -82,6 +82,8 @@ class CanNavRos {
   void publishStatusAndDiagnostics(std::chrono::steady_clock::time_point now);
   void clearDisplayState();
   void glueReject(const std::string& reason, const std::string& sensor);
+  /// Gives the filter the profile it should use (node_params_'s, or the newest from the topic).
+  void applySoundSpeedProfile();
 
   const std::string name_;
   ::ros::NodeHandle nh_, pnh_;
@@ -99,6 +101,7 @@ class CanNavRos {
   uint64_t resets_ = 0, nan_outputs_ = 0, dropped_ = 0;
   std::map<std::string, uint64_t> glue_rejections_;
   InputStats stats_[kNumInputs];
+  marine_io::SoundSpeedProfile profile_;  ///< the one in use; empty: the ranges' own speed
   std::chrono::steady_clock::time_point last_report_;
 
   // Latency from a range's arrival in the callback to the first ~odom that includes it.
@@ -122,6 +125,9 @@ class CanNavRos {
   std::condition_variable cv_;
   std::deque<Item> queue_;
   uint64_t dropped_in_queue_ = 0;  ///< guarded by mutex_
+  /// A profile from ~sound_speed_profile for the worker to apply (guarded by mutex_).
+  std::unique_ptr<marine_io::SoundSpeedProfile> incoming_profile_;
+  uint64_t profiles_rejected_ = 0;  ///< guarded by mutex_ (the callback checks them)
   std::atomic<bool> running_{false};
   std::thread worker_;
 };

@@ -23,7 +23,12 @@ struct FilterReport {
   bool initialized = false, diverged = false;
   double filter_time = 0.0;
   uint64_t ranges_used = 0, ranges_rejected = 0, ranges_fused_late = 0, inputs_refiltered = 0;
-  uint64_t ship_manoeuvres = 0;        ///< seen so far (NavParams::ship_manoeuvre_detection)
+  uint64_t ship_manoeuvres = 0;       ///< seen so far (NavParams::ship_manoeuvre_detection)
+  uint64_t clock_second_repairs = 0;  ///< ranges whose TOA second was wrong, repaired
+  /// The ranges' scale error and its 1-sigma (unitless; Estimate::range_scale), and where the
+  /// sound speed comes from ("ranges" or a profile's source).
+  double range_scale = 0.0, range_scale_sigma = 0.0;
+  std::string sound_speed_source;
   double range_nis_window_mean = 0.0;  ///< 1 when consistent
   std::vector<std::string> hypothesis_names;
   std::vector<double> hypothesis_weights;  ///< same order, summing to 1

@@ -15,6 +15,7 @@
 #include "can_nav/core/params.h"
 #include "can_nav/core/vehicle_model.h"
 #include "can_nav/ros/conversions.h"
+#include "marine_io/sound_speed.h"
 
 namespace can_nav {
 namespace ros_glue {
@@ -42,6 +43,18 @@ struct NodeParams {
   double track_period = 1.0;        ///< message time between kept track points (s)
   double track_min_distance = 0.5;  ///< distance between kept track points (m)
   int track_max_points = 5000;      ///< per track; the oldest points are dropped beyond
+  /// The water's sound speed by depth, from ~sound_speed_profile_file (a CSV, marine_io's
+  /// format) or ~sound_speed_profile/{depth_m,sound_speed_mps}; empty: the ranges' own speed.
+  /// One that cannot be read is a warning (sound_speed_profile_error), not a failure: the
+  /// filter then keeps the ranges' speed with the prior of a constant.
+  marine_io::SoundSpeedProfile sound_speed_profile;
+  std::string sound_speed_profile_error;
+  /// Latitude for a profile given as temperature and salinity (deg; depth -> pressure).
+  double sound_speed_profile_latitude = 45.0;
+  /// The modem's range-rate is its Doppler shift turned into m/s with the range's sound speed,
+  /// so the range scale is in it too; false for a d(range)/dt that is not (a dive replayed from
+  /// its CSV files).
+  bool range_rate_from_doppler = true;
 };
 
 /// Empty when the node parameters are usable; otherwise which ones and why.
