@@ -8,3 +8,5 @@ idle_flush_timeout_s: 1.0   # (wall)
 diagnostics_period_s: 0.5   # (wall)
 # The test publishes at 10x real time: a topic lagging behind the others is re-filtered
 # (nav/max_input_delay_s, 10 s of stamps: 1 s of wall time here), no reorder window needed.
+# A cast that is not there: a warning, and the ranges keep their own speed (the test checks).
+sound_speed_profile_file: "no_such_cast/sound_speed_profile.csv"

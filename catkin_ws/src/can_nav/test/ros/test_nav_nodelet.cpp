@@ -19,6 +19,7 @@
 #include <can_msgs/Innovation.h>
 #include <can_msgs/NavStatus.h>
 #include <can_msgs/OwttRange.h>
+#include <can_msgs/SoundSpeedProfile.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/Imu.h>
@@ -58,6 +59,7 @@ class NavNodeletTest : public ::testing::Test {
     gps_pub_ = nh_.advertise<sensor_msgs::NavSatFix>("/gps/fix", 100);
     ship_pub_ = nh_.advertise<sensor_msgs::NavSatFix>("/ship/fix", 100);
     owtt_pub_ = nh_.advertise<can_msgs::OwttRange>("/owtt", 100);
+    profile_pub_ = nh_.advertise<can_msgs::SoundSpeedProfile>("/sound_speed_profile", 1);
   }
 
   // The spinner threads outlive each test's fixture: stop the callbacks (shutdown waits for a
@@ -242,7 +244,7 @@ class NavNodeletTest : public ::testing::Test {
   visualization_msgs::MarkerArray markers_;
   std::vector<can_msgs::Innovation> ranges_;
   std::map<std::string, std::string> diag_;
-  ros::Publisher act_pub_, imu_pub_, depth_pub_, gps_pub_, ship_pub_, owtt_pub_;
+  ros::Publisher act_pub_, imu_pub_, depth_pub_, gps_pub_, ship_pub_, owtt_pub_, profile_pub_;
   std::mutex mutex_;
   std::vector<nav_msgs::Odometry> odom_, ship_;
   std::vector<sensor_msgs::NavSatFix> fix_;
@@ -363,6 +365,43 @@ TEST_F(NavNodeletTest, MarkersAndLatency) {
   EXPECT_TRUE(std::isfinite(p50) && p50 >= 0.0);  // a benchmark, not a timing assertion
   EXPECT_GE(p99, p50);
   EXPECT_EQ(diag_["can_nav: filter/nan_markers_skipped"], "0");
+}
+
+TEST_F(NavNodeletTest, ASoundSpeedProfileOnItsTopic) {
+  ASSERT_TRUE(waitForSubscribers()) << "the nodelet did not connect";
+  // The overlay names a profile file that is not there: a warning, counted, and until a profile
+  // comes on the topic, the ranges' own speed.
+  EXPECT_TRUE(waitForRejection("bad_profile:param", 10.0));
+  const ros::WallTime first = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (diag("can_nav: filter/sound_speed_source").empty() && ros::WallTime::now() < first)
+    ros::WallDuration(0.05).sleep();
+  EXPECT_EQ(diag("can_nav: filter/sound_speed_source"), "ranges");
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(5.0);
+  while (profile_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < end)
+    ros::WallDuration(0.05).sleep();
+  ASSERT_GT(profile_pub_.getNumSubscribers(), 0u);
+  // A garbled cast (depths out of order) is refused, counted, and changes nothing.
+  can_msgs::SoundSpeedProfile bad;
+  bad.depth = {10.0, 5.0};
+  bad.sound_speed = {1482.0, 1483.0};
+  profile_pub_.publish(bad);
+  EXPECT_TRUE(waitForRejection("bad_profile:topic", 10.0));
+  EXPECT_EQ(diag("can_nav: filter/sound_speed_source"), "ranges");
+  can_msgs::SoundSpeedProfile good;
+  good.depth = {0.0, 50.0};
+  good.sound_speed = {1482.0, 1484.0};
+  profile_pub_.publish(good);
+  bool got = false;
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10.0);
+  while (!got && ros::WallTime::now() < until) {
+    got = diag("can_nav: filter/sound_speed_source") == "/sound_speed_profile";
+    ros::WallDuration(0.05).sleep();
+  }
+  EXPECT_TRUE(got) << diag("can_nav: filter/sound_speed_source");
+  // With the profile's prior: 0.3 % (nav_default.yaml).
+  const std::string sigma = diag("can_nav: filter/range_scale_sigma");
+  ASSERT_FALSE(sigma.empty());
+  EXPECT_LE(std::stod(sigma), 0.0031);
 }
 
 TEST_F(NavNodeletTest, TimeJumpBackResets) {
