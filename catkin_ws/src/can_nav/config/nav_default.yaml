@@ -52,6 +52,9 @@ estimate_range_scale: true
 sigma_sound_speed_constant: 0.015  # prior sigma of the scale with one configured speed (fraction: 1.5 %)
 sigma_sound_speed_profile: 0.003   # the same with a sound-speed profile (0.3 %)
 q_range_scale: 1.0e-5              # its random walk (1/sqrt(s)): ~1 m/s of drift in an hour
+estimate_range_bias: false         # a constant range error (a clock offset, an unmeasured modem latency); true for uncalibrated modems
+sigma_range_bias_m: 1.5            # its prior sigma (m): 1 ms of sound
+q_range_bias: 0.0                  # its random walk (m/sqrt(s)); 0: constant
 # Model velocity error (estimate_model_error): first-order Gauss-Markov, body frame.
 model_error_sigma_surge_mps: 0.03  # stationary standard deviation of the surge error (m/s)
 model_error_sigma_sway_mps: 0.02   # the same for sway (m/s)

@@ -987,6 +987,31 @@ TEST(Navigator, TheRangeScaleStateLearnsASoundSpeedOnePercentOff) {
   EXPECT_GT(nees2(trusting.estimate()), 4.0 * nees2(e));
 }
 
+TEST(Navigator, TheRangeBiasStateLearnsAConstantClockOffset) {
+  // A 1 ms offset between the clocks: every range 1.5 m long, whatever its length. With the
+  // bias state the filter finds it (and not a scale), and stays honest about the position.
+  RangedStill dive;
+  dive.cycles = 40;
+  dive.edit = [](int, RangeMeasurement* m) {
+    m->toa += 1e-3;
+    m->range += 1e-3 * 1500.0;
+  };
+  NavParams p = scaleParams();
+  p.q_accel_linear = 0.002;
+  p.q_position = 1e-3;
+  p.estimate_range_bias = true;
+  Navigator nav(p, defaultRemusModel());
+  dive.run(&nav);
+  const Estimate e = nav.estimate();
+  EXPECT_NEAR(e.range_bias, 1.5, 3.0 * e.range_bias_sigma);
+  // From its 1.5 m prior; it trades with the scale and the position, which ranges of 50-450 m
+  // from bearings +-53 deg apart only partly tell apart (measured 0.98 m).
+  EXPECT_LT(e.range_bias_sigma, 1.1);
+  EXPECT_LT(std::abs(e.range_scale), 3.0 * e.range_scale_sigma);
+  EXPECT_LT(nees2(e), 11.83);
+  EXPECT_EQ(nav.rangesUsed(), 120u);
+}
+
 TEST(Navigator, WithoutTheScaleStateARangeCarriesTheSpeedsUncertainty) {
   // The first range's innovation variance grows by (r sigma_c / c)^2 and by nothing else.
   auto first_range_variance = [](double sigma) {

@@ -12,12 +12,13 @@ struct Fixture {
   StateLayout layout;
   Eigen::VectorXd x;
   Fixture(bool current, bool bias, bool model_error = false, bool current_rate = false,
-          bool range_scale = false) {
+          bool range_scale = false, bool range_bias = false) {
     layout.has_current = current;
     layout.has_bias = bias;
     layout.has_model_error = model_error;
     layout.has_current_rate = current_rate;
     layout.has_range_scale = range_scale;
+    layout.has_range_bias = range_bias;
     x = Eigen::VectorXd::Zero(layout.clone(2));  // two clones
     x.head<12>() << 120.0, -40.0, 2.5, 0.03, -0.05, 2.9, 1.3, 0.04, -0.02, 0.0, 0.01, 0.03;
     if (current) x.segment<2>(kCurrentN) << 0.1, -0.12;
@@ -25,6 +26,7 @@ struct Fixture {
     if (model_error) x.segment<2>(layout.modelError()) << -0.04, 0.02;
     if (current_rate) x.segment<2>(layout.currentRate()) << 1e-4, -2e-4;
     if (range_scale) x(layout.rangeScale()) = 0.012;
+    if (range_bias) x(layout.rangeBias()) = 1.3;
     x.segment<4>(layout.ship()) << 300.0, 200.0, 1.0, -0.5;
     x.segment<4>(layout.clone(0)) << 290.0, 205.0, 1.1, -0.4;
     x.segment<4>(layout.clone(1)) << 295.0, 202.0, 1.0, -0.45;
@@ -42,11 +44,12 @@ void expectJacobian(const std::function<Prediction(const Eigen::VectorXd&)>& pre
 }  // namespace
 
 TEST(Observations, JacobiansMatchNumeric) {
-  for (int extra = 0; extra < 5; ++extra) {
+  for (int extra = 0; extra < 7; ++extra) {
     for (bool bias : {false, true}) {
       // 0: nothing, 1: current, 2: current + model error, 3: current + rate + model error,
-      // 4: all of those and the range scale.
-      Fixture f(extra > 0, bias, extra >= 2, extra >= 3, extra == 4);
+      // 4: all of those and the range scale, 5: and the range bias, 6: the bias alone.
+      Fixture f(extra > 0 && extra < 6, bias, extra >= 2 && extra < 6, extra >= 3 && extra < 6,
+                extra == 4 || extra == 5, extra >= 5);
       const StateLayout L = f.layout;
       const int c1 = L.clone(1);
       expectJacobian([&](const Eigen::VectorXd& x) { return predictRange(x, L, c1, 1.0); }, f.x);
@@ -96,6 +99,23 @@ TEST(Observations, TheRangeScaleStretchesRangesAndDopplerRangeRates) {
   // The state sits between the current's rate and the ship, and moves the ship by one.
   EXPECT_EQ(scaled.layout.rangeScale(), plain.layout.ship());
   EXPECT_EQ(scaled.layout.ship(), plain.layout.ship() + 1);
+}
+
+TEST(Observations, TheRangeBiasAddsTheSameMetresToEveryRangeAndNothingToItsRate) {
+  Fixture plain(true, true, false, true, true, false);
+  Fixture biased(true, true, false, true, true, true);
+  const double b = biased.x(biased.layout.rangeBias());
+  for (int k : {0, 1}) {
+    const int cp = plain.layout.clone(k), cb = biased.layout.clone(k);
+    const Prediction r = predictRange(biased.x, biased.layout, cb, 1.0);
+    EXPECT_NEAR(r.h(0), predictRange(plain.x, plain.layout, cp, 1.0).h(0) + b, 1e-9);
+    EXPECT_DOUBLE_EQ(r.H(0, biased.layout.rangeBias()), 1.0);
+    const Prediction rr = predictRangeRate(biased.x, biased.layout, cb, 1.0);
+    EXPECT_NEAR(rr.h(0), predictRangeRate(plain.x, plain.layout, cp, 1.0).h(0), 1e-12);
+    EXPECT_EQ(rr.H(0, biased.layout.rangeBias()), 0.0);
+  }
+  EXPECT_EQ(biased.layout.rangeBias(), biased.layout.rangeScale() + 1);
+  EXPECT_EQ(biased.layout.ship(), plain.layout.ship() + 1);
 }
 
 TEST(Observations, RangeIsBetweenVehicleAndTheChosenClone) {

@@ -189,6 +189,8 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       row.current_sigma_e = std::sqrt(std::max(0.0, e.current_cov(1, 1)));
       row.range_scale = e.range_scale;
       row.range_scale_sigma = e.range_scale_sigma;
+      row.range_bias = e.range_bias;
+      row.range_bias_sigma = e.range_bias_sigma;
       row.hypothesis_weights = nav.weights();
       r.rows.push_back(row);
     }
@@ -212,6 +214,8 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   r.final_current = e.current;
   r.final_range_scale = e.range_scale;
   r.final_range_scale_sigma = e.range_scale_sigma;
+  r.final_range_bias = e.range_bias;
+  r.final_range_bias_sigma = e.range_bias_sigma;
   *result = std::move(r);
   return true;
 }
@@ -389,7 +393,7 @@ bool writeStateCsv(const std::string& path, const RunResult& run, std::string* e
   // A bank's weights follow, one column per current hypothesis (weight_changing, ...).
   out << "t,heading_bias_deg,current_n_mps,current_e_mps,ship_north_m,ship_east_m,"
          "heading_bias_sigma_deg,current_sigma_n_mps,current_sigma_e_mps,range_scale,"
-         "range_scale_sigma";
+         "range_scale_sigma,range_bias_m,range_bias_sigma_m";
   const bool bank = run.hypotheses.size() > 1;
   if (bank) {
     for (const std::string& h : run.hypotheses) out << ",weight_" << h;
@@ -406,7 +410,9 @@ bool writeStateCsv(const std::string& path, const RunResult& run, std::string* e
     out.fixed(r.current_sigma_n, 4) << ',';
     out.fixed(r.current_sigma_e, 4) << ',';
     out.fixed(r.range_scale, 6) << ',';
-    out.fixed(r.range_scale_sigma, 6);
+    out.fixed(r.range_scale_sigma, 6) << ',';
+    out.fixed(r.range_bias, 3) << ',';
+    out.fixed(r.range_bias_sigma, 3);
     if (bank) {
       for (double w : r.hypothesis_weights) {
         out << ',';
@@ -469,6 +475,8 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   js << "  \"current_e_mps\": " << run.final_current(1) << ",\n";
   js << "  \"range_scale\": " << run.final_range_scale << ",\n";
   js << "  \"range_scale_sigma\": " << run.final_range_scale_sigma << ",\n";
+  js << "  \"range_bias_m\": " << run.final_range_bias << ",\n";
+  js << "  \"range_bias_sigma_m\": " << run.final_range_bias_sigma << ",\n";
   const RangeNis nis = rangeNis(run);
   js << "  \"range_nis_mean\": " << nis.mean << ",\n";
   js << "  \"range_nis_mean_accepted\": " << nis.mean_accepted << ",\n";

@@ -49,6 +49,7 @@ Navigator::Navigator(const NavParams& params, const VehicleModel& model)
   layout_.has_model_error = params_.estimate_model_error;
   layout_.has_current_rate = params_.estimate_current && params_.estimate_current_rate;
   layout_.has_range_scale = params_.estimate_range_scale && params_.use_ranges;
+  layout_.has_range_bias = params_.estimate_range_bias && params_.use_ranges;
   if (params_.dynamic_model) {
     process_ = makeDynamicModel(model_, layout_.has_current, params_.rk4_step);
   } else {
@@ -454,6 +455,7 @@ void Navigator::tryInitialize(double t) {
     var(L.modelError() + kErrV, params_.model_error_sigma_sway);
   }
   if (L.has_range_scale) var(L.rangeScale(), soundSpeedSigma());
+  if (L.has_range_bias) var(L.rangeBias(), params_.sigma_range_bias);
   // The ship is unknown until its first fix: start it on the vehicle with a wide prior.
   const int s = L.ship();
   x_(s + kShipN) = last_gps_(0);
@@ -560,6 +562,10 @@ Estimate Navigator::estimate() const {
     e.range_scale_sigma = std::sqrt(P_(L.rangeScale(), L.rangeScale()));
   } else {
     e.range_scale_sigma = soundSpeedSigma();
+  }
+  if (L.has_range_bias) {
+    e.range_bias = x_(L.rangeBias());
+    e.range_bias_sigma = std::sqrt(P_(L.rangeBias(), L.rangeBias()));
   }
   return e;
 }

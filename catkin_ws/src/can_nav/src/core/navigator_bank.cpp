@@ -282,10 +282,11 @@ Estimate NavigatorBank::estimate() const {
   Eigen::Vector4d ship_mean = Eigen::Vector4d::Zero();
   Eigen::Vector2d current_mean = Eigen::Vector2d::Zero(), error_mean = Eigen::Vector2d::Zero();
   Eigen::Vector3d water_mean = Eigen::Vector3d::Zero();
-  double bias_mean = 0.0, scale_mean = 0.0;
+  double bias_mean = 0.0, scale_mean = 0.0, offset_mean = 0.0;
   for (size_t i = 0; i < e.size(); ++i) {
     const double w = members_[i].weight;
     scale_mean += w * e[i].range_scale;
+    offset_mean += w * e[i].range_bias;
     pose_mean += w * pose(e[i]);
     twist_mean += w * twist(e[i]);
     ship_mean += w * e[i].ship;
@@ -299,11 +300,13 @@ Estimate NavigatorBank::estimate() const {
   out.ship_cov.setZero();
   out.current_cov.setZero();
   out.model_error_cov.setZero();
-  double bias_var = 0.0, scale_var = 0.0;
+  double bias_var = 0.0, scale_var = 0.0, offset_var = 0.0;
   for (size_t i = 0; i < e.size(); ++i) {
     const double w = members_[i].weight;
     const double ds = e[i].range_scale - scale_mean;
     scale_var += w * (e[i].range_scale_sigma * e[i].range_scale_sigma + ds * ds);
+    const double dof = e[i].range_bias - offset_mean;
+    offset_var += w * (e[i].range_bias_sigma * e[i].range_bias_sigma + dof * dof);
     addSpread<6>(w, pose(e[i]) - pose_mean, e[i].pose_cov, &out.pose_cov);
     addSpread<6>(w, twist(e[i]) - twist_mean, e[i].twist_cov, &out.twist_cov);
     addSpread<4>(w, e[i].ship - ship_mean, e[i].ship_cov, &out.ship_cov);
@@ -327,6 +330,8 @@ Estimate NavigatorBank::estimate() const {
   out.heading_bias_sigma = std::sqrt(bias_var);
   out.range_scale = scale_mean;
   out.range_scale_sigma = std::sqrt(scale_var);
+  out.range_bias = offset_mean;
+  out.range_bias_sigma = std::sqrt(offset_var);
   return out;
 }
 

@@ -131,7 +131,8 @@ Navigator::RangeGeometry Navigator::rangeGeometry(const RangeMeasurement& m) con
   g.position_cov = P_.block<2, 2>(kPosN, kPosN);
   g.have_ship = shipAtLaunch(m.tol, &g.ship_ne);
   const double scale = layout_.has_range_scale ? 1.0 + x_(layout_.rangeScale()) : 1.0;
-  g.horizontal_range = horizontalRange(m.range / scale, g.vehicle_depth - shipDepth(m));
+  const double bias = layout_.has_range_bias ? x_(layout_.rangeBias()) : 0.0;
+  g.horizontal_range = horizontalRange((m.range - bias) / scale, g.vehicle_depth - shipDepth(m));
   return g;
 }
 

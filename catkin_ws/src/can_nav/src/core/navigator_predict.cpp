@@ -168,6 +168,7 @@ void Navigator::propagate(double dt) {
   }
   if (layout_.has_bias) addQ(layout_.bias(), params_.q_heading_bias);
   if (layout_.has_range_scale) addQ(layout_.rangeScale(), params_.q_range_scale);
+  if (layout_.has_range_bias) addQ(layout_.rangeBias(), params_.q_range_bias);
   addQ(s + kShipN, params_.q_ship_position);
   addQ(s + kShipE, params_.q_ship_position);
   const double q_ship = shipAccelNoise(time_, time_ + dt);

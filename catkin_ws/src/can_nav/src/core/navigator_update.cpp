@@ -93,7 +93,8 @@ bool Navigator::checkTravelSecond(RangeMeasurement* m, int clone) {
   const Eigen::Vector3d d(x_(kPosN) - x_(clone + kShipN), x_(kPosE) - x_(clone + kShipE),
                           x_(kPosD) - shipDepth(*m));
   const double scale = layout_.has_range_scale ? 1.0 + x_(layout_.rangeScale()) : 1.0;
-  const double y = m->range - scale * d.norm();
+  const double bias = layout_.has_range_bias ? x_(layout_.rangeBias()) : 0.0;
+  const double y = m->range - scale * d.norm() - bias;
   // The prior's spread along the line of sight, generously: position and ship clone, a
   // second of motion, the scale, and the range's own noise.
   const Eigen::Vector3d u = d / std::max(d.norm(), kMinRangeForDirection);
@@ -103,7 +104,9 @@ bool Navigator::checkTravelSecond(RangeMeasurement* m, int clone) {
   const double var_scale = layout_.has_range_scale
                                ? P_(layout_.rangeScale(), layout_.rangeScale()) * d.squaredNorm()
                                : std::pow(soundSpeedSigma() * d.norm(), 2);
-  const double sigma = std::sqrt(var_vehicle + var_ship + var_scale +
+  const double var_bias =
+      layout_.has_range_bias ? P_(layout_.rangeBias(), layout_.rangeBias()) : 0.0;
+  const double sigma = std::sqrt(var_vehicle + var_ship + var_scale + var_bias +
                                  params_.sigma_range * params_.sigma_range + 4.0);
   const double c = m->sound_speed;
   const double k = std::round(y / c);
@@ -463,6 +466,7 @@ std::vector<int> Navigator::slowStates(bool with_bias, bool with_scale) const {
   if (L.has_model_error) s.insert(s.end(), {L.modelError() + kErrU, L.modelError() + kErrV});
   if (L.has_current_rate) s.insert(s.end(), {L.currentRate(), L.currentRate() + 1});
   if (with_scale && L.has_range_scale) s.push_back(L.rangeScale());
+  if (with_scale && L.has_range_bias) s.push_back(L.rangeBias());
   return s;
 }
 

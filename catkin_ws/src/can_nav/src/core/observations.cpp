@@ -38,7 +38,7 @@ Prediction evaluate(const Eigen::VectorXd& x, const std::vector<int>& idx, F f) 
 
 // Local layout shared by the range and range-rate models:
 // [n e d roll pitch yaw u v w | ship n e vn ve | c_n c_e (optional) | du dv (optional) |
-//  range scale (optional, last)].
+//  range scale (optional) | range bias (optional)], the last two at the end.
 std::vector<int> relativeIndices(const StateLayout& layout, int clone_index) {
   std::vector<int> idx = {kPosN, kPosE, kPosD, kRoll, kPitch, kYaw, kVelU, kVelV, kVelW};
   for (int i = 0; i < kShipDim; ++i) idx.push_back(clone_index + i);
@@ -51,13 +51,21 @@ std::vector<int> relativeIndices(const StateLayout& layout, int clone_index) {
     idx.push_back(layout.modelError() + kErrV);
   }
   if (layout.has_range_scale) idx.push_back(layout.rangeScale());
+  if (layout.has_range_bias) idx.push_back(layout.rangeBias());
   return idx;
 }
 
 // (1 + s) from the relativeIndices layout (`n` locals), or 1 without the scale state.
 template <typename T>
 T scaleFactor(const T* l, size_t n, const StateLayout& layout) {
-  return layout.has_range_scale ? T(1.0) + l[n - 1] : T(1.0);
+  if (!layout.has_range_scale) return T(1.0);
+  return T(1.0) + l[n - 1 - (layout.has_range_bias ? 1 : 0)];
+}
+
+// b from the relativeIndices layout, or 0 without the bias state.
+template <typename T>
+T rangeBias(const T* l, size_t n, const StateLayout& layout) {
+  return layout.has_range_bias ? l[n - 1] : T(0.0);
 }
 
 // Body velocity through the water, the model's plus its error when estimated.
@@ -92,7 +100,8 @@ Prediction predictRange(const Eigen::VectorXd& x, const StateLayout& layout, int
   return evaluate<1>(x, idx, [&](const Jet* l, Jet* out) {
     const Jet dn = l[0] + vehicle_offset(0) - l[9], de = l[1] + vehicle_offset(1) - l[10],
               dd = l[2] + vehicle_offset(2) - Jet(ship_depth);
-    out[0] = scaleFactor(l, idx.size(), layout) * sqrt(dn * dn + de * de + dd * dd);
+    out[0] = scaleFactor(l, idx.size(), layout) * sqrt(dn * dn + de * de + dd * dd) +
+             rangeBias(l, idx.size(), layout);
   });
 }
 
@@ -100,6 +109,7 @@ Prediction predictRangeRate(const Eigen::VectorXd& x, const StateLayout& layout,
                             double ship_depth, bool scaled) {
   StateLayout local = layout;
   local.has_range_scale = layout.has_range_scale && scaled;
+  local.has_range_bias = false;  // a constant offset has no rate
   // The scale's column goes last in relativeIndices and the ship's clone keeps its index.
   const std::vector<int> idx = relativeIndices(local, clone_index);
   return evaluate<1>(x, idx, [&](const Jet* l, Jet* out) {

@@ -171,6 +171,10 @@ std::string NavParams::validate() const {
   if (sigma_sound_speed_constant > 0.2 || sigma_sound_speed_profile > 0.2)
     why << "sigma_sound_speed_* is a fraction of the speed (0.015 = 1.5 %), not m/s; ";
   if (estimate_range_scale) non_negative(q_range_scale, "q_range_scale");
+  if (estimate_range_bias) {
+    positive(sigma_range_bias, "sigma_range_bias_m");
+    non_negative(q_range_bias, "q_range_bias");
+  }
   if (clock_second_check) {
     positive(clock_second_sigmas, "clock_second_sigmas");
     if (clock_second_max < 1) why << "clock_second_max must be >= 1; ";

@@ -29,7 +29,8 @@ struct EstimateRow {
   double heading_bias_sigma = 0.0, current_sigma_n = 0.0, current_sigma_e = 0.0;
   /// The ranges' scale error and its 1-sigma (unitless; Estimate::range_scale).
   double range_scale = 0.0, range_scale_sigma = 0.0;
-  std::vector<double> hypothesis_weights;  ///< one per RunResult::hypotheses
+  double range_bias = 0.0, range_bias_sigma = 0.0;  ///< (m; Estimate::range_bias)
+  std::vector<double> hypothesis_weights;           ///< one per RunResult::hypotheses
 };
 
 /// The estimate right after an accepted range, for the 3-sigma ellipses.
@@ -67,6 +68,7 @@ struct RunResult {
   bool diverged = false;  ///< the divergence monitor's flag at the end
   double final_heading_bias = 0.0, final_heading_bias_sigma = 0.0;  ///< (rad)
   double final_range_scale = 0.0, final_range_scale_sigma = 0.0;    ///< (unitless)
+  double final_range_bias = 0.0, final_range_bias_sigma = 0.0;      ///< (m)
   Eigen::Vector2d final_current = Eigen::Vector2d::Zero();          ///< (m/s)
 };
 

@@ -81,6 +81,9 @@ struct Estimate {
   /// the sigma each range's variance carries.
   double range_scale = 0.0;
   double range_scale_sigma = 0.0;
+  /// The ranges' constant error (m; a range reads that much long) and its sigma; 0 without it.
+  double range_bias = 0.0;
+  double range_bias_sigma = 0.0;
 };
 
 /// What one measurement update did, for innovation topics and tuning.

@@ -115,6 +115,17 @@ struct NavParams {
   /// Random walk of the scale (1/sqrt(s)): the water's speed drifts by about 1 m/s in an hour
   /// (7e-4), which this allows in about 1.2 sigma.
   double q_range_scale = 1e-5;
+  /// A state for the ranges' constant error b (m): a clock offset between ship and vehicle, or
+  /// a launch or detection latency of the modems that nobody measured (protocols.md B.8: the
+  /// SNV launch instant is not documented), reads as the same extra metres on every range. At
+  /// our ranges (30-400 m) 1 ms, 1.5 m, is as large as a 1 % scale error, and the scale cannot
+  /// take it: a range of 40 m and one of 400 m see the same offset. Off by default: two
+  /// PPS-synced modems whose latency has been measured (snv_launch_delay_s, tol_offset_s of the
+  /// driver) are microseconds apart, and the state costs a dive 0-20 % of its accuracy; on for
+  /// modems nobody has calibrated (docs/sound_speed.md, "Clock offset").
+  bool estimate_range_bias = false;
+  double sigma_range_bias = 1.5;  ///< its prior standard deviation (m): 1 ms of sound
+  double q_range_bias = 0.0;      ///< its random walk (m / sqrt(s)); 0: constant
   /// Model velocity error: stationary standard deviations (m/s) and correlation time (s) of
   /// its surge and sway components. A model identified on one kind of dive mispredicts another
   /// by a slowly changing, body-fixed amount (a slower surge when undulating, a sway in turns).

@@ -4,7 +4,7 @@
 /// Layout of the filter state, eq. (1), with this project's optional states:
 ///   [ vehicle (12) | current c_n c_e (2, optional) | heading bias (1, optional) |
 ///     model velocity error du dv (2, optional) | current rate dc_n dc_e (2, optional) |
-///     range scale (1, optional) | ship n e v_n v_e (4) |
+///     range scale (1, optional) | range bias (1, optional) | ship n e v_n v_e (4) |
 ///     clone 1 (4) | ... | clone k (4) ]
 /// Units: m, rad, m/s, rad/s; world NED, body FRD. The vehicle's delayed state at TOA is the
 /// current state, because measurements are processed in time order (TOA = now); the ship
@@ -36,6 +36,9 @@ struct StateLayout {
   /// The ranges' scale error s: a range measures (1 + s) times the distance (a sound speed
   /// that is wrong by -s c), and a range-rate (1 + s) times the range's rate of change.
   bool has_range_scale = false;
+  /// The ranges' constant error b (m): a range reads (1 + s) times the distance plus b, as a
+  /// fixed clock offset between the two modems, or a launch latency nobody measured, makes it.
+  bool has_range_bias = false;
   /// Size of the vehicle block that the process model propagates (12 or 14 with current).
   int vehicleBlock() const { return has_current ? kVehicleWithCurrentDim : kVehicleDim; }
   /// Index of c_n (c_e follows), or -1.
@@ -52,8 +55,14 @@ struct StateLayout {
   }
   /// Index of the range scale s (dimensionless), or -1.
   int rangeScale() const { return has_range_scale ? afterCurrentRate() : -1; }
+  /// Index of the range bias b (m), or -1.
+  int rangeBias() const {
+    return has_range_bias ? afterCurrentRate() + (has_range_scale ? 1 : 0) : -1;
+  }
   /// Index of the ship block.
-  int ship() const { return afterCurrentRate() + (has_range_scale ? 1 : 0); }
+  int ship() const {
+    return afterCurrentRate() + (has_range_scale ? 1 : 0) + (has_range_bias ? 1 : 0);
+  }
   /// Size of the state without clones.
   int base() const { return ship() + kShipDim; }
   /// Index of clone i (0-based, in creation order).
