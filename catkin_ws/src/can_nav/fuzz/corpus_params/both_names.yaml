@@ -1,0 +1,1 @@
+{sigma_range_m: 1.5, sigma_range: 4.0, ship_position_source: packet, nis_window: 5, use_dvl: true}

@@ -1,0 +1,1 @@
+{estimator: can_kin, sigma_range: 2.0}

@@ -1,0 +1,1 @@
+{current_hypotheses: [steady, none], current_hypothesis_weights: [3, 1]}

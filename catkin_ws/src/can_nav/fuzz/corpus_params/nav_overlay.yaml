@@ -1,0 +1,1 @@
+{nav: {sigma_range: 2.0}}

@@ -1,0 +1,119 @@
+// libFuzzer target: the vehicle-model YAML loader (loadVehicleModel) and the writer whose files
+// it reads back (saveVehicleModel: identify writes models, evaluate and the nodelet read them).
+// The input is a model file, written to a folder of this process (under $TMPDIR or /tmp).
+// Invariants:
+//  - a refusal says why and leaves the model untouched;
+//  - a model accepted passes validate() (every coefficient finite, fins finite, signs +-1);
+//  - save -> load gives the model back: the same fins (names included) and every number within
+//    the 10 significant digits the writer prints. Checked for ordinary magnitudes (0 or
+//    1e-300 < |x| < 1e300): printing 10 digits of a number at the edge of the double range can
+//    round it out of that range.
+// Built outside catkin by scripts/fuzz.sh (docs/fuzzing.md).
+#include <unistd.h>
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "can_nav/config_io.h"
+
+#define FUZZ_CHECK(cond)                                                                 \
+  do {                                                                                   \
+    if (!(cond)) {                                                                       \
+      std::fprintf(stderr, "invariant failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
+      std::abort();                                                                      \
+    }                                                                                    \
+  } while (0)
+
+namespace {
+
+std::string g_dir;
+
+const std::string& tempDir() {
+  if (g_dir.empty()) {
+    const char* base = std::getenv("TMPDIR");
+    std::string tmpl = std::string(base && *base ? base : "/tmp") + "/fuzz_nav_model.XXXXXX";
+    std::vector<char> buf(tmpl.begin(), tmpl.end());
+    buf.push_back('\0');
+    if (!mkdtemp(buf.data())) std::abort();
+    g_dir = buf.data();
+    std::atexit([] {
+      std::remove((g_dir + "/model.yaml").c_str());
+      std::remove((g_dir + "/saved.yaml").c_str());
+      rmdir(g_dir.c_str());
+    });
+  }
+  return g_dir;
+}
+
+bool ordinary(double x) {
+  const double a = std::fabs(x);
+  return a == 0.0 || (a > 1e-300 && a < 1e300);
+}
+
+bool close(double a, double b) {
+  return std::fabs(a - b) <= 1e-9 * std::fabs(a) + 1e-300;
+}
+
+// Every number of a model, in one list.
+std::vector<double> numbers(const can_nav::core::VehicleModel& m) {
+  std::vector<double> v(m.coeffs.begin(), m.coeffs.end());
+  v.push_back(m.geometry.rho);
+  v.push_back(m.geometry.fin_area);
+  v.push_back(m.geometry.fin_stall_angle);
+  for (const auto& f : m.geometry.fins) {
+    for (int i = 0; i < 3; ++i) v.push_back(f.position_b(i));
+    v.push_back(f.roll_position);
+    v.push_back(f.sign);
+  }
+  return v;
+}
+
+void writeFile(const std::string& path, const uint8_t* data, std::size_t size) {
+  // A new file each time: rewriting one in place (O_TRUNC) makes ext4 flush it on close.
+  std::remove(path.c_str());
+  std::ofstream out(path, std::ios::binary);
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+  if (!out) std::abort();
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string path = tempDir() + "/model.yaml";
+  writeFile(path, data, size);
+  const can_nav::core::VehicleModel untouched;
+  can_nav::core::VehicleModel m;
+  std::string error;
+  if (!can_nav::loadVehicleModel(path, &m, &error)) {
+    FUZZ_CHECK(!error.empty());
+    FUZZ_CHECK(numbers(m) == numbers(untouched) && m.geometry.fins.empty());
+    return 0;
+  }
+  FUZZ_CHECK(m.validate().empty());
+  const std::vector<double> v = numbers(m);
+  for (double x : v) FUZZ_CHECK(std::isfinite(x));
+  for (double x : v)
+    if (!ordinary(x)) return 0;
+
+  const std::string saved = tempDir() + "/saved.yaml";
+  std::remove(saved.c_str());
+  FUZZ_CHECK(can_nav::saveVehicleModel(saved, m, "fuzz", &error));
+  can_nav::core::VehicleModel back;
+  const bool reloaded = can_nav::loadVehicleModel(saved, &back, &error);
+  if (!reloaded) std::fprintf(stderr, "reload: %s\n", error.c_str());
+  FUZZ_CHECK(reloaded);
+  FUZZ_CHECK(back.geometry.thrust_inflow_over_ground == m.geometry.thrust_inflow_over_ground);
+  FUZZ_CHECK(back.geometry.fins.size() == m.geometry.fins.size());
+  for (std::size_t i = 0; i < m.geometry.fins.size(); ++i)
+    FUZZ_CHECK(back.geometry.fins[i].name == m.geometry.fins[i].name);
+  const std::vector<double> w = numbers(back);
+  FUZZ_CHECK(w.size() == v.size());
+  for (std::size_t i = 0; i < v.size(); ++i) FUZZ_CHECK(close(v[i], w[i]));
+  return 0;
+}
