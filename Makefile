@@ -7,6 +7,9 @@
 #   make robustness  can_dyn with two identified models on the dives and 23 harder copies
 #   make bench  a benchmark, not a test: evaluate and identify wall times, the nodelet at real
 #               time (CPU, RSS, latency); one table (REALTIME=0 skips the 5 min real-time part)
+#   make fuzz   build and run every libFuzzer target (ASan + UBSan) for FUZZ_S seconds each
+#               (default 60; FUZZ_PARALLEL=1 runs them at once; docs/fuzzing.md). Needs no
+#               catkin build; installs clang and its sanitizer runtimes when they are missing
 #   make dives  unpack the dives shipped in data/dives/ into $(WS)/build/dives (make build does it)
 # The dives come from data/dives/ (unpacked once into the build tree), with any other dive in
 # ../shared/datasets linked in beside them. DATASETS=/path (or CAN_DATASETS=/path) reads a
@@ -22,7 +25,9 @@ DIVE     ?= $(DATASETS)/lawnmower_a
 OUT      ?= out/demo
 JOBS     ?= $(shell nproc)
 
-.PHONY: deps build dives test demo robustness bench lint format clean
+FUZZ_S   ?= 60
+
+.PHONY: deps build dives test demo robustness bench lint format fuzz clean
 
 deps:
 	@scripts/install_deps.sh
@@ -48,6 +53,9 @@ bench: build
 
 lint:
 	@scripts/lint.sh
+
+fuzz:
+	@FUZZ_S="$(FUZZ_S)" scripts/fuzz.sh
 
 format:
 	@find $(WS)/src -regex '.*\.\(h\|cpp\)' | xargs clang-format -i
