@@ -143,7 +143,10 @@ bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
          "  # command so that +rudder turns to starboard and +elevator pitches nose down.\n";
   out << "  fins:\n";
   for (const auto& f : model.geometry.fins) {
-    out << "    - {name: " << f.name << ", position_m: [" << f.position_b(0) << ", "
+    // Quoted and escaped: a name with YAML syntax in it (", : # [ ] { }") must read back.
+    YAML::Emitter name;
+    name << YAML::DoubleQuoted << f.name;
+    out << "    - {name: " << name.c_str() << ", position_m: [" << f.position_b(0) << ", "
         << f.position_b(1) << ", " << f.position_b(2)
         << "], roll_position_deg: " << f.roll_position * core::kRadToDeg << ", sign: " << f.sign
         << "}\n";
