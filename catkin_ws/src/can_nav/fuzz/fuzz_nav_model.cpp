@@ -4,7 +4,8 @@
 // Invariants:
 //  - a refusal says why and leaves the model untouched;
 //  - a model accepted passes validate() (every coefficient finite, fins finite, signs +-1);
-//  - save -> load gives the model back: the same fins (names included) and every number within
+//  - save -> load gives the model back: the same fins (names included, when they are UTF-8) and
+//    every number within
 //    the 10 significant digits the writer prints. Checked for ordinary magnitudes (0 or
 //    1e-300 < |x| < 1e300): printing 10 digits of a number at the edge of the double range can
 //    round it out of that range.
@@ -54,6 +55,36 @@ const std::string& tempDir() {
 bool ordinary(double x) {
   const double a = std::fabs(x);
   return a == 0.0 || (a > 1e-300 && a < 1e300);
+}
+
+// Whether s is valid UTF-8 (shortest forms, no surrogates, at most U+10FFFF): a YAML writer
+// replaces anything else with U+FFFD.
+bool validUtf8(const std::string& s) {
+  for (std::size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    std::size_t n;  // continuation bytes
+    uint32_t cp, min;
+    if (c < 0x80) {
+      n = 0, cp = c, min = 0;
+    } else if ((c & 0xE0) == 0xC0) {
+      n = 1, cp = c & 0x1F, min = 0x80;
+    } else if ((c & 0xF0) == 0xE0) {
+      n = 2, cp = c & 0x0F, min = 0x800;
+    } else if ((c & 0xF8) == 0xF0) {
+      n = 3, cp = c & 0x07, min = 0x10000;
+    } else {
+      return false;
+    }
+    if (i + n >= s.size() && n > 0) return false;
+    for (std::size_t k = 1; k <= n; ++k) {
+      const auto d = static_cast<unsigned char>(s[i + k]);
+      if ((d & 0xC0) != 0x80) return false;
+      cp = cp << 6 | (d & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return false;
+    i += n + 1;
+  }
+  return true;
 }
 
 bool close(double a, double b) {
@@ -110,8 +141,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   FUZZ_CHECK(reloaded);
   FUZZ_CHECK(back.geometry.thrust_inflow_over_ground == m.geometry.thrust_inflow_over_ground);
   FUZZ_CHECK(back.geometry.fins.size() == m.geometry.fins.size());
-  for (std::size_t i = 0; i < m.geometry.fins.size(); ++i)
-    FUZZ_CHECK(back.geometry.fins[i].name == m.geometry.fins[i].name);
+  for (std::size_t i = 0; i < m.geometry.fins.size(); ++i) {
+    if (validUtf8(m.geometry.fins[i].name))
+      FUZZ_CHECK(back.geometry.fins[i].name == m.geometry.fins[i].name);
+  }
   const std::vector<double> w = numbers(back);
   FUZZ_CHECK(w.size() == v.size());
   for (std::size_t i = 0; i < v.size(); ++i) FUZZ_CHECK(close(v[i], w[i]));
