@@ -388,7 +388,13 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
         if (old_also) continue;
       }
       if (doubles.count(key)) {
-        *doubles[key] = kv.second.as<double>();
+        // validate() bounds most keys, not all: a NaN (`.nan`) is refused here for every one.
+        const double v = kv.second.as<double>();
+        if (std::isnan(v)) {
+          *error = path + ": '" + key + "' is NaN";
+          return false;
+        }
+        *doubles[key] = v;
       } else if (bools.count(key)) {
         *bools[key] = kv.second.as<bool>();
       } else if (ints.count(key)) {
