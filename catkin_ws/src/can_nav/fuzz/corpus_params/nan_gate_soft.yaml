@@ -1,0 +1,2 @@
+gate_soft: .nan
+nis_diverged: .inf
