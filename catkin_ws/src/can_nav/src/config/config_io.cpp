@@ -143,7 +143,10 @@ bool saveVehicleModel(const std::string& path, const core::VehicleModel& model,
          "  # command so that +rudder turns to starboard and +elevator pitches nose down.\n";
   out << "  fins:\n";
   for (const auto& f : model.geometry.fins) {
-    out << "    - {name: " << f.name << ", position_m: [" << f.position_b(0) << ", "
+    // Quoted and escaped: a name with YAML syntax in it (", : # [ ] { }") must read back.
+    YAML::Emitter name;
+    name << YAML::DoubleQuoted << f.name;
+    out << "    - {name: " << name.c_str() << ", position_m: [" << f.position_b(0) << ", "
         << f.position_b(1) << ", " << f.position_b(2)
         << "], roll_position_deg: " << f.roll_position * core::kRadToDeg << ", sign: " << f.sign
         << "}\n";
@@ -395,7 +398,13 @@ bool navParamsFromNode(const std::function<YAML::Node()>& load, const std::strin
         if (old_also) continue;
       }
       if (doubles.count(key)) {
-        *doubles[key] = kv.second.as<double>();
+        // validate() bounds most keys, not all: a NaN (`.nan`) is refused here for every one.
+        const double v = kv.second.as<double>();
+        if (std::isnan(v)) {
+          *error = path + ": '" + key + "' is NaN";
+          return false;
+        }
+        *doubles[key] = v;
       } else if (bools.count(key)) {
         *bools[key] = kv.second.as<bool>();
       } else if (ints.count(key)) {
