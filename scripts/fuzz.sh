@@ -38,11 +38,11 @@ TARGETS=(
   "can_packet|micromodem_driver/fuzz/fuzz_can_packet.cpp micromodem_driver/src/protocol/can_packet.cpp micromodem_driver/src/protocol/decode.cpp micromodem_driver/src/protocol/nmea.cpp micromodem_driver/src/protocol/sentences.cpp micromodem_driver/src/protocol/time_util.cpp marine_io/src/*.cpp|micromodem_driver/include marine_io/include|-lpthread|micromodem_driver/fuzz/corpus_can|1024||CAN packet v1 decoder, the \$CARXD/\$CCTXD hex path to it, decode_log JSON"
   "moos_packet|moos_bridge/fuzz/fuzz_moos_packet.cpp moos_bridge/src/protocol/moos_message.cpp|moos_bridge/include||moos_bridge/fuzz/corpus_packet|4096||MOOS V10 packet decoder (decodePacket)"
   "moos_stream|moos_bridge/fuzz/fuzz_moos_stream.cpp moos_bridge/src/protocol/moos_message.cpp|moos_bridge/include||moos_bridge/fuzz/corpus_stream|4096||MOOS V10 stream framer (PacketFramer) + decoder, as MoosClient reads"
-  "dataset_csv|can_tools/fuzz/fuzz_dataset_csv.cpp can_tools/src/dataset.cpp|can_tools/include|-lyaml-cpp|can_tools/fuzz/corpus_csv|4096||dive CSV reader (readCsv strict/lenient), parseNumber"
-  "dataset_meta|can_tools/fuzz/fuzz_dataset_meta.cpp can_tools/src/dataset.cpp|can_tools/include|-lyaml-cpp|can_tools/fuzz/corpus_meta|4096||dive meta.json reader (readDiveMeta), readDive"
+  "dataset_csv|can_tools/fuzz/fuzz_dataset_csv.cpp can_tools/src/dataset.cpp marine_io/src/sound_speed.cpp|can_tools/include marine_io/include|-lyaml-cpp|can_tools/fuzz/corpus_csv|4096||dive CSV reader (readCsv strict/lenient), parseNumber"
+  "dataset_meta|can_tools/fuzz/fuzz_dataset_meta.cpp can_tools/src/dataset.cpp marine_io/src/sound_speed.cpp|can_tools/include marine_io/include|-lyaml-cpp|can_tools/fuzz/corpus_meta|4096||dive meta.json reader (readDiveMeta), readDive"
   "nav_model|can_nav/fuzz/fuzz_nav_model.cpp can_nav/src/config/config_io.cpp can_nav/src/core/params.cpp can_nav/src/core/vehicle_model.cpp|can_nav/include /usr/include/eigen3|-lyaml-cpp|can_nav/fuzz/corpus_model|4096|can_nav/fuzz/nav_model.dict|vehicle-model YAML loader, save -> load round trip"
   "nav_params|can_nav/fuzz/fuzz_nav_params.cpp can_nav/src/config/config_io.cpp can_nav/src/core/params.cpp can_nav/src/core/vehicle_model.cpp|can_nav/include /usr/include/eigen3|-lyaml-cpp|can_nav/fuzz/corpus_params|8192|can_nav/fuzz/nav_params.dict|filter-parameter YAML loaders (file and string)"
-  "sound_speed|marine_io/fuzz/fuzz_sound_speed.cpp marine_io/src/sound_speed.cpp|marine_io/include|-lpthread|marine_io/fuzz/corpus marine_io/fuzz/corpus_sound_speed|4096||sound-speed profile reader (marine_io, another branch)"
+  "sound_speed|marine_io/fuzz/fuzz_sound_speed.cpp marine_io/src/sound_speed.cpp|marine_io/include|-lpthread|marine_io/fuzz/corpus marine_io/fuzz/corpus_sound_speed|4096||sound-speed profile reader (marine_io): CSV of depth and speed or temperature and salinity, harmonic mean"
 )
 
 field() { # field N of a target line (read: no word splitting, no globbing)
