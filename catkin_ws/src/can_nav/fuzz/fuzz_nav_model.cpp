@@ -22,35 +22,9 @@
 #include <vector>
 
 #include "can_nav/config_io.h"
-
-#define FUZZ_CHECK(cond)                                                                 \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
-      std::fprintf(stderr, "invariant failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                      \
-    }                                                                                    \
-  } while (0)
+#include "fuzz_support.h"
 
 namespace {
-
-std::string g_dir;
-
-const std::string& tempDir() {
-  if (g_dir.empty()) {
-    const char* base = std::getenv("TMPDIR");
-    std::string tmpl = std::string(base && *base ? base : "/tmp") + "/fuzz_nav_model.XXXXXX";
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    if (!mkdtemp(buf.data())) std::abort();
-    g_dir = buf.data();
-    std::atexit([] {
-      std::remove((g_dir + "/model.yaml").c_str());
-      std::remove((g_dir + "/saved.yaml").c_str());
-      rmdir(g_dir.c_str());
-    });
-  }
-  return g_dir;
-}
 
 bool ordinary(double x) {
   const double a = std::fabs(x);
@@ -116,7 +90,7 @@ void writeFile(const std::string& path, const uint8_t* data, std::size_t size) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  const std::string path = tempDir() + "/model.yaml";
+  const std::string path = fuzz_support::tempFile("model.yaml");
   writeFile(path, data, size);
   const can_nav::core::VehicleModel untouched;
   can_nav::core::VehicleModel m;
@@ -132,7 +106,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   for (double x : v)
     if (!ordinary(x)) return 0;
 
-  const std::string saved = tempDir() + "/saved.yaml";
+  const std::string saved = fuzz_support::tempFile("saved.yaml");
   std::remove(saved.c_str());
   FUZZ_CHECK(can_nav::saveVehicleModel(saved, m, "fuzz", &error));
   can_nav::core::VehicleModel back;

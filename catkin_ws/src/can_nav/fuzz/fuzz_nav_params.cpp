@@ -19,34 +19,9 @@
 #include <vector>
 
 #include "can_nav/config_io.h"
-
-#define FUZZ_CHECK(cond)                                                                 \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
-      std::fprintf(stderr, "invariant failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                      \
-    }                                                                                    \
-  } while (0)
+#include "fuzz_support.h"
 
 namespace {
-
-std::string g_path;
-
-const std::string& paramsPath() {
-  if (g_path.empty()) {
-    const char* base = std::getenv("TMPDIR");
-    std::string tmpl = std::string(base && *base ? base : "/tmp") + "/fuzz_nav_params.XXXXXX";
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    if (!mkdtemp(buf.data())) std::abort();
-    g_path = std::string(buf.data()) + "/nav.yaml";
-    std::atexit([] {
-      std::remove(g_path.c_str());
-      rmdir(g_path.substr(0, g_path.rfind('/')).c_str());
-    });
-  }
-  return g_path;
-}
 
 // Warnings name their source (the path or "fuzz"): compare them without it.
 std::vector<std::string> withoutSource(const std::vector<std::string>& w, const std::string& src) {
@@ -60,7 +35,7 @@ std::vector<std::string> withoutSource(const std::vector<std::string>& w, const 
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string yaml(reinterpret_cast<const char*>(data), size);
-  const std::string& path = paramsPath();
+  const std::string& path = fuzz_support::tempFile("nav.yaml");
   {
     // A new file each time: rewriting one in place (O_TRUNC) makes ext4 flush it on close.
     std::remove(path.c_str());

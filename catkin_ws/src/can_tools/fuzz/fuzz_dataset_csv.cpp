@@ -23,34 +23,9 @@
 #include <vector>
 
 #include "can_tools/dataset.h"
-
-#define FUZZ_CHECK(cond)                                                                 \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
-      std::fprintf(stderr, "invariant failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                      \
-    }                                                                                    \
-  } while (0)
+#include "fuzz_support.h"
 
 namespace {
-
-// A folder of this process under $TMPDIR (or /tmp), removed at exit.
-const std::string& tempDir() {
-  static std::string dir;
-  if (dir.empty()) {
-    const char* base = std::getenv("TMPDIR");
-    std::string tmpl = std::string(base && *base ? base : "/tmp") + "/fuzz_dataset_csv.XXXXXX";
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    if (!mkdtemp(buf.data())) std::abort();
-    dir = buf.data();
-    std::atexit([] {
-      std::remove((dir + "/in.csv").c_str());
-      rmdir(dir.c_str());
-    });
-  }
-  return dir;
-}
 
 struct Spec {
   std::vector<std::string> required;
@@ -148,7 +123,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     if (ra.ec == std::errc()) FUZZ_CHECK(sameBits(a, b));
   }
 
-  const std::string path = tempDir() + "/in.csv";
+  const std::string path = fuzz_support::tempFile("in.csv");
   {
     // A new file each time: rewriting one in place (O_TRUNC) makes ext4 flush it on close
     // (auto_da_alloc), which costs more than the read.

@@ -20,14 +20,7 @@
 #include <vector>
 
 #include "can_tools/dataset.h"
-
-#define FUZZ_CHECK(cond)                                                                 \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
-      std::fprintf(stderr, "invariant failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                      \
-    }                                                                                    \
-  } while (0)
+#include "fuzz_support.h"
 
 namespace {
 
@@ -56,30 +49,19 @@ const char* const kFiles[][2] = {
      "1513004407.200000,1.292380,-0.002179,-0.028469,10.035694\n"},
 };
 
-std::string g_dir;
-
-void removeDir() {
-  for (const auto& f : kFiles) std::remove((g_dir + "/" + f[0]).c_str());
-  std::remove((g_dir + "/meta.json").c_str());
-  rmdir(g_dir.c_str());
-}
-
+// The dive folder: the fixed CSV files, written once; meta.json is the fuzz input.
 const std::string& diveDir() {
-  if (g_dir.empty()) {
-    const char* base = std::getenv("TMPDIR");
-    std::string tmpl = std::string(base && *base ? base : "/tmp") + "/fuzz_dataset_meta.XXXXXX";
-    std::vector<char> buf(tmpl.begin(), tmpl.end());
-    buf.push_back('\0');
-    if (!mkdtemp(buf.data())) std::abort();
-    g_dir = buf.data();
-    std::atexit(removeDir);
+  static bool written = false;
+  if (!written) {
     for (const auto& f : kFiles) {
-      std::ofstream out(g_dir + "/" + f[0], std::ios::binary);
+      std::ofstream out(fuzz_support::tempFile(f[0]), std::ios::binary);
       out << f[1];
       if (!out) std::abort();
     }
+    fuzz_support::tempFile("meta.json");  // removed at exit too
+    written = true;
   }
-  return g_dir;
+  return fuzz_support::tempDir();
 }
 
 bool sameBits(double a, double b) {

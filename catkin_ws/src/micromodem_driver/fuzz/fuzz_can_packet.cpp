@@ -22,21 +22,13 @@
 #include <variant>
 #include <vector>
 
+#include "fuzz_support.h"
 #include "marine_io/nmea.h"
 #include "micromodem_driver/protocol/can_packet.h"
 #include "micromodem_driver/protocol/decode.h"
 #include "micromodem_driver/protocol/sentences.h"
 
 namespace mp = micromodem_driver::protocol;
-
-// An invariant that does not hold is a crash, with the expression and its line on stderr.
-#define FUZZ_CHECK(cond)                                                                 \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
-      std::fprintf(stderr, "invariant failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                      \
-    }                                                                                    \
-  } while (0)
 
 namespace {
 

@@ -14,18 +14,10 @@
 #include <cstring>
 #include <vector>
 
+#include "fuzz_support.h"
 #include "moos_bridge/protocol/moos_message.h"
 
 namespace mp = moos_bridge::protocol;
-
-// An invariant that does not hold is a crash, with the expression and its line on stderr.
-#define FUZZ_CHECK(cond)                                                                 \
-  do {                                                                                   \
-    if (!(cond)) {                                                                       \
-      std::fprintf(stderr, "invariant failed: %s (%s:%d)\n", #cond, __FILE__, __LINE__); \
-      std::abort();                                                                      \
-    }                                                                                    \
-  } while (0)
 
 namespace {
 
