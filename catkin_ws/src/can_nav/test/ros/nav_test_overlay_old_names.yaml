@@ -8,3 +8,5 @@ origin:
   longitude: -70.6
 idle_flush_timeout: 1.0
 diagnostics_period: 0.5
+# A cast that is not there: a warning, and the ranges keep their own speed (the test checks).
+sound_speed_profile_file: "no_such_cast/sound_speed_profile.csv"
