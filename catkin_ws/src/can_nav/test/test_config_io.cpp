@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "can_nav/config_io.h"
 
@@ -34,6 +36,35 @@ TEST(ConfigIo, ModelRoundTrip) {
     EXPECT_NEAR(back.coeffs[i], m.coeffs[i], 1e-9 * (1 + std::abs(m.coeffs[i])));
   ASSERT_EQ(back.geometry.fins.size(), m.geometry.fins.size());
   EXPECT_NEAR(back.geometry.fins[0].roll_position, m.geometry.fins[0].roll_position, 1e-9);
+}
+
+TEST(ConfigIo, FinNamesWithYamlSyntaxReadBack) {
+  // Found by the nav_model fuzz target: names were written unquoted into a flow map, so one
+  // holding a comma or a colon gave a file that did not load, or loaded other fins.
+  core::VehicleModel m = core::defaultRemusModel();
+  const std::vector<std::string> names = {"top, rudder", "bottom: b", "port #2", "[stbd]"};
+  for (size_t i = 0; i < names.size() && i < m.geometry.fins.size(); ++i)
+    m.geometry.fins[i].name = names[i];
+  std::string err;
+  const std::string path = tmpPath("model_quoted_names.yaml");
+  ASSERT_TRUE(saveVehicleModel(path, m, "test", &err)) << err;
+  core::VehicleModel back;
+  ASSERT_TRUE(loadVehicleModel(path, &back, &err)) << err;
+  ASSERT_EQ(back.geometry.fins.size(), m.geometry.fins.size());
+  for (size_t i = 0; i < m.geometry.fins.size(); ++i)
+    EXPECT_EQ(back.geometry.fins[i].name, m.geometry.fins[i].name);
+}
+
+TEST(ConfigIo, ANanParameterIsRefusedByName) {
+  // Found by the nav_params fuzz target: validate() does not bound every key, and a NaN
+  // gate_soft silently turned the soft band off (nis <= NaN is false).
+  core::NavParams p;
+  std::string err;
+  EXPECT_FALSE(loadNavParamsFromYaml("{gate_soft: .nan}", "~nav", &p, &err));
+  EXPECT_NE(err.find("gate_soft"), std::string::npos) << err;
+  EXPECT_FALSE(loadNavParamsFromYaml("{sigma_sound_speed_constant: .nan}", "~nav", &p, &err));
+  EXPECT_NE(err.find("sigma_sound_speed_constant"), std::string::npos) << err;
+  EXPECT_TRUE(loadNavParamsFromYaml("{gate_soft: 16.0}", "~nav", &p, &err)) << err;
 }
 
 TEST(ConfigIo, RpmUnitIsConverted) {
