@@ -95,8 +95,9 @@ bool Navigator::checkTravelSecond(RangeMeasurement* m, int clone) {
   const double scale = layout_.has_range_scale ? 1.0 + x_(layout_.rangeScale()) : 1.0;
   const double bias = layout_.has_range_bias ? x_(layout_.rangeBias()) : 0.0;
   const double y = m->range - scale * d.norm() - bias;
-  // The prior's spread along the line of sight, generously: position and ship clone, a
-  // second of motion, the scale, and the range's own noise.
+  // The prior's spread along the line of sight, generously: the vehicle and the ship clone, the
+  // scale and the bias, the range's own noise, and 2 m for the vehicle's motion over the
+  // second in doubt.
   const Eigen::Vector3d u = d / std::max(d.norm(), kMinRangeForDirection);
   const Eigen::Vector2d uh = u.head<2>();
   const double var_vehicle = uh.dot(P_.block<2, 2>(kPosN, kPosN) * uh);
@@ -176,10 +177,10 @@ void Navigator::processRange(const RangeMeasurement& measured) {
   double r_var =
       m.range_variance > 0.0 ? m.range_variance : params_.sigma_range * params_.sigma_range;
   // Inputs are fused in time order (a late one re-filters), so the filter is at TOA unless a
-  // caller's predictTo() took it past, or the TOA was a whole second off (checkTravelSecond):
-  // then the vehicle was where it is now less its estimated velocity over the delay (plus,
-  // for a TOA a second later than stamped), whose uncertainty goes into the variance, not
-  // into the Jacobian.
+  // caller's predictTo() took it past, or checkTravelSecond moved the TOA by whole seconds:
+  // then the vehicle at TOA was where it is now less its estimated velocity times the delay
+  // (ahead of it, for a TOA moved later than the stamp), whose uncertainty goes into the
+  // variance, not into the Jacobian.
   const double delay = time_ - m.toa;
   Eigen::Vector3d back = Eigen::Vector3d::Zero();
   Eigen::Matrix3d P_back = Eigen::Matrix3d::Zero();  // covariance of `back` (m^2)
