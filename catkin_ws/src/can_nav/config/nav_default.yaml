@@ -13,7 +13,7 @@ estimator: can_dyn          # can_dyn | can_kin | can_kin_dvl | can_dyn_dvl | dr
 # estimate_model_error: false # body-frame surge/sway error of the model's velocity (the variant: can_dyn_dvl)
 # estimate_current_rate: true # the current's rate of change (integrated random walk); ignored without the current
 # Multiple-model bank over the current: one filter per hypothesis, mixed by the likelihoods of
-# their ranges and range-rates (can_nav/README.md, "Consistency"). Fewer than two = one filter.
+# their ranges and range-rates (docs/can_nav_consistency.md). Fewer than two = one filter.
 # current_hypotheses: [changing, steady, none]  # the variant sets it (can_dyn); [] elsewhere
 # current_hypothesis_weights: []  # prior probabilities, one per hypothesis; [] = equal
 hypothesis_switch: 0.001    # probability per range or range-rate that the right hypothesis changes

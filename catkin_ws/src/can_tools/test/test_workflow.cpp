@@ -5,7 +5,7 @@
 //
 // Bounds: issue 10's where today's filter meets them (coverage >= 95 %, mean NEES >= 0.5,
 // undulate_s <= 4 m / 10 m), else the measured figure with a margin of about 20 %, so that a
-// regression fails the test (measured: can_nav/README.md, "Consistency").
+// regression fails the test (measured: docs/can_nav_consistency.md).
 
 #include <gtest/gtest.h>
 
@@ -155,8 +155,8 @@ TEST(Workflow, ModelFromLawnmowerAAndUndulateSNavigatesTheCurrentDiveHonestly) {
   // 7.99 m with one ship noise, the maximum at the end of the second leg (395 s, across the line
   // of sight); 1.65 / 5.87 m once the ship's manoeuvre detector held the ship stiff on its
   // straight runs, and 1.59 / 6.07 m (the maximum at 72 s, in the first 100 s) once the yaw
-  // started anti-correlated with the compass bias (2026-12-24; can_nav/README.md,
-  // "Consistency"), and 1.53 / 5.86 m with the soft band past the gates and a tenth of each
+  // started anti-correlated with the compass bias (2026-12-24; docs/can_nav_consistency.md),
+  // and 1.53 / 5.86 m with the soft band past the gates and a tenth of each
   // range-rate fused at its TOA: issue 10's bounds.
   // Told a profile: 1.68 / 6.08 m (1.53 / 5.86 m when the speed was taken as exact); the
   // maximum at 72 s, as with model a. Issue 10's RMSE bound, its maximum with 0.1 m.
@@ -234,7 +234,7 @@ TEST(Workflow, WrongToaSecondsAreRepairedAndCounted) {
 // 3.90) and 12.9 m, 95.7 %; measured now 6.13 m, 91.9 % (4.42) and 12.8 m, 96.4 % (2.75). The
 // issue asks >= 90 % on unseen dives with a mean NEES not far below 2; the RMSE bounds carry
 // 20 %. Above, the turning current's NEES says the filter is too sure of its current for 150 s
-// after the legs' geometry turns (can_nav/README.md, "Consistency"): 5 bounds that.
+// after the legs' geometry turns (docs/can_nav_consistency.md): 5 bounds that.
 TEST(Workflow, ModelFromLawnmowerAStaysHonestOnHarderCopies) {
   const IdentifyResult id = identifyOn({"lawnmower_a"});
   struct Copy {

@@ -98,7 +98,7 @@ struct NavParams {
   /// Random walk of the rate (m/s^2 / sqrt(s)). 6e-6: a current that grows from 0.08 to
   /// 0.25 m/s while turning 90 deg in half an hour (issue 10's example) turns its rate too, by
   /// about 2e-4 m/s^2 in 1000 s; 3e-6 held the rate so stiff that such a dive was 71 % inside
-  /// 3 sigma (can_nav/README.md, "Consistency").
+  /// 3 sigma (docs/can_nav_consistency.md).
   double q_current_rate = 6e-6;
   double init_sigma_current_rate = 5e-5;  ///< (m/s^2): 0.09 m/s in half an hour
   /// A state for the ranges' scale error s (state.h): every range is the travel time times a
@@ -167,7 +167,7 @@ struct NavParams {
   /// starts from a surface transient: the benchmark vehicles submerge at 0.3 m/s and reach
   /// 1.3 m/s in 5 s, and a vehicle that waited at the surface starts from rest. 0.8 puts rest
   /// within 1.6 sigma of the commanded 1.3 m/s; 0.3 made the start a 3.4-sigma surprise
-  /// (can_nav/README.md, "Consistency").
+  /// (docs/can_nav_consistency.md).
   double init_sigma_surge = 0.8;
   double init_sigma_sway_heave = 0.1;  ///< (m/s)
   double init_sigma_rate = 0.05;       ///< (rad/s)
