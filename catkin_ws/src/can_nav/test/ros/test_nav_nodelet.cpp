@@ -401,6 +401,7 @@ TEST_F(NavNodeletTest, ASoundSpeedProfileOnItsTopic) {
   // With the profile's prior: 0.3 % (nav_default.yaml).
   const std::string sigma = diag("can_nav: filter/range_scale_sigma");
   ASSERT_FALSE(sigma.empty());
+  EXPECT_GT(std::stod(sigma), 0.0);  // the filter runs (the scenario test came first)
   EXPECT_LE(std::stod(sigma), 0.0031);
 }
 

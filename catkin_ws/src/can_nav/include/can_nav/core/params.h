@@ -121,8 +121,8 @@ struct NavParams {
   /// our ranges (30-400 m) 1 ms, 1.5 m, is as large as a 1 % scale error, and the scale cannot
   /// take it: a range of 40 m and one of 400 m see the same offset. Off by default: two
   /// PPS-synced modems whose latency has been measured (snv_launch_delay_s, tol_offset_s of the
-  /// driver) are microseconds apart, and the state costs a dive 0-20 % of its accuracy; on for
-  /// modems nobody has calibrated (docs/sound_speed.md, "Clock offset").
+  /// driver) are microseconds apart, and the state costs accuracy on dives without an offset;
+  /// on for modems nobody has calibrated (docs/sound_speed.md, "Clock offset").
   bool estimate_range_bias = false;
   double sigma_range_bias = 1.5;  ///< its prior standard deviation (m): 1 ms of sound
   double q_range_bias = 0.0;      ///< its random walk (m / sqrt(s)); 0: constant
