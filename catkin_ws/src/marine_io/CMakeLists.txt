@@ -4,13 +4,13 @@ project(marine_io)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
-find_package(catkin REQUIRED COMPONENTS can_msgs roscpp)
+find_package(catkin REQUIRED COMPONENTS can_msgs diagnostic_msgs roscpp)
 find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME} ${PROJECT_NAME}_ros
-  CATKIN_DEPENDS can_msgs roscpp
+  CATKIN_DEPENDS can_msgs diagnostic_msgs roscpp
   CFG_EXTRAS ${PROJECT_NAME}-extras.cmake
 )
 include(cmake/${PROJECT_NAME}-extras.cmake)
@@ -35,8 +35,13 @@ target_include_directories(${PROJECT_NAME} PUBLIC include)
 target_link_libraries(${PROJECT_NAME} Threads::Threads)
 marine_io_ros_free(${PROJECT_NAME})
 
-# The ROS glue helpers: parameters and the raw-sentence topic.
-add_library(${PROJECT_NAME}_ros src/ros/params.cpp src/ros/raw_sentence.cpp)
+# The ROS glue helpers: parameters, time, diagnostics and the raw-sentence topic.
+add_library(${PROJECT_NAME}_ros
+  src/ros/diagnostics.cpp
+  src/ros/params.cpp
+  src/ros/raw_sentence.cpp
+  src/ros/time.cpp
+)
 target_include_directories(${PROJECT_NAME}_ros PUBLIC include)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME} ${catkin_LIBRARIES})
@@ -63,6 +68,11 @@ if(CATKIN_ENABLE_TESTING)
   # Transports against a pty and log files (real threads, wall clock).
   catkin_add_gtest(${PROJECT_NAME}_test_transport test/test_transport.cpp)
   target_link_libraries(${PROJECT_NAME}_test_transport ${PROJECT_NAME} gtest_main)
+
+  # The time and diagnostics helpers (no roscore: ros::Time and messages only).
+  catkin_add_gtest(${PROJECT_NAME}_test_ros_helpers test/test_ros_helpers.cpp)
+  target_include_directories(${PROJECT_NAME}_test_ros_helpers SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_ros_helpers ${PROJECT_NAME}_ros gtest_main)
 
   # The ROS parameter helpers (renamed keys) against a parameter server.
   find_package(rostest REQUIRED)

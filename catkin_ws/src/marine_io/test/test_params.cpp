@@ -27,7 +27,9 @@ TEST(RenamedParam, OldNameIsStillReadAndConverted) {
   EXPECT_NEAR(marine_io::optionalParam<double>(p, fin, 0.0, "t"), 15.0 * M_PI / 180.0, 1e-12);
   const Renamed poll{"poll_period_s", "poll_rate_hz", marine_io::hertzToPeriod};
   EXPECT_NEAR(marine_io::optionalParam<double>(p, poll, 1.0, "t"), 0.1, 1e-12);
-  EXPECT_DOUBLE_EQ(marine_io::requiredParam<double>(p, Renamed{"cycle_s", "cycle", {}}, "t"), 30.0);
+  marine_io::ParamReader reader(p, "t");
+  EXPECT_DOUBLE_EQ(reader.required<double>(Renamed{"cycle_s", "cycle", {}}), 30.0);
+  EXPECT_TRUE(reader.ok()) << reader.error();
   const std::string w = marine_io::renamedWarning(p, fin);
   EXPECT_NE(w.find("old_only/max_fin_deg is deprecated: use"), std::string::npos) << w;
   EXPECT_NE(w.find("old_only/max_fin_rad"), std::string::npos) << w;
@@ -49,16 +51,15 @@ TEST(RenamedParam, OldNameWinsOverTheDefaultsNewOne) {
   EXPECT_DOUBLE_EQ(offset, 2.0);
 }
 
-TEST(RenamedParam, DefaultWhenNeitherIsSetAndRequiredThrowsNamingTheNewKey) {
+TEST(RenamedParam, DefaultWhenNeitherIsSetAndRequiredFailsNamingTheNewKey) {
   ros::NodeHandle p("~neither");
   const Renamed r{"origin/latitude_deg", "origin/latitude", {}};
   EXPECT_DOUBLE_EQ(marine_io::optionalParam<double>(p, r, 41.5, "t"), 41.5);
-  try {
-    marine_io::requiredParam<double>(p, r, "t");
-    FAIL() << "no exception";
-  } catch (const marine_io::ParamError& e) {
-    EXPECT_NE(std::string(e.what()).find("origin/latitude_deg"), std::string::npos) << e.what();
-  }
+  marine_io::ParamReader reader(p, "t");
+  reader.required<double>(r);
+  std::string error;
+  EXPECT_FALSE(reader.finish(&error));
+  EXPECT_NE(error.find("origin/latitude_deg"), std::string::npos) << error;
   int i = 7;
   EXPECT_FALSE(marine_io::getRenamedParam<int>(p, Renamed{"id_x", "id", {}}, &i, "t"));
   EXPECT_EQ(i, 7);
@@ -76,6 +77,28 @@ TEST(RenamedParam, ListMembersUnderEitherName) {
   EXPECT_DOUBLE_EQ(offset, 5.0);
   EXPECT_DOUBLE_EQ(duration, 4.5);
   EXPECT_DOUBLE_EQ(missing, -1.0);
+}
+
+// The loader idiom: reads go on after a failure, the first failure is the message, and a check
+// names the resolved key.
+TEST(ParamReader, KeepsTheFirstFailureAndNamesTheKey) {
+  ros::NodeHandle p("~reader");
+  p.setParam("baud", 19200);
+  p.setParam("rate_s", -1.0);
+  marine_io::ParamReader reader(p, "t");
+  EXPECT_EQ(reader.required<int>("baud"), 19200);
+  EXPECT_EQ(reader.optional<std::string>("transport", "serial"), "serial");
+  EXPECT_TRUE(reader.ok());
+  const double rate = reader.optional<double>("rate_s", 1.0);
+  EXPECT_FALSE(reader.check(rate > 0, "rate_s", "must be > 0"));
+  reader.required<std::string>("port");  // a second failure, not the message
+  std::string error;
+  EXPECT_FALSE(reader.finish(&error));
+  EXPECT_NE(error.find("reader/rate_s: must be > 0"), std::string::npos) << error;
+  EXPECT_EQ(error.find("port"), std::string::npos) << error;
+  EXPECT_NEAR(
+      reader.renamed<double>("max_fin_rad", "max_fin_deg", 0.5, marine_io::degreesToRadians), 0.5,
+      1e-12);
 }
 
 MARINE_IO_ROSTEST_MAIN("test_params")

@@ -26,135 +26,111 @@ namespace iver3_interface {
 
 namespace {
 
-// The glue reads many optional keys: a short name keeps loadGlueParams readable.
-template <typename T>
-T optional(const ros::NodeHandle& pnh, const std::string& log_name, const std::string& key,
-           const T& def) {
-  return marine_io::optionalParam<T>(pnh, key, def, log_name);
-}
-
-// A key renamed to the unit-suffix convention (CONTRIBUTING.md): the old name still works.
-template <typename T>
-T renamed(const ros::NodeHandle& pnh, const std::string& log_name, const std::string& key,
-          const std::string& old_key, const T& def,
-          const std::function<double(double)>& from_old = {}) {
-  return marine_io::optionalParam<T>(pnh, marine_io::Renamed{key, old_key, from_old}, def,
-                                     log_name);
-}
-
 using marine_io::degreesToRadians;
-using marine_io::requiredParam;
 
-void check(bool ok, const ros::NodeHandle& pnh, const std::string& key, const std::string& why) {
-  marine_io::checkParam(ok, pnh, key, why);
-}
-
-GlueParams readGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
+GlueParams readGlueParams(marine_io::ParamReader& r) {
   GlueParams p;
   auto& link = p.driver.link;
   auto& lim = link.limits;
-  p.transport = optional<std::string>(pnh, n, "transport", "serial");
-  check(p.transport == "serial" || p.transport == "replay", pnh, "transport",
-        "must be serial or replay");
+  p.transport = r.optional<std::string>("transport", "serial");
+  r.check(p.transport == "serial" || p.transport == "replay", "transport",
+          "must be serial or replay");
   if (p.transport == "serial") {
-    p.port = requiredParam<std::string>(pnh, "port");
-    p.baud = optional<int>(pnh, n, "baud", 19200);
-    check(marine_io::SerialPort::validBaud(p.baud), pnh, "baud", "unsupported rate");
+    p.port = r.required<std::string>("port");
+    p.baud = r.optional<int>("baud", 19200);
+    r.check(marine_io::SerialPort::validBaud(p.baud), "baud", "unsupported rate");
   } else {
-    p.replay_file = requiredParam<std::string>(pnh, "replay_file");
-    p.replay_rate = optional<double>(pnh, n, "replay_rate", 1.0);
-    check(p.replay_rate >= 0, pnh, "replay_rate", "must be >= 0");
-    p.replay_start_delay_s = optional<double>(pnh, n, "replay_start_delay_s", 1.0);
-    check(p.replay_start_delay_s >= 0, pnh, "replay_start_delay_s", "must be >= 0");
+    p.replay_file = r.required<std::string>("replay_file");
+    p.replay_rate = r.optional<double>("replay_rate", 1.0);
+    r.check(p.replay_rate >= 0, "replay_rate", "must be >= 0");
+    p.replay_start_delay_s = r.optional<double>("replay_start_delay_s", 1.0);
+    r.check(p.replay_start_delay_s >= 0, "replay_start_delay_s", "must be >= 0");
   }
   // Which Remote Helm version decides units on the wire; guessing it wrong mis-scales depth
   // set-points by 3.28, so it has no default.
-  link.proto.remote_helm_version = requiredParam<int>(pnh, "remote_helm_version");
-  check(link.proto.remote_helm_version >= 1 && link.proto.remote_helm_version <= 20, pnh,
-        "remote_helm_version", "must be a major version number (e.g. 4 or 5)");
-  link.proto.osi_altitude_unit_m = optional<double>(
-      pnh, n, "osi_altitude_unit_m", protocol::ProtocolOptions().osi_altitude_unit_m);
+  link.proto.remote_helm_version = r.required<int>("remote_helm_version");
+  r.check(link.proto.remote_helm_version >= 1 && link.proto.remote_helm_version <= 20,
+          "remote_helm_version", "must be a major version number (e.g. 4 or 5)");
+  link.proto.osi_altitude_unit_m =
+      r.optional<double>("osi_altitude_unit_m", protocol::ProtocolOptions().osi_altitude_unit_m);
   link.proto.osi_depth_unit_m =
-      optional<double>(pnh, n, "osi_depth_unit_m", protocol::ProtocolOptions().osi_depth_unit_m);
-  link.proto.compass_depth_unit_m = optional<double>(
-      pnh, n, "compass_depth_unit_m", protocol::ProtocolOptions().compass_depth_unit_m);
-  const double omw = optional<double>(pnh, n, "omw_depth_unit_m", -1.0);
+      r.optional<double>("osi_depth_unit_m", protocol::ProtocolOptions().osi_depth_unit_m);
+  link.proto.compass_depth_unit_m =
+      r.optional<double>("compass_depth_unit_m", protocol::ProtocolOptions().compass_depth_unit_m);
+  const double omw = r.optional<double>("omw_depth_unit_m", -1.0);
   if (omw > 0) link.proto.omw_depth_unit_m = omw;
-  link.proto.require_checksum = optional<bool>(pnh, n, "require_checksum", false);
-  check(link.proto.osi_altitude_unit_m > 0, pnh, "osi_altitude_unit_m", "must be > 0");
-  check(link.proto.osi_depth_unit_m > 0, pnh, "osi_depth_unit_m", "must be > 0");
-  check(link.proto.compass_depth_unit_m > 0, pnh, "compass_depth_unit_m", "must be > 0");
+  link.proto.require_checksum = r.optional<bool>("require_checksum", false);
+  r.check(link.proto.osi_altitude_unit_m > 0, "osi_altitude_unit_m", "must be > 0");
+  r.check(link.proto.osi_depth_unit_m > 0, "osi_depth_unit_m", "must be > 0");
+  r.check(link.proto.compass_depth_unit_m > 0, "compass_depth_unit_m", "must be > 0");
 
   link.poll_period_s =
-      renamed<double>(pnh, n, "poll_period_s", "poll_rate_hz", 0.1, marine_io::hertzToPeriod);
-  check(link.poll_period_s >= 0.02, pnh, "poll_period_s", "must be >= 0.02 (at most 50 Hz)");
-  link.osd.gps = optional<bool>(pnh, n, "poll_gps", true);
-  link.osd.compass = optional<bool>(pnh, n, "poll_compass", true);
-  link.osd.state = optional<bool>(pnh, n, "poll_state", true);
-  link.osd.power = optional<bool>(pnh, n, "poll_power", true);
-  link.resend_period_s = optional<double>(pnh, n, "resend_period_s", 1.0);
-  link.min_command_interval_s = optional<double>(pnh, n, "min_command_interval_s", 0.2);
-  link.ack_timeout_s = optional<double>(pnh, n, "ack_timeout_s", 2.0);
-  link.max_retries = optional<int>(pnh, n, "max_retries", 2);
-  link.oms_timeout_s = optional<int>(pnh, n, "oms_timeout_s", 5);
-  link.omp_timeout_s = optional<int>(pnh, n, "omp_timeout_s", 2);
-  link.silence_timeout_s = optional<double>(pnh, n, "silence_timeout_s", 3.0);
-  check(link.oms_timeout_s >= 1 && link.oms_timeout_s <= 120, pnh, "oms_timeout_s", "1-120 s");
-  check(link.omp_timeout_s >= 1 && link.omp_timeout_s <= 120, pnh, "omp_timeout_s", "1-120 s");
-  check(link.resend_period_s > 0 && link.resend_period_s < link.oms_timeout_s, pnh,
-        "resend_period_s", "must be > 0 and below oms_timeout_s, or the UVC times out");
-  check(link.ack_timeout_s > 0, pnh, "ack_timeout_s", "must be > 0");
-  check(link.max_retries >= 0, pnh, "max_retries", "must be >= 0");
-  p.driver.reconnect_period_s = optional<double>(pnh, n, "reconnect_period_s", 1.0);
-  p.driver.silence_reconnect_s = optional<double>(pnh, n, "silence_reconnect_s", 10.0);
+      r.renamed<double>("poll_period_s", "poll_rate_hz", 0.1, marine_io::hertzToPeriod);
+  r.check(link.poll_period_s >= 0.02, "poll_period_s", "must be >= 0.02 (at most 50 Hz)");
+  link.osd.gps = r.optional<bool>("poll_gps", true);
+  link.osd.compass = r.optional<bool>("poll_compass", true);
+  link.osd.state = r.optional<bool>("poll_state", true);
+  link.osd.power = r.optional<bool>("poll_power", true);
+  link.resend_period_s = r.optional<double>("resend_period_s", 1.0);
+  link.min_command_interval_s = r.optional<double>("min_command_interval_s", 0.2);
+  link.ack_timeout_s = r.optional<double>("ack_timeout_s", 2.0);
+  link.max_retries = r.optional<int>("max_retries", 2);
+  link.oms_timeout_s = r.optional<int>("oms_timeout_s", 5);
+  link.omp_timeout_s = r.optional<int>("omp_timeout_s", 2);
+  link.silence_timeout_s = r.optional<double>("silence_timeout_s", 3.0);
+  r.check(link.oms_timeout_s >= 1 && link.oms_timeout_s <= 120, "oms_timeout_s", "1-120 s");
+  r.check(link.omp_timeout_s >= 1 && link.omp_timeout_s <= 120, "omp_timeout_s", "1-120 s");
+  r.check(link.resend_period_s > 0 && link.resend_period_s < link.oms_timeout_s, "resend_period_s",
+          "must be > 0 and below oms_timeout_s, or the UVC times out");
+  r.check(link.ack_timeout_s > 0, "ack_timeout_s", "must be > 0");
+  r.check(link.max_retries >= 0, "max_retries", "must be >= 0");
+  p.driver.reconnect_period_s = r.optional<double>("reconnect_period_s", 1.0);
+  p.driver.silence_reconnect_s = r.optional<double>("silence_reconnect_s", 10.0);
 
-  lim.min_depth_m = optional<double>(pnh, n, "limits/min_depth_m", lim.min_depth_m);
-  lim.max_depth_m = optional<double>(pnh, n, "limits/max_depth_m", lim.max_depth_m);
-  lim.min_altitude_m = optional<double>(pnh, n, "limits/min_altitude_m", lim.min_altitude_m);
-  lim.max_pitch_rad = renamed<double>(pnh, n, "limits/max_pitch_rad", "limits/max_pitch_deg",
-                                      lim.max_pitch_rad, degreesToRadians);
-  lim.default_pitch_rad =
-      renamed<double>(pnh, n, "limits/default_pitch_rad", "limits/default_pitch_deg",
-                      lim.default_pitch_rad, degreesToRadians);
-  lim.min_speed_mps = optional<double>(pnh, n, "limits/min_speed_mps", lim.min_speed_mps);
-  lim.max_speed_mps = optional<double>(pnh, n, "limits/max_speed_mps", lim.max_speed_mps);
-  lim.max_fin_rad = renamed<double>(pnh, n, "limits/max_fin_rad", "limits/max_fin_deg",
-                                    lim.max_fin_rad, degreesToRadians);
-  lim.max_prop_rad_s = optional<double>(pnh, n, "limits/max_prop_rad_s", lim.max_prop_rad_s);
-  lim.command_timeout_s =
-      optional<double>(pnh, n, "limits/command_timeout_s", lim.command_timeout_s);
-  lim.max_future_s = optional<double>(pnh, n, "limits/max_future_s", lim.max_future_s);
-  lim.nav_timeout_s = optional<double>(pnh, n, "limits/nav_timeout_s", lim.nav_timeout_s);
-  lim.require_nav = optional<bool>(pnh, n, "limits/require_nav", lim.require_nav);
-  check(lim.min_depth_m >= 0 && lim.max_depth_m > lim.min_depth_m, pnh, "limits/max_depth_m",
-        "need 0 <= min_depth_m < max_depth_m");
-  check(lim.min_altitude_m >= 0, pnh, "limits/min_altitude_m", "must be >= 0");
-  check(lim.default_pitch_rad > 0 && lim.default_pitch_rad <= lim.max_pitch_rad, pnh,
-        "limits/default_pitch_rad", "must be in (0, max_pitch_rad]");
-  check(lim.max_speed_mps > lim.min_speed_mps, pnh, "limits/max_speed_mps", "must exceed min");
-  check(lim.command_timeout_s > 0 && lim.nav_timeout_s > 0, pnh, "limits/command_timeout_s",
-        "timeouts must be > 0");
+  lim.min_depth_m = r.optional<double>("limits/min_depth_m", lim.min_depth_m);
+  lim.max_depth_m = r.optional<double>("limits/max_depth_m", lim.max_depth_m);
+  lim.min_altitude_m = r.optional<double>("limits/min_altitude_m", lim.min_altitude_m);
+  lim.max_pitch_rad = r.renamed<double>("limits/max_pitch_rad", "limits/max_pitch_deg",
+                                        lim.max_pitch_rad, degreesToRadians);
+  lim.default_pitch_rad = r.renamed<double>("limits/default_pitch_rad", "limits/default_pitch_deg",
+                                            lim.default_pitch_rad, degreesToRadians);
+  lim.min_speed_mps = r.optional<double>("limits/min_speed_mps", lim.min_speed_mps);
+  lim.max_speed_mps = r.optional<double>("limits/max_speed_mps", lim.max_speed_mps);
+  lim.max_fin_rad = r.renamed<double>("limits/max_fin_rad", "limits/max_fin_deg", lim.max_fin_rad,
+                                      degreesToRadians);
+  lim.max_prop_rad_s = r.optional<double>("limits/max_prop_rad_s", lim.max_prop_rad_s);
+  lim.command_timeout_s = r.optional<double>("limits/command_timeout_s", lim.command_timeout_s);
+  lim.max_future_s = r.optional<double>("limits/max_future_s", lim.max_future_s);
+  lim.nav_timeout_s = r.optional<double>("limits/nav_timeout_s", lim.nav_timeout_s);
+  lim.require_nav = r.optional<bool>("limits/require_nav", lim.require_nav);
+  r.check(lim.min_depth_m >= 0 && lim.max_depth_m > lim.min_depth_m, "limits/max_depth_m",
+          "need 0 <= min_depth_m < max_depth_m");
+  r.check(lim.min_altitude_m >= 0, "limits/min_altitude_m", "must be >= 0");
+  r.check(lim.default_pitch_rad > 0 && lim.default_pitch_rad <= lim.max_pitch_rad,
+          "limits/default_pitch_rad", "must be in (0, max_pitch_rad]");
+  r.check(lim.max_speed_mps > lim.min_speed_mps, "limits/max_speed_mps", "must exceed min");
+  r.check(lim.command_timeout_s > 0 && lim.nav_timeout_s > 0, "limits/command_timeout_s",
+          "timeouts must be > 0");
 
-  p.calibration_file = requiredParam<std::string>(pnh, "calibration_file");
-  p.frame_id = optional<std::string>(pnh, n, "frame_id", p.frame_id);
-  p.imu_frame_id = optional<std::string>(pnh, n, "imu_frame_id", p.imu_frame_id);
-  p.depth_frame_id = optional<std::string>(pnh, n, "depth_frame_id", p.depth_frame_id);
-  p.gps_frame_id = optional<std::string>(pnh, n, "gps_frame_id", p.gps_frame_id);
-  const std::string hs = optional<std::string>(pnh, n, "heading_source", "osi");
-  check(hs == "osi" || hs == "compass", pnh, "heading_source", "must be osi or compass");
+  p.calibration_file = r.required<std::string>("calibration_file");
+  p.frame_id = r.optional<std::string>("frame_id", p.frame_id);
+  p.imu_frame_id = r.optional<std::string>("imu_frame_id", p.imu_frame_id);
+  p.depth_frame_id = r.optional<std::string>("depth_frame_id", p.depth_frame_id);
+  p.gps_frame_id = r.optional<std::string>("gps_frame_id", p.gps_frame_id);
+  const std::string hs = r.optional<std::string>("heading_source", "osi");
+  r.check(hs == "osi" || hs == "compass", "heading_source", "must be osi or compass");
   p.heading_from_osi = hs == "osi";
-  p.roll_pitch_stddev_rad =
-      renamed<double>(pnh, n, "roll_pitch_stddev_rad", "roll_pitch_stddev_deg",
-                      p.roll_pitch_stddev_rad, degreesToRadians);
-  p.yaw_stddev_rad = renamed<double>(pnh, n, "yaw_stddev_rad", "yaw_stddev_deg", p.yaw_stddev_rad,
-                                     degreesToRadians);
-  p.depth_variance_m2 = optional<double>(pnh, n, "depth_variance_m2", 0.01);
-  p.gps_stddev_m = optional<double>(pnh, n, "gps_stddev_m", 3.0);
-  p.surface_depth_m = optional<double>(pnh, n, "surface_depth_m", 0.5);
-  p.diagnostics_period_s = optional<double>(pnh, n, "diagnostics_period_s", 1.0);
-  check(p.roll_pitch_stddev_rad > 0 && p.yaw_stddev_rad > 0 && p.gps_stddev_m > 0, pnh,
-        "yaw_stddev_rad", "noise parameters must be > 0");
-  check(p.diagnostics_period_s > 0, pnh, "diagnostics_period_s", "must be > 0");
+  p.roll_pitch_stddev_rad = r.renamed<double>("roll_pitch_stddev_rad", "roll_pitch_stddev_deg",
+                                              p.roll_pitch_stddev_rad, degreesToRadians);
+  p.yaw_stddev_rad =
+      r.renamed<double>("yaw_stddev_rad", "yaw_stddev_deg", p.yaw_stddev_rad, degreesToRadians);
+  p.depth_variance_m2 = r.optional<double>("depth_variance_m2", 0.01);
+  p.gps_stddev_m = r.optional<double>("gps_stddev_m", 3.0);
+  p.surface_depth_m = r.optional<double>("surface_depth_m", 0.5);
+  p.diagnostics_period_s = r.optional<double>("diagnostics_period_s", 1.0);
+  r.check(p.roll_pitch_stddev_rad > 0 && p.yaw_stddev_rad > 0 && p.gps_stddev_m > 0,
+          "yaw_stddev_rad", "noise parameters must be > 0");
+  r.check(p.diagnostics_period_s > 0, "diagnostics_period_s", "must be > 0");
   return p;
 }
 
@@ -162,12 +138,10 @@ GlueParams readGlueParams(const ros::NodeHandle& pnh, const std::string& n) {
 
 bool loadGlueParams(const ros::NodeHandle& pnh, const std::string& log_name, GlueParams* out,
                     std::string* error) {
-  try {
-    *out = readGlueParams(pnh, log_name);
-  } catch (const marine_io::ParamError& e) {
-    *error = e.what();
-    return false;
-  }
+  marine_io::ParamReader reader(pnh, log_name);
+  GlueParams p = readGlueParams(reader);
+  if (!reader.finish(error)) return false;
+  *out = p;
   return true;
 }
 

@@ -2,7 +2,7 @@
 
 #include <can_msgs/RawSentence.h>
 
-#include <cmath>
+#include "marine_io/ros/time.h"
 
 namespace marine_io {
 
@@ -12,10 +12,7 @@ RawSentencePublisher::RawSentencePublisher(::ros::NodeHandle& nh, const std::str
 
 void RawSentencePublisher::publish(const std::string& line, bool outgoing, double stamp_sec) const {
   can_msgs::RawSentence::Ptr m(new can_msgs::RawSentence);
-  // ros::Time throws on negative values; a bad stamp must not take the driver thread down.
-  m->header.stamp = std::isfinite(stamp_sec) && stamp_sec >= 0.0 && stamp_sec < 4.29e9
-                        ? ::ros::Time(stamp_sec)
-                        : ::ros::Time();
+  m->header.stamp = toRosTimeOr(stamp_sec);
   m->header.frame_id = frame_id_;
   m->outgoing = outgoing;
   std::string s = line;

@@ -1,38 +1,19 @@
 /**
  * @file params.h
- * @brief Parameter helpers of the drivers' ROS glue: required keys fail loudly, optional keys
- * log their resolved name and value (STYLE.md 2.5, pitfall 16).
+ * @brief Parameter helpers of every package's ROS glue: optional keys log their resolved name
+ * and value (STYLE.md 2.5, pitfall 16); ParamReader is the one way a glue loader is written
+ * (CONTRIBUTING.md 4: `bool loadX(..., Out* out, std::string* error)`, no exceptions).
  */
 #pragma once
 
 #include <ros/ros.h>
 
 #include <functional>
-#include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 
 namespace marine_io {
-
-/** A required parameter is missing or a value is out of range; what() names the resolved key. */
-struct ParamError : std::runtime_error {
-  explicit ParamError(const std::string& what) : std::runtime_error(what) {}
-};
-
-/**
- * @brief Read a required parameter.
- * @param pnh handle the key is relative to (usually the private one).
- * @throws ParamError naming the resolved key when it is not set or has the wrong type.
- */
-template <typename T>
-T requiredParam(const ::ros::NodeHandle& pnh, const std::string& key) {
-  T v;
-  if (!pnh.getParam(key, v)) {
-    throw ParamError("required parameter " + pnh.resolveName(key) +
-                     " is not set (or has the wrong type)");
-  }
-  return v;
-}
 
 /**
  * @brief Read an optional parameter. A key that is set is logged at debug level, a default
@@ -114,17 +95,6 @@ T optionalParam(const ::ros::NodeHandle& pnh, const Renamed& r, const T& def,
   return v;
 }
 
-/** requiredParam() for a renamed key. @throws ParamError naming the new key. */
-template <typename T>
-T requiredParam(const ::ros::NodeHandle& pnh, const Renamed& r, const std::string& log_name) {
-  T v;
-  if (!getRenamedParam(pnh, r, &v, log_name)) {
-    throw ParamError("required parameter " + pnh.resolveName(r.key) +
-                     " is not set (or has the wrong type)");
-  }
-  return v;
-}
-
 /**
  * @brief A number in a struct of a list parameter (e.g. a TDMA slot), under its new member name
  * @p key or its old one @p old_key (converted by @p from_old, with a warning naming @p where).
@@ -135,13 +105,86 @@ bool xmlRenamedNumber(const XmlRpc::XmlRpcValue& row, const std::string& key,
                       const std::string& log_name, double* out,
                       const std::function<double(double)>& from_old = {});
 
-/** @throws ParamError "parameter <resolved key>: <why>" unless @p ok. */
-inline void checkParam(bool ok, const ::ros::NodeHandle& pnh, const std::string& key,
-                       const std::string& why) {
-  if (!ok) throw ParamError("parameter " + pnh.resolveName(key) + ": " + why);
-}
-
 /** @return whether @p v is an int or a double; sets @p out to its value then. */
 bool xmlNumber(const XmlRpc::XmlRpcValue& v, double* out);
+
+/**
+ * @brief The reader a glue loader is written with: optional keys with logged defaults, renamed
+ * keys, required keys and range checks, the first failure kept as the loader's error message.
+ *
+ * Reading goes on after a failure (each later read still returns a value), so a loader is a
+ * straight list of reads and checks, and finish() turns it into the CONTRIBUTING.md loader
+ * result. The error names the resolved key, as a user at sea needs it to fix a launch file.
+ */
+class ParamReader {
+ public:
+  /** @param log_name named logger (the nodelet's getName() or the node's name). */
+  ParamReader(const ::ros::NodeHandle& pnh, std::string log_name)
+      : pnh_(pnh), log_name_(std::move(log_name)) {}
+
+  /** @return the value of @p key, or @p def (logged at info level) when it is not set. */
+  template <typename T>
+  T optional(const std::string& key, const T& def) const {
+    return optionalParam<T>(pnh_, key, def, log_name_);
+  }
+
+  /** @return a key renamed to the unit convention, read under its old name too (converted by
+   * @p from_old, with a warning), or @p def. */
+  template <typename T>
+  T renamed(const std::string& key, const std::string& old_key, const T& def,
+            const std::function<double(double)>& from_old = {}) const {
+    return optionalParam<T>(pnh_, Renamed{key, old_key, from_old}, def, log_name_);
+  }
+
+  /** @return the value of a required @p key; a default-built T and a recorded error when it is
+   * not set or has the wrong type. */
+  template <typename T>
+  T required(const std::string& key) {
+    T v{};
+    if (!pnh_.getParam(key, v)) {
+      fail("required parameter " + pnh_.resolveName(key) + " is not set (or has the wrong type)");
+    }
+    return v;
+  }
+
+  /** required() for a renamed key; the error names the new key. */
+  template <typename T>
+  T required(const Renamed& r) {
+    T v{};
+    if (!getRenamedParam(pnh_, r, &v, log_name_)) {
+      fail("required parameter " + pnh_.resolveName(r.key) + " is not set (or has the wrong type)");
+    }
+    return v;
+  }
+
+  /** Records "parameter <resolved key>: <why>" unless @p ok. @return @p ok. */
+  bool check(bool ok, const std::string& key, const std::string& why) {
+    if (!ok) fail("parameter " + pnh_.resolveName(key) + ": " + why);
+    return ok;
+  }
+
+  /** Records a failure worded by the caller (e.g. a list member). Only the first one is kept:
+   * later ones are often its consequences. */
+  void fail(const std::string& message) {
+    if (error_.empty()) error_ = message;
+  }
+
+  bool ok() const { return error_.empty(); }
+  const std::string& error() const { return error_; }
+
+  /** @return ok(); copies the first error into @p error (when not null) otherwise. */
+  bool finish(std::string* error) const {
+    if (!ok() && error) *error = error_;
+    return ok();
+  }
+
+  const ::ros::NodeHandle& handle() const { return pnh_; }
+  const std::string& logName() const { return log_name_; }
+
+ private:
+  ::ros::NodeHandle pnh_;
+  std::string log_name_;
+  std::string error_;
+};
 
 }  // namespace marine_io

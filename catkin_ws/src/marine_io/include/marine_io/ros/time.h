@@ -1,0 +1,30 @@
+/**
+ * @file time.h
+ * @brief The one seconds -> ros::Time conversion of every package's glue.
+ *
+ * The cores keep time as double seconds (DESIGN.md); ros::Time throws on a negative value and
+ * overflows past 2^32 s, so a bad stamp from a device or a dive file must be caught here rather
+ * than take a driver thread down.
+ */
+#pragma once
+
+#include <ros/time.h>
+
+namespace marine_io {
+
+/**
+ * @param sec seconds since the epoch of the clock in use (UTC for wall time, the replay's clock
+ * for a replay); finite, >= 0 and below 2^32.
+ * @return false, leaving @p t unchanged, when @p sec cannot be a ros::Time.
+ */
+bool toRosTime(double sec, ::ros::Time* t);
+
+/** @return toRosTime() of @p sec, or @p fallback (ros::Time(0) by default) when it cannot be. */
+::ros::Time toRosTimeOr(double sec, const ::ros::Time& fallback = ::ros::Time());
+
+/** @return @p t in seconds (the cores' time). */
+inline double toSec(const ::ros::Time& t) {
+  return t.toSec();
+}
+
+}  // namespace marine_io
