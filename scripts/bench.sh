@@ -16,13 +16,11 @@ ID_RUNS=${ID_RUNS:-1}
 REALTIME=${REALTIME:-1}
 REALTIME_S=${REALTIME_S:-300}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-export PATH=/usr/bin:/bin:$PATH
+# shellcheck source=scripts/lib.sh
+source "$ROOT/scripts/lib.sh"
 DIVE="$DATASETS/lawnmower_a"
-[ -f "$DIVE/meta.json" ] || { echo "[bench] no dive at $DIVE" >&2; exit 1; }
-set +u
-# shellcheck disable=SC1091
-source "$ROOT/$WS/devel/setup.bash"
-set -u
+require_dive bench "$DIVE" "set DATASETS=/path/to/dives"
+source_ws "$ROOT/$WS"
 mkdir -p "$OUT"
 CONFIG="$ROOT/$WS/src/can_nav/config"
 EVALUATE=$(catkin_find --first-only can_tools evaluate 2>/dev/null || true)

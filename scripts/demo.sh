@@ -6,16 +6,10 @@ WS=${1:-catkin_ws}
 DIVE=${2:?dive folder}
 OUT=${3:-out/demo}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-export PATH=/usr/bin:/bin:$PATH
-if [ ! -f "$DIVE/meta.json" ]; then
-  echo "[demo] no dive at $DIVE (make demo unpacks the shipped dives from data/dives/ into" \
-    "$WS/build/dives; or set DIVE=/path/to/dive or DATASETS=/path/to/dives)" >&2
-  exit 1
-fi
-# shellcheck disable=SC1091
-set +u
-source "$ROOT/$WS/devel/setup.bash"
-set -u
+# shellcheck source=scripts/lib.sh
+source "$ROOT/scripts/lib.sh"
+require_dive demo "$DIVE" "make demo unpacks the shipped dives from data/dives/ into $WS/build/dives; or set DIVE=/path/to/dive or DATASETS=/path/to/dives"
+source_ws "$ROOT/$WS"
 MODEL="$ROOT/$WS/src/can_nav/config/remus_prior_model.yaml"
 # The un-identified prior navigates with its own overlay (the defaults suit identified models).
 PRIOR_NAV="$ROOT/$WS/src/can_nav/config/nav_prior_model.yaml"

@@ -15,18 +15,12 @@ WS=${1:-catkin_ws}
 DATASETS=${2:?datasets folder}
 OUT=${3:-out/robustness}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
-export PATH=/usr/bin:/bin:$PATH
+# shellcheck source=scripts/lib.sh
+source "$ROOT/scripts/lib.sh"
 for d in lawnmower_a lawnmower_current_a undulate_s; do
-  if [ ! -f "$DATASETS/$d/meta.json" ]; then
-    echo "[robustness] no dive at $DATASETS/$d (make robustness unpacks the shipped dives from" \
-      "data/dives/; or set DATASETS=/path/to/dives)" >&2
-    exit 1
-  fi
+  require_dive robustness "$DATASETS/$d" "make robustness unpacks the shipped dives from data/dives/; or set DATASETS=/path/to/dives"
 done
-set +u
-# shellcheck disable=SC1091
-source "$ROOT/$WS/devel/setup.bash"
-set -u
+source_ws "$ROOT/$WS"
 HARDER="$ROOT/$WS/src/can_tools/scripts/harder_dive.py"
 A="$DATASETS/lawnmower_a"
 C="$DATASETS/lawnmower_current_a"
