@@ -122,8 +122,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> renamed;  // keys of a config read under their old names
   if (model_path.empty() && params.dynamic_model && !params.use_dvl) {
     // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
-    // it the filter trusts a model that is 0.08 m/s off (lawnmower_a: 7.3 m XY RMSE, truth
-    // inside 3 sigma 51 % of the time; with it 2.8 m, 100 %).
+    // it the filter trusts a model whose surge is known to be off and is confidently wrong
+    // (config/nav_prior_model.yaml, docs/can_nav_smaller_choices.md).
     // Where can_nav's sources were at build time, else in an installed workspace on
     // CMAKE_PREFIX_PATH (share/can_nav/config). Not rospack: its crawl cost 25 ms, a tenth of a
     // whole run, and this tool is ROS-free.

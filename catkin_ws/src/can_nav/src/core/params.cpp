@@ -90,14 +90,13 @@ void NavParams::applyVariant(Variant v) {
   // vehicle's own motion, never the slow states.
   surface_reinit = false;
   gps_corrects_slow_states = use_dvl;
-  // With a DVL the velocity is measured to 1.4 cm/s at 5 Hz, but its scale factor (0.5 % in
-  // the benchmark: 6.6 mm/s at cruise) is not white noise: it integrates into position along
-  // the track. A position random walk of 0.08 m/sqrt(s) covers it; without it CAN-KIN with a
-  // DVL claimed 87 % inside 3 sigma with a mean NEES of 5.9 on lawnmower_a.
+  // With a DVL the velocity is measured well, but its scale factor is not white noise: it
+  // integrates into position along the track, and a position random walk covers it; without it
+  // CAN-KIN with a DVL was over-confident (docs/can_nav_smaller_choices.md, "CAN-KIN with a DVL").
   q_position = use_dvl ? 0.08 : 0.01;
   // The model's velocity error is observable only where something measures the velocity: with
   // a DVL it is (can_dyn_dvl); without, from ranges alone, it traded with the current and the
-  // compass bias and made can_dyn worse on every dive tried (can_nav/README.md).
+  // compass bias and made can_dyn worse (docs/can_nav_smaller_choices.md).
   estimate_model_error = (v == Variant::kCanDynDvl);
   // Without a DVL only the ranges can tell a current from a bias and a surge error, and on the
   // first legs they cannot: a bank of current hypotheses (see current_hypotheses).
@@ -109,25 +108,23 @@ void NavParams::applyVariant(Variant v) {
   }
   current_hypothesis_weights.clear();
   // A range-rate sees the ship's velocity at TOL, which the fixes before TOL alone leave
-  // uncertain (0.22 m/s with q_ship_accel 0.1, against the range-rate's own 0.1 m/s). Fused
-  // 10 s later, once ten more fixes are in, its prediction is sharper (0.16 m/s) and the bank
-  // weighs its hypotheses on range-rates that mean something: over the 16 dives of
-  // `make robustness` and both identified models, mean XY RMSE 2.63 -> 2.41 m, the worst
-  // (the ship holding station on the legs' axis) 6.13 -> 3.02 m (can_nav/README.md). With a
-  // DVL the velocity is measured and it changed nothing (within 0.01 m); can_kin, whose
-  // constant-velocity model has only the ranges to hold its velocity, got worse.
+  // uncertain, more so than the range-rate itself. Fused later, once fixes on both sides of TOL
+  // are in, its prediction is sharper and the bank weighs its hypotheses on range-rates that
+  // mean something. With a DVL the velocity is measured and the lag changes nothing; can_kin,
+  // whose constant-velocity model has only the ranges to hold its velocity, does worse with it
+  // (docs/can_nav_range_rate_lag.md).
   range_rate_lag = (v == Variant::kCanDyn) ? 10.0 : 0.0;
   // The wait has a price: for 10 s the estimate lacks what the range-rate knows, and at the
   // dive's start, before the ranges have told the currents apart, that is the one measure of
-  // the current there is (lawnmower_current_a: 6.0 m at 79 s, 4.5 m once the range-rate of
-  // 70 s is in). A tenth of its information is fused at TOA, the rest after the lag; the bank
-  // scores the rest. Linear theory gives the same final estimate for any split.
+  // the current there is. A tenth of its information is fused at TOA, the rest after the lag;
+  // the bank scores the rest. Linear theory gives the same final estimate for any split
+  // (docs/can_nav_range_rate_split.md).
   range_rate_split = (v == Variant::kCanDyn) ? 0.1 : 0.0;
   // Process noise on the body velocity. The paper's 0.05 m/s^2 suits the constant-velocity
   // model. Without a DVL the dynamic model is the velocity sensor: 0.03 m/s^2 surge (the
-  // thrust and the current trade along the track) and 0.005 sway and heave. Measured with the
-  // model identified on lawnmower_a over both shared dives and seven harder copies of them
-  // (can_tools README); the un-identified prior model wants 0.01 (config/nav_prior_model.yaml).
+  // thrust and the current trade along the track) and 0.005 sway and heave, chosen on harder
+  // copies of the dives, not on the shared ones alone (docs/can_tools_measured.md); the
+  // un-identified prior model wants 0.01 (config/nav_prior_model.yaml).
   if (v == Variant::kCanDyn) {
     q_accel_linear = 0.03;
     q_accel_lateral = 0.005;

@@ -68,8 +68,8 @@ template <int C>
 Eigen::Matrix<double, 9, C> zTimes(const Eigen::Matrix<double, 9, 9>& z, bool sparse,
                                    const Eigen::Matrix<double, 9, C>& w) {
   if (!sparse) return z.lazyProduct(w);
-  // Plain loops: as Eigen products of the fixed 9-row matrices these took 9.8 % of the run's
-  // time, as loops the compiler vectorizes 4 % (perf).
+  // Plain loops: the compiler vectorizes them, where Eigen's products of the fixed 9-row
+  // matrices cost over twice the time (perf; docs/can_nav_realtime.md).
   Eigen::Matrix<double, 9, C> t;
   const double* zd = z.data();
   for (int j = 0; j < C; ++j) {

@@ -95,10 +95,8 @@ struct NavParams {
   /// only by being loose enough to wander on every leg. Ignored without estimate_current, so
   /// an overlay that turns the current off needs no second key.
   bool estimate_current_rate = true;
-  /// Random walk of the rate (m/s^2 / sqrt(s)). 6e-6: a current that grows from 0.08 to
-  /// 0.25 m/s while turning 90 deg in half an hour (issue 10's example) turns its rate too, by
-  /// about 2e-4 m/s^2 in 1000 s; 3e-6 held the rate so stiff that such a dive was 71 % inside
-  /// 3 sigma (docs/can_nav_consistency.md).
+  /// Random walk of the rate (m/s^2 / sqrt(s)). A current that grows while it turns turns its
+  /// rate too, and a stiffer rate could not follow it (docs/can_nav_start_yaw_bias.md).
   double q_current_rate = 6e-6;
   double init_sigma_current_rate = 5e-5;  ///< (m/s^2): 0.09 m/s in half an hour
   /// A state for the ranges' scale error s (state.h): every range is the travel time times a
@@ -174,8 +172,9 @@ struct NavParams {
   /// (rad), 2 deg: a compass calibrated on the vehicle. The yaw starts from the compass and so
   /// carries this variance too, anti-correlated with the bias.
   double init_sigma_heading_bias = 0.035;
-  /// Water current (m/s). 0.1: a wide prior let the first ranges, on a straight first leg,
-  /// set a current that then lingered (measured on both shared dives).
+  /// Water current (m/s). A wider prior let the first ranges, on a straight first leg, set a
+  /// current that then lingered; a narrower one cannot admit the currents a vehicle meets
+  /// (docs/can_nav_smaller_choices.md, "The cost of the current in still water").
   double init_sigma_current = 0.07;
   double init_sigma_ship_position = 3.0;  ///< (m)
   double init_sigma_ship_velocity = 1.0;  ///< (m/s)
@@ -188,9 +187,8 @@ struct NavParams {
   std::vector<double> tol_slots = {5.0, 10.0, 15.0};  ///< ship CAN launch offsets (s)
   double clone_max_age = 20.0;                        ///< marginalize clones older than this (s)
   /// Fuse a range-rate this long after its TOA (s; 0: at TOA, with the range). The range-rate
-  /// sees the ship's velocity at TOL, which 1 Hz fixes of 1.5 m pin down only once fixes on
-  /// both sides of TOL are in: with q_ship_accel 0.1 its sigma is 0.22 m/s at TOL and 0.12 m/s
-  /// 10 s later, against the range-rate's own 0.1 m/s. The vehicle's position and velocity over
+  /// sees the ship's velocity at TOL, which the ship's fixes pin down only once fixes on both
+  /// sides of TOL are in (docs/can_nav_range_rate_lag.md). The vehicle's position and velocity over
   /// ground at TOA are cloned for it and the ship clone is kept; the range itself is fused at
   /// TOA. Must be below clone_max_age minus the longest travel time.
   double range_rate_lag = 0.0;
@@ -218,20 +216,19 @@ struct NavParams {
 
   /// Restart the vehicle block (not ship, bias, current) from each surface GPS fix; the dive
   /// then starts from the last fix before submerging, as in §5.1.2. Off: the fixes are fused
-  /// (with gps_corrects_slow_states false, without touching the slow states); measured
-  /// better on every dive tried (can_nav/README.md).
+  /// (with gps_corrects_slow_states false, without touching the slow states), which did
+  /// better (docs/can_nav_smaller_choices.md, "Surface fixes").
   bool surface_reinit = false;
   /// When false, depth and attitude updates never correct the water current (a Schmidt
   /// "consider" update: the current's uncertainty still enters their gains, its estimate is left
   /// alone). Through a thrust model whose inflow is over ground, every dive-rate or pitch error
-  /// of the model would otherwise be read as a current; depth at 4 Hz then invents one in seconds.
-  /// Also with a DVL: can_dyn_dvl in lawnmower_current_a 1.30 m RMSE with it, 2.43 m without.
+  /// of the model would otherwise be read as a current; depth at 4 Hz then invents one in
+  /// seconds, with a DVL too.
   bool current_from_depth_attitude = false;
   /// When false, depth updates never correct the horizontal position, the surge or the sway
   /// (Schmidt, as above). Pitched, the depth rate is -u sin(pitch) + w cos(pitch): with a
   /// heave model identified at constant depth, 4 Hz depth read its heave error as surge and
-  /// carried the vehicle off along its track (undulate_s, model from lawnmower_a: 6.2 m XY
-  /// RMSE with it, see can_nav/README.md).
+  /// carried the vehicle off along its track (docs/can_nav_smaller_choices.md).
   bool depth_corrects_horizontal = false;
   /// When false, vehicle GPS fixes correct neither the compass bias, the current nor the
   /// model's velocity error (Schmidt). At the surface the vehicle speeds up, rolls in waves and

@@ -231,7 +231,7 @@ struct BodyAccelerationJacobian {
 
 /// The Jacobian of bodyAcceleration's nu_dot, analytic but for each fin's lift and drag, which go
 /// through a two-component Jet of their flow (vx, vz). The filter needs this once per prediction
-/// step; a Jet over the whole 14-state model cost about 45 % of the filter's time.
+/// step; a Jet over the whole 14-state model made it the filter's largest cost.
 /// Arguments as bodyAcceleration's, with double coefficients and the fins' axes for `in`.
 void bodyAccelerationJacobian(const ModelGeometry& geo, const double* c, const double* att,
                               const double* nu, const VehicleInput& in, const double* current_ne,
