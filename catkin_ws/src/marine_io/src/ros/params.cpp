@@ -2,6 +2,14 @@
 
 namespace marine_io {
 
+std::string paramName(const ::ros::NodeHandle& pnh, const std::string& key) {
+  try {
+    return pnh.resolveName(key);
+  } catch (const ::ros::InvalidNameException&) {
+    return pnh.getNamespace() + "/" + key;
+  }
+}
+
 bool xmlNumber(const XmlRpc::XmlRpcValue& v, double* out) {
   // XmlRpcValue's conversion operators are non-const.
   auto& x = const_cast<XmlRpc::XmlRpcValue&>(v);
@@ -17,9 +25,9 @@ bool xmlNumber(const XmlRpc::XmlRpcValue& v, double* out) {
 }
 
 std::string renamedWarning(const ::ros::NodeHandle& pnh, const Renamed& r) {
-  return pnh.resolveName(r.old_key) + " is deprecated: use " + pnh.resolveName(r.key) +
+  return paramName(pnh, r.old_key) + " is deprecated: use " + paramName(pnh, r.key) +
          (r.from_old ? " (the new name has a different unit, see CONTRIBUTING.md)" : "") +
-         (pnh.hasParam(r.key) ? "; it overrides " + pnh.resolveName(r.key) + " until renamed" : "");
+         (pnh.hasParam(r.key) ? "; it overrides " + paramName(pnh, r.key) + " until renamed" : "");
 }
 
 template <>

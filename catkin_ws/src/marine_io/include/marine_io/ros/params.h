@@ -16,6 +16,12 @@
 namespace marine_io {
 
 /**
+ * @return @p key resolved against @p pnh, for messages. A name ROS cannot resolve (a list member
+ * such as `slots[0]/offset_s`; resolveName throws on it) is joined to the namespace as written.
+ */
+std::string paramName(const ::ros::NodeHandle& pnh, const std::string& key);
+
+/**
  * @brief Read an optional parameter. A key that is set is logged at debug level, a default
  * at info level with its resolved name, so that a misspelt key shows in the log.
  * @param log_name named logger (the nodelet's getName() or the node's name).
@@ -25,10 +31,10 @@ T optionalParam(const ::ros::NodeHandle& pnh, const std::string& key, const T& d
                 const std::string& log_name) {
   T v;
   if (!pnh.getParam(key, v)) {
-    ROS_INFO_STREAM_NAMED(log_name, pnh.resolveName(key) << " not set, using " << def);
+    ROS_INFO_STREAM_NAMED(log_name, paramName(pnh, key) << " not set, using " << def);
     return def;
   }
-  ROS_DEBUG_STREAM_NAMED(log_name, pnh.resolveName(key) << " = " << v);
+  ROS_DEBUG_STREAM_NAMED(log_name, paramName(pnh, key) << " = " << v);
   return v;
 }
 
@@ -88,10 +94,10 @@ T optionalParam(const ::ros::NodeHandle& pnh, const Renamed& r, const T& def,
                 const std::string& log_name) {
   T v;
   if (!getRenamedParam(pnh, r, &v, log_name)) {
-    ROS_INFO_STREAM_NAMED(log_name, pnh.resolveName(r.key) << " not set, using " << def);
+    ROS_INFO_STREAM_NAMED(log_name, paramName(pnh, r.key) << " not set, using " << def);
     return def;
   }
-  ROS_DEBUG_STREAM_NAMED(log_name, pnh.resolveName(r.key) << " = " << v);
+  ROS_DEBUG_STREAM_NAMED(log_name, paramName(pnh, r.key) << " = " << v);
   return v;
 }
 
@@ -142,7 +148,7 @@ class ParamReader {
   T required(const std::string& key) {
     T v{};
     if (!pnh_.getParam(key, v)) {
-      fail("required parameter " + pnh_.resolveName(key) + " is not set (or has the wrong type)");
+      fail("required parameter " + paramName(pnh_, key) + " is not set (or has the wrong type)");
     }
     return v;
   }
@@ -152,14 +158,14 @@ class ParamReader {
   T required(const Renamed& r) {
     T v{};
     if (!getRenamedParam(pnh_, r, &v, log_name_)) {
-      fail("required parameter " + pnh_.resolveName(r.key) + " is not set (or has the wrong type)");
+      fail("required parameter " + paramName(pnh_, r.key) + " is not set (or has the wrong type)");
     }
     return v;
   }
 
   /** Records "parameter <resolved key>: <why>" unless @p ok. @return @p ok. */
   bool check(bool ok, const std::string& key, const std::string& why) {
-    if (!ok) fail("parameter " + pnh_.resolveName(key) + ": " + why);
+    if (!ok) fail("parameter " + paramName(pnh_, key) + ": " + why);
     return ok;
   }
 
