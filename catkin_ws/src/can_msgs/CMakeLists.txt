@@ -8,6 +8,7 @@ add_message_files(
   ActuatorState.msg
   Depth.msg
   Dvl.msg
+  HelmCommand.msg
   Innovation.msg
   NavStatus.msg
   OwttRange.msg

@@ -2,7 +2,7 @@
 <package format="2">
   <name>can_msgs</name>
   <version>0.1.0</version>
-  <description>Messages shared by the CAN-DYN navigation packages: OWTT ranges, actuators, depth, DVL, filter innovations and status.</description>
+  <description>Messages shared by the CAN-DYN navigation packages: OWTT ranges, actuators, depth, DVL, filter innovations and status, and the backseat helm command.</description>
   <maintainer email="nav@example.org">CAN-DYN maintainers</maintainer>
   <license>BSD-3-Clause</license>
 

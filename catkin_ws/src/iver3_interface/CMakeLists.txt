@@ -10,7 +10,7 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
-add_message_files(FILES FrontseatStatus.msg HelmCommand.msg)
+add_message_files(FILES FrontseatStatus.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
 catkin_package(
@@ -82,21 +82,21 @@ if(CATKIN_ENABLE_TESTING)
 
   # ROS-free tests link the core only.
   foreach(t conversions driver_replay helm sentence uvc_log)
-    catkin_add_gtest(test_${t} test/test_${t}.cpp test/gtest_main.cpp)
-    target_link_libraries(test_${t} ${PROJECT_NAME}_core)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    target_link_libraries(test_${t} ${PROJECT_NAME}_core gtest_main)
     target_compile_definitions(test_${t} PRIVATE
       TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
       CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
   endforeach()
 
   # The ROS message conversions (no roscore needed).
-  catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp test/gtest_main.cpp)
+  catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp)
   target_include_directories(test_ros_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_ros_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_link_libraries(test_ros_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES} gtest_main)
   target_compile_definitions(test_ros_conversions PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
-  catkin_add_gtest(test_decode_log test/test_decode_log.cpp test/gtest_main.cpp)
-  target_link_libraries(test_decode_log ${PROJECT_NAME}_core)
+  catkin_add_gtest(test_decode_log test/test_decode_log.cpp)
+  target_link_libraries(test_decode_log ${PROJECT_NAME}_core gtest_main)
   add_dependencies(test_decode_log ${PROJECT_NAME}_decode_log)
   target_compile_definitions(test_decode_log PRIVATE
     TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/data"

@@ -57,6 +57,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_civil_time.cpp
     test/test_fields.cpp
+    test/test_heading.cpp
     test/test_json.cpp
     test/test_line_framer.cpp
     test/test_log_line.cpp

@@ -7,7 +7,6 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 find_package(catkin REQUIRED COMPONENTS
   can_msgs
   diagnostic_msgs
-  iver3_interface
   marine_io
   nav_msgs
   nodelet
@@ -23,7 +22,7 @@ find_package(GeographicLib REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_protocol ${PROJECT_NAME}_core
-  CATKIN_DEPENDS can_msgs diagnostic_msgs iver3_interface marine_io nav_msgs nodelet pluginlib roscpp
+  CATKIN_DEPENDS can_msgs diagnostic_msgs marine_io nav_msgs nodelet pluginlib roscpp
     sensor_msgs std_msgs
   DEPENDS GeographicLib
 )
@@ -37,7 +36,8 @@ target_link_libraries(${PROJECT_NAME}_protocol Threads::Threads)
 add_library(${PROJECT_NAME}_core src/core/helm_gate.cpp src/core/mapping.cpp
   src/core/moos_grid.cpp)
 target_include_directories(${PROJECT_NAME}_core PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_core ${PROJECT_NAME}_protocol ${GeographicLib_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core ${PROJECT_NAME}_protocol marine_io
+  ${GeographicLib_LIBRARIES})
 marine_io_ros_free(${PROJECT_NAME}_protocol ${PROJECT_NAME}_core)
 
 # ROS glue: conversions + bridge class, wrapped by the nodelet and the node.
@@ -74,19 +74,19 @@ if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
   find_package(rostest REQUIRED)
 
-  catkin_add_gtest(${PROJECT_NAME}_test_protocol test/gtest_main.cpp test/test_message.cpp
-    test/test_client.cpp)
-  target_link_libraries(${PROJECT_NAME}_test_protocol ${PROJECT_NAME}_protocol)
+  catkin_add_gtest(${PROJECT_NAME}_test_protocol test/test_message.cpp test/test_client.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_protocol ${PROJECT_NAME}_protocol gtest_main)
   target_compile_definitions(${PROJECT_NAME}_test_protocol PRIVATE
     MOOS_BRIDGE_TEST_DATA="${PROJECT_SOURCE_DIR}/test/data")
 
-  catkin_add_gtest(${PROJECT_NAME}_test_core test/gtest_main.cpp test/test_grid.cpp
-    test/test_mapping.cpp test/test_helm_gate.cpp)
-  target_link_libraries(${PROJECT_NAME}_test_core ${PROJECT_NAME}_core)
+  catkin_add_gtest(${PROJECT_NAME}_test_core test/test_grid.cpp test/test_mapping.cpp
+    test/test_helm_gate.cpp)
+  target_link_libraries(${PROJECT_NAME}_test_core ${PROJECT_NAME}_core gtest_main)
 
-  catkin_add_gtest(${PROJECT_NAME}_test_conversions test/gtest_main.cpp test/test_conversions.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test_conversions test/test_conversions.cpp)
   target_include_directories(${PROJECT_NAME}_test_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_test_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_link_libraries(${PROJECT_NAME}_test_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES}
+    gtest_main)
 
   # moos_bridge.launch requires lat_origin and long_origin, which have no default by design.
   roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)

@@ -11,7 +11,6 @@
   <depend>can_msgs</depend>
   <depend>diagnostic_msgs</depend>
   <depend>geographiclib</depend>
-  <depend>iver3_interface</depend>
   <depend>marine_io</depend>
   <depend>nav_msgs</depend>
   <depend>nodelet</depend>

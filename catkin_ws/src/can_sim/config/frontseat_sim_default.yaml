@@ -7,7 +7,7 @@ current_n_mps: 0.0            # (m/s) constant water current toward north (NED)
 current_e_mps: 0.0            # (m/s) constant water current toward east (NED)
 max_depth_m: 20.0             # (m) UVC safety: deeper $OMS set-points are NACKed (error 20)
 waypoint_radius_m: 8.0        # (m) a waypoint counts as reached inside this radius
-magdec_deg: -14.5             # (deg) magnetic declination reported in $OSI
+magdec_rad: -0.2530727        # (rad) magnetic declination reported in $OSI (-14.5 deg), east positive
 mission_name: sim_mission.mis # the only mission name $OMSTART accepts (others: ACK error 1)
 mission:                      # waypoints: (deg, deg, m positive down, m/s)
   - {lat_deg: 41.5009, lon_deg: -70.6000, depth_m: 3.0, speed_mps: 1.3}

@@ -15,21 +15,16 @@
 #include "iver3_interface/driver/frontseat_driver.h"
 #include "marine_io/civil_time.h"
 #include "marine_io/serial_port.h"
+#include "marine_io/testing/wait_for.h"
 
 using namespace iver3_interface;
 using namespace iver3_interface::protocol;
 using namespace iver3_interface::driver;
 using namespace can_sim::frontseat;
 
+using marine_io::testing::waitFor;
+
 namespace {
-bool waitFor(const std::function<bool()>& cond, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    if (cond()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return cond();
-}
 
 class PtySimTest : public ::testing::Test {
  protected:
@@ -83,7 +78,7 @@ class PtySimTest : public ::testing::Test {
   }
   HelmRequest hds(double depth) {
     HelmRequest r;
-    r.stamp_sec = marine_io::wallNow();
+    r.stamp_s = marine_io::wallNow();
     r.heading_rad = 1.0;
     r.depth_m = depth;
     r.speed_mps = 1.2;
@@ -144,7 +139,7 @@ TEST_F(PtySimTest, RefusedCommandsNeverReachTheUvc) {
   auto nan = hds(std::numeric_limits<double>::quiet_NaN());
   EXPECT_EQ(driver_->submit(nan).reason, "nan");
   auto old = hds(3.0);
-  old.stamp_sec -= 10.0;
+  old.stamp_s -= 10.0;
   EXPECT_EQ(driver_->submit(old).reason, "stale_command");
   // Sim seabed 30 m, min altitude 2 m: 29 m is into the seabed margin.
   EXPECT_EQ(driver_->submit(hds(29.0)).reason, "seabed_clearance");

@@ -3,10 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <string>
+#include <vector>
 
 #include "can_nav/core/vehicle_model.h"
 #include "can_sim/core/can_nav_vehicle_model.h"
 #include "can_sim/core/frontseat_sim.h"
+#include "can_sim/core/frontseat_sim_setup.h"
 #include "iver3_interface/protocol/messages.h"
 #include "marine_io/nmea.h"
 
@@ -171,4 +175,60 @@ TEST(Sim, OsiReportsStateInWireUnits) {
   EXPECT_NEAR(*o.altitude_m, 30.0 - 3.048, 0.05);
   EXPECT_EQ(o.mode, "S");
   EXPECT_EQ(o.fins_raw[0], 128);
+}
+
+TEST(Sim, RepliesCarryNoLineEnd) {
+  // The pty server is the link and adds CR LF once; a reply that carried its own would reach
+  // the driver as an empty extra line.
+  auto s = makeSim();
+  for (const auto& line : s->handleLine(serialize(OsdRequest{}, ProtocolOptions()), 1000.0)) {
+    EXPECT_EQ(line.find_first_of("\r\n"), std::string::npos) << line;
+  }
+}
+
+namespace {
+std::string writeConfig(const std::string& name, const std::string& text) {
+  const std::string path = ::testing::TempDir() + name;
+  std::ofstream(path) << text;
+  return path;
+}
+}  // namespace
+
+TEST(SimConfigFile, DeclinationInRadiansAndTheOldDegreesKey) {
+  SimConfig c;
+  CanNavModelOptions mo;
+  std::string err;
+  std::vector<std::string> warnings;
+  ASSERT_TRUE(
+      loadSimConfigFile(writeConfig("fs_new.yaml", "magdec_rad: 0.1\n"), &c, &mo, &err, &warnings))
+      << err;
+  EXPECT_DOUBLE_EQ(c.magdec_rad, 0.1);
+  EXPECT_TRUE(warnings.empty());
+  // The old key in degrees is converted, and warns naming the new one.
+  ASSERT_TRUE(loadSimConfigFile(writeConfig("fs_old.yaml", "magdec_deg: -14.5\n"), &c, &mo, &err,
+                                &warnings))
+      << err;
+  EXPECT_NEAR(c.magdec_rad, -0.25307274153917776, 1e-12);  // -14.5 * pi / 180
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("magdec_rad"), std::string::npos) << warnings[0];
+  // Both set: the old one wins (it comes from a user's file over the defaults).
+  warnings.clear();
+  ASSERT_TRUE(loadSimConfigFile(writeConfig("fs_both.yaml", "magdec_rad: 0.1\nmagdec_deg: 10.0\n"),
+                                &c, &mo, &err, &warnings))
+      << err;
+  EXPECT_NEAR(c.magdec_rad, 0.17453292519943295, 1e-12);
+  EXPECT_EQ(warnings.size(), 1u);
+}
+
+TEST(Sim, ReportsTheDeclinationInDegreesOnTheWire) {
+  SimConfig cfg;
+  cfg.magdec_rad = -0.25307274153917776;  // -14.5 deg
+  auto s = makeSim(cfg);
+  OsdRequest only_state{false, false, true, false, false, false};
+  const auto out = s->handleLine(serialize(only_state, ProtocolOptions()), 0);
+  ASSERT_FALSE(out.empty());
+  EXPECT_NE(out[0].find(",-14.5,"), std::string::npos) << out[0];
+  const auto osi = parseLine(out[0], ProtocolOptions());
+  ASSERT_TRUE(osi.ok) << osi.error;
+  EXPECT_NEAR(*std::get<Osi>(osi.data).magdec_rad, cfg.magdec_rad, 1e-9);
 }

@@ -3,11 +3,11 @@
 // path (forwarding, refusal of NaN, watchdog release).
 #include <can_msgs/ActuatorState.h>
 #include <can_msgs/Depth.h>
+#include <can_msgs/HelmCommand.h>
 #include <can_msgs/RawSentence.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <gtest/gtest.h>
 #include <iver3_interface/FrontseatStatus.h>
-#include <iver3_interface/HelmCommand.h>
 #include <ros/ros.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
@@ -18,7 +18,9 @@
 #include <functional>
 #include <limits>
 #include <mutex>
+
 #include "marine_io/ros/rostest_main.h"
+#include "marine_io/testing/wait_for.h"
 
 namespace {
 std::mutex g_mu;
@@ -28,6 +30,7 @@ can_msgs::ActuatorState::ConstPtr g_act;
 sensor_msgs::NavSatFix::ConstPtr g_dr, g_gps;
 iver3_interface::FrontseatStatus::ConstPtr g_status;
 int g_raw_rx = 0, g_raw_tx = 0;
+std::string g_last_oms;  // the last $OMS written to the UVC
 std::map<std::string, std::string> g_diag;
 
 template <typename M>
@@ -41,24 +44,21 @@ ros::Subscriber sub(ros::NodeHandle& nh, const std::string& topic, F f) {
   return nh.subscribe<M>(topic, 100, boost::function<void(const typename M::ConstPtr&)>(f));
 }
 
+// The conditions read what the subscriber callbacks write: each poll takes their lock.
 bool waitFor(const std::function<bool()>& cond, double timeout_s) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::WallTime::now() < end && ros::ok()) {
-    {
-      std::lock_guard<std::mutex> l(g_mu);
-      if (cond()) return true;
-    }
-    ros::WallDuration(0.02).sleep();
-  }
-  std::lock_guard<std::mutex> l(g_mu);
-  return cond();
+  return marine_io::testing::waitFor(
+      [&] {
+        std::lock_guard<std::mutex> l(g_mu);
+        return cond();
+      },
+      timeout_s, 0.02);
 }
 
-iver3_interface::HelmCommand hds(double yaw, double depth, double speed) {
-  iver3_interface::HelmCommand c;
+can_msgs::HelmCommand hds(double heading_ned_rad, double depth, double speed) {
+  can_msgs::HelmCommand c;
   c.header.stamp = ros::Time::now();
-  c.mode = iver3_interface::HelmCommand::HEADING_DEPTH_SPEED;
-  c.yaw = yaw;
+  c.mode = can_msgs::HelmCommand::HEADING_DEPTH_SPEED;
+  c.heading = heading_ned_rad;
   c.depth = depth;
   c.speed = speed;
   return c;
@@ -94,6 +94,7 @@ class NodeletInterface : public ::testing::Test {
         sub<can_msgs::RawSentence>(nh, "raw", [](const can_msgs::RawSentence::ConstPtr& m) {
           std::lock_guard<std::mutex> l(g_mu);
           (m->outgoing ? g_raw_tx : g_raw_rx)++;
+          if (m->outgoing && m->sentence.rfind("$OMS,", 0) == 0) g_last_oms = m->sentence;
         }));
     subs_.push_back(sub<diagnostic_msgs::DiagnosticArray>(
         nh, "/diagnostics", [](const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
@@ -104,7 +105,7 @@ class NodeletInterface : public ::testing::Test {
             g_diag["__level"] = std::to_string(static_cast<int>(s.level));
           }
         }));
-    helm_ = nh.advertise<iver3_interface::HelmCommand>("helm/command", 10);
+    helm_ = nh.advertise<can_msgs::HelmCommand>("helm/command", 10);
   }
   std::vector<ros::Subscriber> subs_;
   ros::Publisher helm_;
@@ -142,13 +143,19 @@ TEST_F(NodeletInterface, PublishesConvertedOutputs) {
 TEST_F(NodeletInterface, HelmForwardRefuseAndWatchdog) {
   ASSERT_TRUE(waitFor([] { return g_status && g_diag.count("acks_ok"); }, 30.0));
   ASSERT_TRUE(waitFor([&] { return helm_.getNumSubscribers() > 0; }, 10.0));
-  // Heading east (ENU yaw 0), 2 m, 1 m/s, refreshed at 4 Hz.
+  // Heading east (NED pi/2), 2 m, 1 m/s, refreshed at 4 Hz.
   for (int i = 0; i < 12; ++i) {
-    helm_.publish(hds(0.0, 2.0, 1.0));
+    helm_.publish(hds(M_PI / 2, 2.0, 1.0));
     ros::WallDuration(0.25).sleep();
   }
   EXPECT_TRUE(waitFor([] { return g_status->backseat_commanding && g_status->mode == "N"; }, 3.0))
       << "mode " << g_status->mode;
+  {
+    // The heading reaches the wire as it was sent: 90 degrees clockwise from north, no line end.
+    std::lock_guard<std::mutex> l(g_mu);
+    EXPECT_EQ(g_last_oms.rfind("$OMS,90.0,2.0,", 0), 0u) << g_last_oms;
+    EXPECT_EQ(g_last_oms.find_first_of("\r\n"), std::string::npos);
+  }
   // NaN is refused and counted; nothing crashes.
   helm_.publish(hds(std::numeric_limits<double>::quiet_NaN(), 2.0, 1.0));
   EXPECT_TRUE(waitFor(
@@ -164,8 +171,8 @@ TEST_F(NodeletInterface, HelmForwardRefuseAndWatchdog) {
   }
   // Direct mode: angles -> counts ($OMP) in the driver, counts -> angles in the simulator and
   // back through $OSI, so the published fin matches within one count (0.3529 deg).
-  iver3_interface::HelmCommand f;
-  f.mode = iver3_interface::HelmCommand::FINS_PROP;
+  can_msgs::HelmCommand f;
+  f.mode = can_msgs::HelmCommand::FINS_PROP;
   f.fin_top = 5.0 * M_PI / 180.0;
   f.fin_bottom = 5.0 * M_PI / 180.0;
   f.prop_speed = 50.0;

@@ -14,14 +14,14 @@ using namespace iver3_interface::protocol;
 namespace {
 NavSnapshot nav(double t, double depth, std::optional<double> alt) {
   NavSnapshot n;
-  n.stamp_sec = t;
+  n.stamp_s = t;
   n.depth_m = depth;
   n.altitude_m = alt;
   return n;
 }
 HelmRequest hds(double t, double heading_deg, double depth, double speed) {
   HelmRequest r;
-  r.stamp_sec = t;
+  r.stamp_s = t;
   r.heading_rad = heading_deg * kDegToRad;
   r.depth_m = depth;
   r.speed_mps = speed;
@@ -30,7 +30,7 @@ HelmRequest hds(double t, double heading_deg, double depth, double speed) {
 HelmRequest fins(double t, double elevator_deg, double prop) {
   HelmRequest r;
   r.kind = HelmRequest::Kind::kFinsProp;
-  r.stamp_sec = t;
+  r.stamp_s = t;
   r.fins_rad = {{0, 0, elevator_deg * kDegToRad, elevator_deg * kDegToRad}};
   r.prop_rad_s = prop;
   return r;

@@ -6,6 +6,7 @@
 #include "iver3_interface/ros/conversions.h"
 
 using namespace iver3_interface;
+using can_msgs::HelmCommand;
 
 namespace {
 Calibration calibration() {
@@ -78,19 +79,23 @@ TEST(RosConversions, GpsFixAndStatus) {
   EXPECT_DOUBLE_EQ(toFrontseatStatus(o, false, "", ros::Time(2.0)).battery_percent, -1.0);
 }
 
-TEST(RosConversions, HelmCommandYawEnuToHeadingNed) {
+TEST(RosConversions, HelmCommandHeadingIsCopiedNed) {
   HelmCommand c;
   c.header.stamp = ros::Time(10.0);
   c.mode = HelmCommand::HEADING_DEPTH_SPEED;
-  c.yaw = 0.0;  // ENU east
+  c.heading = M_PI / 2;  // NED east, as $OMS sends it: no frame conversion on the way
   c.depth = 5.0;
   c.speed = 1.2;
+  c.max_pitch = 0.2;
   protocol::HelmRequest r;
   ASSERT_TRUE(fromHelmCommand(c, &r));
   EXPECT_EQ(r.kind, protocol::HelmRequest::Kind::kHeadingDepthSpeed);
-  EXPECT_NEAR(r.heading_rad, M_PI / 2, 1e-12);  // NED heading east
-  EXPECT_DOUBLE_EQ(r.stamp_sec, 10.0);
-  c.yaw = NAN;
+  EXPECT_DOUBLE_EQ(r.heading_rad, M_PI / 2);
+  EXPECT_DOUBLE_EQ(r.depth_m, 5.0);
+  EXPECT_DOUBLE_EQ(r.speed_mps, 1.2);
+  EXPECT_DOUBLE_EQ(r.max_pitch_rad, 0.2);
+  EXPECT_DOUBLE_EQ(r.stamp_s, 10.0);
+  c.heading = NAN;
   ASSERT_TRUE(fromHelmCommand(c, &r));
   EXPECT_TRUE(std::isnan(r.heading_rad));  // left to the safety checker, which refuses it
   c.mode = HelmCommand::FINS_PROP;

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "iver3_interface/protocol/messages.h"
 
@@ -16,6 +19,11 @@ ProtocolOptions rh(int v) {
   return o;
 }
 constexpr double kDeg = kDegToRad;
+
+// Each malformed body (Remote Helm 5) against the reason its parser must give.
+void expectReasons(const std::vector<std::pair<std::string, std::string>>& cases) {
+  for (const auto& c : cases) EXPECT_EQ(parseBody(c.first, rh(5)).error, c.second) << c.first;
+}
 }  // namespace
 
 // Checksum, framing, field splitting, strict numbers and the line framer are marine_io's
@@ -94,18 +102,19 @@ TEST(Osi, ConfigurableUnitsAndRawActuators) {
 
 TEST(Osi, Malformed) {
   const ProtocolOptions o = rh(5);
-  auto err = [&](const std::string& body) { return parseBody(body, o).error; };
-  EXPECT_EQ(err("OSI,8080808080,N,3"), "osi_too_few_fields");
-  EXPECT_EQ(err("OSI,80808080,N,3,41,-70,2,1,N,3,,1,m,1,90,1"), "osi_actuators");
-  EXPECT_EQ(err("OSI,80808080GG,N,3,41,-70,2,1,N,3,,1,m,1,90,1"), "osi_actuators");
-  EXPECT_EQ(err("OSI,8080808080,,3,41,-70,2,1,N,3,,1,m,1,90,1"), "osi_mode");
-  EXPECT_EQ(err("OSI,8080808080,N,x,41,-70,2,1,N,3,,1,m,1,90,1"), "osi_next_wp");
-  EXPECT_EQ(err("OSI,8080808080,N,3,91,-70,2,1,N,3,,1,m,1,90,1"), "osi_lat");
-  EXPECT_EQ(err("OSI,8080808080,N,3,41,,2,1,N,3,,1,m,1,90,1"), "osi_lon");
-  EXPECT_EQ(err("OSI,8080808080,N,3,41,-70,fast,1,N,3,,1,m,1,90,1"), "osi_speed");
-  EXPECT_EQ(err("OSI,8080808080,N,3,41,-70,2,1,N,3,,1,m,1,nan,1"), "osi_heading");
-  EXPECT_EQ(err("OSI,8080808080,N,3,41,-70,2,1,N,3,,1,m,1,90,"), "osi_depth");
-  EXPECT_EQ(err("OSI,8080808080,N,3,41,-70,2,1,N,3x,,1,m,1,90,1"), "osi_altitude");
+  expectReasons({
+      {"OSI,8080808080,N,3", "osi_too_few_fields"},
+      {"OSI,80808080,N,3,41,-70,2,1,N,3,,1,m,1,90,1", "osi_actuators"},
+      {"OSI,80808080GG,N,3,41,-70,2,1,N,3,,1,m,1,90,1", "osi_actuators"},
+      {"OSI,8080808080,,3,41,-70,2,1,N,3,,1,m,1,90,1", "osi_mode"},
+      {"OSI,8080808080,N,x,41,-70,2,1,N,3,,1,m,1,90,1", "osi_next_wp"},
+      {"OSI,8080808080,N,3,91,-70,2,1,N,3,,1,m,1,90,1", "osi_lat"},
+      {"OSI,8080808080,N,3,41,,2,1,N,3,,1,m,1,90,1", "osi_lon"},
+      {"OSI,8080808080,N,3,41,-70,fast,1,N,3,,1,m,1,90,1", "osi_speed"},
+      {"OSI,8080808080,N,3,41,-70,2,1,N,3,,1,m,1,nan,1", "osi_heading"},
+      {"OSI,8080808080,N,3,41,-70,2,1,N,3,,1,m,1,90,", "osi_depth"},
+      {"OSI,8080808080,N,3,41,-70,2,1,N,3x,,1,m,1,90,1", "osi_altitude"},
+  });
   EXPECT_TRUE(parseBody("OSI,8080808080,N,3,41,-70,2,1,N,3,,1,m,1,90,1", o).ok);
 }
 
@@ -131,13 +140,14 @@ TEST(Compass, ToleratesOs5000ExtrasAndMissingTD) {
 }
 
 TEST(Compass, Malformed) {
-  const ProtocolOptions o = rh(5);
-  EXPECT_EQ(parseBody("C82.8P-3.89", o).error, "compass_too_few_fields");
-  EXPECT_EQ(parseBody("C82.8R-3.89P1T2D3", o).error, "compass_order");
-  EXPECT_EQ(parseBody("C82.8P--3R1", o).error, "compass_number");
-  EXPECT_EQ(parseBody("C82.8PR1", o).error, "compass_order");
-  EXPECT_EQ(parseBody("C82.8P", o).error, "compass_syntax");
-  EXPECT_EQ(parseBody("C999P0R0", o).error, "compass_range");
+  expectReasons({
+      {"C82.8P-3.89", "compass_too_few_fields"},
+      {"C82.8R-3.89P1T2D3", "compass_order"},
+      {"C82.8P--3R1", "compass_number"},
+      {"C82.8PR1", "compass_order"},
+      {"C82.8P", "compass_syntax"},
+      {"C999P0R0", "compass_range"},
+  });
   EXPECT_FALSE(parseLine("$C82.8P-3.89R-2.63T20.3D3.2*79", o).ok);
 }
 
@@ -162,10 +172,12 @@ TEST(Ack, TypesStatusAndErrors) {
 }
 
 TEST(Ack, Malformed) {
-  EXPECT_EQ(parseBody("ACK,9,0", rh(5)).error, "ack_too_few_fields");
-  EXPECT_EQ(parseBody("ACK,x,0,0", rh(5)).error, "ack_msg_type");
-  EXPECT_EQ(parseBody("ACK,9,2,0", rh(5)).error, "ack_status");
-  EXPECT_EQ(parseBody("ACK,9,0,-1", rh(5)).error, "ack_err_num");
+  expectReasons({
+      {"ACK,9,0", "ack_too_few_fields"},
+      {"ACK,x,0,0", "ack_msg_type"},
+      {"ACK,9,2,0", "ack_status"},
+      {"ACK,9,0,-1", "ack_err_num"},
+  });
 }
 
 // --- $OPI -----------------------------------------------------------------------------------
@@ -184,10 +196,12 @@ TEST(Opi, Parses) {
 }
 
 TEST(Opi, Malformed) {
-  EXPECT_EQ(parseBody("OPI,87,500,-45,24.5,-1.8,300,D", rh(5)).error, "opi_too_few_fields");
-  EXPECT_EQ(parseBody("OPI,87,500,-45,24.5,-1.8,300,X,0", rh(5)).error, "opi_state");
-  EXPECT_EQ(parseBody("OPI,87,500,-45,24.5,-1.8,300,D,2", rh(5)).error, "opi_leak");
-  EXPECT_EQ(parseBody("OPI,87,abc,-45,24.5,-1.8,300,D,0", rh(5)).error, "opi_field_2");
+  expectReasons({
+      {"OPI,87,500,-45,24.5,-1.8,300,D", "opi_too_few_fields"},
+      {"OPI,87,500,-45,24.5,-1.8,300,X,0", "opi_state"},
+      {"OPI,87,500,-45,24.5,-1.8,300,D,2", "opi_leak"},
+      {"OPI,87,abc,-45,24.5,-1.8,300,D,0", "opi_field_2"},
+  });
 }
 
 // --- $GPRMC ---------------------------------------------------------------------------------
@@ -197,7 +211,7 @@ TEST(Gprmc, ParsesClassicExample) {
   ASSERT_TRUE(r.ok) << r.error;
   const Gprmc& g = std::get<Gprmc>(r.data);
   EXPECT_TRUE(g.valid);
-  EXPECT_DOUBLE_EQ(*g.utc_sec, 764426119.0);  // 1994-03-23 12:35:19 UTC (calendar.timegm)
+  EXPECT_DOUBLE_EQ(*g.utc_s, 764426119.0);  // 1994-03-23 12:35:19 UTC (calendar.timegm)
   EXPECT_NEAR(*g.lat_deg, 48.1173, 1e-9);
   EXPECT_NEAR(*g.lon_deg, 11.0 + 31.0 / 60.0, 1e-9);
   EXPECT_NEAR(*g.speed_mps, 22.4 * 1852.0 / 3600.0, 1e-9);
@@ -211,21 +225,18 @@ TEST(Gprmc, NoFixHasNoPosition) {
   const Gprmc& g = std::get<Gprmc>(r.data);
   EXPECT_FALSE(g.valid);
   EXPECT_FALSE(g.lat_deg);
-  EXPECT_FALSE(g.utc_sec);
+  EXPECT_FALSE(g.utc_s);
 }
 
 TEST(Gprmc, Malformed) {
-  EXPECT_EQ(parseBody("GPRMC,1,A,4807.0", rh(5)).error, "gprmc_too_few_fields");
-  EXPECT_EQ(parseBody("GPRMC,123519,X,4807.038,N,01131.0,E,0,0,230394,,", rh(5)).error,
-            "gprmc_status");
-  EXPECT_EQ(parseBody("GPRMC,123519,A,4807.038,Q,01131.0,E,0,0,230394,,", rh(5)).error,
-            "gprmc_lat");
-  EXPECT_EQ(parseBody("GPRMC,123519,A,4867.038,N,01131.0,E,0,0,230394,,", rh(5)).error,
-            "gprmc_lat");
-  EXPECT_EQ(parseBody("GPRMC,126019,A,4807.038,N,01131.0,E,0,0,230394,,", rh(5)).error,
-            "gprmc_time");
-  EXPECT_EQ(parseBody("GPRMC,123519,A,4807.038,N,01131.0,E,0,0,231394,,", rh(5)).error,
-            "gprmc_time");
+  expectReasons({
+      {"GPRMC,1,A,4807.0", "gprmc_too_few_fields"},
+      {"GPRMC,123519,X,4807.038,N,01131.0,E,0,0,230394,,", "gprmc_status"},
+      {"GPRMC,123519,A,4807.038,Q,01131.0,E,0,0,230394,,", "gprmc_lat"},
+      {"GPRMC,123519,A,4867.038,N,01131.0,E,0,0,230394,,", "gprmc_lat"},
+      {"GPRMC,126019,A,4807.038,N,01131.0,E,0,0,230394,,", "gprmc_time"},
+      {"GPRMC,123519,A,4807.038,N,01131.0,E,0,0,231394,,", "gprmc_time"},
+  });
   // Found by the fuzzer: a huge time field used to overflow an int conversion.
   EXPECT_EQ(parseBody("GPRMC,1235555555555555555555555555555555555555555555519.00,A,4807.0380,N,"
                       "01131.0000,E,022.4,084.4,230394,003.1,W",
@@ -236,7 +247,7 @@ TEST(Gprmc, Malformed) {
 
 // --- Serializers ----------------------------------------------------------------------------
 TEST(Serialize, OsdAsGoby) {
-  EXPECT_EQ(serialize(OsdRequest{}, rh(5)), "$OSD,G,C,S,P,,,,*5F\r\n");
+  EXPECT_EQ(serialize(OsdRequest{}, rh(5)), "$OSD,G,C,S,P,,,,*5F");
   auto r = parseLine(serialize(OsdRequest{}, rh(5)), rh(5));
   ASSERT_TRUE(r.ok);
   EXPECT_TRUE(std::get<OsdRequest>(r.data).compass);
@@ -250,7 +261,7 @@ TEST(Serialize, OmsDepthUnitsPerRemoteHelmVersion) {
   c.max_pitch_rad = 20.0 * kDeg;
   c.speed_mps = 2.5 * kKnotToMps;
   c.timeout_s = 5;
-  EXPECT_EQ(serialize(c, rh(5)), "$OMS,90.0,5.0,20.0,2.5,5*41\r\n");
+  EXPECT_EQ(serialize(c, rh(5)), "$OMS,90.0,5.0,20.0,2.5,5*41");
   // RH 4: feet. 5 m = 16.404 ft.
   const std::string rh4 = serialize(c, rh(4));
   EXPECT_EQ(rh4.substr(0, 19), "$OMS,90.0,16.4,20.0");
@@ -272,7 +283,7 @@ TEST(Serialize, OmpFiveHexBytes) {
   c.fins_raw = {{0xFF, 0x00, 0x80, 0x80}};
   c.motor_raw = 0x80;
   c.timeout_s = 5;
-  EXPECT_EQ(serialize(c, rh(5)), "$OMP,FF00808080,00,5*43\r\n");
+  EXPECT_EQ(serialize(c, rh(5)), "$OMP,FF00808080,00,5*43");
   auto r = parseLine(serialize(OmpCommand{}, rh(5)), rh(5));
   ASSERT_TRUE(r.ok);
   for (auto b : std::get<OmpCommand>(r.data).fins_raw) EXPECT_EQ(b, 128);  // neutral
@@ -283,16 +294,16 @@ TEST(Serialize, OmpFiveHexBytes) {
 
 TEST(Serialize, MissionCommands) {
   const ProtocolOptions o = rh(5);
-  EXPECT_EQ(serialize(OjwCommand{3}, o), "$OJW,3*4D\r\n");
+  EXPECT_EQ(serialize(OjwCommand{3}, o), "$OJW,3*4D");
   OmstartCommand s;
   s.mission_name = "mission1.mis";
-  EXPECT_EQ(serialize(s, o), "$OMSTART,0,0,0,0,mission1.mis,*46\r\n");
-  EXPECT_EQ(serialize(OmstopCommand{}, o), "$OMSTOP,0*06\r\n");
+  EXPECT_EQ(serialize(s, o), "$OMSTART,0,0,0,0,mission1.mis,*46");
+  EXPECT_EQ(serialize(OmstopCommand{}, o), "$OMSTOP,0*06");
   OposCommand p;
   p.lat_deg = 41.5;
   p.lon_deg = -70.25;
   p.speed_mps = 3.0 * kKnotToMps;
-  EXPECT_EQ(serialize(p, o), "$OPOS,41.500000,-70.250000,3.0,,*2F\r\n");
+  EXPECT_EQ(serialize(p, o), "$OPOS,41.500000,-70.250000,3.0,,*2F");
   OmwCommand w;
   w.clear = true;
   w.lat_deg = 41.5;
@@ -300,10 +311,10 @@ TEST(Serialize, MissionCommands) {
   w.depth1_m = 5.0;
   w.max_pitch_rad = 10.0 * kDeg;
   w.speed_mps = 4.0 * kKnotToMps;
-  EXPECT_EQ(serialize(w, o), "$OMW,CLEAR,41.500000,-70.250000,5.0,,10.0,4.0,0,*23\r\n");
+  EXPECT_EQ(serialize(w, o), "$OMW,CLEAR,41.500000,-70.250000,5.0,,10.0,4.0,0,*23");
   OmwCommand stop;
   stop.stop = true;
-  EXPECT_EQ(serialize(stop, o), "$OMW,STOP*61\r\n");
+  EXPECT_EQ(serialize(stop, o), "$OMW,STOP*61");
   // Round trips through the simulator-side parsers.
   auto rw = parseLine(serialize(w, o), o);
   ASSERT_TRUE(rw.ok) << rw.error;
@@ -337,18 +348,18 @@ TEST(Serialize, UvcSideRoundTrips) {
   c.temp_c = 20.3;
   c.depth_m = 3.2 * kFootToM;
   EXPECT_EQ(serialize(c, o),
-            "$C82.8P-3.89R-2.63T20.3D3.20*" + std::string(serialize(c, o)).substr(29, 2) + "\r\n");
+            "$C82.8P-3.89R-2.63T20.3D3.20*" + std::string(serialize(c, o)).substr(29, 2));
   EXPECT_TRUE(parseLine(serialize(c, o), o).ok);
 
   Gprmc g;
   g.valid = true;
-  g.utc_sec = 764426119.0;
+  g.utc_s = 764426119.0;
   g.lat_deg = 48.1173;
   g.lon_deg = -11.5166667;
   g.speed_mps = 1.0;
   auto gr = parseLine(serialize(g, o), o);
   ASSERT_TRUE(gr.ok) << gr.error << " " << serialize(g, o);
-  EXPECT_DOUBLE_EQ(*std::get<Gprmc>(gr.data).utc_sec, 764426119.0);
+  EXPECT_DOUBLE_EQ(*std::get<Gprmc>(gr.data).utc_s, 764426119.0);
   EXPECT_NEAR(*std::get<Gprmc>(gr.data).lon_deg, -11.5166667, 1e-6);
 
   Ack a{9, 1, 20, {}};
@@ -360,8 +371,10 @@ TEST(Serialize, UvcSideRoundTrips) {
 
 TEST(Parse, UnknownAndEmpty) {
   EXPECT_EQ(parseLine("$XYZ,1,2*" + std::string("00"), rh(5)).ok, false);
-  EXPECT_EQ(parseBody("XYZ,1,2", rh(5)).error, "unknown_sentence");
-  EXPECT_EQ(parseBody("", rh(5)).error, "empty");
   EXPECT_EQ(parseLine("$", rh(5)).error, "empty");
-  EXPECT_EQ(parseBody("CLEAR", rh(5)).error, "unknown_sentence");
+  expectReasons({
+      {"XYZ,1,2", "unknown_sentence"},
+      {"", "empty"},
+      {"CLEAR", "unknown_sentence"},
+  });
 }

@@ -20,7 +20,7 @@ TEST(UvcLog, Uvc47HeaderMetresAndKnots) {
   EXPECT_EQ(r.column("Fin Yaw B"), 41);
   UvcLogSample s;
   ASSERT_TRUE(r.next(in, &s));
-  EXPECT_DOUBLE_EQ(*s.stamp_sec, 1559743387.0);  // 2019-06-05 14:03:07 UTC (calendar.timegm)
+  EXPECT_DOUBLE_EQ(*s.stamp_s, 1559743387.0);  // 2019-06-05 14:03:07 UTC (calendar.timegm)
   EXPECT_DOUBLE_EQ(*s.lat_deg, 41.525);
   EXPECT_DOUBLE_EQ(*s.lon_deg, -70.672);
   EXPECT_NEAR(*s.heading_rad, 271.3 * kDegToRad, 1e-12);
@@ -33,14 +33,14 @@ TEST(UvcLog, Uvc47HeaderMetresAndKnots) {
   EXPECT_DOUBLE_EQ(*s.motor_cmd, 180);
   EXPECT_EQ(s.error_state, "N");
   ASSERT_TRUE(r.next(in, &s));
-  EXPECT_DOUBLE_EQ(*s.stamp_sec, 1559743388.5);
+  EXPECT_DOUBLE_EQ(*s.stamp_s, 1559743388.5);
   EXPECT_FALSE(s.altitude_m);  // empty cell
   EXPECT_EQ(s.error_state, "Sop");
   // Short row skipped; the garbage row still yields a sample with the bad cells absent.
   ASSERT_TRUE(r.next(in, &s));
   EXPECT_EQ(r.badRows(), 1u);
   EXPECT_FALSE(s.lat_deg);
-  EXPECT_FALSE(s.stamp_sec);
+  EXPECT_FALSE(s.stamp_s);
   EXPECT_FALSE(s.depth_m);
   EXPECT_DOUBLE_EQ(*s.lon_deg, -70.67204);
   EXPECT_FALSE(r.next(in, &s));
@@ -54,8 +54,8 @@ TEST(UvcLog, Uvc3HeaderFeetTwelveHourClockAndDuplicateNames) {
   ASSERT_TRUE(r.readHeader(in));
   UvcLogSample s;
   ASSERT_TRUE(r.next(in, &s));
-  EXPECT_DOUBLE_EQ(*s.stamp_sec, 1278252930.25 + 3600.0);  // 2010-07-04 14:15:30.25 + 1 h
-  EXPECT_NEAR(*s.depth_m, 10.0 * 0.3048, 1e-12);           // feet before UVC 4.7
+  EXPECT_DOUBLE_EQ(*s.stamp_s, 1278252930.25 + 3600.0);  // 2010-07-04 14:15:30.25 + 1 h
+  EXPECT_NEAR(*s.depth_m, 10.0 * 0.3048, 1e-12);         // feet before UVC 4.7
   EXPECT_NEAR(*s.altitude_m, 20.0 * 0.3048, 1e-12);
   EXPECT_NEAR(*s.speed_mps, 3.0 * 1852.0 / 3600.0, 1e-12);
   EXPECT_NEAR(*s.pitch_rad, 3.0 * kDegToRad, 1e-12);  // first "Pitch Angle", not the goal

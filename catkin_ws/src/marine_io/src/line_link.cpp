@@ -33,10 +33,10 @@ void LineLink::stop() {
   stats_.connected = false;
 }
 
-bool LineLink::sleepFor(double sec) {
+bool LineLink::sleepFor(double period_s) {
   std::unique_lock<std::mutex> l(mu_);
-  if (sec > 0.0) {
-    cv_.wait_for(l, std::chrono::duration<double>(sec), [this] { return !running_; });
+  if (period_s > 0.0) {
+    cv_.wait_for(l, std::chrono::duration<double>(period_s), [this] { return !running_; });
   }
   return running_;
 }

@@ -55,7 +55,7 @@ topics:
   fix: can_nav/fix              # sensor_msgs/NavSatFix: NAV_X/Y/LAT/LONG/DEPTH, status string
   odom: can_nav/odom            # nav_msgs/Odometry: NAV_HEADING/YAW/SPEED
   status: can_nav/status        # can_msgs/NavStatus: filter status in the status string
-  helm_command: helm/command    # iver3_interface/HelmCommand out (the iver3 driver's input)
+  helm_command: helm/command    # can_msgs/HelmCommand out (the iver3 driver's input)
   helm_release: helm/release    # std_msgs/Empty out
 
 diagnostics_period_s: 1.0       # (s, wall clock)

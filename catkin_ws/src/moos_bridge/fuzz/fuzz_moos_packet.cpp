@@ -14,6 +14,7 @@
 #include <cstring>
 #include <vector>
 
+#include "fuzz_moos.h"
 #include "fuzz_support.h"
 #include "moos_bridge/protocol/moos_message.h"
 
@@ -32,21 +33,18 @@ bool sameMessage(const mp::MoosMessage& a, const mp::MoosMessage& b) {
          sameDouble(a.value2, b.value2) && a.text == b.text;
 }
 
-uint32_t le32(const uint8_t* p) {
-  return static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
-         static_cast<uint32_t>(p[2]) << 16 | static_cast<uint32_t>(p[3]) << 24;
-}
+using fuzz_moos::le32;
 
 void decodeWith(const uint8_t* data, std::size_t size, const mp::DecodeLimits& limits) {
   std::vector<mp::MoosMessage> msgs;
   const mp::DecodeStatus st = mp::decodePacket(data, size, limits, &msgs);
   FUZZ_CHECK(mp::decodeStatusName(st)[0] != '\0');
   if (size >= 8) {
-    const int32_t count = static_cast<int32_t>(le32(data + 4));
+    const int32_t count = le32(data + 4);
     FUZZ_CHECK(msgs.empty() || (count > 0 && msgs.size() <= static_cast<std::size_t>(count)));
   }
   if (st == mp::DecodeStatus::kOk && size >= 8) {
-    FUZZ_CHECK(msgs.size() == le32(data + 4));
+    FUZZ_CHECK(msgs.size() == static_cast<uint32_t>(le32(data + 4)));
   }
 
   // Re-encode whatever was decoded: it must decode again, to the same messages.
@@ -76,11 +74,7 @@ void decodeWith(const uint8_t* data, std::size_t size, const mp::DecodeLimits& l
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  decodeWith(data, size, mp::DecodeLimits());
-  // Small limits reach the too_large and string_too_long refusals with small inputs.
-  mp::DecodeLimits small;
-  small.max_packet_bytes = 512;
-  small.max_string_bytes = 16;
-  decodeWith(data, size, small);
+  fuzz_moos::withDefaultAndSmallLimits(
+      512, [&](const mp::DecodeLimits& limits) { decodeWith(data, size, limits); });
   return 0;
 }

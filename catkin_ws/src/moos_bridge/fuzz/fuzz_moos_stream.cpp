@@ -15,6 +15,7 @@
 #include <cstring>
 #include <vector>
 
+#include "fuzz_moos.h"
 #include "fuzz_support.h"
 #include "moos_bridge/protocol/moos_message.h"
 
@@ -22,11 +23,7 @@ namespace mp = moos_bridge::protocol;
 
 namespace {
 
-int32_t le32(const uint8_t* p) {
-  return static_cast<int32_t>(static_cast<uint32_t>(p[0]) | static_cast<uint32_t>(p[1]) << 8 |
-                              static_cast<uint32_t>(p[2]) << 16 |
-                              static_cast<uint32_t>(p[3]) << 24);
-}
+using fuzz_moos::le32;
 
 struct Cut {
   std::vector<std::vector<uint8_t>> packets;
@@ -101,10 +98,7 @@ void run(const uint8_t* data, std::size_t size, const mp::DecodeLimits& limits) 
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  run(data, size, mp::DecodeLimits());
-  mp::DecodeLimits small;
-  small.max_packet_bytes = 256;
-  small.max_string_bytes = 16;
-  run(data, size, small);
+  fuzz_moos::withDefaultAndSmallLimits(
+      256, [&](const mp::DecodeLimits& limits) { run(data, size, limits); });
   return 0;
 }

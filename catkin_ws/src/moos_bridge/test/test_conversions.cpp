@@ -15,15 +15,7 @@ geometry_msgs::Quaternion yawQuat(double yaw_enu) {
 }
 }  // namespace
 
-TEST(Conversions, YawAndHeading) {
-  EXPECT_NEAR(yawEnuToHeadingNed(0.0), M_PI / 2, 1e-12);     // facing east
-  EXPECT_NEAR(yawEnuToHeadingNed(M_PI / 2), 0.0, 1e-12);     // facing north
-  EXPECT_NEAR(yawEnuToHeadingNed(M_PI), 1.5 * M_PI, 1e-12);  // west
-  EXPECT_NEAR(yawEnuToHeadingNed(-M_PI / 2), M_PI, 1e-12);   // south
-  EXPECT_NEAR(headingNedToYawEnu(0.0), M_PI / 2, 1e-12);
-  EXPECT_NEAR(headingNedToYawEnu(M_PI), -M_PI / 2, 1e-12);
-  EXPECT_NEAR(headingNedToYawEnu(1.5 * M_PI), -M_PI, 1e-12);  // [-pi, pi)
-}
+// Heading <-> yaw itself is tested with marine_io (test_heading.cpp), its one copy.
 
 TEST(Conversions, FixDepthAndCovariance) {
   sensor_msgs::NavSatFix f;
@@ -79,17 +71,22 @@ TEST(Conversions, OdomHeadingAndSpeedOverGround) {
 
 TEST(Conversions, SetpointToHelmCommand) {
   core::HelmSetpoint sp;
-  sp.stamp_sec = 1700000000.25;
+  sp.stamp_s = 1700000000.25;
   sp.heading_rad = M_PI / 2;  // east
   sp.depth_m = 6.0;
   sp.speed_mps = 1.2;
   const auto c = setpointToHelm(sp, 0.2);
-  EXPECT_EQ(c.mode, iver3_interface::HelmCommand::HEADING_DEPTH_SPEED);
-  EXPECT_NEAR(c.yaw, 0.0, 1e-12);  // ENU yaw of east
+  EXPECT_EQ(c.mode, can_msgs::HelmCommand::HEADING_DEPTH_SPEED);
+  EXPECT_EQ(c.heading, M_PI / 2);  // NED east, copied: no ENU round trip
   EXPECT_EQ(c.depth, 6.0);
   EXPECT_EQ(c.speed, 1.2);
   EXPECT_EQ(c.max_pitch, 0.2);
   EXPECT_NEAR(c.header.stamp.toSec(), 1700000000.25, 1e-6);
+  // A stamp that is no ros::Time must not throw: it becomes 0, which the driver finds stale.
+  sp.stamp_s = -5.0;
+  EXPECT_EQ(setpointToHelm(sp, 0.2).header.stamp, ros::Time(0));
+  sp.stamp_s = NAN;
+  EXPECT_EQ(setpointToHelm(sp, 0.2).header.stamp, ros::Time(0));
 }
 
 TEST(Conversions, Status) {

@@ -9,21 +9,25 @@
 using moos_bridge::core::GridKind;
 using moos_bridge::core::MoosGrid;
 
+namespace {
+// @p g maps (lat, lon) (deg) to grid (x, y) (m) within @p tol_m.
+void expectGrid(const MoosGrid& g, double lat, double lon, double x_m, double y_m, double tol_m) {
+  double x, y;
+  ASSERT_TRUE(g.forward(lat, lon, &x, &y)) << lat << " " << lon;
+  EXPECT_NEAR(x, x_m, tol_m) << lat << " " << lon;
+  EXPECT_NEAR(y, y_m, tol_m) << lat << " " << lon;
+}
+}  // namespace
+
 TEST(LocalGrid, HandComputedPoints) {
   // Expected values from the documented formula, evaluated by hand (Python, double precision).
   MoosGrid g(41.5, -70.6, GridKind::kLocalGrid);
   ASSERT_TRUE(g.valid());
-  double x, y;
-  ASSERT_TRUE(g.forward(41.51, -70.59, &x, &y));
-  EXPECT_NEAR(x, 832.373814, 1e-5);
-  EXPECT_NEAR(y, 1111.550861, 1e-5);
-  MoosGrid s(-34.0, 151.2, GridKind::kLocalGrid);  // southern, eastern hemisphere
-  ASSERT_TRUE(s.forward(-33.9, 151.3, &x, &y));
-  EXPECT_NEAR(x, 9229.979307, 1e-5);
-  EXPECT_NEAR(y, 11120.292401, 1e-5);
-  ASSERT_TRUE(g.forward(41.5, -70.6, &x, &y));
-  EXPECT_EQ(x, 0.0);
-  EXPECT_EQ(y, 0.0);
+  expectGrid(g, 41.51, -70.59, 832.373814, 1111.550861, 1e-5);
+  // Southern, eastern hemisphere.
+  expectGrid(MoosGrid(-34.0, 151.2, GridKind::kLocalGrid), -33.9, 151.3, 9229.979307, 11120.292401,
+             1e-5);
+  expectGrid(g, 41.5, -70.6, 0.0, 0.0, 0.0);
 }
 
 TEST(LocalGrid, IsEastNorthUpToItsKnownScaleError) {
@@ -52,14 +56,13 @@ TEST(UtmGrid, CentralMeridianAndScale) {
   // On zone 19's central meridian (-69 deg) at the equator: E = 500000 m, N = 0 exactly.
   MoosGrid g(0.0, -69.0, GridKind::kUtm);
   ASSERT_TRUE(g.valid());
+  expectGrid(g, 0.0, -69.0, 0.0, 0.0, 1e-6);
+  // One arc-minute north on the central meridian: meridian arc times k0 = 0.9996; 1 arc-minute
+  // of latitude at the equator is 1842.9 m.
   double x, y;
-  ASSERT_TRUE(g.forward(0.0, -69.0, &x, &y));
-  EXPECT_NEAR(x, 0.0, 1e-6);
-  EXPECT_NEAR(y, 0.0, 1e-6);
-  // One arc-minute north on the central meridian: meridian arc times k0 = 0.9996.
   ASSERT_TRUE(g.forward(1.0 / 60.0, -69.0, &x, &y));
   EXPECT_NEAR(x, 0.0, 1e-6);
-  EXPECT_NEAR(y, 1842.9 * 0.9996, 0.5);  // 1 arc-minute of latitude at the equator: 1842.9 m
+  EXPECT_NEAR(y, 1842.9 * 0.9996, 0.5);
   // Off the central meridian, UTM grid north is rotated from true north by the convergence
   // gamma ~ (lon - lon_cm) sin(lat): at (41.5, -70.6), zone 19 (cm -69), about -1.06 deg. The
   // local grid is not rotated, so the two differ by that rotation; lengths agree to UTM's

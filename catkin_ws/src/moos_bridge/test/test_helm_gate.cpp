@@ -13,6 +13,13 @@ void desired(HelmGate* g, double hdg, double spd, double dep, double t) {
   g->onMail(makeNotify("DESIRED_SPEED", spd, t), t);
   g->onMail(makeNotify("DESIRED_DEPTH", dep, t), t);
 }
+
+// Link up, IVPHELM_STATE DRIVE and fresh set-points at @p t: the gate's first forward is due.
+void drive(HelmGate* g, double t) {
+  g->setLink(true);
+  g->onMail(makeNotify("IVPHELM_STATE", std::string("DRIVE"), t), t);
+  desired(g, 10.0, 1.0, 2.0, t);
+}
 }  // namespace
 
 TEST(Gate, ForwardsOnlyInDriveWithFreshValues) {
@@ -32,15 +39,13 @@ TEST(Gate, ForwardsOnlyInDriveWithFreshValues) {
   EXPECT_NEAR(a.setpoint.heading_rad, 1.5 * M_PI, 1e-12);  // 270 deg clockwise from north
   EXPECT_EQ(a.setpoint.speed_mps, 1.5);
   EXPECT_EQ(a.setpoint.depth_m, 8.0);
-  EXPECT_EQ(a.setpoint.stamp_sec, 1.0);  // receipt of the oldest value, not "now"
+  EXPECT_EQ(a.setpoint.stamp_s, 1.0);  // receipt of the oldest value, not "now"
   EXPECT_TRUE(g.forwarding());
 }
 
 TEST(Gate, StaleValueReleasesOnce) {
   HelmGate g{HelmGateConfig()};
-  g.setLink(true);
-  g.onMail(makeNotify("IVPHELM_STATE", std::string("DRIVE"), 0.0), 0.0);
-  desired(&g, 10.0, 1.0, 2.0, 0.0);
+  drive(&g, 0.0);
   ASSERT_EQ(g.evaluate(0.1).kind, GateAction::kForward);
   // Heading and speed keep coming, depth stops: stale after 3 s.
   for (double t = 0.5; t <= 3.0; t += 0.5) {
@@ -58,16 +63,13 @@ TEST(Gate, StaleValueReleasesOnce) {
 
 TEST(Gate, LeavingDriveAndLosingTheLinkRelease) {
   HelmGate g{HelmGateConfig()};
-  g.setLink(true);
-  g.onMail(makeNotify("IVPHELM_STATE", std::string("DRIVE"), 0.0), 0.0);
-  desired(&g, 10.0, 1.0, 2.0, 0.0);
+  drive(&g, 0.0);
   ASSERT_EQ(g.evaluate(0.0).kind, GateAction::kForward);
   g.onMail(makeNotify("IVPHELM_STATE", std::string("PARK"), 0.0), 0.1);
   auto r = g.evaluate(0.1);
   ASSERT_EQ(r.kind, GateAction::kRelease);
   EXPECT_EQ(r.reason, "helm_state");
-  g.onMail(makeNotify("IVPHELM_STATE", std::string("DRIVE"), 0.0), 0.2);
-  desired(&g, 10.0, 1.0, 2.0, 0.2);
+  drive(&g, 0.2);
   ASSERT_EQ(g.evaluate(0.2).kind, GateAction::kForward);
   g.setLink(false);
   r = g.evaluate(0.3);

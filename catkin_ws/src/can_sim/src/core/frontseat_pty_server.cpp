@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "marine_io/civil_time.h"
+#include "marine_io/nmea.h"
 
 namespace can_sim {
 namespace frontseat {
@@ -82,12 +83,14 @@ void PtySimServer::run() {
         auto replies = sim_->handleLine(line, now);
         if (mute_) continue;
         for (auto& r : replies) {
-          if (corrupt_ && r.size() > 4) {
+          if (corrupt_ && r.size() > 2) {
             // Flip the last checksum digit so the framing is intact but the sum is wrong.
-            char& c = r[r.size() - 3];
+            char& c = r.back();
             c = (c == '0') ? '1' : '0';
           }
-          (void)pty_.writeMaster(r);  // the pty buffer is far larger than one poll's replies
+          // Replies come without a line end, as every serializer's; this is the link, it adds
+          // the CR LF. The pty buffer is far larger than one poll's replies.
+          (void)pty_.writeMaster(r + marine_io::kCrLf);
         }
       }
     }

@@ -58,7 +58,7 @@ protocol::Osi FrontseatSim::makeOsi() const {
   o.error = error_;
   o.altitude_m = model_->altitudeM();
   o.park_time_s = 0.0;
-  o.magdec_rad = cfg_.magdec_deg * kDegToRad;
+  o.magdec_rad = cfg_.magdec_rad;
   o.mission = mission_running_ ? cfg_.mission_name : "";
   o.heading_rad = s.heading_rad;
   o.depth_m = s.depth_m;
@@ -89,7 +89,7 @@ std::vector<std::string> FrontseatSim::handleLine(const std::string& line, doubl
     ++counters_.polls;
     if (osd->gps) {
       Gprmc g;
-      g.utc_sec = now;
+      g.utc_s = now;
       // GPS only at the surface, as on the vehicle.
       g.valid = s.depth_m < 0.3;
       if (g.valid) {
@@ -114,7 +114,7 @@ std::vector<std::string> FrontseatSim::handleLine(const std::string& line, doubl
     }
     if (osd->compass) {
       Compass c;
-      c.heading_rad = wrapTwoPi(s.heading_rad - cfg_.magdec_deg * kDegToRad);
+      c.heading_rad = wrapTwoPi(s.heading_rad - cfg_.magdec_rad);
       c.pitch_rad = s.pitch_rad;
       c.roll_rad = s.roll_rad;
       c.temp_c = 15.0;
@@ -131,7 +131,7 @@ std::vector<std::string> FrontseatSim::handleLine(const std::string& line, doubl
       return out;
     }
     oms_goal_ = Goal{oms->heading_rad, oms->depth_m, oms->speed_mps, oms->max_pitch_rad};
-    backseat_until_sec_ = now + oms->timeout_s;
+    backseat_until_s_ = now + oms->timeout_s;
     mode_ = "N";
     out.push_back(ack(9, 0, 0));
     return out;
@@ -144,7 +144,7 @@ std::vector<std::string> FrontseatSim::handleLine(const std::string& line, doubl
                      -cfg_.calibration.max_fin_rad, cfg_.calibration.max_fin_rad);
     }
     omp_input_.prop_radps = motorCountsToRadPerSec(cfg_.calibration, omp->motor_raw);
-    backseat_until_sec_ = now + omp->timeout_s;
+    backseat_until_s_ = now + omp->timeout_s;
     mode_ = "A";
     out.push_back(ack(10, 0, 0));
     return out;
@@ -230,8 +230,8 @@ ActuatorInput FrontseatSim::autopilot(const Goal& g, double dt) {
 }
 
 void FrontseatSim::step(double dt, double now) {
-  now_sec_ = now;
-  if ((mode_ == "N" || mode_ == "A") && now > backseat_until_sec_) {
+  now_s_ = now;
+  if ((mode_ == "N" || mode_ == "A") && now > backseat_until_s_) {
     // Backseat timeout expired: fall back to the mission, or stop.
     mode_ = mission_running_ ? "W" : "S";
   }

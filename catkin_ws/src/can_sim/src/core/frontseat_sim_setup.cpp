@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <iostream>
 
 #include "can_nav/core/geometry.h"
 #include "iver3_interface/protocol/messages.h"
@@ -53,7 +54,7 @@ bool parseSimCommandLine(int argc, const char* const* argv, SimCommandLine* out)
 }
 
 bool loadSimConfigFile(const std::string& path, SimConfig* c, CanNavModelOptions* mo,
-                       std::string* err) {
+                       std::string* err, std::vector<std::string>* warnings) {
   try {
     const YAML::Node y = YAML::LoadFile(path);
     if (y["remote_helm_version"]) c->proto.remote_helm_version = y["remote_helm_version"].as<int>();
@@ -65,7 +66,17 @@ bool loadSimConfigFile(const std::string& path, SimConfig* c, CanNavModelOptions
     if (y["current_n_mps"]) mo->current_n_mps = y["current_n_mps"].as<double>();
     if (y["current_e_mps"]) mo->current_e_mps = y["current_e_mps"].as<double>();
     if (y["waypoint_radius_m"]) c->waypoint_radius_m = y["waypoint_radius_m"].as<double>();
-    if (y["magdec_deg"]) c->magdec_deg = y["magdec_deg"].as<double>();
+    if (y["magdec_rad"]) c->magdec_rad = y["magdec_rad"].as<double>();
+    // The old name wins when both are set (CONTRIBUTING.md 3): it comes from a user's file.
+    if (y["magdec_deg"]) {
+      c->magdec_rad = y["magdec_deg"].as<double>() * kDegToRad;
+      const std::string w = path + ": magdec_deg is deprecated, set magdec_rad (rad) instead";
+      if (warnings) {
+        warnings->push_back(w);
+      } else {
+        std::cerr << "frontseat_sim: " << w << "\n";
+      }
+    }
     if (y["mission"]) {
       for (const auto& w : y["mission"]) {
         SimWaypoint p;
@@ -84,9 +95,12 @@ bool loadSimConfigFile(const std::string& path, SimConfig* c, CanNavModelOptions
 }
 
 std::unique_ptr<FrontseatSim> makeFrontseatSim(const SimCommandLine& cl, CanNavModelOptions* mo,
-                                               std::string* err) {
+                                               std::string* err,
+                                               std::vector<std::string>* warnings) {
   SimConfig cfg;
-  if (!cl.config.empty() && !loadSimConfigFile(cl.config, &cfg, mo, err)) return nullptr;
+  if (!cl.config.empty() && !loadSimConfigFile(cl.config, &cfg, mo, err, warnings)) {
+    return nullptr;
+  }
   if (cl.remote_helm >= 0) cfg.proto.remote_helm_version = cl.remote_helm;
   if (!cl.calibration.empty() && !loadCalibrationFile(cl.calibration, &cfg.calibration, err))
     return nullptr;

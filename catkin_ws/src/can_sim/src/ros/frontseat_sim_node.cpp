@@ -9,6 +9,7 @@
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "can_nav/core/local_frame.h"
 #include "can_sim/core/frontseat_pty_server.h"
@@ -67,7 +68,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   fs::CanNavModelOptions mo;
-  auto simulator = fs::makeFrontseatSim(cl, &mo, &err);
+  std::vector<std::string> warnings;
+  auto simulator = fs::makeFrontseatSim(cl, &mo, &err, &warnings);
+  for (const auto& w : warnings) ROS_WARN_STREAM("frontseat_sim_node: " << w);
   if (!simulator) {
     ROS_FATAL_STREAM("frontseat_sim_node: " << err);
     return 1;

@@ -9,27 +9,6 @@
 
 namespace iver3_interface {
 
-double wrapPi(double a) {
-  double r = std::fmod(a + kPi, 2.0 * kPi);
-  if (r <= 0.0) r += 2.0 * kPi;
-  return r - kPi;
-}
-
-double wrapTwoPi(double a) {
-  double r = std::fmod(a, 2.0 * kPi);
-  if (r < 0.0) r += 2.0 * kPi;
-  if (r >= 2.0 * kPi) r -= 2.0 * kPi;
-  return r;
-}
-
-double headingNedToYawEnu(double heading_ned_rad) {
-  return wrapPi(kPi / 2.0 - heading_ned_rad);
-}
-
-double yawEnuToHeadingNed(double yaw_enu_rad) {
-  return wrapTwoPi(kPi / 2.0 - yaw_enu_rad);
-}
-
 Quaternion attitudeNedFrdToEnuFlu(double roll, double pitch, double yaw) {
   // R_enu_flu = A * R_ned_frd * B, with A = NED->ENU axis swap and B = FLU->FRD axis flip.
   // Done with matrices rather than an Euler shortcut so the test can check the shortcut.

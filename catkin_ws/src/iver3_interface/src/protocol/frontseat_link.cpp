@@ -54,10 +54,10 @@ void FrontseatLink::onParsed(const ParseResult& r, double now) {
     ++counters_.rx_bad;
     return;
   }
-  last_rx_sec_ = now;
+  last_rx_s_ = now;
   if (const Osi* osi = std::get_if<Osi>(&r.data)) {
     last_osi_ = *osi;
-    nav_.stamp_sec = now;
+    nav_.stamp_s = now;
     nav_.depth_m = osi->depth_m;
     nav_.altitude_m = osi->altitude_m;
     return;
@@ -102,7 +102,7 @@ std::string FrontseatLink::encodeActive() const {
 void FrontseatLink::watchdog(double now) {
   if (!active_) return;
   std::string why;
-  if (now - active_->stamp_sec > cfg_.limits.command_timeout_s) {
+  if (now - active_->stamp_s > cfg_.limits.command_timeout_s) {
     why = "command_stale";
   } else if (cfg_.limits.require_nav) {
     if (auto p = navProblem(nav_, cfg_.limits, now)) why = *p;
@@ -131,13 +131,13 @@ std::vector<std::string> FrontseatLink::tick(double now) {
   watchdog(now);
   // Polls run on a fixed grid so that tick jitter does not lower the rate; after a stall (or a
   // clock step backwards) the grid restarts instead of bursting.
-  if (!next_poll_sec_ || now >= *next_poll_sec_ - 1e-6 ||
-      now < *next_poll_sec_ - 2 * cfg_.poll_period_s) {
+  if (!next_poll_s_ || now >= *next_poll_s_ - 1e-6 ||
+      now < *next_poll_s_ - 2 * cfg_.poll_period_s) {
     out.push_back(serialize(cfg_.osd, cfg_.proto));
-    next_poll_sec_ = (next_poll_sec_ && now < *next_poll_sec_ + cfg_.poll_period_s &&
-                      now >= *next_poll_sec_ - 1e-6)
-                         ? *next_poll_sec_ + cfg_.poll_period_s
-                         : now + cfg_.poll_period_s;
+    next_poll_s_ =
+        (next_poll_s_ && now < *next_poll_s_ + cfg_.poll_period_s && now >= *next_poll_s_ - 1e-6)
+            ? *next_poll_s_ + cfg_.poll_period_s
+            : now + cfg_.poll_period_s;
     ++counters_.polls_sent;
   }
   for (const auto& o : oneshots_) sendTracked(o.first, o.second, false, now, &out);
@@ -147,7 +147,7 @@ std::vector<std::string> FrontseatLink::tick(double now) {
   bool give_up_setpoint = false;
   for (auto it = pending_.begin(); it != pending_.end();) {
     Pending& p = it->second;
-    if (now - p.sent_sec < cfg_.ack_timeout_s || (p.is_setpoint && active_dirty_)) {
+    if (now - p.sent_s < cfg_.ack_timeout_s || (p.is_setpoint && active_dirty_)) {
       ++it;
       continue;
     }
@@ -155,9 +155,9 @@ std::vector<std::string> FrontseatLink::tick(double now) {
     if (p.retries < cfg_.max_retries) {
       ++p.retries;
       ++counters_.retries;
-      p.sent_sec = now;
+      p.sent_s = now;
       out.push_back(p.line);
-      if (p.is_setpoint) last_cmd_sent_sec_ = now;
+      if (p.is_setpoint) last_cmd_sent_s_ = now;
       event(LinkEvent::Level::kWarn, std::string("no ACK for ") + ackTypeName(it->first) +
                                          ", retry " + std::to_string(p.retries));
       ++it;
@@ -175,15 +175,14 @@ std::vector<std::string> FrontseatLink::tick(double now) {
   }
 
   if (active_) {
-    const bool rate_ok = !last_cmd_sent_sec_ ||
-                         now - *last_cmd_sent_sec_ >= cfg_.min_command_interval_s ||
-                         now < *last_cmd_sent_sec_;
-    const bool keepalive_due =
-        !last_cmd_sent_sec_ || now - *last_cmd_sent_sec_ >= cfg_.resend_period_s;
+    const bool rate_ok = !last_cmd_sent_s_ ||
+                         now - *last_cmd_sent_s_ >= cfg_.min_command_interval_s ||
+                         now < *last_cmd_sent_s_;
+    const bool keepalive_due = !last_cmd_sent_s_ || now - *last_cmd_sent_s_ >= cfg_.resend_period_s;
     if ((active_dirty_ && rate_ok) || (!active_dirty_ && keepalive_due)) {
       const int type = active_->kind == HelmRequest::Kind::kFinsProp ? 10 : 9;
       sendTracked(type, encodeActive(), true, now, &out);
-      last_cmd_sent_sec_ = now;
+      last_cmd_sent_s_ = now;
       active_dirty_ = false;
       ++counters_.commands_sent;
     }
@@ -198,12 +197,12 @@ std::vector<LinkEvent> FrontseatLink::takeEvents() {
 }
 
 std::optional<double> FrontseatLink::secondsSinceRx(double now) const {
-  if (!last_rx_sec_) return std::nullopt;
-  return now - *last_rx_sec_;
+  if (!last_rx_s_) return std::nullopt;
+  return now - *last_rx_s_;
 }
 
 bool FrontseatLink::silent(double now) const {
-  return !last_rx_sec_ || now - *last_rx_sec_ > cfg_.silence_timeout_s;
+  return !last_rx_s_ || now - *last_rx_s_ > cfg_.silence_timeout_s;
 }
 
 }  // namespace protocol

@@ -12,8 +12,8 @@ HelmDecision refuse(const std::string& why) {
 }  // namespace
 
 std::optional<std::string> navProblem(const NavSnapshot& nav, const HelmLimits& l, double now) {
-  if (!nav.stamp_sec) return std::string("no_nav");
-  if (!std::isfinite(*nav.stamp_sec) || now - *nav.stamp_sec > l.nav_timeout_s) {
+  if (!nav.stamp_s) return std::string("no_nav");
+  if (!std::isfinite(*nav.stamp_s) || now - *nav.stamp_s > l.nav_timeout_s) {
     return std::string("nav_stale");
   }
   return std::nullopt;
@@ -22,7 +22,7 @@ std::optional<std::string> navProblem(const NavSnapshot& nav, const HelmLimits& 
 HelmDecision checkHelmRequest(const HelmRequest& r, const NavSnapshot& nav, const HelmLimits& l,
                               double now) {
   const bool direct = r.kind == HelmRequest::Kind::kFinsProp;
-  bool finite = std::isfinite(r.stamp_sec);
+  bool finite = std::isfinite(r.stamp_s);
   if (direct) {
     for (double f : r.fins_rad) finite = finite && std::isfinite(f);
     finite = finite && std::isfinite(r.prop_rad_s);
@@ -31,8 +31,8 @@ HelmDecision checkHelmRequest(const HelmRequest& r, const NavSnapshot& nav, cons
              std::isfinite(r.speed_mps) && std::isfinite(r.max_pitch_rad);
   }
   if (!finite) return refuse("nan");
-  if (now - r.stamp_sec > l.command_timeout_s) return refuse("stale_command");
-  if (r.stamp_sec - now > l.max_future_s) return refuse("future_command");
+  if (now - r.stamp_s > l.command_timeout_s) return refuse("stale_command");
+  if (r.stamp_s - now > l.max_future_s) return refuse("future_command");
   if (l.require_nav) {
     if (auto p = navProblem(nav, l, now)) return refuse(*p);
   }

@@ -50,7 +50,7 @@ struct Renderer {
     j->add("time_s", m.time_s).add("state", std::string(1, m.state)).add("leak", m.leak);
   }
   void operator()(const Gprmc& m) const {
-    j->add("valid", m.valid).add("utc_sec", m.utc_sec).add("lat_deg", m.lat_deg);
+    j->add("valid", m.valid).add("utc_sec", m.utc_s).add("lat_deg", m.lat_deg);
     j->add("lon_deg", m.lon_deg).add("speed_mps", m.speed_mps);
     j->add("track_deg", deg(m.track_rad)).add("magvar_deg", deg(m.magvar_rad));
   }
@@ -91,10 +91,10 @@ struct Renderer {
 };
 }  // namespace
 
-std::string toJson(const ParseResult& r, const std::optional<double>& stamp_sec) {
+std::string toJson(const ParseResult& r, const std::optional<double>& stamp_s) {
   JsonObject j;
   j.add("ok", r.ok);
-  if (stamp_sec) j.add("t", *stamp_sec);
+  if (stamp_s) j.add("t", *stamp_s);
   if (r.type != SentenceType::kUnknown) j.add("sentence", sentenceTypeName(r.type));
   if (!r.ok) {
     j.add("error", r.error);
@@ -106,7 +106,7 @@ std::string toJson(const ParseResult& r, const std::optional<double>& stamp_sec)
 
 std::string toJson(const UvcLogSample& s) {
   JsonObject j;
-  j.add("ok", true).add("sentence", "UVCLOG").add("t", s.stamp_sec);
+  j.add("ok", true).add("sentence", "UVCLOG").add("t", s.stamp_s);
   j.add("lat_deg", s.lat_deg).add("lon_deg", s.lon_deg);
   j.add("heading_deg", deg(s.heading_rad)).add("pitch_deg", deg(s.pitch_rad));
   j.add("roll_deg", deg(s.roll_rad)).add("depth_m", s.depth_m).add("altitude_m", s.altitude_m);

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "marine_io/civil_time.h"
 #include "marine_io/fields.h"
@@ -51,10 +52,9 @@ namespace {
 using marine_io::parseDouble;
 using marine_io::parseInt;
 
-// Every serializer returns a whole line: "$...*hh" and the CR LF the UVC expects.
-std::string frame(const std::string& body) {
-  return marine_io::frame(body) + marine_io::kCrLf;
-}
+// Every serializer returns "$...*hh" without a line end: the link that writes it (marine_io's
+// LineLink, the simulator's pty) adds the CR LF the UVC expects, once.
+using marine_io::frame;
 
 std::string fmt(const char* f, double v) {
   char b[64];
@@ -67,10 +67,17 @@ std::string optFmt(const char* f, const std::optional<double>& v) {
 }
 
 ParseResult fail(SentenceType t, const std::string& why) {
-  ParseResult r;
-  r.ok = false;
+  ParseResult r;  // ok is false
   r.type = t;
   r.error = why;
+  return r;
+}
+
+ParseResult parsed(SentenceType t, SentenceData data) {
+  ParseResult r;
+  r.ok = true;
+  r.type = t;
+  r.data = std::move(data);
   return r;
 }
 
@@ -167,11 +174,7 @@ ParseResult parseOsi(const std::vector<std::string>& f, const ProtocolOptions& o
   } else {
     if (f.size() > 16 && !f[16].empty()) m.srp_active = f[16];
   }
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 ParseResult parseCompass(const std::string& body, const ProtocolOptions& o) {
@@ -211,11 +214,7 @@ ParseResult parseCompass(const std::string& body, const ProtocolOptions& o) {
   m.roll_rad = v[2] * kDegToRad;
   if (have[3]) m.temp_c = v[3];
   if (have[4]) m.depth_m = v[4] * o.compass_depth_unit_m;
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 ParseResult parseAck(const std::vector<std::string>& f) {
@@ -232,11 +231,7 @@ ParseResult parseAck(const std::vector<std::string>& f) {
   m.status = static_cast<int>(*st);
   m.err_num = static_cast<int>(*er);
   m.extra.assign(f.begin() + 4, f.end());
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 ParseResult parseOpi(const std::vector<std::string>& f) {
@@ -262,11 +257,7 @@ ParseResult parseOpi(const std::vector<std::string>& f) {
   m.time_s = v[5] * 60.0;
   m.state = f[7][0];
   m.leak = static_cast<int>(*leak);
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 // ddmm.mmmm (or dddmm.mmmm) plus hemisphere -> signed degrees.
@@ -315,8 +306,8 @@ ParseResult parseGprmc(const std::vector<std::string>& f) {
     }
     // Two-digit year: RMC has no century; 80-99 -> 19xx keeps old logs sane.
     const int year = yy >= 80 ? 1900 + yy : 2000 + yy;
-    m.utc_sec = static_cast<double>(marine_io::daysFromCivil(year, mon, day)) * 86400.0 +
-                hh * 3600.0 + mm * 60.0 + ss;
+    m.utc_s = static_cast<double>(marine_io::daysFromCivil(year, mon, day)) * 86400.0 +
+              hh * 3600.0 + mm * 60.0 + ss;
   }
   if (!f[3].empty() || !f[5].empty()) {
     double lat, lon;
@@ -336,11 +327,7 @@ ParseResult parseGprmc(const std::vector<std::string>& f) {
     m.lat_deg.reset();
     m.lon_deg.reset();
   }
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 ParseResult parseOsd(const std::vector<std::string>& f) {
@@ -364,11 +351,7 @@ ParseResult parseOsd(const std::vector<std::string>& f) {
       return fail(SentenceType::kOsd, "osd_item");
     }
   }
-  ParseResult r;
-  r.ok = true;
-  r.type = SentenceType::kOsd;
-  r.data = m;
-  return r;
+  return parsed(SentenceType::kOsd, m);
 }
 
 ParseResult parseOms(const std::vector<std::string>& f, const ProtocolOptions& o) {
@@ -390,11 +373,7 @@ ParseResult parseOms(const std::vector<std::string>& f, const ProtocolOptions& o
   m.max_pitch_rad = *p * kDegToRad;
   m.speed_mps = *s * kKnotToMps;
   m.timeout_s = static_cast<int>(*to);
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 ParseResult parseOmp(const std::vector<std::string>& f) {
@@ -409,11 +388,7 @@ ParseResult parseOmp(const std::vector<std::string>& f) {
   m.motor_raw = b[4];
   m.field2 = f[2];
   m.timeout_s = static_cast<int>(*to);
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 ParseResult parseOjw(const std::vector<std::string>& f) {
@@ -421,11 +396,7 @@ ParseResult parseOjw(const std::vector<std::string>& f) {
   if (f.size() < 2) return fail(t, "ojw_too_few_fields");
   auto w = parseInt(f[1]);
   if (!w || *w < 0 || *w > 999) return fail(t, "ojw_waypoint");
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = OjwCommand{static_cast<int>(*w)};
-  return r;
+  return parsed(t, OjwCommand{static_cast<int>(*w)});
 }
 
 ParseResult parseOmw(const std::vector<std::string>& f, const ProtocolOptions& o) {
@@ -433,11 +404,7 @@ ParseResult parseOmw(const std::vector<std::string>& f, const ProtocolOptions& o
   OmwCommand m;
   if (f.size() == 2 && f[1] == "STOP") {
     m.stop = true;
-    ParseResult r;
-    r.ok = true;
-    r.type = t;
-    r.data = m;
-    return r;
+    return parsed(t, m);
   }
   std::size_t k = 1;
   if (f.size() > 1 && f[1] == "CLEAR") {
@@ -467,11 +434,7 @@ ParseResult parseOmw(const std::vector<std::string>& f, const ProtocolOptions& o
   m.speed_mps = *spd * kKnotToMps;
   m.park_time_s = park ? *park : 0.0;
   m.sensors = f[k + 7];
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 ParseResult parseOmstart(const std::vector<std::string>& f) {
@@ -490,11 +453,7 @@ ParseResult parseOmstart(const std::vector<std::string>& f) {
   m.mission_type = static_cast<int>(v[3]);
   m.mission_name = f[5];
   if (f.size() > 6) m.srp_name = f[6];
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 ParseResult parseOmstop(const std::vector<std::string>& f) {
@@ -505,11 +464,7 @@ ParseResult parseOmstop(const std::vector<std::string>& f) {
     if (!x) return fail(t, "omstop_flag");
     m.flag = static_cast<int>(*x);
   }
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 ParseResult parseOpos(const std::vector<std::string>& f) {
@@ -527,11 +482,7 @@ ParseResult parseOpos(const std::vector<std::string>& f) {
   m.speed_mps = *spd * kKnotToMps;
   if (f.size() > 4 && !optNumber(f[4], &m.conductivity)) return fail(t, "opos_conductivity");
   if (f.size() > 5 && !optNumber(f[5], &m.temperature_c)) return fail(t, "opos_temperature");
-  ParseResult r;
-  r.ok = true;
-  r.type = t;
-  r.data = m;
-  return r;
+  return parsed(t, m);
 }
 
 }  // namespace
@@ -638,8 +589,8 @@ std::string nmeaLatLon(double deg, bool is_lat) {
 
 std::string serialize(const Gprmc& m, const ProtocolOptions&) {
   std::string tm = ",", date;
-  if (m.utc_sec) {
-    const double t = *m.utc_sec;
+  if (m.utc_s) {
+    const double t = *m.utc_s;
     const long days = static_cast<long>(std::floor(t / 86400.0));
     const double sod = t - static_cast<double>(days) * 86400.0;
     // civil_from_days (Howard Hinnant's algorithm, public domain description).

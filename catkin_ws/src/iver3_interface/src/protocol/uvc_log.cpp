@@ -120,7 +120,7 @@ bool UvcLogReader::next(std::istream& in, UvcLogSample* out) {
     const std::string* time = cell("Time");
     if (date && time) {
       auto t = parseDateTime(*date, *time);
-      if (t) s.stamp_sec = *t + opts_.utc_offset_s;
+      if (t) s.stamp_s = *t + opts_.utc_offset_s;
     }
     s.lat_deg = num("Latitude");
     s.lon_deg = num("Longitude");

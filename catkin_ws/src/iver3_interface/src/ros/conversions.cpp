@@ -109,13 +109,13 @@ FrontseatStatus toFrontseatStatus(const protocol::Osi& o, bool backseat_commandi
   return s;
 }
 
-bool fromHelmCommand(const HelmCommand& msg, protocol::HelmRequest* out) {
+bool fromHelmCommand(const can_msgs::HelmCommand& msg, protocol::HelmRequest* out) {
+  using can_msgs::HelmCommand;
   protocol::HelmRequest r;
-  r.stamp_sec = msg.header.stamp.toSec();
+  r.stamp_s = msg.header.stamp.toSec();
   if (msg.mode == HelmCommand::HEADING_DEPTH_SPEED) {
     r.kind = protocol::HelmRequest::Kind::kHeadingDepthSpeed;
-    // A NaN yaw stays NaN, so the helm safety checker refuses it with its reason.
-    r.heading_rad = std::isfinite(msg.yaw) ? yawEnuToHeadingNed(msg.yaw) : msg.yaw;
+    r.heading_rad = msg.heading;
     r.depth_m = msg.depth;
     r.speed_mps = msg.speed;
     r.max_pitch_rad = msg.max_pitch;

@@ -332,7 +332,7 @@ void Iver3DriverRos::onEvent(const protocol::LinkEvent& e) {
   }
 }
 
-void Iver3DriverRos::onHelm(const HelmCommand::ConstPtr& msg) {
+void Iver3DriverRos::onHelm(const can_msgs::HelmCommand::ConstPtr& msg) {
   protocol::HelmRequest r;
   if (!fromHelmCommand(*msg, &r)) {
     ROS_WARN_STREAM_NAMED(name_, "refused helm command: unknown mode " << int(msg->mode));

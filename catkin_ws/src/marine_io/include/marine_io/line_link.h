@@ -58,10 +58,10 @@ class LineLink {
    * reconnect() and stats(). */
   struct Callbacks {
     /** One received line (no line end) and its stamp: the transport clock when it was read. */
-    std::function<void(const std::string& line, double stamp_sec)> on_line;
+    std::function<void(const std::string& line, double stamp_s)> on_line;
     std::function<void(LinkEvent event, const std::string& detail)> on_link;
     /** After every read (data or timeout) while connected, with the transport clock (s). */
-    std::function<void(double now_sec)> on_cycle;
+    std::function<void(double now_s)> on_cycle;
   };
 
   LineLink(std::unique_ptr<Transport> transport, const LineLinkOptions& options);
@@ -75,6 +75,8 @@ class LineLink {
 
   /**
    * @brief Write @p line followed by CR LF. Any thread.
+   * @param line one sentence without a line end: the serializers of both drivers return none,
+   *        so that the line end is added here and only here.
    * @return false (counted in write_failures) when the link is down or the write failed; the
    *         line is then dropped, not queued.
    */
@@ -90,7 +92,7 @@ class LineLink {
 
  private:
   void run();
-  bool sleepFor(double sec);
+  bool sleepFor(double period_s);
 
   std::unique_ptr<Transport> transport_;
   LineLinkOptions opt_;

@@ -3,8 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "marine_io/heading.h"
+
 namespace moos_bridge {
 namespace core {
+namespace {
+constexpr double kDegToRad = marine_io::kHeadingPi / 180.0;
+}  // namespace
 
 std::set<std::string> HelmGate::variables() const {
   return {cfg_.heading_var, cfg_.speed_var, cfg_.depth_var, cfg_.state_var};
@@ -101,12 +106,12 @@ GateAction HelmGate::evaluate(double now_s) {
   ++forwarded_;
   act.kind = GateAction::kForward;
   act.reason = "ok";
-  double h = std::fmod(heading_.v * M_PI / 180.0, 2.0 * M_PI);
-  if (h < 0.0) h += 2.0 * M_PI;
-  act.setpoint.heading_rad = h;
+  // DESIRED_HEADING is a compass heading in degrees: NED like the set-point, so only the unit
+  // and the wrap change here, and nothing else on the way to the UVC.
+  act.setpoint.heading_rad = marine_io::wrapTwoPi(heading_.v * kDegToRad);
   act.setpoint.speed_mps = speed_.v;
   act.setpoint.depth_m = depth_.v;
-  act.setpoint.stamp_sec = std::min({heading_.rx_s, speed_.rx_s, depth_.rx_s});
+  act.setpoint.stamp_s = std::min({heading_.rx_s, speed_.rx_s, depth_.rx_s});
   return act;
 }
 

@@ -87,41 +87,38 @@ class Reader {
 
 }  // namespace
 
-MoosMessage makeNotify(const std::string& key, double value, double time_sec) {
+namespace {
+MoosMessage make(char type, char data_type, const std::string& key, double time_s) {
   MoosMessage m;
-  m.type = kNotify;
-  m.data_type = kDouble;
+  m.type = type;
+  m.data_type = data_type;
   m.key = key;
+  m.time_sec = time_s;
+  return m;
+}
+}  // namespace
+
+MoosMessage makeNotify(const std::string& key, double value, double time_s) {
+  MoosMessage m = make(kNotify, kDouble, key, time_s);
   m.value = value;
-  m.time_sec = time_sec;
   return m;
 }
 
-MoosMessage makeNotify(const std::string& key, const std::string& text, double time_sec) {
-  MoosMessage m;
-  m.type = kNotify;
-  m.data_type = kString;
-  m.key = key;
+MoosMessage makeNotify(const std::string& key, const std::string& text, double time_s) {
+  MoosMessage m = make(kNotify, kString, key, time_s);
   m.text = text;
-  m.time_sec = time_sec;
   return m;
 }
 
-MoosMessage makeRegister(const std::string& key, double interval_sec, double time_sec) {
-  MoosMessage m;
-  m.type = kRegister;
-  m.key = key;
-  m.value = interval_sec;
-  m.time_sec = time_sec;
+MoosMessage makeRegister(const std::string& key, double interval_s, double time_s) {
+  MoosMessage m = make(kRegister, kDouble, key, time_s);
+  m.value = interval_s;
   return m;
 }
 
-MoosMessage makeUnregister(const std::string& key, double time_sec) {
-  MoosMessage m;
-  m.type = kUnregister;
-  m.key = key;
+MoosMessage makeUnregister(const std::string& key, double time_s) {
+  MoosMessage m = make(kUnregister, kDouble, key, time_s);
   m.value = 0.0;
-  m.time_sec = time_sec;
   return m;
 }
 

@@ -2,22 +2,10 @@
 
 #include <cmath>
 
+#include "marine_io/heading.h"
+#include "marine_io/ros/time.h"
+
 namespace moos_bridge {
-namespace {
-double wrapTwoPi(double a) {
-  double r = std::fmod(a, 2.0 * M_PI);
-  if (r < 0.0) r += 2.0 * M_PI;
-  return r >= 2.0 * M_PI ? 0.0 : r;
-}
-}  // namespace
-
-double yawEnuToHeadingNed(double yaw_enu_rad) {
-  return wrapTwoPi(M_PI / 2.0 - yaw_enu_rad);
-}
-
-double headingNedToYawEnu(double heading_ned_rad) {
-  return wrapTwoPi(M_PI / 2.0 - heading_ned_rad + M_PI) - M_PI;
-}
 
 bool fixToCore(const sensor_msgs::NavSatFix& msg, core::NavFix* out) {
   if (!std::isfinite(msg.latitude) || !std::isfinite(msg.longitude) ||
@@ -54,7 +42,7 @@ bool odomToCore(const nav_msgs::Odometry& msg, core::NavMotion* out) {
   const double yaw_enu = std::atan2(r10, r00);
   const double ve = r00 * v.x + r01 * v.y + r02 * v.z;
   const double vn = r10 * v.x + r11 * v.y + r12 * v.z;
-  out->heading_rad = yawEnuToHeadingNed(yaw_enu);
+  out->heading_rad = marine_io::yawEnuToHeadingNed(yaw_enu);
   out->speed_mps = std::hypot(ve, vn);
   return true;
 }
@@ -70,11 +58,11 @@ core::FilterHealth statusToCore(const can_msgs::NavStatus& msg) {
   return h;
 }
 
-iver3_interface::HelmCommand setpointToHelm(const core::HelmSetpoint& sp, double max_pitch_rad) {
-  iver3_interface::HelmCommand c;
-  c.header.stamp = secToRos(sp.stamp_sec);
-  c.mode = iver3_interface::HelmCommand::HEADING_DEPTH_SPEED;
-  c.yaw = headingNedToYawEnu(sp.heading_rad);
+can_msgs::HelmCommand setpointToHelm(const core::HelmSetpoint& sp, double max_pitch_rad) {
+  can_msgs::HelmCommand c;
+  c.header.stamp = marine_io::toRosTimeOr(sp.stamp_s);
+  c.mode = can_msgs::HelmCommand::HEADING_DEPTH_SPEED;
+  c.heading = sp.heading_rad;
   c.depth = sp.depth_m;
   c.speed = sp.speed_mps;
   c.max_pitch = max_pitch_rad;

@@ -1,200 +1,172 @@
 #include "moos_bridge/ros/moos_bridge_ros.h"
 
+#include <can_msgs/HelmCommand.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
-#include <iver3_interface/HelmCommand.h>
 #include <std_msgs/Empty.h>
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "marine_io/ros/diagnostics.h"
 #include "marine_io/ros/params.h"
 #include "moos_bridge/ros/conversions.h"
 
 namespace moos_bridge {
 namespace {
 
-template <typename T>
-bool required(const ros::NodeHandle& pnh, const std::string& key, T* v, std::string* error) {
-  if (!pnh.getParam(key, *v)) {
-    *error = "required parameter " + pnh.resolveName(key) + " is missing or of the wrong type";
-    return false;
-  }
-  return true;
-}
-
-// A required key renamed to the unit-suffix convention (CONTRIBUTING.md): the old name is
-// still read, with a warning naming the new one.
-bool requiredRenamed(const ros::NodeHandle& pnh, const std::string& key, const std::string& old_key,
-                     double* v, std::string* error) {
-  if (!marine_io::getRenamedParam<double>(pnh, marine_io::Renamed{key, old_key, {}}, v,
-                                          "moos_bridge")) {
-    *error = "required parameter " + pnh.resolveName(key) + " is missing or of the wrong type";
-    return false;
-  }
-  return true;
-}
-
-template <typename T>
-void optional(const ros::NodeHandle& pnh, const std::string& key, T* v) {
-  pnh.param(key, *v, *v);
-  std::ostringstream s;
-  s << *v;
-  ROS_DEBUG_STREAM("moos_bridge: " << pnh.resolveName(key) << " = " << s.str());
-}
+using marine_io::ParamReader;
+using marine_io::Renamed;
 
 std::string str(XmlRpc::XmlRpcValue& row, const char* key) {
   if (!row.hasMember(key) || row[key].getType() != XmlRpc::XmlRpcValue::TypeString) return "";
   return static_cast<std::string>(row[key]);
 }
 
+// A number member of a list row: @p dflt when absent, NaN (refused by the range checks) when it
+// is not a number.
 double num(XmlRpc::XmlRpcValue& row, const char* key, double dflt) {
   if (!row.hasMember(key)) return dflt;
-  if (row[key].getType() == XmlRpc::XmlRpcValue::TypeDouble) return row[key];
-  if (row[key].getType() == XmlRpc::XmlRpcValue::TypeInt) return static_cast<int>(row[key]);
-  return NAN;
+  double v = NAN;
+  return marine_io::xmlNumber(row[key], &v) ? v : NAN;
 }
 
-bool topicRules(const ros::NodeHandle& pnh, const std::string& key, bool need_interval,
-                std::vector<TopicRule>* out, std::string* error) {
-  XmlRpc::XmlRpcValue list;
-  if (!pnh.getParam(key, list)) return true;
-  if (list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-    *error = pnh.resolveName(key) + " must be a list";
-    return false;
-  }
-  for (int i = 0; i < list.size(); ++i) {
-    TopicRule r;
-    r.topic = str(list[i], "topic");
-    r.var = str(list[i], "var");
-    const std::string type = str(list[i], "type");
-    r.min_interval_s = num(list[i], "min_interval_s", 0.0);
-    if (r.topic.empty() || r.var.empty() || (type != "double" && type != "string") ||
-        !(r.min_interval_s >= 0.0) || (!need_interval && list[i].hasMember("min_interval_s"))) {
-      *error = pnh.resolveName(key) + "[" + std::to_string(i) +
-               "] needs topic, var and type (double|string); min_interval_s >= 0 only for "
-               "ros_to_moos";
-      return false;
+// A list parameter: true with @p list set when it is there and a list; a wrong type is recorded.
+bool list(ParamReader* r, const std::string& key, XmlRpc::XmlRpcValue* list) {
+  if (!r->handle().getParam(key, *list)) return false;
+  return r->check(list->getType() == XmlRpc::XmlRpcValue::TypeArray, key, "must be a list");
+}
+
+void topicRules(ParamReader* r, const std::string& key, bool need_interval,
+                std::vector<TopicRule>* out) {
+  XmlRpc::XmlRpcValue rows;
+  if (!list(r, key, &rows)) return;
+  for (int i = 0; i < rows.size(); ++i) {
+    TopicRule t;
+    t.topic = str(rows[i], "topic");
+    t.var = str(rows[i], "var");
+    const std::string type = str(rows[i], "type");
+    t.min_interval_s = num(rows[i], "min_interval_s", 0.0);
+    if (!r->check(!t.topic.empty() && !t.var.empty() && (type == "double" || type == "string") &&
+                      t.min_interval_s >= 0.0 &&
+                      (need_interval || !rows[i].hasMember("min_interval_s")),
+                  key + "[" + std::to_string(i) + "]",
+                  "needs topic, var and type (double|string); min_interval_s >= 0 only for "
+                  "ros_to_moos")) {
+      return;
     }
-    r.is_string = type == "string";
-    out->push_back(r);
+    t.is_string = type == "string";
+    out->push_back(t);
   }
-  return true;
 }
 
-}  // namespace
-
-bool loadParams(const ros::NodeHandle& pnh, BridgeParams* p, std::string* error) {
+void loadClient(ParamReader* r, BridgeParams* p) {
   auto& c = p->client;
-  if (!required(pnh, "moos/host", &c.host, error)) return false;
-  if (!required(pnh, "moos/port", &c.port, error)) return false;
-  if (!required(pnh, "moos/name", &c.name, error)) return false;
-  if (!requiredRenamed(pnh, "moos/lat_origin_deg", "moos/lat_origin", &p->lat_origin_deg, error)) {
-    return false;
+  c.host = r->required<std::string>("moos/host");
+  c.port = r->required<int>("moos/port");
+  c.name = r->required<std::string>("moos/name");
+  // Renamed to the unit-suffix convention (CONTRIBUTING.md 3): the old names are still read.
+  p->lat_origin_deg = r->required<double>(Renamed{"moos/lat_origin_deg", "moos/lat_origin", {}});
+  p->long_origin_deg = r->required<double>(Renamed{"moos/long_origin_deg", "moos/long_origin", {}});
+  const std::string grid = r->optional<std::string>("moos/grid", "local");
+  const std::string skew = r->optional<std::string>("moos/skew", "auto");
+  c.heartbeat_period_s = r->optional("moos/heartbeat_period_s", c.heartbeat_period_s);
+  c.link_timeout_s = r->optional("moos/link_timeout_s", c.link_timeout_s);
+  c.connect_timeout_s = r->optional("moos/connect_timeout_s", c.connect_timeout_s);
+  c.reconnect_min_s = r->optional("moos/reconnect_min_s", c.reconnect_min_s);
+  c.reconnect_max_s = r->optional("moos/reconnect_max_s", c.reconnect_max_s);
+  const int outbox = r->optional<int>("moos/outbox_limit", static_cast<int>(c.outbox_limit));
+  const int max_str =
+      r->optional<int>("moos/max_string_bytes", static_cast<int>(c.limits.max_string_bytes));
+  r->check(c.port >= 1 && c.port <= 65535, "moos/port", "must be in [1, 65535]");
+  r->check(!c.name.empty(), "moos/name", "must not be empty");
+  r->check(grid == "local" || grid == "utm", "moos/grid", "must be local or utm");
+  p->grid = grid == "utm" ? core::GridKind::kUtm : core::GridKind::kLocalGrid;
+  r->check(skew == "auto" || skew == "always" || skew == "never", "moos/skew",
+           "must be auto, always or never");
+  c.skew_mode = skew == "always"  ? protocol::SkewMode::kAlways
+                : skew == "never" ? protocol::SkewMode::kNever
+                                  : protocol::SkewMode::kAuto;
+  r->check(core::MoosGrid(p->lat_origin_deg, p->long_origin_deg, p->grid).valid(),
+           "moos/lat_origin_deg", "with moos/long_origin_deg, out of range for the grid");
+  r->check(c.heartbeat_period_s > 0.0 && c.heartbeat_period_s < 5.0, "moos/heartbeat_period_s",
+           "must be in (0, 5) (the DB drops clients silent 5 s)");
+  r->check(c.link_timeout_s > c.heartbeat_period_s, "moos/link_timeout_s",
+           "must exceed moos/heartbeat_period_s");
+  r->check(c.connect_timeout_s > 0.0 && c.reconnect_min_s > 0.0 &&
+               c.reconnect_max_s >= c.reconnect_min_s,
+           "moos/connect_timeout_s",
+           "connect_timeout_s, reconnect_min_s > 0 and reconnect_max_s >= reconnect_min_s");
+  if (r->check(outbox >= 1 && max_str >= 64, "moos/outbox_limit",
+               "outbox_limit >= 1, max_string_bytes >= 64")) {
+    c.outbox_limit = static_cast<std::size_t>(outbox);
+    c.limits.max_string_bytes = static_cast<std::size_t>(max_str);
   }
-  if (!requiredRenamed(pnh, "moos/long_origin_deg", "moos/long_origin", &p->long_origin_deg,
-                       error)) {
-    return false;
-  }
-  std::string grid = "local", skew = "auto";
-  optional(pnh, "moos/grid", &grid);
-  optional(pnh, "moos/skew", &skew);
-  optional(pnh, "moos/heartbeat_period_s", &c.heartbeat_period_s);
-  optional(pnh, "moos/link_timeout_s", &c.link_timeout_s);
-  optional(pnh, "moos/connect_timeout_s", &c.connect_timeout_s);
-  optional(pnh, "moos/reconnect_min_s", &c.reconnect_min_s);
-  optional(pnh, "moos/reconnect_max_s", &c.reconnect_max_s);
-  int outbox = static_cast<int>(c.outbox_limit),
-      max_str = static_cast<int>(c.limits.max_string_bytes);
-  optional(pnh, "moos/outbox_limit", &outbox);
-  optional(pnh, "moos/max_string_bytes", &max_str);
-  if (c.port < 1 || c.port > 65535) return *error = "moos/port must be in [1, 65535]", false;
-  if (c.name.empty()) return *error = "moos/name must not be empty", false;
-  if (grid == "local") {
-    p->grid = core::GridKind::kLocalGrid;
-  } else if (grid == "utm") {
-    p->grid = core::GridKind::kUtm;
-  } else {
-    return *error = "moos/grid must be local or utm", false;
-  }
-  if (skew == "auto") {
-    c.skew_mode = protocol::SkewMode::kAuto;
-  } else if (skew == "always") {
-    c.skew_mode = protocol::SkewMode::kAlways;
-  } else if (skew == "never") {
-    c.skew_mode = protocol::SkewMode::kNever;
-  } else {
-    return *error = "moos/skew must be auto, always or never", false;
-  }
-  if (!core::MoosGrid(p->lat_origin_deg, p->long_origin_deg, p->grid).valid()) {
-    return *error = "moos/lat_origin_deg, moos/long_origin_deg out of range for the grid", false;
-  }
-  if (!(c.heartbeat_period_s > 0.0 && c.heartbeat_period_s < 5.0)) {
-    return *error = "moos/heartbeat_period_s must be in (0, 5) (the DB drops clients silent 5 s)",
-           false;
-  }
-  if (!(c.link_timeout_s > c.heartbeat_period_s)) {
-    return *error = "moos/link_timeout_s must exceed moos/heartbeat_period_s", false;
-  }
-  if (!(c.connect_timeout_s > 0.0) || !(c.reconnect_min_s > 0.0) ||
-      !(c.reconnect_max_s >= c.reconnect_min_s)) {
-    return *error =
-               "moos/connect_timeout_s, reconnect_min_s > 0 and reconnect_max_s >= "
-               "reconnect_min_s",
-           false;
-  }
-  if (outbox < 1 || max_str < 64)
-    return *error = "moos/outbox_limit >= 1, max_string_bytes >= 64", false;
-  c.outbox_limit = static_cast<std::size_t>(outbox);
-  c.limits.max_string_bytes = static_cast<std::size_t>(max_str);
+}
 
+void loadOutputs(ParamReader* r, BridgeParams* p) {
   XmlRpc::XmlRpcValue outs;
-  if (!pnh.getParam("outputs", outs) || outs.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-    return *error = "required parameter " + pnh.resolveName("outputs") + " (a list) is missing",
-           false;
+  if (!list(r, "outputs", &outs)) {
+    r->fail("required parameter " + r->handle().resolveName("outputs") + " (a list) is missing");
+    return;
   }
   for (int i = 0; i < outs.size(); ++i) {
     const std::string var = str(outs[i], "var"), field = str(outs[i], "field");
     const auto f = core::navFieldFromName(field);
     const double iv = num(outs[i], "min_interval_s", 0.0);
-    if (var.empty() || !f || !(iv >= 0.0)) {
-      return *error = pnh.resolveName("outputs") + "[" + std::to_string(i) +
-                      "] needs var, a known field and min_interval_s >= 0 (got field '" + field +
-                      "')",
-             false;
+    if (!r->check(!var.empty() && f && iv >= 0.0, "outputs[" + std::to_string(i) + "]",
+                  "needs var, a known field and min_interval_s >= 0 (got field '" + field + "')")) {
+      return;
     }
     p->outputs.push_back({var, *f, iv});
   }
-  if (!topicRules(pnh, "ros_to_moos", true, &p->ros_to_moos, error)) return false;
-  if (!topicRules(pnh, "moos_to_ros", false, &p->moos_to_ros, error)) return false;
+  topicRules(r, "ros_to_moos", true, &p->ros_to_moos);
+  topicRules(r, "moos_to_ros", false, &p->moos_to_ros);
+}
 
+void loadHelm(ParamReader* r, BridgeParams* p) {
   auto& g = p->gate;
-  optional(pnh, "helm/enabled", &p->helm_enabled);
-  optional(pnh, "helm/heading_var", &g.heading_var);
-  optional(pnh, "helm/speed_var", &g.speed_var);
-  optional(pnh, "helm/depth_var", &g.depth_var);
-  optional(pnh, "helm/state_var", &g.state_var);
-  std::vector<std::string> states(g.drive_states.begin(), g.drive_states.end());
-  pnh.param("helm/drive_states", states, states);
-  g.drive_states = std::set<std::string>(states.begin(), states.end());
-  optional(pnh, "helm/timeout_s", &g.timeout_s);
-  optional(pnh, "helm/forward_period_s", &g.forward_period_s);
-  optional(pnh, "helm/max_pitch_rad", &p->max_pitch_rad);
-  optional(pnh, "helm/evaluate_period_s", &p->evaluate_period_s);
-  if (g.drive_states.empty()) return *error = "helm/drive_states must not be empty", false;
-  if (!(g.timeout_s > 0.0) || !(g.forward_period_s > 0.0) || !(p->evaluate_period_s > 0.0) ||
-      !(p->max_pitch_rad >= 0.0)) {
-    return *error = "helm/timeout_s, forward_period_s, evaluate_period_s > 0, max_pitch_rad >= 0",
-           false;
+  p->helm_enabled = r->optional("helm/enabled", p->helm_enabled);
+  g.heading_var = r->optional("helm/heading_var", g.heading_var);
+  g.speed_var = r->optional("helm/speed_var", g.speed_var);
+  g.depth_var = r->optional("helm/depth_var", g.depth_var);
+  g.state_var = r->optional("helm/state_var", g.state_var);
+  XmlRpc::XmlRpcValue states;
+  if (list(r, "helm/drive_states", &states)) {
+    g.drive_states.clear();
+    for (int i = 0; i < states.size(); ++i) {
+      if (!r->check(states[i].getType() == XmlRpc::XmlRpcValue::TypeString, "helm/drive_states",
+                    "must be a list of strings")) {
+        break;
+      }
+      g.drive_states.insert(static_cast<std::string>(states[i]));
+    }
   }
-  optional(pnh, "topics/fix", &p->fix_topic);
-  optional(pnh, "topics/odom", &p->odom_topic);
-  optional(pnh, "topics/status", &p->status_topic);
-  optional(pnh, "topics/helm_command", &p->helm_command_topic);
-  optional(pnh, "topics/helm_release", &p->helm_release_topic);
-  optional(pnh, "diagnostics_period_s", &p->diagnostics_period_s);
-  if (!(p->diagnostics_period_s > 0.0)) return *error = "diagnostics_period_s must be > 0", false;
-  return true;
+  g.timeout_s = r->optional("helm/timeout_s", g.timeout_s);
+  g.forward_period_s = r->optional("helm/forward_period_s", g.forward_period_s);
+  p->max_pitch_rad = r->optional("helm/max_pitch_rad", p->max_pitch_rad);
+  p->evaluate_period_s = r->optional("helm/evaluate_period_s", p->evaluate_period_s);
+  r->check(!g.drive_states.empty(), "helm/drive_states", "must not be empty");
+  r->check(g.timeout_s > 0.0 && g.forward_period_s > 0.0 && p->evaluate_period_s > 0.0 &&
+               p->max_pitch_rad >= 0.0,
+           "helm/timeout_s",
+           "timeout_s, forward_period_s, evaluate_period_s > 0, max_pitch_rad >= 0");
+}
+
+}  // namespace
+
+bool loadParams(const ros::NodeHandle& pnh, BridgeParams* p, std::string* error) {
+  ParamReader r(pnh, "moos_bridge");
+  loadClient(&r, p);
+  loadOutputs(&r, p);
+  loadHelm(&r, p);
+  p->fix_topic = r.optional("topics/fix", p->fix_topic);
+  p->odom_topic = r.optional("topics/odom", p->odom_topic);
+  p->status_topic = r.optional("topics/status", p->status_topic);
+  p->helm_command_topic = r.optional("topics/helm_command", p->helm_command_topic);
+  p->helm_release_topic = r.optional("topics/helm_release", p->helm_release_topic);
+  p->diagnostics_period_s = r.optional("diagnostics_period_s", p->diagnostics_period_s);
+  r.check(p->diagnostics_period_s > 0.0, "diagnostics_period_s", "must be > 0");
+  return r.finish(error);
 }
 
 MoosBridgeRos::MoosBridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& name)
@@ -207,7 +179,7 @@ MoosBridgeRos::MoosBridgeRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std:
 
   pub_diag_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   if (p_.helm_enabled) {
-    pub_helm_ = nh_.advertise<iver3_interface::HelmCommand>(p_.helm_command_topic, 10);
+    pub_helm_ = nh_.advertise<can_msgs::HelmCommand>(p_.helm_command_topic, 10);
     pub_release_ = nh_.advertise<std_msgs::Empty>(p_.helm_release_topic, 10);
   }
   for (const auto& r : p_.moos_to_ros) {
@@ -352,8 +324,8 @@ void MoosBridgeRos::evaluate() {
 
 void MoosBridgeRos::apply(const core::GateAction& a) {
   if (a.kind == core::GateAction::kForward) {
-    iver3_interface::HelmCommand::Ptr c(
-        new iver3_interface::HelmCommand(setpointToHelm(a.setpoint, p_.max_pitch_rad)));
+    can_msgs::HelmCommand::Ptr c(
+        new can_msgs::HelmCommand(setpointToHelm(a.setpoint, p_.max_pitch_rad)));
     pub_helm_.publish(c);
     ++helm_commands_;
   } else if (a.kind == core::GateAction::kRelease) {
@@ -365,76 +337,61 @@ void MoosBridgeRos::apply(const core::GateAction& a) {
 }
 
 void MoosBridgeRos::publishDiagnostics() {
+  using diagnostic_msgs::DiagnosticStatus;
   const protocol::ClientStatus st = client_->status();
   const double now = protocol::systemUnixTime();
   diagnostic_msgs::DiagnosticArray::Ptr arr(new diagnostic_msgs::DiagnosticArray);
   arr->header.stamp = ros::Time::now();
-  auto kv = [](diagnostic_msgs::DiagnosticStatus* s, const std::string& k, const std::string& v) {
-    diagnostic_msgs::KeyValue e;
-    e.key = k;
-    e.value = v;
-    s->values.push_back(e);
-  };
-  auto num = [](double v) {
-    std::ostringstream o;
-    o << v;
-    return o.str();
-  };
-  diagnostic_msgs::DiagnosticStatus link;
-  link.name = name_ + ": MOOSDB link";
-  link.hardware_id = p_.client.host + ":" + std::to_string(p_.client.port);
-  link.level = st.connected ? diagnostic_msgs::DiagnosticStatus::OK
-                            : diagnostic_msgs::DiagnosticStatus::ERROR;
-  link.message = st.connected ? "connected" : "not connected: " + st.last_error;
-  kv(&link, "connected", st.connected ? "true" : "false");
-  kv(&link, "community", st.community);
-  kv(&link, "db_host", st.db_host);
-  kv(&link, "skew_s", num(st.skew_s));
-  kv(&link, "connects", std::to_string(st.connects));
-  kv(&link, "connect_failures", std::to_string(st.connect_failures));
-  kv(&link, "disconnects", std::to_string(st.disconnects));
-  kv(&link, "msgs_in", std::to_string(st.msgs_in));
-  kv(&link, "msgs_out", std::to_string(st.msgs_out));
-  kv(&link, "packets_in", std::to_string(st.packets_in));
-  kv(&link, "packets_out", std::to_string(st.packets_out));
-  kv(&link, "outbox_dropped", std::to_string(st.outbox_dropped));
-  kv(&link, "last_rx_age_s", st.last_rx_wall > 0 ? num(now - st.last_rx_wall) : "never");
-  for (const auto& e : st.errors) kv(&link, "error/" + e.first, std::to_string(e.second));
-  arr->status.push_back(link);
 
-  diagnostic_msgs::DiagnosticStatus helm;
-  helm.name = name_ + ": helm";
+  marine_io::DiagnosticBuilder link(name_ + ": MOOSDB link",
+                                    p_.client.host + ":" + std::to_string(p_.client.port));
+  link.level(st.connected ? DiagnosticStatus::OK : DiagnosticStatus::ERROR,
+             st.connected ? "connected" : "not connected: " + st.last_error);
+  link.add("connected", st.connected)
+      .add("community", st.community)
+      .add("db_host", st.db_host)
+      .add("skew_s", st.skew_s)
+      .add("connects", st.connects)
+      .add("connect_failures", st.connect_failures)
+      .add("disconnects", st.disconnects)
+      .add("msgs_in", st.msgs_in)
+      .add("msgs_out", st.msgs_out)
+      .add("packets_in", st.packets_in)
+      .add("packets_out", st.packets_out)
+      .add("outbox_dropped", st.outbox_dropped)
+      .add("last_rx_age_s", st.last_rx_wall > 0 ? marine_io::diagnosticNumber(now - st.last_rx_wall)
+                                                : std::string("never"));
+  for (const auto& e : st.errors) link.add("error/" + e.first, e.second);
+  arr->status.push_back(link.status());
+
+  marine_io::DiagnosticBuilder helm(name_ + ": helm", "");
   {
     std::lock_guard<std::mutex> lk(mutex_);
-    kv(&helm, "fixes_in", std::to_string(fixes_in_));
-    kv(&helm, "odoms_in", std::to_string(odoms_in_));
-    kv(&helm, "bad_fix", std::to_string(bad_fix_));
-    kv(&helm, "bad_odom", std::to_string(bad_odom_));
-    for (const auto& r : mapper_->refused()) {
-      kv(&helm, "nav_refused/" + r.first, std::to_string(r.second));
-    }
-    helm.level = diagnostic_msgs::DiagnosticStatus::OK;
+    helm.add("fixes_in", fixes_in_)
+        .add("odoms_in", odoms_in_)
+        .add("bad_fix", bad_fix_)
+        .add("bad_odom", bad_odom_);
+    for (const auto& r : mapper_->refused()) helm.add("nav_refused/" + r.first, r.second);
     if (!p_.helm_enabled) {
-      helm.message = "helm disabled";
+      helm.level(DiagnosticStatus::OK, "helm disabled");
     } else {
-      helm.message = gate_->forwarding() ? "forwarding" : "not forwarding: " + gate_->reason();
-      kv(&helm, "forwarding", gate_->forwarding() ? "true" : "false");
-      kv(&helm, "gate_reason", gate_->reason());
-      kv(&helm, "helm_state", gate_->helmState());
+      helm.level(DiagnosticStatus::OK,
+                 gate_->forwarding() ? "forwarding" : "not forwarding: " + gate_->reason());
+      helm.add("forwarding", gate_->forwarding())
+          .add("gate_reason", gate_->reason())
+          .add("helm_state", gate_->helmState());
       for (const auto& v : {p_.gate.heading_var, p_.gate.speed_var, p_.gate.depth_var}) {
-        const double a = gate_->age(v, now);
-        kv(&helm, "age_s/" + v, a < 0 ? "never" : num(a));
+        const double a = gate_->age(v, now);  // negative: never received
+        helm.add("age_s/" + v, a < 0 ? std::string("never") : marine_io::diagnosticNumber(a));
       }
-      kv(&helm, "helm_commands", std::to_string(helm_commands_));
-      kv(&helm, "helm_releases", std::to_string(helm_releases_));
-      kv(&helm, "last_release_reason", last_release_reason_);
-      for (const auto& r : gate_->refusals()) {
-        kv(&helm, "refused/" + r.first, std::to_string(r.second));
-      }
-      if (!gate_->refusals().empty()) helm.level = diagnostic_msgs::DiagnosticStatus::WARN;
+      helm.add("helm_commands", helm_commands_)
+          .add("helm_releases", helm_releases_)
+          .add("last_release_reason", last_release_reason_);
+      for (const auto& r : gate_->refusals()) helm.add("refused/" + r.first, r.second);
+      if (!gate_->refusals().empty()) helm.raise(DiagnosticStatus::WARN, "");
     }
   }
-  arr->status.push_back(helm);
+  arr->status.push_back(helm.status());
   pub_diag_.publish(arr);
 }
 

@@ -18,6 +18,7 @@
 #include "can_sim/core/vehicle_model.h"
 #include "iver3_interface/core/conversions.h"
 #include "iver3_interface/protocol/messages.h"
+#include "marine_io/heading.h"
 
 namespace can_sim {
 namespace frontseat {
@@ -27,8 +28,8 @@ namespace protocol = iver3_interface::protocol;
 using iver3_interface::Calibration;
 using iver3_interface::kDegToRad;
 using iver3_interface::kRadToDeg;
-using iver3_interface::wrapPi;
-using iver3_interface::wrapTwoPi;
+using marine_io::wrapPi;
+using marine_io::wrapTwoPi;
 
 /** A mission waypoint. */
 struct SimWaypoint {
@@ -48,7 +49,8 @@ struct SimConfig {
   double waypoint_radius_m = 8.0;  ///< waypoint reached inside this radius (m)
   double max_depth_m = 40.0;       ///< UVC safety: deeper set-points are refused, deeper
                                    ///< depth stops the vehicle ("Sed")
-  double magdec_deg = -14.5;       ///< magnetic declination reported in $OSI (deg)
+  double magdec_rad = -0.2530727;  ///< magnetic declination, east positive (rad): reported in
+                                   ///< $OSI, and the $C compass heading is magnetic
   Calibration calibration;         ///< counts <-> angles, same file as the driver
   // Autopilot gains, checked against can_nav's shipped REMUS prior (test_can_nav_model.cpp).
   double heading_kp = 1.0;  ///< rudder per heading error (rad/rad)
@@ -85,13 +87,13 @@ class FrontseatSim {
 
   /**
    * @brief Handle one received line.
-   * @param now_sec UTC epoch (s).
-   * @return framed reply lines.
+   * @param now_s UTC epoch (s).
+   * @return framed reply lines without a line end (the pty server adds CR LF).
    */
-  std::vector<std::string> handleLine(const std::string& line, double now_sec);
+  std::vector<std::string> handleLine(const std::string& line, double now_s);
 
-  /** @brief Run autopilot and model for @p dt_s (s), ending at @p now_sec. */
-  void step(double dt_s, double now_sec);
+  /** @brief Run autopilot and model for @p dt_s (s), ending at @p now_s. */
+  void step(double dt_s, double now_s);
 
   const VehicleState& state() const { return model_->state(); }
   /** Current mode code ("S", "N", "A", "W"). */
@@ -130,11 +132,11 @@ class FrontseatSim {
   std::vector<SimWaypoint> waypoints_;
   std::size_t wp_ = 0;
   Goal oms_goal_;
-  double backseat_until_sec_ = 0.0;  // OMS/OMP timeout
+  double backseat_until_s_ = 0.0;  // OMS/OMP timeout
   ActuatorInput omp_input_;
   ActuatorInput act_;
   double speed_integral_radps_ = 0.0;  // speed loop integral, already scaled by speed_ki
-  double now_sec_ = 0.0;
+  double now_s_ = 0.0;
   SimCounters counters_;
 };
 

@@ -11,6 +11,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "can_sim/core/can_nav_vehicle_model.h"
 #include "can_sim/core/frontseat_sim.h"
@@ -38,19 +39,25 @@ std::string simUsage(const std::string& program);
  */
 bool parseSimCommandLine(int argc, const char* const* argv, SimCommandLine* out);
 
-/** @brief Read a frontseat_sim YAML file (config/frontseat_sim_default.yaml documents it). */
+/**
+ * @brief Read a frontseat_sim YAML file (config/frontseat_sim_default.yaml documents it).
+ * @param warnings receives one line per deprecated key read (`magdec_deg`, now `magdec_rad`);
+ * null prints them on stderr instead.
+ */
 bool loadSimConfigFile(const std::string& path, SimConfig* cfg, CanNavModelOptions* model_options,
-                       std::string* error);
+                       std::string* error, std::vector<std::string>* warnings = nullptr);
 
 /**
  * @brief Build the simulator from a parsed command line (model_file must be set), with the
  * mission started when autostart is set.
  * @param model_options receives the model options read from the config (water depth, current).
+ * @param warnings as loadSimConfigFile().
  * @return null with @p error (file and reason) on a bad file or model.
  */
 std::unique_ptr<FrontseatSim> makeFrontseatSim(const SimCommandLine& cl,
                                                CanNavModelOptions* model_options,
-                                               std::string* error);
+                                               std::string* error,
+                                               std::vector<std::string>* warnings = nullptr);
 
 /** The simulated vehicle's true state, as another simulator or a test needs it. */
 struct SimTruth {

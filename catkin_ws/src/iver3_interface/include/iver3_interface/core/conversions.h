@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "iver3_interface/protocol/units.h"
+#include "marine_io/heading.h"
 
 namespace iver3_interface {
 
@@ -39,19 +40,12 @@ inline double mToFeet(double m) {
   return m / kFootToM;
 }
 
-/** @return @p a wrapped to (-pi, pi] (rad). */
-double wrapPi(double a);
-/** @return @p a wrapped to [0, 2 pi) (rad). */
-double wrapTwoPi(double a);
-
-/**
- * @brief Compass heading to ROS yaw.
- * @param heading_ned_rad heading, clockwise from north (rad).
- * @return yaw of the FLU body in ENU, counter-clockwise from east, in (-pi, pi] (rad).
- */
-double headingNedToYawEnu(double heading_ned_rad);
-/** @brief Inverse of headingNedToYawEnu; result in [0, 2 pi) (rad). */
-double yawEnuToHeadingNed(double yaw_enu_rad);
+// Heading <-> yaw and the angle wraps are marine_io's, the one copy for every package
+// (marine_io/heading.h: headings NED clockwise from north, yaws ENU counter-clockwise from east).
+using marine_io::headingNedToYawEnu;
+using marine_io::wrapPi;
+using marine_io::wrapTwoPi;
+using marine_io::yawEnuToHeadingNed;
 
 /** Unit quaternion (w, x, y, z), Hamilton convention. */
 struct Quaternion {

@@ -67,22 +67,22 @@ class FrontseatLink {
 
   /**
    * @brief Offer a helm request. If accepted it becomes the active set-point.
-   * @param now_sec current time (s).
+   * @param now_s current time (s).
    * @return the decision; refusals are also counted and reported as events.
    */
-  HelmDecision submit(const HelmRequest& req, double now_sec);
+  HelmDecision submit(const HelmRequest& req, double now_s);
 
   /** @brief Queue a one-shot command line ($OJW, $OMW, $OMSTART, $OMSTOP, $OPOS), ACK tracked. */
-  void sendCommand(SentenceType type, const std::string& framed_line, double now_sec);
+  void sendCommand(SentenceType type, const std::string& framed_line, double now_s);
 
   /** @brief Drop the active set-point: the UVC times out and falls back by itself. */
   void release(const std::string& why);
 
   /** @brief Account for a received, parsed line (updates navigation and ACK state). */
-  void onParsed(const ParseResult& r, double now_sec);
+  void onParsed(const ParseResult& r, double now_s);
 
-  /** @return lines due for transmission at @p now_sec (polls, commands, retries). */
-  std::vector<std::string> tick(double now_sec);
+  /** @return lines due for transmission at @p now_s (polls, commands, retries). */
+  std::vector<std::string> tick(double now_s);
 
   /** @return and clear the events since the last call. */
   std::vector<LinkEvent> takeEvents();
@@ -96,23 +96,23 @@ class FrontseatLink {
   /** Why the last set-point was released ("" if never). */
   const std::string& lastReleaseReason() const { return release_reason_; }
   /** Seconds since the last good line, or nullopt if none yet. */
-  std::optional<double> secondsSinceRx(double now_sec) const;
+  std::optional<double> secondsSinceRx(double now_s) const;
   /** Whether the link is silent (no good line within silence_timeout_s). */
-  bool silent(double now_sec) const;
+  bool silent(double now_s) const;
   const LinkCounters& counters() const { return counters_; }
   const LinkConfig& config() const { return cfg_; }
 
  private:
   struct Pending {
     std::string line;
-    double sent_sec = 0.0;
+    double sent_s = 0.0;
     int retries = 0;
     bool is_setpoint = false;
   };
   void event(LinkEvent::Level l, const std::string& t) { events_.push_back({l, t}); }
   std::string encodeActive() const;
-  void watchdog(double now_sec);
-  void sendTracked(int ack_type, const std::string& line, bool setpoint, double now_sec,
+  void watchdog(double now_s);
+  void sendTracked(int ack_type, const std::string& line, bool setpoint, double now_s,
                    std::vector<std::string>* out);
 
   LinkConfig cfg_;
@@ -121,9 +121,9 @@ class FrontseatLink {
   std::optional<Osi> last_osi_;
   std::optional<HelmRequest> active_;
   bool active_dirty_ = false;
-  std::optional<double> last_cmd_sent_sec_;
-  std::optional<double> next_poll_sec_;
-  std::optional<double> last_rx_sec_;
+  std::optional<double> last_cmd_sent_s_;
+  std::optional<double> next_poll_s_;
+  std::optional<double> last_rx_s_;
   std::map<int, Pending> pending_;  // by ACK msg_type: one outstanding command per type
   std::vector<std::pair<int, std::string>> oneshots_;
   std::string release_reason_;

@@ -36,7 +36,7 @@ struct HelmLimits {
 struct HelmRequest {
   enum class Kind { kHeadingDepthSpeed, kFinsProp };
   Kind kind = Kind::kHeadingDepthSpeed;
-  double stamp_sec = 0.0;      ///< time the request was made, UTC epoch (s)
+  double stamp_s = 0.0;        ///< time the request was made, UTC epoch (s)
   double heading_rad = 0.0;    ///< true heading, NED, clockwise from north (rad)
   double depth_m = 0.0;        ///< (m, positive down)
   double speed_mps = 0.0;      ///< (m/s)
@@ -49,7 +49,7 @@ struct HelmRequest {
 
 /** What the checker knows about the vehicle. */
 struct NavSnapshot {
-  std::optional<double> stamp_sec;   ///< time of the last navigation update (s); none yet if empty
+  std::optional<double> stamp_s;     ///< time of the last navigation update (s); none yet if empty
   double depth_m = 0.0;              ///< (m, positive down)
   std::optional<double> altitude_m;  ///< height above bottom (m); none when the altimeter is out
 };
@@ -64,17 +64,17 @@ struct HelmDecision {
  * @brief Check a request against the limits.
  * @param req the request.
  * @param nav latest navigation.
- * @param now_sec current time, same clock as the stamps (s).
+ * @param now_s current time, same clock as the stamps (s).
  */
 HelmDecision checkHelmRequest(const HelmRequest& req, const NavSnapshot& nav,
-                              const HelmLimits& limits, double now_sec);
+                              const HelmLimits& limits, double now_s);
 
 /**
  * @brief Whether navigation is fresh enough to keep commanding.
  * @return empty when fine, else the reason ("no_nav", "nav_stale").
  */
 std::optional<std::string> navProblem(const NavSnapshot& nav, const HelmLimits& limits,
-                                      double now_sec);
+                                      double now_s);
 
 }  // namespace protocol
 }  // namespace iver3_interface

@@ -20,9 +20,9 @@ namespace protocol {
 /**
  * @brief Render a parse result as decode_log prints it.
  * @param r parse result (ok or not).
- * @param stamp_sec receive time when the input line was timestamped (s), printed as "t".
+ * @param stamp_s receive time when the input line was timestamped (s), printed as "t".
  */
-std::string toJson(const ParseResult& r, const std::optional<double>& stamp_sec);
+std::string toJson(const ParseResult& r, const std::optional<double>& stamp_s);
 
 /** @brief Render one UVC log sample ("sentence": "UVCLOG"). */
 std::string toJson(const UvcLogSample& s);

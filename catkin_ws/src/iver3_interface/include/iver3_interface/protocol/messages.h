@@ -119,7 +119,7 @@ struct Opi {
 /** $GPRMC (A.2.5). Optional fields are empty on the wire while there is no fix. */
 struct Gprmc {
   bool valid = false;                ///< status 'A'
-  std::optional<double> utc_sec;     ///< fix time, UTC epoch (s), when time and date are present
+  std::optional<double> utc_s;       ///< fix time, UTC epoch (s), when time and date are present
   std::optional<double> lat_deg;     ///< WGS-84 (deg, north positive)
   std::optional<double> lon_deg;     ///< WGS-84 (deg, east positive)
   std::optional<double> speed_mps;   ///< speed over ground (m/s); wire: knots
@@ -223,13 +223,14 @@ ParseResult parseLine(const std::string& line, const ProtocolOptions& opts);
 /** @brief Parse an unframed body (no '$', no checksum). */
 ParseResult parseBody(const std::string& body, const ProtocolOptions& opts);
 
-/** @name Serializers: each returns a framed line "$...*hh\r\n". */
+/** @name Serializers: each returns a framed line "$...*hh" without a line end: the link that
+ * writes it adds the CR LF (marine_io::LineLink::writeLine). */
 ///@{
 std::string serialize(const Osi& m, const ProtocolOptions& opts);
 std::string serialize(const Compass& m, const ProtocolOptions& opts);
 std::string serialize(const Ack& m, const ProtocolOptions& opts);
 std::string serialize(const Opi& m, const ProtocolOptions& opts);
-/** @param m must hold utc_sec for a meaningful time field. */
+/** @param m must hold utc_s for a meaningful time field. */
 std::string serialize(const Gprmc& m, const ProtocolOptions& opts);
 std::string serialize(const OsdRequest& m, const ProtocolOptions& opts);
 /** Heading is wrapped to [0, 360) after rounding to tenths. */

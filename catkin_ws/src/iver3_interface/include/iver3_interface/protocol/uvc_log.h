@@ -20,7 +20,7 @@ namespace protocol {
 
 /** One row in SI units. Absent or unparsable cells are empty optionals. */
 struct UvcLogSample {
-  std::optional<double> stamp_sec;    ///< UTC epoch (s), from Date + Time (+ utc_offset)
+  std::optional<double> stamp_s;      ///< UTC epoch (s), from Date + Time (+ utc_offset)
   std::optional<double> lat_deg;      ///< (deg)
   std::optional<double> lon_deg;      ///< (deg)
   std::optional<double> heading_rad;  ///< true heading, NED, clockwise from north (rad)

@@ -8,6 +8,7 @@
 
 #include <can_msgs/ActuatorState.h>
 #include <can_msgs/Depth.h>
+#include <can_msgs/HelmCommand.h>
 #include <ros/time.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
@@ -15,7 +16,6 @@
 #include <string>
 
 #include "iver3_interface/FrontseatStatus.h"
-#include "iver3_interface/HelmCommand.h"
 #include "iver3_interface/core/conversions.h"
 #include "iver3_interface/protocol/helm_safety.h"
 #include "iver3_interface/protocol/messages.h"
@@ -59,9 +59,10 @@ FrontseatStatus toFrontseatStatus(const protocol::Osi& osi, bool backseat_comman
                                   const std::string& last_release_reason, const ros::Time& stamp);
 
 /**
- * @brief HelmCommand (ENU yaw, rad) -> HelmRequest (NED heading, rad).
+ * @brief HelmCommand -> HelmRequest: a copy, both carry the NED heading (rad, clockwise from
+ * north) that $OMS sends; a NaN stays NaN, so that the helm safety checker refuses it.
  * @return false for an unknown mode (then @p out is unchanged).
  */
-bool fromHelmCommand(const HelmCommand& msg, protocol::HelmRequest* out);
+bool fromHelmCommand(const can_msgs::HelmCommand& msg, protocol::HelmRequest* out);
 
 }  // namespace iver3_interface

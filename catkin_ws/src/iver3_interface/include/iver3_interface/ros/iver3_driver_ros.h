@@ -10,13 +10,14 @@
 
 #include <ros/ros.h>
 
+#include <can_msgs/HelmCommand.h>
+
 #include <atomic>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 
-#include "iver3_interface/HelmCommand.h"
 #include "iver3_interface/core/conversions.h"
 #include "iver3_interface/driver/frontseat_driver.h"
 #include "marine_io/ros/raw_sentence.h"
@@ -75,7 +76,7 @@ class Iver3DriverRos {
   void onRx(const protocol::ParseResult& r, const std::string& line, double stamp_sec);
   void onTx(const std::string& line, double stamp_sec);
   void onEvent(const protocol::LinkEvent& e);
-  void onHelm(const HelmCommand::ConstPtr& msg);
+  void onHelm(const can_msgs::HelmCommand::ConstPtr& msg);
   void onRelease();
   void sendOneShot(protocol::SentenceType type, const std::string& line);
   void publishDiagnostics();

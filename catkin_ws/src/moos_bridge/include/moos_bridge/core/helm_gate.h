@@ -36,7 +36,7 @@ struct HelmGateConfig {
 
 /// A helm set-point, in the core's units.
 struct HelmSetpoint {
-  double stamp_sec = 0.0;    ///< local receipt time of the oldest of the three values (s)
+  double stamp_s = 0.0;      ///< local receipt time of the oldest of the three values (s)
   double heading_rad = 0.0;  ///< NED, clockwise from north, [0, 2 pi)
   double depth_m = 0.0;      ///< positive down
   double speed_mps = 0.0;

@@ -66,13 +66,13 @@ struct MoosMessage {
 };
 
 /// A notification of a double variable.
-MoosMessage makeNotify(const std::string& key, double value, double time_sec);
+MoosMessage makeNotify(const std::string& key, double value, double time_s);
 /// A notification of a string variable; binary-safe (embedded NULs are kept).
-MoosMessage makeNotify(const std::string& key, const std::string& text, double time_sec);
+MoosMessage makeNotify(const std::string& key, const std::string& text, double time_s);
 /// A registration for @p key with a minimum interval between deliveries (s, 0 = every change).
-MoosMessage makeRegister(const std::string& key, double interval_sec, double time_sec);
+MoosMessage makeRegister(const std::string& key, double interval_s, double time_s);
 /// Undo a registration.
-MoosMessage makeUnregister(const std::string& key, double time_sec);
+MoosMessage makeUnregister(const std::string& key, double time_s);
 
 /// Bytes one message occupies on the wire.
 std::size_t encodedSize(const MoosMessage& m);

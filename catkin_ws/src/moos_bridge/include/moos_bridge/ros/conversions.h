@@ -2,26 +2,21 @@
  * @file conversions.h
  * @brief The one place where ROS messages meet the bridge's core types.
  *
- * ROS side: REP-103 (ENU map, FLU base_link, yaw counter-clockwise from east). Core side: NED
- * heading clockwise from north, depth positive down, seconds as double.
+ * ROS side: REP-103 (ENU map, FLU base_link, yaw counter-clockwise from east), except the helm
+ * command, whose heading is NED like MOOS's and the UVC's. Core side: NED heading clockwise from
+ * north, depth positive down, seconds as double. Heading <-> yaw is marine_io/heading.h.
  */
 #pragma once
 
+#include <can_msgs/HelmCommand.h>
 #include <can_msgs/NavStatus.h>
-#include <iver3_interface/HelmCommand.h>
 #include <nav_msgs/Odometry.h>
-#include <ros/time.h>
 #include <sensor_msgs/NavSatFix.h>
 
 #include "moos_bridge/core/helm_gate.h"
 #include "moos_bridge/core/mapping.h"
 
 namespace moos_bridge {
-
-/// ENU yaw of base_link (rad, counter-clockwise from east) -> NED heading [0, 2 pi).
-double yawEnuToHeadingNed(double yaw_enu_rad);
-/// NED heading (rad, clockwise from north) -> ENU yaw in [-pi, pi).
-double headingNedToYawEnu(double heading_ned_rad);
 
 /**
  * @brief can_nav's fix -> core fix. depth = -altitude (m); ENU covariance kept when known.
@@ -40,18 +35,12 @@ bool odomToCore(const nav_msgs::Odometry& msg, core::NavMotion* out);
 core::FilterHealth statusToCore(const can_msgs::NavStatus& msg);
 
 /**
- * @brief A gated set-point -> the iver3 driver's request (HEADING_DEPTH_SPEED).
+ * @brief A gated set-point -> the iver3 driver's request (HEADING_DEPTH_SPEED). The heading is
+ * copied: the set-point and the message are both NED, clockwise from north (rad).
  * @param max_pitch_rad the request's max_pitch (rad, >= 0; 0 = the driver's default)
- * The stamp is the set-point's local receipt time (wall clock, as the driver expects).
+ * The stamp is the set-point's local receipt time (wall clock, as the driver expects); one that
+ * is no ros::Time becomes 0, which the driver's staleness check refuses.
  */
-iver3_interface::HelmCommand setpointToHelm(const core::HelmSetpoint& sp, double max_pitch_rad);
-
-/// Seconds <-> ros::Time (no clock source involved).
-inline ros::Time secToRos(double sec) {
-  return ros::Time(sec);
-}
-inline double rosToSec(const ros::Time& t) {
-  return t.toSec();
-}
+can_msgs::HelmCommand setpointToHelm(const core::HelmSetpoint& sp, double max_pitch_rad);
 
 }  // namespace moos_bridge

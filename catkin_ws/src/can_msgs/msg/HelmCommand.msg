@@ -2,6 +2,11 @@
 # HEADING_DEPTH_SPEED becomes $OMS (UVC Normal mode); FINS_PROP becomes $OMP (raw fins and prop).
 # Requests are checked (bounds, seabed clearance, NaN, staleness) and refused with a logged
 # reason; an accepted request is re-sent as a keep-alive until it goes stale.
+#
+# Convention: unlike the ENU yaw of REP-103 messages, the set-point is a compass heading (NED,
+# clockwise from true north). Both ends speak it (MOOS-IvP DESIRED_HEADING, the UVC's $OMS), so
+# the request reaches the wire without a frame conversion. To command from an ENU yaw, convert
+# with marine_io::yawEnuToHeadingNed (marine_io/heading.h).
 uint8 HEADING_DEPTH_SPEED=0
 uint8 FINS_PROP=1
 
@@ -9,7 +14,7 @@ Header header           # stamp = time the request was made; requests older than
 uint8 mode              # HEADING_DEPTH_SPEED or FINS_PROP
 
 # HEADING_DEPTH_SPEED
-float64 yaw             # desired yaw of base_link in ENU, counter-clockwise from east (rad)
+float64 heading         # desired heading of base_link, NED, clockwise from true north (rad; any range, wrapped to [0, 2 pi)); NaN is refused
 float64 depth           # desired depth below the surface, positive down (m)
 float64 speed           # desired speed (m/s)
 float64 max_pitch       # largest pitch the UVC may use to reach depth (rad, >= 0); 0 = configured default
