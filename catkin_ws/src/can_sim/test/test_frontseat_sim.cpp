@@ -184,6 +184,11 @@ TEST(Sim, RepliesCarryNoLineEnd) {
   for (const auto& line : s->handleLine(serialize(OsdRequest{}, ProtocolOptions()), 1000.0)) {
     EXPECT_EQ(line.find_first_of("\r\n"), std::string::npos) << line;
   }
+  s->handleLine(oms(90, 2, 1, 5), 1000.0);
+  EXPECT_EQ(s->counters().lines, 2u);
+  EXPECT_EQ(s->counters().received.at(SentenceType::kOsd), 1u);
+  EXPECT_EQ(s->counters().received.at(SentenceType::kOms), 1u);
+  EXPECT_EQ(s->counters().acks_ok, 2u);  // the poll's and the set-point's
 }
 
 namespace {

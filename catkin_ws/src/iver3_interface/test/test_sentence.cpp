@@ -148,7 +148,7 @@ TEST(Compass, Malformed) {
       {"C82.8P", "compass_syntax"},
       {"C999P0R0", "compass_range"},
   });
-  EXPECT_FALSE(parseLine("$C82.8P-3.89R-2.63T20.3D3.2*79", o).ok);
+  EXPECT_FALSE(parseLine("$C82.8P-3.89R-2.63T20.3D3.2*79", rh(5)).ok);
 }
 
 // --- $ACK -----------------------------------------------------------------------------------

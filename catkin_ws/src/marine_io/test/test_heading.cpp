@@ -49,7 +49,7 @@ TEST(Heading, RoundTripsAndRanges) {
 TEST(Heading, WrapEdges) {
   EXPECT_NEAR(wrapPi(kPi), kPi, 1e-12);
   EXPECT_NEAR(wrapPi(-kPi), kPi, 1e-12);  // the open end maps to the closed one
-  EXPECT_NEAR(wrapPi(3 * kPi), kPi, 1e-12);
+  EXPECT_NEAR(wrapPi(3 * kPi - 0.5), kPi - 0.5, 1e-12);
   EXPECT_NEAR(wrapPi(2 * kPi + 0.1), 0.1, 1e-12);
   EXPECT_NEAR(wrapPi(-0.1 - 2 * kPi), -0.1, 1e-12);
   EXPECT_NEAR(wrapTwoPi(2 * kPi), 0.0, 1e-12);

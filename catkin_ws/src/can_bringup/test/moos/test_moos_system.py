@@ -23,8 +23,9 @@ import unittest
 
 import rospy
 import rostest
+from can_msgs.msg import HelmCommand
 from diagnostic_msgs.msg import DiagnosticArray
-from iver3_interface.msg import FrontseatStatus, HelmCommand
+from iver3_interface.msg import FrontseatStatus
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Empty
 

@@ -84,9 +84,9 @@ std::vector<std::string> FrontseatSim::handleLine(const std::string& line, doubl
     }
     return out;
   }
+  ++counters_.received[r.type];
   const auto& s = model_->state();
   if (const auto* osd = std::get_if<OsdRequest>(&r.data)) {
-    ++counters_.polls;
     if (osd->gps) {
       Gprmc g;
       g.utc_s = now;
@@ -125,7 +125,6 @@ std::vector<std::string> FrontseatSim::handleLine(const std::string& line, doubl
     return out;
   }
   if (const auto* oms = std::get_if<OmsCommand>(&r.data)) {
-    ++counters_.oms;
     if (oms->depth_m > cfg_.max_depth_m || oms->depth_m < 0) {
       out.push_back(ack(9, 1, 20));
       return out;
@@ -137,7 +136,6 @@ std::vector<std::string> FrontseatSim::handleLine(const std::string& line, doubl
     return out;
   }
   if (const auto* omp = std::get_if<OmpCommand>(&r.data)) {
-    ++counters_.omp;
     for (int i = 0; i < 4; ++i) {
       omp_input_.fins_rad[i] =
           std::clamp(finCountsToRad(cfg_.calibration, i, omp->fins_raw[i]),

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -71,13 +72,12 @@ struct SimConfig {
 
 /** Counters. */
 struct SimCounters {
-  uint64_t lines = 0;
-  uint64_t bad_lines = 0;
-  uint64_t polls = 0;
-  uint64_t acks_ok = 0;
-  uint64_t acks_error = 0;
-  uint64_t oms = 0;
-  uint64_t omp = 0;
+  uint64_t lines = 0;      ///< every line handled
+  uint64_t bad_lines = 0;  ///< not parsed, or a UVC-side sentence sent to the UVC
+  /** Lines that parsed, by sentence: polls are kOsd, set-points kOms and kOmp. */
+  std::map<protocol::SentenceType, uint64_t> received;
+  uint64_t acks_ok = 0;     ///< ACKs sent with status 0
+  uint64_t acks_error = 0;  ///< ACKs sent with an error
 };
 
 /** The frontseat. */
