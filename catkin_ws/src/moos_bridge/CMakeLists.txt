@@ -88,6 +88,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES}
     gtest_main)
 
+  # The parameter loader against a parameter server.
+  add_rostest_gtest(${PROJECT_NAME}_test_params test/params.test test/test_params.cpp)
+  target_include_directories(${PROJECT_NAME}_test_params SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(${PROJECT_NAME}_test_params ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+
   # moos_bridge.launch requires lat_origin and long_origin, which have no default by design.
   roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)
 

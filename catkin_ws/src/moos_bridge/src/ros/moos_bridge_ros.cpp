@@ -36,6 +36,15 @@ bool list(ParamReader* r, const std::string& key, XmlRpc::XmlRpcValue* list) {
   return r->check(list->getType() == XmlRpc::XmlRpcValue::TypeArray, key, "must be a list");
 }
 
+// check() for member @p i of the list @p key: a "[i]" is no ROS name, so it is added after
+// resolving the list's.
+bool checkRow(ParamReader* r, bool ok, const std::string& key, int i, const std::string& why) {
+  if (!ok) {
+    r->fail("parameter " + r->handle().resolveName(key) + "[" + std::to_string(i) + "]: " + why);
+  }
+  return ok;
+}
+
 void topicRules(ParamReader* r, const std::string& key, bool need_interval,
                 std::vector<TopicRule>* out) {
   XmlRpc::XmlRpcValue rows;
@@ -46,10 +55,11 @@ void topicRules(ParamReader* r, const std::string& key, bool need_interval,
     t.var = str(rows[i], "var");
     const std::string type = str(rows[i], "type");
     t.min_interval_s = num(rows[i], "min_interval_s", 0.0);
-    if (!r->check(!t.topic.empty() && !t.var.empty() && (type == "double" || type == "string") &&
+    if (!checkRow(r,
+                  !t.topic.empty() && !t.var.empty() && (type == "double" || type == "string") &&
                       t.min_interval_s >= 0.0 &&
                       (need_interval || !rows[i].hasMember("min_interval_s")),
-                  key + "[" + std::to_string(i) + "]",
+                  key, i,
                   "needs topic, var and type (double|string); min_interval_s >= 0 only for "
                   "ros_to_moos")) {
       return;
@@ -113,7 +123,7 @@ void loadOutputs(ParamReader* r, BridgeParams* p) {
     const std::string var = str(outs[i], "var"), field = str(outs[i], "field");
     const auto f = core::navFieldFromName(field);
     const double iv = num(outs[i], "min_interval_s", 0.0);
-    if (!r->check(!var.empty() && f && iv >= 0.0, "outputs[" + std::to_string(i) + "]",
+    if (!checkRow(r, !var.empty() && f && iv >= 0.0, "outputs", i,
                   "needs var, a known field and min_interval_s >= 0 (got field '" + field + "')")) {
       return;
     }
