@@ -29,7 +29,9 @@ add_library(${PROJECT_NAME}
   src/replay.cpp
   src/serial_port.cpp
   src/sound_speed.cpp
+  src/tcp_transport.cpp
   src/transport.cpp
+  src/transport_factory.cpp
 )
 target_include_directories(${PROJECT_NAME} PUBLIC include)
 target_link_libraries(${PROJECT_NAME} Threads::Threads)
@@ -66,7 +68,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} gtest_main)
 
   # Transports against a pty and log files (real threads, wall clock).
-  catkin_add_gtest(${PROJECT_NAME}_test_transport test/test_transport.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test_transport test/test_transport.cpp test/test_transport_factory.cpp)
   target_link_libraries(${PROJECT_NAME}_test_transport ${PROJECT_NAME} gtest_main)
 
   # The time and diagnostics helpers (no roscore: ros::Time and messages only).

@@ -18,7 +18,7 @@ find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_protocol
+  LIBRARIES ${PROJECT_NAME}_protocol ${PROJECT_NAME}_driver
   CATKIN_DEPENDS can_msgs diagnostic_msgs marine_io nodelet pluginlib roscpp sensor_msgs std_msgs
 )
 
@@ -40,6 +40,12 @@ target_include_directories(${PROJECT_NAME}_protocol PUBLIC include)
 target_link_libraries(${PROJECT_NAME}_protocol marine_io Threads::Threads)
 marine_io_ros_free(${PROJECT_NAME}_protocol)
 
+# The ROS-free driver: transport, link, TDMA runner and clock threads around the engine.
+add_library(${PROJECT_NAME}_driver src/driver/modem_driver.cpp)
+target_include_directories(${PROJECT_NAME}_driver PUBLIC include)
+target_link_libraries(${PROJECT_NAME}_driver ${PROJECT_NAME}_protocol marine_io Threads::Threads)
+marine_io_ros_free(${PROJECT_NAME}_driver)
+
 # Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
 add_executable(${PROJECT_NAME}_decode_log src/tools/decode_log.cpp)
 set_target_properties(${PROJECT_NAME}_decode_log PROPERTIES OUTPUT_NAME decode_log)
@@ -49,7 +55,7 @@ marine_io_ros_free(${PROJECT_NAME}_decode_log)
 # ROS glue: conversions + ModemDriverRos, wrapped by the nodelet and the node.
 add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/modem_driver_ros.cpp)
 target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_protocol ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_driver marine_io_ros ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
 
 add_library(${PROJECT_NAME}_nodelet src/ros/nodelet.cpp)
@@ -62,6 +68,7 @@ target_link_libraries(micromodem_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 
 install(TARGETS
   ${PROJECT_NAME}_decode_log
+  ${PROJECT_NAME}_driver
   ${PROJECT_NAME}_nodelet
   ${PROJECT_NAME}_protocol
   ${PROJECT_NAME}_ros
@@ -79,7 +86,6 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 
   catkin_add_gtest(test_protocol
-    test/gtest_main.cpp
     test/test_can_packet.cpp
     test/test_clock_sync.cpp
     test/test_decode.cpp
@@ -90,11 +96,17 @@ if(CATKIN_ENABLE_TESTING)
     test/test_tdma.cpp
     test/test_time_util.cpp
   )
-  target_link_libraries(test_protocol ${PROJECT_NAME}_protocol)
+  target_link_libraries(test_protocol ${PROJECT_NAME}_protocol gtest_main)
 
-  catkin_add_gtest(test_modem_conversions test/gtest_main.cpp test/test_conversions.cpp)
+  # The driver against a fake modem behind a pty, and replayed logs (threads, wall clock).
+  catkin_add_gtest(test_modem_driver test/test_modem_driver.cpp)
+  target_link_libraries(test_modem_driver ${PROJECT_NAME}_driver gtest_main)
+  target_compile_definitions(test_modem_driver PRIVATE MM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  marine_io_ros_free(test_modem_driver)
+
+  catkin_add_gtest(test_modem_conversions test/test_conversions.cpp)
   target_include_directories(test_modem_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_modem_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_link_libraries(test_modem_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES} gtest_main)
 
   roslaunch_add_file_check(launch)
 

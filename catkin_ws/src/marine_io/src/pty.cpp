@@ -1,10 +1,12 @@
 #include "marine_io/pty.h"
 
 #include <fcntl.h>
+#include <poll.h>
 #include <stdlib.h>
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 
@@ -75,6 +77,35 @@ bool PtyPair::writeMaster(const std::string& bytes) {
   if (master_ < 0) return false;
   const ssize_t w = ::write(master_, bytes.data(), bytes.size());
   return w == static_cast<ssize_t>(bytes.size());
+}
+
+bool PtyTransport::open(std::string* error) {
+  std::lock_guard<std::mutex> l(write_mu_);
+  return pair_.open(link_path_, error);
+}
+
+void PtyTransport::close() {
+  std::lock_guard<std::mutex> l(write_mu_);
+  pair_.close();
+}
+
+ReadStatus PtyTransport::read(char* buf, std::size_t cap, std::size_t* n, double timeout_s) {
+  *n = 0;
+  const int fd = pair_.master();
+  if (fd < 0) return ReadStatus::kLost;
+  pollfd p{fd, POLLIN, 0};
+  const int r = ::poll(&p, 1, static_cast<int>(std::max(0.0, timeout_s) * 1000.0));
+  if (r < 0) return errno == EINTR ? ReadStatus::kTimeout : ReadStatus::kLost;
+  if (r == 0 || !(p.revents & POLLIN)) return ReadStatus::kTimeout;
+  const long got = pair_.readMaster(buf, cap);
+  if (got < 0) return ReadStatus::kLost;
+  *n = static_cast<std::size_t>(got);
+  return got > 0 ? ReadStatus::kData : ReadStatus::kTimeout;
+}
+
+bool PtyTransport::write(const std::string& data) {
+  std::lock_guard<std::mutex> l(write_mu_);
+  return pair_.writeMaster(data);
 }
 
 }  // namespace marine_io

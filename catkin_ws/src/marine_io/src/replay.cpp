@@ -22,7 +22,7 @@ bool ReplayTransport::open(std::string* error) {
     return false;
   }
   open_ = true;
-  open_wall_sec_ = wallNow();
+  open_wall_s_ = wallNow();
   loadNext();
   return true;
 }
@@ -46,8 +46,8 @@ bool ReplayTransport::loadNext() {
   return false;
 }
 
-bool ReplayTransport::waitUntil(double wall_sec, double timeout_s) {
-  const double wait = wall_sec - wallNow();
+bool ReplayTransport::waitUntil(double wall_s, double timeout_s) {
+  const double wait = wall_s - wallNow();
   if (wait <= 0.0) return true;
   std::this_thread::sleep_for(std::chrono::duration<double>(std::min(wait, timeout_s)));
   return wait <= timeout_s;
@@ -57,8 +57,8 @@ ReadStatus ReplayTransport::read(char* buf, std::size_t cap, std::size_t* n, dou
   *n = 0;
   if (!open_) return ReadStatus::kLost;
   if (!started_) {
-    if (!waitUntil(open_wall_sec_ + opt_.start_delay_s, timeout_s)) return ReadStatus::kTimeout;
-    const double gate_end = open_wall_sec_ + opt_.start_delay_s + opt_.gate_timeout_s;
+    if (!waitUntil(open_wall_s_ + opt_.start_delay_s, timeout_s)) return ReadStatus::kTimeout;
+    const double gate_end = open_wall_s_ + opt_.start_delay_s + opt_.gate_timeout_s;
     if (opt_.start_gate && !opt_.start_gate() && wallNow() < gate_end) {
       std::this_thread::sleep_for(std::chrono::duration<double>(std::min(0.05, timeout_s)));
       return ReadStatus::kTimeout;

@@ -15,8 +15,10 @@
 #include "marine_io/pty.h"
 #include "marine_io/replay.h"
 #include "marine_io/serial_port.h"
+#include "marine_io/testing/wait_for.h"
 
 using namespace marine_io;
+using marine_io::testing::waitFor;
 
 namespace {
 
@@ -45,22 +47,13 @@ struct Collector {
   }
 };
 
-bool waitFor(const std::function<bool()>& f, double sec) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(sec);
-  while (std::chrono::steady_clock::now() < end) {
-    if (f()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return f();
-}
-
 std::string tmpPath(const char* tag) {
   return "/tmp/marine_io_test_" + std::string(tag) + "_" + std::to_string(::getpid());
 }
 
-std::string readAll(PtyPair* p, double wait_sec) {
+std::string readAll(PtyPair* p, double wait_s) {
   std::string out;
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_sec);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(wait_s);
   char buf[256];
   while (std::chrono::steady_clock::now() < end) {
     const long n = p->readMaster(buf, sizeof(buf));
@@ -80,6 +73,25 @@ std::unique_ptr<LineLink> serialLink(const std::string& path, std::size_t max_li
   return std::make_unique<LineLink>(std::make_unique<SerialPort>(path, so), lo);
 }
 
+// A fake device behind a pty and a started link to it.
+struct PtyRig {
+  PtyPair pty;
+  Collector c;
+  std::unique_ptr<LineLink> t;
+  std::string link;
+  explicit PtyRig(const char* tag) : link(tmpPath(tag)) {}
+  ::testing::AssertionResult start() {
+    std::string err;
+    if (!pty.open(link, &err)) return ::testing::AssertionFailure() << err;
+    t = serialLink(link, 128);
+    t->start(c.callbacks());
+    if (!waitFor([&] { return c.ups.load() == 1 && t->stats().connected; }, 3.0)) {
+      return ::testing::AssertionFailure() << "link never connected";
+    }
+    return ::testing::AssertionSuccess();
+  }
+};
+
 }  // namespace
 
 TEST(SerialPort, BaudTable) {
@@ -93,14 +105,14 @@ TEST(SerialPort, BaudTable) {
 }
 
 TEST(LineLink, SerialReadsWritesSurvivesGarbageAndReconnects) {
-  const std::string link = tmpPath("serial");
-  PtyPair pty;
+  PtyRig rig("serial");
+  ASSERT_TRUE(rig.start());
+  PtyPair& pty = rig.pty;
+  Collector& c = rig.c;
+  LineLink* t = rig.t.get();
+  const std::string& link = rig.link;
   std::string err;
-  ASSERT_TRUE(pty.open(link, &err)) << err;
-  Collector c;
-  auto t = serialLink(link, 128);
-  t->start(c.callbacks());
-  ASSERT_TRUE(waitFor([&] { return t->stats().connected; }, 3.0));
+  ASSERT_TRUE(t->stats().connected);
   ASSERT_TRUE(pty.writeMaster("$CACFG,SRC,1*33\r\n"));
   ASSERT_TRUE(pty.writeMaster(std::string("\x00\xff\x13garbage\r\n", 12)));
   ASSERT_TRUE(pty.writeMaster("$" + std::string(300, 'X') + "\r\n"));
@@ -137,14 +149,10 @@ TEST(LineLink, SerialReadsWritesSurvivesGarbageAndReconnects) {
 }
 
 TEST(LineLink, ReconnectOnRequest) {
-  const std::string link = tmpPath("request");
-  PtyPair pty;
-  std::string err;
-  ASSERT_TRUE(pty.open(link, &err)) << err;
-  Collector c;
-  auto t = serialLink(link, 128);
-  t->start(c.callbacks());
-  ASSERT_TRUE(waitFor([&] { return c.ups.load() == 1; }, 3.0));
+  PtyRig rig("request");
+  ASSERT_TRUE(rig.start());
+  Collector& c = rig.c;
+  LineLink* t = rig.t.get();
   t->reconnect("silent");
   ASSERT_TRUE(waitFor([&] { return c.ups.load() == 2; }, 3.0));
   EXPECT_EQ(1, c.downs.load());

@@ -40,7 +40,7 @@ TEST(ClockSyncTracker, LastSyncLossAndForget) {
 TEST(ClockRangeVariance, SyncedDegradedStaleNever) {
   OwttParams p;
   EXPECT_DOUBLE_EQ(1e-6, p.clock_drift);
-  EXPECT_DOUBLE_EQ(600.0, p.max_unsynced_age_sec);
+  EXPECT_DOUBLE_EQ(600.0, p.max_unsynced_age_s);
   double v = -1.0, age = -1.0;
   // Synced: nothing added, whatever the history.
   ASSERT_EQ(OwttError::kNone, clockRangeVariance(true, std::nullopt, kT0, kC, p, &v, &age));
@@ -78,14 +78,14 @@ TEST(CheckClockParams, SignsAndWholeSecondBudget) {
   EXPECT_FALSE(checkClockParams(p, &err));
   EXPECT_NE(std::string::npos, err.find("clock_drift")) << err;
   p.clock_drift = 1e-6;
-  p.max_unsynced_age_sec = -1.0;
+  p.max_unsynced_age_s = -1.0;
   EXPECT_FALSE(checkClockParams(p, &err));
   EXPECT_NE(std::string::npos, err.find("max_unsynced_age_s")) << err;
   // max_host_error 0.45 s leaves 1 - 2 * 0.45 = 0.1 s for two clocks: 0.05 s each.
-  p.max_unsynced_age_sec = 0.049 / p.clock_drift;
+  p.max_unsynced_age_s = 0.049 / p.clock_drift;
   EXPECT_TRUE(checkClockParams(p, &err)) << err;
-  p.max_unsynced_age_sec = 0.051 / p.clock_drift;
+  p.max_unsynced_age_s = 0.051 / p.clock_drift;
   EXPECT_FALSE(checkClockParams(p, &err));
-  p.max_host_error_sec = 0.2;  // 0.6 s: 0.3 s each
+  p.max_host_error_s = 0.2;  // 0.6 s: 0.3 s each
   EXPECT_TRUE(checkClockParams(p, &err)) << err;
 }

@@ -6,22 +6,27 @@
 
 using namespace micromodem_driver;
 
-TEST(Conversions, TimeRoundTripAndGuards) {
-  const ros::Time t = toRosTime(1797076806.666667);
-  EXPECT_EQ(1797076806u, t.sec);
-  EXPECT_NEAR(666667000u, t.nsec, 1000u);
-  EXPECT_NEAR(1797076806.666667, toSec(t), 1e-6);
-  EXPECT_TRUE(toRosTime(std::nan("")).isZero());
-  EXPECT_TRUE(toRosTime(-5.0).isZero());
+// Stamps go through marine_io::toRosTimeOr: a bad time is a zero stamp, never a throw.
+TEST(Conversions, RangeStampsAreGuarded) {
+  protocol::OwttResult r;
+  r.toa_s = 1797076806.666667;
+  r.tol_s = std::nan("");
+  const can_msgs::OwttRange m = toMsg(r, "x");
+  EXPECT_EQ(1797076806u, m.header.stamp.sec);
+  EXPECT_NEAR(666667000u, m.header.stamp.nsec, 1000u);
+  EXPECT_TRUE(m.tol.isZero());
+  r.toa_s = -5.0;
+  EXPECT_TRUE(toMsg(r, "x").header.stamp.isZero());
+  EXPECT_TRUE(toMsg(r, "x").toa.isZero());
 }
 
 TEST(Conversions, OwttResultToMsg) {
   protocol::OwttResult r;
-  r.tol_sec = 1797076806.0;
-  r.toa_sec = 1797076806.5;
+  r.tol_s = 1797076806.0;
+  r.toa_s = 1797076806.5;
   r.src = 1;
   r.dest = 0;
-  r.travel_time_sec = 0.5;
+  r.travel_time_s = 0.5;
   r.sound_speed_mps = 1500.0;
   r.range_m = 750.0;
   r.range_variance = 1.0;
@@ -57,7 +62,7 @@ TEST(Conversions, NavSatFixToShipFix) {
   f.longitude = -76.5;
   protocol::ShipFix s = fromNavSatFix(f, 1.0);
   EXPECT_TRUE(s.valid);
-  EXPECT_DOUBLE_EQ(1797076805.0, s.stamp_sec);
+  EXPECT_DOUBLE_EQ(1797076805.0, s.stamp_s);
   EXPECT_DOUBLE_EQ(39.25, s.lat_deg);
   f.status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
   EXPECT_FALSE(fromNavSatFix(f, 1.0).valid);
@@ -66,19 +71,19 @@ TEST(Conversions, NavSatFixToShipFix) {
   EXPECT_FALSE(fromNavSatFix(f, 1.0).valid);
   f.latitude = 39.0;
   f.header.stamp = ros::Time(0);
-  EXPECT_DOUBLE_EQ(42.0, fromNavSatFix(f, 42.0).stamp_sec);
+  EXPECT_DOUBLE_EQ(42.0, fromNavSatFix(f, 42.0).stamp_s);
 }
 
 TEST(Conversions, DiagnosticLevels) {
   DiagInput in;
   in.name = "m";
   in.vehicle = true;
-  in.now_sec = 1000.0;
+  in.now_s = 1000.0;
   in.link.connected = false;
   EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::ERROR, toDiagnostic(in).level);
   in.link.connected = true;
   EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::WARN, toDiagnostic(in).level);  // no TOA yet
-  in.engine.last_toa_host_sec = 990.0;
+  in.engine.last_toa_host_s = 990.0;
   in.engine.checksum_errors = 4;
   const auto d = toDiagnostic(in);
   EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::OK, d.level);
@@ -102,8 +107,8 @@ TEST(Conversions, DiagnosticLevels) {
     return std::string("missing");
   };
   EXPECT_EQ("-1", value(d, "clock_sync_age_sec"));  // never seen synced
-  in.engine.clock_last_sync_sec = 970.0;
-  in.engine.sender_clock_last_sync_sec[1] = 995.0;
+  in.engine.clock_last_sync_s = 970.0;
+  in.engine.sender_clock_last_sync_s[1] = 995.0;
   in.engine.ranges_clock_degraded = 2;
   in.engine.rejected_clock_never_synced = 3;
   in.engine.rejected_clock_stale = 4;
@@ -114,6 +119,6 @@ TEST(Conversions, DiagnosticLevels) {
   EXPECT_EQ("3", value(d2, "rejected_clock_never_synced"));
   EXPECT_EQ("4", value(d2, "rejected_clock_stale"));
   in.vehicle = false;
-  in.engine.last_toa_host_sec = 0.0;
+  in.engine.last_toa_host_s = 0.0;
   EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::OK, toDiagnostic(in).level);  // ship: no TOA needed
 }

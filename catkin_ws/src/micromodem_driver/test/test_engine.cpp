@@ -118,10 +118,10 @@ TEST(Engine, ShipToVehicleRange) {
   h.veh.onLine(Harness::cst(kNoon + 6.0 + tt, 3, 1, "0.5"), kNoon + 6.0 + tt + 0.12);
   ASSERT_EQ(1u, h.ranges.size());
   const OwttResult& r = h.ranges[0];
-  EXPECT_NEAR(tt, r.travel_time_sec, 1e-6);
+  EXPECT_NEAR(tt, r.travel_time_s, 1e-6);
   EXPECT_NEAR(1000.0, r.range_m, 1e-3);
-  EXPECT_DOUBLE_EQ(kNoon + 6.0, r.tol_sec);
-  EXPECT_NEAR(kNoon + 6.0 + tt, r.toa_sec, 1e-6);
+  EXPECT_DOUBLE_EQ(kNoon + 6.0, r.tol_s);
+  EXPECT_NEAR(kNoon + 6.0 + tt, r.toa_s, 1e-6);
   EXPECT_EQ(1, r.src);
   EXPECT_TRUE(r.range_rate_valid);
   EXPECT_DOUBLE_EQ(-0.5, r.range_rate_mps);  // positive Doppler = closing
@@ -139,7 +139,7 @@ TEST(Engine, ShipCountsTolMismatch) {
   h.ship.onLine(withCs("$CAXST,6,20261212,120007.000000,3,0,200,4000,25000,1,1,0,0,1,1,3,64"),
                 kNoon + 7.2);
   EXPECT_EQ(1u, h.ship.stats().tol_mismatch);
-  EXPECT_DOUBLE_EQ(1.0, h.ship.stats().last_xst_tol_error_sec);
+  EXPECT_DOUBLE_EQ(1.0, h.ship.stats().last_xst_tol_error_s);
 }
 
 TEST(Engine, VehicleRejectsAndCounts) {
@@ -189,7 +189,7 @@ TEST(Engine, V0CstAcrossMidnightWithPpsOnlyClock) {
                       "10.5,12.3,0.0,-15.2,200,-1.2,45,10000,2000"),
                midnight + 0.5);
   ASSERT_EQ(1u, h.ranges.size());
-  EXPECT_NEAR(1.4, h.ranges[0].travel_time_sec, 1e-6);
+  EXPECT_NEAR(1.4, h.ranges[0].travel_time_s, 1e-6);
   EXPECT_NEAR(2100.0, h.ranges[0].range_m, 1e-3);
   EXPECT_DOUBLE_EQ(1.2, h.ranges[0].range_rate_mps);
 }
@@ -231,10 +231,10 @@ TEST(EngineClock, DegradedReceiverInflatedByDriftSinceLastSync) {
   const double cst_host = tol + kTt + 0.12;
   // The receiver last reported PPS sync ($CATOA, mode 3) exactly 60 s before the $CACST.
   h.veh.onLine(withCs("$CATOA,120000.6200,3"), cst_host - 60.0);
-  EXPECT_DOUBLE_EQ(cst_host - 60.0, h.veh.stats().clock_last_sync_sec);
+  EXPECT_DOUBLE_EQ(cst_host - 60.0, h.veh.stats().clock_last_sync_s);
   h.hear(tol, kTt, 1, kSenderSynced);  // mode 1: no PPS, UTC good
   ASSERT_EQ(1u, h.ranges.size());
-  EXPECT_NEAR(kTt, h.ranges[0].travel_time_sec, 1e-6);
+  EXPECT_NEAR(kTt, h.ranges[0].travel_time_s, 1e-6);
   EXPECT_TRUE(h.ranges[0].clock_degraded);
   EXPECT_NEAR(1.0 + clockTerm(60.0), h.ranges[0].range_variance, 1e-9);
   EXPECT_NEAR(0.0081, h.ranges[0].range_variance - 1.0, 1e-9);  // (1500 m/s x 60 us)^2
@@ -246,7 +246,7 @@ TEST(EngineClock, DegradedReceiverInflatedByDriftSinceLastSync) {
   const double tol2 = kNoon + 90.0;
   h.hear(tol2, kTt, 0, kSenderSynced, 17.0);
   ASSERT_EQ(2u, h.ranges.size());
-  EXPECT_NEAR(kTt, h.ranges[1].travel_time_sec, 1e-6);
+  EXPECT_NEAR(kTt, h.ranges[1].travel_time_s, 1e-6);
   EXPECT_NEAR(1.0 + clockTerm(90.0), h.ranges[1].range_variance, 1e-9);
   EXPECT_EQ(2u, h.veh.stats().ranges_clock_degraded);
 }
@@ -304,7 +304,7 @@ TEST(EngineClock, SenderDegradedAddsItsOwnTerm) {
   Harness h;
   // Sender flagged synced in the packet read at kNoon + 10.6 (tol + tt + 0.1).
   h.hear(kNoon + 10.0, kTt, 3, kSenderSynced);
-  EXPECT_DOUBLE_EQ(kNoon + 10.6, h.veh.stats().sender_clock_last_sync_sec.at(1));
+  EXPECT_DOUBLE_EQ(kNoon + 10.6, h.veh.stats().sender_clock_last_sync_s.at(1));
   // 60 s later the sender says not synced; the receiver is synced.
   h.hear(kNoon + 70.0, kTt, 3, kSenderUnsynced);
   ASSERT_EQ(2u, h.ranges.size());
@@ -363,7 +363,7 @@ TEST(EngineClock, RebootAndUnsyncedClockSetForgetTheSync) {
   Harness h;
   h.veh.onLine(withCs("$CATOA,120000.0000,3"), kNoon);
   h.veh.onLine(withCs("$CAREV,120001,INIT,0.93.0.30"), kNoon + 1.0);
-  EXPECT_EQ(0.0, h.veh.stats().clock_last_sync_sec);
+  EXPECT_EQ(0.0, h.veh.stats().clock_last_sync_s);
   h.hear(kNoon + 10.0, kTt, 1, kSenderSynced);
   EXPECT_EQ(1u, h.veh.stats().rejected_clock_never_synced);
   // A clock set while synced lands on a PPS edge: the sync holds.
@@ -389,7 +389,7 @@ TEST(EngineClock, ShipFlagsItsClockFromAnyReport) {
   CanPacket pkt;
   ASSERT_EQ(CanError::kNone, decodeCanPacket(bytes, &pkt));
   EXPECT_TRUE(pkt.flags & kFlagPpsSynced);
-  EXPECT_DOUBLE_EQ(kNoon + 0.4, h.ship.stats().clock_last_sync_sec);
+  EXPECT_DOUBLE_EQ(kNoon + 0.4, h.ship.stats().clock_last_sync_s);
   // Without any report the first packet cannot claim sync.
   Harness h2;
   ASSERT_TRUE(fromHex(h2.shipSendsPacket(39.25, -76.5, true), &bytes));

@@ -39,7 +39,7 @@ TEST(Owtt, DirectWhenUtcGood) {
 
 TEST(Owtt, WholeSecondFromHostWhenModemUtcBad) {
   OwttParams p;
-  p.host_rx_latency_sec = 0.1;
+  p.host_rx_latency_s = 0.1;
   double tt = 0;
   // Modem whole seconds are 37 s wrong (clock mode 2), fraction is PPS-true.
   ASSERT_EQ(OwttError::kNone,

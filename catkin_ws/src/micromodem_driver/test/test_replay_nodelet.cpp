@@ -3,11 +3,13 @@
 #include <can_msgs/OwttRange.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 
+#include <functional>
 #include <map>
 #include <mutex>
 #include <set>
 
 #include "marine_io/ros/rostest_main.h"
+#include "marine_io/testing/wait_for.h"
 #include "micromodem_driver/ros/modem_driver_ros.h"
 
 namespace {
@@ -16,17 +18,14 @@ std::mutex g_m;
 std::vector<can_msgs::OwttRange> g_ranges;
 std::map<std::string, std::string> g_diag;
 
-bool waitFor(const std::function<bool()>& f, double sec) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(sec);
-  while (ros::ok() && ros::WallTime::now() < end) {
-    {
-      std::lock_guard<std::mutex> lk(g_m);
-      if (f()) return true;
-    }
-    ros::WallDuration(0.05).sleep();
-  }
-  std::lock_guard<std::mutex> lk(g_m);
-  return f();
+// The shared wait, with the lock the subscriber callbacks write under.
+bool waitFor(const std::function<bool()>& f, double timeout_s) {
+  return marine_io::testing::waitFor(
+      [&] {
+        std::lock_guard<std::mutex> lk(g_m);
+        return f();
+      },
+      timeout_s, 0.05);
 }
 
 long diagValue(const std::string& k) {
@@ -119,44 +118,43 @@ void checkDiagnostics() {
   EXPECT_EQ(1, diagValue("ranges_clock_degraded"));
   EXPECT_EQ(0, diagValue("rejected_clock_never_synced"));
   EXPECT_EQ(0, diagValue("rejected_clock_stale"));
-  EXPECT_EQ(1, diagValue("connected"));
+  EXPECT_EQ("true", g_diag["connected"]);
 }
 
 // Parameter loading against a live parameter server: YAML slots, required keys, range checks.
 TEST(LoadParams, SlotsRequiredKeysAndRanges) {
-  using micromodem_driver::DriverOptions;
   using micromodem_driver::loadParams;
   namespace mp = micromodem_driver::protocol;
   ros::NodeHandle pnh("/load_params_test");
-  mp::EngineParams e;
-  mp::TdmaConfig t;
-  DriverOptions o;
+  micromodem_driver::GlueParams p;
+  mp::EngineParams& e = p.driver.engine;
+  mp::TdmaConfig& t = p.driver.tdma;
   std::string err;
-  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
   EXPECT_NE(std::string::npos, err.find("role")) << err;
   pnh.setParam("role", "vehicle");
   pnh.setParam("modem_id", 2);
-  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
+  ASSERT_TRUE(loadParams(pnh, "test", &p, &err)) << err;
   EXPECT_EQ(6u, t.slots.size());  // paper Table 2 default
   EXPECT_EQ(std::set<int>{1}, e.accepted_src);
   EXPECT_FALSE(e.owtt.require_pps);
   EXPECT_DOUBLE_EQ(1e-6, e.owtt.clock_drift);
-  EXPECT_DOUBLE_EQ(600.0, e.owtt.max_unsynced_age_sec);
+  EXPECT_DOUBLE_EQ(600.0, e.owtt.max_unsynced_age_s);
   EXPECT_DOUBLE_EQ(1.0, e.unsynced_range_sigma_m);
   pnh.setParam("vehicle/clock_drift", -1e-6);
-  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
   EXPECT_NE(std::string::npos, err.find("clock_drift")) << err;
   pnh.setParam("vehicle/clock_drift", 1e-4);  // x 600 s: too much for the whole second
-  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
   pnh.setParam("vehicle/max_unsynced_age_s", 60);  // 1e-4 x 60 s = 6 ms: fine
-  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
-  EXPECT_DOUBLE_EQ(60.0, e.owtt.max_unsynced_age_sec);
+  ASSERT_TRUE(loadParams(pnh, "test", &p, &err)) << err;
+  EXPECT_DOUBLE_EQ(60.0, e.owtt.max_unsynced_age_s);
   pnh.setParam("vehicle/unsynced_range_sigma_m", 0.0);
-  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
   pnh.deleteParam("vehicle/unsynced_range_sigma_m");
   e = mp::EngineParams();  // loadParams defaults to what *e holds
   pnh.setParam("vehicle/require_pps", true);
-  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
+  ASSERT_TRUE(loadParams(pnh, "test", &p, &err)) << err;
   EXPECT_TRUE(e.owtt.require_pps);
   XmlRpc::XmlRpcValue slots;
   slots.setSize(2);
@@ -176,35 +174,34 @@ TEST(LoadParams, SlotsRequiredKeysAndRanges) {
   pnh.setParam("sound_speed/formula", "unesco");
   pnh.setParam("sound_speed/temperature_c", 15.0);
   pnh.setParam("sound_speed/depth_m", 0.0);
-  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
+  ASSERT_TRUE(loadParams(pnh, "test", &p, &err)) << err;
   ASSERT_EQ(2u, t.slots.size());
   EXPECT_EQ(mp::SlotType::kCanDownlink, t.slots[0].type);
   EXPECT_EQ(3, t.slots[0].src);
   EXPECT_EQ(mp::SlotType::kTwttPing, t.slots[1].type);
   EXPECT_EQ(3, t.slots[1].dest);
-  EXPECT_DOUBLE_EQ(4.0, t.cycle_sec);
+  EXPECT_DOUBLE_EQ(4.0, t.cycle_s);
   EXPECT_NEAR(1506.675, e.sound_speed_mps, 0.002);  // UNESCO, 15 degC, 35, surface
   slots[1]["offset_s"] = 1.0;                       // overlaps slot 0
   pnh.setParam("tdma/slots", slots);
-  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
   EXPECT_NE(std::string::npos, err.find("overlaps")) << err;
   slots[1]["offset_s"] = 2.0;
   slots[1]["type"] = std::string("bogus");
   pnh.setParam("tdma/slots", slots);
-  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
   pnh.deleteParam("tdma/slots");
   pnh.setParam("vehicle/max_host_error_s", 0.7);  // must be < 0.5 s
-  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
   pnh.setParam("vehicle/max_host_error_s", 0.45);
   pnh.setParam("baud", 12345);
-  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
   pnh.deleteParam("/load_params_test");
 }
 
 // Keys renamed to the unit-suffix convention (CONTRIBUTING.md) still work under their old
 // names, slot members included: launch files written before the rename keep their meaning.
 TEST(LoadParams, OldKeyNamesAreStillRead) {
-  using micromodem_driver::DriverOptions;
   using micromodem_driver::loadParams;
   namespace mp = micromodem_driver::protocol;
   ros::NodeHandle pnh("/load_params_old_names");
@@ -228,22 +225,23 @@ TEST(LoadParams, OldKeyNamesAreStillRead) {
   pnh.setParam("ship/transducer_depth", 3.0);    // a user's overlay over the defaults:
   pnh.setParam("ship/transducer_depth_m", 4.0);  // the old name wins
   pnh.setParam("sound_speed/value", 1480);       // an int is a number too
-  mp::EngineParams e;
-  mp::TdmaConfig t;
-  DriverOptions o;
+  micromodem_driver::GlueParams p;
+  mp::EngineParams& e = p.driver.engine;
+  mp::TdmaConfig& t = p.driver.tdma;
+  micromodem_driver::driver::ModemDriverOptions& o = p.driver;
   std::string err;
-  ASSERT_TRUE(loadParams(pnh, &e, &t, &o, &err)) << err;
+  ASSERT_TRUE(loadParams(pnh, "test", &p, &err)) << err;
   ASSERT_EQ(2u, t.slots.size());
-  EXPECT_DOUBLE_EQ(3.0, t.slots[0].duration_sec);
-  EXPECT_DOUBLE_EQ(3.0, t.slots[1].offset_sec);
-  EXPECT_DOUBLE_EQ(6.0, t.cycle_sec);
-  EXPECT_DOUBLE_EQ(7.0, o.keepalive_period_sec);
-  EXPECT_DOUBLE_EQ(5.0, e.owtt.max_travel_time_sec);
+  EXPECT_DOUBLE_EQ(3.0, t.slots[0].duration_s);
+  EXPECT_DOUBLE_EQ(3.0, t.slots[1].offset_s);
+  EXPECT_DOUBLE_EQ(6.0, t.cycle_s);
+  EXPECT_DOUBLE_EQ(7.0, o.keepalive_period_s);
+  EXPECT_DOUBLE_EQ(5.0, e.owtt.max_travel_time_s);
   EXPECT_DOUBLE_EQ(2.5, e.range_sigma_m);
   EXPECT_DOUBLE_EQ(3.0, e.transducer_depth_m);
   EXPECT_DOUBLE_EQ(1480.0, e.sound_speed_mps);
   pnh.setParam("vehicle/max_host_error", 0.7);  // range checks apply to an old name too
-  EXPECT_FALSE(loadParams(pnh, &e, &t, &o, &err));
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
   pnh.deleteParam("/load_params_old_names");
 }
 

@@ -21,8 +21,8 @@ TEST(Tdma, PaperTable2Default) {
   std::string err;
   ASSERT_TRUE(validateTdma(c, &err)) << err;
   ASSERT_EQ(6u, c.slots.size());
-  EXPECT_DOUBLE_EQ(30.0, c.cycle_sec);
-  for (std::size_t i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(5.0 * i, c.slots[i].offset_sec);
+  EXPECT_DOUBLE_EQ(30.0, c.cycle_s);
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(5.0 * i, c.slots[i].offset_s);
   EXPECT_EQ(SlotType::kAuvStatus, c.slots[0].type);
   for (std::size_t i = 1; i <= 3; ++i) {
     EXPECT_EQ(SlotType::kCanDownlink, c.slots[i].type);
@@ -36,10 +36,10 @@ TEST(Tdma, PaperTable2Default) {
 TEST(Tdma, Validation) {
   TdmaConfig c = paperTable2(1, 2);
   std::string err;
-  c.slots[2].offset_sec = 7.0;  // overlaps slot 1 (5-10 s)
+  c.slots[2].offset_s = 7.0;  // overlaps slot 1 (5-10 s)
   EXPECT_FALSE(validateTdma(c, &err));
   c = paperTable2(1, 2);
-  c.slots[5].duration_sec = 6.0;  // runs past 30 s
+  c.slots[5].duration_s = 6.0;  // runs past 30 s
   EXPECT_FALSE(validateTdma(c, &err));
   c = paperTable2(1, 2);
   c.slots[1].rate = 9;
@@ -58,40 +58,40 @@ TEST(Tdma, CyclesAlignToUtcHalfMinutes) {
   EXPECT_DOUBLE_EQ(kNoon + 30.0, s.cycleStart(kNoon + 30.0));
   SlotEvent e = s.nextSlotAtOrAfter(kNoon + 7.3);
   EXPECT_EQ(2u, e.index);
-  EXPECT_DOUBLE_EQ(kNoon + 10.0, e.start_sec);
-  EXPECT_DOUBLE_EQ(kNoon + 15.0, e.end_sec);
+  EXPECT_DOUBLE_EQ(kNoon + 10.0, e.start_s);
+  EXPECT_DOUBLE_EQ(kNoon + 15.0, e.end_s);
   // Across the cycle boundary.
   e = s.nextSlotAtOrAfter(kNoon + 25.01);
   EXPECT_EQ(0u, e.index);
-  EXPECT_DOUBLE_EQ(kNoon + 30.0, e.start_sec);
-  EXPECT_DOUBLE_EQ(kNoon + 30.0, e.cycle_start_sec);
+  EXPECT_DOUBLE_EQ(kNoon + 30.0, e.start_s);
+  EXPECT_DOUBLE_EQ(kNoon + 30.0, e.cycle_start_s);
   auto in = s.slotAt(kNoon + 47.0);
   ASSERT_TRUE(in.has_value());
   EXPECT_EQ(3u, in->index);
-  EXPECT_DOUBLE_EQ(kNoon + 45.0, in->start_sec);
+  EXPECT_DOUBLE_EQ(kNoon + 45.0, in->start_s);
 }
 
 TEST(Tdma, UtcDayRollover) {
   const TdmaSchedule s(paperTable2(1, 2));
   SlotEvent e = s.nextSlotAtOrAfter(kMidnight - 3.0);
   EXPECT_EQ(0u, e.index);
-  EXPECT_DOUBLE_EQ(kMidnight, e.start_sec);
-  EXPECT_DOUBLE_EQ(kMidnight, e.cycle_start_sec);
+  EXPECT_DOUBLE_EQ(kMidnight, e.start_s);
+  EXPECT_DOUBLE_EQ(kMidnight, e.cycle_start_s);
   e = s.nextSlotAtOrAfter(kMidnight - 5.0);
   EXPECT_EQ(5u, e.index);
-  EXPECT_DOUBLE_EQ(kMidnight - 5.0, e.start_sec);
+  EXPECT_DOUBLE_EQ(kMidnight - 5.0, e.start_s);
   // A cycle that does not divide a day: 7 s cycles restart at midnight, the last one is cut.
   TdmaConfig c;
-  c.cycle_sec = 7.0;
+  c.cycle_s = 7.0;
   c.slots = {{0.0, 3.0, SlotType::kCanDownlink, 1, 0, 1}, {4.0, 3.0, SlotType::kReserved, 1, 0, 1}};
   const TdmaSchedule s7(c);
   // 86400 = 12342 * 7 + 6: the last cycle starts at 86394 s; its second slot at 86398 s.
   e = s7.nextSlotAtOrAfter(kMidnight - 4.0);
-  EXPECT_DOUBLE_EQ(kMidnight - 2.0, e.start_sec);
+  EXPECT_DOUBLE_EQ(kMidnight - 2.0, e.start_s);
   EXPECT_EQ(1u, e.index);
-  EXPECT_DOUBLE_EQ(kMidnight, e.end_sec);  // cut at midnight
+  EXPECT_DOUBLE_EQ(kMidnight, e.end_s);  // cut at midnight
   e = s7.nextSlotAtOrAfter(kMidnight - 1.0);
-  EXPECT_DOUBLE_EQ(kMidnight, e.start_sec);
+  EXPECT_DOUBLE_EQ(kMidnight, e.start_s);
   EXPECT_EQ(0u, e.index);
 }
 
@@ -106,7 +106,7 @@ TEST(TdmaScheduler, FiresOnScheduleWithScheduledTimes) {
   }
   ASSERT_EQ(13u, fired.size());
   for (std::size_t i = 0; i < fired.size(); ++i) {
-    EXPECT_DOUBLE_EQ(kMidnight - 60.0 + 5.0 * i, fired[i].start_sec);
+    EXPECT_DOUBLE_EQ(kMidnight - 60.0 + 5.0 * i, fired[i].start_s);
     EXPECT_EQ(i % 6, fired[i].index);
   }
   EXPECT_EQ(0u, sch.stats().resyncs);
@@ -123,7 +123,7 @@ TEST(TdmaScheduler, SkewGuardResyncsInsteadOfFiringLate) {
   // 1.5 s late is within the guard: fires, stamped with the scheduled time.
   auto e = sch.poll(kNoon + 11.5);
   ASSERT_TRUE(e.has_value());
-  EXPECT_DOUBLE_EQ(kNoon + 10.0, e->start_sec);
+  EXPECT_DOUBLE_EQ(kNoon + 10.0, e->start_s);
   // Backwards jump by a minute: re-sync, no burst of stale slots.
   EXPECT_FALSE(sch.poll(kNoon - 60.0).has_value());
   EXPECT_EQ(2u, sch.stats().resyncs);
@@ -132,14 +132,14 @@ TEST(TdmaScheduler, SkewGuardResyncsInsteadOfFiringLate) {
 
 TEST(TdmaRunner, RunsOnItsOwnThreadAgainstTheClock) {
   TdmaConfig c;
-  c.cycle_sec = 1.0;
-  c.max_skew_sec = 0.4;
+  c.cycle_s = 1.0;
+  c.max_skew_s = 0.4;
   c.slots = {{0.0, 0.5, SlotType::kCanDownlink, 1, 0, 1}, {0.5, 0.5, SlotType::kReserved, 1, 0, 1}};
   std::mutex m;
   std::vector<std::pair<double, double>> ev;  // scheduled, actual
   TdmaRunner r(TdmaSchedule(c), marine_io::wallNow, [&](const SlotEvent& e) {
     std::lock_guard<std::mutex> lk(m);
-    ev.emplace_back(e.start_sec, marine_io::wallNow());
+    ev.emplace_back(e.start_s, marine_io::wallNow());
   });
   r.start();
   std::this_thread::sleep_for(std::chrono::milliseconds(1600));

@@ -11,7 +11,10 @@
 #pragma once
 
 #include <cstddef>
+#include <mutex>
 #include <string>
+
+#include "marine_io/transport.h"
 
 namespace marine_io {
 
@@ -57,6 +60,33 @@ class PtyPair {
   int slave_keep_ = -1;
   std::string link_path_;
   std::string slave_name_;
+};
+
+/**
+ * @brief The device side of a PtyPair behind the Transport interface: a simulator (or a test)
+ * reads what its peer writes and writes what the peer reads. The peer opens peerPath() (e.g.
+ * as `serial://PEER`); open() creates the pty and the link, close() removes both, so a reopen
+ * looks to the peer like an adapter that was unplugged and plugged back in.
+ */
+class PtyTransport : public Transport {
+ public:
+  /** @param link_path symlink the peer opens; replaced when it exists. */
+  explicit PtyTransport(const std::string& link_path) : link_path_(link_path) {}
+  ~PtyTransport() override { close(); }
+  bool open(std::string* error) override;
+  void close() override;
+  bool isOpen() const override { return pair_.isOpen(); }
+  ReadStatus read(char* buf, std::size_t cap, std::size_t* n, double timeout_s) override;
+  /** Best effort, as PtyPair::writeMaster: with no peer reading, the pty buffer fills. */
+  bool write(const std::string& data) override;
+  std::string describe() const override { return "pty:" + link_path_; }
+  /** The path the peer opens (the symlink to the slave). */
+  const std::string& peerPath() const { return link_path_; }
+
+ private:
+  std::string link_path_;
+  std::mutex write_mu_;  // writers vs. close(); the owner's read() uses the fd without it
+  PtyPair pair_;
 };
 
 }  // namespace marine_io

@@ -25,16 +25,16 @@ class ReplayClock {
  public:
   /** @param rate speed factor (2 = twice as fast); 0 = as fast as possible (always due). */
   explicit ReplayClock(double rate) : rate_(rate > 0.0 ? rate : 0.0) {}
-  /** @brief Start playback at wall time @p wall_sec (s, UTC epoch). */
-  void start(double wall_sec) {
-    wall0_ = wall_sec;
+  /** @brief Start playback at wall time @p wall_s (s, UTC epoch). */
+  void start(double wall_s) {
+    wall0_ = wall_s;
     log0_.reset();
   }
-  /** @return the wall time (s) at which a line stamped @p log_sec (s) is due. */
-  double due(double log_sec) {
+  /** @return the wall time (s) at which a line stamped @p log_s (s) is due. */
+  double due(double log_s) {
     if (rate_ <= 0.0) return wall0_;
-    if (!log0_) log0_ = log_sec;
-    return wall0_ + (log_sec - *log0_) / rate_;
+    if (!log0_) log0_ = log_s;
+    return wall0_ + (log_s - *log0_) / rate_;
   }
   double rate() const { return rate_; }
 
@@ -81,7 +81,7 @@ class ReplayTransport : public Transport {
 
  private:
   bool loadNext();
-  bool waitUntil(double wall_sec, double timeout_s);
+  bool waitUntil(double wall_s, double timeout_s);
 
   std::string path_;
   ReplayOptions opt_;
@@ -89,7 +89,7 @@ class ReplayTransport : public Transport {
   std::ifstream in_;
   bool open_ = false;
   bool started_ = false;
-  double open_wall_sec_ = 0.0;
+  double open_wall_s_ = 0.0;
   std::optional<std::string> next_line_;
   std::optional<double> next_stamp_;
   std::optional<double> last_stamp_;

@@ -109,7 +109,7 @@ CanError decodeCanPacket(const std::vector<uint8_t>& b, CanPacket* out) {
   return CanError::kNone;
 }
 
-CanPacket makeCanPacket(uint8_t src, uint16_t seq, double tol_sec, double lat_deg, double lon_deg,
+CanPacket makeCanPacket(uint8_t src, uint16_t seq, double tol_s, double lat_deg, double lon_deg,
                         double depth_m, uint8_t flags, uint8_t clock_mode) {
   CanPacket p;
   p.src = src;
@@ -123,7 +123,7 @@ CanPacket makeCanPacket(uint8_t src, uint16_t seq, double tol_sec, double lat_de
     depth_m = 0.0;
     flags = static_cast<uint8_t>(flags & ~kFlagDepthValid);
   }
-  p.tol_us = std::llround(tol_sec * 1e6);
+  p.tol_us = std::llround(tol_s * 1e6);
   p.lat_e7 = static_cast<int32_t>(std::lround(lat_deg * 1e7));
   p.lon_e7 = static_cast<int32_t>(std::lround(lon_deg * 1e7));
   p.depth_mm = static_cast<int32_t>(std::lround(depth_m * 1e3));

@@ -244,8 +244,8 @@ struct JsonVisitor {
 
 }  // namespace
 
-std::string sentenceToJson(const Sentence& s, double ref_sec) {
-  return std::visit(JsonVisitor{ref_sec}, s).str();
+std::string sentenceToJson(const Sentence& s, double ref_s) {
+  return std::visit(JsonVisitor{ref_s}, s).str();
 }
 
 std::string decodeLineToJson(const std::string& in, const DecodeOptions& opt) {
@@ -254,7 +254,7 @@ std::string decodeLineToJson(const std::string& in, const DecodeOptions& opt) {
   if (l.kind == marine_io::LogLine::Kind::kBadStamp) {
     return j.add("ok", false).add("error", "bad_timestamp").str();
   }
-  const double ref = l.stamp_sec ? *l.stamp_sec : opt.default_date_sec;
+  const double ref = l.stamp_sec ? *l.stamp_sec : opt.default_date_s;
   auto fail = [&](const std::string& why) {
     j.add("ok", false);
     if (l.stamp_sec) j.addFixed("log_time", *l.stamp_sec, 6);

@@ -38,9 +38,9 @@ std::vector<std::string> ModemEngine::startupLines() const {
   return lines;
 }
 
-std::string ModemEngine::clockSetLine(double next_second_sec) const {
-  if (p_.mm2) return serialize(Tms{next_second_sec, 0});
-  return serialize(Clk{false, next_second_sec});
+std::string ModemEngine::clockSetLine(double next_second_s) const {
+  if (p_.mm2) return serialize(Tms{next_second_s, 0});
+  return serialize(Clk{false, next_second_s});
 }
 
 std::string ModemEngine::keepAliveLine() const {
@@ -51,20 +51,20 @@ std::string ModemEngine::keepAliveLine() const {
 void ModemEngine::onClockSetSent() {
   if (!own_clock_.lastObservedSynced()) {
     own_clock_.forgetSync();
-    stats_.clock_last_sync_sec = 0.0;
+    stats_.clock_last_sync_s = 0.0;
   }
 }
 
 // Every $CAXST (own), $CACST and $CATOA reports this modem's clock mode.
-void ModemEngine::observeOwnClock(int raw_mode, double host_sec) {
+void ModemEngine::observeOwnClock(int raw_mode, double host_s) {
   own_clock_mode_ = raw_mode;
   stats_.last_clock_mode = raw_mode;
   const ClockStatus cs = decodeClockMode(raw_mode, p_.clock_format);
-  if (own_clock_.observe(cs.pps_synced, host_sec) && out_.status) {
+  if (own_clock_.observe(cs.pps_synced, host_s) && out_.status) {
     out_.status("warn", fmt("modem clock lost PPS sync (mode %.0f); ranges are inflated for drift",
                             raw_mode));
   }
-  if (own_clock_.lastSyncSec()) stats_.clock_last_sync_sec = *own_clock_.lastSyncSec();
+  if (own_clock_.lastSyncSec()) stats_.clock_last_sync_s = *own_clock_.lastSyncSec();
 }
 
 void ModemEngine::send(const std::string& line) {
@@ -72,7 +72,7 @@ void ModemEngine::send(const std::string& line) {
   if (out_.send) out_.send(line);
 }
 
-void ModemEngine::onLine(const std::string& line, double host_sec) {
+void ModemEngine::onLine(const std::string& line, double host_s) {
   ++stats_.rx_lines;
   NmeaSentence ns;
   using marine_io::FrameError;
@@ -96,26 +96,26 @@ void ModemEngine::onLine(const std::string& line, double host_sec) {
       out_.status("warn", std::string("parse error ") + sentenceErrorName(pe) + ": " + detail);
     return;
   }
-  handle(s, host_sec);
+  handle(s, host_s);
 }
 
-void ModemEngine::handle(const Sentence& s, double host_sec) {
+void ModemEngine::handle(const Sentence& s, double host_s) {
   if (const auto* r = std::get_if<Rxd>(&s)) {
-    onRxd(*r, host_sec);
+    onRxd(*r, host_s);
   } else if (const auto* c = std::get_if<Cst>(&s)) {
-    onCst(*c, host_sec);
+    onCst(*c, host_s);
   } else if (const auto* d = std::get_if<Drq>(&s)) {
-    onDrq(*d, host_sec);
+    onDrq(*d, host_s);
   } else if (const auto* x = std::get_if<Xst>(&s)) {
     if (x->src == p_.modem_id) {
-      observeOwnClock(x->toa_mode, host_sec);
+      observeOwnClock(x->toa_mode, host_s);
       if (predicted_tol_ && p_.role == Role::kShip) {
-        stats_.last_xst_tol_error_sec = x->time - *predicted_tol_;
-        if (std::fabs(stats_.last_xst_tol_error_sec) > p_.tol_check_tolerance_sec) {
+        stats_.last_xst_tol_error_s = x->time - *predicted_tol_;
+        if (std::fabs(stats_.last_xst_tol_error_s) > p_.tol_check_tolerance_s) {
           ++stats_.tol_mismatch;
           if (out_.status) {
             out_.status("warn", fmt("CAXST time differs from the TOL sent by %.6f s",
-                                    stats_.last_xst_tol_error_sec));
+                                    stats_.last_xst_tol_error_s));
           }
         }
         predicted_tol_.reset();
@@ -131,24 +131,24 @@ void ModemEngine::handle(const Sentence& s, double host_sec) {
       ++stats_.reboots;
       // A restarted modem clock does not descend from the last sync.
       own_clock_.forgetSync();
-      stats_.clock_last_sync_sec = 0.0;
+      stats_.clock_last_sync_s = 0.0;
       if (out_.status) out_.status("warn", "modem rebooted ($CAREV,INIT)");
     } else if (v->ident == "AUV") {
       stats_.firmware = v->version;
     }
   } else if (const auto* k = std::get_if<Clk>(&s)) {
-    if (k->from_modem) stats_.modem_clock_skew_sec = k->time - std::floor(host_sec);
+    if (k->from_modem) stats_.modem_clock_skew_s = k->time - std::floor(host_s);
   } else if (const auto* q = std::get_if<TmqReply>(&s)) {
     // goby: the MM2 answers about half a second after the second it reports.
-    stats_.modem_clock_skew_sec = q->time + 0.5 - host_sec;
+    stats_.modem_clock_skew_s = q->time + 0.5 - host_s;
   } else if (const auto* t = std::get_if<Toa>(&s)) {
-    observeOwnClock(t->toa_mode, host_sec);
+    observeOwnClock(t->toa_mode, host_s);
   } else if (std::get_if<Unknown>(&s)) {
     ++stats_.unknown_sentences;
   }
 }
 
-void ModemEngine::onSlot(const Slot& slot, const SlotEvent& ev, double host_sec) {
+void ModemEngine::onSlot(const Slot& slot, const SlotEvent& ev, double host_s) {
   if (slot.src != p_.modem_id) return;
   if (slot.type == SlotType::kCanDownlink && p_.role == Role::kShip) {
     Cyc c;
@@ -159,7 +159,7 @@ void ModemEngine::onSlot(const Slot& slot, const SlotEvent& ev, double host_sec)
     // SNV=1 launches on a PPS edge after the cycle init; which edge is configurable (B.8 item 2).
     // max() guards the scheduler's microsecond tolerance just before a whole-second start.
     predicted_tol_ =
-        std::floor(std::max(host_sec, ev.start_sec)) + p_.snv_launch_delay_sec + p_.tol_offset_sec;
+        std::floor(std::max(host_s, ev.start_s)) + p_.snv_launch_delay_s + p_.tol_offset_s;
     send(serialize(c));
   } else if (slot.type == SlotType::kAuvStatus && p_.role == Role::kVehicle) {
     Cyc c;
@@ -173,7 +173,7 @@ void ModemEngine::onSlot(const Slot& slot, const SlotEvent& ev, double host_sec)
   }
 }
 
-void ModemEngine::onDrq(const Drq& d, double host_sec) {
+void ModemEngine::onDrq(const Drq& d, double host_s) {
   if (d.src != p_.modem_id) return;
   Txd t;
   t.src = d.src;
@@ -181,7 +181,7 @@ void ModemEngine::onDrq(const Drq& d, double host_sec) {
   t.ack = 0;
   if (p_.role == Role::kShip && predicted_tol_) {
     uint8_t flags = kFlagDepthValid;
-    const bool fix_ok = fix_.valid && std::fabs(host_sec - fix_.stamp_sec) <= p_.max_fix_age_sec;
+    const bool fix_ok = fix_.valid && std::fabs(host_s - fix_.stamp_s) <= p_.max_fix_age_s;
     if (fix_ok) flags |= kFlagPositionValid;
     const ClockStatus cs = decodeClockMode(own_clock_mode_, p_.clock_format);
     if (cs.pps_synced) flags |= kFlagPpsSynced;
@@ -203,7 +203,7 @@ void ModemEngine::onDrq(const Drq& d, double host_sec) {
   send(serialize(t));
 }
 
-void ModemEngine::onRxd(const Rxd& r, double host_sec) {
+void ModemEngine::onRxd(const Rxd& r, double host_s) {
   if (p_.role != Role::kVehicle) return;
   if (r.dest != p_.modem_id && r.dest != 0) return;
   if (p_.accepted_src.count(r.src) == 0) {
@@ -229,26 +229,26 @@ void ModemEngine::onRxd(const Rxd& r, double host_sec) {
   // modems may run firmware with different clock-mode formats.
   const bool sender_synced = (pkt.flags & kFlagPpsSynced) != 0;
   ClockSyncTracker& sc = sender_clocks_[pkt.src];
-  if (sc.observe(sender_synced, host_sec) && out_.status) {
+  if (sc.observe(sender_synced, host_s) && out_.status) {
     out_.status("warn",
                 fmt("sender %.0f clock lost PPS sync; ranges are inflated for drift", pkt.src));
   }
-  if (sc.lastSyncSec()) stats_.sender_clock_last_sync_sec[pkt.src] = *sc.lastSyncSec();
+  if (sc.lastSyncSec()) stats_.sender_clock_last_sync_s[pkt.src] = *sc.lastSyncSec();
   if (p_.require_sender_sync && !sender_synced) {
     ++stats_.rejected_clock;
     return;
   }
   ++stats_.can_rx;
-  pending_pkt_ = PendingPacket{pkt, r.dest, host_sec, sc.lastSyncSec()};
+  pending_pkt_ = PendingPacket{pkt, r.dest, host_s, sc.lastSyncSec()};
   tryPair();
 }
 
-void ModemEngine::onCst(const Cst& c, double host_sec) {
-  observeOwnClock(c.toa_mode, host_sec);
+void ModemEngine::onCst(const Cst& c, double host_s) {
+  observeOwnClock(c.toa_mode, host_s);
   if (c.mode == 1) ++stats_.modem_bad_crc;
   if (c.mode == 2) ++stats_.packet_timeouts;
   if (p_.role != Role::kVehicle || c.mode != 0) return;
-  pending_cst_ = PendingCst{c, host_sec, own_clock_.lastSyncSec()};
+  pending_cst_ = PendingCst{c, host_s, own_clock_.lastSyncSec()};
   tryPair();
 }
 
@@ -257,10 +257,10 @@ void ModemEngine::tryPair() {
   const PendingPacket pp = *pending_pkt_;
   const PendingCst pc = *pending_cst_;
   if (pc.cst.src != pp.pkt.src) return;
-  if (std::fabs(pc.host_sec - pp.host_sec) > p_.pair_timeout_sec) {
+  if (std::fabs(pc.host_s - pp.host_s) > p_.pair_timeout_s) {
     // Keep whichever is newer; the older one has lost its partner.
     ++stats_.rejected_other;
-    if (pc.host_sec > pp.host_sec) {
+    if (pc.host_s > pp.host_s) {
       pending_pkt_.reset();
     } else {
       pending_cst_.reset();
@@ -270,7 +270,7 @@ void ModemEngine::tryPair() {
   pending_pkt_.reset();
   pending_cst_.reset();
   const double toa_modem =
-      pc.cst.toa_has_date ? pc.cst.toa : resolveTimeOfDay(pc.cst.toa, pc.host_sec);
+      pc.cst.toa_has_date ? pc.cst.toa : resolveTimeOfDay(pc.cst.toa, pc.host_s);
   const ClockStatus clock = decodeClockMode(pc.cst.toa_mode, p_.clock_format);
   const bool sender_synced = (pp.pkt.flags & kFlagPpsSynced) != 0;
   // Clocks first, so a clock that cannot time the range is counted as such, not as the
@@ -283,17 +283,17 @@ void ModemEngine::tryPair() {
     oe = OwttError::kNotPpsSynced;  // its name says "receiver" already
   } else {
     which = "receiver ";
-    oe = clockRangeVariance(clock.pps_synced, pc.receiver_last_sync_sec, pc.host_sec, sound_speed_,
+    oe = clockRangeVariance(clock.pps_synced, pc.receiver_last_sync_s, pc.host_s, sound_speed_,
                             p_.owtt, &var_rx);
   }
   if (oe == OwttError::kNone) {
     which = "sender ";
-    oe = clockRangeVariance(sender_synced, pp.sender_last_sync_sec, pp.host_sec, sound_speed_,
-                            p_.owtt, &var_tx);
+    oe = clockRangeVariance(sender_synced, pp.sender_last_sync_s, pp.host_s, sound_speed_, p_.owtt,
+                            &var_tx);
   }
   if (oe == OwttError::kNone) {
     which = "";
-    oe = resolveTravelTime(pp.pkt.tolSec(), toa_modem, pc.host_sec, clock, p_.owtt, &tt);
+    oe = resolveTravelTime(pp.pkt.tolSec(), toa_modem, pc.host_s, clock, p_.owtt, &tt);
   }
   if (oe != OwttError::kNone) {
     if (oe == OwttError::kNotPpsSynced || oe == OwttError::kUtcBad) {
@@ -311,11 +311,11 @@ void ModemEngine::tryPair() {
     return;
   }
   OwttResult r;
-  r.tol_sec = pp.pkt.tolSec();
-  r.toa_sec = r.tol_sec + tt;
+  r.tol_s = pp.pkt.tolSec();
+  r.toa_s = r.tol_s + tt;
   r.src = pp.pkt.src;
   r.dest = pp.dest;
-  r.travel_time_sec = tt;
+  r.travel_time_s = tt;
   r.sound_speed_mps = sound_speed_;
   r.range_m = tt * sound_speed_;
   // The two clocks' errors are independent: their variances add.
@@ -337,7 +337,7 @@ void ModemEngine::tryPair() {
   r.seq = pp.pkt.seq;
   ++stats_.ranges;
   if (r.clock_degraded) ++stats_.ranges_clock_degraded;
-  stats_.last_toa_host_sec = pc.host_sec;
+  stats_.last_toa_host_s = pc.host_s;
   if (out_.range) out_.range(r);
 }
 

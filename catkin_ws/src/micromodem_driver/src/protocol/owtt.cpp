@@ -42,28 +42,27 @@ const char* owttErrorName(OwttError e) {
   return "unknown";
 }
 
-OwttError resolveTravelTime(double tol_sec, double toa_modem_sec, double host_rx_sec,
-                            const ClockStatus& clock, const OwttParams& p,
-                            double* travel_time_sec) {
-  if (!std::isfinite(tol_sec) || !std::isfinite(toa_modem_sec) || !std::isfinite(host_rx_sec)) {
+OwttError resolveTravelTime(double tol_s, double toa_modem_s, double host_rx_s,
+                            const ClockStatus& clock, const OwttParams& p, double* travel_time_s) {
+  if (!std::isfinite(tol_s) || !std::isfinite(toa_modem_s) || !std::isfinite(host_rx_s)) {
     return OwttError::kNotFinite;
   }
   if (p.require_pps && !clock.pps_synced) return OwttError::kNotPpsSynced;
   if (p.require_utc_good && !clock.utc_good) return OwttError::kUtcBad;
   double tt = 0.0;
   if (clock.utc_good) {
-    tt = toa_modem_sec - tol_sec;
+    tt = toa_modem_s - tol_s;
   } else {
     // Differences of large epochs lose only ~0.1 us in double; fine against 1 m = 0.7 ms.
-    const double diff = toa_modem_sec - tol_sec;
+    const double diff = toa_modem_s - tol_s;
     const double frac = diff - std::floor(diff);
-    const double approx = host_rx_sec - p.host_rx_latency_sec - tol_sec;
+    const double approx = host_rx_s - p.host_rx_latency_s - tol_s;
     const double k = std::round(approx - frac);
     tt = frac + k;
-    if (std::fabs(approx - tt) > p.max_host_error_sec) return OwttError::kAmbiguous;
+    if (std::fabs(approx - tt) > p.max_host_error_s) return OwttError::kAmbiguous;
   }
-  if (!(tt >= p.min_travel_time_sec && tt <= p.max_travel_time_sec)) return OwttError::kOutOfRange;
-  *travel_time_sec = tt;
+  if (!(tt >= p.min_travel_time_s && tt <= p.max_travel_time_s)) return OwttError::kOutOfRange;
+  *travel_time_s = tt;
   return OwttError::kNone;
 }
 

@@ -45,8 +45,8 @@ bool slotTypeFromName(const std::string& n, SlotType* t) {
 
 TdmaConfig paperTable2(int ship_id, int auv_id) {
   TdmaConfig c;
-  c.cycle_sec = 30.0;
-  c.max_skew_sec = 2.0;
+  c.cycle_s = 30.0;
+  c.max_skew_s = 2.0;
   c.slots = {
       {0.0, 5.0, SlotType::kAuvStatus, auv_id, ship_id, 1},
       {5.0, 5.0, SlotType::kCanDownlink, ship_id, 0, 1},
@@ -63,50 +63,48 @@ bool validateTdma(const TdmaConfig& c, std::string* error) {
     if (error) *error = m;
     return false;
   };
-  if (!(c.cycle_sec >= 1.0 && c.cycle_sec <= kSecondsPerDay)) return fail("cycle_sec out of range");
-  if (!(c.max_skew_sec > 0.0 && c.max_skew_sec < c.cycle_sec))
-    return fail("max_skew_sec out of range");
+  if (!(c.cycle_s >= 1.0 && c.cycle_s <= kSecondsPerDay)) return fail("cycle_s out of range");
+  if (!(c.max_skew_s > 0.0 && c.max_skew_s < c.cycle_s)) return fail("max_skew_s out of range");
   if (c.slots.empty()) return fail("no slots");
   double prev_end = 0.0;
   for (std::size_t i = 0; i < c.slots.size(); ++i) {
     const Slot& s = c.slots[i];
     const std::string tag = "slot " + std::to_string(i) + ": ";
-    if (!(s.offset_sec >= 0.0) || !(s.duration_sec > 0.0)) return fail(tag + "bad offset/duration");
-    if (s.offset_sec + kEps < prev_end) return fail(tag + "overlaps the previous slot");
-    if (s.offset_sec + s.duration_sec > c.cycle_sec + kEps)
-      return fail(tag + "ends after the cycle");
+    if (!(s.offset_s >= 0.0) || !(s.duration_s > 0.0)) return fail(tag + "bad offset/duration");
+    if (s.offset_s + kEps < prev_end) return fail(tag + "overlaps the previous slot");
+    if (s.offset_s + s.duration_s > c.cycle_s + kEps) return fail(tag + "ends after the cycle");
     if (s.src < 0 || s.src > 127 || s.dest < 0 || s.dest > 127) return fail(tag + "bad src/dest");
     if (s.rate < 0 || s.rate > 6) return fail(tag + "bad rate");
-    prev_end = s.offset_sec + s.duration_sec;
+    prev_end = s.offset_s + s.duration_s;
   }
   return true;
 }
 
 double TdmaSchedule::cycleStart(double t) const {
   const double day0 = startOfDay(t);
-  return day0 + std::floor((t - day0 + kEps) / c_.cycle_sec) * c_.cycle_sec;
+  return day0 + std::floor((t - day0 + kEps) / c_.cycle_s) * c_.cycle_s;
 }
 
 SlotEvent TdmaSchedule::nextSlotAtOrAfter(double t) const {
   double day0 = startOfDay(t);
-  double k = std::floor((t - day0 + kEps) / c_.cycle_sec);
+  double k = std::floor((t - day0 + kEps) / c_.cycle_s);
   // Two days of cycles is more than enough to find a slot in any valid config.
   for (int guard = 0; guard < 200000; ++guard) {
-    const double cs = day0 + k * c_.cycle_sec;
+    const double cs = day0 + k * c_.cycle_s;
     if (cs >= day0 + kSecondsPerDay - kEps) {
       day0 += kSecondsPerDay;
       k = 0;
       continue;
     }
     for (std::size_t i = 0; i < c_.slots.size(); ++i) {
-      const double st = cs + c_.slots[i].offset_sec;
+      const double st = cs + c_.slots[i].offset_s;
       if (st >= day0 + kSecondsPerDay - kEps) break;  // cut by midnight
       if (st + kEps >= t) {
         SlotEvent e;
         e.index = i;
-        e.start_sec = st;
-        e.end_sec = std::fmin(st + c_.slots[i].duration_sec, day0 + kSecondsPerDay);
-        e.cycle_start_sec = cs;
+        e.start_s = st;
+        e.end_s = std::fmin(st + c_.slots[i].duration_s, day0 + kSecondsPerDay);
+        e.cycle_start_s = cs;
         return e;
       }
     }
@@ -119,8 +117,8 @@ std::optional<SlotEvent> TdmaSchedule::slotAt(double t) const {
   const double cs = cycleStart(t);
   const double day_end = startOfDay(t + kEps) + kSecondsPerDay;
   for (std::size_t i = 0; i < c_.slots.size(); ++i) {
-    const double st = cs + c_.slots[i].offset_sec;
-    const double en = std::fmin(st + c_.slots[i].duration_sec, day_end);
+    const double st = cs + c_.slots[i].offset_s;
+    const double en = std::fmin(st + c_.slots[i].duration_s, day_end);
     if (t + kEps >= st && t < en - kEps) return SlotEvent{i, st, en, cs};
   }
   return std::nullopt;
@@ -128,32 +126,32 @@ std::optional<SlotEvent> TdmaSchedule::slotAt(double t) const {
 
 std::optional<SlotEvent> TdmaScheduler::poll(double now) {
   if (!std::isfinite(now)) return std::nullopt;
-  const double skew = s_.config().max_skew_sec;
+  const double skew = s_.config().max_skew_s;
   if (!next_) {
     next_ = s_.nextSlotAtOrAfter(now);
     // Join mid-cycle, but only at a slot we can still start on time.
-    if (now - next_->start_sec > skew) next_ = s_.nextSlotAtOrAfter(now + kEps);
+    if (now - next_->start_s > skew) next_ = s_.nextSlotAtOrAfter(now + kEps);
   }
   // A backwards jump larger than the guard: the pending slot is far in the future.
-  if (next_->start_sec - now > s_.config().cycle_sec + skew) {
+  if (next_->start_s - now > s_.config().cycle_s + skew) {
     ++stats_.resyncs;
     next_ = s_.nextSlotAtOrAfter(now);
     return std::nullopt;
   }
-  if (now + kEps < next_->start_sec) return std::nullopt;
-  if (now - next_->start_sec > skew) {
+  if (now + kEps < next_->start_s) return std::nullopt;
+  if (now - next_->start_s > skew) {
     ++stats_.resyncs;
     next_ = s_.nextSlotAtOrAfter(now);
     return std::nullopt;
   }
   const SlotEvent fire = *next_;
-  next_ = s_.nextSlotAtOrAfter(fire.start_sec + 10 * kEps);
+  next_ = s_.nextSlotAtOrAfter(fire.start_s + 10 * kEps);
   ++stats_.fired;
   return fire;
 }
 
 double TdmaScheduler::nextStart() const {
-  return next_ ? next_->start_sec : std::numeric_limits<double>::quiet_NaN();
+  return next_ ? next_->start_s : std::numeric_limits<double>::quiet_NaN();
 }
 
 TdmaRunner::TdmaRunner(TdmaSchedule s, Clock clock, Callback cb)

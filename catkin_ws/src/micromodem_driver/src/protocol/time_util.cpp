@@ -47,28 +47,28 @@ bool parseHhmmss(const std::string& s, double* sec_of_day) {
   return true;
 }
 
-bool parseYyyymmdd(const std::string& s, double* epoch_sec) {
+bool parseYyyymmdd(const std::string& s, double* epoch_s) {
   if (s.size() != 8 || !allDigits(s, 0, 8)) return false;
   CivilTime c;
   c.year = num(s, 0, 4);
   c.month = num(s, 4, 2);
   c.day = num(s, 6, 2);
   if (!isValidCivil(c)) return false;
-  *epoch_sec = civilToEpoch(c);
+  *epoch_s = civilToEpoch(c);
   return true;
 }
 
-bool parseCompactDateTime(const std::string& s, double* epoch_sec) {
+bool parseCompactDateTime(const std::string& s, double* epoch_s) {
   if (!allDigits(s, 0, 14)) return false;
   double midnight = 0.0;
   double sod = 0.0;
   if (!parseYyyymmdd(s.substr(0, 8), &midnight)) return false;
   if (!parseHhmmss(s.substr(8), &sod)) return false;
-  *epoch_sec = midnight + sod;
+  *epoch_s = midnight + sod;
   return true;
 }
 
-bool parseIso8601(const std::string& in, double* epoch_sec) {
+bool parseIso8601(const std::string& in, double* epoch_s) {
   std::string s = in;
   if (!s.empty() && (s.back() == 'Z' || s.back() == 'z')) s.pop_back();
   if (s.size() < 19 || !allDigits(s, 0, 4) || s[4] != '-' || !allDigits(s, 5, 2) || s[7] != '-' ||
@@ -86,14 +86,14 @@ bool parseIso8601(const std::string& in, double* epoch_sec) {
   if (!parseFraction(s, 19, &frac)) return false;
   c.second = num(s, 17, 2) + frac;
   if (!isValidCivil(c)) return false;
-  *epoch_sec = civilToEpoch(c);
+  *epoch_s = civilToEpoch(c);
   return true;
 }
 
-std::string formatHhmmss(double epoch_sec, int decimals) {
+std::string formatHhmmss(double epoch_s, int decimals) {
   // Integer microseconds avoid printing x.999999 for a value stored as x+1 - 1 ulp.
   const int64_t us_per_day = 86400LL * 1000000LL;
-  int64_t rem = std::llround(epoch_sec * 1e6) % us_per_day;
+  int64_t rem = std::llround(epoch_s * 1e6) % us_per_day;
   if (rem < 0) rem += us_per_day;
   const int64_t sec = rem / 1000000;
   const int64_t frac_us = rem % 1000000;
@@ -114,19 +114,19 @@ std::string formatHhmmss(double epoch_sec, int decimals) {
   return buf;
 }
 
-std::string formatYyyymmdd(double epoch_sec) {
-  const CivilTime c = epochToCivil(epoch_sec);
+std::string formatYyyymmdd(double epoch_s) {
+  const CivilTime c = epochToCivil(epoch_s);
   char buf[16];
   std::snprintf(buf, sizeof(buf), "%04d%02d%02d", c.year, c.month, c.day);
   return buf;
 }
 
-std::string formatCompactDateTime(double epoch_sec) {
-  return formatYyyymmdd(epoch_sec) + formatHhmmss(epoch_sec, 6);
+std::string formatCompactDateTime(double epoch_s) {
+  return formatYyyymmdd(epoch_s) + formatHhmmss(epoch_s, 6);
 }
 
-std::string formatIso8601(double epoch_sec) {
-  const CivilTime c = epochToCivil(std::floor(epoch_sec));
+std::string formatIso8601(double epoch_s) {
+  const CivilTime c = epochToCivil(std::floor(epoch_s));
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%04d-%02d-%02dT%02d:%02d:%02dZ", c.year, c.month, c.day, c.hour,
                 c.minute, static_cast<int>(c.second));

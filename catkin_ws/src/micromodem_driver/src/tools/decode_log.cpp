@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   std::string path;
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--date") == 0 && i + 1 < argc) {
-      if (!mp::parseIso8601(std::string(argv[++i]) + "T00:00:00Z", &opt.default_date_sec)) {
+      if (!mp::parseIso8601(std::string(argv[++i]) + "T00:00:00Z", &opt.default_date_s)) {
         std::fprintf(stderr, "decode_log: --date wants YYYY-MM-DD\n");
         return 2;
       }

@@ -70,11 +70,11 @@ CanError decodeCanPacket(const std::vector<uint8_t>& bytes, CanPacket* out);
 
 /**
  * @brief Build a packet from double-valued inputs, rounding to the wire resolution.
- * @param tol_sec time of launch, UTC epoch seconds
+ * @param tol_s time of launch, UTC epoch seconds
  * @param lat_deg latitude, deg (WGS-84), @param lon_deg longitude, deg
  * @param depth_m transducer depth, m, positive down
  */
-CanPacket makeCanPacket(uint8_t src, uint16_t seq, double tol_sec, double lat_deg, double lon_deg,
+CanPacket makeCanPacket(uint8_t src, uint16_t seq, double tol_s, double lat_deg, double lon_deg,
                         double depth_m, uint8_t flags, uint8_t clock_mode);
 
 }  // namespace protocol

@@ -17,7 +17,7 @@ struct DecodeOptions {
   bool require_checksum = true;
   /// Date used for time-of-day-only fields when the line has no timestamp prefix: UTC epoch
   /// seconds of any instant that day, or a negative value for "unknown".
-  double default_date_sec = -1.0;
+  double default_date_s = -1.0;
   std::size_t max_line_length = marine_io::kDefaultMaxLineLength;  ///< bytes; longer: "too_long"
 };
 
@@ -34,9 +34,9 @@ struct DecodeOptions {
  */
 std::string decodeLineToJson(const std::string& line, const DecodeOptions& opt);
 
-/// JSON object of one parsed sentence (without `ok`), times resolved against @p ref_sec
+/// JSON object of one parsed sentence (without `ok`), times resolved against @p ref_s
 /// (negative = unknown date).
-std::string sentenceToJson(const Sentence& s, double ref_sec);
+std::string sentenceToJson(const Sentence& s, double ref_s);
 
 }  // namespace protocol
 }  // namespace micromodem_driver

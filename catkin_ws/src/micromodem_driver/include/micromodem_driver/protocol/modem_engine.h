@@ -41,11 +41,11 @@ struct EngineParams {
   std::vector<std::pair<std::string, std::string>> nvram;  ///< $CCCFG sent at start-up
 
   // Ship role.
-  double snv_launch_delay_sec = 1.0;      ///< TOL = floor(time $CCCYC sent) + this (s) [uncertain]
-  double tol_offset_sec = 0.0;            ///< fixed extra launch latency (s) [uncertain]
-  double tol_check_tolerance_sec = 0.01;  ///< $CAXST vs predicted TOL before counting a mismatch
-  double transducer_depth_m = 1.0;        ///< ship transducer depth, positive down (m)
-  double max_fix_age_sec = 2.0;           ///< older GPS fixes are sent flagged invalid (s)
+  double snv_launch_delay_s = 1.0;      ///< TOL = floor(time $CCCYC sent) + this (s) [uncertain]
+  double tol_offset_s = 0.0;            ///< fixed extra launch latency (s) [uncertain]
+  double tol_check_tolerance_s = 0.01;  ///< $CAXST vs predicted TOL before counting a mismatch
+  double transducer_depth_m = 1.0;      ///< ship transducer depth, positive down (m)
+  double max_fix_age_s = 2.0;           ///< older GPS fixes are sent flagged invalid (s)
 
   // Vehicle role.
   std::set<int> accepted_src;  ///< CAN packets from other ids are dropped; empty = none
@@ -57,7 +57,7 @@ struct EngineParams {
   double max_abs_doppler_mps = 3.0;      ///< |dop| above this marks range-rate invalid (m/s)
   double range_sigma_m = 0.0;            ///< published range SD (m); 0 = estimator default
   double range_rate_sigma_mps = 0.0;     ///< published range-rate SD (m/s); 0 = estimator default
-  double pair_timeout_sec = 3.0;         ///< max gap between $CARXD and its $CACST (s)
+  double pair_timeout_s = 3.0;           ///< max gap between $CARXD and its $CACST (s)
   double sound_speed_mps = 1500.0;       ///< initial sound speed (m/s)
 
   /// Base range SD (m) under the clock term of a range from an unsynced clock when
@@ -68,11 +68,11 @@ struct EngineParams {
 
 /// One OWTT range ready to publish.
 struct OwttResult {
-  double tol_sec = 0.0;  ///< UTC epoch (s)
-  double toa_sec = 0.0;  ///< UTC epoch (s)
+  double tol_s = 0.0;  ///< UTC epoch (s)
+  double toa_s = 0.0;  ///< UTC epoch (s)
   int src = 0;
   int dest = 0;
-  double travel_time_sec = 0.0;
+  double travel_time_s = 0.0;
   double sound_speed_mps = 0.0;
   double range_m = 0.0;
   double range_variance = 0.0;  ///< m^2; 0 = estimator default (synced clocks, range_sigma_m 0)
@@ -92,7 +92,7 @@ struct OwttResult {
 /// Latest ship GPS fix, from the glue.
 struct ShipFix {
   bool valid = false;
-  double stamp_sec = 0.0;  ///< UTC epoch (s)
+  double stamp_s = 0.0;  ///< UTC epoch (s)
   double lat_deg = 0.0;
   double lon_deg = 0.0;
 };
@@ -121,18 +121,18 @@ struct EngineStats {
   uint64_t modem_errors = 0;    ///< $CAERR
   uint64_t reboots = 0;         ///< $CAREV,INIT
   int last_clock_mode = -1;
-  double last_toa_host_sec = 0.0;  ///< host time of the last TOA used (0 = never)
-  double last_xst_tol_error_sec = 0.0;
-  double modem_clock_skew_sec = 0.0;  ///< modem minus host, from the last clock reply
+  double last_toa_host_s = 0.0;  ///< host time of the last TOA used (0 = never)
+  double last_xst_tol_error_s = 0.0;
+  double modem_clock_skew_s = 0.0;  ///< modem minus host, from the last clock reply
   std::string firmware;
 
   // Clock faults (clock_sync.h), either clock: this modem's or the sender's.
   uint64_t rejected_clock_never_synced = 0;  ///< a clock not synced and never seen synced
-  uint64_t rejected_clock_stale = 0;         ///< unsynced longer than owtt.max_unsynced_age_sec
+  uint64_t rejected_clock_stale = 0;         ///< unsynced longer than owtt.max_unsynced_age_s
   uint64_t ranges_clock_degraded = 0;        ///< ranges published with a clock-inflated variance
-  double clock_last_sync_sec = 0.0;  ///< host UTC (s) this modem was last seen synced; 0 = never
+  double clock_last_sync_s = 0.0;  ///< host UTC (s) this modem was last seen synced; 0 = never
   /// sender id -> host UTC (s) of its last packet flagged PPS-synced (vehicle)
-  std::map<int, double> sender_clock_last_sync_sec;
+  std::map<int, double> sender_clock_last_sync_s;
 };
 
 /// Callbacks the engine uses.
@@ -150,8 +150,8 @@ class ModemEngine {
   /// Lines to send once the port is open: NVRAM config and a keep-alive query.
   std::vector<std::string> startupLines() const;
 
-  /// Clock-set line carrying @p next_second_sec (a whole UTC second).
-  std::string clockSetLine(double next_second_sec) const;
+  /// Clock-set line carrying @p next_second_s (a whole UTC second).
+  std::string clockSetLine(double next_second_s) const;
 
   /// Keep-alive query line.
   std::string keepAliveLine() const;
@@ -168,12 +168,12 @@ class ModemEngine {
   /**
    * @brief Handle one raw line from the modem.
    * @param line text without CR/LF
-   * @param host_sec host UTC epoch (s) when the line was read (log time in replay)
+   * @param host_s host UTC epoch (s) when the line was read (log time in replay)
    */
-  void onLine(const std::string& line, double host_sec);
+  void onLine(const std::string& line, double host_s);
 
-  /// Handle a slot start; @p host_sec is the current host UTC time (s).
-  void onSlot(const Slot& slot, const SlotEvent& ev, double host_sec);
+  /// Handle a slot start; @p host_s is the current host UTC time (s).
+  void onSlot(const Slot& slot, const SlotEvent& ev, double host_s);
 
   /// Update the ship GPS fix.
   void setShipFix(const ShipFix& f) { fix_ = f; }
@@ -187,26 +187,26 @@ class ModemEngine {
 
  private:
   void send(const std::string& line);
-  void handle(const Sentence& s, double host_sec);
-  void onRxd(const Rxd& r, double host_sec);
-  void onCst(const Cst& c, double host_sec);
+  void handle(const Sentence& s, double host_s);
+  void onRxd(const Rxd& r, double host_s);
+  void onCst(const Cst& c, double host_s);
   void tryPair();
-  void onDrq(const Drq& d, double host_sec);
+  void onDrq(const Drq& d, double host_s);
 
-  void observeOwnClock(int raw_mode, double host_sec);
+  void observeOwnClock(int raw_mode, double host_s);
 
   // Each keeps its clock's last sync as of the line itself: a later line must not change the
   // age of the clock that timed this one.
   struct PendingPacket {
     CanPacket pkt;
     int dest = 0;
-    double host_sec = 0.0;
-    std::optional<double> sender_last_sync_sec;
+    double host_s = 0.0;
+    std::optional<double> sender_last_sync_s;
   };
   struct PendingCst {
     Cst cst;
-    double host_sec = 0.0;
-    std::optional<double> receiver_last_sync_sec;
+    double host_s = 0.0;
+    std::optional<double> receiver_last_sync_s;
   };
 
   EngineParams p_;

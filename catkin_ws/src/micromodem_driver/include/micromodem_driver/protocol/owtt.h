@@ -28,15 +28,15 @@ ClockStatus decodeClockMode(int raw, ClockModeFormat fmt);
 
 /// Parameters for travel-time resolution.
 struct OwttParams {
-  double min_travel_time_sec = 0.0;  ///< reject below this (s)
-  double max_travel_time_sec = 7.0;  ///< reject above this (s); ~10 km at 1500 m/s
+  double min_travel_time_s = 0.0;  ///< reject below this (s)
+  double max_travel_time_s = 7.0;  ///< reject above this (s); ~10 km at 1500 m/s
   /// Reject when the receiver clock is not PPS-synced (the strict mode). When false, a range
   /// from a clock that lost PPS is kept with its variance inflated by the drift since its last
-  /// sync (clock_sync.h), and refused past max_unsynced_age_sec or when it never synced.
+  /// sync (clock_sync.h), and refused past max_unsynced_age_s or when it never synced.
   bool require_pps = false;
-  bool require_utc_good = false;     ///< reject when the receiver clock's whole second is bad
-  double host_rx_latency_sec = 0.1;  ///< typical delay from TOA to the host reading $CACST (s)
-  double max_host_error_sec = 0.45;  ///< reject when host and modem disagree by more than this
+  bool require_utc_good = false;   ///< reject when the receiver clock's whole second is bad
+  double host_rx_latency_s = 0.1;  ///< typical delay from TOA to the host reading $CACST (s)
+  double max_host_error_s = 0.45;  ///< reject when host and modem disagree by more than this
   /// Rate error of a clock that lost PPS (s/s, dimensionless), taken as one standard deviation.
   /// 1e-6: a temperature-compensated crystal (TCXO) is specified to about +-1 ppm over
   /// temperature; an oven-controlled or atomic clock is 1e-8 or better.
@@ -44,7 +44,7 @@ struct OwttParams {
   /// Refuse ranges from a clock last PPS-synced longer ago than this (s). 600 s: at 1e-6 the
   /// clock term (0.9 m SD at 1500 m/s) has grown to about the 1 m range SD, and a constant-rate
   /// drift model is a guess that gets worse with time (the crystal warms or cools on a dive).
-  double max_unsynced_age_sec = 600.0;
+  double max_unsynced_age_s = 600.0;
 };
 
 /// Why a TOA/TOL pair did not give a travel time.
@@ -70,15 +70,15 @@ const char* owttErrorName(OwttError e);
  * time minus the expected reporting latency, which only has to be right to within half a
  * second.
  *
- * @param tol_sec time of launch, UTC epoch (s), from the CAN packet
- * @param toa_modem_sec TOA as printed by the receiving modem, epoch (s) on the modem clock
- * @param host_rx_sec host UTC time (s) when the line carrying the TOA was read
+ * @param tol_s time of launch, UTC epoch (s), from the CAN packet
+ * @param toa_modem_s TOA as printed by the receiving modem, epoch (s) on the modem clock
+ * @param host_rx_s host UTC time (s) when the line carrying the TOA was read
  * @param clock receiver clock status at TOA
  * @param p limits
- * @param travel_time_sec result (s)
+ * @param travel_time_s result (s)
  */
-OwttError resolveTravelTime(double tol_sec, double toa_modem_sec, double host_rx_sec,
-                            const ClockStatus& clock, const OwttParams& p, double* travel_time_sec);
+OwttError resolveTravelTime(double tol_s, double toa_modem_s, double host_rx_s,
+                            const ClockStatus& clock, const OwttParams& p, double* travel_time_s);
 
 // The sound-speed equations (Mackenzie, UNESCO) are marine_io's (marine_io/sound_speed.h).
 

@@ -36,8 +36,8 @@ bool slotTypeFromName(const std::string& name, SlotType* t);
 
 /// One slot of the cycle.
 struct Slot {
-  double offset_sec = 0.0;    ///< start, seconds after the cycle start
-  double duration_sec = 5.0;  ///< length (s)
+  double offset_s = 0.0;    ///< start, seconds after the cycle start
+  double duration_s = 5.0;  ///< length (s)
   SlotType type = SlotType::kReserved;
   int src = 0;   ///< transmitting modem id
   int dest = 0;  ///< destination id, 0 = broadcast
@@ -46,9 +46,9 @@ struct Slot {
 
 /// Whole TDMA configuration.
 struct TdmaConfig {
-  double cycle_sec = 30.0;    ///< cycle length (s)
-  double max_skew_sec = 2.0;  ///< a slot more than this late (or a clock jump) re-syncs instead
-  std::vector<Slot> slots;    ///< ordered by offset, non-overlapping
+  double cycle_s = 30.0;    ///< cycle length (s)
+  double max_skew_s = 2.0;  ///< a slot more than this late (or a clock jump) re-syncs instead
+  std::vector<Slot> slots;  ///< ordered by offset, non-overlapping
 };
 
 /**
@@ -62,10 +62,10 @@ bool validateTdma(const TdmaConfig& c, std::string* error);
 
 /// One scheduled occurrence of a slot.
 struct SlotEvent {
-  std::size_t index = 0;         ///< index into TdmaConfig::slots
-  double start_sec = 0.0;        ///< scheduled start, UTC epoch (s)
-  double end_sec = 0.0;          ///< scheduled end, UTC epoch (s)
-  double cycle_start_sec = 0.0;  ///< start of the containing cycle, UTC epoch (s)
+  std::size_t index = 0;       ///< index into TdmaConfig::slots
+  double start_s = 0.0;        ///< scheduled start, UTC epoch (s)
+  double end_s = 0.0;          ///< scheduled end, UTC epoch (s)
+  double cycle_start_s = 0.0;  ///< start of the containing cycle, UTC epoch (s)
 };
 
 /// Pure slot arithmetic.
@@ -98,7 +98,7 @@ struct SchedulerStats {
 /**
  * @brief Stateful scheduler: decide, from the current host UTC time, which slot to start.
  *
- * A slot fires when the clock has passed its scheduled start by at most max_skew_sec; the
+ * A slot fires when the clock has passed its scheduled start by at most max_skew_s; the
  * event carries the scheduled time, not the time poll() ran. Later than that, or when the clock
  * jumps backwards, the schedule re-syncs to the next future slot (goby AMAC 2 s rule).
  */
@@ -106,8 +106,8 @@ class TdmaScheduler {
  public:
   explicit TdmaScheduler(TdmaSchedule s) : s_(std::move(s)) {}
 
-  /// @param now_sec host UTC epoch (s). @return the slot to start now, if any.
-  std::optional<SlotEvent> poll(double now_sec);
+  /// @param now_s host UTC epoch (s). @return the slot to start now, if any.
+  std::optional<SlotEvent> poll(double now_s);
 
   /// Scheduled start of the next slot (UTC epoch s), or NaN before the first poll().
   double nextStart() const;

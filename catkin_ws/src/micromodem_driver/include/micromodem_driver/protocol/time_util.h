@@ -26,25 +26,25 @@ using marine_io::startOfDay;
 bool parseHhmmss(const std::string& s, double* sec_of_day);
 
 /// Parse `YYYYMMDD` to epoch seconds at UTC midnight.
-bool parseYyyymmdd(const std::string& s, double* epoch_sec);
+bool parseYyyymmdd(const std::string& s, double* epoch_s);
 
 /// Parse `YYYYMMDDhhmmss[.ffffff]` (CACST v6+ TOA) to epoch seconds.
-bool parseCompactDateTime(const std::string& s, double* epoch_sec);
+bool parseCompactDateTime(const std::string& s, double* epoch_s);
 
 /// Parse ISO-8601 `YYYY-MM-DDThh:mm:ss[.fff][Z]` (CCTMS/CATMQ) to epoch seconds.
-bool parseIso8601(const std::string& s, double* epoch_sec);
+bool parseIso8601(const std::string& s, double* epoch_s);
 
-/// Format seconds of day of @p epoch_sec as `hhmmss` plus @p decimals fractional digits.
-std::string formatHhmmss(double epoch_sec, int decimals);
+/// Format seconds of day of @p epoch_s as `hhmmss` plus @p decimals fractional digits.
+std::string formatHhmmss(double epoch_s, int decimals);
 
 /// Format as `YYYYMMDD`.
-std::string formatYyyymmdd(double epoch_sec);
+std::string formatYyyymmdd(double epoch_s);
 
 /// Format as `YYYYMMDDhhmmss.ffffff` (6 fractional digits, as pyacomms expects).
-std::string formatCompactDateTime(double epoch_sec);
+std::string formatCompactDateTime(double epoch_s);
 
 /// Format as `YYYY-MM-DDThh:mm:ssZ` (whole seconds, truncated).
-std::string formatIso8601(double epoch_sec);
+std::string formatIso8601(double epoch_s);
 
 }  // namespace protocol
 }  // namespace micromodem_driver

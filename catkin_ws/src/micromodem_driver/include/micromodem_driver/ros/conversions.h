@@ -6,7 +6,6 @@
 
 #include <can_msgs/OwttRange.h>
 #include <diagnostic_msgs/DiagnosticStatus.h>
-#include <ros/time.h>
 #include <sensor_msgs/NavSatFix.h>
 
 #include <string>
@@ -17,12 +16,6 @@
 
 namespace micromodem_driver {
 
-/// UTC epoch seconds to ros::Time; negative or non-finite input gives ros::Time(0).
-ros::Time toRosTime(double sec);
-
-/// ros::Time to UTC epoch seconds.
-double toSec(const ros::Time& t);
-
 /// OwttResult to message. Modem broadcast id 0 becomes the message's broadcast 255.
 /// @param frame_id frame of the receiving modem's transducer
 can_msgs::OwttRange toMsg(const protocol::OwttResult& r, const std::string& frame_id);
@@ -32,10 +25,10 @@ bool allFinite(const can_msgs::OwttRange& m);
 
 /**
  * @brief NavSatFix to the ship fix the CAN packet carries.
- * @param receive_sec host UTC (s), used as the stamp when the message stamp is zero
+ * @param receive_s host UTC (s), used as the stamp when the message stamp is zero
  * @return fix flagged invalid for STATUS_NO_FIX or non-finite lat/lon
  */
-protocol::ShipFix fromNavSatFix(const sensor_msgs::NavSatFix& f, double receive_sec);
+protocol::ShipFix fromNavSatFix(const sensor_msgs::NavSatFix& f, double receive_s);
 
 /// Everything the diagnostics need, gathered under the driver's lock.
 struct DiagInput {
@@ -44,8 +37,8 @@ struct DiagInput {
   protocol::EngineStats engine;
   marine_io::LinkStats link;
   protocol::SchedulerStats tdma;
-  double now_sec = 0.0;           ///< host UTC (s)
-  double toa_age_warn_sec = 120;  ///< vehicle: warn when the last TOA is older (s)
+  double now_s = 0.0;           ///< host UTC (s)
+  double toa_age_warn_s = 120;  ///< vehicle: warn when the last TOA is older (s)
   double sound_speed_mps = 0.0;
 };
 
