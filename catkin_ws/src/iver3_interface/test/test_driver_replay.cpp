@@ -2,27 +2,16 @@
 // port, with the file's times, and no writes.
 #include <gtest/gtest.h>
 
-#include <chrono>
-#include <functional>
 #include <mutex>
-#include <thread>
 
 #include "iver3_interface/driver/frontseat_driver.h"
 #include "marine_io/replay.h"
+#include "marine_io/testing/wait_for.h"
 
 using namespace iver3_interface::protocol;
 using namespace iver3_interface::driver;
 
-namespace {
-bool waitFor(const std::function<bool()>& cond, double timeout_s) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (std::chrono::steady_clock::now() < end) {
-    if (cond()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return cond();
-}
-}  // namespace
+using marine_io::testing::waitFor;
 
 TEST(Replay, TimestampedFileGoesThroughTheSamePath) {
   std::vector<std::pair<double, SentenceType>> got;
@@ -54,4 +43,36 @@ TEST(Replay, TimestampedFileGoesThroughTheSamePath) {
   EXPECT_EQ(st.rx_errors.at("checksum_mismatch"), 1u);
   HelmRequest r;
   EXPECT_EQ(d.submit(r).reason, "transport_read_only");
+}
+
+// The same log opened through the transport factory, as the glue opens it.
+TEST(Replay, OpenedFromAUrlThroughTheFactory) {
+  std::mutex mu;
+  std::vector<double> stamps;
+  FrontseatDriver::Callbacks cb;
+  cb.on_rx = [&](const ParseResult&, const std::string&, double t) {
+    std::lock_guard<std::mutex> l(mu);
+    stamps.push_back(t);
+  };
+  DriverConfig dc;
+  dc.silence_reconnect_s = 0.0;
+  std::string err;
+  ASSERT_TRUE(marine_io::parseTransportUrl("replay://" TEST_DATA_DIR "/replay_sample.txt?rate=0",
+                                           &dc.transport, &err))
+      << err;
+  auto d = FrontseatDriver::create(
+      dc, [](const HelmRequest&) { return OmpCommand{}; }, cb, &err);
+  ASSERT_TRUE(d) << err;
+  EXPECT_EQ("replay:" TEST_DATA_DIR "/replay_sample.txt", d->status().transport);
+  d->start();
+  ASSERT_TRUE(waitFor([&] { return d->status().finished; }, 5.0));
+  d->stop();
+  std::lock_guard<std::mutex> l(mu);
+  ASSERT_EQ(8u, stamps.size());
+  EXPECT_DOUBLE_EQ(1559743387.00, stamps[0]);
+
+  dc.transport = marine_io::TransportOptions();  // serial without a device
+  EXPECT_FALSE(FrontseatDriver::create(
+      dc, [](const HelmRequest&) { return OmpCommand{}; }, cb, &err));
+  EXPECT_NE(std::string::npos, err.find("device path")) << err;
 }

@@ -16,8 +16,10 @@
 
 #include "iver3_interface/ros/iver3_driver_ros.h"
 #include "marine_io/ros/rostest_main.h"
+#include "marine_io/testing/wait_for.h"
 
 using iver3_interface::Iver3DriverRos;
+using marine_io::testing::waitFor;
 
 namespace {
 void baseParams(ros::NodeHandle& p) {
@@ -35,14 +37,6 @@ std::string constructError(ros::NodeHandle& p) {
   return "";
 }
 
-bool waitFor(const std::function<bool()>& cond, double timeout_s) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
-  while (ros::WallTime::now() < end) {
-    if (cond()) return true;
-    ros::WallDuration(0.02).sleep();
-  }
-  return cond();
-}
 }  // namespace
 
 TEST(GlueParams, RequiredKeysAndRangesFailLoudly) {
@@ -94,6 +88,22 @@ TEST(GlueParams, RequiredKeysAndRangesFailLoudly) {
   v.setParam("limits/default_pitch_rad", 0.1);
   ASSERT_TRUE(iver3_interface::loadGlueParams(v, "test", &gp, &err)) << err;
   EXPECT_NEAR(gp.driver.link.limits.default_pitch_rad, 10.0 * M_PI / 180.0, 1e-12);
+
+  // ~url replaces ~transport/~port/~baud; a bad one names what is wrong.
+  ros::NodeHandle w("~bad_url");
+  baseParams(w);
+  w.setParam("url", std::string("serial:///dev/ttyUSB0?baud=1234"));
+  const std::string url_error = constructError(w);
+  EXPECT_NE(url_error.find("url"), std::string::npos) << url_error;
+  EXPECT_NE(url_error.find("1234"), std::string::npos) << url_error;
+  ros::NodeHandle x("~url_ok");
+  baseParams(x);
+  x.deleteParam("port");  // not needed with a URL
+  x.setParam("url", std::string("serial:///nonexistent/tty?baud=9600"));
+  ASSERT_TRUE(iver3_interface::loadGlueParams(x, "test", &gp, &err)) << err;
+  EXPECT_EQ(gp.driver.transport.path, "/nonexistent/tty");
+  EXPECT_EQ(gp.driver.transport.serial.baud, 9600);
+  EXPECT_EQ(constructError(x), "");
 
   ros::NodeHandle ok("~ok");
   baseParams(ok);

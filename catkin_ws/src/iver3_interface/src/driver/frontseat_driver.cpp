@@ -19,6 +19,18 @@ marine_io::LineLinkOptions ioOptions(const DriverConfig& cfg) {
 }
 }  // namespace
 
+std::unique_ptr<FrontseatDriver> FrontseatDriver::create(
+    const DriverConfig& cfg, protocol::FrontseatLink::OmpEncoder encoder, Callbacks callbacks,
+    std::string* error) {
+  marine_io::TransportResult t = marine_io::makeTransport(cfg.transport);
+  if (!t.ok()) {
+    *error = "transport: " + t.error;
+    return nullptr;
+  }
+  return std::make_unique<FrontseatDriver>(cfg, std::move(t.transport), std::move(encoder),
+                                           std::move(callbacks));
+}
+
 FrontseatDriver::FrontseatDriver(const DriverConfig& cfg,
                                  std::unique_ptr<marine_io::Transport> transport,
                                  protocol::FrontseatLink::OmpEncoder encoder, Callbacks callbacks)

@@ -13,14 +13,15 @@
 #include <cmath>
 #include <functional>
 #include <stdexcept>
+#include <utility>
 
 #include "iver3_interface/FrontseatStatus.h"
 #include "iver3_interface/protocol/messages.h"
 #include "iver3_interface/ros/conversions.h"
 #include "marine_io/fields.h"
-#include "marine_io/replay.h"
+#include "marine_io/ros/diagnostics.h"
 #include "marine_io/ros/params.h"
-#include "marine_io/serial_port.h"
+#include "marine_io/ros/time.h"
 
 namespace iver3_interface {
 
@@ -28,24 +29,36 @@ namespace {
 
 using marine_io::degreesToRadians;
 
+// ~url, or ~transport with ~port/~baud or ~replay_*.
+void readTransport(marine_io::ParamReader& r, marine_io::TransportOptions* t) {
+  const std::string url = r.optional<std::string>("url", "");
+  if (!url.empty()) {
+    std::string why;
+    if (!marine_io::parseTransportUrl(url, t, &why)) r.fail("parameter ~url: " + why);
+    return;
+  }
+  const std::string kind = r.optional<std::string>("transport", "serial");
+  r.check(kind == "serial" || kind == "replay", "transport", "must be serial or replay");
+  if (kind == "serial") {
+    t->kind = marine_io::TransportKind::kSerial;
+    t->path = r.required<std::string>("port");
+    t->serial.baud = r.optional<int>("baud", 19200);
+    r.check(marine_io::SerialPort::validBaud(t->serial.baud), "baud", "unsupported rate");
+  } else {
+    t->kind = marine_io::TransportKind::kReplay;
+    t->path = r.required<std::string>("replay_file");
+    t->replay.rate = r.optional<double>("replay_rate", 1.0);
+    r.check(t->replay.rate >= 0, "replay_rate", "must be >= 0");
+    t->replay.start_delay_s = r.optional<double>("replay_start_delay_s", 1.0);
+    r.check(t->replay.start_delay_s >= 0, "replay_start_delay_s", "must be >= 0");
+  }
+}
+
 GlueParams readGlueParams(marine_io::ParamReader& r) {
   GlueParams p;
   auto& link = p.driver.link;
   auto& lim = link.limits;
-  p.transport = r.optional<std::string>("transport", "serial");
-  r.check(p.transport == "serial" || p.transport == "replay", "transport",
-          "must be serial or replay");
-  if (p.transport == "serial") {
-    p.port = r.required<std::string>("port");
-    p.baud = r.optional<int>("baud", 19200);
-    r.check(marine_io::SerialPort::validBaud(p.baud), "baud", "unsupported rate");
-  } else {
-    p.replay_file = r.required<std::string>("replay_file");
-    p.replay_rate = r.optional<double>("replay_rate", 1.0);
-    r.check(p.replay_rate >= 0, "replay_rate", "must be >= 0");
-    p.replay_start_delay_s = r.optional<double>("replay_start_delay_s", 1.0);
-    r.check(p.replay_start_delay_s >= 0, "replay_start_delay_s", "must be >= 0");
-  }
+  readTransport(r, &p.driver.transport);
   // Which Remote Helm version decides units on the wire; guessing it wrong mis-scales depth
   // set-points by 3.28, so it has no default.
   link.proto.remote_helm_version = r.required<int>("remote_helm_version");
@@ -163,17 +176,6 @@ Iver3DriverRos::Iver3DriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   pub_raw_ = marine_io::RawSentencePublisher(nh_, "raw", p_.frame_id);
   pub_diag_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 5);
 
-  std::unique_ptr<marine_io::Transport> transport;
-  if (p_.transport == "serial") {
-    marine_io::SerialOptions so;
-    so.baud = p_.baud;
-    transport = std::make_unique<marine_io::SerialPort>(p_.port, so);
-  } else {
-    marine_io::ReplayOptions ro;
-    ro.rate = p_.replay_rate;
-    ro.start_delay_s = p_.replay_start_delay_s;
-    transport = std::make_unique<marine_io::ReplayTransport>(p_.replay_file, ro);
-  }
   const Calibration cal = cal_;
   auto encoder = [cal](const protocol::HelmRequest& r) {
     protocol::OmpCommand c;
@@ -187,7 +189,8 @@ Iver3DriverRos::Iver3DriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   };
   cb.on_tx = [this](const std::string& l, double t) { onTx(l, t); };
   cb.on_event = [this](const protocol::LinkEvent& e) { onEvent(e); };
-  driver_ = std::make_unique<driver::FrontseatDriver>(p_.driver, std::move(transport), encoder, cb);
+  driver_ = driver::FrontseatDriver::create(p_.driver, encoder, cb, &err);
+  if (!driver_) throw std::runtime_error(err);
   // Subscribe only now: nodelet callbacks may run as soon as subscribe() returns.
   sub_helm_ = nh_.subscribe("helm/command", 10, &Iver3DriverRos::onHelm, this);
   sub_release_ = nh_.subscribe<std_msgs::Empty>(
@@ -221,8 +224,7 @@ Iver3DriverRos::Iver3DriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
                                     [this](const ros::WallTimerEvent&) { publishDiagnostics(); });
   driver_->start();
   ROS_INFO_STREAM_NAMED(name_, "Iver3 frontseat driver on "
-                                   << p_.transport << " "
-                                   << (p_.port.empty() ? p_.replay_file : p_.port)
+                                   << marine_io::transportUrl(p_.driver.transport)
                                    << ", Remote Helm " << p_.driver.link.proto.remote_helm_version);
 }
 
@@ -244,7 +246,7 @@ void Iver3DriverRos::onTx(const std::string& line, double t) {
 
 void Iver3DriverRos::onRx(const protocol::ParseResult& r, const std::string& line, double t) {
   pub_raw_.publish(line, false, t);
-  const ros::Time stamp(t);
+  const ros::Time stamp = marine_io::toRosTimeOr(t);
   if (!r.ok) {
     ROS_DEBUG_STREAM_NAMED(name_, "bad line (" << r.error << "): " << line);
     return;
@@ -262,7 +264,7 @@ void Iver3DriverRos::publishOsi(const protocol::Osi& o, const ros::Time& stamp) 
   {
     std::lock_guard<std::mutex> l(mu_);
     last_osi_ = o;
-    last_osi_sec_ = stamp.toSec();
+    last_osi_s_ = stamp.toSec();
   }
   pub_actuators_.publish(
       boost::make_shared<can_msgs::ActuatorState>(toActuatorState(o, cal_, stamp, p_.frame_id)));
@@ -286,7 +288,7 @@ void Iver3DriverRos::publishCompass(const protocol::Compass& c, const ros::Time&
     std::lock_guard<std::mutex> l(mu_);
     // The $OSI true heading is what goby uses; the $C heading is magnetic. Fall back to
     // $C + declination when $OSI is older than a second.
-    if (p_.heading_from_osi && last_osi_ && stamp.toSec() - last_osi_sec_ < 1.0) {
+    if (p_.heading_from_osi && last_osi_ && stamp.toSec() - last_osi_s_ < 1.0) {
       heading = last_osi_->heading_rad;
     } else if (last_osi_ && last_osi_->magdec_rad) {
       heading = c.heading_rad + *last_osi_->magdec_rad;
@@ -356,59 +358,55 @@ void Iver3DriverRos::onRelease() {
 }
 
 void Iver3DriverRos::publishDiagnostics() {
+  using diagnostic_msgs::DiagnosticStatus;
   const auto st = driver_->status();
   diagnostic_msgs::DiagnosticArray::Ptr arr(new diagnostic_msgs::DiagnosticArray);
   arr->header.stamp = ros::Time::now();
-  diagnostic_msgs::DiagnosticStatus s;
-  s.name = name_ + ": frontseat link";
-  s.hardware_id = st.transport;
+  marine_io::DiagnosticBuilder d(name_ + ": frontseat link", st.transport);
   const bool silent =
       !st.seconds_since_rx || *st.seconds_since_rx > p_.driver.link.silence_timeout_s;
   if (!st.connected) {
-    s.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    s.message = "not connected: " + st.last_error;
+    d.level(DiagnosticStatus::ERROR, "not connected: " + st.last_error);
   } else if (silent && !st.finished) {
-    s.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    s.message = "connected, but the UVC is silent";
+    d.level(DiagnosticStatus::WARN, "connected, but the UVC is silent");
   } else {
-    s.level = diagnostic_msgs::DiagnosticStatus::OK;
-    s.message = st.commanding ? "backseat commanding" : "monitoring";
+    d.level(DiagnosticStatus::OK, st.commanding ? "backseat commanding" : "monitoring");
   }
-  auto kv = [&s](const std::string& k, const std::string& v) {
-    diagnostic_msgs::KeyValue x;
-    x.key = k;
-    x.value = v;
-    s.values.push_back(x);
+  d.add("connected", st.connected);
+  if (st.seconds_since_rx) {
+    d.add("seconds_since_rx", *st.seconds_since_rx);
+  } else {
+    d.add("seconds_since_rx", "never");
+  }
+  const std::pair<const char*, uint64_t> counters[] = {
+      {"reconnects", st.reconnects},
+      {"rx_lines", st.link.rx_lines},
+      {"rx_bad", st.link.rx_bad},
+      {"tx_lines", st.tx_lines},
+      {"write_failures", st.write_failures},
+      {"garbage_bytes", st.framer_garbage_bytes},
+      {"overflow_lines", st.framer_overflow_lines},
+      {"restarted_lines", st.framer_restarted_lines},
+      {"polls_sent", st.link.polls_sent},
+      {"commands_accepted", st.link.commands_accepted},
+      {"commands_refused", st.link.commands_refused},
+      {"commands_sent", st.link.commands_sent},
+      {"acks_ok", st.link.acks_ok},
+      {"acks_error", st.link.acks_error},
+      {"ack_timeouts", st.link.ack_timeouts},
+      {"retries", st.link.retries},
+      {"watchdog_trips", st.link.watchdog_trips},
   };
-  auto num = [&kv](const std::string& k, uint64_t v) { kv(k, std::to_string(v)); };
-  kv("connected", st.connected ? "true" : "false");
-  kv("seconds_since_rx", st.seconds_since_rx ? std::to_string(*st.seconds_since_rx) : "never");
-  num("reconnects", st.reconnects);
-  num("rx_lines", st.link.rx_lines);
-  num("rx_bad", st.link.rx_bad);
-  num("tx_lines", st.tx_lines);
-  num("write_failures", st.write_failures);
-  num("garbage_bytes", st.framer_garbage_bytes);
-  num("overflow_lines", st.framer_overflow_lines);
-  num("restarted_lines", st.framer_restarted_lines);
-  num("polls_sent", st.link.polls_sent);
-  num("commands_accepted", st.link.commands_accepted);
-  num("commands_refused", st.link.commands_refused);
-  num("commands_sent", st.link.commands_sent);
-  num("acks_ok", st.link.acks_ok);
-  num("acks_error", st.link.acks_error);
-  num("ack_timeouts", st.link.ack_timeouts);
-  num("retries", st.link.retries);
-  num("watchdog_trips", st.link.watchdog_trips);
-  kv("commanding", st.commanding ? "true" : "false");
-  kv("last_release_reason", st.last_release_reason);
+  for (const auto& c : counters) d.add(c.first, c.second);
+  d.add("commanding", st.commanding);
+  d.add("last_release_reason", st.last_release_reason);
   {
     std::lock_guard<std::mutex> l(mu_);
-    num("nan_suppressed", nan_suppressed_);
-    kv("last_event", last_event_);
+    d.add("nan_suppressed", nan_suppressed_);
+    d.add("last_event", last_event_);
   }
-  for (const auto& e : st.rx_errors) num("rx_error/" + e.first, e.second);
-  arr->status.push_back(s);
+  for (const auto& e : st.rx_errors) d.add("rx_error/" + e.first, e.second);
+  arr->status.push_back(d.status());
   pub_diag_.publish(arr);
 }
 

@@ -4,6 +4,9 @@
  *        reopens the transport, frames input) feeding the parser and the FrontseatLink protocol
  *        state, which it ticks every I/O period.
  *
+ * The transport is opened through marine_io's factory (transport_factory.h) from
+ * DriverConfig::transport; the constructor taking a Transport serves fakes in tests.
+ *
  * Callbacks run on the link thread, never while the internal lock is held, so they may call
  * back into the driver (submit, sendCommand).
  */
@@ -20,12 +23,15 @@
 #include "iver3_interface/protocol/frontseat_link.h"
 #include "marine_io/line_link.h"
 #include "marine_io/transport.h"
+#include "marine_io/transport_factory.h"
 
 namespace iver3_interface {
 namespace driver {
 
 /** Driver configuration. Times in seconds. */
 struct DriverConfig {
+  /** The UVC's serial port (19200 baud, as shipped), or a replay of a log. */
+  marine_io::TransportOptions transport;
   protocol::LinkConfig link;
   double reconnect_period_s = 1.0;    ///< wait between reopen attempts (s)
   double silence_reconnect_s = 10.0;  ///< reopen when no good line for this long (s); 0 = never
@@ -56,14 +62,22 @@ class FrontseatDriver {
  public:
   struct Callbacks {
     /** Every received line, parsed (ok or not), with its stamp (data clock, s). */
-    std::function<void(const protocol::ParseResult&, const std::string& line, double stamp_sec)>
+    std::function<void(const protocol::ParseResult&, const std::string& line, double stamp_s)>
         on_rx;
     /** Every line written, with its stamp. */
-    std::function<void(const std::string& line, double stamp_sec)> on_tx;
+    std::function<void(const std::string& line, double stamp_s)> on_tx;
     /** Link events (refusals, ACK errors, watchdog, reconnects). */
     std::function<void(const protocol::LinkEvent&)> on_event;
   };
 
+  /**
+   * @brief Make the transport of @p cfg.transport (nothing is opened or started yet).
+   * @return null with @p error naming the bad transport option.
+   */
+  static std::unique_ptr<FrontseatDriver> create(const DriverConfig& cfg,
+                                                 protocol::FrontseatLink::OmpEncoder encoder,
+                                                 Callbacks callbacks, std::string* error);
+  /** Over a transport made by the caller (a fake device); @p cfg.transport is not used. */
   FrontseatDriver(const DriverConfig& cfg, std::unique_ptr<marine_io::Transport> transport,
                   protocol::FrontseatLink::OmpEncoder encoder, Callbacks callbacks);
   /** Stops and joins the worker. */

@@ -2,9 +2,9 @@
  * @file iver3_driver_ros.h
  * @brief ROS glue of the Iver3 frontseat driver, shared by the nodelet and the node.
  *
- * Owns publishers, the helm subscriber and the diagnostics timer; all protocol work happens in
- * driver::FrontseatDriver on its own thread. Construction never blocks: the port is opened (and
- * reopened) by the driver thread.
+ * Owns publishers, the helm subscriber and the diagnostics timer; the transport, the link and
+ * all protocol work are driver::FrontseatDriver's, on its own thread. Construction never
+ * blocks: the port is opened (and reopened) by the driver thread.
  */
 #pragma once
 
@@ -25,12 +25,6 @@ namespace iver3_interface {
 
 /** Glue parameters, read from the private namespace (see config/iver3_interface_default.yaml). */
 struct GlueParams {
-  std::string transport = "serial";          ///< "serial" or "replay"
-  std::string port;                          ///< serial device (required for serial)
-  int baud = 19200;                          ///< serial baud rate
-  std::string replay_file;                   ///< timestamped sentence file (required for replay)
-  double replay_rate = 1.0;                  ///< replay speed factor; 0 = as fast as possible
-  double replay_start_delay_s = 1.0;         ///< wait before the first replayed line (s)
   std::string calibration_file;              ///< calibration YAML (required)
   std::string frame_id = "base_link";        ///< actuators, frontseat fix
   std::string imu_frame_id = "base_link";    ///< compass/attitude sensor frame
@@ -43,6 +37,8 @@ struct GlueParams {
   double gps_stddev_m = 3.0;                       ///< horizontal GPS noise (m)
   double surface_depth_m = 0.5;       ///< GPS fixes are published only shallower than this (m)
   double diagnostics_period_s = 1.0;  ///< (s)
+  /** The driver's options; its transport from ~url, or ~transport with ~port/~baud or
+   * ~replay_file/~replay_rate/~replay_start_delay_s. */
   driver::DriverConfig driver;
 };
 
@@ -72,8 +68,8 @@ class Iver3DriverRos {
   ~Iver3DriverRos();
 
  private:
-  void onRx(const protocol::ParseResult& r, const std::string& line, double stamp_sec);
-  void onTx(const std::string& line, double stamp_sec);
+  void onRx(const protocol::ParseResult& r, const std::string& line, double stamp_s);
+  void onTx(const std::string& line, double stamp_s);
   void onEvent(const protocol::LinkEvent& e);
   void onHelm(const HelmCommand::ConstPtr& msg);
   void onRelease();
@@ -93,7 +89,7 @@ class Iver3DriverRos {
   ros::WallTimer diag_timer_;
   std::mutex mu_;  // guards the fields below (driver thread vs. ROS callbacks)
   std::optional<protocol::Osi> last_osi_;
-  double last_osi_sec_ = 0.0;
+  double last_osi_s_ = 0.0;
   uint64_t nan_suppressed_ = 0;
   std::string last_event_;
   std::unique_ptr<driver::FrontseatDriver> driver_;  // last: destroyed first
