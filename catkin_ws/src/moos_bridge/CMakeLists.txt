@@ -32,7 +32,7 @@ catkin_package(
 # to compile here, on top of the layering check.
 add_library(${PROJECT_NAME}_protocol src/protocol/moos_client.cpp src/protocol/moos_message.cpp)
 target_include_directories(${PROJECT_NAME}_protocol PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_protocol Threads::Threads)
+target_link_libraries(${PROJECT_NAME}_protocol marine_io Threads::Threads)
 
 add_library(${PROJECT_NAME}_core src/core/helm_gate.cpp src/core/mapping.cpp
   src/core/moos_grid.cpp)

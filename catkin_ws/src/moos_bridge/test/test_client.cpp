@@ -6,9 +6,11 @@
 #include <thread>
 
 #include "fake_moosdb.h"
+#include "marine_io/testing/wait_for.h"
 #include "moos_bridge/protocol/moos_client.h"
 
 using namespace moos_bridge::protocol;
+using marine_io::testing::waitFor;
 
 namespace {
 
@@ -22,16 +24,6 @@ ClientConfig config(int port) {
   c.reconnect_min_s = 0.1;
   c.reconnect_max_s = 0.4;
   return c;
-}
-
-template <typename F>
-bool waitFor(F f, double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    if (f()) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  return f();
 }
 
 // Notifications the fake DB has received so far.

@@ -1,11 +1,5 @@
 #include "moos_bridge/protocol/moos_client.h"
 
-#include <fcntl.h>
-#include <netdb.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
-#include <poll.h>
-#include <sys/socket.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -14,13 +8,15 @@
 #include <cmath>
 #include <cstring>
 
+#include "marine_io/tcp_transport.h"
+
 namespace moos_bridge {
 namespace protocol {
 namespace {
 
 constexpr const char* kTimingKey = "_async_timing";
-// Poll granularity of the worker: bounds the latency of a queued notification.
-constexpr int kPollMs = 20;
+// Read wait of the worker (s): bounds the latency of a queued notification.
+constexpr double kPollS = 0.02;
 
 std::string localHostName() {
   char name[256] = {};
@@ -143,9 +139,8 @@ void MoosClient::countError(const std::string& reason) {
   status_.last_error = reason;
 }
 
-void MoosClient::closeSocket() {
-  if (fd_ >= 0) ::close(fd_);
-  fd_ = -1;
+void MoosClient::closeLink() {
+  if (link_) link_->close();
 }
 
 void MoosClient::run() {
@@ -171,7 +166,7 @@ void MoosClient::run() {
       while (running_ && serviceLink(&why)) {
       }
       if (!running_ && why.empty()) why = "stopped";
-      closeSocket();
+      closeLink();
       {
         std::lock_guard<std::mutex> lk(mutex_);
         connected_ = false;
@@ -183,7 +178,7 @@ void MoosClient::run() {
       }
       if (cb) cb(false, why);
     } else {
-      closeSocket();
+      closeLink();
       std::lock_guard<std::mutex> lk(mutex_);
       ++status_.connect_failures;
       status_.last_error = why;
@@ -192,28 +187,14 @@ void MoosClient::run() {
     wake_.wait_for(lk, std::chrono::duration<double>(backoff), [this] { return !running_; });
     backoff = std::min(cfg_.reconnect_max_s, 2.0 * backoff);
   }
-  closeSocket();
+  closeLink();
 }
 
 bool MoosClient::sendAll(const std::vector<uint8_t>& bytes, std::string* why) {
-  std::size_t sent = 0;
-  const double deadline = now() + cfg_.link_timeout_s;
-  while (sent < bytes.size()) {
-    const ssize_t n = ::send(fd_, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
-    if (n > 0) {
-      sent += static_cast<std::size_t>(n);
-      continue;
-    }
-    if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) {
-      *why = std::string("send failed: ") + std::strerror(errno);
-      return false;
-    }
-    if (now() > deadline) {
-      *why = "send timed out";
-      return false;
-    }
-    pollfd p{fd_, POLLOUT, 0};
-    ::poll(&p, 1, kPollMs);
+  if (!link_->write(bytes.data(), bytes.size())) {
+    *why = link_->lastError();
+    if (why->empty()) *why = "send failed";
+    return false;
   }
   std::lock_guard<std::mutex> lk(mutex_);
   status_.bytes_out += bytes.size();
@@ -223,45 +204,14 @@ bool MoosClient::sendAll(const std::vector<uint8_t>& bytes, std::string* why) {
 
 bool MoosClient::connectAndHandshake(std::string* why) {
   framer_.clear();
-  addrinfo hints{};
-  hints.ai_family = AF_UNSPEC;
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* res = nullptr;
-  const std::string port = std::to_string(cfg_.port);
-  if (getaddrinfo(cfg_.host.c_str(), port.c_str(), &hints, &res) != 0 || !res) {
-    *why = "cannot resolve " + cfg_.host;
-    return false;
-  }
   const double deadline = now() + cfg_.connect_timeout_s;
-  bool ok = false;
-  for (addrinfo* a = res; a && !ok; a = a->ai_next) {
-    closeSocket();
-    fd_ = ::socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol);
-    if (fd_ < 0) continue;
-    if (::connect(fd_, a->ai_addr, a->ai_addrlen) == 0) {
-      ok = true;
-      break;
-    }
-    if (errno != EINPROGRESS) continue;
-    pollfd p{fd_, POLLOUT, 0};
-    const int ms = static_cast<int>(std::max(0.0, deadline - now()) * 1000.0);
-    if (::poll(&p, 1, ms) == 1) {
-      int err = 0;
-      socklen_t len = sizeof err;
-      getsockopt(fd_, SOL_SOCKET, SO_ERROR, &err, &len);
-      ok = (err == 0);
-      if (!ok) *why = std::string("connect: ") + std::strerror(err);
-    } else {
-      *why = "connect timed out";
-    }
-  }
-  freeaddrinfo(res);
-  if (!ok) {
-    if (why->empty()) *why = "connect failed";
-    return false;
-  }
-  int one = 1;
-  setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+  marine_io::TcpOptions to;
+  to.host = cfg_.host;
+  to.port = cfg_.port;
+  to.connect_timeout_s = cfg_.connect_timeout_s;
+  to.write_timeout_s = cfg_.link_timeout_s;
+  link_ = std::make_unique<marine_io::TcpTransport>(to);
+  if (!link_->open(why)) return false;
 
   std::vector<uint8_t> hello(kProtocolNameBytes, 0);
   std::memcpy(hello.data(), kProtocolName, std::strlen(kProtocolName));
@@ -285,19 +235,20 @@ bool MoosClient::connectAndHandshake(std::string* why) {
       countError(decodeStatusName(st));
       return false;
     }
-    const int ms = static_cast<int>(std::max(0.0, deadline - now()) * 1000.0);
-    pollfd p{fd_, POLLIN, 0};
-    if (ms <= 0 || ::poll(&p, 1, ms) != 1) {
-      *why = "no welcome from the DB";
-      return false;
-    }
-    uint8_t buf[4096];
-    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
-    if (n <= 0) {
+    const double left = deadline - now();
+    char buf[4096];
+    std::size_t n = 0;
+    const marine_io::ReadStatus rs =
+        left > 0.0 ? link_->read(buf, sizeof buf, &n, left) : marine_io::ReadStatus::kTimeout;
+    if (rs == marine_io::ReadStatus::kLost) {
       *why = "DB closed the connection during the handshake";
       return false;
     }
-    framer_.feed(buf, static_cast<std::size_t>(n));
+    if (rs != marine_io::ReadStatus::kData) {
+      *why = "no welcome from the DB";
+      return false;
+    }
+    framer_.feed(reinterpret_cast<const uint8_t*>(buf), n);
   }
   std::vector<MoosMessage> msgs;
   st = decodePacket(packet.data(), packet.size(), cfg_.limits, &msgs);
@@ -371,67 +322,65 @@ bool MoosClient::serviceLink(std::string* why) {
     status_.msgs_out += user;
   }
 
-  pollfd p{fd_, POLLIN, 0};
-  const int pr = ::poll(&p, 1, kPollMs);
-  if (pr == 1) {
-    uint8_t buf[65536];
-    const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
-    if (n == 0 || (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) {
-      if (framer_.pending() > 0) countError("truncated_packet");
-      *why = n == 0 ? "DB closed the connection" : std::string("recv: ") + std::strerror(errno);
-      return false;
+  char buf[65536];
+  std::size_t n = 0;
+  const marine_io::ReadStatus rs = link_->read(buf, sizeof buf, &n, kPollS);
+  if (rs == marine_io::ReadStatus::kLost) {
+    if (framer_.pending() > 0) countError("truncated_packet");
+    const std::string e = link_->lastError();
+    *why = e.empty() || e == "peer closed the connection" ? "DB closed the connection" : e;
+    return false;
+  }
+  if (rs == marine_io::ReadStatus::kData) {
+    const double t_rx = now();
+    {
+      std::lock_guard<std::mutex> lk(mutex_);
+      status_.bytes_in += static_cast<std::size_t>(n);
+      status_.last_rx_wall = t_rx;
     }
-    if (n > 0) {
-      const double t_rx = now();
+    framer_.feed(reinterpret_cast<const uint8_t*>(buf), n);
+    std::vector<uint8_t> packet;
+    DecodeStatus st;
+    std::vector<MoosMessage> mail;
+    bool poisoned = false;
+    while (framer_.next(&packet, &st)) {
+      std::vector<MoosMessage> msgs;
+      const DecodeStatus ds = decodePacket(packet.data(), packet.size(), cfg_.limits, &msgs);
+      if (ds != DecodeStatus::kOk) countError(decodeStatusName(ds));
+      std::lock_guard<std::mutex> lk(mutex_);
+      ++status_.packets_in;
+      for (auto& m : msgs) {
+        if (m.type == kTiming) {
+          // Echo of our heartbeat: time = our send time, value = DB time at receipt.
+          const double rtt = t_rx - m.time_sec;
+          if (std::isfinite(m.value) && rtt >= 0.0 && rtt < 0.5) {
+            skew_s_ = m.value - 0.5 * (m.time_sec + t_rx);
+          }
+        } else if (m.type == kNotify) {
+          mail.push_back(std::move(m));
+        } else if (m.type == kPoison) {
+          poisoned = true;
+        }
+      }
+      status_.msgs_in += mail.size();
+    }
+    if (!mail.empty()) {
+      MailCallback cb;
       {
         std::lock_guard<std::mutex> lk(mutex_);
-        status_.bytes_in += static_cast<std::size_t>(n);
-        status_.last_rx_wall = t_rx;
+        cb = on_mail_;
       }
-      framer_.feed(buf, static_cast<std::size_t>(n));
-      std::vector<uint8_t> packet;
-      DecodeStatus st;
-      std::vector<MoosMessage> mail;
-      bool poisoned = false;
-      while (framer_.next(&packet, &st)) {
-        std::vector<MoosMessage> msgs;
-        const DecodeStatus ds = decodePacket(packet.data(), packet.size(), cfg_.limits, &msgs);
-        if (ds != DecodeStatus::kOk) countError(decodeStatusName(ds));
-        std::lock_guard<std::mutex> lk(mutex_);
-        ++status_.packets_in;
-        for (auto& m : msgs) {
-          if (m.type == kTiming) {
-            // Echo of our heartbeat: time = our send time, value = DB time at receipt.
-            const double rtt = t_rx - m.time_sec;
-            if (std::isfinite(m.value) && rtt >= 0.0 && rtt < 0.5) {
-              skew_s_ = m.value - 0.5 * (m.time_sec + t_rx);
-            }
-          } else if (m.type == kNotify) {
-            mail.push_back(std::move(m));
-          } else if (m.type == kPoison) {
-            poisoned = true;
-          }
-        }
-        status_.msgs_in += mail.size();
-      }
-      if (!mail.empty()) {
-        MailCallback cb;
-        {
-          std::lock_guard<std::mutex> lk(mutex_);
-          cb = on_mail_;
-        }
-        if (cb) cb(mail);
-      }
-      if (poisoned) {
-        countError("poisoned");
-        *why = "poisoned by the DB";
-        return false;
-      }
-      if (st != DecodeStatus::kOk) {
-        countError(std::string("framing_") + decodeStatusName(st));
-        *why = std::string("stream lost: ") + decodeStatusName(st);
-        return false;
-      }
+      if (cb) cb(mail);
+    }
+    if (poisoned) {
+      countError("poisoned");
+      *why = "poisoned by the DB";
+      return false;
+    }
+    if (st != DecodeStatus::kOk) {
+      countError(std::string("framing_") + decodeStatusName(st));
+      *why = std::string("stream lost: ") + decodeStatusName(st);
+      return false;
     }
   }
   double last_rx;

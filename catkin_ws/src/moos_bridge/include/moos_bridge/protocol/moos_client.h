@@ -3,7 +3,11 @@
  * @brief A ROS-free MOOS V10 client: TCP connection to a MOOSDB with handshake, registrations,
  * notifications, heartbeat, reconnect with backoff and a bounded outbox.
  *
- * One worker thread owns the socket. It connects, handshakes as an asynchronous client, then
+ * One worker thread owns the connection, a marine_io::TcpTransport (the drivers' transport
+ * interface, `tcp://host:port` in marine_io's factory). The connect/handshake/backoff loop stays
+ * here rather than in marine_io::LineLink: MOOS packets are binary and length-prefixed, not
+ * lines, and a session starts with the handshake. The worker connects, handshakes as an
+ * asynchronous client, then
  * sends the outbox (and a timing message, the heartbeat, every heartbeat_period_s) and reads
  * whatever the DB pushes. The DB answers every packet that carries a timing message, so a link
  * that stays silent for link_timeout_s is dead: the client drops it and reconnects. Callbacks
@@ -17,6 +21,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
@@ -24,6 +29,10 @@
 #include <vector>
 
 #include "moos_bridge/protocol/moos_message.h"
+
+namespace marine_io {
+class TcpTransport;
+}
 
 namespace moos_bridge {
 namespace protocol {
@@ -119,7 +128,7 @@ class MoosClient {
   bool sendAll(const std::vector<uint8_t>& bytes, std::string* why);
   bool serviceLink(std::string* why);
   bool queue(MoosMessage m);
-  void closeSocket();
+  void closeLink();
   void countError(const std::string& reason);
   double moosTimeLocked() const;
   double now() const { return clock_(); }
@@ -129,9 +138,9 @@ class MoosClient {
   std::atomic<bool> running_{false};
   std::atomic<bool> connected_{false};
   std::thread worker_;
-  int fd_ = -1;                  // worker thread only
-  PacketFramer framer_;          // worker thread only
-  double last_timing_sent_ = 0;  // worker thread only (local s)
+  std::unique_ptr<marine_io::TcpTransport> link_;  // worker thread only
+  PacketFramer framer_;                            // worker thread only
+  double last_timing_sent_ = 0;                    // worker thread only (local s)
 
   mutable std::mutex mutex_;  // guards everything below
   std::condition_variable wake_;
