@@ -45,6 +45,17 @@ std::string readSome(Transport* t, std::size_t want, double timeout_s) {
   return out;
 }
 
+// Reads from @p t until it reports a loss (the peer went away), for at most 2 s.
+bool seesLoss(Transport* t) {
+  return marine_io::testing::waitFor(
+      [&] {
+        char buf[64];
+        std::size_t n = 0;
+        return t->read(buf, sizeof(buf), &n, 0.01) == ReadStatus::kLost;
+      },
+      2.0);
+}
+
 }  // namespace
 
 TEST(TransportUrl, Serial) {
@@ -179,16 +190,7 @@ TEST(TransportFactory, PtyPeerTalksToASerialPort) {
   dev.transport->close();
   EXPECT_FALSE(dev.transport->isOpen());
   EXPECT_NE(0, ::access(dev.peer.c_str(), F_OK));
-  char buf[16];
-  std::size_t n = 0;
-  ReadStatus s = ReadStatus::kTimeout;
-  marine_io::testing::waitFor(
-      [&] {
-        s = host.transport->read(buf, sizeof(buf), &n, 0.01);
-        return s == ReadStatus::kLost;
-      },
-      2.0);
-  EXPECT_EQ(ReadStatus::kLost, s);
+  EXPECT_TRUE(seesLoss(host.transport.get()));
 }
 
 TEST(TransportFactory, TwoPtysGetTwoPeers) {
@@ -246,15 +248,7 @@ TEST(TransportFactory, TcpToALoopbackListener) {
   ASSERT_EQ(3, ::send(peer, "abc", 3, 0));
   EXPECT_EQ("abc", readSome(r.transport.get(), 3, 2.0));
   ::close(peer);
-  std::size_t n = 0;
-  ReadStatus s = ReadStatus::kTimeout;
-  marine_io::testing::waitFor(
-      [&] {
-        s = r.transport->read(buf, sizeof(buf), &n, 0.01);
-        return s == ReadStatus::kLost;
-      },
-      2.0);
-  EXPECT_EQ(ReadStatus::kLost, s);
+  EXPECT_TRUE(seesLoss(r.transport.get()));
   EXPECT_EQ("peer closed the connection",
             static_cast<TcpTransport*>(r.transport.get())->lastError());
   ::close(ls);

@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "marine_io/civil_time.h"
@@ -29,33 +30,22 @@ struct Events {
   std::vector<std::string> rx, tx, status;
   int ups = 0, downs = 0;
 
+  template <typename T>
+  void push(std::vector<T>* to, T x) {
+    std::lock_guard<std::mutex> l(m);
+    to->push_back(std::move(x));
+  }
   driver::ModemDriver::Callbacks callbacks() {
     driver::ModemDriver::Callbacks cb;
-    cb.on_range = [this](const protocol::OwttResult& r) {
-      std::lock_guard<std::mutex> l(m);
-      ranges.push_back(r);
-    };
-    cb.on_status = [this](const std::string& level, const std::string& text) {
-      std::lock_guard<std::mutex> l(m);
-      status.push_back(level + ": " + text);
-    };
-    cb.on_rx = [this](const std::string& line, double) {
-      std::lock_guard<std::mutex> l(m);
-      rx.push_back(line);
-    };
-    cb.on_tx = [this](const std::string& line, double) {
-      std::lock_guard<std::mutex> l(m);
-      tx.push_back(line);
-    };
+    cb.on_range = [this](const protocol::OwttResult& r) { push(&ranges, r); };
+    cb.on_status = [this](const std::string& lv, const std::string& t) { push(&status, lv + t); };
+    cb.on_rx = [this](const std::string& line, double) { push(&rx, line); };
+    cb.on_tx = [this](const std::string& line, double) { push(&tx, line); };
     cb.on_link = [this](bool up, const std::string&) {
       std::lock_guard<std::mutex> l(m);
       ++(up ? ups : downs);
     };
     return cb;
-  }
-  std::size_t rangeCount() {
-    std::lock_guard<std::mutex> l(m);
-    return ranges.size();
   }
 };
 

@@ -9,18 +9,20 @@ namespace protocol {
 namespace {
 
 // Byte offsets of the v1 layout (README "CAN packet v1").
-constexpr std::size_t kOffMagic = 0;
-constexpr std::size_t kOffVersion = 1;
-constexpr std::size_t kOffSrc = 2;
-constexpr std::size_t kOffFlags = 3;
-constexpr std::size_t kOffSeq = 4;
-constexpr std::size_t kOffClock = 6;
-constexpr std::size_t kOffTol = 8;
-constexpr std::size_t kOffLat = 16;
-constexpr std::size_t kOffLon = 20;
-constexpr std::size_t kOffDepth = 24;
-constexpr std::size_t kOffSigma = 28;
-constexpr std::size_t kOffCrc = 60;
+enum Offset : std::size_t {
+  kOffMagic = 0,
+  kOffVersion = 1,
+  kOffSrc = 2,
+  kOffFlags = 3,
+  kOffSeq = 4,
+  kOffClock = 6,
+  kOffTol = 8,
+  kOffLat = 16,
+  kOffLon = 20,
+  kOffDepth = 24,
+  kOffSigma = 28,
+  kOffCrc = 60,
+};
 
 template <typename T>
 void put(std::vector<uint8_t>* b, std::size_t off, T v) {

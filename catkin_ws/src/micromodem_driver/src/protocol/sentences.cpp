@@ -69,6 +69,34 @@ class FieldReader {
     return static_cast<int>(integer(i, 0, kMaxId, name));
   }
 
+  /// integer() of a field that fits an int by its range.
+  int small(std::size_t i, int lo, int hi, const char* name) const {
+    return static_cast<int>(integer(i, lo, hi, name));
+  }
+
+  /// The src, dest pair that every addressed sentence carries at fields i, i + 1.
+  template <typename T>
+  void route(std::size_t i, T* t) const {
+    t->src = id(i, "src");
+    t->dest = id(i + 1, "dest");
+  }
+
+  /// An ISO 8601 time (the MM2 clock sentences), UTC epoch (s).
+  double isoTime(std::size_t i) const {
+    double t = 0.0;
+    if (!parseIso8601(str(i), &t)) {
+      throw ParseFailure(SentenceError::kBadTime, "bad ISO time: '" + str(i) + "'");
+    }
+    return t;
+  }
+
+  /// An hhmmss time of day that the modem may leave empty. @return whether it was given.
+  bool optionalTimeOfDay(std::size_t i, double* sod) const {
+    if (str(i).empty()) return false;
+    *sod = hhmmss(i, "time");
+    return true;
+  }
+
   double real(std::size_t i, double lo, double hi, const char* name) const {
     const std::string& f = str(i);
     if (f.empty())
@@ -133,7 +161,7 @@ Cst parseCst(const FieldReader& r) {
     }
     c.version_number = r.count() == 26 ? 0 : (r.count() == 27 ? 3 : 4);
   }
-  c.mode = static_cast<int>(r.integer(1 + o, 0, 2, "mode"));
+  c.mode = r.small(1 + o, 0, 2, "mode");
   if (o == 1) {
     if (!parseCompactDateTime(r.str(3), &c.toa)) {
       throw ParseFailure(SentenceError::kBadTime, "bad toa: '" + r.str(3) + "'");
@@ -143,11 +171,11 @@ Cst parseCst(const FieldReader& r) {
     c.toa = r.hhmmss(2, "toa");
     c.toa_has_date = false;
   }
-  c.toa_mode = static_cast<int>(r.integer(3 + o, 0, 31, "toa_mode"));
+  c.toa_mode = r.small(3 + o, 0, 31, "toa_mode");
   // A packet timeout carries no detection, so the remaining fields may legitimately be junk.
   if (c.mode == 2) return c;
   auto I = [&](std::size_t f, long lo, long hi, const char* n) {
-    return static_cast<int>(r.integer(f + o, lo, hi, n));
+    return r.small(f + o, lo, hi, n);
   };
   auto D = [&](std::size_t f, double lo, double hi, const char* n) {
     return r.real(f + o, lo, hi, n);
@@ -162,8 +190,8 @@ Cst parseCst(const FieldReader& r) {
   c.shift_mfd = I(11, -kBig, kBig, "shift_mfd");
   c.shift_p2b = I(12, -kBig, kBig, "shift_p2b");
   c.rate_num = I(13, -1, 15, "rate_num");
-  c.src = static_cast<int>(r.integer(14 + o, 0, kMaxId, "src"));
-  c.dest = static_cast<int>(r.integer(15 + o, 0, kMaxId, "dest"));
+  c.src = r.small(14 + o, 0, kMaxId, "src");
+  c.dest = r.small(15 + o, 0, kMaxId, "dest");
   c.psk_error = I(16, 0, 15, "psk_error");
   c.packet_type = I(17, -1, 15, "packet_type");
   c.num_frames = I(18, 0, 64, "num_frames");
@@ -187,10 +215,10 @@ Cst parseCst(const FieldReader& r) {
     c.bandwidth = I(29, 0, 10000000, "bandwidth");
   }
   if (c.version_number >= 8) {
-    c.sequence_number = static_cast<int>(r.integer(31, -1, kBig, "sequence_number"));
-    c.data_rate = static_cast<int>(r.integer(32, -1, 15, "data_rate"));
-    c.num_data_frames = static_cast<int>(r.integer(33, -1, 64, "num_data_frames"));
-    c.num_bad_data_frames = static_cast<int>(r.integer(34, -1, 64, "num_bad_data_frames"));
+    c.sequence_number = r.small(31, -1, kBig, "sequence_number");
+    c.data_rate = r.small(32, -1, 15, "data_rate");
+    c.num_data_frames = r.small(33, -1, 64, "num_data_frames");
+    c.num_bad_data_frames = r.small(34, -1, 64, "num_bad_data_frames");
   }
   return c;
 }
@@ -248,7 +276,7 @@ Xst parseXst(const FieldReader& r) {
     throw ParseFailure(SentenceError::kBadTime, "bad date: '" + r.str(1 + o) + "'");
   x.time = midnight + r.hhmmss(2 + o, "time");
   auto I = [&](std::size_t f, long lo, long hi, const char* n) {
-    return static_cast<int>(r.integer(f + o, lo, hi, n));
+    return r.small(f + o, lo, hi, n);
   };
   x.toa_mode = I(3, 0, 31, "toa_mode");
   x.mode = I(4, 0, 15, "mode");
@@ -296,11 +324,11 @@ Sentence parseTyped(const NmeaSentence& s) {
   if (id == "CCCLK" || id == "CACLK") {
     r.requireCount(6, 6);
     CivilTime c;
-    c.year = static_cast<int>(r.integer(1, 1970, 2200, "year"));
-    c.month = static_cast<int>(r.integer(2, 1, 12, "month"));
-    c.day = static_cast<int>(r.integer(3, 1, 31, "day"));
-    c.hour = static_cast<int>(r.integer(4, 0, 23, "hour"));
-    c.minute = static_cast<int>(r.integer(5, 0, 59, "minute"));
+    c.year = r.small(1, 1970, 2200, "year");
+    c.month = r.small(2, 1, 12, "month");
+    c.day = r.small(3, 1, 31, "day");
+    c.hour = r.small(4, 0, 23, "hour");
+    c.minute = r.small(5, 0, 59, "minute");
     c.second = static_cast<double>(r.integer(6, 0, 59, "second"));
     if (!isValidCivil(c)) throw ParseFailure(SentenceError::kBadTime, "invalid calendar date");
     return Clk{id == "CACLK", civilToEpoch(c)};
@@ -308,35 +336,29 @@ Sentence parseTyped(const NmeaSentence& s) {
   if (id == "CCTMS") {
     r.requireCount(2, 2);
     Tms t;
-    if (!parseIso8601(r.str(1), &t.time)) {
-      throw ParseFailure(SentenceError::kBadTime, "bad ISO time: '" + r.str(1) + "'");
-    }
-    t.mode = static_cast<int>(r.integer(2, 0, 9, "mode"));
+    t.time = r.isoTime(1);
+    t.mode = r.small(2, 0, 9, "mode");
     return t;
   }
   if (id == "CATMS") {
     r.requireCount(2, 2);
     TmsReply t;
-    t.timed_out = static_cast<int>(r.integer(1, 0, 1, "timed_out"));
+    t.timed_out = r.small(1, 0, 1, "timed_out");
     if (!r.str(2).empty()) {
-      if (!parseIso8601(r.str(2), &t.time)) {
-        throw ParseFailure(SentenceError::kBadTime, "bad ISO time: '" + r.str(2) + "'");
-      }
+      t.time = r.isoTime(2);
       t.has_time = true;
     }
     return t;
   }
   if (id == "CCTMQ") {
     r.requireCount(1, 1);
-    return Tmq{static_cast<int>(r.integer(1, 0, 9, "arg"))};
+    return Tmq{r.small(1, 0, 9, "arg")};
   }
   if (id == "CATMQ" || id == "CATMG") {
     if (id == "CATMG") return Unknown{s};
     r.requireCount(3, 3);
     TmqReply t;
-    if (!parseIso8601(r.str(1), &t.time)) {
-      throw ParseFailure(SentenceError::kBadTime, "bad ISO time: '" + r.str(1) + "'");
-    }
+    t.time = r.isoTime(1);
     t.clock_source = r.str(2);
     t.pps_source = r.str(3);
     return t;
@@ -345,52 +367,47 @@ Sentence parseTyped(const NmeaSentence& s) {
     r.requireCount(6, 6);
     Cyc c;
     c.from_modem = id == "CACYC";
-    c.cmd = static_cast<int>(r.integer(1, 0, 9, "cmd"));
-    c.src = r.id(2, "src");
-    c.dest = r.id(3, "dest");
-    c.rate_num = static_cast<int>(r.integer(4, 0, 6, "rate_num"));
-    c.ack = static_cast<int>(r.integer(5, 0, 1, "ack"));
-    c.num_frames = static_cast<int>(r.integer(6, 0, 8, "num_frames"));
+    c.cmd = r.small(1, 0, 9, "cmd");
+    r.route(2, &c);
+    c.rate_num = r.small(4, 0, 6, "rate_num");
+    c.ack = r.small(5, 0, 1, "ack");
+    c.num_frames = r.small(6, 0, 8, "num_frames");
     return c;
   }
   if (id == "CADRQ") {
     r.requireCount(6, 6);
     Drq d;
     d.time_sod = r.hhmmss(1, "time");
-    d.src = r.id(2, "src");
-    d.dest = r.id(3, "dest");
-    d.ack = static_cast<int>(r.integer(4, 0, 1, "ack"));
-    d.num_bytes = static_cast<int>(r.integer(5, 0, 8192, "num_bytes"));
-    d.frame_num = static_cast<int>(r.integer(6, 1, 8, "frame_num"));
+    r.route(2, &d);
+    d.ack = r.small(4, 0, 1, "ack");
+    d.num_bytes = r.small(5, 0, 8192, "num_bytes");
+    d.frame_num = r.small(6, 1, 8, "frame_num");
     return d;
   }
   if (id == "CCTXD" || id == "CATXD") {
     r.requireCount(4, 4);
     Txd t;
     t.from_modem = id == "CATXD";
-    t.src = r.id(1, "src");
-    t.dest = r.id(2, "dest");
-    t.ack = static_cast<int>(r.integer(3, 0, 1, "ack"));
+    r.route(1, &t);
+    t.ack = r.small(3, 0, 1, "ack");
     t.data = r.hex(4, "data");
     return t;
   }
   if (id == "CARXD") {
     r.requireCount(5, 5);
     Rxd x;
-    x.src = r.id(1, "src");
-    x.dest = r.id(2, "dest");
-    x.ack = static_cast<int>(r.integer(3, 0, 1, "ack"));
-    x.frame_num = static_cast<int>(r.integer(4, 1, 8, "frame_num"));
+    r.route(1, &x);
+    x.ack = r.small(3, 0, 1, "ack");
+    x.frame_num = r.small(4, 1, 8, "frame_num");
     x.data = r.hex(5, "data");
     return x;
   }
   if (id == "CAACK") {
     r.requireCount(3, 4);
     Ack a;
-    a.src = r.id(1, "src");
-    a.dest = r.id(2, "dest");
-    a.frame_num = static_cast<int>(r.integer(3, 0, 8, "frame_num"));
-    if (r.count() == 4) a.ack = static_cast<int>(r.integer(4, 0, 1, "ack"));
+    r.route(1, &a);
+    a.frame_num = r.small(3, 0, 8, "frame_num");
+    if (r.count() == 4) a.ack = r.small(4, 0, 1, "ack");
     return a;
   }
   if (id == "CAMSG") {
@@ -401,10 +418,7 @@ Sentence parseTyped(const NmeaSentence& s) {
   if (id == "CAERR") {
     r.requireCount(3, 4);
     Err e;
-    if (!r.str(1).empty()) {
-      e.time_sod = r.hhmmss(1, "time");
-      e.has_time = true;
-    }
+    e.has_time = r.optionalTimeOfDay(1, &e.time_sod);
     e.module = r.str(2);
     e.err_num = r.str(3);
     if (r.count() == 4) e.message = r.str(4);
@@ -414,10 +428,7 @@ Sentence parseTyped(const NmeaSentence& s) {
   if (id == "CAREV") {
     r.requireCount(3, 3);
     Rev v;
-    if (!r.str(1).empty()) {
-      v.time_sod = r.hhmmss(1, "time");
-      v.has_time = true;
-    }
+    v.has_time = r.optionalTimeOfDay(1, &v.time_sod);
     v.ident = r.str(2);
     v.version = r.str(3);
     if (v.ident.empty()) throw ParseFailure(SentenceError::kEmptyField, "empty identifier");
@@ -429,7 +440,7 @@ Sentence parseTyped(const NmeaSentence& s) {
     r.requireCount(2, 2);
     Toa t;
     t.toa_sod = r.hhmmss(1, "toa");
-    t.toa_mode = static_cast<int>(r.integer(2, 0, 31, "toa_mode"));
+    t.toa_mode = r.small(2, 0, 31, "toa_mode");
     return t;
   }
   if (id == "CADOP") {
@@ -444,15 +455,13 @@ Sentence parseTyped(const NmeaSentence& s) {
     Mpc m;
     m.kind = id == "CCMPC" ? Mpc::Kind::kCommand
                            : (id == "CAMPC" ? Mpc::Kind::kEcho : Mpc::Kind::kHeard);
-    m.src = r.id(1, "src");
-    m.dest = r.id(2, "dest");
+    r.route(1, &m);
     return m;
   }
   if (id == "CAMPR") {
     r.requireCount(3, 3);
     Mpr m;
-    m.src = r.id(1, "src");
-    m.dest = r.id(2, "dest");
+    r.route(1, &m);
     // pyacomms takes the absolute value; negative values are seen on some firmware.
     m.owtt = std::fabs(r.real(3, -100.0, 100.0, "owtt"));
     return m;
@@ -460,12 +469,12 @@ Sentence parseTyped(const NmeaSentence& s) {
   if (id == "CCPDT") {
     r.requireCount(9, 9);
     Pdt p;
-    p.group = static_cast<int>(r.integer(1, 1, 9, "group"));
-    p.channel = static_cast<int>(r.integer(2, 1, 4, "channel"));
-    p.sf = static_cast<int>(r.integer(3, 0, 1, "sf"));
-    p.sto = static_cast<int>(r.integer(4, 0, 1, "sto"));
-    p.timeout_ms = static_cast<int>(r.integer(5, 0, 100000, "timeout_ms"));
-    for (int i = 0; i < 4; ++i) p.enable[i] = static_cast<int>(r.integer(6 + i, 0, 1, "enable"));
+    p.group = r.small(1, 1, 9, "group");
+    p.channel = r.small(2, 1, 4, "channel");
+    p.sf = r.small(3, 0, 1, "sf");
+    p.sto = r.small(4, 0, 1, "sto");
+    p.timeout_ms = r.small(5, 0, 100000, "timeout_ms");
+    for (int i = 0; i < 4; ++i) p.enable[i] = r.small(6 + i, 0, 1, "enable");
     return p;
   }
   if (id == "SNTTA") {
