@@ -4,6 +4,7 @@ modem_id: 1                   # required: own acoustic id, 1-127 (NVRAM SRC)
 transport: serial             # serial | replay
 port: /dev/ttyUSB0            # serial device or symlink
 baud: 19200                   # bit/s
+# url: serial:///dev/ttyUSB0?baud=19200  # optional; replaces transport, port, baud and replay/* (README)
 reconnect_period_s: 1.0       # s
 frame_id: ship_modem          # frame of the ship transducer
 mm2: false                    # MM2 clock commands

@@ -4,6 +4,7 @@ modem_id: 2                   # required: own acoustic id, 1-127 (NVRAM SRC)
 transport: serial             # serial | replay
 port: /dev/ttyUSB0            # serial device or symlink
 baud: 19200                   # bit/s; modem default is 19200 (BR1 = 3)
+# url: serial:///dev/ttyUSB0?baud=19200  # optional; replaces transport, port, baud and replay/* (README)
 reconnect_period_s: 1.0       # s between reopen attempts after EIO/unplug
 frame_id: vehicle_modem       # frame of this modem's transducer (OwttRange header)
 mm2: false                    # true: MM2 clock commands ($CCTMS/$CCTMQ) instead of $CCCLK/$CCCFQ

@@ -245,4 +245,31 @@ TEST(LoadParams, OldKeyNamesAreStillRead) {
   pnh.deleteParam("/load_params_old_names");
 }
 
+// ~url replaces ~transport, ~port, ~baud and ~replay/*; the modem's serial defaults stay.
+TEST(LoadParams, UrlReplacesTheTransportKeys) {
+  using micromodem_driver::loadParams;
+  ros::NodeHandle pnh("/load_params_url");
+  pnh.setParam("role", "vehicle");
+  pnh.setParam("modem_id", 2);
+  pnh.setParam("transport", "replay");  // ignored under a URL
+  pnh.setParam("url", "serial:///dev/ttyS7?baud=9600");
+  micromodem_driver::GlueParams p;
+  std::string err;
+  ASSERT_TRUE(loadParams(pnh, "test", &p, &err)) << err;
+  EXPECT_EQ(marine_io::TransportKind::kSerial, p.driver.transport.kind);
+  EXPECT_EQ("/dev/ttyS7", p.driver.transport.path);
+  EXPECT_EQ(9600, p.driver.transport.serial.baud);
+  EXPECT_TRUE(p.driver.transport.serial.deassert_rts);
+  EXPECT_FALSE(p.driver.transport.serial.flush_on_open);
+  pnh.setParam("url", "replay:///tmp/dive.log?rate=0");
+  ASSERT_TRUE(loadParams(pnh, "test", &p, &err)) << err;
+  EXPECT_EQ(marine_io::TransportKind::kReplay, p.driver.transport.kind);
+  EXPECT_DOUBLE_EQ(0.0, p.driver.transport.replay.rate);
+  pnh.setParam("url", "serial:///dev/ttyS7?baud=12345");
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
+  EXPECT_NE(std::string::npos, err.find("url")) << err;
+  EXPECT_NE(std::string::npos, err.find("12345")) << err;
+  pnh.deleteParam("/load_params_url");
+}
+
 MARINE_IO_ROSTEST_MAIN("test_replay_nodelet")
