@@ -50,19 +50,7 @@ class FieldReader {
   bool empty(std::size_t i) const { return i > count() || str(i).empty(); }
 
   long integer(std::size_t i, long lo, long hi, const char* name) const {
-    const std::string& f = str(i);
-    if (f.empty())
-      throw ParseFailure(SentenceError::kEmptyField, std::string("empty field ") + name);
-    const auto parsed = marine_io::parseInt(f);
-    if (!parsed)
-      throw ParseFailure(SentenceError::kBadInteger,
-                         std::string("bad integer in ") + name + ": '" + f + "'");
-    const long v = *parsed;
-    if (v < lo || v > hi) {
-      throw ParseFailure(SentenceError::kOutOfRange,
-                         std::string("out of range ") + name + ": " + f);
-    }
-    return v;
+    return number(i, lo, hi, name, marine_io::parseInt, SentenceError::kBadInteger, "integer");
   }
 
   int id(std::size_t i, const char* name) const {
@@ -98,18 +86,7 @@ class FieldReader {
   }
 
   double real(std::size_t i, double lo, double hi, const char* name) const {
-    const std::string& f = str(i);
-    if (f.empty())
-      throw ParseFailure(SentenceError::kEmptyField, std::string("empty field ") + name);
-    const auto parsed = marine_io::parseDouble(f);
-    if (!parsed)
-      throw ParseFailure(SentenceError::kBadNumber,
-                         std::string("bad number in ") + name + ": '" + f + "'");
-    const double v = *parsed;
-    if (v < lo || v > hi)
-      throw ParseFailure(SentenceError::kOutOfRange,
-                         std::string("out of range ") + name + ": " + f);
-    return v;
+    return number(i, lo, hi, name, marine_io::parseDouble, SentenceError::kBadNumber, "number");
   }
 
   double hhmmss(std::size_t i, const char* name) const {
@@ -129,6 +106,27 @@ class FieldReader {
   }
 
  private:
+  /// Field @p i parsed by @p parse, refused as empty, as @p bad ("bad <what> in <name>") or
+  /// as out of [lo, hi].
+  template <typename T, typename Parse>
+  T number(std::size_t i, T lo, T hi, const char* name, Parse parse, SentenceError bad,
+           const char* what) const {
+    const std::string& f = str(i);
+    if (f.empty()) {
+      throw ParseFailure(SentenceError::kEmptyField, std::string("empty field ") + name);
+    }
+    const auto parsed = parse(f);
+    if (!parsed) {
+      throw ParseFailure(bad, std::string("bad ") + what + " in " + name + ": '" + f + "'");
+    }
+    const T v = *parsed;
+    if (v < lo || v > hi) {
+      throw ParseFailure(SentenceError::kOutOfRange,
+                         std::string("out of range ") + name + ": " + f);
+    }
+    return v;
+  }
+
   const NmeaSentence& s_;
 };
 
