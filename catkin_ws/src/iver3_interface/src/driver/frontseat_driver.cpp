@@ -19,6 +19,18 @@ marine_io::LineLinkOptions ioOptions(const DriverConfig& cfg) {
 }
 }  // namespace
 
+std::unique_ptr<FrontseatDriver> FrontseatDriver::create(
+    const DriverConfig& cfg, protocol::FrontseatLink::OmpEncoder encoder, Callbacks callbacks,
+    std::string* error) {
+  marine_io::TransportResult t = marine_io::makeTransport(cfg.transport);
+  if (!t.ok()) {
+    *error = "transport: " + t.error;
+    return nullptr;
+  }
+  return std::make_unique<FrontseatDriver>(cfg, std::move(t.transport), std::move(encoder),
+                                           std::move(callbacks));
+}
+
 FrontseatDriver::FrontseatDriver(const DriverConfig& cfg,
                                  std::unique_ptr<marine_io::Transport> transport,
                                  protocol::FrontseatLink::OmpEncoder encoder, Callbacks callbacks)
@@ -174,7 +186,7 @@ void FrontseatDriver::onCycle(double t) {
     }
   }
   for (const auto& line : out) {
-    const bool ok = io_.writeLine(marine_io::trim(line));
+    const bool ok = io_.writeLine(line);
     std::lock_guard<std::mutex> l(mu_);
     if (ok) {
       ++status_.tx_lines;
@@ -184,7 +196,7 @@ void FrontseatDriver::onCycle(double t) {
     }
   }
   if (cb_.on_tx) {
-    for (const auto& line : out) cb_.on_tx(marine_io::trim(line), t);
+    for (const auto& line : out) cb_.on_tx(line, t);
   }
   emitEvents();
   if (!reconnect_why.empty()) io_.reconnect(reconnect_why);

@@ -9,18 +9,20 @@ namespace protocol {
 namespace {
 
 // Byte offsets of the v1 layout (README "CAN packet v1").
-constexpr std::size_t kOffMagic = 0;
-constexpr std::size_t kOffVersion = 1;
-constexpr std::size_t kOffSrc = 2;
-constexpr std::size_t kOffFlags = 3;
-constexpr std::size_t kOffSeq = 4;
-constexpr std::size_t kOffClock = 6;
-constexpr std::size_t kOffTol = 8;
-constexpr std::size_t kOffLat = 16;
-constexpr std::size_t kOffLon = 20;
-constexpr std::size_t kOffDepth = 24;
-constexpr std::size_t kOffSigma = 28;
-constexpr std::size_t kOffCrc = 60;
+enum Offset : std::size_t {
+  kOffMagic = 0,
+  kOffVersion = 1,
+  kOffSrc = 2,
+  kOffFlags = 3,
+  kOffSeq = 4,
+  kOffClock = 6,
+  kOffTol = 8,
+  kOffLat = 16,
+  kOffLon = 20,
+  kOffDepth = 24,
+  kOffSigma = 28,
+  kOffCrc = 60,
+};
 
 template <typename T>
 void put(std::vector<uint8_t>* b, std::size_t off, T v) {
@@ -109,7 +111,7 @@ CanError decodeCanPacket(const std::vector<uint8_t>& b, CanPacket* out) {
   return CanError::kNone;
 }
 
-CanPacket makeCanPacket(uint8_t src, uint16_t seq, double tol_sec, double lat_deg, double lon_deg,
+CanPacket makeCanPacket(uint8_t src, uint16_t seq, double tol_s, double lat_deg, double lon_deg,
                         double depth_m, uint8_t flags, uint8_t clock_mode) {
   CanPacket p;
   p.src = src;
@@ -123,7 +125,7 @@ CanPacket makeCanPacket(uint8_t src, uint16_t seq, double tol_sec, double lat_de
     depth_m = 0.0;
     flags = static_cast<uint8_t>(flags & ~kFlagDepthValid);
   }
-  p.tol_us = std::llround(tol_sec * 1e6);
+  p.tol_us = std::llround(tol_s * 1e6);
   p.lat_e7 = static_cast<int32_t>(std::lround(lat_deg * 1e7));
   p.lon_e7 = static_cast<int32_t>(std::lround(lon_deg * 1e7));
   p.depth_mm = static_cast<int32_t>(std::lround(depth_m * 1e3));
