@@ -3,7 +3,6 @@
 #include <utility>
 #include <vector>
 
-#include "marine_io/fields.h"
 
 namespace iver3_interface {
 namespace driver {
