@@ -110,9 +110,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_ship_manoeuvre.cpp
     test/test_config_io.cpp
     test/test_viz_geometry.cpp
-    test/test_main.cpp
   )
-  target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core ${PROJECT_NAME}_config)
+  target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core ${PROJECT_NAME}_config
+    gtest_main)
   target_compile_definitions(test_${PROJECT_NAME}_core PRIVATE
     CAN_NAV_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
@@ -123,7 +123,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test_conversions test/ros/test_conversions.cpp)
   target_include_directories(${PROJECT_NAME}_test_conversions SYSTEM PRIVATE
     ${catkin_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_test_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_link_libraries(${PROJECT_NAME}_test_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES}
+    gtest_main)
 
   # One gtest binary, run against the real launch file as a nodelet and as a node.
   add_rostest_gtest(${PROJECT_NAME}_test_nav_nodelet test/ros/nav_nodelet.test

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <functional>
 
 #include <Eigen/Cholesky>
@@ -38,17 +39,17 @@ NavParams scaleParams() {
 
 // Initializes a still vehicle at the origin, 10 m deep, heading north.
 void initStill(Navigator* nav, double t) {
-  nav->addAttitude(t, 0.0, 0.0, 0.0);
-  nav->addDepth(t, 0.0);
-  nav->addVehicleGps(t, 0.0, 0.0);
+  nav->add(Measurement::attitude(t, 0.0, 0.0, 0.0));
+  nav->add(Measurement::depth(t, 0.0));
+  nav->add(Measurement::vehicleGps(t, 0.0, 0.0));
   nav->processUntil(t);
 }
 
 // One second of a still, level vehicle heading north at the surface, and a ship fix at (n, e).
 void feedStill(Navigator* nav, double t, double ship_n, double ship_e) {
-  nav->addShipGps(t, ship_n, ship_e);
-  nav->addAttitude(t, 0, 0, 0);
-  nav->addDepth(t, 0.0);
+  nav->add(Measurement::shipGps(t, ship_n, ship_e));
+  nav->add(Measurement::attitude(t, 0, 0, 0));
+  nav->add(Measurement::depth(t, 0.0));
 }
 
 bool isSymmetricPositiveDefinite(const Eigen::MatrixXd& P) {
@@ -109,7 +110,7 @@ TEST(Navigator, RangeUsesShipAtTolNotAtToa) {
   m.toa = tol + travel;
   m.range = range;
   m.ship_depth = ship_depth;
-  nav.addRange(m);
+  nav.add(Measurement::owtt(m));
   nav.processUntil(kT0 + 8);
   ASSERT_EQ(ranges.size(), 1u);
   EXPECT_TRUE(ranges[0].accepted);
@@ -124,7 +125,7 @@ TEST(Navigator, RangeUsesShipAtTolNotAtToa) {
 TEST(Navigator, AFusedRangeMarginalizesItsCloneAndADuplicateExtrapolates) {
   Navigator nav(kinParams(), defaultRemusModel());
   initStill(&nav, kT0);
-  for (double t = kT0 + 1; t <= kT0 + 4; t += 1.0) nav.addShipGps(t, 500.0, 0.0);
+  for (double t = kT0 + 1; t <= kT0 + 4; t += 1.0) nav.add(Measurement::shipGps(t, 500.0, 0.0));
   nav.processUntil(kT0 + 4.0);
   const int base = nav.layout().base();
   RangeMeasurement m;
@@ -133,7 +134,7 @@ TEST(Navigator, AFusedRangeMarginalizesItsCloneAndADuplicateExtrapolates) {
   m.range = std::hypot(500.0, 1.0);
   nav.predictTo(kT0 + 5.2);
   ASSERT_EQ(nav.numClones(), 1);
-  nav.addRange(m);
+  nav.add(Measurement::owtt(m));
   nav.processUntil(kT0 + 5.4);
   EXPECT_EQ(nav.rangesUsed(), 1u);
   // Used once, then gone (long before clone_max_age): P is back to the base state's size.
@@ -144,7 +145,7 @@ TEST(Navigator, AFusedRangeMarginalizesItsCloneAndADuplicateExtrapolates) {
   // against the ship extrapolated back to its launch, and counted.
   RangeMeasurement dup = m;
   dup.toa = m.toa + 0.5;
-  nav.addRange(dup);
+  nav.add(Measurement::owtt(dup));
   nav.processUntil(kT0 + 6.0);
   EXPECT_EQ(nav.rejections().at("no_clone:range"), 1u);
   EXPECT_EQ(nav.numClones(), 0);
@@ -199,7 +200,7 @@ RangeRateRun runRangeRates(double lag, double split = 0.0) {
       m.toa = m.tol + m.range / 1500.0;
       m.has_range_rate = true;
       m.range_rate = dp.dot(-ship_velocity) / m.range;
-      nav.addRange(m);
+      nav.add(Measurement::owtt(m));
       nav.processUntil(m.toa);
       out.clones_after_range.push_back(nav.numClones());
     }
@@ -293,14 +294,14 @@ TEST(Navigator, ARangeRateWhoseClonesAreGoneIsCountedNotFused) {
   p.range_rate_lag = 11.5;
   Navigator nav(p, defaultRemusModel());
   initStill(&nav, kT0);
-  for (double t = kT0 + 1; t <= kT0 + 30; t += 1.0) nav.addShipGps(t, 100.0, 400.0);
+  for (double t = kT0 + 1; t <= kT0 + 30; t += 1.0) nav.add(Measurement::shipGps(t, 100.0, 400.0));
   RangeMeasurement m;
   m.tol = kT0 + 5.0;
   m.toa = m.tol + 0.8;  // the ship clone is 12.3 s old when the range-rate is due
   m.range = std::hypot(std::hypot(100.0, 400.0), 1.0);
   m.has_range_rate = true;
   m.range_rate = 0.0;
-  nav.addRange(m);
+  nav.add(Measurement::owtt(m));
   nav.processUntil(kT0 + 30.0);
   EXPECT_EQ(nav.rangesUsed(), 1u);
   EXPECT_EQ(nav.rejections().at("no_clone:range_rate"), 1u);
@@ -310,12 +311,12 @@ TEST(Navigator, ARangeRateWhoseClonesAreGoneIsCountedNotFused) {
 TEST(Navigator, OffScheduleLaunchUsesExtrapolatedClone) {
   Navigator nav(kinParams(), defaultRemusModel());
   initStill(&nav, kT0);
-  for (double t = kT0 + 1; t <= kT0 + 4; t += 1.0) nav.addShipGps(t, 500.0, 0.0);
+  for (double t = kT0 + 1; t <= kT0 + 4; t += 1.0) nav.add(Measurement::shipGps(t, 500.0, 0.0));
   RangeMeasurement m;
   m.tol = kT0 + 3.2;  // no slot there
   m.toa = m.tol + 0.33;
   m.range = std::hypot(500.0, 1.0);
-  nav.addRange(m);
+  nav.add(Measurement::owtt(m));
   nav.processUntil(kT0 + 4.0);
   EXPECT_EQ(nav.rejections().at("no_clone:range"), 1u);
   EXPECT_EQ(nav.rangesUsed(), 1u);
@@ -326,12 +327,12 @@ TEST(Navigator, GateRejectsMultipathOutlierAndCountsIt) {
   p.init_sigma_position = 1.0;
   Navigator nav(p, defaultRemusModel());
   initStill(&nav, kT0);
-  for (double t = kT0 + 1; t <= kT0 + 6; t += 1.0) nav.addShipGps(t, 400.0, 300.0);
+  for (double t = kT0 + 1; t <= kT0 + 6; t += 1.0) nav.add(Measurement::shipGps(t, 400.0, 300.0));
   RangeMeasurement m;
   m.tol = kT0 + 5.0;
   m.range = std::hypot(500.0, 1.0) + 60.0;  // a late arrival off a reflector
   m.toa = m.tol + m.range / 1500.0;
-  nav.addRange(m);
+  nav.add(Measurement::owtt(m));
   nav.processUntil(kT0 + 6.0);
   const Eigen::Vector3d before = nav.estimate().position;
   EXPECT_EQ(nav.rangesRejected(), 1u);
@@ -349,12 +350,12 @@ UpdateRecord rangeBeyondTheGate(Navigator* nav, double miss) {
     if (r.sensor == Sensor::kRange) last = r;
   });
   initStill(nav, kT0);
-  for (double t = kT0 + 1; t <= kT0 + 6; t += 1.0) nav->addShipGps(t, 400.0, 300.0);
+  for (double t = kT0 + 1; t <= kT0 + 6; t += 1.0) nav->add(Measurement::shipGps(t, 400.0, 300.0));
   RangeMeasurement m;
   m.tol = kT0 + 5.0;
   m.range = std::hypot(500.0, 10.0 - 1.0) + miss;
   m.toa = m.tol + m.range / 1500.0;
-  nav->addRange(m);
+  nav->add(Measurement::owtt(m));
   nav->processUntil(kT0 + 6.0);
   nav->setUpdateCallback(nullptr);  // `last` does not outlive this call
   return last;
@@ -421,15 +422,15 @@ TEST(Navigator, GateReopensAfterConsecutiveRejections) {
   for (int k = 0; k < 6; ++k) {
     const double tol = kT0 + 5.0 + 30.0 * (k / 3) + 5.0 * (k % 3);
     for (double t = tol - 4; t <= tol + 1; t += 1.0) {
-      nav.addShipGps(t, -300.0, (k % 2) ? 300.0 : -300.0);
-      nav.addAttitude(t, 0, 0, 0);
-      nav.addDepth(t, 0.0);
+      nav.add(Measurement::shipGps(t, -300.0, (k % 2) ? 300.0 : -300.0));
+      nav.add(Measurement::attitude(t, 0, 0, 0));
+      nav.add(Measurement::depth(t, 0.0));
     }
     RangeMeasurement m;
     m.tol = tol;
     m.range = std::hypot(std::hypot(340.0, 300.0), 1.0);
     m.toa = tol + m.range / 1500.0;
-    nav.addRange(m);
+    nav.add(Measurement::owtt(m));
     nav.processUntil(tol + 1.0);
   }
   EXPECT_GE(nav.rejections().at("gate_reopen:range"), 1u);
@@ -439,12 +440,12 @@ TEST(Navigator, GateReopensAfterConsecutiveRejections) {
 TEST(Navigator, HeadingNear360DoesNotAverageTo180) {
   NavParams p = kinParams();
   Navigator nav(p, defaultRemusModel());
-  nav.addAttitude(kT0, 0, 0, 359.5 * kDegToRad);
-  nav.addDepth(kT0, 0.0);
-  nav.addVehicleGps(kT0, 0, 0);
+  nav.add(Measurement::attitude(kT0, 0, 0, 359.5 * kDegToRad));
+  nav.add(Measurement::depth(kT0, 0.0));
+  nav.add(Measurement::vehicleGps(kT0, 0, 0));
   for (int k = 1; k < 40; ++k) {
     const double h = (k % 2 ? 0.5 : 359.5) * kDegToRad;
-    nav.addAttitude(kT0 + 0.25 * k, 0, 0, h);
+    nav.add(Measurement::attitude(kT0 + 0.25 * k, 0, 0, h));
   }
   nav.processUntil(kT0 + 10);
   const double yaw = nav.estimate().attitude(2);
@@ -457,17 +458,17 @@ TEST(Navigator, BadInputIsRejectedAndCounted) {
   p.max_input_delay = 0.25;  // so that 0.5 s back is too late to re-filter
   Navigator nav(p, defaultRemusModel());
   initStill(&nav, kT0);
-  EXPECT_FALSE(nav.addAttitude(kT0 + 1, std::nan(""), 0, 0));
-  EXPECT_FALSE(nav.addDepth(kT0 + 1, std::numeric_limits<double>::infinity()));
-  EXPECT_FALSE(nav.addShipGps(std::nan(""), 1, 1));
+  EXPECT_FALSE(nav.add(Measurement::attitude(kT0 + 1, std::nan(""), 0, 0)));
+  EXPECT_FALSE(nav.add(Measurement::depth(kT0 + 1, std::numeric_limits<double>::infinity())));
+  EXPECT_FALSE(nav.add(Measurement::shipGps(std::nan(""), 1, 1)));
   RangeMeasurement bad;
   bad.tol = kT0 + 5;
   bad.toa = kT0 + 4;  // arrives before it left
   bad.range = 10;
-  EXPECT_FALSE(nav.addRange(bad));
-  nav.addDepth(kT0 + 2, 0.0);
+  EXPECT_FALSE(nav.add(Measurement::owtt(bad)));
+  nav.add(Measurement::depth(kT0 + 2, 0.0));
   nav.processUntil(kT0 + 2);
-  EXPECT_FALSE(nav.addDepth(kT0 + 1.5, 0.0));  // time went backwards
+  EXPECT_FALSE(nav.add(Measurement::depth(kT0 + 1.5, 0.0)));  // time went backwards
   EXPECT_EQ(nav.rejections().at("nan:attitude"), 1u);
   EXPECT_EQ(nav.rejections().at("nan:depth"), 1u);
   EXPECT_EQ(nav.rejections().at("nan:ship_gps"), 1u);
@@ -489,7 +490,7 @@ TEST(Navigator, HugeFiniteInputsNeverPoisonTheState) {
     Navigator nav(p, defaultRemusModel());
     initStill(&nav, kT0);
     const Eigen::VectorXd x0 = nav.state();
-    for (int k = 1; k <= 6; ++k) EXPECT_TRUE(nav.addDepth(kT0 + 0.25 * k, huge));
+    for (int k = 1; k <= 6; ++k) EXPECT_TRUE(nav.add(Measurement::depth(kT0 + 0.25 * k, huge)));
     nav.processUntil(kT0 + 2.0);
     ASSERT_TRUE(nav.state().allFinite());
     ASSERT_TRUE(nav.covariance().allFinite());
@@ -500,7 +501,7 @@ TEST(Navigator, HugeFiniteInputsNeverPoisonTheState) {
       return r.count(key) ? r.at(key) : 0u;
     };
     EXPECT_EQ(count("gate:depth") + count("numerical:depth"), 6u);
-    nav.addDepth(kT0 + 2.25, 0.1);
+    nav.add(Measurement::depth(kT0 + 2.25, 0.1));
     nav.processUntil(kT0 + 2.25);
     EXPECT_EQ(count("gate:depth") + count("numerical:depth"), 6u) << "a good depth is fused";
     EXPECT_GT(nav.state()(kPosD), 1e-3);
@@ -517,7 +518,7 @@ TEST(Navigator, ReorderBufferGivesTheInOrderResult) {
     if (shuffled) {
       for (size_t i = 0; i + 1 < depths.size(); i += 2) std::swap(depths[i], depths[i + 1]);
     }
-    for (const auto& d : depths) nav.addDepth(d.first, d.second);
+    for (const auto& d : depths) nav.add(Measurement::depth(d.first, d.second));
     nav.processUntil(kT0 + 10);
     return nav.estimate().position(2);
   };
@@ -529,7 +530,7 @@ TEST(Navigator, ConfigErrorRejectsEverything) {
   p.sigma_range = -1.0;
   Navigator nav(p, defaultRemusModel());
   EXPECT_NE(nav.configError(), "");
-  EXPECT_FALSE(nav.addDepth(kT0, 1.0));
+  EXPECT_FALSE(nav.add(Measurement::depth(kT0, 1.0)));
   EXPECT_EQ(nav.rejections().at("config:depth"), 1u);
 }
 
@@ -539,14 +540,14 @@ TEST(Navigator, DynamicVariantStaysFiniteWithoutAnyRanges) {
   Navigator nav(p, defaultRemusModel());
   VehicleInput in;
   in.prop_speed = 81.7;
-  nav.addActuators(kT0, in);
+  nav.add(Measurement::actuators(kT0, in));
   initStill(&nav, kT0);
   for (int k = 1; k <= 600; ++k) {
     const double t = kT0 + 0.1 * k;
-    nav.addActuators(t, in);
+    nav.add(Measurement::actuators(t, in));
     if (k % 4 == 0) {
-      nav.addAttitude(t, 0, 0, 0);
-      nav.addDepth(t, 0.0);
+      nav.add(Measurement::attitude(t, 0, 0, 0));
+      nav.add(Measurement::depth(t, 0.0));
     }
   }
   nav.processUntil(kT0 + 60.0);
@@ -573,7 +574,7 @@ TEST(Navigator, DepthAndAttitudeUpdatesLeaveTheCurrentAlone) {
   dive.fin[2] = dive.fin[3] = 0.1;  // elevators: nose down
   for (Navigator* nav : {&a, &b}) {
     initStill(nav, kT0);
-    for (double t = kT0; t <= kT0 + 8.0; t += 0.1) nav->addActuators(t, dive);
+    for (double t = kT0; t <= kT0 + 8.0; t += 0.1) nav->add(Measurement::actuators(t, dive));
     nav->processUntil(kT0 + 8.0);
     nav->predictTo(kT0 + 8.0);
   }
@@ -588,7 +589,7 @@ TEST(Navigator, DepthAndAttitudeUpdatesLeaveTheCurrentAlone) {
   // A depth 1 m off what the model predicts.
   const double z = a.state()(2) + 1.0;
   for (Navigator* nav : {&a, &b}) {
-    nav->addDepth(kT0 + 8.0, z);
+    nav->add(Measurement::depth(kT0 + 8.0, z));
     nav->processUntil(kT0 + 8.0);
   }
   ASSERT_EQ(a.state().size(), x_before.size());
@@ -640,7 +641,7 @@ TEST(Navigator, DepthLeavesHorizontalPositionAndVelocityAlone) {
   dive.fin[2] = dive.fin[3] = 0.15;  // elevators: nose down, so surge feeds the depth rate
   for (Navigator* nav : {&a, &b}) {
     initStill(nav, kT0);
-    for (double t = kT0; t <= kT0 + 8.0; t += 0.1) nav->addActuators(t, dive);
+    for (double t = kT0; t <= kT0 + 8.0; t += 0.1) nav->add(Measurement::actuators(t, dive));
     nav->processUntil(kT0 + 8.0);
     nav->predictTo(kT0 + 8.0);
   }
@@ -648,7 +649,7 @@ TEST(Navigator, DepthLeavesHorizontalPositionAndVelocityAlone) {
   const Eigen::VectorXd x_before = a.state();
   const Eigen::MatrixXd P_before = a.covariance();
   for (Navigator* nav : {&a, &b}) {
-    nav->addDepth(kT0 + 8.0, x_before(kPosD) + 1.0);
+    nav->add(Measurement::depth(kT0 + 8.0, x_before(kPosD) + 1.0));
     nav->processUntil(kT0 + 8.0);
   }
   const std::vector<int> horizontal = {kPosN, kPosE, kVelU, kVelV};
@@ -723,7 +724,7 @@ TEST(Navigator, SurfaceFixesLeaveTheSlowStatesAlone) {
   run.prop_speed = 780.0 * 2.0 * kPi / 60.0;
   for (Navigator* nav : {&a, &b}) {
     initStill(nav, kT0);
-    for (double t = kT0; t <= kT0 + 20.0; t += 0.1) nav->addActuators(t, run);
+    for (double t = kT0; t <= kT0 + 20.0; t += 0.1) nav->add(Measurement::actuators(t, run));
     nav->processUntil(kT0 + 20.0);
     nav->predictTo(kT0 + 20.0);
   }
@@ -733,7 +734,7 @@ TEST(Navigator, SurfaceFixesLeaveTheSlowStatesAlone) {
   const Eigen::VectorXd x_before = a.state();
   const Eigen::MatrixXd P_before = a.covariance();
   for (Navigator* nav : {&a, &b}) {
-    nav->addVehicleGps(kT0 + 20.0, x_before(kPosN) - 4.0, x_before(kPosE) + 3.0);
+    nav->add(Measurement::vehicleGps(kT0 + 20.0, x_before(kPosN) - 4.0, x_before(kPosE) + 3.0));
     nav->processUntil(kT0 + 20.0);
   }
   EXPECT_EQ(a.state()(slow), x_before(slow));
@@ -780,9 +781,9 @@ TEST(Navigator, RangeDecodedSecondsLateIsFusedAsIfOnTime) {
   p.init_sigma_surge = 0.02;
   p.init_sigma_position = 5.0;
   auto run = [&](double delay, Navigator* nav) {
-    nav->addAttitude(kT0, 0, 0, 0);
-    nav->addDepth(kT0, 10.0);
-    nav->addVehicleGps(kT0, 0.0, 0.0);
+    nav->add(Measurement::attitude(kT0, 0, 0, 0));
+    nav->add(Measurement::depth(kT0, 10.0));
+    nav->add(Measurement::vehicleGps(kT0, 0.0, 0.0));
     nav->processUntil(kT0);
     RangeMeasurement m;
     m.tol = kT0 + 5.0;
@@ -791,10 +792,10 @@ TEST(Navigator, RangeDecodedSecondsLateIsFusedAsIfOnTime) {
     const double north_at_toa = m.toa - kT0;  // 1 m/s north since kT0
     m.range = std::sqrt(north_at_toa * north_at_toa + 400.0 * 400.0 + 81.0);
     for (double t = kT0 + 0.25; t <= kT0 + 12.0 + 1e-9; t += 0.25) {
-      nav->addAttitude(t, 0, 0, 0);
-      nav->addDepth(t, 10.0);
-      if (std::fmod(t - kT0, 1.0) < 1e-9) nav->addShipGps(t, 0.0, 400.0);
-      if (std::abs(t - (m.toa + delay)) < 0.125) nav->addRange(m);
+      nav->add(Measurement::attitude(t, 0, 0, 0));
+      nav->add(Measurement::depth(t, 10.0));
+      if (std::fmod(t - kT0, 1.0) < 1e-9) nav->add(Measurement::shipGps(t, 0.0, 400.0));
+      if (std::abs(t - (m.toa + delay)) < 0.125) nav->add(Measurement::owtt(m));
       nav->processUntil(t);
     }
   };
@@ -848,9 +849,9 @@ TEST(Navigator, InputsSecondsOutOfOrderGiveTheInOrderResultExactly) {
     std::stable_sort(inputs.begin(), inputs.end(),
                      [](const In& a, const In& b) { return a.arrival < b.arrival; });
     for (const In& in : inputs) {
-      if (in.kind == 0) nav.addAttitude(in.t, 0.0, 0.0, 0.01 * std::sin(in.t - kT0));
-      if (in.kind == 1) nav.addDepth(in.t, 0.05 * std::cos(in.t - kT0));
-      if (in.kind == 2) nav.addShipGps(in.t, 300.0, 100.0);
+      if (in.kind == 0) nav.add(Measurement::attitude(in.t, 0.0, 0.0, 0.01 * std::sin(in.t - kT0)));
+      if (in.kind == 1) nav.add(Measurement::depth(in.t, 0.05 * std::cos(in.t - kT0)));
+      if (in.kind == 2) nav.add(Measurement::shipGps(in.t, 300.0, 100.0));
       nav.processReady();
     }
     nav.processUntil(kT0 + 70.0);
@@ -876,14 +877,14 @@ TEST(Navigator, CheckpointsStayBoundedOverALongRun) {
   Navigator nav(p, defaultRemusModel());
   initStill(&nav, kT0);
   for (int k = 1; k <= 4000; ++k) {
-    nav.addDepth(kT0 + 0.25 * k, 0.0);
+    nav.add(Measurement::depth(kT0 + 0.25 * k, 0.0));
     nav.processReady();
   }
   EXPECT_LE(nav.numCheckpoints(), 7);
   // An input older than max_input_delay is refused, not re-filtered.
-  EXPECT_FALSE(nav.addDepth(kT0 + 0.25 * 4000 - 6.0, 0.0));
+  EXPECT_FALSE(nav.add(Measurement::depth(kT0 + 0.25 * 4000 - 6.0, 0.0)));
   EXPECT_EQ(nav.rejections().at("out_of_order:depth"), 1u);
-  EXPECT_TRUE(nav.addDepth(kT0 + 0.25 * 4000 - 4.0, 0.0));
+  EXPECT_TRUE(nav.add(Measurement::depth(kT0 + 0.25 * 4000 - 4.0, 0.0)));
 }
 
 TEST(Navigator, TheCompassAloneTeachesNothingAboutItsBias) {
@@ -902,7 +903,7 @@ TEST(Navigator, TheCompassAloneTeachesNothingAboutItsBias) {
   EXPECT_NEAR(nav.covariance()(kYaw, b), -prior, 1e-12);
   EXPECT_NEAR(nav.covariance()(kYaw, kYaw), p.init_sigma_attitude * p.init_sigma_attitude + prior,
               1e-12);
-  for (int k = 1; k <= 20; ++k) nav.addAttitude(kT0 + 0.1 * k, 0.0, 0.0, 0.0);
+  for (int k = 1; k <= 20; ++k) nav.add(Measurement::attitude(kT0 + 0.1 * k, 0.0, 0.0, 0.0));
   nav.processUntil(kT0 + 2.0);
   EXPECT_NEAR(nav.covariance()(b, b), prior, 1e-3 * prior);
   EXPECT_TRUE(isSymmetricPositiveDefinite(nav.covariance()));
@@ -938,8 +939,9 @@ struct RangedStill {
         m.sound_speed = c;
         m.ship_depth = ship_depth;
         if (edit) edit(k, &m);
-        ++k;
-        nav->addRange(m);
+        Measurement in = Measurement::owtt(m);
+        in.received_s = k++;  // which range a record is of, without looking at its stamps
+        nav->add(in);
       }
       for (double t = kT0 + 30.0 * cycle + 1.0; t <= kT0 + 30.0 * (cycle + 1); t += 1.0) {
         const Eigen::Vector2d s = ship(t);
@@ -1059,6 +1061,43 @@ TEST(Navigator, ARangeWhoseToaSecondIsWrongIsRepairedAndCounted) {
   // A still vehicle is where it was a second earlier: the repaired ranges are the clean ones.
   EXPECT_LT((b.estimate().position - a.estimate().position).norm(), 0.05);
   EXPECT_EQ(a.clockSecondRepairs(), 0u);
+}
+
+TEST(Navigator, ARangesUpdateCarriesTheRangeAsFused) {
+  // A caller finds the range it gave in the update record by what it carried along
+  // (received_s), with the TOA and the range the filter fused: a repaired one moved by its
+  // whole second, where a lookup by the given TOA would miss it.
+  RangedStill faulty;
+  std::map<int, RangeMeasurement> given, fused;
+  faulty.edit = [&](int k, RangeMeasurement* m) {
+    if (k == 7 || k == 20) {
+      m->toa += 1.0;
+      m->range += 1500.0;
+    }
+    given[k] = *m;
+  };
+  Navigator nav(scaleParams(), defaultRemusModel());
+  int records = 0;
+  nav.setUpdateCallback([&](const UpdateRecord& rec) {
+    if (rec.sensor != Sensor::kRange) return;
+    ++records;
+    EXPECT_EQ(rec.measurement.sensor, Sensor::kRange);
+    EXPECT_EQ(rec.measurement.t, rec.time);
+    EXPECT_EQ(rec.measurement.range.toa, rec.time);
+    fused[static_cast<int>(rec.measurement.received_s)] = rec.measurement.range;
+  });
+  faulty.run(&nav);
+  nav.setUpdateCallback(nullptr);
+  EXPECT_EQ(nav.clockSecondRepairs(), 2u);
+  ASSERT_EQ(fused.size(), given.size());
+  EXPECT_EQ(records, static_cast<int>(given.size()));  // each reported once
+  for (int k : {7, 20}) {
+    EXPECT_NEAR(fused[k].toa, given[k].toa - 1.0, 1e-6);
+    EXPECT_NEAR(fused[k].range, given[k].range - 1500.0, 1e-6);
+    EXPECT_EQ(fused[k].tol, given[k].tol);
+  }
+  EXPECT_EQ(fused[3].toa, given[3].toa);
+  EXPECT_EQ(fused[3].range, given[3].range);
 }
 
 TEST(Navigator, AWrongSecondThePriorCannotPlaceIsRefused) {

@@ -23,14 +23,14 @@ void feedVehicle(Filter* f, double t0, double t1) {
   VehicleInput in;
   in.prop_speed = kProp;
   for (double t = t0; t <= t1 + 1e-9; t += 0.1) {
-    f->addActuators(t, in);
+    f->add(Measurement::actuators(t, in));
     const long k = std::lround((t - kT0) / 0.1);
     if (k % 4 == 0) {
-      f->addAttitude(t, 0.0, 0.0, 0.0);
-      f->addDepth(t, 0.0);
+      f->add(Measurement::attitude(t, 0.0, 0.0, 0.0));
+      f->add(Measurement::depth(t, 0.0));
     }
-    if (k % 10 == 0) f->addShipGps(t, kShip(0), kShip(1));
-    if (k == 0) f->addVehicleGps(t, 0.0, 0.0);
+    if (k % 10 == 0) f->add(Measurement::shipGps(t, kShip(0), kShip(1)));
+    if (k == 0) f->add(Measurement::vehicleGps(t, 0.0, 0.0));
   }
 }
 
@@ -85,7 +85,7 @@ void feedRanges(Filter* f, const std::vector<Eigen::Vector2d>& water,
           (truthAt(water, current, toa + 0.05) - truthAt(water, current, toa - 0.05)) / 0.1;
       m.has_range_rate = true;
       m.range_rate = v.dot(d) / m.range;
-      f->addRange(m);
+      f->add(Measurement::owtt(m));
     }
   }
 }
@@ -253,7 +253,7 @@ TEST(NavigatorBank, AdvanceToIsProcessThenPredict) {
 
 TEST(NavigatorBank, BadInputIsRejectedOnceAndCounted) {
   NavigatorBank bank(bankParams(), defaultRemusModel());
-  EXPECT_FALSE(bank.addDepth(kT0, std::nan("")));
+  EXPECT_FALSE(bank.add(Measurement::depth(kT0, std::nan(""))));
   EXPECT_EQ(bank.rejections().size(), 1u);
   NavParams bad = bankParams();
   bad.sigma_range = -1.0;

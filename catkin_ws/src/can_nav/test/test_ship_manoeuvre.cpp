@@ -64,9 +64,9 @@ NavParams shipParams(bool detect) {
 // Second k of a still vehicle at the surface (its GPS fix at k = 0).
 void feedVehicle(Navigator* nav, int k) {
   const double t = kT0 + k;
-  nav->addAttitude(t, 0, 0, 0);
-  nav->addDepth(t, 0.0);
-  if (k == 0) nav->addVehicleGps(t, 0.0, 0.0);
+  nav->add(Measurement::attitude(t, 0, 0, 0));
+  nav->add(Measurement::depth(t, 0.0));
+  if (k == 0) nav->add(Measurement::vehicleGps(t, 0.0, 0.0));
 }
 
 }  // namespace
@@ -150,7 +150,7 @@ double shipNeesThroughTurn(bool detect, uint64_t* refilters) {
     const double t = kT0 + k;
     feedVehicle(&nav, k);
     const Eigen::Vector2d s = track.at(t);
-    nav.addShipGps(t, s(0) + noise(rng), s(1) + noise(rng));
+    nav.add(Measurement::shipGps(t, s(0) + noise(rng), s(1) + noise(rng)));
     nav.processUntil(t);
     if (k < 100) continue;
     const Estimate e = nav.estimate();
@@ -203,7 +203,7 @@ uint64_t shipFixesGatedAfterDropout(bool detect) {
     const double t = kT0 + k;
     feedVehicle(&nav, k);
     const Eigen::Vector2d s = track.at(t);
-    if (k <= 100 || k >= 160) nav.addShipGps(t, s(0), s(1));
+    if (k <= 100 || k >= 160) nav.add(Measurement::shipGps(t, s(0), s(1)));
     nav.processUntil(t);
     if (k == 159) {
       const Estimate e = nav.estimate();

@@ -192,8 +192,93 @@ void Navigator::forgetOldHistory() {
   while (!history_.empty() && history_.front().t < oldest) history_.pop_front();
 }
 
-bool Navigator::push(Event e) {
-  const Sensor sensor = e.type;
+Measurement Measurement::actuators(double t, const VehicleInput& in) {
+  Measurement m;
+  m.sensor = Sensor::kActuators;
+  m.t = t;
+  m.input = in;
+  return m;
+}
+
+namespace {
+Measurement vectorMeasurement(Sensor sensor, double t, const Eigen::Vector3d& v) {
+  Measurement m;
+  m.sensor = sensor;
+  m.t = t;
+  m.v = v;
+  return m;
+}
+}  // namespace
+
+Measurement Measurement::attitude(double t, double roll, double pitch, double heading) {
+  return vectorMeasurement(Sensor::kAttitude, t, Eigen::Vector3d(roll, pitch, heading));
+}
+Measurement Measurement::depth(double t, double depth) {
+  return vectorMeasurement(Sensor::kDepth, t, Eigen::Vector3d(depth, 0, 0));
+}
+Measurement Measurement::dvl(double t, const Eigen::Vector3d& velocity_b) {
+  return vectorMeasurement(Sensor::kDvl, t, velocity_b);
+}
+Measurement Measurement::vehicleGps(double t, double n, double e) {
+  return vectorMeasurement(Sensor::kVehicleGps, t, Eigen::Vector3d(n, e, 0));
+}
+Measurement Measurement::shipGps(double t, double n, double e) {
+  return vectorMeasurement(Sensor::kShipGps, t, Eigen::Vector3d(n, e, 0));
+}
+Measurement Measurement::owtt(const RangeMeasurement& r) {
+  Measurement m;
+  m.sensor = Sensor::kRange;
+  m.t = r.toa;
+  m.range = r;
+  return m;
+}
+
+const char* Navigator::entryCheck(const Measurement& m) const {
+  switch (m.sensor) {
+    case Sensor::kActuators: {
+      bool ok = finite(m.input.prop_speed);
+      for (double f : m.input.fin) ok = ok && finite(f);
+      return ok ? nullptr : "nan";
+    }
+    case Sensor::kAttitude:
+      if (!m.v.allFinite()) return "nan";
+      return std::abs(m.v(1)) >= 0.5 * kPi ? "out_of_range" : nullptr;
+    case Sensor::kDepth:
+      return finite(m.v(0)) ? nullptr : "nan";
+    case Sensor::kDvl:
+      if (!m.v.allFinite()) return "nan";
+      return params_.use_dvl ? nullptr : "unused";
+    case Sensor::kVehicleGps:
+    case Sensor::kShipGps:
+      return finite(m.v(0)) && finite(m.v(1)) ? nullptr : "nan";
+    case Sensor::kRange: {
+      const RangeMeasurement& r = m.range;
+      if (!params_.use_ranges) return "unused";
+      if (!finite(r.toa) || !finite(r.tol) || !finite(r.range)) return "nan";
+      if (!(r.range > 0.0) || !(r.toa >= r.tol) || r.toa - r.tol > params_.clone_max_age)
+        return "out_of_range";
+      return nullptr;
+    }
+    default:
+      return "unused";  // not an input
+  }
+}
+
+bool Navigator::add(const Measurement& m) {
+  // The range's TOA is its stamp, whatever the caller put in t.
+  Event e(m);
+  if (e.sensor == Sensor::kRange) {
+    RangeMeasurement& r = e.range;
+    e.t = r.toa;
+    // Optional values that are not usable mean "unknown", as their documented 0 and -1 do.
+    if (!(finite(r.sound_speed) && r.sound_speed > 0.0)) r.sound_speed = 0.0;
+    if (!finite(r.ship_depth)) r.ship_depth = -1.0;
+  }
+  const Sensor sensor = e.sensor;
+  if (const char* why = entryCheck(e)) {
+    reject(why, sensor);
+    return false;
+  }
   if (!config_error_.empty()) {
     reject("config", sensor);
     return false;
@@ -208,72 +293,13 @@ bool Navigator::push(Event e) {
       return false;
     }
     ++refiltered_;
-    if (e.type == Sensor::kRange) ++late_ranges_;
+    if (sensor == Sensor::kRange) ++late_ranges_;
   }
   newest_input_ = std::max(newest_input_, e.t);
   buffer_.emplace(e.t, std::move(e));
-  return true;
-}
-
-bool Navigator::addActuators(double t, const VehicleInput& in) {
-  bool ok = finite(in.prop_speed);
-  for (double f : in.fin) ok = ok && finite(f);
-  if (!ok) {
-    reject("nan", Sensor::kActuators);
-    return false;
-  }
-  Event e{Sensor::kActuators, t, Eigen::Vector3d::Zero(), in, {}};
-  return push(e);
-}
-
-bool Navigator::addAttitude(double t, double roll, double pitch, double heading) {
-  if (!finite(roll) || !finite(pitch) || !finite(heading)) {
-    reject("nan", Sensor::kAttitude);
-    return false;
-  }
-  if (std::abs(pitch) >= 0.5 * kPi) {
-    reject("out_of_range", Sensor::kAttitude);
-    return false;
-  }
-  return push({Sensor::kAttitude, t, Eigen::Vector3d(roll, pitch, heading), {}, {}});
-}
-
-bool Navigator::addDepth(double t, double depth) {
-  if (!finite(depth)) {
-    reject("nan", Sensor::kDepth);
-    return false;
-  }
-  return push({Sensor::kDepth, t, Eigen::Vector3d(depth, 0, 0), {}, {}});
-}
-
-bool Navigator::addDvl(double t, const Eigen::Vector3d& v) {
-  if (!v.allFinite()) {
-    reject("nan", Sensor::kDvl);
-    return false;
-  }
-  if (!params_.use_dvl) {
-    reject("unused", Sensor::kDvl);
-    return false;
-  }
-  return push({Sensor::kDvl, t, v, {}, {}});
-}
-
-bool Navigator::addVehicleGps(double t, double n, double e) {
-  if (!finite(n) || !finite(e)) {
-    reject("nan", Sensor::kVehicleGps);
-    return false;
-  }
-  return push({Sensor::kVehicleGps, t, Eigen::Vector3d(n, e, 0), {}, {}});
-}
-
-bool Navigator::addShipGps(double t, double n, double e) {
-  if (!finite(n) || !finite(e)) {
-    reject("nan", Sensor::kShipGps);
-    return false;
-  }
-  if (!push({Sensor::kShipGps, t, Eigen::Vector3d(n, e, 0), {}, {}})) return false;
+  if (sensor != Sensor::kShipGps) return true;
   double changed_from = 0.0;
-  if (detect_ship_manoeuvres_ && ship_manoeuvres_.addFix(t, n, e, &changed_from) &&
+  if (detect_ship_manoeuvres_ && ship_manoeuvres_.addFix(m.t, m.v(0), m.v(1), &changed_from) &&
       changed_from < processed_until_ && !checkpoints_.empty()) {
     // The filter has run straight through the start of this manoeuvre: run it again with the
     // manoeuvre's noise, from as far back as the checkpoints reach.
@@ -282,22 +308,6 @@ bool Navigator::addShipGps(double t, double n, double e) {
     if (rewindTo(from)) ++ship_manoeuvre_refilters_;
   }
   return true;
-}
-
-bool Navigator::addRange(const RangeMeasurement& m) {
-  if (!params_.use_ranges) {
-    reject("unused", Sensor::kRange);
-    return false;
-  }
-  if (!finite(m.toa) || !finite(m.tol) || !finite(m.range)) {
-    reject("nan", Sensor::kRange);
-    return false;
-  }
-  if (!(m.range > 0.0) || !(m.toa >= m.tol) || m.toa - m.tol > params_.clone_max_age) {
-    reject("out_of_range", Sensor::kRange);
-    return false;
-  }
-  return push({Sensor::kRange, m.toa, Eigen::Vector3d::Zero(), {}, m});
 }
 
 void Navigator::processUntil(double t) {
@@ -310,7 +320,9 @@ void Navigator::processUntil(double t) {
     processed_until_ = std::max(processed_until_, e.t);
     replaying_ = e.replay;
     processing_ = true;
+    current_ = &e;
     process(e);
+    current_ = nullptr;
     processing_ = false;
     replaying_ = false;
     if (params_.max_input_delay > 0.0) {
@@ -328,7 +340,7 @@ void Navigator::processReady() {
 void Navigator::process(const Event& e) {
   if (!initialized_) {
     // Gather what initialization needs (§5.1.2); measurements before it are not fused.
-    switch (e.type) {
+    switch (e.sensor) {
       case Sensor::kActuators:
         input_ = e.input;
         break;
@@ -351,17 +363,17 @@ void Navigator::process(const Event& e) {
         last_dvl_time_ = e.t;
         break;
       default:
-        reject("not_initialized", e.type);
+        reject("not_initialized", e.sensor);
         break;
     }
     tryInitialize(e.t);
-    if (!initialized_ || e.type == Sensor::kActuators) return;
+    if (!initialized_ || e.sensor == Sensor::kActuators) return;
   }
 
   predictTo(e.t);
   const StateLayout& L = layout_;
   const double s_att = params_.sigma_attitude;
-  switch (e.type) {
+  switch (e.sensor) {
     case Sensor::kActuators:
       input_ = e.input;
       break;
@@ -431,7 +443,11 @@ void Navigator::process(const Event& e) {
     default:  // not an input
       break;
   }
-  if (!deferred_.empty()) fuseDueRangeRates();
+  if (deferred_.empty()) return;
+  const Measurement* const fusing = current_;
+  current_ = nullptr;  // a deferred range-rate is not this input's update
+  fuseDueRangeRates();
+  current_ = fusing;
 }
 
 void Navigator::tryInitialize(double t) {

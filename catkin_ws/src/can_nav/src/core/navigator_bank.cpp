@@ -160,26 +160,8 @@ void NavigatorBank::forEachParallel(F f) {
   worker_->wait();
 }
 
-bool NavigatorBank::addActuators(double t, const VehicleInput& in) {
-  return forEach([&](Navigator& n) { return n.addActuators(t, in); });
-}
-bool NavigatorBank::addAttitude(double t, double roll, double pitch, double heading) {
-  return forEach([&](Navigator& n) { return n.addAttitude(t, roll, pitch, heading); });
-}
-bool NavigatorBank::addDepth(double t, double depth) {
-  return forEach([&](Navigator& n) { return n.addDepth(t, depth); });
-}
-bool NavigatorBank::addDvl(double t, const Eigen::Vector3d& velocity_b) {
-  return forEach([&](Navigator& n) { return n.addDvl(t, velocity_b); });
-}
-bool NavigatorBank::addVehicleGps(double t, double n, double e) {
-  return forEach([&](Navigator& nav) { return nav.addVehicleGps(t, n, e); });
-}
-bool NavigatorBank::addShipGps(double t, double n, double e) {
-  return forEach([&](Navigator& nav) { return nav.addShipGps(t, n, e); });
-}
-bool NavigatorBank::addRange(const RangeMeasurement& m) {
-  return forEach([&](Navigator& n) { return n.addRange(m); });
+bool NavigatorBank::add(const Measurement& m) {
+  return forEach([&](Navigator& n) { return n.add(m); });
 }
 
 bool NavigatorBank::setSoundSpeedProfile(const marine_io::SoundSpeedProfile& profile) {

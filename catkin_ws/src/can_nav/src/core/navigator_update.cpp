@@ -161,6 +161,13 @@ void Navigator::processRange(const RangeMeasurement& measured) {
     releaseClone(clones_[static_cast<size_t>(ci)].id);
     return;
   }
+  // The updates below report the range as fused, so that a caller finds what it gave in them
+  // however the TOA moved.
+  Measurement fused = current_ ? *current_ : Measurement::owtt(m);
+  fused.range = m;
+  fused.t = m.toa;
+  const Measurement* const given = current_;
+  current_ = &fused;
 
   if (params_.ship_position_source == ShipPositionSource::kPacket && m.has_ship_position) {
     if (!ship_initialized_) {
@@ -261,6 +268,7 @@ void Navigator::processRange(const RangeMeasurement& measured) {
   // extrapolated clone, as an off-schedule one does, unless a waiting range-rate still holds
   // the real one. A late range re-filters from a checkpoint that still holds it.
   releaseClone(clones_[static_cast<size_t>(ci)].id);
+  current_ = given;
 }
 
 void Navigator::deferRangeRate(const RangeMeasurement& m, int ship_clone, double ship_depth,
@@ -320,6 +328,7 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
   const int k = static_cast<int>(cols.size());
   int reopen_after = options.reopen_after;
   UpdateRecord rec;
+  if (on_update_ && current_) rec.measurement = *current_;
   rec.time = t;
   rec.sensor = sensor;
   rec.gate = gate;

@@ -23,6 +23,8 @@
 #include <sensor_msgs/NavSatFix.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <marine_io/ros/time.h>
+
 namespace can_nav {
 namespace ros_glue {
 namespace {
@@ -33,6 +35,19 @@ const char* const kInputNames[] = {"actuators", "imu", "depth", "dvl", "gps", "s
 
 double secondsBetween(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
+}
+
+double secondsSinceEpoch(Clock::time_point t) {
+  return std::chrono::duration<double>(t.time_since_epoch()).count();
+}
+
+// An input's stamp: its header's, a range's TOA.
+template <class M>
+double stampOf(const M& msg) {
+  return msg.header.stamp.toSec();
+}
+double stampOf(const can_msgs::OwttRange& msg) {
+  return toaOf(msg);
 }
 
 }  // namespace
@@ -50,8 +65,9 @@ CanNavRos::CanNavRos(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh,
   profile_ = node_params_.sound_speed_profile;
   applySoundSpeedProfile();
   if (!node_params_.origin_from_first_fix) {
-    frame_.reset(new core::LocalFrame(node_params_.origin_latitude, node_params_.origin_longitude,
-                                      node_params_.origin_height));
+    frame_ = std::make_shared<const core::LocalFrame>(
+        node_params_.origin_latitude, node_params_.origin_longitude, node_params_.origin_height);
+    out_frame_ = frame_;
   }
 
   odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("odom", 10);
@@ -72,7 +88,7 @@ CanNavRos::CanNavRos(const ::ros::NodeHandle& nh, const ::ros::NodeHandle& pnh,
   worker_ = std::thread(&CanNavRos::run, this);
   NODELET_INFO("can_nav running: estimator %s, origin %s",
                core::variantName(nav_params_.variant).c_str(),
-               frame_ ? "from parameters" : "from the first GPS fix");
+               out_frame_ ? "from parameters" : "from the first GPS fix");
 }
 
 CanNavRos::~CanNavRos() {
@@ -83,45 +99,70 @@ CanNavRos::~CanNavRos() {
   if (worker_.joinable()) worker_.join();
 }
 
-template <class M>
-void CanNavRos::enqueue(Input type, const boost::shared_ptr<const M>& msg) {
+void CanNavRos::enqueue(Item item) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (queue_.size() >= static_cast<size_t>(node_params_.max_queue)) {
       queue_.pop_front();
       ++dropped_in_queue_;
     }
-    queue_.push_back(Item{type, msg, Clock::now()});
+    queue_.push_back(std::move(item));
   }
   cv_.notify_one();
 }
 
+std::shared_ptr<const core::LocalFrame> CanNavRos::frameFor(const sensor_msgs::NavSatFix* fix) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!frame_ && fix && isUsableFix(*fix)) {
+    frame_ = std::make_shared<const core::LocalFrame>(fix->latitude, fix->longitude, 0.0);
+    NODELET_INFO("origin from the first fix: %.8f, %.8f", fix->latitude, fix->longitude);
+  }
+  return frame_;
+}
+
+template <class M, class Convert>
+void CanNavRos::subscribeInput(Input input, const std::string& name, Convert convert) {
+  stats_[input].topic = nh_.resolveName(name);
+  subs_.push_back(nh_.subscribe<M>(
+      name, node_params_.queue_size, [this, input, convert](const boost::shared_ptr<const M>& msg) {
+        Item item;
+        item.input = input;
+        item.received = Clock::now();
+        item.stamp = stampOf(*msg);
+        convert(*msg, &item);
+        item.m.received_s = secondsSinceEpoch(item.received);
+        enqueue(std::move(item));
+      }));
+}
+
 void CanNavRos::subscribe() {
-  const int q = node_params_.queue_size;
-  auto topic = [this](Input in, const std::string& name) {
-    stats_[in].topic = nh_.resolveName(name);
-    return name;
-  };
-  subs_.push_back(nh_.subscribe<can_msgs::ActuatorState>(
-      topic(kActuators, "actuators"), q,
-      [this](const can_msgs::ActuatorState::ConstPtr& m) { enqueue(kActuators, m); }));
-  subs_.push_back(nh_.subscribe<sensor_msgs::Imu>(
-      topic(kImu, "imu/data"), q,
-      [this](const sensor_msgs::Imu::ConstPtr& m) { enqueue(kImu, m); }));
-  subs_.push_back(nh_.subscribe<can_msgs::Depth>(
-      topic(kDepth, "depth"), q,
-      [this](const can_msgs::Depth::ConstPtr& m) { enqueue(kDepth, m); }));
-  subs_.push_back(nh_.subscribe<can_msgs::Dvl>(
-      topic(kDvl, "dvl"), q, [this](const can_msgs::Dvl::ConstPtr& m) { enqueue(kDvl, m); }));
-  subs_.push_back(nh_.subscribe<sensor_msgs::NavSatFix>(
-      topic(kGps, "gps/fix"), q,
-      [this](const sensor_msgs::NavSatFix::ConstPtr& m) { enqueue(kGps, m); }));
-  subs_.push_back(nh_.subscribe<sensor_msgs::NavSatFix>(
-      topic(kShipGps, "ship/fix"), q,
-      [this](const sensor_msgs::NavSatFix::ConstPtr& m) { enqueue(kShipGps, m); }));
-  subs_.push_back(nh_.subscribe<can_msgs::OwttRange>(
-      topic(kRange, "owtt"), q,
-      [this](const can_msgs::OwttRange::ConstPtr& m) { enqueue(kRange, m); }));
+  using core::Sensor;
+  subscribeInput<can_msgs::ActuatorState>(
+      kActuators, "actuators",
+      [](const can_msgs::ActuatorState& msg, Item* it) { it->m = fromActuatorState(msg); });
+  subscribeInput<sensor_msgs::Imu>(kImu, "imu/data", [](const sensor_msgs::Imu& msg, Item* it) {
+    if (!fromImu(msg, &it->m)) it->refused = "invalid";
+  });
+  subscribeInput<can_msgs::Depth>(
+      kDepth, "depth", [](const can_msgs::Depth& msg, Item* it) { it->m = fromDepth(msg); });
+  subscribeInput<can_msgs::Dvl>(kDvl, "dvl", [](const can_msgs::Dvl& msg, Item* it) {
+    if (!fromDvl(msg, &it->m)) it->refused = "invalid";
+  });
+  for (const Input in : {kGps, kShipGps}) {
+    const Sensor sensor = in == kGps ? Sensor::kVehicleGps : Sensor::kShipGps;
+    subscribeInput<sensor_msgs::NavSatFix>(
+        in, in == kGps ? "gps/fix" : "ship/fix",
+        [this, sensor](const sensor_msgs::NavSatFix& msg, Item* it) {
+          const std::shared_ptr<const core::LocalFrame> frame = frameFor(&msg);
+          if (!frame || !fromNavSatFix(msg, *frame, sensor, &it->m)) it->refused = "no_fix";
+        });
+  }
+  subscribeInput<can_msgs::OwttRange>(
+      kRange, "owtt", [this](const can_msgs::OwttRange& msg, Item* it) {
+        const std::shared_ptr<const core::LocalFrame> frame = frameFor(nullptr);
+        it->m = fromOwttRange(msg, frame.get(), node_params_.range_rate_from_doppler);
+        if (msg.ship_position_valid && !it->m.range.has_ship_position) it->noted = "no_origin";
+      });
   // A CTD on the vehicle (or a cast from the ship) may send a new profile at any time; the
   // worker takes the newest at its next batch.
   subs_.push_back(nh_.subscribe<can_msgs::SoundSpeedProfile>(
@@ -165,6 +206,7 @@ void CanNavRos::run() {
       batch.swap(queue_);
       dropped_ += dropped_in_queue_;
       dropped_in_queue_ = 0;
+      out_frame_ = frame_;
       if (incoming_profile_) {
         profile_ = std::move(*incoming_profile_);
         incoming_profile_.reset();
@@ -195,38 +237,8 @@ void CanNavRos::run() {
   }
 }
 
-double CanNavRos::stampOf(const Item& item) const {
-  if (item.type == kRange) {
-    const auto& m = *boost::static_pointer_cast<const can_msgs::OwttRange>(item.msg);
-    return toaOf(m);
-  }
-  // Every other input type starts with a Header; read it through the concrete type.
-  switch (item.type) {
-    case kActuators:
-      return boost::static_pointer_cast<const can_msgs::ActuatorState>(item.msg)
-          ->header.stamp.toSec();
-    case kImu:
-      return boost::static_pointer_cast<const sensor_msgs::Imu>(item.msg)->header.stamp.toSec();
-    case kDepth:
-      return boost::static_pointer_cast<const can_msgs::Depth>(item.msg)->header.stamp.toSec();
-    case kDvl:
-      return boost::static_pointer_cast<const can_msgs::Dvl>(item.msg)->header.stamp.toSec();
-    default:
-      return boost::static_pointer_cast<const sensor_msgs::NavSatFix>(item.msg)
-          ->header.stamp.toSec();
-  }
-}
-
 void CanNavRos::glueReject(const std::string& reason, const std::string& sensor) {
   ++glue_rejections_[reason + ":" + sensor];
-}
-
-bool CanNavRos::ensureOrigin(const sensor_msgs::NavSatFix& fix) {
-  if (frame_) return true;
-  if (!isUsableFix(fix)) return false;
-  frame_.reset(new core::LocalFrame(fix.latitude, fix.longitude, 0.0));
-  NODELET_INFO("origin from the first fix: %.8f, %.8f", fix.latitude, fix.longitude);
-  return true;
 }
 
 void CanNavRos::resetFilter(const std::string& why) {
@@ -241,20 +253,20 @@ void CanNavRos::resetFilter(const std::string& why) {
 }
 
 void CanNavRos::clearDisplayState() {
-  pending_ranges_.clear();
   awaiting_odom_.clear();
   if (markers_) markers_->clear();
 }
 
 void CanNavRos::handle(const Item& item) {
-  InputStats& st = stats_[item.type];
-  const char* sensor = kInputNames[item.type];
+  InputStats& st = stats_[item.input];
+  const char* sensor = kInputNames[item.input];
   ++st.count;
   st.seen = true;
   st.last_received = item.received;
-  const double t = stampOf(item);
+  const double t = item.stamp;
   const double previous = st.last_stamp;
   st.last_stamp = t;
+  // The glue's one check of its own: the time-jump reset below needs a stamp that was set.
   if (!std::isfinite(t) || t <= 0.0) {
     glueReject("bad_stamp", sensor);
     return;
@@ -271,94 +283,20 @@ void CanNavRos::handle(const Item& item) {
     resetFilter(why.str());
   }
   newest_stamp_ = std::max(newest_stamp_, t);
-
-  switch (item.type) {
-    case kActuators: {
-      core::VehicleInput in;
-      if (!fromActuatorState(*boost::static_pointer_cast<const can_msgs::ActuatorState>(item.msg),
-                             &in)) {
-        glueReject("nan", sensor);
-        return;
-      }
-      nav_->addActuators(t, in);
-      return;
-    }
-    case kImu: {
-      double roll = 0.0, pitch = 0.0, heading = 0.0;
-      if (!fromImu(*boost::static_pointer_cast<const sensor_msgs::Imu>(item.msg), &roll, &pitch,
-                   &heading)) {
-        glueReject("invalid", sensor);
-        return;
-      }
-      nav_->addAttitude(t, roll, pitch, heading);
-      return;
-    }
-    case kDepth: {
-      double depth = 0.0;
-      if (!fromDepth(*boost::static_pointer_cast<const can_msgs::Depth>(item.msg), &depth)) {
-        glueReject("nan", sensor);
-        return;
-      }
-      nav_->addDepth(t, depth);
-      return;
-    }
-    case kDvl: {
-      Eigen::Vector3d v;
-      if (!fromDvl(*boost::static_pointer_cast<const can_msgs::Dvl>(item.msg), &v)) {
-        glueReject("invalid", sensor);
-        return;
-      }
-      nav_->addDvl(t, v);
-      return;
-    }
-    case kGps:
-    case kShipGps: {
-      const auto& fix = *boost::static_pointer_cast<const sensor_msgs::NavSatFix>(item.msg);
-      Eigen::Vector3d ned;
-      if (!ensureOrigin(fix) || !fromNavSatFix(fix, *frame_, &ned)) {
-        glueReject("no_fix", sensor);
-        return;
-      }
-      if (item.type == kGps) {
-        nav_->addVehicleGps(t, ned(0), ned(1));
-      } else {
-        nav_->addShipGps(t, ned(0), ned(1));
-      }
-      return;
-    }
-    case kRange: {
-      core::RangeMeasurement m;
-      const auto& msg = *boost::static_pointer_cast<const can_msgs::OwttRange>(item.msg);
-      if (!fromOwttRange(msg, frame_.get(), &m)) {
-        glueReject("invalid", sensor);
-        return;
-      }
-      m.range_rate_scaled = node_params_.range_rate_from_doppler;
-      if (msg.ship_position_valid && !m.has_ship_position) glueReject("no_origin", sensor);
-      if (nav_->addRange(m)) {
-        // Bounded: entries the filter processes without an update are pruned in
-        // publishEstimate; this only guards against a filter that never initializes.
-        if (pending_ranges_.size() >= 1000) pending_ranges_.pop_front();
-        pending_ranges_.push_back(PendingRange{m, item.received});
-      }
-      return;
-    }
-    default:
-      return;
+  if (item.refused) {
+    glueReject(item.refused, sensor);
+    return;
   }
+  if (item.noted) glueReject(item.noted, sensor);
+  nav_->add(item.m);  // the core checks it and counts what it refuses
 }
 
 void CanNavRos::onUpdate(const core::UpdateRecord& rec) {
-  if (rec.sensor == core::Sensor::kRange) {
-    // Called inside the update, so the state is the one right after this range.
-    auto it = std::find_if(pending_ranges_.begin(), pending_ranges_.end(),
-                           [&rec](const PendingRange& p) { return p.m.toa == rec.time; });
-    if (it != pending_ranges_.end()) {
-      awaiting_odom_.push_back(it->received);
-      // The reporting member, inside its update: its state right after this range.
-      markers_->addRange(rec.time, nav_->best().rangeGeometry(it->m), rec.accepted);
-      pending_ranges_.erase(it);
-    }
+  if (rec.sensor == core::Sensor::kRange && rec.measurement.sensor == core::Sensor::kRange) {
+    // The range as fused (its TOA repaired, if it was), and inside the update the reporting
+    // member's state is the one right after it.
+    awaiting_odom_.push_back(rec.measurement.received_s);
+    markers_->addRange(rec.time, nav_->best().rangeGeometry(rec.measurement.range), rec.accepted);
   }
   can_msgs::Innovation::Ptr msg(new can_msgs::Innovation);
   auto finite = [](double v) { return std::isfinite(v); };
@@ -373,7 +311,7 @@ void CanNavRos::onUpdate(const core::UpdateRecord& rec) {
 }
 
 void CanNavRos::publishEstimate() {
-  if (!nav_->initialized() || !frame_) return;
+  if (!nav_->initialized() || !out_frame_) return;
   const core::Estimate est = nav_->estimate();
   // A fused range is the correction a helm waits for: it goes out at once, not at the next
   // output_period tick (that alone was 0-100 ms of range -> odometry latency).
@@ -393,7 +331,7 @@ void CanNavRos::publishEstimate() {
   const bool converted =
       toOdometry(est, est.pose_cov, est.twist_cov, node_params_.frames, odom.get()) &&
       toShipOdometry(est, est.ship_cov, node_params_.frames, ship.get()) &&
-      toNavSatFix(est, *frame_, node_params_.frames.base, fix.get());
+      toNavSatFix(est, *out_frame_, node_params_.frames.base, fix.get());
   // One bad number poisons every consumer downstream; skip the whole output set instead.
   if (!converted || !isFinite(*odom) || !isFinite(*ship) || !isFinite(*fix)) {
     ++nan_outputs_;
@@ -402,13 +340,9 @@ void CanNavRos::publishEstimate() {
     return;
   }
   odom_pub_.publish(odom);
-  const Clock::time_point published = Clock::now();
-  for (const Clock::time_point& received : awaiting_odom_)
-    range_latency_.add(secondsBetween(received, published));
+  const double published_s = secondsSinceEpoch(Clock::now());
+  for (const double received_s : awaiting_odom_) range_latency_.add(published_s - received_s);
   awaiting_odom_.clear();
-  // Processed without an update (before initialization, no ship yet): no latency to report.
-  while (!pending_ranges_.empty() && pending_ranges_.front().m.toa < est.time)
-    pending_ranges_.pop_front();
   ship_odom_pub_.publish(ship);
   fix_pub_.publish(fix);
   markers_->addEstimate(est, nav_->shipInitialized());
@@ -437,7 +371,7 @@ void CanNavRos::publishStatusAndDiagnostics(Clock::time_point now) {
   const core::Estimate est = nav_->estimate();
 
   can_msgs::NavStatus::Ptr status(new can_msgs::NavStatus);
-  if (!toRosTime(est.time, &status->header.stamp)) status->header.stamp = ::ros::Time(0);
+  status->header.stamp = marine_io::toRosTimeOr(est.time);
   status->header.frame_id = node_params_.frames.map;
   status->estimator = core::variantName(nav_params_.variant);
   status->initialized = nav_->initialized();

@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
+
+#include <marine_io/ros/time.h>
 
 #include "can_nav/core/observations.h"
 #include "can_nav/core/process_model.h"
@@ -46,17 +47,6 @@ void copyCovariance(const Matrix6d& c, boost::array<double, 36>* out) {
 }
 
 }  // namespace
-
-double toSec(const ::ros::Time& t) {
-  return t.toSec();
-}
-
-bool toRosTime(double sec, ::ros::Time* t) {
-  if (!finite(sec) || sec < 0.0 || sec >= static_cast<double>(std::numeric_limits<uint32_t>::max()))
-    return false;
-  *t = ::ros::Time(sec);
-  return true;
-}
 
 Eigen::Vector3d nedToEnu(const Eigen::Vector3d& v_ned) {
   return enuFromNed() * v_ned;
@@ -105,35 +95,33 @@ Matrix6d twistCovarianceFrdToFlu(const Matrix6d& cov_frd) {
   return j * cov_frd * j.transpose();
 }
 
-bool fromActuatorState(const can_msgs::ActuatorState& msg, core::VehicleInput* in) {
-  core::VehicleInput v;
-  v.fin = {{msg.fin_top, msg.fin_bottom, msg.fin_port, msg.fin_starboard}};
-  v.prop_speed = msg.prop_speed;
-  if (!std::all_of(v.fin.begin(), v.fin.end(), finite) || !finite(v.prop_speed)) return false;
-  *in = v;
-  return true;
+core::Measurement fromActuatorState(const can_msgs::ActuatorState& msg) {
+  core::VehicleInput in;
+  in.fin = {{msg.fin_top, msg.fin_bottom, msg.fin_port, msg.fin_starboard}};
+  in.prop_speed = msg.prop_speed;
+  return core::Measurement::actuators(msg.header.stamp.toSec(), in);
 }
 
-bool fromImu(const sensor_msgs::Imu& msg, double* roll, double* pitch, double* heading) {
+bool fromImu(const sensor_msgs::Imu& msg, core::Measurement* m) {
   const auto& o = msg.orientation;
   if (msg.orientation_covariance[0] == -1.0) return false;
-  if (!finite(o.w) || !finite(o.x) || !finite(o.y) || !finite(o.z)) return false;
   const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
-  if (q.norm() < 1e-6) return false;
-  quaternionEnuToRpyNed(q, roll, pitch, heading);
-  return finite(*roll) && finite(*pitch) && finite(*heading);
-}
-
-bool fromDepth(const can_msgs::Depth& msg, double* depth) {
-  if (!finite(msg.depth)) return false;
-  *depth = msg.depth;
+  // Not >= 1e-6 covers a NaN too: neither is a rotation to take angles from.
+  if (!(q.norm() >= 1e-6)) return false;
+  double roll = 0.0, pitch = 0.0, heading = 0.0;
+  quaternionEnuToRpyNed(q, &roll, &pitch, &heading);
+  *m = core::Measurement::attitude(msg.header.stamp.toSec(), roll, pitch, heading);
   return true;
 }
 
-bool fromDvl(const can_msgs::Dvl& msg, Eigen::Vector3d* velocity_frd) {
+core::Measurement fromDepth(const can_msgs::Depth& msg) {
+  return core::Measurement::depth(msg.header.stamp.toSec(), msg.depth);
+}
+
+bool fromDvl(const can_msgs::Dvl& msg, core::Measurement* m) {
+  if (!msg.valid) return false;
   const Eigen::Vector3d v_flu(msg.velocity.x, msg.velocity.y, msg.velocity.z);
-  if (!msg.valid || !v_flu.allFinite()) return false;
-  *velocity_frd = fluToFrd(v_flu);
+  *m = core::Measurement::dvl(msg.header.stamp.toSec(), fluToFrd(v_flu));
   return true;
 }
 
@@ -144,11 +132,12 @@ bool isUsableFix(const sensor_msgs::NavSatFix& msg) {
 }
 
 bool fromNavSatFix(const sensor_msgs::NavSatFix& msg, const core::LocalFrame& frame,
-                   Eigen::Vector3d* ned) {
+                   core::Sensor sensor, core::Measurement* m) {
   if (!isUsableFix(msg)) return false;
   const Eigen::Vector3d p = frame.toNed(msg.latitude, msg.longitude, 0.0);
-  if (!p.allFinite()) return false;
-  *ned = p;
+  const double t = msg.header.stamp.toSec();
+  *m = sensor == core::Sensor::kShipGps ? core::Measurement::shipGps(t, p(0), p(1))
+                                        : core::Measurement::vehicleGps(t, p(0), p(1));
   return true;
 }
 
@@ -156,37 +145,33 @@ double toaOf(const can_msgs::OwttRange& msg) {
   return (msg.toa.isZero() ? msg.header.stamp : msg.toa).toSec();
 }
 
-bool fromOwttRange(const can_msgs::OwttRange& msg, const core::LocalFrame* frame,
-                   core::RangeMeasurement* m) {
+core::Measurement fromOwttRange(const can_msgs::OwttRange& msg, const core::LocalFrame* frame,
+                                bool range_rate_scaled) {
   core::RangeMeasurement r;
   r.toa = toaOf(msg);
   r.tol = msg.tol.toSec();
   r.range = msg.range;
-  r.range_variance = msg.range_variance > 0.0 ? msg.range_variance : 0.0;
-  // What the range was computed with, so a profile can re-scale it (0: unknown, used as is).
-  r.sound_speed = finite(msg.sound_speed) && msg.sound_speed > 0.0 ? msg.sound_speed : 0.0;
-  if (!finite(r.range) || r.range <= 0.0 || !(r.tol > 0.0) || r.tol > r.toa) return false;
-  if (msg.range_rate_valid && finite(msg.range_rate)) {
-    r.has_range_rate = true;
-    r.range_rate = msg.range_rate;
-    r.range_rate_variance = msg.range_rate_variance > 0.0 ? msg.range_rate_variance : 0.0;
-  }
-  if (msg.ship_position_valid && frame && finite(msg.ship_latitude) && finite(msg.ship_longitude)) {
+  r.range_variance = msg.range_variance;
+  r.sound_speed = msg.sound_speed;
+  r.has_range_rate = msg.range_rate_valid;
+  r.range_rate = msg.range_rate;
+  r.range_rate_variance = msg.range_rate_variance;
+  r.range_rate_scaled = range_rate_scaled;
+  if (msg.ship_position_valid && frame) {
     const Eigen::Vector3d p = frame->toNed(msg.ship_latitude, msg.ship_longitude, 0.0);
     if (p.allFinite()) {
       r.has_ship_position = true;
       r.ship_n = p(0);
       r.ship_e = p(1);
-      r.ship_depth = finite(msg.ship_depth) && msg.ship_depth >= 0.0 ? msg.ship_depth : -1.0;
+      r.ship_depth = msg.ship_depth;
     }
   }
-  *m = r;
-  return true;
+  return core::Measurement::owtt(r);
 }
 
 bool toOdometry(const core::Estimate& est, const Matrix6d& pose_cov_ned,
                 const Matrix6d& twist_cov_frd, const Frames& frames, nav_msgs::Odometry* msg) {
-  if (!toRosTime(est.time, &msg->header.stamp)) return false;
+  if (!marine_io::toRosTime(est.time, &msg->header.stamp)) return false;
   msg->header.frame_id = frames.map;
   msg->child_frame_id = frames.base;
   const Eigen::Vector3d p = nedToEnu(est.position);
@@ -214,7 +199,7 @@ bool toOdometry(const core::Estimate& est, const Matrix6d& pose_cov_ned,
 
 bool toShipOdometry(const core::Estimate& est, const Eigen::Matrix4d& ship_cov,
                     const Frames& frames, nav_msgs::Odometry* msg) {
-  if (!toRosTime(est.time, &msg->header.stamp)) return false;
+  if (!marine_io::toRosTime(est.time, &msg->header.stamp)) return false;
   msg->header.frame_id = frames.map;
   msg->child_frame_id = frames.ship;
   msg->pose.pose.position.x = est.ship(1);
@@ -241,7 +226,7 @@ bool toShipOdometry(const core::Estimate& est, const Eigen::Matrix4d& ship_cov,
 
 bool toNavSatFix(const core::Estimate& est, const core::LocalFrame& frame,
                  const std::string& frame_id, sensor_msgs::NavSatFix* msg) {
-  if (!toRosTime(est.time, &msg->header.stamp)) return false;
+  if (!marine_io::toRosTime(est.time, &msg->header.stamp)) return false;
   msg->header.frame_id = frame_id;
   double lat = 0.0, lon = 0.0, depth = 0.0;
   frame.toGeodetic(est.position, &lat, &lon, &depth);
@@ -258,7 +243,7 @@ bool toNavSatFix(const core::Estimate& est, const core::LocalFrame& frame,
 }
 
 bool toInnovation(const core::UpdateRecord& rec, can_msgs::Innovation* msg) {
-  if (!toRosTime(rec.time, &msg->header.stamp)) return false;
+  if (!marine_io::toRosTime(rec.time, &msg->header.stamp)) return false;
   msg->sensor = core::sensorName(rec.sensor);
   msg->innovation.assign(rec.innovation.data(), rec.innovation.data() + rec.innovation.size());
   msg->innovation_variance.assign(rec.innovation_variance.data(),
@@ -297,10 +282,10 @@ bool isFinite(const visualization_msgs::Marker& msg) {
   });
 }
 
-bool toLineStrip(const std::vector<Eigen::Vector3d>& points_ned, double stamp_sec,
+bool toLineStrip(const std::vector<Eigen::Vector3d>& points_ned, double stamp_s,
                  const MarkerStyle& style, visualization_msgs::Marker* msg) {
   if (points_ned.size() < 2 || !std::isfinite(style.width)) return false;
-  if (!toRosTime(stamp_sec, &msg->header.stamp)) return false;
+  if (!marine_io::toRosTime(stamp_s, &msg->header.stamp)) return false;
   msg->header.frame_id = style.frame_id;
   msg->ns = style.ns;
   msg->id = style.id;
@@ -338,19 +323,19 @@ std::vector<Eigen::Vector3d> atDepth(const std::vector<Eigen::Vector2d>& ne, dou
 }  // namespace
 
 bool toEllipseMarker(const Eigen::Vector2d& center_ne, double depth, const Eigen::Matrix2d& cov_ne,
-                     double stamp_sec, const MarkerStyle& style, int segments,
+                     double stamp_s, const MarkerStyle& style, int segments,
                      visualization_msgs::Marker* msg) {
   core::Ellipse2 e;
   if (!center_ne.allFinite() || !finite(depth) || !core::covarianceEllipse(cov_ne, 3.0, &e))
     return false;
-  return toLineStrip(atDepth(core::ellipsePoints(center_ne, e, segments), depth), stamp_sec, style,
+  return toLineStrip(atDepth(core::ellipsePoints(center_ne, e, segments), depth), stamp_s, style,
                      msg);
 }
 
-bool toCircleMarker(const Eigen::Vector2d& center_ne, double depth, double radius, double stamp_sec,
+bool toCircleMarker(const Eigen::Vector2d& center_ne, double depth, double radius, double stamp_s,
                     const MarkerStyle& style, int segments, visualization_msgs::Marker* msg) {
   if (!center_ne.allFinite() || !finite(depth) || !finite(radius) || radius < 0.0) return false;
-  return toLineStrip(atDepth(core::circlePoints(center_ne, radius, segments), depth), stamp_sec,
+  return toLineStrip(atDepth(core::circlePoints(center_ne, radius, segments), depth), stamp_s,
                      style, msg);
 }
 

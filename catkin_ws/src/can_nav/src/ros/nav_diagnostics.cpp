@@ -3,84 +3,61 @@
 #include <iomanip>
 #include <sstream>
 
+#include <marine_io/ros/diagnostics.h>
+
 namespace can_nav {
 namespace ros_glue {
-namespace {
-
-// "can_nav: filter", the usual diagnostic_aggregator form, without the leading slash.
-std::string prefixOf(const std::string& name) {
-  return name.empty() || name[0] != '/' ? name : name.substr(1);
-}
-
-void add(diagnostic_msgs::DiagnosticStatus* s, const std::string& k, const std::string& v) {
-  diagnostic_msgs::KeyValue e;
-  e.key = k;
-  e.value = v;
-  s->values.push_back(e);
-}
-
-std::string num(double v) {
-  std::ostringstream s;
-  s << std::setprecision(6) << v;
-  return s.str();
-}
-
-}  // namespace
-
 diagnostic_msgs::DiagnosticStatus filterDiagnostics(const FilterReport& r) {
-  diagnostic_msgs::DiagnosticStatus filter;
-  filter.name = prefixOf(r.node_name) + ": filter";
-  filter.hardware_id = "can_nav";
+  using diagnostic_msgs::DiagnosticStatus;
+  marine_io::DiagnosticBuilder filter(r.node_name + ": filter", "can_nav");
   if (r.diverged) {
-    filter.level = diagnostic_msgs::DiagnosticStatus::ERROR;
-    filter.message = "diverged: range NIS window mean " + num(r.range_nis_window_mean);
+    filter.level(DiagnosticStatus::ERROR, "diverged: range NIS window mean " +
+                                              marine_io::diagnosticNumber(r.range_nis_window_mean));
   } else if (!r.initialized) {
-    filter.level = diagnostic_msgs::DiagnosticStatus::WARN;
-    filter.message = "not initialized (needs attitude, depth and a GPS fix)";
+    filter.level(DiagnosticStatus::WARN, "not initialized (needs attitude, depth and a GPS fix)");
   } else {
-    filter.level = diagnostic_msgs::DiagnosticStatus::OK;
-    filter.message = "ok";
+    filter.level(DiagnosticStatus::OK, "ok");
   }
-  add(&filter, "estimator", r.estimator);
-  add(&filter, "filter_time", num(r.filter_time));
-  add(&filter, "ranges_used", std::to_string(r.ranges_used));
-  add(&filter, "ranges_rejected", std::to_string(r.ranges_rejected));
-  add(&filter, "ranges_fused_late", std::to_string(r.ranges_fused_late));
+  filter.add("estimator", r.estimator);
+  filter.add("filter_time", r.filter_time);
+  filter.add("ranges_used", r.ranges_used);
+  filter.add("ranges_rejected", r.ranges_rejected);
+  filter.add("ranges_fused_late", r.ranges_fused_late);
   // Inputs of any kind that came after later-stamped ones and were re-filtered in time order.
-  add(&filter, "inputs_refiltered", std::to_string(r.inputs_refiltered));
+  filter.add("inputs_refiltered", r.inputs_refiltered);
   // Turns, starts and stops of the ship its fixes showed; each re-filters up to max_input_delay.
-  add(&filter, "ship_manoeuvres", std::to_string(r.ship_manoeuvres));
+  filter.add("ship_manoeuvres", r.ship_manoeuvres);
   // A TOA whose whole second came from a wrong host clock: moved back to its real TOA.
-  add(&filter, "clock_second_repairs", std::to_string(r.clock_second_repairs));
+  filter.add("clock_second_repairs", r.clock_second_repairs);
   // How far the sound speed the ranges use seems off (0.01: ranges 1 % long), and how sure.
-  add(&filter, "range_scale", num(r.range_scale));
-  add(&filter, "range_scale_sigma", num(r.range_scale_sigma));
-  add(&filter, "sound_speed_source", r.sound_speed_source);
-  add(&filter, "range_nis_window_mean", num(r.range_nis_window_mean));
-  add(&filter, "diverged", r.diverged ? "true" : "false");
+  filter.add("range_scale", r.range_scale);
+  filter.add("range_scale_sigma", r.range_scale_sigma);
+  filter.add("sound_speed_source", r.sound_speed_source);
+  filter.add("range_nis_window_mean", r.range_nis_window_mean);
+  filter.add("diverged", r.diverged);
   // The current hypotheses' posterior probabilities, e.g. "changing 0.04 steady 0.95 none 0.01"
   // (one filter: "single 1").
   std::ostringstream hypotheses;
   for (size_t i = 0; i < r.hypothesis_names.size() && i < r.hypothesis_weights.size(); ++i)
     hypotheses << (i ? " " : "") << r.hypothesis_names[i] << " " << std::setprecision(3)
                << r.hypothesis_weights[i];
-  add(&filter, "current_hypotheses", hypotheses.str());
-  add(&filter, "resets", std::to_string(r.resets));
-  add(&filter, "nan_outputs_skipped", std::to_string(r.nan_outputs));
-  add(&filter, "queue_dropped", std::to_string(r.queue_dropped));
+  filter.add("current_hypotheses", hypotheses.str());
+  filter.add("resets", r.resets);
+  filter.add("nan_outputs_skipped", r.nan_outputs);
+  filter.add("queue_dropped", r.queue_dropped);
   // Wall time from a range's arrival in the subscriber callback to the first ~odom that
   // includes it, over the last ranges.
   const double ms = 1000.0;
-  add(&filter, "range_to_odom_latency_p50_ms", num(ms * r.latency_p50));
-  add(&filter, "range_to_odom_latency_p99_ms", num(ms * r.latency_p99));
-  add(&filter, "range_to_odom_latency_max_ms", num(ms * r.latency_max));
-  add(&filter, "range_to_odom_latency_window", std::to_string(r.latency_window));
-  add(&filter, "range_to_odom_latency_count", std::to_string(r.latency_count));
-  add(&filter, "nan_markers_skipped", std::to_string(r.nan_markers));
-  add(&filter, "range_circles_without_clone", std::to_string(r.range_circles_without_clone));
+  filter.add("range_to_odom_latency_p50_ms", ms * r.latency_p50);
+  filter.add("range_to_odom_latency_p99_ms", ms * r.latency_p99);
+  filter.add("range_to_odom_latency_max_ms", ms * r.latency_max);
+  filter.add("range_to_odom_latency_window", r.latency_window);
+  filter.add("range_to_odom_latency_count", r.latency_count);
+  filter.add("nan_markers_skipped", r.nan_markers);
+  filter.add("range_circles_without_clone", r.range_circles_without_clone);
   for (const auto& kv : r.rejections)
-    add(&filter, "rejected/" + kv.first, std::to_string(kv.second));
-  return filter;
+    filter.add("rejected/" + kv.first, kv.second);
+  return filter.status();
 }
 
 diagnostic_msgs::DiagnosticStatus inputDiagnostics(const std::string& node_name,
@@ -88,20 +65,18 @@ diagnostic_msgs::DiagnosticStatus inputDiagnostics(const std::string& node_name,
                                                    const std::string& topic, uint64_t count,
                                                    double rate, double age, double last_stamp,
                                                    bool required, double timeout) {
-  diagnostic_msgs::DiagnosticStatus s;
-  s.name = prefixOf(node_name) + ": input " + input;
-  s.hardware_id = "can_nav";
   const bool seen = age >= 0.0;
   const bool stale = !seen || age > timeout;
-  s.level = required && stale ? diagnostic_msgs::DiagnosticStatus::WARN
-                              : diagnostic_msgs::DiagnosticStatus::OK;
-  s.message = !seen ? "no messages" : (stale ? "stale" : "ok");
-  add(&s, "topic", topic);
-  add(&s, "count", std::to_string(count));
-  add(&s, "rate_hz", num(rate));
-  add(&s, "age_wall_s", num(age));
-  add(&s, "last_stamp", num(last_stamp));
-  return s;
+  marine_io::DiagnosticBuilder s(node_name + ": input " + input, "can_nav");
+  s.level(required && stale ? diagnostic_msgs::DiagnosticStatus::WARN
+                            : diagnostic_msgs::DiagnosticStatus::OK,
+          !seen ? "no messages" : (stale ? "stale" : "ok"));
+  s.add("topic", topic);
+  s.add("count", count);
+  s.add("rate_hz", rate);
+  s.add("age_wall_s", age);
+  s.add("last_stamp", last_stamp);
+  return s.status();
 }
 
 }  // namespace ros_glue

@@ -33,18 +33,6 @@ void expectVec(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double tol = 
 
 }  // namespace
 
-TEST(Conversions, TimeRoundTripAndRange) {
-  ros::Time t;
-  ASSERT_TRUE(cr::toRosTime(1700000010.25, &t));
-  EXPECT_EQ(t.sec, 1700000010u);
-  EXPECT_NEAR(t.nsec, 250000000u, 1);
-  EXPECT_DOUBLE_EQ(cr::toSec(t), 1700000010.25);
-  EXPECT_FALSE(cr::toRosTime(-1.0, &t));
-  EXPECT_FALSE(cr::toRosTime(kNan, &t));
-  EXPECT_FALSE(cr::toRosTime(5e9, &t));
-  EXPECT_EQ(t.sec, 1700000010u);  // unchanged on failure
-}
-
 TEST(Conversions, VectorFrames) {
   expectVec(cr::nedToEnu({1, 2, 3}), {2, 1, -3});
   expectVec(cr::enuToNed({2, 1, -3}), {1, 2, 3});
@@ -131,67 +119,94 @@ TEST(Conversions, PoseCovarianceSigns) {
 
 TEST(Conversions, ImuInputs) {
   sensor_msgs::Imu imu;
+  imu.header.stamp = ros::Time(1700000001.5);
   imu.orientation.w = 1.0;  // ENU identity: facing east, level
-  double r, p, h;
-  ASSERT_TRUE(cr::fromImu(imu, &r, &p, &h));
-  EXPECT_NEAR(h, 90 * kDeg, 1e-12);
+  core::Measurement m;
+  ASSERT_TRUE(cr::fromImu(imu, &m));
+  EXPECT_EQ(m.sensor, core::Sensor::kAttitude);
+  EXPECT_NEAR(m.t, 1700000001.5, 1e-6);
+  EXPECT_NEAR(m.v(2), 90 * kDeg, 1e-12);
   imu.orientation_covariance[0] = -1.0;
-  EXPECT_FALSE(cr::fromImu(imu, &r, &p, &h));
+  EXPECT_FALSE(cr::fromImu(imu, &m));
   imu.orientation_covariance[0] = 0.0;
   imu.orientation.x = kNan;
-  EXPECT_FALSE(cr::fromImu(imu, &r, &p, &h));
+  EXPECT_FALSE(cr::fromImu(imu, &m));
   sensor_msgs::Imu zero;
   zero.orientation.w = 0.0;
-  EXPECT_FALSE(cr::fromImu(zero, &r, &p, &h));
+  EXPECT_FALSE(cr::fromImu(zero, &m));
+}
+
+// Values the conversions pass on unchecked: the core's entry checks refuse them, once.
+core::Navigator checkingNavigator() {
+  core::NavParams p;
+  p.use_dvl = true;
+  return core::Navigator(p, core::VehicleModel());
 }
 
 TEST(Conversions, OtherInputs) {
+  core::Navigator nav = checkingNavigator();
   can_msgs::Dvl dvl;
+  dvl.header.stamp = ros::Time(1700000002.0);
   dvl.velocity.x = 1.0;
   dvl.velocity.y = 0.5;  // to port
   dvl.velocity.z = -0.2;
   dvl.valid = true;
-  Eigen::Vector3d v;
-  ASSERT_TRUE(cr::fromDvl(dvl, &v));
-  expectVec(v, {1.0, -0.5, 0.2});
+  core::Measurement m;
+  ASSERT_TRUE(cr::fromDvl(dvl, &m));
+  EXPECT_EQ(m.sensor, core::Sensor::kDvl);
+  EXPECT_NEAR(m.t, 1700000002.0, 1e-6);
+  expectVec(m.v, {1.0, -0.5, 0.2});
   dvl.valid = false;
-  EXPECT_FALSE(cr::fromDvl(dvl, &v));
+  EXPECT_FALSE(cr::fromDvl(dvl, &m));
 
   can_msgs::ActuatorState a;
+  a.header.stamp = ros::Time(1700000003.0);
   a.fin_top = 0.1;
   a.fin_bottom = 0.2;
   a.fin_port = 0.3;
   a.fin_starboard = 0.4;
   a.prop_speed = 100.0;
-  core::VehicleInput in;
-  ASSERT_TRUE(cr::fromActuatorState(a, &in));
-  EXPECT_EQ(in.fin[0], 0.1);
-  EXPECT_EQ(in.fin[3], 0.4);
-  EXPECT_EQ(in.prop_speed, 100.0);
+  m = cr::fromActuatorState(a);
+  EXPECT_EQ(m.sensor, core::Sensor::kActuators);
+  EXPECT_NEAR(m.t, 1700000003.0, 1e-6);
+  EXPECT_EQ(m.input.fin[0], 0.1);
+  EXPECT_EQ(m.input.fin[3], 0.4);
+  EXPECT_EQ(m.input.prop_speed, 100.0);
   a.fin_port = kNan;
-  EXPECT_FALSE(cr::fromActuatorState(a, &in));
+  EXPECT_FALSE(nav.add(cr::fromActuatorState(a)));
+  EXPECT_EQ(nav.rejections().at("nan:actuators"), 1u);
 
   can_msgs::Depth d;
+  d.header.stamp = ros::Time(1700000004.0);
+  d.depth = 12.5;
+  m = cr::fromDepth(d);
+  EXPECT_EQ(m.sensor, core::Sensor::kDepth);
+  EXPECT_EQ(m.v(0), 12.5);
   d.depth = kNan;
-  double depth;
-  EXPECT_FALSE(cr::fromDepth(d, &depth));
+  EXPECT_FALSE(nav.add(cr::fromDepth(d)));
+  EXPECT_EQ(nav.rejections().at("nan:depth"), 1u);
 }
 
 TEST(Conversions, NavSatFixToLocal) {
   const core::LocalFrame frame(41.5, -70.6);
   sensor_msgs::NavSatFix fix;
+  fix.header.stamp = ros::Time(1700000005.0);
   fix.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
   fix.latitude = 41.501;  // 0.001 deg north: about 111 m
   fix.longitude = -70.6;
-  Eigen::Vector3d ned;
-  ASSERT_TRUE(cr::fromNavSatFix(fix, frame, &ned));
-  EXPECT_NEAR(ned(0), 111.1, 0.5);
-  EXPECT_NEAR(ned(1), 0.0, 1e-6);
+  core::Measurement m;
+  ASSERT_TRUE(cr::fromNavSatFix(fix, frame, core::Sensor::kShipGps, &m));
+  EXPECT_EQ(m.sensor, core::Sensor::kShipGps);
+  EXPECT_NEAR(m.t, 1700000005.0, 1e-6);
+  EXPECT_NEAR(m.v(0), 111.1, 0.5);
+  EXPECT_NEAR(m.v(1), 0.0, 1e-6);
+  ASSERT_TRUE(cr::fromNavSatFix(fix, frame, core::Sensor::kVehicleGps, &m));
+  EXPECT_EQ(m.sensor, core::Sensor::kVehicleGps);
   fix.status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
-  EXPECT_FALSE(cr::fromNavSatFix(fix, frame, &ned));
+  EXPECT_FALSE(cr::fromNavSatFix(fix, frame, core::Sensor::kVehicleGps, &m));
   fix.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
   fix.latitude = kNan;
-  EXPECT_FALSE(cr::fromNavSatFix(fix, frame, &ned));
+  EXPECT_FALSE(cr::fromNavSatFix(fix, frame, core::Sensor::kVehicleGps, &m));
 }
 
 TEST(Conversions, OwttRange) {
@@ -205,18 +220,28 @@ TEST(Conversions, OwttRange) {
   m.ship_latitude = 41.5;
   m.ship_longitude = -70.6;
   m.ship_depth = 2.0;
-  core::RangeMeasurement r;
-  ASSERT_TRUE(cr::fromOwttRange(m, &frame, &r));
+  core::Measurement out = cr::fromOwttRange(m, &frame, false);
+  const core::RangeMeasurement& r = out.range;
+  EXPECT_EQ(out.sensor, core::Sensor::kRange);
+  EXPECT_NEAR(out.t, 1700000015.1, 1e-6);
   EXPECT_NEAR(r.toa, 1700000015.1, 1e-6);  // toa zero: the header stamp
   EXPECT_NEAR(r.tol, 1700000015.0, 1e-6);
   EXPECT_FALSE(r.has_range_rate);
+  EXPECT_FALSE(r.range_rate_scaled);
   EXPECT_TRUE(r.has_ship_position);
   EXPECT_NEAR(r.ship_n, 0.0, 1e-6);
   EXPECT_EQ(r.ship_depth, 2.0);
-  ASSERT_TRUE(cr::fromOwttRange(m, nullptr, &r));
-  EXPECT_FALSE(r.has_ship_position);
+  EXPECT_FALSE(cr::fromOwttRange(m, nullptr).range.has_ship_position);
+  m.ship_latitude = kNan;
+  EXPECT_FALSE(cr::fromOwttRange(m, &frame).range.has_ship_position);
+  // Ranges the core must refuse.
+  core::Navigator nav = checkingNavigator();
   m.range = kNan;
-  EXPECT_FALSE(cr::fromOwttRange(m, &frame, &r));
+  EXPECT_FALSE(nav.add(cr::fromOwttRange(m, &frame)));
+  EXPECT_EQ(nav.rejections().at("nan:range"), 1u);
+  m.range = -1.0;
+  EXPECT_FALSE(nav.add(cr::fromOwttRange(m, &frame)));
+  EXPECT_EQ(nav.rejections().at("out_of_range:range"), 1u);
 }
 
 TEST(Conversions, EstimateToOdometryAndFix) {
@@ -337,11 +362,6 @@ TEST(Conversions, EllipseAndCircleMarkers) {
   for (const auto& p : m.points) EXPECT_NEAR(std::hypot(p.x - 20.0, p.y - 10.0), 5.0, 1e-9);
   EXPECT_FALSE(cr::toCircleMarker(Eigen::Vector2d(10, 20), 1.0, kNan, 10.0, st, 8, &m));
   EXPECT_FALSE(cr::toCircleMarker(Eigen::Vector2d(10, 20), 1.0, -1.0, 10.0, st, 8, &m));
-}
-
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
 }
 
 // ~nav as the parameter server holds it (an XmlRpc map) goes through the offline tools' YAML

@@ -86,7 +86,6 @@ struct Estimate {
   double range_bias_sigma = 0.0;
 };
 
-/// What one measurement update did, for innovation topics and tuning.
 /// Where an input, a measurement update or a rejection comes from.
 enum class Sensor {
   kActuators,
@@ -109,7 +108,36 @@ enum class Sensor {
 /// "actuators", "attitude", ...: the names in rejections() keys, diagnostics and outputs.
 const char* sensorName(Sensor s);
 
+/// One input to the filter: what a caller converts its message to, queues, and hands to
+/// Navigator::add (which checks it). Built with the factories below, which say what `v` holds.
+struct Measurement {
+  Sensor sensor = Sensor::kFilter;  ///< kFilter: none
+  double t = 0.0;                   ///< (s, UTC); a range's TOA
+  /// attitude [roll pitch heading] (rad, heading clockwise from north); depth [d 0 0] (m,
+  /// positive down); DVL bottom-track velocity over ground, FRD (m/s); GPS [n e 0] (m, NED).
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();
+  VehicleInput input;      ///< kActuators
+  RangeMeasurement range;  ///< kRange
+  /// When the caller received it (s, on the caller's own clock): never read by the filter,
+  /// carried to UpdateRecord::measurement so that a caller can time its own latency.
+  double received_s = 0.0;
+
+  static Measurement actuators(double t, const VehicleInput& in);
+  static Measurement attitude(double t, double roll, double pitch, double heading);
+  static Measurement depth(double t, double depth);
+  static Measurement dvl(double t, const Eigen::Vector3d& velocity_b);
+  static Measurement vehicleGps(double t, double n, double e);
+  static Measurement shipGps(double t, double n, double e);
+  /// t is the range's TOA.
+  static Measurement owtt(const RangeMeasurement& m);
+};
+
+/// What one measurement update did, for innovation topics, displays and tuning.
 struct UpdateRecord {
+  /// The input this update fuses, as fused (a range after a profile's re-scaling and a
+  /// clock-second repair, so its TOA may differ from the one given). sensor kFilter for an
+  /// update no single input caused (a deferred range-rate).
+  Measurement measurement;
   double time = 0.0;
   Sensor sensor = Sensor::kFilter;
   Eigen::VectorXd innovation;
@@ -129,19 +157,12 @@ class Navigator {
   /// error stays uninitialized and rejects everything with reason "config".
   const std::string& configError() const { return config_error_; }
 
-  // Inputs. Each returns false when the input is rejected on entry (NaN, out of order, ...),
-  // and counts the reason. Accepted inputs are buffered until processed.
-  bool addActuators(double t, const VehicleInput& in);
-  /// @param roll, pitch, heading compass/AHRS angles (rad, heading clockwise from north).
-  bool addAttitude(double t, double roll, double pitch, double heading);
-  /// @param depth positive down (m).
-  bool addDepth(double t, double depth);
-  /// @param velocity_b bottom-track velocity over ground, FRD (m/s).
-  bool addDvl(double t, const Eigen::Vector3d& velocity_b);
-  /// @param n, e local NED (m).
-  bool addVehicleGps(double t, double n, double e);
-  bool addShipGps(double t, double n, double e);
-  bool addRange(const RangeMeasurement& m);
+  /// The one way in, and the one place inputs are checked (README.md, "Validation"): the
+  /// stamp, finite values, a pitch inside (-pi/2, pi/2), a range that is positive, after its TOL
+  /// and within clone_max_age, an input the configuration uses, and one not older than
+  /// max_input_delay behind what was processed. @return false when it is rejected on entry,
+  /// counted by reason in rejections(); an accepted input is buffered until processed.
+  bool add(const Measurement& m);
   /// The water's sound-speed profile, for the ranges processed from now on: each is re-scaled
   /// from the speed it was computed with (RangeMeasurement::sound_speed) to the profile's
   /// harmonic mean between the ship's transducer and the vehicle's estimated depth, and the
@@ -214,12 +235,9 @@ class Navigator {
 
  private:
   static constexpr size_t kNumSensors = static_cast<size_t>(Sensor::kCount);
-  struct Event {
-    Sensor type;
-    double t;
-    Eigen::Vector3d v;
-    VehicleInput input;
-    RangeMeasurement range;
+  struct Event : Measurement {
+    Event() = default;
+    explicit Event(const Measurement& m) : Measurement(m) {}
     bool replay = false;  ///< re-filtered after a late input: already reported once
   };
   /// A range-rate waiting for the ship fixes after its TOL (NavParams::range_rate_lag).
@@ -265,7 +283,8 @@ class Navigator {
     double soft_gate = 0.0;       ///< NIS up to which a gate miss is fused, down-weighted
   };
 
-  bool push(Event e);
+  /// The reason add() refuses m on entry, or null.
+  const char* entryCheck(const Measurement& m) const;
   Checkpoint checkpoint(double t) const;
   void restore(const Checkpoint& c);
   /// Rewinds to the newest checkpoint at or before t and re-queues what came after.
@@ -344,6 +363,8 @@ class Navigator {
   std::deque<Checkpoint> checkpoints_;  ///< oldest first, spanning max_input_delay
   std::deque<Event> history_;           ///< processed inputs since the oldest checkpoint
   bool replaying_ = false;              ///< processing an input already reported once
+  /// The input process() is fusing, for UpdateRecord::measurement; null outside it.
+  const Measurement* current_ = nullptr;
   bool processing_ = false;             ///< inside process(): rejections are the filter's
 
   bool initialized_ = false;

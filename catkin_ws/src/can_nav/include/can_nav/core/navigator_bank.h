@@ -32,15 +32,9 @@ class NavigatorBank {
   /// Empty when every member is usable (see Navigator::configError).
   const std::string& configError() const { return config_error_; }
 
-  // Inputs go to every member; the return value and the rejection counts are the first's (the
-  // entry checks do not depend on the hypothesis).
-  bool addActuators(double t, const VehicleInput& in);
-  bool addAttitude(double t, double roll, double pitch, double heading);
-  bool addDepth(double t, double depth);
-  bool addDvl(double t, const Eigen::Vector3d& velocity_b);
-  bool addVehicleGps(double t, double n, double e);
-  bool addShipGps(double t, double n, double e);
-  bool addRange(const RangeMeasurement& m);
+  /// Navigator::add for every member; the return value and the rejection counts are the
+  /// first's (the entry checks do not depend on the hypothesis).
+  bool add(const Measurement& m);
   /// Navigator::setSoundSpeedProfile for every member.
   bool setSoundSpeedProfile(const marine_io::SoundSpeedProfile& profile);
   bool hasSoundSpeedProfile() const;

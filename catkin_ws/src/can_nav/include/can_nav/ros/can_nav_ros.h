@@ -2,9 +2,9 @@
 
 /// @file
 /// ROS glue around core::NavigatorBank (one Navigator per current hypothesis), shared by the
-/// can_nav/NavNodelet nodelet and can_nav_node. Subscriber callbacks only queue the message; one
-/// worker thread owned by this class converts, runs the filter and publishes. Topics, parameters
-/// and failure behaviour: README.md.
+/// can_nav/NavNodelet nodelet and can_nav_node. Subscriber callbacks convert each message to its
+/// core measurement and queue that; one worker thread owned by this class runs the filter and
+/// publishes. Topics, parameters, validation and failure behaviour: README.md.
 
 #include <atomic>
 #include <chrono>
@@ -53,9 +53,13 @@ class CanNavRos {
 
  private:
   enum Input : int { kActuators, kImu, kDepth, kDvl, kGps, kShipGps, kRange, kNumInputs };
+  /// One message, converted in its callback (README.md, "Validation").
   struct Item {
-    Input type;
-    boost::shared_ptr<const void> msg;
+    Input input = kActuators;
+    core::Measurement m;            ///< m.received_s: when the callback ran (s, steady clock)
+    double stamp = 0.0;             ///< the message's stamp (a range's TOA) (s, UTC)
+    const char* refused = nullptr;  ///< why it holds no measurement ("invalid", "no_fix", ...)
+    const char* noted = nullptr;    ///< a count for a measurement still used ("no_origin")
     std::chrono::steady_clock::time_point received;
   };
   struct InputStats {
@@ -68,13 +72,17 @@ class CanNavRos {
   };
 
   void subscribe();
-  template <class M>
-  void enqueue(Input type, const boost::shared_ptr<const M>& msg);
+  /// Subscribes `name`; its callback converts each message with convert(msg, &item) and queues
+  /// the item.
+  template <class M, class Convert>
+  void subscribeInput(Input input, const std::string& name, Convert convert);
+  void enqueue(Item item);
+  /// The local frame, made from this fix when there is none yet and origin/from_first_fix;
+  /// null while there is no origin. Called by the callbacks.
+  std::shared_ptr<const core::LocalFrame> frameFor(const sensor_msgs::NavSatFix* fix);
 
   void run();
   void handle(const Item& item);
-  double stampOf(const Item& item) const;
-  bool ensureOrigin(const sensor_msgs::NavSatFix& fix);
   void resetFilter(const std::string& why);
   void onUpdate(const core::UpdateRecord& rec);
   void publishEstimate();
@@ -94,7 +102,7 @@ class CanNavRos {
 
   // Worker-thread state: touched only by run() and what it calls.
   std::unique_ptr<core::NavigatorBank> nav_;
-  std::unique_ptr<core::LocalFrame> frame_;
+  std::shared_ptr<const core::LocalFrame> out_frame_;  ///< frame_ as of the last batch
   double newest_stamp_ = -1e300;
   double last_output_time_ = -1e300;
   bool flushed_ = true;
@@ -105,13 +113,8 @@ class CanNavRos {
   std::chrono::steady_clock::time_point last_report_;
 
   // Latency from a range's arrival in the callback to the first ~odom that includes it.
-  struct PendingRange {
-    core::RangeMeasurement m;
-    std::chrono::steady_clock::time_point received;
-  };
-  std::deque<PendingRange> pending_ranges_;  ///< given to the filter, not yet processed
-  std::vector<std::chrono::steady_clock::time_point> awaiting_odom_;  ///< processed ranges
-  core::LatencyWindow range_latency_{1000};                           ///< (s, wall)
+  std::vector<double> awaiting_odom_;  ///< received_s of the ranges fused since the last ~odom
+  core::LatencyWindow range_latency_{1000};  ///< (s, wall)
 
   std::unique_ptr<NavMarkers> markers_;  ///< what ~markers shows
   std::chrono::steady_clock::time_point last_markers_;
@@ -125,6 +128,9 @@ class CanNavRos {
   std::condition_variable cv_;
   std::deque<Item> queue_;
   uint64_t dropped_in_queue_ = 0;  ///< guarded by mutex_
+  /// Set once, by the first usable fix or from the parameters; guarded by mutex_ (the callbacks
+  /// convert with it).
+  std::shared_ptr<const core::LocalFrame> frame_;
   /// A profile from ~sound_speed_profile for the worker to apply (guarded by mutex_).
   std::unique_ptr<marine_io::SoundSpeedProfile> incoming_profile_;
   uint64_t profiles_rejected_ = 0;  ///< guarded by mutex_ (the callback checks them)

@@ -39,14 +39,6 @@ using Matrix6d = Eigen::Matrix<double, 6, 6>;
 /// Variance (m^2 or rad^2) published for a quantity the filter does not estimate.
 constexpr double kUnknownVariance = 1e6;
 
-// ---- time ----
-
-/// @return t as UTC seconds (s).
-double toSec(const ::ros::Time& t);
-/// @param sec UTC seconds (s). @return false when sec is not finite or outside ros::Time's range
-///        (negative or beyond 2106), *t unchanged.
-bool toRosTime(double sec, ::ros::Time* t);
-
 // ---- frames ----
 
 /// Swaps a world vector between NED and ENU (the map is its own inverse). (any unit)
@@ -74,33 +66,39 @@ Matrix6d poseCovarianceNedToEnu(const Matrix6d& cov_ned);
 Matrix6d twistCovarianceFrdToFlu(const Matrix6d& cov_frd);
 
 // ---- inputs: ROS -> core ----
+// Each turns a message into the core measurement it holds, stamped with its header (a range
+// with its TOA). They refuse only a message that holds none (a flag, a status, a rotation or a
+// position that cannot be converted); the values are checked once, by core::Navigator::add
+// (README.md, "Validation").
 
 /// Fin angles (rad) and propeller speed (rad/s), fins in the model's order: top, bottom, port,
-/// starboard. @return false when a value is not finite.
-bool fromActuatorState(const can_msgs::ActuatorState& msg, core::VehicleInput* in);
-/// Attitude from Imu.orientation (FLU body in ENU). @param roll, pitch, heading NED/FRD (rad).
-/// @return false when the orientation is flagged unavailable (covariance[0] == -1), zero or not
-///         finite. The core uses its configured sigma_attitude, not the message covariance.
-bool fromImu(const sensor_msgs::Imu& msg, double* roll, double* pitch, double* heading);
-/// @param depth (m, positive down). @return false when not finite.
-bool fromDepth(const can_msgs::Depth& msg, double* depth);
-/// @param velocity_frd bottom-track velocity over ground, body FRD (m/s). @return false without
-///         bottom lock or when not finite.
-bool fromDvl(const can_msgs::Dvl& msg, Eigen::Vector3d* velocity_frd);
+/// starboard.
+core::Measurement fromActuatorState(const can_msgs::ActuatorState& msg);
+/// Attitude from Imu.orientation (FLU body in ENU), as roll, pitch, heading NED/FRD (rad).
+/// @return false when the orientation is flagged unavailable (covariance[0] == -1) or is not a
+///         rotation (zero or not finite). The core uses its configured sigma_attitude, not the
+///         message covariance.
+bool fromImu(const sensor_msgs::Imu& msg, core::Measurement* m);
+/// Depth (m, positive down).
+core::Measurement fromDepth(const can_msgs::Depth& msg);
+/// Bottom-track velocity over ground, body FRD (m/s). @return false without bottom lock.
+bool fromDvl(const can_msgs::Dvl& msg, core::Measurement* m);
 /// @return true when msg is a satellite fix (status >= STATUS_FIX) with finite latitude and
 ///         longitude. iver3_interface flags its dead-reckoned frontseat/fix with STATUS_NO_FIX.
 bool isUsableFix(const sensor_msgs::NavSatFix& msg);
-/// @param ned position in the local frame (m, NED, depth 0 = on the surface). @return false when
-///        !isUsableFix(msg).
+/// A GPS fix in the local frame (m, NED, on the surface), as @param sensor kVehicleGps or
+/// kShipGps. @return false when !isUsableFix(msg).
 bool fromNavSatFix(const sensor_msgs::NavSatFix& msg, const core::LocalFrame& frame,
-                   Eigen::Vector3d* ned);
+                   core::Sensor sensor, core::Measurement* m);
 /// A range's time of arrival (s, UTC): msg.toa, or msg.header.stamp when toa is zero.
 double toaOf(const can_msgs::OwttRange& msg);
-/// OWTT range: TOA from toaOf(msg), TOL from msg.tol.
-/// @param frame local frame for the ship position; nullptr (no origin yet) drops the position.
-/// @return false when the times or the range are not finite or the range is not positive.
-bool fromOwttRange(const can_msgs::OwttRange& msg, const core::LocalFrame* frame,
-                   core::RangeMeasurement* m);
+/// OWTT range: TOA from toaOf(msg), TOL from msg.tol; a variance or sound speed <= 0 as unknown.
+/// @param frame local frame for the ship position; nullptr (no origin yet) drops the position,
+///        as does a position that is not finite.
+/// @param range_rate_scaled RangeMeasurement::range_rate_scaled (the node's
+///        range_rate_from_doppler).
+core::Measurement fromOwttRange(const can_msgs::OwttRange& msg, const core::LocalFrame* frame,
+                                bool range_rate_scaled = true);
 
 // ---- outputs: core -> ROS ----
 
@@ -151,9 +149,9 @@ struct MarkerStyle {
 };
 
 /// A LINE_STRIP through points given in local NED (m); published in ENU (x = e, y = n,
-/// z = -d). @param stamp_sec the estimate's time (s, UTC).
+/// z = -d). @param stamp_s the estimate's time (s, UTC).
 /// @return false, *msg unusable, when a point or the stamp is not finite, or fewer than 2 points.
-bool toLineStrip(const std::vector<Eigen::Vector3d>& points_ned, double stamp_sec,
+bool toLineStrip(const std::vector<Eigen::Vector3d>& points_ned, double stamp_s,
                  const MarkerStyle& style, visualization_msgs::Marker* msg);
 /// The 3-sigma ellipse (core/viz_geometry.h: Mahalanobis distance 3 of the horizontal
 /// covariance) as a closed LINE_STRIP at one depth.
@@ -161,12 +159,12 @@ bool toLineStrip(const std::vector<Eigen::Vector3d>& points_ned, double stamp_se
 ///        position covariance [n e] (m^2); @param segments polyline segments.
 /// @return false when anything is non-finite or cov_ne is not positive semi-definite.
 bool toEllipseMarker(const Eigen::Vector2d& center_ne, double depth, const Eigen::Matrix2d& cov_ne,
-                     double stamp_sec, const MarkerStyle& style, int segments,
+                     double stamp_s, const MarkerStyle& style, int segments,
                      visualization_msgs::Marker* msg);
 /// A horizontal circle as a closed LINE_STRIP. @param center_ne (m, NED); @param depth (m,
 /// positive down); @param radius (m, >= 0). @return false when anything is non-finite or the
 /// radius negative.
-bool toCircleMarker(const Eigen::Vector2d& center_ne, double depth, double radius, double stamp_sec,
+bool toCircleMarker(const Eigen::Vector2d& center_ne, double depth, double radius, double stamp_s,
                     const MarkerStyle& style, int segments, visualization_msgs::Marker* msg);
 
 }  // namespace ros_glue
