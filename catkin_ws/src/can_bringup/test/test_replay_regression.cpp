@@ -26,6 +26,9 @@
 #include <string>
 #include <vector>
 
+#include <marine_io/ros/rostest_main.h>
+#include <marine_io/testing/wait_for.h>
+
 #include "can_nav/config_io.h"
 #include "can_tools/dataset.h"
 #include "can_tools/evaluation.h"
@@ -33,6 +36,7 @@
 namespace {
 
 namespace nc = can_nav::core;
+using marine_io::testing::waitFor;
 
 /// Starts argv[0] (PATH lookup) with stdout and stderr into log_path, in its own process group.
 pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path) {
@@ -54,19 +58,15 @@ pid_t spawn(const std::vector<std::string>& argv, const std::string& log_path) {
 }
 
 /// Waits for pid. @return its exit status, or -1 when it had to be stopped after timeout_s.
-int waitFor(pid_t pid, double timeout_s) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout_s);
+int waitForExit(pid_t pid, double timeout_s) {
   int status = 0;
-  while (ros::WallTime::now() < end) {
-    if (::waitpid(pid, &status, WNOHANG) == pid)
-      return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    ros::WallDuration(0.1).sleep();
-  }
+  auto exited = [&] { return ::waitpid(pid, &status, WNOHANG) == pid; };
+  if (waitFor(exited, timeout_s, 0.1))
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   ::kill(-pid, SIGINT);
-  for (int i = 0; i < 150 && ::waitpid(pid, &status, WNOHANG) != pid; ++i)
-    ros::WallDuration(0.1).sleep();
-  ::kill(-pid, SIGKILL);
-  ::waitpid(pid, &status, 0);
+  const bool stopped = waitFor(exited, 15.0, 0.1);
+  ::kill(-pid, SIGKILL);  // the group: what the launch left behind
+  if (!stopped) ::waitpid(pid, &status, 0);
   return -1;
 }
 
@@ -182,7 +182,7 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   ::mkdir(out_dir.c_str(), 0755);
   const std::string bag = out_dir + "/" + dive_name + ".bag";
   const int import_rc =
-      waitFor(spawn({"rosrun", "can_tools", "import", "--dataset", dir, "--out", bag},
+      waitForExit(spawn({"rosrun", "can_tools", "import", "--dataset", dir, "--out", bag},
                     out_dir + "/import.log"),
               120.0);
   ASSERT_EQ(import_rc, 0) << "rosrun can_tools import failed:\n" << tailOf(out_dir + "/import.log");
@@ -205,8 +205,6 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
         std::lock_guard<std::mutex> l(got.mu);
         ++got.owtt;
       });
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
 
   std::ostringstream origin_lat, origin_lon;
   origin_lat.precision(12);
@@ -221,13 +219,12 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   if (duration > 0.0) launch.push_back("duration:=" + std::to_string(duration));
   const double span = duration > 0.0 ? duration : dive.meta.duration_s;
   const ros::WallTime started = ros::WallTime::now();
-  const int launch_rc = waitFor(spawn(launch, out_dir + "/replay_launch.log"), span / rate + 120.0);
+  const int launch_rc = waitForExit(spawn(launch, out_dir + "/replay_launch.log"), span / rate + 120.0);
   const double wall = (ros::WallTime::now() - started).toSec();
   // replay.launch must end by itself once the bag has played (its player is required).
   ASSERT_NE(launch_rc, -1) << "replay.launch did not end after the bag:\n"
                            << tailOf(out_dir + "/replay_launch.log");
   ros::WallDuration(0.5).sleep();
-  spinner.stop();
 
   std::lock_guard<std::mutex> l(got.mu);
   ASSERT_GT(got.odom.size(), 100u) << tailOf(out_dir + "/replay_launch.log");
@@ -310,10 +307,4 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   EXPECT_FALSE(got.status->diverged) << summary;
 }
 
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_replay_regression");
-  const int rc = RUN_ALL_TESTS();
-  ros::shutdown();  // before static destructors, or roscpp throws boost::lock_error at exit
-  return rc;
-}
+MARINE_IO_ROSTEST_MAIN("test_replay_regression")

@@ -19,6 +19,9 @@
 #include <string>
 #include <vector>
 
+#include <marine_io/ros/rostest_main.h>
+#include <marine_io/testing/wait_for.h>
+
 namespace {
 
 struct TruthSample {
@@ -39,6 +42,10 @@ class SystemObserver {
     truth_sub_ = nh.subscribe("/sim/vehicle/truth", 1000, &SystemObserver::onTruth, this);
     status_sub_ = nh.subscribe("/can_nav/status", 10, &SystemObserver::onStatus, this);
     owtt_sub_ = nh.subscribe("/owtt", 100, &SystemObserver::onOwtt, this);
+  }
+  /// Unsubscribes; returns once no callback runs.
+  void stop() {
+    for (ros::Subscriber* s : {&odom_sub_, &truth_sub_, &status_sub_, &owtt_sub_}) s->shutdown();
   }
 
   // The estimate's stamp lags the newest input by about the reorder window, so it is scored
@@ -142,12 +149,9 @@ TEST(SimSystem, NavigatesTheSimulatedMissionWithinBounds) {
   pnh.param("min_inside_3sigma", min_inside, min_inside);
   pnh.param("min_ranges_used", min_ranges_used, min_ranges_used);
   SystemObserver obs(nh);
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
   const ros::WallTime start = ros::WallTime::now();
-  while ((ros::WallTime::now() - start).toSec() < duration && ros::ok())
-    ros::WallDuration(0.5).sleep();
-  spinner.stop();
+  marine_io::testing::waitFor([] { return !ros::ok(); }, duration, 0.5);
+  obs.stop();  // nothing writes what is read below from here on
 
   std::lock_guard<std::mutex> l(obs.mu_);
   ASSERT_TRUE(obs.status_) << "no can_nav/status in " << duration << " s";
@@ -188,10 +192,4 @@ TEST(SimSystem, NavigatesTheSimulatedMissionWithinBounds) {
   EXPECT_GE(inside_share, min_inside);
 }
 
-int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_sim_system");
-  const int rc = RUN_ALL_TESTS();
-  ros::shutdown();  // before static destructors, or roscpp throws boost::lock_error at exit
-  return rc;
-}
+MARINE_IO_ROSTEST_MAIN("test_sim_system")

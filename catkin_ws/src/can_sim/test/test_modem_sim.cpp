@@ -74,7 +74,7 @@ TEST(SimChain, Table2CycleGivesThreeRangesMatchingGeometry) {
       shipe.onSlot(cfg.slots[ev->index], *ev, t);
       vehe.onSlot(cfg.slots[ev->index], *ev, t);
     }
-    for (const auto& e : sim.poll(t)) (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_sec);
+    for (const auto& e : sim.poll(t)) (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_s);
     for (const auto& m : q) sim.onHostLine(m.first, m.second, t);
     q.clear();
   }
@@ -101,7 +101,7 @@ TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
   ms::SimModemConfig vc;
   vc.id = 2;
   vc.clock_mode = 2;            // PPS-synced, UTC bad ...
-  vc.clock_offset_sec = -17.0;  // ... and 17 s wrong
+  vc.clock_offset_s = -17.0;  // ... and 17 s wrong
   vc.cst_version = 0;
   ms::ChannelParams ch;
   ch.range_noise_sd_m = 0.0;
@@ -128,7 +128,7 @@ TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
   for (double t = kT0 - 0.5; t < kT0 + 30.0; t += 0.01) {
     shipe.setShipFix({true, t, ship.lat_deg, ship.lon_deg});
     if (auto ev = sched.poll(t)) shipe.onSlot(cfg.slots[ev->index], *ev, t);
-    for (const auto& e : sim.poll(t)) (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_sec);
+    for (const auto& e : sim.poll(t)) (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_s);
     for (const auto& m : q) sim.onHostLine(m.first, m.second, t);
     q.clear();
   }

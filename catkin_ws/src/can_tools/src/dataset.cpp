@@ -31,10 +31,18 @@ std::vector<std::string> splitHeader(const std::string& line) {
   return out;
 }
 
-void scale(Table* t, const std::string& col, double k) {
-  auto it = std::find(t->columns.begin(), t->columns.end(), col);
+// A column read in the file's unit, converted and renamed for the unit it then holds.
+struct Conversion {
+  const char* file_name;
+  const char* loaded_name;
+  double factor;
+};
+
+void convert(Table* t, const Conversion& c) {
+  auto it = std::find(t->columns.begin(), t->columns.end(), c.file_name);
   if (it == t->columns.end()) return;
-  for (double& v : t->data[it - t->columns.begin()]) v *= k;
+  for (double& v : t->data[it - t->columns.begin()]) v *= c.factor;
+  *it = c.loaded_name;
 }
 
 }  // namespace
@@ -467,14 +475,16 @@ bool readDive(const std::string& dir, bool with_dvl, const ReadOptions& opt, Div
     if (!readCsv(dir + "/" + s.file, s.cols, opt, s.table, &sk, error, s.allow_equal)) return false;
     if (sk.skipped > 0) skips.push_back(std::move(sk));
   }
-  scale(&d.actuators, "fin_top_deg", kDeg);
-  scale(&d.actuators, "fin_bottom_deg", kDeg);
-  scale(&d.actuators, "fin_port_deg", kDeg);
-  scale(&d.actuators, "fin_stbd_deg", kDeg);
-  scale(&d.actuators, "prop_rpm", kRpmToRadS);
-  scale(&d.ahrs, "heading_deg", kDeg);
-  scale(&d.ahrs, "pitch_deg", kDeg);
-  scale(&d.ahrs, "roll_deg", kDeg);
+  for (const Conversion& c : {Conversion{"fin_top_deg", "fin_top_rad", kDeg},
+                              Conversion{"fin_bottom_deg", "fin_bottom_rad", kDeg},
+                              Conversion{"fin_port_deg", "fin_port_rad", kDeg},
+                              Conversion{"fin_stbd_deg", "fin_stbd_rad", kDeg},
+                              Conversion{"prop_rpm", "prop_rad_s", kRpmToRadS}})
+    convert(&d.actuators, c);
+  for (const Conversion& c : {Conversion{"heading_deg", "heading_rad", kDeg},
+                              Conversion{"pitch_deg", "pitch_rad", kDeg},
+                              Conversion{"roll_deg", "roll_rad", kDeg}})
+    convert(&d.ahrs, c);
   // A profile that cannot be read is not a reason to refuse the dive: its ranges still have
   // meta.json's speed, and the filter a prior wide enough for it.
   const std::string profile = dir + "/sound_speed_profile.csv";

@@ -83,11 +83,11 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
 
   // Precompute columns once; the loop below only indexes them.
   const auto& a = dive.actuators;
-  const auto &a_t = a.col("t"), &a_top = a.col("fin_top_deg"), &a_bot = a.col("fin_bottom_deg"),
-             &a_port = a.col("fin_port_deg"), &a_stbd = a.col("fin_stbd_deg"),
-             &a_prop = a.col("prop_rpm");
-  const auto &h_t = dive.ahrs.col("t"), &h_roll = dive.ahrs.col("roll_deg"),
-             &h_pitch = dive.ahrs.col("pitch_deg"), &h_head = dive.ahrs.col("heading_deg");
+  const auto &a_t = a.col("t"), &a_top = a.col("fin_top_rad"), &a_bot = a.col("fin_bottom_rad"),
+             &a_port = a.col("fin_port_rad"), &a_stbd = a.col("fin_stbd_rad"),
+             &a_prop = a.col("prop_rad_s");
+  const auto &h_t = dive.ahrs.col("t"), &h_roll = dive.ahrs.col("roll_rad"),
+             &h_pitch = dive.ahrs.col("pitch_rad"), &h_head = dive.ahrs.col("heading_rad");
   const auto &d_t = dive.depth.col("t"), &d_d = dive.depth.col("depth_m");
   const auto &g_t = dive.vehicle_gps.col("t"), &g_lat = dive.vehicle_gps.col("lat_deg"),
              &g_lon = dive.vehicle_gps.col("lon_deg");
@@ -119,20 +119,20 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       nc::VehicleInput in;
       in.fin = {{a_top[act.next], a_bot[act.next], a_port[act.next], a_stbd[act.next]}};
       in.prop_speed = a_prop[act.next];
-      nav.addActuators(a_t[act.next], in);
+      nav.add(nc::Measurement::actuators(a_t[act.next], in));
     }
     for (; ahrs.nextTime() <= t_out; ++ahrs.next) {
       const size_t i = ahrs.next;
-      nav.addAttitude(h_t[i], h_roll[i], h_pitch[i], h_head[i]);
+      nav.add(nc::Measurement::attitude(h_t[i], h_roll[i], h_pitch[i], h_head[i]));
     }
-    for (; dep.nextTime() <= t_out; ++dep.next) nav.addDepth(d_t[dep.next], d_d[dep.next]);
+    for (; dep.nextTime() <= t_out; ++dep.next) nav.add(nc::Measurement::depth(d_t[dep.next], d_d[dep.next]));
     for (; gps.nextTime() <= t_out; ++gps.next) {
       const Eigen::Vector3d p = frame.toNed(g_lat[gps.next], g_lon[gps.next]);
-      nav.addVehicleGps(g_t[gps.next], p(0), p(1));
+      nav.add(nc::Measurement::vehicleGps(g_t[gps.next], p(0), p(1)));
     }
     for (; ship.nextTime() <= t_out; ++ship.next) {
       const Eigen::Vector3d p = frame.toNed(s_lat[ship.next], s_lon[ship.next]);
-      nav.addShipGps(s_t[ship.next], p(0), p(1));
+      nav.add(nc::Measurement::shipGps(s_t[ship.next], p(0), p(1)));
     }
     for (; owtt.nextTime() <= t_out; ++owtt.next) {
       const size_t i = owtt.next;
@@ -152,14 +152,14 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       m.ship_e = p(1);
       m.ship_depth = o_dep[i];
       ++r.ranges_total;
-      nav.addRange(m);
+      nav.add(nc::Measurement::owtt(m));
     }
     if (params.use_dvl) {
       const auto &du = dive.dvl.col("u_mps"), &dv = dive.dvl.col("v_mps"),
                  &dw = dive.dvl.col("w_mps");
       for (; dvl.nextTime() <= t_out; ++dvl.next) {
         const size_t i = dvl.next;
-        nav.addDvl((*v_t)[i], Eigen::Vector3d(du[i], dv[i], dw[i]));
+        nav.add(nc::Measurement::dvl((*v_t)[i], Eigen::Vector3d(du[i], dv[i], dw[i])));
       }
     }
     nav.advanceTo(t_out);

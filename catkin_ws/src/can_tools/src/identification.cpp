@@ -219,16 +219,16 @@ bool identificationDataFromDive(const Dive& dive, IdentificationData* d, std::st
     out.dvl_t.push_back(vt[i]);
     out.dvl.emplace_back(vu[i], vv[i], vw[i]);
   }
-  const auto &ht = dive.ahrs.col("t"), &hr = dive.ahrs.col("roll_deg"),
-             &hp = dive.ahrs.col("pitch_deg"), &hh = dive.ahrs.col("heading_deg");
+  const auto &ht = dive.ahrs.col("t"), &hr = dive.ahrs.col("roll_rad"),
+             &hp = dive.ahrs.col("pitch_rad"), &hh = dive.ahrs.col("heading_rad");
   for (size_t i = 0; i < ht.size(); ++i) {
     out.ahrs_t.push_back(ht[i]);
     out.attitude.emplace_back(hr[i], hp[i], hh[i]);
   }
   const auto& a = dive.actuators;
-  const auto &at = a.col("t"), &top = a.col("fin_top_deg"), &bot = a.col("fin_bottom_deg"),
-             &port = a.col("fin_port_deg"), &stbd = a.col("fin_stbd_deg"),
-             &prop = a.col("prop_rpm");
+  const auto &at = a.col("t"), &top = a.col("fin_top_rad"), &bot = a.col("fin_bottom_rad"),
+             &port = a.col("fin_port_rad"), &stbd = a.col("fin_stbd_rad"),
+             &prop = a.col("prop_rad_s");
   double rudder_max = 0.0, prop_max = 0.0;
   for (size_t i = 0; i < at.size(); ++i) {
     nc::VehicleInput in;

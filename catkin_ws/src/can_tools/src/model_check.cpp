@@ -20,9 +20,9 @@ Eigen::Vector3d attitudeAt(const Dive& d, double t) {
   const double a =
       (j > i && ts[j] > ts[i]) ? std::clamp((t - ts[i]) / (ts[j] - ts[i]), 0.0, 1.0) : 0.0;
   auto lerp = [&](const std::vector<double>& c) { return c[i] + a * (c[j] - c[i]); };
-  const auto& h = d.ahrs.col("heading_deg");
+  const auto& h = d.ahrs.col("heading_rad");
   const double yaw = nc::wrapAngle(h[i] + a * nc::wrapAngle(h[j] - h[i]));
-  return Eigen::Vector3d(lerp(d.ahrs.col("roll_deg")), lerp(d.ahrs.col("pitch_deg")), yaw);
+  return Eigen::Vector3d(lerp(d.ahrs.col("roll_rad")), lerp(d.ahrs.col("pitch_rad")), yaw);
 }
 
 }  // namespace
@@ -36,10 +36,10 @@ bool openLoopPrediction(const Dive& dive, const nc::VehicleModel& model, const O
   const auto process = nc::makeDynamicModel(model, true, opt.step_s);
   const auto &vt = dive.dvl.col("t"), &vu = dive.dvl.col("u_mps"), &vv = dive.dvl.col("v_mps"),
              &vw = dive.dvl.col("w_mps");
-  const auto &at = dive.actuators.col("t"), &top = dive.actuators.col("fin_top_deg"),
-             &bot = dive.actuators.col("fin_bottom_deg"),
-             &port = dive.actuators.col("fin_port_deg"), &stbd = dive.actuators.col("fin_stbd_deg"),
-             &prop = dive.actuators.col("prop_rpm");
+  const auto &at = dive.actuators.col("t"), &top = dive.actuators.col("fin_top_rad"),
+             &bot = dive.actuators.col("fin_bottom_rad"),
+             &port = dive.actuators.col("fin_port_rad"), &stbd = dive.actuators.col("fin_stbd_rad"),
+             &prop = dive.actuators.col("prop_rad_s");
   const auto &dt = dive.depth.col("t"), &dd = dive.depth.col("depth_m");
   OpenLoopResult r;
   double su = 0, sv = 0, sw = 0;

@@ -19,8 +19,15 @@ TEST(Dataset, ReadsAValidDiveAndConvertsUnits) {
   std::string err;
   ASSERT_TRUE(readDive(makeDive("valid"), false, &d, &err)) << err;
   EXPECT_NEAR(d.meta.sound_speed_mps, 1482.0, 1e-12);
-  EXPECT_NEAR(d.ahrs.col("heading_deg")[0], 3.14159265358979 / 2, 1e-9);  // now radians
-  EXPECT_NEAR(d.actuators.col("prop_rpm")[0], 600 * 2 * 3.14159265358979 / 60, 1e-9);  // rad/s
+  EXPECT_NEAR(d.ahrs.col("heading_rad")[0], 3.14159265358979 / 2, 1e-9);  // now radians
+  EXPECT_NEAR(d.actuators.col("prop_rad_s")[0], 600 * 2 * 3.14159265358979 / 60, 1e-9);  // rad/s
+  // Named for what they hold once loaded: no column keeps the file's unit.
+  for (const Table* t : {&d.ahrs, &d.actuators})
+    for (const std::string& c : t->columns)
+      EXPECT_TRUE(c.find("_deg") == std::string::npos && c.find("rpm") == std::string::npos) << c;
+  EXPECT_EQ(d.actuators.columns,
+            (std::vector<std::string>{"t", "fin_top_rad", "fin_bottom_rad", "fin_port_rad",
+                                      "fin_stbd_rad", "prop_rad_s"}));
   EXPECT_FALSE(d.has_dvl());
 }
 
@@ -307,7 +314,7 @@ TEST(CorruptRows, ReadDiveSkipsAndReportsPerFile) {
   EXPECT_EQ(skipped[1].first_line, 4u);
   // What is kept is finite, time-ordered, and converted as usual.
   ASSERT_EQ(d.ahrs.rows(), 3u);
-  EXPECT_NEAR(d.ahrs.col("heading_deg")[2], 93.0 * 3.14159265358979 / 180.0, 1e-9);
+  EXPECT_NEAR(d.ahrs.col("heading_rad")[2], 93.0 * 3.14159265358979 / 180.0, 1e-9);
   for (const Table* tab : {&d.actuators, &d.ahrs, &d.depth, &d.vehicle_gps, &d.ship_gps, &d.owtt})
     for (const auto& c : tab->data)
       for (double v : c) EXPECT_TRUE(std::isfinite(v));

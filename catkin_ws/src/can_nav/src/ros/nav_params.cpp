@@ -12,19 +12,6 @@ namespace can_nav {
 namespace ros_glue {
 namespace {
 
-// A parameter renamed to carry its unit (CONTRIBUTING.md): the old name is still read, with a
-// warning naming the new one (marine_io::getRenamedParam; the old name wins, it can only come
-// from a user's file over the new-name defaults). Logged like optionalParam.
-double renamedParam(const ::ros::NodeHandle& pnh, const std::string& name, const std::string& key,
-                    const std::string& old_key, double fallback) {
-  double value = fallback;
-  const bool found =
-      marine_io::getRenamedParam(pnh, marine_io::Renamed{key, old_key, {}}, &value, name);
-  ROS_INFO_NAMED(name, "param %s = %g%s", pnh.resolveName(key).c_str(), value,
-                 found ? "" : " (default)");
-  return value;
-}
-
 // The filter parameters live on the parameter server as a map. Writing it back out as YAML
 // keeps one parser (loadNavParamsFromYaml), so a typo'd key fails here exactly as it does for
 // the offline evaluator.
@@ -86,26 +73,18 @@ bool navParamsFromXmlRpc(const XmlRpc::XmlRpcValue& v, core::NavParams* params, 
   return loadNavParamsFromYaml(yaml.str(), "~nav", params, error, true, warnings);
 }
 
-template <class T>
-T optionalParam(const ::ros::NodeHandle& pnh, const std::string& name, const std::string& key,
-                const T& fallback) {
-  T value = fallback;
-  const bool found = pnh.getParam(key, value);
-  std::ostringstream s;
-  s << value;
-  ROS_INFO_NAMED(name, "param %s = %s%s", pnh.resolveName(key).c_str(), s.str().c_str(),
-                 found ? "" : " (default)");
-  return value;
-}
-
 namespace {
 
-void loadSoundSpeedProfileParams(const ::ros::NodeHandle& pnh, const std::string& name,
-                                 NodeParams* p) {
-  const std::string file = optionalParam<std::string>(pnh, name, "sound_speed_profile_file", "");
+void loadSoundSpeedProfileParams(marine_io::ParamReader* r, NodeParams* p) {
+  const ::ros::NodeHandle& pnh = r->handle();
+  const std::string file = r->optional<std::string>("sound_speed_profile_file", "");
+  const std::string depth_key = "sound_speed_profile/depth_m";
+  const std::string speed_key = "sound_speed_profile/sound_speed_mps";
+  // A list has no default to log: each is read only when it is set.
   std::vector<double> depth, speed;
-  const bool listed = pnh.getParam("sound_speed_profile/depth_m", depth) |
-                      pnh.getParam("sound_speed_profile/sound_speed_mps", speed);
+  const bool listed = pnh.hasParam(depth_key) || pnh.hasParam(speed_key);
+  if (pnh.hasParam(depth_key)) depth = r->required<std::vector<double>>(depth_key);
+  if (pnh.hasParam(speed_key)) speed = r->required<std::vector<double>>(speed_key);
   marine_io::SoundSpeedProfile profile;
   std::string why;
   bool ok = true;
@@ -121,81 +100,76 @@ void loadSoundSpeedProfileParams(const ::ros::NodeHandle& pnh, const std::string
   if (!ok) {
     // A profile at sea comes from a cast that may be missing or garbled: navigate without it.
     p->sound_speed_profile_error = why;
-    ROS_WARN_NAMED(name,
+    ROS_WARN_NAMED(r->logName(),
                    "sound-speed profile unusable (%s): the ranges keep their own sound speed, "
                    "with the wider prior of a constant",
                    why.c_str());
     return;
   }
   p->sound_speed_profile = profile;
-  ROS_INFO_NAMED(name, "sound-speed profile %s: %zu depths, %.1f-%.1f m", profile.source.c_str(),
-                 profile.depth_m.size(), profile.depth_m.front(), profile.depth_m.back());
+  ROS_INFO_NAMED(r->logName(), "sound-speed profile %s: %zu depths, %.1f-%.1f m",
+                 profile.source.c_str(), profile.depth_m.size(), profile.depth_m.front(),
+                 profile.depth_m.back());
 }
 
 }  // namespace
 
 bool loadNodeParams(const ::ros::NodeHandle& pnh, const std::string& name, NodeParams* node,
                     core::NavParams* nav, core::VehicleModel* model, std::string* error) {
+  marine_io::ParamReader r(pnh, name);
   NodeParams& p = *node;
-  p.frames.map = optionalParam<std::string>(pnh, name, "map_frame_id", p.frames.map);
-  p.frames.base = optionalParam<std::string>(pnh, name, "base_frame_id", p.frames.base);
-  p.frames.ship = optionalParam<std::string>(pnh, name, "ship_frame_id", p.frames.ship);
-  p.publish_tf = optionalParam(pnh, name, "publish_tf", p.publish_tf);
-  p.origin_from_first_fix =
-      optionalParam(pnh, name, "origin/from_first_fix", p.origin_from_first_fix);
+  p.frames.map = r.optional<std::string>("map_frame_id", p.frames.map);
+  p.frames.base = r.optional<std::string>("base_frame_id", p.frames.base);
+  p.frames.ship = r.optional<std::string>("ship_frame_id", p.frames.ship);
+  p.publish_tf = r.optional("publish_tf", p.publish_tf);
+  p.origin_from_first_fix = r.optional("origin/from_first_fix", p.origin_from_first_fix);
   if (!p.origin_from_first_fix) {
-    const marine_io::Renamed lat{"origin/latitude_deg", "origin/latitude", {}};
-    const marine_io::Renamed lon{"origin/longitude_deg", "origin/longitude", {}};
-    if (!marine_io::getRenamedParam(pnh, lat, &p.origin_latitude, name) ||
-        !marine_io::getRenamedParam(pnh, lon, &p.origin_longitude, name)) {
-      *error = pnh.resolveName(lat.key) + " and " + pnh.resolveName(lon.key) +
-               " are required when origin/from_first_fix is false";
-      return false;
+    // Required only without the first fix to take it from.
+    p.origin_latitude = r.required<double>(marine_io::Renamed{"origin/latitude_deg", "origin/latitude", {}});
+    p.origin_longitude = r.required<double>(marine_io::Renamed{"origin/longitude_deg", "origin/longitude", {}});
+    p.origin_height = r.renamed("origin/height_m", "origin/height", p.origin_height);
+    std::ostringstream s;
+    s << "origin out of range: " << p.origin_latitude << ", " << p.origin_longitude << ", "
+      << p.origin_height;
+    if (r.ok() && r.check(std::abs(p.origin_latitude) < 90.0 &&
+                              std::abs(p.origin_longitude) <= 360.0 &&
+                              std::isfinite(p.origin_height),
+                          "origin", s.str())) {
+      ROS_INFO_NAMED(name, "origin %.8f, %.8f, %.2f m", p.origin_latitude, p.origin_longitude,
+                     p.origin_height);
     }
-    p.origin_height = renamedParam(pnh, name, "origin/height_m", "origin/height", p.origin_height);
-    if (!(std::abs(p.origin_latitude) < 90.0) || !(std::abs(p.origin_longitude) <= 360.0) ||
-        !std::isfinite(p.origin_height)) {
-      std::ostringstream s;
-      s << "origin out of range: " << p.origin_latitude << ", " << p.origin_longitude << ", "
-        << p.origin_height;
-      *error = s.str();
-      return false;
-    }
-    ROS_INFO_NAMED(name, "origin %.8f, %.8f, %.2f m", p.origin_latitude, p.origin_longitude,
-                   p.origin_height);
   }
-  p.output_period = renamedParam(pnh, name, "output_period_s", "output_period", p.output_period);
-  p.time_jump_threshold = renamedParam(pnh, name, "time_jump_threshold_s", "time_jump_threshold",
-                                       p.time_jump_threshold);
+  p.output_period = r.renamed("output_period_s", "output_period", p.output_period);
+  p.time_jump_threshold =
+      r.renamed("time_jump_threshold_s", "time_jump_threshold", p.time_jump_threshold);
   p.idle_flush_timeout =
-      renamedParam(pnh, name, "idle_flush_timeout_s", "idle_flush_timeout", p.idle_flush_timeout);
+      r.renamed("idle_flush_timeout_s", "idle_flush_timeout", p.idle_flush_timeout);
   p.diagnostics_period =
-      renamedParam(pnh, name, "diagnostics_period_s", "diagnostics_period", p.diagnostics_period);
-  p.input_timeout = renamedParam(pnh, name, "input_timeout_s", "input_timeout", p.input_timeout);
-  p.queue_size = optionalParam(pnh, name, "queue_size", p.queue_size);
-  p.max_queue = optionalParam(pnh, name, "max_queue", p.max_queue);
-  p.publish_markers = optionalParam(pnh, name, "publish_markers", p.publish_markers);
-  p.marker_period = renamedParam(pnh, name, "marker_period_s", "marker_period", p.marker_period);
-  p.marker_ellipses = optionalParam(pnh, name, "marker_ellipses", p.marker_ellipses);
-  p.marker_range_circles = optionalParam(pnh, name, "marker_range_circles", p.marker_range_circles);
-  p.track_period = renamedParam(pnh, name, "track_period_s", "track_period", p.track_period);
+      r.renamed("diagnostics_period_s", "diagnostics_period", p.diagnostics_period);
+  p.input_timeout = r.renamed("input_timeout_s", "input_timeout", p.input_timeout);
+  p.queue_size = r.optional("queue_size", p.queue_size);
+  p.max_queue = r.optional("max_queue", p.max_queue);
+  p.publish_markers = r.optional("publish_markers", p.publish_markers);
+  p.marker_period = r.renamed("marker_period_s", "marker_period", p.marker_period);
+  p.marker_ellipses = r.optional("marker_ellipses", p.marker_ellipses);
+  p.marker_range_circles = r.optional("marker_range_circles", p.marker_range_circles);
+  p.track_period = r.renamed("track_period_s", "track_period", p.track_period);
   p.track_min_distance =
-      renamedParam(pnh, name, "track_min_distance_m", "track_min_distance", p.track_min_distance);
-  p.track_max_points = optionalParam(pnh, name, "track_max_points", p.track_max_points);
-  p.range_rate_from_doppler =
-      optionalParam(pnh, name, "range_rate_from_doppler", p.range_rate_from_doppler);
+      r.renamed("track_min_distance_m", "track_min_distance", p.track_min_distance);
+  p.track_max_points = r.optional("track_max_points", p.track_max_points);
+  p.range_rate_from_doppler = r.optional("range_rate_from_doppler", p.range_rate_from_doppler);
   p.sound_speed_profile_latitude =
-      optionalParam(pnh, name, "sound_speed_profile_latitude_deg",
-                    p.origin_from_first_fix ? p.sound_speed_profile_latitude : p.origin_latitude);
-  loadSoundSpeedProfileParams(pnh, name, &p);
-  *error = validateNodeParams(p);
-  if (!error->empty()) return false;
+      r.optional("sound_speed_profile_latitude_deg",
+                 p.origin_from_first_fix ? p.sound_speed_profile_latitude : p.origin_latitude);
+  loadSoundSpeedProfileParams(&r, &p);
+  const std::string invalid = validateNodeParams(p);
+  if (!invalid.empty()) r.fail(invalid);
 
-  XmlRpc::XmlRpcValue nav_value;
-  if (!pnh.getParam("nav", nav_value)) {
-    *error = pnh.resolveName("nav") + " is required (load config/nav_default.yaml into it)";
-    return false;
-  }
+  r.check(pnh.hasParam("nav"), "nav", "is required (load config/nav_default.yaml into it)");
+  const XmlRpc::XmlRpcValue nav_value = r.required<XmlRpc::XmlRpcValue>("nav");
+  const std::string model_file = r.optional<std::string>("model_file", "");
+  if (!r.finish(error)) return false;
+
   std::vector<std::string> renamed;
   if (!navParamsFromXmlRpc(nav_value, nav, error, &renamed)) return false;
   for (const std::string& w : renamed) ROS_WARN_NAMED(name, "%s", w.c_str());
@@ -203,8 +177,6 @@ bool loadNodeParams(const ::ros::NodeHandle& pnh, const std::string& name, NodeP
   ROS_INFO_NAMED(name, "estimator %s; differs from the core defaults in: %s",
                  core::variantName(nav->variant).c_str(), diff.empty() ? "-" : diff.c_str());
 
-  std::string model_file;
-  pnh.getParam("model_file", model_file);
   if (nav->dynamic_model) {
     if (model_file.empty()) {
       *error = pnh.resolveName("model_file") + " is required by estimator " +

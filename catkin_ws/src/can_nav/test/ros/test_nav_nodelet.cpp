@@ -26,9 +26,14 @@
 #include <sensor_msgs/NavSatFix.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <marine_io/ros/rostest_main.h>
+#include <marine_io/testing/wait_for.h>
+
 #include "can_nav/core/local_frame.h"
 
 namespace {
+
+using marine_io::testing::waitFor;
 
 constexpr double kOriginLat = 41.5, kOriginLon = -70.6;  // as in nav_nodelet.test
 constexpr double kNorth = 100.0, kEast = 50.0, kDepth = 0.2;
@@ -98,16 +103,13 @@ class NavNodeletTest : public ::testing::Test {
   }
   // Waits for a ~markers message that has a marker in namespace ns.
   bool waitForMarkers(const std::string& ns, double timeout) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
-    while (ros::WallTime::now() < end) {
-      {
-        std::lock_guard<std::mutex> l(mutex_);
-        for (const auto& m : markers_.markers)
-          if (m.ns == ns) return true;
-      }
-      ros::WallDuration(0.05).sleep();
-    }
-    return false;
+    return waitFor(
+        [&] {
+          std::lock_guard<std::mutex> l(mutex_);
+          return std::any_of(markers_.markers.begin(), markers_.markers.end(),
+                             [&](const visualization_msgs::Marker& m) { return m.ns == ns; });
+        },
+        timeout, 0.05);
   }
   void onDiagnostics(const diagnostic_msgs::DiagnosticArray::ConstPtr& m) {
     std::lock_guard<std::mutex> l(mutex_);
@@ -121,15 +123,14 @@ class NavNodeletTest : public ::testing::Test {
   }
 
   bool waitForSubscribers() {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(30.0);
-    while (ros::WallTime::now() < end) {
-      if (act_pub_.getNumSubscribers() && imu_pub_.getNumSubscribers() &&
-          depth_pub_.getNumSubscribers() && gps_pub_.getNumSubscribers() &&
-          ship_pub_.getNumSubscribers() && owtt_pub_.getNumSubscribers() && odom_pub_connected())
-        return true;
-      ros::WallDuration(0.05).sleep();
-    }
-    return false;
+    return waitFor(
+        [&] {
+          return act_pub_.getNumSubscribers() && imu_pub_.getNumSubscribers() &&
+                 depth_pub_.getNumSubscribers() && gps_pub_.getNumSubscribers() &&
+                 ship_pub_.getNumSubscribers() && owtt_pub_.getNumSubscribers() &&
+                 odom_pub_connected();
+        },
+        30.0, 0.05);
   }
   bool odom_pub_connected() {
     return odom_sub_.getNumPublishers() && fix_sub_.getNumPublishers() &&
@@ -213,28 +214,23 @@ class NavNodeletTest : public ::testing::Test {
 
   // Waits until an odometry message stamped at or after t has arrived.
   bool waitForOdomAfter(double t, double timeout) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
-    while (ros::WallTime::now() < end) {
-      {
-        std::lock_guard<std::mutex> l(mutex_);
-        if (!odom_.empty() && odom_.back().header.stamp.toSec() >= t) return true;
-      }
-      ros::WallDuration(0.05).sleep();
-    }
-    return false;
+    return waitFor(
+        [&] {
+          std::lock_guard<std::mutex> l(mutex_);
+          return !odom_.empty() && odom_.back().header.stamp.toSec() >= t;
+        },
+        timeout, 0.05);
   }
 
   bool waitForRejection(const std::string& reason, double timeout) {
-    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
-    while (ros::WallTime::now() < end) {
-      {
-        std::lock_guard<std::mutex> l(mutex_);
-        for (const auto& r : status_.rejection_reasons)
-          if (r.rfind(reason + "=", 0) == 0) return true;
-      }
-      ros::WallDuration(0.05).sleep();
-    }
-    return false;
+    return waitFor(
+        [&] {
+          std::lock_guard<std::mutex> l(mutex_);
+          return std::any_of(
+              status_.rejection_reasons.begin(), status_.rejection_reasons.end(),
+              [&](const std::string& r) { return r.rfind(reason + "=", 0) == 0; });
+        },
+        timeout, 0.05);
   }
 
   ros::NodeHandle nh_;
@@ -372,13 +368,9 @@ TEST_F(NavNodeletTest, ASoundSpeedProfileOnItsTopic) {
   // The overlay names a profile file that is not there: a warning, counted, and until a profile
   // comes on the topic, the ranges' own speed.
   EXPECT_TRUE(waitForRejection("bad_profile:param", 10.0));
-  const ros::WallTime first = ros::WallTime::now() + ros::WallDuration(5.0);
-  while (diag("can_nav: filter/sound_speed_source").empty() && ros::WallTime::now() < first)
-    ros::WallDuration(0.05).sleep();
+  waitFor([&] { return !diag("can_nav: filter/sound_speed_source").empty(); }, 5.0, 0.05);
   EXPECT_EQ(diag("can_nav: filter/sound_speed_source"), "ranges");
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(5.0);
-  while (profile_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < end)
-    ros::WallDuration(0.05).sleep();
+  waitFor([&] { return profile_pub_.getNumSubscribers() > 0; }, 5.0, 0.05);
   ASSERT_GT(profile_pub_.getNumSubscribers(), 0u);
   // A garbled cast (depths out of order) is refused, counted, and changes nothing.
   can_msgs::SoundSpeedProfile bad;
@@ -391,12 +383,9 @@ TEST_F(NavNodeletTest, ASoundSpeedProfileOnItsTopic) {
   good.depth = {0.0, 50.0};
   good.sound_speed = {1482.0, 1484.0};
   profile_pub_.publish(good);
-  bool got = false;
-  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(10.0);
-  while (!got && ros::WallTime::now() < until) {
-    got = diag("can_nav: filter/sound_speed_source") == "/sound_speed_profile";
-    ros::WallDuration(0.05).sleep();
-  }
+  const bool got = waitFor(
+      [&] { return diag("can_nav: filter/sound_speed_source") == "/sound_speed_profile"; }, 10.0,
+      0.05);
   EXPECT_TRUE(got) << diag("can_nav: filter/sound_speed_source");
   // With the profile's prior: 0.3 % (nav_default.yaml).
   const std::string sigma = diag("can_nav: filter/range_scale_sigma");
@@ -410,16 +399,13 @@ TEST_F(NavNodeletTest, TimeJumpBackResets) {
   // Runs after SurfaceScenarioAndNanInputs (same nodelet): a bag loop sends time back 1 h.
   const double t0 = kT0 - 3600.0;
   publishScenario(t0);
-  bool got = false;
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(20.0);
-  while (!got && ros::WallTime::now() < end) {
-    {
-      std::lock_guard<std::mutex> l(mutex_);
-      got = !odom_.empty() && odom_.back().header.stamp.toSec() >= t0 + kDuration - 0.5 &&
-            odom_.back().header.stamp.toSec() < kT0;
-    }
-    ros::WallDuration(0.05).sleep();
-  }
+  const bool got = waitFor(
+      [&] {
+        std::lock_guard<std::mutex> l(mutex_);
+        return !odom_.empty() && odom_.back().header.stamp.toSec() >= t0 + kDuration - 0.5 &&
+               odom_.back().header.stamp.toSec() < kT0;
+      },
+      20.0, 0.05);
   ASSERT_TRUE(got) << "no odometry after the time jump";
   ros::WallDuration(1.5).sleep();  // a diagnostics period
   EXPECT_EQ(diag("can_nav: filter/resets"), "1");
@@ -432,14 +418,4 @@ TEST_F(NavNodeletTest, TimeJumpBackResets) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "test_nav_nodelet");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  spinner.stop();
-  ros::shutdown();  // before static destructors: avoids boost::lock_error at exit
-  return rc;
-}
+MARINE_IO_ROSTEST_MAIN("test_nav_nodelet")

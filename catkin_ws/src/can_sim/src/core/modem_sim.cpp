@@ -110,7 +110,7 @@ void SimCore::onHostLine(std::size_t idx, const std::string& line, double now) {
     m.tx.rate = y->rate_num;
     m.tx.ack = y->ack;
     m.tx.frames = std::max(1, y->num_frames);
-    m.tx.cyc_sec = now;
+    m.tx.cyc_s = now;
     emit(idx, now + 0.05,
          serialize(
              Drq{std::fmod(mc, 86400.0), y->src, y->dest, y->ack, bytesPerFrame(y->rate_num), 1}));
@@ -129,10 +129,10 @@ void SimCore::onHostLine(std::size_t idx, const std::string& line, double now) {
     double at = now + 0.1;
     if (m.cfg.snv) {
       // Next PPS edge after the cycle init, or later if the data came too late for it.
-      at = std::floor(m.tx.cyc_sec) + 1.0;
+      at = std::floor(m.tx.cyc_s) + 1.0;
       while (at < now + 0.05) at += 1.0;
     }
-    at += m.cfg.launch_latency_sec;
+    at += m.cfg.launch_latency_s;
     launches_.push_back(
         Launch{at, idx, false, m.tx.src, m.tx.dest, m.tx.rate, m.tx.ack, m.tx.frames, m.tx.data});
     m.tx.active = false;
@@ -200,7 +200,7 @@ void SimCore::launch(const Launch& l) {
   if (!l.ping) {
     Xst x;
     x.version_number = 6;
-    x.time = modemClock(l.modem, l.at_sec);
+    x.time = modemClock(l.modem, l.at_s);
     x.toa_mode = tx.cfg.clock_mode;
     x.mode = 0;
     x.probe_length = 200;
@@ -215,7 +215,7 @@ void SimCore::launch(const Launch& l) {
     x.packet_type = l.rate == 0 ? 1 : 3;
     x.nbytes = 0;
     for (const auto& f : l.data) x.nbytes += static_cast<int>(f.size());
-    emit(l.modem, l.at_sec + 0.3, serialize(x));
+    emit(l.modem, l.at_s + 0.3, serialize(x));
   }
   for (std::size_t r = 0; r < modems_.size(); ++r) {
     if (r == l.modem || !tx.state.valid || !modems_[r].state.valid) continue;
@@ -226,7 +226,7 @@ void SimCore::launch(const Launch& l) {
     }
     ++stats_.packets_delivered;
     const double tt = std::max(0.0, range / ch_.sound_speed_mps + noise(rng_));
-    const double toa = l.at_sec + tt;
+    const double toa = l.at_s + tt;
     if (l.ping) {
       if (modems_[r].cfg.id != l.dest) continue;
       emit(r, toa + 0.05, serialize(Mpc{Mpc::Kind::kHeard, l.src, l.dest}));
@@ -236,7 +236,7 @@ void SimCore::launch(const Launch& l) {
     }
     // Acoustic convention: positive Doppler while closing (README "Doppler sign").
     const double dop = -rangeRate(tx.state, modems_[r].state) + dnoise(rng_);
-    const double due = toa + ch_.processing_delay_sec;
+    const double due = toa + ch_.processing_delay_s;
     emit(r, due, serialize(Cyc{true, 0, l.src, l.dest, l.rate, l.ack, l.frames}));
     for (std::size_t f = 0; f < l.data.size(); ++f) {
       emit(r, due, serialize(Rxd{l.src, l.dest, l.ack, static_cast<int>(f) + 1, l.data[f]}));
@@ -247,15 +247,15 @@ void SimCore::launch(const Launch& l) {
 
 std::vector<Emitted> SimCore::poll(double now) {
   std::sort(launches_.begin(), launches_.end(),
-            [](const Launch& a, const Launch& b) { return a.at_sec < b.at_sec; });
+            [](const Launch& a, const Launch& b) { return a.at_s < b.at_s; });
   std::size_t n = 0;
-  while (n < launches_.size() && launches_[n].at_sec <= now) launch(launches_[n++]);
+  while (n < launches_.size() && launches_[n].at_s <= now) launch(launches_[n++]);
   launches_.erase(launches_.begin(), launches_.begin() + static_cast<long>(n));
   std::stable_sort(out_.begin(), out_.end(),
-                   [](const Emitted& a, const Emitted& b) { return a.due_sec < b.due_sec; });
+                   [](const Emitted& a, const Emitted& b) { return a.due_s < b.due_s; });
   std::vector<Emitted> due;
   std::size_t k = 0;
-  while (k < out_.size() && out_[k].due_sec <= now) due.push_back(out_[k++]);
+  while (k < out_.size() && out_[k].due_s <= now) due.push_back(out_[k++]);
   out_.erase(out_.begin(), out_.begin() + static_cast<long>(k));
   return due;
 }

@@ -36,14 +36,18 @@ double num(XmlRpc::XmlRpcValue& v, const char* k, double def) {
   return marine_io::xmlNumber(v[k], &x) ? x : def;
 }
 
-class SimNode {
- public:
-  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
-    XmlRpc::XmlRpcValue list;
-    std::vector<ms::SimModemConfig> cfgs;
-    if (!pnh.getParam("modems", list) || list.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-      throw std::runtime_error("~modems (list of {id, link, ...}) is required");
-    }
+struct SimParams {
+  std::vector<ms::SimModemConfig> modems;
+  ms::ChannelParams channel;
+  std::string record_file;
+};
+
+bool loadSimParams(const ros::NodeHandle& pnh, SimParams* out, std::string* error) {
+  marine_io::ParamReader r(pnh, kLog);
+  SimParams p;
+  XmlRpc::XmlRpcValue list = r.required<XmlRpc::XmlRpcValue>("modems");
+  if (r.check(list.getType() == XmlRpc::XmlRpcValue::TypeArray, "modems",
+              "a list of {id, link, ...} is required")) {
     for (int i = 0; i < list.size(); ++i) {
       ms::SimModemConfig c;
       c.id = static_cast<int>(num(list[i], "id", i + 1));
@@ -55,31 +59,41 @@ class SimNode {
       c.clock_mode = static_cast<int>(num(list[i], "clock_mode", 3));
       // Members renamed to the unit-suffix convention are read under their old names too.
       const std::string where = pnh.resolveName("modems") + "[" + std::to_string(i) + "]";
-      c.clock_offset_sec = 0.0;
+      c.clock_offset_s = 0.0;
       marine_io::xmlRenamedNumber(list[i], "clock_offset_s", "clock_offset", where, kLog,
-                                  &c.clock_offset_sec);
+                                  &c.clock_offset_s);
       c.cst_version = static_cast<int>(num(list[i], "cst_version", 6));
-      c.launch_latency_sec = 0.0;
+      c.launch_latency_s = 0.0;
       marine_io::xmlRenamedNumber(list[i], "launch_latency_s", "launch_latency", where, kLog,
-                                  &c.launch_latency_sec);
-      cfgs.push_back(c);
+                                  &c.launch_latency_s);
+      p.modems.push_back(c);
     }
-    ms::ChannelParams ch;
-    auto renamed = [&pnh](const std::string& key, const std::string& old_key, double* v) {
-      marine_io::getRenamedParam<double>(pnh, marine_io::Renamed{key, old_key, {}}, v, kLog);
-    };
-    renamed("sound_speed_mps", "sound_speed", &ch.sound_speed_mps);
-    renamed("range_noise_sd_m", "range_noise_sd", &ch.range_noise_sd_m);
-    pnh.param("loss_probability", ch.loss_probability, ch.loss_probability);
-    renamed("max_range_m", "max_range", &ch.max_range_m);
-    renamed("doppler_noise_sd_mps", "doppler_noise_sd", &ch.doppler_noise_sd_mps);
-    renamed("processing_delay_s", "processing_delay", &ch.processing_delay_sec);
-    int seed = 1;
-    pnh.param("seed", seed, seed);
-    ch.seed = static_cast<uint32_t>(seed);
-    std::string record;
-    pnh.param<std::string>("record_file", record, "");
-    if (!record.empty()) record_.open(record);
+  }
+  ms::ChannelParams& ch = p.channel;
+  ch.sound_speed_mps = r.renamed("sound_speed_mps", "sound_speed", ch.sound_speed_mps);
+  ch.range_noise_sd_m = r.renamed("range_noise_sd_m", "range_noise_sd", ch.range_noise_sd_m);
+  ch.loss_probability = r.optional("loss_probability", ch.loss_probability);
+  ch.max_range_m = r.renamed("max_range_m", "max_range", ch.max_range_m);
+  ch.doppler_noise_sd_mps =
+      r.renamed("doppler_noise_sd_mps", "doppler_noise_sd", ch.doppler_noise_sd_mps);
+  ch.processing_delay_s =
+      r.renamed("processing_delay_s", "processing_delay", ch.processing_delay_s);
+  ch.seed = static_cast<uint32_t>(r.optional("seed", 1));
+  p.record_file = r.optional<std::string>("record_file", "");
+  if (!r.finish(error)) return false;
+  *out = std::move(p);
+  return true;
+}
+
+class SimNode {
+ public:
+  SimNode(ros::NodeHandle nh, ros::NodeHandle pnh) {
+    SimParams params;
+    std::string error;
+    if (!loadSimParams(pnh, &params, &error)) throw std::runtime_error(error);
+    const std::vector<ms::SimModemConfig>& cfgs = params.modems;
+    const ms::ChannelParams& ch = params.channel;
+    if (!params.record_file.empty()) record_.open(params.record_file);
     core_.reset(new ms::SimCore(cfgs, ch));
     ptys_ = std::vector<Pty>(cfgs.size());
     last_fix_.resize(cfgs.size());
@@ -155,7 +169,7 @@ class SimNode {
         // With nobody reading, the output queues in the pty or is lost, as on a real serial
         // line with no host attached.
         (void)ptys_[e.modem].pair.writeMaster(e.line + marine_io::kCrLf);
-        if (record_) record_ << marine_io::formatLogLine(e.due_sec, e.line) << '\n' << std::flush;
+        if (record_) record_ << marine_io::formatLogLine(e.due_s, e.line) << '\n' << std::flush;
       }
     }
   }

@@ -6,11 +6,11 @@
 #include <sensor_msgs/NavSatFix.h>
 
 #include <cmath>
-#include <functional>
 #include <string>
 
 #include "can_sim/core/ship_track.h"
 #include "marine_io/ros/params.h"
+#include "marine_io/ros/time.h"
 
 namespace {
 
@@ -18,53 +18,57 @@ namespace cb = can_sim::ship;
 
 const char* const kLog = "ship_sim";
 
-// A key renamed to the unit-suffix convention (CONTRIBUTING.md): the old name is still read,
-// with a warning naming the new one.
-bool renamed(const ros::NodeHandle& pnh, const std::string& key, const std::string& old_key,
-             double* v, const std::function<double(double)>& from_old = {}) {
-  return marine_io::getRenamedParam<double>(pnh, marine_io::Renamed{key, old_key, from_old}, v,
-                                            kLog);
-}
+struct ShipSimParams {
+  cb::ShipTrackParams track;
+  double gps_sigma_m = 1.5;
+  double gps_period_s = 1.0;
+  double truth_period_s = 0.1;
+  int seed = 1;
+  int modem_id = 1;
+  double start_offset_s = 0.0;
+  std::string frame_id = "ship_gps";
+};
 
-bool loadParams(const ros::NodeHandle& pnh, cb::ShipTrackParams* p, double* gps_sigma_m,
-                double* gps_period_s, double* truth_period_s, int* seed, int* modem_id,
-                double* start_offset_s, std::string* error) {
-  if (!renamed(pnh, "origin/latitude_deg", "origin/latitude", &p->origin_lat_deg) ||
-      !renamed(pnh, "origin/longitude_deg", "origin/longitude", &p->origin_lon_deg)) {
-    *error = pnh.resolveName("origin/latitude_deg") + " and origin/longitude_deg are required";
-    return false;
-  }
-  XmlRpc::XmlRpcValue wps;
-  if (!pnh.getParam("waypoints", wps) || wps.getType() != XmlRpc::XmlRpcValue::TypeArray) {
-    *error = pnh.resolveName("waypoints") + " is required: a list of [north, east] (m)";
-    return false;
-  }
-  for (int i = 0; i < wps.size(); ++i) {
-    double n, e;
-    if (wps[i].getType() != XmlRpc::XmlRpcValue::TypeArray || wps[i].size() != 2 ||
-        !marine_io::xmlNumber(wps[i][0], &n) || !marine_io::xmlNumber(wps[i][1], &e)) {
-      *error = "waypoint " + std::to_string(i) + " is not [north, east] (m)";
-      return false;
+bool loadParams(const ros::NodeHandle& pnh, ShipSimParams* out, std::string* error) {
+  marine_io::ParamReader r(pnh, kLog);
+  ShipSimParams p;
+  cb::ShipTrackParams& t = p.track;
+  p.frame_id = r.optional("frame_id", p.frame_id);
+  t.origin_lat_deg = r.required<double>(marine_io::Renamed{"origin/latitude_deg", "origin/latitude", {}});
+  t.origin_lon_deg = r.required<double>(marine_io::Renamed{"origin/longitude_deg", "origin/longitude", {}});
+  const XmlRpc::XmlRpcValue wps = r.required<XmlRpc::XmlRpcValue>("waypoints");
+  if (r.check(wps.getType() == XmlRpc::XmlRpcValue::TypeArray, "waypoints",
+              "a list of [north, east] (m) is required")) {
+    for (int i = 0; i < wps.size(); ++i) {
+      XmlRpc::XmlRpcValue wp = wps[i];
+      double n, e;
+      if (wp.getType() != XmlRpc::XmlRpcValue::TypeArray || wp.size() != 2 ||
+          !marine_io::xmlNumber(wp[0], &n) || !marine_io::xmlNumber(wp[1], &e)) {
+        r.fail("waypoint " + std::to_string(i) + " is not [north, east] (m)");
+        break;
+      }
+      t.waypoints_ne.emplace_back(n, e);
     }
-    p->waypoints_ne.emplace_back(n, e);
   }
-  renamed(pnh, "speed_mps", "speed", &p->speed_mps);
-  pnh.param("loop", p->loop, p->loop);
-  renamed(pnh, "transducer_depth_m", "transducer_depth", &p->transducer_depth_m);
-  renamed(pnh, "gps_sigma_m", "gps_sigma", gps_sigma_m);
-  renamed(pnh, "gps_period_s", "gps_rate", gps_period_s, marine_io::hertzToPeriod);
-  renamed(pnh, "truth_period_s", "truth_rate", truth_period_s, marine_io::hertzToPeriod);
-  pnh.param("seed", *seed, *seed);
-  pnh.param("modem_id", *modem_id, *modem_id);
-  renamed(pnh, "start_offset_s", "start_offset", start_offset_s);
-  if (!cb::ShipTrack::validate(*p, error)) return false;
-  if (!(*gps_sigma_m >= 0.0) || !(*gps_period_s > 0.0) || !(*truth_period_s > 0.0) ||
-      *modem_id < 1 || *modem_id > 127 || !std::isfinite(*start_offset_s)) {
+  t.speed_mps = r.renamed("speed_mps", "speed", t.speed_mps);
+  t.loop = r.optional("loop", t.loop);
+  t.transducer_depth_m = r.renamed("transducer_depth_m", "transducer_depth", t.transducer_depth_m);
+  p.gps_sigma_m = r.renamed("gps_sigma_m", "gps_sigma", p.gps_sigma_m);
+  p.gps_period_s = r.renamed("gps_period_s", "gps_rate", p.gps_period_s, marine_io::hertzToPeriod);
+  p.truth_period_s =
+      r.renamed("truth_period_s", "truth_rate", p.truth_period_s, marine_io::hertzToPeriod);
+  p.seed = r.optional("seed", p.seed);
+  p.modem_id = r.optional("modem_id", p.modem_id);
+  p.start_offset_s = r.renamed("start_offset_s", "start_offset", p.start_offset_s);
+  if (!r.finish(error) || !cb::ShipTrack::validate(t, error)) return false;
+  if (!(p.gps_sigma_m >= 0.0) || !(p.gps_period_s > 0.0) || !(p.truth_period_s > 0.0) ||
+      p.modem_id < 1 || p.modem_id > 127 || !std::isfinite(p.start_offset_s)) {
     *error =
         "gps_sigma_m must be >= 0, gps_period_s and truth_period_s > 0, modem_id 1-127, "
         "start_offset_s finite";
     return false;
   }
+  *out = std::move(p);
   return true;
 }
 
@@ -94,16 +98,17 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "ship_sim");
   ros::NodeHandle nh;
   ros::NodeHandle pnh("~");
-  cb::ShipTrackParams tp;
-  double gps_sigma = 1.5, gps_period = 1.0, truth_period = 0.1, start_offset = 0.0;
-  int seed = 1, modem_id = 1;
-  std::string frame_id = "ship_gps", error;
-  pnh.param("frame_id", frame_id, frame_id);
-  if (!loadParams(pnh, &tp, &gps_sigma, &gps_period, &truth_period, &seed, &modem_id, &start_offset,
-                  &error)) {
+  ShipSimParams params;
+  std::string error;
+  if (!loadParams(pnh, &params, &error)) {
     ROS_FATAL("ship_sim: %s", error.c_str());
     return 1;
   }
+  const cb::ShipTrackParams& tp = params.track;
+  const double gps_sigma = params.gps_sigma_m, gps_period = params.gps_period_s;
+  const double truth_period = params.truth_period_s, start_offset = params.start_offset_s;
+  const int seed = params.seed, modem_id = params.modem_id;
+  const std::string frame_id = params.frame_id;
   const cb::ShipTrack track(tp);
   cb::NoisyGps gps(gps_sigma, static_cast<uint32_t>(seed));
   ROS_INFO("ship_sim: %zu waypoints, %.0f m per pass at %.2f m/s%s; GPS %.2f m every %.2f s",
@@ -117,7 +122,7 @@ int main(int argc, char** argv) {
   const ros::WallTime t0 = ros::WallTime::now();
   auto elapsed = [&] { return (ros::WallTime::now() - t0).toSec() + start_offset; };
   // Wall stamps even under /use_sim_time: the modem simulator and drivers run on the wall clock.
-  auto stamp = [] { return ros::Time(ros::WallTime::now().toSec()); };
+  auto stamp = [] { return marine_io::toRosTimeOr(ros::WallTime::now().toSec()); };
 
   ros::WallTimer truth_timer =
       nh.createWallTimer(ros::WallDuration(truth_period), [&](const ros::WallTimerEvent&) {

@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
       vehe.onSlot(cfg.slots[ev->index], *ev, t);
     }
     for (const auto& e : sim.poll(t)) {
-      std::printf("%.6f %s\n", e.due_sec, e.line.c_str());
-      (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_sec);
+      std::printf("%.6f %s\n", e.due_s, e.line.c_str());
+      (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_s);
     }
     for (const auto& m : to_modem) sim.onHostLine(m.first, m.second, t);
     to_modem.clear();

@@ -95,8 +95,10 @@ struct DiveMeta {
 struct Dive {
   std::string dir;
   DiveMeta meta;
-  Table actuators;    ///< t, fin_top/bottom/port/stbd (rad), prop (rad/s)
-  Table ahrs;         ///< t, roll, pitch, heading (rad)
+  /// t, fin_{top,bottom,port,stbd}_rad, prop_rad_s: the file's *_deg and prop_rpm, converted
+  /// and renamed for what they hold.
+  Table actuators;
+  Table ahrs;         ///< t, heading_rad, pitch_rad, roll_rad (the file's *_deg, converted)
   Table depth;        ///< t, depth_m
   Table dvl;          ///< t, u, v, w (m/s), altitude_m; empty unless requested
   Table vehicle_gps;  ///< t, lat_deg, lon_deg

@@ -1,5 +1,8 @@
 #include "can_tools/ros/dive_to_bag.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <can_msgs/ActuatorState.h>
 #include <can_msgs/Depth.h>
 #include <can_msgs/Dvl.h>
@@ -8,6 +11,8 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/NavSatFix.h>
+
+#include <marine_io/ros/time.h>
 
 #include "can_nav/ros/conversions.h"
 
@@ -50,7 +55,7 @@ bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& to
   bool ok = true;
   auto stamp = [&](double t, ros::Time* s) {
     // Bags refuse stamps before ros::TIME_MIN: a dive in relative time cannot become one.
-    if (!cr::toRosTime(t, s) || *s < ros::TIME_MIN) {
+    if (!marine_io::toRosTime(t, s) || *s < ros::TIME_MIN) {
       *error = "time " + std::to_string(t) + " is not a UTC epoch time a bag can hold";
       ok = false;
     }
@@ -67,11 +72,11 @@ bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& to
       can_msgs::ActuatorState m;
       m.header.stamp = s;
       m.header.frame_id = "base_link";
-      m.fin_top = a.col("fin_top_deg")[i];  // already rad: readDive converts
-      m.fin_bottom = a.col("fin_bottom_deg")[i];
-      m.fin_port = a.col("fin_port_deg")[i];
-      m.fin_starboard = a.col("fin_stbd_deg")[i];
-      m.prop_speed = a.col("prop_rpm")[i];  // rad/s
+      m.fin_top = a.col("fin_top_rad")[i];  // already rad: readDive converts
+      m.fin_bottom = a.col("fin_bottom_rad")[i];
+      m.fin_port = a.col("fin_port_rad")[i];
+      m.fin_starboard = a.col("fin_stbd_rad")[i];
+      m.prop_speed = a.col("prop_rad_s")[i];  // rad/s
       m.commanded = true;
       write(topics.actuators, s, m);
     }
@@ -81,7 +86,7 @@ bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& to
       m.header.stamp = s;
       m.header.frame_id = "base_link";
       const Eigen::Quaterniond q = cr::rpyNedToQuaternionEnu(
-          h.col("roll_deg")[i], h.col("pitch_deg")[i], h.col("heading_deg")[i]);
+          h.col("roll_rad")[i], h.col("pitch_rad")[i], h.col("heading_rad")[i]);
       m.orientation.w = q.w();
       m.orientation.x = q.x();
       m.orientation.y = q.y();
@@ -197,8 +202,8 @@ bool diveFromBag(const std::string& path, const BagTopics& topics, const std::st
   d.dir = truth_dir;
   d.meta.name = path.substr(path.find_last_of('/') + 1);
   setColumns(&d.actuators, path,
-             {"t", "fin_top_deg", "fin_bottom_deg", "fin_port_deg", "fin_stbd_deg", "prop_rpm"});
-  setColumns(&d.ahrs, path, {"t", "heading_deg", "pitch_deg", "roll_deg"});
+             {"t", "fin_top_rad", "fin_bottom_rad", "fin_port_rad", "fin_stbd_rad", "prop_rad_s"});
+  setColumns(&d.ahrs, path, {"t", "heading_rad", "pitch_rad", "roll_rad"});
   setColumns(&d.depth, path, {"t", "depth_m"});
   setColumns(&d.dvl, path, {"t", "u_mps", "v_mps", "w_mps"});
   setColumns(&d.vehicle_gps, path, {"t", "lat_deg", "lon_deg"});
@@ -215,35 +220,35 @@ bool diveFromBag(const std::string& path, const BagTopics& topics, const std::st
                                              topics.owtt};
     for (const rosbag::MessageInstance& mi : rosbag::View(bag, rosbag::TopicQuery(wanted))) {
       const std::string& topic = mi.getTopic();
+      // A message that holds no measurement, or a row that is not finite (a Dive holds finite
+      // values only, as readCsv keeps them), is skipped and counted.
+      auto add = [&](Table* t, std::initializer_list<double> row) {
+        if (std::all_of(row.begin(), row.end(), [](double v) { return std::isfinite(v); })) {
+          addRow(t, row);
+        } else {
+          ++(*skipped)[topic];
+        }
+      };
+      can_nav::core::Measurement c;
       if (auto m = mi.instantiate<can_msgs::ActuatorState>()) {
-        can_nav::core::VehicleInput in;
-        if (!cr::fromActuatorState(*m, &in)) {
-          ++(*skipped)[topic];
-          continue;
-        }
-        addRow(&d.actuators, {m->header.stamp.toSec(), in.fin[0], in.fin[1], in.fin[2], in.fin[3],
-                              in.prop_speed});
+        c = cr::fromActuatorState(*m);
+        add(&d.actuators, {c.t, c.input.fin[0], c.input.fin[1], c.input.fin[2], c.input.fin[3],
+                           c.input.prop_speed});
       } else if (auto m = mi.instantiate<sensor_msgs::Imu>()) {
-        double roll, pitch, heading;
-        if (!cr::fromImu(*m, &roll, &pitch, &heading)) {
+        if (!cr::fromImu(*m, &c)) {
           ++(*skipped)[topic];
           continue;
         }
-        addRow(&d.ahrs, {m->header.stamp.toSec(), heading, pitch, roll});
+        add(&d.ahrs, {c.t, c.v(2), c.v(1), c.v(0)});  // heading, pitch, roll
       } else if (auto m = mi.instantiate<can_msgs::Depth>()) {
-        double depth;
-        if (!cr::fromDepth(*m, &depth)) {
-          ++(*skipped)[topic];
-          continue;
-        }
-        addRow(&d.depth, {m->header.stamp.toSec(), depth});
+        c = cr::fromDepth(*m);
+        add(&d.depth, {c.t, c.v(0)});
       } else if (auto m = mi.instantiate<can_msgs::Dvl>()) {
-        Eigen::Vector3d v;
-        if (!cr::fromDvl(*m, &v)) {
+        if (!cr::fromDvl(*m, &c)) {
           ++(*skipped)[topic];
           continue;
         }
-        addRow(&d.dvl, {m->header.stamp.toSec(), v(0), v(1), v(2)});
+        add(&d.dvl, {c.t, c.v(0), c.v(1), c.v(2)});
       } else if (auto m = mi.instantiate<sensor_msgs::NavSatFix>()) {
         if (!cr::isUsableFix(*m)) {
           ++(*skipped)[topic];

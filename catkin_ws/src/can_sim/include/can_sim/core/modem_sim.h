@@ -34,7 +34,7 @@ struct ChannelParams {
   double loss_probability = 0.0;  ///< per packet and receiver, 0-1
   double max_range_m = 10000.0;   ///< beyond this nothing is heard
   double doppler_noise_sd_mps = 0.0;
-  double processing_delay_sec = 0.15;  ///< TOA to the modem printing $CACST (s)
+  double processing_delay_s = 0.15;  ///< TOA to the modem printing $CACST (s)
   uint32_t seed = 1;
 };
 
@@ -49,16 +49,16 @@ struct SimModemConfig {
   int id = 1;
   std::string link;                 ///< pty symlink path (used by the pty layer only)
   int clock_mode = 3;               ///< reported clock mode (legacy 0-3 or MM2 bit field)
-  double clock_offset_sec = 0.0;    ///< whole-second error of the modem clock vs UTC (s)
+  double clock_offset_s = 0.0;    ///< whole-second error of the modem clock vs UTC (s)
   int cst_version = 6;              ///< 0 or >= 6
   bool snv = true;                  ///< launch data packets on the next PPS edge
-  double launch_latency_sec = 0.0;  ///< fixed delay after the PPS edge (s)
+  double launch_latency_s = 0.0;  ///< fixed delay after the PPS edge (s)
 };
 
 /// One line a virtual modem prints to its host.
 struct Emitted {
   std::size_t modem = 0;  ///< index into the configs
-  double due_sec = 0.0;   ///< UTC epoch (s)
+  double due_s = 0.0;   ///< UTC epoch (s)
   std::string line;       ///< without CR/LF
 };
 
@@ -76,17 +76,17 @@ class SimCore {
  public:
   SimCore(std::vector<SimModemConfig> modems, ChannelParams channel);
 
-  /// Boot banner ($CAREV) of every modem at @p now_sec.
-  void boot(double now_sec);
+  /// Boot banner ($CAREV) of every modem at @p now_s.
+  void boot(double now_s);
 
-  /// A line the host wrote to modem @p idx at @p now_sec.
-  void onHostLine(std::size_t idx, const std::string& line, double now_sec);
+  /// A line the host wrote to modem @p idx at @p now_s.
+  void onHostLine(std::size_t idx, const std::string& line, double now_s);
 
   /// Update the position of modem @p idx.
   void setState(std::size_t idx, const NodeState& s);
 
-  /// Advance to @p now_sec: run due launches; return every line due by then, in time order.
-  std::vector<Emitted> poll(double now_sec);
+  /// Advance to @p now_s: run due launches; return every line due by then, in time order.
+  std::vector<Emitted> poll(double now_s);
 
   std::size_t size() const { return modems_.size(); }
   const SimModemConfig& config(std::size_t i) const { return modems_[i].cfg; }
@@ -96,7 +96,7 @@ class SimCore {
   struct PendingTx {
     bool active = false;
     int src = 0, dest = 0, rate = 1, ack = 0, frames = 1;
-    double cyc_sec = 0.0;
+    double cyc_s = 0.0;
     std::vector<std::vector<uint8_t>> data;
   };
   struct Modem {
@@ -106,7 +106,7 @@ class SimCore {
     std::map<std::string, std::string> nvram;
   };
   struct Launch {
-    double at_sec;
+    double at_s;
     std::size_t modem;
     bool ping;
     int src, dest, rate, ack, frames;
@@ -116,7 +116,7 @@ class SimCore {
   void emit(std::size_t idx, double due, const std::string& line);
   void launch(const Launch& l);
   double modemClock(std::size_t idx, double utc) const {
-    return utc + modems_[idx].cfg.clock_offset_sec;
+    return utc + modems_[idx].cfg.clock_offset_s;
   }
   std::string cstLine(std::size_t rx, double toa_utc, const Launch& l, double dop) const;
 
