@@ -16,6 +16,8 @@ set -eo pipefail
 export PATH=/usr/bin:/bin:$PATH
 
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+# shellcheck source=../catkin_ws/src/can_nav/scripts/bench_common.sh
+source "$root/catkin_ws/src/can_nav/scripts/bench_common.sh"
 dataset=
 rate=20
 out=$root/docs/rviz.png
@@ -34,13 +36,7 @@ while [ $# -gt 0 ]; do
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
-if [ -z "$dataset" ]; then
-  if [ -z "${CAN_DATASETS:-}" ]; then
-    "$root/scripts/dives.sh" "$root/catkin_ws/build/dives" lawnmower_a
-  fi
-  dataset=${CAN_DATASETS:-$root/catkin_ws/build/dives}/lawnmower_a
-fi
-[ -d "$dataset" ] || { echo "no dataset at $dataset (set CAN_DATASETS or --dataset)" >&2; exit 2; }
+dataset=$(bench_dataset "$root" "$dataset") || exit 2
 for tool in Xvfb import rviz; do
   command -v "$tool" >/dev/null || { echo "$tool missing: run scripts/install_deps.sh" >&2; exit 2; }
 done
@@ -57,14 +53,8 @@ set -u
 work=$(mktemp -d)
 export ROS_MASTER_URI=http://localhost:$port
 export ROS_LOG_DIR=$work/log
-pids=()
 cleanup() {
-  # Only what this script started, newest first, by pid.
-  for ((i = ${#pids[@]} - 1; i >= 0; i--)); do
-    kill -INT "${pids[i]}" 2>/dev/null || true
-    for _ in $(seq 50); do kill -0 "${pids[i]}" 2>/dev/null || break; sleep 0.1; done
-    kill -TERM "${pids[i]}" 2>/dev/null || true
-  done
+  bench_stop
   if [ "$keep" = 1 ]; then echo "[rviz_screenshot] logs in $work"; else rm -rf "$work"; fi
 }
 trap cleanup EXIT
@@ -73,10 +63,7 @@ bag=$work/dive.bag
 echo "[rviz_screenshot] importing $dataset"
 rosrun can_tools import --dataset "$dataset" --out "$bag" >"$work/import.log" 2>&1
 
-roscore -p "$port" >"$work/roscore.log" 2>&1 &
-pids+=($!)
-for _ in $(seq 100); do rosparam list >/dev/null 2>&1 && break; sleep 0.2; done
-rosparam set /use_sim_time true
+bench_roscore "$port" "$work/roscore.log"
 
 # At 20x real time the default 0.5 s reorder window is 25 ms of wall time, and the 10 s
 # time-jump threshold 0.5 s: give the topics, each on its own connection, more slack than that

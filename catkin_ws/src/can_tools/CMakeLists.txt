@@ -99,11 +99,11 @@ catkin_install_python(PROGRAMS scripts/harder_dive.py
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_${PROJECT_NAME} test/test_dataset.cpp test/test_regression.cpp test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib)
-  catkin_add_gtest(test_${PROJECT_NAME}_import test/test_import.cpp test/test_main.cpp)
+  catkin_add_gtest(test_${PROJECT_NAME} test/test_dataset.cpp test/test_regression.cpp)
+  target_link_libraries(test_${PROJECT_NAME} ${PROJECT_NAME}_ros ${PROJECT_NAME}_lib gtest_main)
+  catkin_add_gtest(test_${PROJECT_NAME}_import test/test_import.cpp)
   target_include_directories(test_${PROJECT_NAME}_import SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+  target_link_libraries(test_${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES} gtest_main)
   add_dependencies(test_${PROJECT_NAME}_import evaluate evaluate_bag evaluate_figures)
   target_compile_definitions(test_${PROJECT_NAME}_import PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
@@ -112,33 +112,31 @@ if(CATKIN_ENABLE_TESTING)
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
   # Multi-dive identification on dives simulated by the model itself (a few seconds each).
-  catkin_add_gtest(test_${PROJECT_NAME}_identification test/test_identification_multi.cpp
-    test/test_main.cpp TIMEOUT 300)
-  target_link_libraries(test_${PROJECT_NAME}_identification ${PROJECT_NAME}_identification)
+  catkin_add_gtest(test_${PROJECT_NAME}_identification test/test_identification_multi.cpp TIMEOUT 300)
+  target_link_libraries(test_${PROJECT_NAME}_identification ${PROJECT_NAME}_identification gtest_main)
   # Scoring (accuracy and consistency) against values worked out by hand.
   catkin_add_gtest(test_${PROJECT_NAME}_consistency test/test_consistency_metrics.cpp
-    test/test_scoring.cpp test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_figures opencv_imgcodecs)
-  catkin_add_gtest(test_${PROJECT_NAME}_png test/test_png.cpp test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME}_png ${PROJECT_NAME}_figures opencv_imgcodecs)
+    test/test_scoring.cpp)
+  target_link_libraries(test_${PROJECT_NAME}_consistency ${PROJECT_NAME}_figures opencv_imgcodecs gtest_main)
+  catkin_add_gtest(test_${PROJECT_NAME}_png test/test_png.cpp)
+  target_link_libraries(test_${PROJECT_NAME}_png ${PROJECT_NAME}_figures opencv_imgcodecs gtest_main)
   # harder_dive.py current against kinematics worked out by hand (runs python3).
   catkin_add_gtest(test_${PROJECT_NAME}_harder_current test/test_harder_current.cpp
-    test/test_main.cpp)
-  target_link_libraries(test_${PROJECT_NAME}_harder_current ${PROJECT_NAME}_lib)
+   )
+  target_link_libraries(test_${PROJECT_NAME}_harder_current ${PROJECT_NAME}_lib gtest_main)
   target_compile_definitions(test_${PROJECT_NAME}_harder_current PRIVATE
     CAN_TOOLS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")
   # The identification residual's Jacobians against central differences. The test includes
   # identification.cpp (to reach its anonymous namespace), so it links dataset.cpp and can_nav
   # instead of can_tools_lib.
   catkin_add_gtest(test_${PROJECT_NAME}_segment_cost test/test_segment_cost.cpp src/dataset.cpp
-    test/test_main.cpp)
+   )
   target_include_directories(test_${PROJECT_NAME}_segment_cost PRIVATE include)
-  target_link_libraries(test_${PROJECT_NAME}_segment_cost can_nav_core can_nav_config yaml-cpp)
+  target_link_libraries(test_${PROJECT_NAME}_segment_cost can_nav_core can_nav_config yaml-cpp gtest_main)
   # Corrupt rows through evaluate and identify (--strict or not), and identify twice on a short
   # copy of lawnmower_a giving the same model (about 20 s).
-  catkin_add_gtest(test_${PROJECT_NAME}_corrupt_dive test/test_corrupt_dive.cpp
-    test/test_main.cpp TIMEOUT 300)
-  target_link_libraries(test_${PROJECT_NAME}_corrupt_dive ${PROJECT_NAME}_identification)
+  catkin_add_gtest(test_${PROJECT_NAME}_corrupt_dive test/test_corrupt_dive.cpp TIMEOUT 300)
+  target_link_libraries(test_${PROJECT_NAME}_corrupt_dive ${PROJECT_NAME}_identification gtest_main)
   add_dependencies(test_${PROJECT_NAME}_corrupt_dive evaluate evaluate_bag evaluate_figures
     identify)
   target_compile_definitions(test_${PROJECT_NAME}_corrupt_dive PRIVATE
@@ -147,9 +145,8 @@ if(CATKIN_ENABLE_TESTING)
     CAN_TOOLS_IDENTIFY="$<TARGET_FILE:identify>"
     CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
-  catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp test/test_main.cpp
-    TIMEOUT 300)
-  target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_identification)
+  catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp TIMEOUT 300)
+  target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_identification gtest_main)
   target_compile_definitions(test_${PROJECT_NAME}_workflow PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_TOOLS_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts")

@@ -183,8 +183,8 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   const std::string bag = out_dir + "/" + dive_name + ".bag";
   const int import_rc =
       waitForExit(spawn({"rosrun", "can_tools", "import", "--dataset", dir, "--out", bag},
-                    out_dir + "/import.log"),
-              120.0);
+                        out_dir + "/import.log"),
+                  120.0);
   ASSERT_EQ(import_rc, 0) << "rosrun can_tools import failed:\n" << tailOf(out_dir + "/import.log");
 
   Collected got;
@@ -219,7 +219,8 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   if (duration > 0.0) launch.push_back("duration:=" + std::to_string(duration));
   const double span = duration > 0.0 ? duration : dive.meta.duration_s;
   const ros::WallTime started = ros::WallTime::now();
-  const int launch_rc = waitForExit(spawn(launch, out_dir + "/replay_launch.log"), span / rate + 120.0);
+  const int launch_rc =
+      waitForExit(spawn(launch, out_dir + "/replay_launch.log"), span / rate + 120.0);
   const double wall = (ros::WallTime::now() - started).toSec();
   // replay.launch must end by itself once the bag has played (its player is required).
   ASSERT_NE(launch_rc, -1) << "replay.launch did not end after the bag:\n"

@@ -22,6 +22,8 @@ export PATH=/usr/bin:/bin:$PATH
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../../../.." && pwd)
+# shellcheck source=bench_common.sh
+source "$here/bench_common.sh"
 dataset=
 duration=300
 rate=1
@@ -42,13 +44,7 @@ while [ $# -gt 0 ]; do
     *) echo "unknown argument $1 (see --help)" >&2; exit 2 ;;
   esac
 done
-if [ -z "$dataset" ]; then
-  if [ -z "${CAN_DATASETS:-}" ]; then
-    "$root/scripts/dives.sh" "$root/catkin_ws/build/dives" lawnmower_a
-  fi
-  dataset=${CAN_DATASETS:-$root/catkin_ws/build/dives}/lawnmower_a
-fi
-[ -d "$dataset" ] || { echo "no dataset at $dataset (set CAN_DATASETS or --dataset)" >&2; exit 2; }
+dataset=$(bench_dataset "$root" "$dataset") || exit 2
 
 # From the source tree, the workspace's environment; installed, the caller's.
 if [ -f "$root/catkin_ws/devel/setup.bash" ]; then
@@ -67,14 +63,8 @@ mkdir -p "$work"
 export ROS_MASTER_URI=http://localhost:$port
 export ROS_LOG_DIR=$work/log
 
-pids=()
 cleanup() {
-  # Only what this script started, newest first, by pid.
-  for ((i = ${#pids[@]} - 1; i >= 0; i--)); do
-    kill -INT "${pids[i]}" 2>/dev/null || true
-    for _ in $(seq 50); do kill -0 "${pids[i]}" 2>/dev/null || break; sleep 0.1; done
-    kill -TERM "${pids[i]}" 2>/dev/null || true
-  done
+  bench_stop
   [ "$cleanup_work" = 1 ] && rm -rf "$work"
   return 0
 }
@@ -86,10 +76,7 @@ if [ ! -s "$bag" ]; then
   rosrun can_tools import --dataset "$dataset" --out "$bag" >"$work/import.log" 2>&1
 fi
 
-roscore -p "$port" >"$work/roscore.log" 2>&1 &
-pids+=($!)
-for _ in $(seq 100); do rosparam list >/dev/null 2>&1 && break; sleep 0.2; done
-rosparam set /use_sim_time true
+bench_roscore "$port" "$work/roscore.log"
 
 launch_args=(use_nodelets:=true)
 [ -n "$overlay" ] && launch_args+=("overlay:=$overlay")

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <functional>
+#include <map>
 
 #include <Eigen/Cholesky>
 
@@ -50,6 +50,15 @@ void feedStill(Navigator* nav, double t, double ship_n, double ship_e) {
   nav->add(Measurement::shipGps(t, ship_n, ship_e));
   nav->add(Measurement::attitude(t, 0, 0, 0));
   nav->add(Measurement::depth(t, 0.0));
+}
+
+// A range of `range` metres launched at tol, arriving after its travel at 1500 m/s.
+bool addRangeFrom(Navigator* nav, double tol, double range) {
+  RangeMeasurement m;
+  m.tol = tol;
+  m.range = range;
+  m.toa = tol + range / 1500.0;
+  return nav->add(Measurement::owtt(m));
 }
 
 bool isSymmetricPositiveDefinite(const Eigen::MatrixXd& P) {
@@ -328,11 +337,7 @@ TEST(Navigator, GateRejectsMultipathOutlierAndCountsIt) {
   Navigator nav(p, defaultRemusModel());
   initStill(&nav, kT0);
   for (double t = kT0 + 1; t <= kT0 + 6; t += 1.0) nav.add(Measurement::shipGps(t, 400.0, 300.0));
-  RangeMeasurement m;
-  m.tol = kT0 + 5.0;
-  m.range = std::hypot(500.0, 1.0) + 60.0;  // a late arrival off a reflector
-  m.toa = m.tol + m.range / 1500.0;
-  nav.add(Measurement::owtt(m));
+  addRangeFrom(&nav, kT0 + 5.0, std::hypot(500.0, 1.0) + 60.0);  // off a reflector
   nav.processUntil(kT0 + 6.0);
   const Eigen::Vector3d before = nav.estimate().position;
   EXPECT_EQ(nav.rangesRejected(), 1u);
@@ -351,11 +356,7 @@ UpdateRecord rangeBeyondTheGate(Navigator* nav, double miss) {
   });
   initStill(nav, kT0);
   for (double t = kT0 + 1; t <= kT0 + 6; t += 1.0) nav->add(Measurement::shipGps(t, 400.0, 300.0));
-  RangeMeasurement m;
-  m.tol = kT0 + 5.0;
-  m.range = std::hypot(500.0, 10.0 - 1.0) + miss;
-  m.toa = m.tol + m.range / 1500.0;
-  nav->add(Measurement::owtt(m));
+  addRangeFrom(nav, kT0 + 5.0, std::hypot(500.0, 10.0 - 1.0) + miss);
   nav->processUntil(kT0 + 6.0);
   nav->setUpdateCallback(nullptr);  // `last` does not outlive this call
   return last;
@@ -421,16 +422,9 @@ TEST(Navigator, GateReopensAfterConsecutiveRejections) {
   initStill(&nav, kT0);  // believes it is at the origin; it is really 40 m north
   for (int k = 0; k < 6; ++k) {
     const double tol = kT0 + 5.0 + 30.0 * (k / 3) + 5.0 * (k % 3);
-    for (double t = tol - 4; t <= tol + 1; t += 1.0) {
-      nav.add(Measurement::shipGps(t, -300.0, (k % 2) ? 300.0 : -300.0));
-      nav.add(Measurement::attitude(t, 0, 0, 0));
-      nav.add(Measurement::depth(t, 0.0));
-    }
-    RangeMeasurement m;
-    m.tol = tol;
-    m.range = std::hypot(std::hypot(340.0, 300.0), 1.0);
-    m.toa = tol + m.range / 1500.0;
-    nav.add(Measurement::owtt(m));
+    for (double t = tol - 4; t <= tol + 1; t += 1.0)
+      feedStill(&nav, t, -300.0, (k % 2) ? 300.0 : -300.0);
+    addRangeFrom(&nav, tol, std::hypot(std::hypot(340.0, 300.0), 1.0));
     nav.processUntil(tol + 1.0);
   }
   EXPECT_GE(nav.rejections().at("gate_reopen:range"), 1u);

@@ -156,19 +156,31 @@ TEST(CanNavModel, CruisePropSpeedGivesTheModelsCruiseSpeed) {
   EXPECT_NEAR(m->state().east_m, 0.0, 1e-6);
 }
 
+namespace {
+
+// The prior, cruising at 1.3 m/s 10 m deep, after `seconds` with these fins (rad: top, bottom,
+// port, starboard) and the cruise propeller speed.
+std::unique_ptr<CanNavVehicleModel> cruiseWithFins(const std::array<double, 4>& fins,
+                                                   double seconds) {
+  auto m = prior();
+  VehicleState st;
+  st.depth_m = 10.0;
+  st.u_mps = 1.3;
+  m->reset(st);
+  ActuatorInput in;
+  in.prop_radps = 81.7;
+  in.fins_rad = fins;
+  fly(m.get(), in, seconds);
+  return m;
+}
+
+}  // namespace
+
 // FORMAT.md: + rudder turns to starboard. Heading north, starboard is east, and a starboard turn
 // makes the compass heading grow: checked on position and heading, not on the model's r.
 TEST(CanNavModel, PositiveRudderTurnsToStarboard) {
   for (const double rudder : {0.1, -0.1}) {
-    auto m = prior();
-    VehicleState st;
-    st.depth_m = 10.0;
-    st.u_mps = 1.3;
-    m->reset(st);
-    ActuatorInput in;
-    in.prop_radps = 81.7;
-    in.fins_rad = {{rudder, rudder, 0.0, 0.0}};
-    fly(m.get(), in, 5.0);
+    auto m = cruiseWithFins({{rudder, rudder, 0.0, 0.0}}, 5.0);
     const double side = rudder > 0 ? 1.0 : -1.0;
     EXPECT_GT(side * m->state().east_m, 1.0) << "rudder " << rudder;
     EXPECT_GT(side * wrapPi(m->state().heading_rad), 10.0 * kDegToRad) << "rudder " << rudder;
@@ -179,15 +191,7 @@ TEST(CanNavModel, PositiveRudderTurnsToStarboard) {
 // FORMAT.md: + elevator pitches the nose down, so the vehicle goes deeper.
 TEST(CanNavModel, PositiveElevatorPitchesNoseDown) {
   for (const double elevator : {0.1, -0.1}) {
-    auto m = prior();
-    VehicleState st;
-    st.depth_m = 10.0;
-    st.u_mps = 1.3;
-    m->reset(st);
-    ActuatorInput in;
-    in.prop_radps = 81.7;
-    in.fins_rad = {{0.0, 0.0, elevator, elevator}};
-    fly(m.get(), in, 3.0);
+    auto m = cruiseWithFins({{0.0, 0.0, elevator, elevator}}, 3.0);
     const double side = elevator > 0 ? 1.0 : -1.0;
     EXPECT_LT(side * m->state().pitch_rad, -2.0 * kDegToRad) << "elevator " << elevator;
     EXPECT_GT(side * (m->state().depth_m - 10.0), 0.2) << "elevator " << elevator;

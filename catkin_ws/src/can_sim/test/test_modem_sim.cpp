@@ -2,6 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "can_sim/core/modem_sim.h"
 #include "marine_io/nmea.h"
@@ -12,7 +16,45 @@ namespace ms = can_sim::modem;
 
 namespace {
 constexpr double kT0 = 1797076800.0;  // 2026-12-12 12:00:00 UTC
-}
+
+// A ship engine (modem 1) and a vehicle engine (modem 2, ranging from 1) on a SimCore's two
+// modems, run over one paper Table 2 cycle in simulated time.
+struct EngineChain {
+  std::vector<std::pair<std::size_t, std::string>> to_modems;  ///< (modem, line) to hand over
+  std::vector<OwttResult> ranges;                              ///< the vehicle's
+  std::unique_ptr<ModemEngine> ship, vehicle;
+
+  EngineChain(EngineParams sp, EngineParams vp) {
+    sp.role = Role::kShip;
+    sp.modem_id = 1;
+    vp.role = Role::kVehicle;
+    vp.modem_id = 2;
+    vp.accepted_src = {1};
+    ship.reset(new ModemEngine(
+        sp, {[this](const std::string& l) { to_modems.emplace_back(0, l); }, nullptr, nullptr}));
+    vehicle.reset(
+        new ModemEngine(vp, {[this](const std::string& l) { to_modems.emplace_back(1, l); },
+                             [this](const OwttResult& r) { ranges.push_back(r); }, nullptr}));
+  }
+
+  /// @param vehicle_slots whether the vehicle's engine is told the TDMA slots too.
+  void runCycle(ms::SimCore* sim, const ms::NodeState& ship_state, bool vehicle_slots) {
+    const TdmaConfig cfg = paperTable2(1, 2);
+    TdmaScheduler sched{TdmaSchedule(cfg)};
+    for (double t = kT0 - 0.5; t < kT0 + 30.0; t += 0.01) {
+      ship->setShipFix({true, t, ship_state.lat_deg, ship_state.lon_deg});
+      if (auto ev = sched.poll(t)) {
+        ship->onSlot(cfg.slots[ev->index], *ev, t);
+        if (vehicle_slots) vehicle->onSlot(cfg.slots[ev->index], *ev, t);
+      }
+      for (const auto& e : sim->poll(t)) (e.modem == 0 ? *ship : *vehicle).onLine(e.line, e.due_s);
+      for (const auto& m : to_modems) sim->onHostLine(m.first, m.second, t);
+      to_modems.clear();
+    }
+  }
+};
+
+}  // namespace
 
 TEST(SimChannel, GeometryAndRangeRateSign) {
   ms::NodeState a{true, 39.0, -76.0, 0.0, 0, 0, 0};
@@ -53,31 +95,12 @@ TEST(SimChain, Table2CycleGivesThreeRangesMatchingGeometry) {
   sim.setState(1, veh);
   const double truth = ms::slantRange(ship, veh);
 
-  std::vector<std::pair<std::size_t, std::string>> q;
-  std::vector<OwttResult> ranges;
   EngineParams sp;
-  sp.role = Role::kShip;
-  sp.modem_id = 1;
   sp.transducer_depth_m = 1.0;
-  ModemEngine shipe(sp, {[&](const std::string& l) { q.emplace_back(0, l); }, nullptr, nullptr});
-  EngineParams vp;
-  vp.role = Role::kVehicle;
-  vp.modem_id = 2;
-  vp.accepted_src = {1};
-  ModemEngine vehe(vp, {[&](const std::string& l) { q.emplace_back(1, l); },
-                        [&](const OwttResult& r) { ranges.push_back(r); }, nullptr});
-  const TdmaConfig cfg = paperTable2(1, 2);
-  TdmaScheduler sched{TdmaSchedule(cfg)};
-  for (double t = kT0 - 0.5; t < kT0 + 30.0; t += 0.01) {
-    shipe.setShipFix({true, t, ship.lat_deg, ship.lon_deg});
-    if (auto ev = sched.poll(t)) {
-      shipe.onSlot(cfg.slots[ev->index], *ev, t);
-      vehe.onSlot(cfg.slots[ev->index], *ev, t);
-    }
-    for (const auto& e : sim.poll(t)) (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_s);
-    for (const auto& m : q) sim.onHostLine(m.first, m.second, t);
-    q.clear();
-  }
+  EngineChain chain(sp, EngineParams());
+  chain.runCycle(&sim, ship, true);
+  const std::vector<OwttResult>& ranges = chain.ranges;
+  const ModemEngine &shipe = *chain.ship, &vehe = *chain.vehicle;
   ASSERT_EQ(3u, ranges.size());
   for (std::size_t i = 0; i < ranges.size(); ++i) {
     const OwttResult& r = ranges[i];
@@ -100,7 +123,7 @@ TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
   sc.id = 1;
   ms::SimModemConfig vc;
   vc.id = 2;
-  vc.clock_mode = 2;            // PPS-synced, UTC bad ...
+  vc.clock_mode = 2;          // PPS-synced, UTC bad ...
   vc.clock_offset_s = -17.0;  // ... and 17 s wrong
   vc.cst_version = 0;
   ms::ChannelParams ch;
@@ -110,28 +133,12 @@ TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
   const ms::NodeState veh{true, 39.02, -76.0, 1.0, 0, 0, 0};  // ~2.2 km: travel time > 1 s
   sim.setState(0, ship);
   sim.setState(1, veh);
-  std::vector<std::pair<std::size_t, std::string>> q;
-  std::vector<OwttResult> ranges;
-  EngineParams sp;
-  sp.role = Role::kShip;
-  sp.modem_id = 1;
-  ModemEngine shipe(sp, {[&](const std::string& l) { q.emplace_back(0, l); }, nullptr, nullptr});
   EngineParams vp;
-  vp.role = Role::kVehicle;
-  vp.modem_id = 2;
-  vp.accepted_src = {1};
   vp.owtt.host_rx_latency_sec = 0.15;  // matches the simulated processing delay
-  ModemEngine vehe(vp, {[&](const std::string& l) { q.emplace_back(1, l); },
-                        [&](const OwttResult& r) { ranges.push_back(r); }, nullptr});
-  const TdmaConfig cfg = paperTable2(1, 2);
-  TdmaScheduler sched{TdmaSchedule(cfg)};
-  for (double t = kT0 - 0.5; t < kT0 + 30.0; t += 0.01) {
-    shipe.setShipFix({true, t, ship.lat_deg, ship.lon_deg});
-    if (auto ev = sched.poll(t)) shipe.onSlot(cfg.slots[ev->index], *ev, t);
-    for (const auto& e : sim.poll(t)) (e.modem == 0 ? shipe : vehe).onLine(e.line, e.due_s);
-    for (const auto& m : q) sim.onHostLine(m.first, m.second, t);
-    q.clear();
-  }
+  EngineChain chain(EngineParams(), vp);
+  chain.runCycle(&sim, ship, false);
+  const std::vector<OwttResult>& ranges = chain.ranges;
+  const ModemEngine& vehe = *chain.vehicle;
   // The ship learns its own clock mode from the $CAXST of its first launch: until then its
   // packet cannot claim PPS sync, and the vehicle refuses a range from a sender it has never
   // seen synced (micromodem_driver README, "Clock faults"). Nothing uplinks here to tell it

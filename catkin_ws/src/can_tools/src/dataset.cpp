@@ -481,9 +481,9 @@ bool readDive(const std::string& dir, bool with_dvl, const ReadOptions& opt, Div
                               Conversion{"fin_stbd_deg", "fin_stbd_rad", kDeg},
                               Conversion{"prop_rpm", "prop_rad_s", kRpmToRadS}})
     convert(&d.actuators, c);
-  for (const Conversion& c : {Conversion{"heading_deg", "heading_rad", kDeg},
-                              Conversion{"pitch_deg", "pitch_rad", kDeg},
-                              Conversion{"roll_deg", "roll_rad", kDeg}})
+  for (const Conversion& c :
+       {Conversion{"heading_deg", "heading_rad", kDeg}, Conversion{"pitch_deg", "pitch_rad", kDeg},
+        Conversion{"roll_deg", "roll_rad", kDeg}})
     convert(&d.ahrs, c);
   // A profile that cannot be read is not a reason to refuse the dive: its ranges still have
   // meta.json's speed, and the filter a prior wide enough for it.

@@ -125,7 +125,8 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       const size_t i = ahrs.next;
       nav.add(nc::Measurement::attitude(h_t[i], h_roll[i], h_pitch[i], h_head[i]));
     }
-    for (; dep.nextTime() <= t_out; ++dep.next) nav.add(nc::Measurement::depth(d_t[dep.next], d_d[dep.next]));
+    for (; dep.nextTime() <= t_out; ++dep.next)
+      nav.add(nc::Measurement::depth(d_t[dep.next], d_d[dep.next]));
     for (; gps.nextTime() <= t_out; ++gps.next) {
       const Eigen::Vector3d p = frame.toNed(g_lat[gps.next], g_lon[gps.next]);
       nav.add(nc::Measurement::vehicleGps(g_t[gps.next], p(0), p(1)));
@@ -372,18 +373,13 @@ bool writeEstimateCsv(const std::string& path, const RunResult& run, std::string
   out << "t,lat_deg,lon_deg,depth_m,north_m,east_m,var_north_m2,var_east_m2,cov_north_east_m2,"
          "u_mps,v_mps,w_mps\n";
   for (const auto& r : run.rows) {
-    out.fixed(r.t, 3) << ',';
-    out.fixed(r.lat_deg, 8) << ',';
-    out.fixed(r.lon_deg, 8) << ',';
-    out.fixed(r.depth_m, 3) << ',';
-    out.fixed(r.north_m, 3) << ',';
-    out.fixed(r.east_m, 3) << ',';
-    out.fixed(r.var_n, 5) << ',';
-    out.fixed(r.var_e, 5) << ',';
-    out.fixed(r.cov_ne, 5) << ',';
-    out.fixed(r.u, 4) << ',';
-    out.fixed(r.v, 4) << ',';
-    out.fixed(r.w, 4) << '\n';
+    // Each column with its digits after the point, in the header's order.
+    const std::pair<double, int> columns[] = {
+        {r.t, 3},     {r.lat_deg, 8}, {r.lon_deg, 8}, {r.depth_m, 3}, {r.north_m, 3}, {r.east_m, 3},
+        {r.var_n, 5}, {r.var_e, 5},   {r.cov_ne, 5},  {r.u, 4},       {r.v, 4},       {r.w, 4}};
+    const size_t n = sizeof(columns) / sizeof(columns[0]);
+    for (size_t i = 0; i < n; ++i)
+      out.fixed(columns[i].first, columns[i].second) << (i + 1 < n ? ',' : '\n');
   }
   return out.write(path, error);
 }

@@ -137,18 +137,18 @@ bool velocityFigure(const Dive& dive, const RunResult& run, const std::string& p
     ev.push_back(r.v);
   }
   const auto xr = span({dt, et}, 0.0);
-  Plot surge(1100, 450, run.estimator + ": surge over ground vs DVL", "time (min)", "u (m/s)");
-  const auto ur = span({du, eu});
-  surge.setRange(xr.first, xr.second, ur.first, ur.second);
-  surge.line(dt, du, kDvl, 1);
-  surge.line(et, eu, kEst, 2);
-  surge.legend({{"DVL", kDvl}, {"estimate", kEst}});
-  Plot sway(1100, 450, run.estimator + ": sway over ground vs DVL", "time (min)", "v (m/s)");
-  const auto vr = span({dv, ev});
-  sway.setRange(xr.first, xr.second, vr.first, vr.second);
-  sway.line(dt, dv, kDvl, 1);
-  sway.line(et, ev, kEst, 2);
-  sway.legend({{"DVL", kDvl}, {"estimate", kEst}});
+  auto overGround = [&](const std::string& what, const std::string& axis,
+                        const std::vector<double>& measured, const std::vector<double>& estimated) {
+    Plot p(1100, 450, run.estimator + ": " + what + " over ground vs DVL", "time (min)", axis);
+    const auto yr = span({measured, estimated});
+    p.setRange(xr.first, xr.second, yr.first, yr.second);
+    p.line(dt, measured, kDvl, 1);
+    p.line(et, estimated, kEst, 2);
+    p.legend({{"DVL", kDvl}, {"estimate", kEst}});
+    return p;
+  };
+  Plot surge = overGround("surge", "u (m/s)", du, eu);
+  Plot sway = overGround("sway", "v (m/s)", dv, ev);
   cv::Mat both;
   cv::vconcat(surge.image(), sway.image(), both);
   if (!writePng(path, both)) {

@@ -42,13 +42,7 @@ InnovationRow innovation(double t, const std::string& sensor, bool accepted,
 Dive diveWithTruth(const std::string& name) {
   Dive dive;
   dive.dir = makeDive(name);
-  std::ofstream truth(dive.dir + "/truth.csv");
-  truth << "t,lat_deg,lon_deg,depth_m,north_m,east_m,roll_deg,pitch_deg,yaw_deg,u_mps,v_mps,"
-           "w_mps,p_rps,q_rps,r_rps,current_n_mps,current_e_mps\n";
-  for (int t = 0; t <= 10; ++t) {
-    const double depth = (t == 7 || t == 8) ? 0.2 : 3.0;
-    truth << t << ",38.96,-76.42," << depth << ",0,0,0,0,0,0,0,0,0,0,0,0,0\n";
-  }
+  writeTruth(dive.dir, [](int) { return "0,0,0,0,0,0,0,0,0,0,0,0,0"; });
   return dive;
 }
 

@@ -8,7 +8,9 @@
 #include <fstream>
 #include <string>
 
+#include <sstream>
 #include "can_tools/evaluation.h"
+
 #include "tiny_dive.h"
 
 using namespace can_tools;
@@ -20,14 +22,12 @@ namespace {
 Dive movingTruthDive(const std::string& name) {
   Dive dive;
   dive.dir = makeDive(name);
-  std::ofstream truth(dive.dir + "/truth.csv");
-  truth << "t,lat_deg,lon_deg,depth_m,north_m,east_m,roll_deg,pitch_deg,yaw_deg,u_mps,v_mps,"
-           "w_mps,p_rps,q_rps,r_rps,current_n_mps,current_e_mps\n";
-  for (int t = 0; t <= 10; ++t) {
-    const double depth = (t == 7 || t == 8) ? 0.2 : 3.0;
-    truth << t << ",38.96,-76.42," << depth << "," << 2.0 * t << "," << -1.0 * t << ",0,0,0,"
-          << 1.0 + 0.1 * t << ",0.2,0,0,0,0," << 0.01 * t << ",0.05\n";
-  }
+  writeTruth(dive.dir, [](int t) {
+    std::ostringstream row;
+    row << 2.0 * t << "," << -1.0 * t << ",0,0,0," << 1.0 + 0.1 * t << ",0.2,0,0,0,0," << 0.01 * t
+        << ",0.05";
+    return row.str();
+  });
   return dive;
 }
 

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <vector>
@@ -72,23 +74,37 @@ std::array<double, nc::kNumCoeffs> testTheta() {
 constexpr double kNu0[6] = {1.28, 0.03, -0.02, 0.015, -0.01, 0.11};
 constexpr double kCurrent[2] = {0.12, -0.07};
 
+// The cost exactly as identify() adds it to the problem, and its three parameter blocks at
+// testTheta(), kNu0 and kCurrent.
+struct CostAtTestPoint {
+  CostAtTestPoint(const nc::VehicleModel& prior, const Segment* seg, const IdentifyOptions& opt)
+      : functor(new SegmentCost(&prior.geometry, seg, opt)),
+        n_res(functor->numResiduals()),
+        cost(functor, n_res),
+        theta(testTheta()) {
+    std::copy(kNu0, kNu0 + 6, nu0);
+    std::copy(kCurrent, kCurrent + 2, cur);
+  }
+  SegmentCost* functor;  ///< owned by cost
+  int n_res;
+  ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, nc::kNumCoeffs, 6, 2> cost;
+  std::array<double, nc::kNumCoeffs> theta;
+  double nu0[6], cur[2];
+  double* params[3] = {theta.data(), nu0, cur};
+};
+
 }  // namespace
 
 TEST(SegmentCost, AutodiffJacobiansMatchCentralDifferences) {
   const nc::VehicleModel prior = can_tools::defaultIdentificationPrior();
   const auto seg = makeSegment();
   const IdentifyOptions opt;
-  auto* functor = new SegmentCost(&prior.geometry, seg.get(), opt);
-  const int n_res = functor->numResiduals();
+  CostAtTestPoint at(prior, seg.get(), opt);
+  const int n_res = at.n_res;
   ASSERT_EQ(n_res, 6 * 31);
-  // The cost exactly as identify() adds it to the problem.
-  ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, nc::kNumCoeffs, 6, 2> cost(functor,
-                                                                                      n_res);
-  std::array<double, nc::kNumCoeffs> theta = testTheta();
-  double nu0[6], cur[2];
-  std::copy(kNu0, kNu0 + 6, nu0);
-  std::copy(kCurrent, kCurrent + 2, cur);
-  double* params[3] = {theta.data(), nu0, cur};
+  std::array<double, nc::kNumCoeffs>& theta = at.theta;
+  double *nu0 = at.nu0, *cur = at.cur;
+  double* const* params = at.params;
   const int sizes[3] = {nc::kNumCoeffs, 6, 2};
   std::vector<double> res(n_res);
   std::vector<std::vector<double>> jac(3);
@@ -97,7 +113,7 @@ TEST(SegmentCost, AutodiffJacobiansMatchCentralDifferences) {
     jac[b].assign(static_cast<size_t>(n_res) * sizes[b], 0.0);
     jac_ptrs[b] = jac[b].data();
   }
-  ASSERT_TRUE(cost.Evaluate(params, res.data(), jac_ptrs));
+  ASSERT_TRUE(at.cost.Evaluate(params, res.data(), jac_ptrs));
 
   // Central differences on the plain-double residuals, relative steps, with one Richardson
   // extrapolation (4 D(h/2) - D(h)) / 3: the roll rate's response to a CG or CB offset across
@@ -161,19 +177,12 @@ TEST(SegmentCost, FirstSampleResidualsAndDerivativesByHand) {
   IdentifyOptions opt;
   opt.sigma_dvl = 0.02;
   opt.sigma_rate = 0.05;
-  auto* functor = new SegmentCost(&prior.geometry, seg.get(), opt);
-  const int n_res = functor->numResiduals();
-  ceres::AutoDiffCostFunction<SegmentCost, ceres::DYNAMIC, nc::kNumCoeffs, 6, 2> cost(functor,
-                                                                                      n_res);
-  std::array<double, nc::kNumCoeffs> theta = testTheta();
-  double nu0[6], cur[2];
-  std::copy(kNu0, kNu0 + 6, nu0);
-  std::copy(kCurrent, kCurrent + 2, cur);
-  double* params[3] = {theta.data(), nu0, cur};
+  CostAtTestPoint at(prior, seg.get(), opt);
+  const int n_res = at.n_res;
   std::vector<double> res(n_res), j_theta(n_res * nc::kNumCoeffs), j_nu(n_res * 6),
       j_cur(n_res * 2);
   double* jac_ptrs[3] = {j_theta.data(), j_nu.data(), j_cur.data()};
-  ASSERT_TRUE(cost.Evaluate(params, res.data(), jac_ptrs));
+  ASSERT_TRUE(at.cost.Evaluate(at.params, res.data(), jac_ptrs));
 
   const Sample& s0 = seg->samples[0];
   // The heading at t0 is 0.6 rad, pitch 0.08, roll 0: R^T applied to a horizontal current.

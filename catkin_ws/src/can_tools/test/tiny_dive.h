@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <fstream>
+#include <functional>
 #include <string>
 
 // A minimal valid dive folder (UTC epoch times), written fresh for each test so that one file
@@ -26,4 +27,16 @@ inline std::string makeDive(const std::string& name) {
       << "toa,tol,src,dest,travel_time_s,ship_lat_deg,ship_lon_deg,ship_depth_m,range_rate_mps\n"
       << "1513004405.1,1513004405.0,0,1,0.1,38.961,-76.42,1.0,0.0\n";
   return dir;
+}
+
+// Writes dir/truth.csv at 1 Hz for t = 0..10 s, 3 m deep except at the surface (0.2 m) at t = 7
+// and 8. after_depth(t) gives the 13 columns after depth_m (north_m ... current_e_mps).
+inline void writeTruth(const std::string& dir, const std::function<std::string(int)>& after_depth) {
+  std::ofstream truth(dir + "/truth.csv");
+  truth << "t,lat_deg,lon_deg,depth_m,north_m,east_m,roll_deg,pitch_deg,yaw_deg,u_mps,v_mps,"
+           "w_mps,p_rps,q_rps,r_rps,current_n_mps,current_e_mps\n";
+  for (int t = 0; t <= 10; ++t) {
+    const double depth = (t == 7 || t == 8) ? 0.2 : 3.0;
+    truth << t << ",38.96,-76.42," << depth << "," << after_depth(t) << "\n";
+  }
 }

@@ -123,16 +123,16 @@ std::shared_ptr<const core::LocalFrame> CanNavRos::frameFor(const sensor_msgs::N
 template <class M, class Convert>
 void CanNavRos::subscribeInput(Input input, const std::string& name, Convert convert) {
   stats_[input].topic = nh_.resolveName(name);
-  subs_.push_back(nh_.subscribe<M>(
-      name, node_params_.queue_size, [this, input, convert](const boost::shared_ptr<const M>& msg) {
-        Item item;
-        item.input = input;
-        item.received = Clock::now();
-        item.stamp = stampOf(*msg);
-        convert(*msg, &item);
-        item.m.received_s = secondsSinceEpoch(item.received);
-        enqueue(std::move(item));
-      }));
+  subs_.push_back(nh_.subscribe<M>(name, node_params_.queue_size,
+                                   [this, input, convert](const boost::shared_ptr<const M>& msg) {
+                                     Item item;
+                                     item.input = input;
+                                     item.received = Clock::now();
+                                     item.stamp = stampOf(*msg);
+                                     convert(*msg, &item);
+                                     item.m.received_s = secondsSinceEpoch(item.received);
+                                     enqueue(std::move(item));
+                                   }));
 }
 
 void CanNavRos::subscribe() {

@@ -55,8 +55,7 @@ diagnostic_msgs::DiagnosticStatus filterDiagnostics(const FilterReport& r) {
   filter.add("range_to_odom_latency_count", r.latency_count);
   filter.add("nan_markers_skipped", r.nan_markers);
   filter.add("range_circles_without_clone", r.range_circles_without_clone);
-  for (const auto& kv : r.rejections)
-    filter.add("rejected/" + kv.first, kv.second);
+  for (const auto& kv : r.rejections) filter.add("rejected/" + kv.first, kv.second);
   return filter.status();
 }
 

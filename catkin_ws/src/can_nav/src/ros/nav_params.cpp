@@ -125,16 +125,18 @@ bool loadNodeParams(const ::ros::NodeHandle& pnh, const std::string& name, NodeP
   p.origin_from_first_fix = r.optional("origin/from_first_fix", p.origin_from_first_fix);
   if (!p.origin_from_first_fix) {
     // Required only without the first fix to take it from.
-    p.origin_latitude = r.required<double>(marine_io::Renamed{"origin/latitude_deg", "origin/latitude", {}});
-    p.origin_longitude = r.required<double>(marine_io::Renamed{"origin/longitude_deg", "origin/longitude", {}});
+    p.origin_latitude =
+        r.required<double>(marine_io::Renamed{"origin/latitude_deg", "origin/latitude", {}});
+    p.origin_longitude =
+        r.required<double>(marine_io::Renamed{"origin/longitude_deg", "origin/longitude", {}});
     p.origin_height = r.renamed("origin/height_m", "origin/height", p.origin_height);
     std::ostringstream s;
     s << "origin out of range: " << p.origin_latitude << ", " << p.origin_longitude << ", "
       << p.origin_height;
-    if (r.ok() && r.check(std::abs(p.origin_latitude) < 90.0 &&
-                              std::abs(p.origin_longitude) <= 360.0 &&
-                              std::isfinite(p.origin_height),
-                          "origin", s.str())) {
+    if (r.ok() &&
+        r.check(std::abs(p.origin_latitude) < 90.0 && std::abs(p.origin_longitude) <= 360.0 &&
+                    std::isfinite(p.origin_height),
+                "origin", s.str())) {
       ROS_INFO_NAMED(name, "origin %.8f, %.8f, %.2f m", p.origin_latitude, p.origin_longitude,
                      p.origin_height);
     }

@@ -226,9 +226,8 @@ class NavNodeletTest : public ::testing::Test {
     return waitFor(
         [&] {
           std::lock_guard<std::mutex> l(mutex_);
-          return std::any_of(
-              status_.rejection_reasons.begin(), status_.rejection_reasons.end(),
-              [&](const std::string& r) { return r.rfind(reason + "=", 0) == 0; });
+          return std::any_of(status_.rejection_reasons.begin(), status_.rejection_reasons.end(),
+                             [&](const std::string& r) { return r.rfind(reason + "=", 0) == 0; });
         },
         timeout, 0.05);
   }
@@ -383,9 +382,9 @@ TEST_F(NavNodeletTest, ASoundSpeedProfileOnItsTopic) {
   good.depth = {0.0, 50.0};
   good.sound_speed = {1482.0, 1484.0};
   profile_pub_.publish(good);
-  const bool got = waitFor(
-      [&] { return diag("can_nav: filter/sound_speed_source") == "/sound_speed_profile"; }, 10.0,
-      0.05);
+  const bool got =
+      waitFor([&] { return diag("can_nav: filter/sound_speed_source") == "/sound_speed_profile"; },
+              10.0, 0.05);
   EXPECT_TRUE(got) << diag("can_nav: filter/sound_speed_source");
   // With the profile's prior: 0.3 % (nav_default.yaml).
   const std::string sigma = diag("can_nav: filter/range_scale_sigma");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "micromodem_driver/protocol/sentences.h"
 #include "micromodem_driver/protocol/time_util.h"
@@ -146,42 +147,39 @@ void SimCore::onHostLine(std::size_t idx, const std::string& line, double now) {
   }
 }
 
+namespace {
+
+// The receiver's figures for a clean packet: the simulated channel has no multipath or noise
+// floor to vary them, so every $CACST carries these.
+constexpr std::pair<int Cst::*, int> kCleanPacketInts[] = {
+    {&Cst::mode, 0},        {&Cst::mfd_peak, 1500}, {&Cst::mfd_pow, 25},
+    {&Cst::mfd_ratio, 600}, {&Cst::mfd_spl, 150},   {&Cst::agn, 250},
+    {&Cst::shift_ain, -2},  {&Cst::shift_ainp, -1}, {&Cst::shift_mfd, 10},
+    {&Cst::shift_p2b, 4},   {&Cst::psk_error, 0},   {&Cst::bad_frames_num, 0},
+    {&Cst::snr_rss, 190},   {&Cst::dqf, 0},         {&Cst::noise, 40},
+    {&Cst::carrier, 25000}, {&Cst::bandwidth, 5000}};
+constexpr std::pair<double Cst::*, double> kCleanPacketDoubles[] = {
+    {&Cst::snr_in, 15.5}, {&Cst::snr_out, 14.2}, {&Cst::snr_sym, 0.0}, {&Cst::mse, -20.1}};
+
+}  // namespace
+
 std::string SimCore::cstLine(std::size_t rx, double toa_utc, const Launch& l, double dop) const {
   Cst c;
+  for (const auto& f : kCleanPacketInts) c.*f.first = f.second;
+  for (const auto& f : kCleanPacketDoubles) c.*f.first = f.second;
   c.version_number = modems_[rx].cfg.cst_version >= 6 ? modems_[rx].cfg.cst_version : 0;
-  c.mode = 0;
   const double toa_modem = modemClock(rx, toa_utc);
   c.toa_has_date = c.version_number >= 6;
   c.toa = c.toa_has_date ? toa_modem : std::fmod(toa_modem, 86400.0);
   c.toa_mode = modems_[rx].cfg.clock_mode;
-  c.mfd_peak = 1500;
-  c.mfd_pow = 25;
-  c.mfd_ratio = 600;
-  c.mfd_spl = 150;
-  c.agn = 250;
-  c.shift_ain = -2;
-  c.shift_ainp = -1;
-  c.shift_mfd = 10;
-  c.shift_p2b = 4;
   c.rate_num = l.rate;
   c.src = l.src;
   c.dest = l.dest;
-  c.psk_error = 0;
   c.packet_type = l.rate == 0 ? 1 : 3;
   c.num_frames = l.frames;
-  c.bad_frames_num = 0;
-  c.snr_rss = 190;
-  c.snr_in = 15.5;
-  c.snr_out = 14.2;
-  c.snr_sym = 0.0;
-  c.mse = -20.1;
-  c.dqf = 0;
   c.dop_valid = true;
   c.dop = std::round(dop * 10.0) / 10.0;  // the modem reports 0.1 m/s resolution
   if (c.dop == 0.0) c.dop = 0.0;          // avoid printing "-0.0"
-  c.noise = 40;
-  c.carrier = 25000;
-  c.bandwidth = 5000;
   if (c.version_number >= 8) {
     c.sequence_number = 0;
     c.data_rate = l.rate;

@@ -34,8 +34,10 @@ bool loadParams(const ros::NodeHandle& pnh, ShipSimParams* out, std::string* err
   ShipSimParams p;
   cb::ShipTrackParams& t = p.track;
   p.frame_id = r.optional("frame_id", p.frame_id);
-  t.origin_lat_deg = r.required<double>(marine_io::Renamed{"origin/latitude_deg", "origin/latitude", {}});
-  t.origin_lon_deg = r.required<double>(marine_io::Renamed{"origin/longitude_deg", "origin/longitude", {}});
+  t.origin_lat_deg =
+      r.required<double>(marine_io::Renamed{"origin/latitude_deg", "origin/latitude", {}});
+  t.origin_lon_deg =
+      r.required<double>(marine_io::Renamed{"origin/longitude_deg", "origin/longitude", {}});
   const XmlRpc::XmlRpcValue wps = r.required<XmlRpc::XmlRpcValue>("waypoints");
   if (r.check(wps.getType() == XmlRpc::XmlRpcValue::TypeArray, "waypoints",
               "a list of [north, east] (m) is required")) {

@@ -365,7 +365,7 @@ class Navigator {
   bool replaying_ = false;              ///< processing an input already reported once
   /// The input process() is fusing, for UpdateRecord::measurement; null outside it.
   const Measurement* current_ = nullptr;
-  bool processing_ = false;             ///< inside process(): rejections are the filter's
+  bool processing_ = false;  ///< inside process(): rejections are the filter's
 
   bool initialized_ = false;
   bool ship_initialized_ = false;

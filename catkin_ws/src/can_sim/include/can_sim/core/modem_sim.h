@@ -47,18 +47,18 @@ double rangeRate(const NodeState& a, const NodeState& b);
 /// Per-modem simulator configuration.
 struct SimModemConfig {
   int id = 1;
-  std::string link;                 ///< pty symlink path (used by the pty layer only)
-  int clock_mode = 3;               ///< reported clock mode (legacy 0-3 or MM2 bit field)
+  std::string link;               ///< pty symlink path (used by the pty layer only)
+  int clock_mode = 3;             ///< reported clock mode (legacy 0-3 or MM2 bit field)
   double clock_offset_s = 0.0;    ///< whole-second error of the modem clock vs UTC (s)
-  int cst_version = 6;              ///< 0 or >= 6
-  bool snv = true;                  ///< launch data packets on the next PPS edge
+  int cst_version = 6;            ///< 0 or >= 6
+  bool snv = true;                ///< launch data packets on the next PPS edge
   double launch_latency_s = 0.0;  ///< fixed delay after the PPS edge (s)
 };
 
 /// One line a virtual modem prints to its host.
 struct Emitted {
   std::size_t modem = 0;  ///< index into the configs
-  double due_s = 0.0;   ///< UTC epoch (s)
+  double due_s = 0.0;     ///< UTC epoch (s)
   std::string line;       ///< without CR/LF
 };
 
