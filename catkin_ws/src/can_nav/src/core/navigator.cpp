@@ -192,24 +192,25 @@ void Navigator::forgetOldHistory() {
   while (!history_.empty() && history_.front().t < oldest) history_.pop_front();
 }
 
-Measurement Measurement::actuators(double t, const VehicleInput& in) {
-  Measurement m;
-  m.sensor = Sensor::kActuators;
-  m.t = t;
-  m.input = in;
-  return m;
-}
-
 namespace {
-Measurement vectorMeasurement(Sensor sensor, double t, const Eigen::Vector3d& v) {
+Measurement stamped(Sensor sensor, double t) {
   Measurement m;
   m.sensor = sensor;
   m.t = t;
+  return m;
+}
+Measurement vectorMeasurement(Sensor sensor, double t, const Eigen::Vector3d& v) {
+  Measurement m = stamped(sensor, t);
   m.v = v;
   return m;
 }
 }  // namespace
 
+Measurement Measurement::actuators(double t, const VehicleInput& in) {
+  Measurement m = stamped(Sensor::kActuators, t);
+  m.input = in;
+  return m;
+}
 Measurement Measurement::attitude(double t, double roll, double pitch, double heading) {
   return vectorMeasurement(Sensor::kAttitude, t, Eigen::Vector3d(roll, pitch, heading));
 }
@@ -226,9 +227,7 @@ Measurement Measurement::shipGps(double t, double n, double e) {
   return vectorMeasurement(Sensor::kShipGps, t, Eigen::Vector3d(n, e, 0));
 }
 Measurement Measurement::owtt(const RangeMeasurement& r) {
-  Measurement m;
-  m.sensor = Sensor::kRange;
-  m.t = r.toa;
+  Measurement m = stamped(Sensor::kRange, r.toa);
   m.range = r;
   return m;
 }
