@@ -106,8 +106,9 @@ bool fromImu(const sensor_msgs::Imu& msg, core::Measurement* m) {
   const auto& o = msg.orientation;
   if (msg.orientation_covariance[0] == -1.0) return false;
   const Eigen::Quaterniond q(o.w, o.x, o.y, o.z);
-  // Not >= 1e-6 covers a NaN too: neither is a rotation to take angles from.
-  if (!(q.norm() >= 1e-6)) return false;
+  // Zero, NaN or infinite: not a rotation to take angles from.
+  const double norm = q.norm();
+  if (!std::isfinite(norm) || norm < 1e-6) return false;
   double roll = 0.0, pitch = 0.0, heading = 0.0;
   quaternionEnuToRpyNed(q, &roll, &pitch, &heading);
   *m = core::Measurement::attitude(msg.header.stamp.toSec(), roll, pitch, heading);

@@ -131,6 +131,8 @@ TEST(Conversions, ImuInputs) {
   imu.orientation_covariance[0] = 0.0;
   imu.orientation.x = kNan;
   EXPECT_FALSE(cr::fromImu(imu, &m));
+  imu.orientation.x = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(cr::fromImu(imu, &m));
   sensor_msgs::Imu zero;
   zero.orientation.w = 0.0;
   EXPECT_FALSE(cr::fromImu(zero, &m));
