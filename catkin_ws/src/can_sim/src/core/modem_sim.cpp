@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "micromodem_driver/protocol/sentences.h"
 #include "micromodem_driver/protocol/time_util.h"
@@ -110,7 +111,7 @@ void SimCore::onHostLine(std::size_t idx, const std::string& line, double now) {
     m.tx.rate = y->rate_num;
     m.tx.ack = y->ack;
     m.tx.frames = std::max(1, y->num_frames);
-    m.tx.cyc_sec = now;
+    m.tx.cyc_s = now;
     emit(idx, now + 0.05,
          serialize(
              Drq{std::fmod(mc, 86400.0), y->src, y->dest, y->ack, bytesPerFrame(y->rate_num), 1}));
@@ -129,10 +130,10 @@ void SimCore::onHostLine(std::size_t idx, const std::string& line, double now) {
     double at = now + 0.1;
     if (m.cfg.snv) {
       // Next PPS edge after the cycle init, or later if the data came too late for it.
-      at = std::floor(m.tx.cyc_sec) + 1.0;
+      at = std::floor(m.tx.cyc_s) + 1.0;
       while (at < now + 0.05) at += 1.0;
     }
-    at += m.cfg.launch_latency_sec;
+    at += m.cfg.launch_latency_s;
     launches_.push_back(
         Launch{at, idx, false, m.tx.src, m.tx.dest, m.tx.rate, m.tx.ack, m.tx.frames, m.tx.data});
     m.tx.active = false;
@@ -146,42 +147,39 @@ void SimCore::onHostLine(std::size_t idx, const std::string& line, double now) {
   }
 }
 
+namespace {
+
+// The receiver's figures for a clean packet: the simulated channel has no multipath or noise
+// floor to vary them, so every $CACST carries these.
+constexpr std::pair<int Cst::*, int> kCleanPacketInts[] = {
+    {&Cst::mode, 0},        {&Cst::mfd_peak, 1500}, {&Cst::mfd_pow, 25},
+    {&Cst::mfd_ratio, 600}, {&Cst::mfd_spl, 150},   {&Cst::agn, 250},
+    {&Cst::shift_ain, -2},  {&Cst::shift_ainp, -1}, {&Cst::shift_mfd, 10},
+    {&Cst::shift_p2b, 4},   {&Cst::psk_error, 0},   {&Cst::bad_frames_num, 0},
+    {&Cst::snr_rss, 190},   {&Cst::dqf, 0},         {&Cst::noise, 40},
+    {&Cst::carrier, 25000}, {&Cst::bandwidth, 5000}};
+constexpr std::pair<double Cst::*, double> kCleanPacketDoubles[] = {
+    {&Cst::snr_in, 15.5}, {&Cst::snr_out, 14.2}, {&Cst::snr_sym, 0.0}, {&Cst::mse, -20.1}};
+
+}  // namespace
+
 std::string SimCore::cstLine(std::size_t rx, double toa_utc, const Launch& l, double dop) const {
   Cst c;
+  for (const auto& f : kCleanPacketInts) c.*f.first = f.second;
+  for (const auto& f : kCleanPacketDoubles) c.*f.first = f.second;
   c.version_number = modems_[rx].cfg.cst_version >= 6 ? modems_[rx].cfg.cst_version : 0;
-  c.mode = 0;
   const double toa_modem = modemClock(rx, toa_utc);
   c.toa_has_date = c.version_number >= 6;
   c.toa = c.toa_has_date ? toa_modem : std::fmod(toa_modem, 86400.0);
   c.toa_mode = modems_[rx].cfg.clock_mode;
-  c.mfd_peak = 1500;
-  c.mfd_pow = 25;
-  c.mfd_ratio = 600;
-  c.mfd_spl = 150;
-  c.agn = 250;
-  c.shift_ain = -2;
-  c.shift_ainp = -1;
-  c.shift_mfd = 10;
-  c.shift_p2b = 4;
   c.rate_num = l.rate;
   c.src = l.src;
   c.dest = l.dest;
-  c.psk_error = 0;
   c.packet_type = l.rate == 0 ? 1 : 3;
   c.num_frames = l.frames;
-  c.bad_frames_num = 0;
-  c.snr_rss = 190;
-  c.snr_in = 15.5;
-  c.snr_out = 14.2;
-  c.snr_sym = 0.0;
-  c.mse = -20.1;
-  c.dqf = 0;
   c.dop_valid = true;
   c.dop = std::round(dop * 10.0) / 10.0;  // the modem reports 0.1 m/s resolution
   if (c.dop == 0.0) c.dop = 0.0;          // avoid printing "-0.0"
-  c.noise = 40;
-  c.carrier = 25000;
-  c.bandwidth = 5000;
   if (c.version_number >= 8) {
     c.sequence_number = 0;
     c.data_rate = l.rate;
@@ -200,7 +198,7 @@ void SimCore::launch(const Launch& l) {
   if (!l.ping) {
     Xst x;
     x.version_number = 6;
-    x.time = modemClock(l.modem, l.at_sec);
+    x.time = modemClock(l.modem, l.at_s);
     x.toa_mode = tx.cfg.clock_mode;
     x.mode = 0;
     x.probe_length = 200;
@@ -215,7 +213,7 @@ void SimCore::launch(const Launch& l) {
     x.packet_type = l.rate == 0 ? 1 : 3;
     x.nbytes = 0;
     for (const auto& f : l.data) x.nbytes += static_cast<int>(f.size());
-    emit(l.modem, l.at_sec + 0.3, serialize(x));
+    emit(l.modem, l.at_s + 0.3, serialize(x));
   }
   for (std::size_t r = 0; r < modems_.size(); ++r) {
     if (r == l.modem || !tx.state.valid || !modems_[r].state.valid) continue;
@@ -226,7 +224,7 @@ void SimCore::launch(const Launch& l) {
     }
     ++stats_.packets_delivered;
     const double tt = std::max(0.0, range / ch_.sound_speed_mps + noise(rng_));
-    const double toa = l.at_sec + tt;
+    const double toa = l.at_s + tt;
     if (l.ping) {
       if (modems_[r].cfg.id != l.dest) continue;
       emit(r, toa + 0.05, serialize(Mpc{Mpc::Kind::kHeard, l.src, l.dest}));
@@ -236,7 +234,7 @@ void SimCore::launch(const Launch& l) {
     }
     // Acoustic convention: positive Doppler while closing (README "Doppler sign").
     const double dop = -rangeRate(tx.state, modems_[r].state) + dnoise(rng_);
-    const double due = toa + ch_.processing_delay_sec;
+    const double due = toa + ch_.processing_delay_s;
     emit(r, due, serialize(Cyc{true, 0, l.src, l.dest, l.rate, l.ack, l.frames}));
     for (std::size_t f = 0; f < l.data.size(); ++f) {
       emit(r, due, serialize(Rxd{l.src, l.dest, l.ack, static_cast<int>(f) + 1, l.data[f]}));
@@ -247,15 +245,15 @@ void SimCore::launch(const Launch& l) {
 
 std::vector<Emitted> SimCore::poll(double now) {
   std::sort(launches_.begin(), launches_.end(),
-            [](const Launch& a, const Launch& b) { return a.at_sec < b.at_sec; });
+            [](const Launch& a, const Launch& b) { return a.at_s < b.at_s; });
   std::size_t n = 0;
-  while (n < launches_.size() && launches_[n].at_sec <= now) launch(launches_[n++]);
+  while (n < launches_.size() && launches_[n].at_s <= now) launch(launches_[n++]);
   launches_.erase(launches_.begin(), launches_.begin() + static_cast<long>(n));
   std::stable_sort(out_.begin(), out_.end(),
-                   [](const Emitted& a, const Emitted& b) { return a.due_sec < b.due_sec; });
+                   [](const Emitted& a, const Emitted& b) { return a.due_s < b.due_s; });
   std::vector<Emitted> due;
   std::size_t k = 0;
-  while (k < out_.size() && out_[k].due_sec <= now) due.push_back(out_[k++]);
+  while (k < out_.size() && out_[k].due_s <= now) due.push_back(out_[k++]);
   out_.erase(out_.begin(), out_.begin() + static_cast<long>(k));
   return due;
 }
