@@ -101,7 +101,7 @@ TEST(EndToEndPty, ShipSimVehicleGivesRangesMatchingGeometry) {
     EXPECT_NEAR(0.0, r.range_rate, 0.15);  // static geometry
   }
   EXPECT_EQ("0", ship_diag["tol_mismatch"]);
-  EXPECT_EQ("1", ship_diag["connected"]);
+  EXPECT_EQ("true", ship_diag["connected"]);
 }
 
 MARINE_IO_ROSTEST_MAIN("test_e2e_pty")

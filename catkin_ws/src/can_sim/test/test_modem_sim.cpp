@@ -105,7 +105,7 @@ TEST(SimChain, Table2CycleGivesThreeRangesMatchingGeometry) {
   for (std::size_t i = 0; i < ranges.size(); ++i) {
     const OwttResult& r = ranges[i];
     // CAN slots at 5, 10, 15 s; SNV launches on the next PPS edge.
-    EXPECT_DOUBLE_EQ(kT0 + 6.0 + 5.0 * i, r.tol_sec);
+    EXPECT_DOUBLE_EQ(kT0 + 6.0 + 5.0 * i, r.tol_s);
     EXPECT_NEAR(truth, r.range_m, 5.0);  // 5 sigma of the 1 m TOA noise
     EXPECT_NEAR(39.0, r.ship_lat_deg, 1e-7);
     EXPECT_NEAR(1.0, r.ship_depth_m, 1e-9);
@@ -134,7 +134,7 @@ TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
   sim.setState(0, ship);
   sim.setState(1, veh);
   EngineParams vp;
-  vp.owtt.host_rx_latency_sec = 0.15;  // matches the simulated processing delay
+  vp.owtt.host_rx_latency_s = 0.15;  // matches the simulated processing delay
   EngineChain chain(EngineParams(), vp);
   chain.runCycle(&sim, ship, false);
   const std::vector<OwttResult>& ranges = chain.ranges;
@@ -145,7 +145,7 @@ TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
   // sooner, so the first of the three launches is refused, and counted.
   EXPECT_EQ(1u, vehe.stats().rejected_clock_never_synced);
   ASSERT_EQ(2u, ranges.size());
-  EXPECT_GT(ranges[0].travel_time_sec, 1.0);
+  EXPECT_GT(ranges[0].travel_time_s, 1.0);
   EXPECT_NEAR(ms::slantRange(ship, veh), ranges[0].range_m, 0.01);
 }
 

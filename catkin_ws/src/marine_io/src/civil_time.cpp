@@ -45,9 +45,9 @@ double civilToEpoch(const CivilTime& c) {
   return static_cast<double>(days) * kSecondsPerDay + c.hour * 3600.0 + c.minute * 60.0 + c.second;
 }
 
-CivilTime epochToCivil(double epoch_sec) {
+CivilTime epochToCivil(double epoch_s) {
   // Integer microseconds, so that x.9999996 does not print as second 60.
-  const int64_t us = std::llround(epoch_sec * 1e6);
+  const int64_t us = std::llround(epoch_s * 1e6);
   const int64_t us_per_day = 86400LL * 1000000LL;
   int64_t days = us / us_per_day;
   int64_t rem = us % us_per_day;
@@ -64,8 +64,8 @@ CivilTime epochToCivil(double epoch_sec) {
   return c;
 }
 
-double startOfDay(double epoch_sec) {
-  return std::floor(epoch_sec / kSecondsPerDay) * kSecondsPerDay;
+double startOfDay(double epoch_s) {
+  return std::floor(epoch_s / kSecondsPerDay) * kSecondsPerDay;
 }
 
 double resolveTimeOfDay(double sec_of_day, double ref_epoch) {

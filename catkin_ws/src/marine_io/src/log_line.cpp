@@ -29,14 +29,14 @@ LogLine parseLogLine(const std::string& line) {
   const std::string rest = trim(s.substr(sp + 1));
   if (!t || *t < 0.0 || *t > kMaxStampSec || rest.empty()) return l;
   l.kind = LogLine::Kind::kSentence;
-  l.stamp_sec = *t;
+  l.stamp_s = *t;
   l.text = rest;
   return l;
 }
 
-std::string formatLogLine(double stamp_sec, const std::string& sentence) {
+std::string formatLogLine(double stamp_s, const std::string& sentence) {
   char ts[40];
-  std::snprintf(ts, sizeof(ts), "%.6f ", stamp_sec);
+  std::snprintf(ts, sizeof(ts), "%.6f ", stamp_s);
   return ts + sentence;
 }
 

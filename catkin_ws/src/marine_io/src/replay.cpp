@@ -38,7 +38,7 @@ bool ReplayTransport::loadNext() {
     if (l.kind == LogLine::Kind::kBadStamp) ++bad_stamp_lines_;
     if (l.kind != LogLine::Kind::kSentence) continue;
     next_line_ = l.text;
-    if (l.stamp_sec) last_stamp_ = l.stamp_sec;
+    if (l.stamp_s) last_stamp_ = l.stamp_s;
     next_stamp_ = last_stamp_;
     return true;
   }

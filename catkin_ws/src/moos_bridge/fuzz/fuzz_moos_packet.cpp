@@ -29,7 +29,7 @@ bool sameDouble(double a, double b) {
 bool sameMessage(const mp::MoosMessage& a, const mp::MoosMessage& b) {
   return a.type == b.type && a.data_type == b.data_type && a.id == b.id && a.source == b.source &&
          a.source_aux == b.source_aux && a.community == b.community && a.key == b.key &&
-         sameDouble(a.time_sec, b.time_sec) && sameDouble(a.value, b.value) &&
+         sameDouble(a.time_s, b.time_s) && sameDouble(a.value, b.value) &&
          sameDouble(a.value2, b.value2) && a.text == b.text;
 }
 

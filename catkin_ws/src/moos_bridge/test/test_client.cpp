@@ -59,7 +59,7 @@ TEST(Client, HandshakeRegisterNotifyAndMail) {
     if (r.type == kNotify && r.key == "NAV_X") {
       EXPECT_EQ(r.value, 12.5);
       EXPECT_EQ(r.source, "test_client");
-      EXPECT_NEAR(r.time_sec, c.moosTime(), 5.0);
+      EXPECT_NEAR(r.time_s, c.moosTime(), 5.0);
     }
     if (r.type == kNotify && r.key == "BIN") {
       EXPECT_EQ(r.text, std::string("x\0y", 3));
@@ -95,9 +95,9 @@ TEST(Client, PostingsOfOneInstantCarryOneTimeEvenWhenQueuedApart) {
   double tx = NAN, ty = NAN, td = NAN;
   for (const auto& r : db.received()) {
     if (r.type != kNotify) continue;
-    if (r.key == "NAV_X") tx = r.time_sec;
-    if (r.key == "NAV_Y") ty = r.time_sec;
-    if (r.key == "NAV_DEPTH") td = r.time_sec;
+    if (r.key == "NAV_X") tx = r.time_s;
+    if (r.key == "NAV_Y") ty = r.time_s;
+    if (r.key == "NAV_DEPTH") td = r.time_s;
   }
   EXPECT_EQ(tx, t);
   EXPECT_EQ(ty, t);

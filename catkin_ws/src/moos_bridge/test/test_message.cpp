@@ -81,7 +81,7 @@ TEST(Session, NotificationsEchoedByRealDb) {
   const auto m = decodeOk(s[4].bytes);
   ASSERT_EQ(m.size(), 3u);
   EXPECT_EQ(m[0].type, kTiming);  // the DB answers a timing message first, with its time
-  EXPECT_GT(m[0].value, m[0].time_sec - 1.0);
+  EXPECT_GT(m[0].value, m[0].time_s - 1.0);
   EXPECT_EQ(m[1].type, kNotify);
   EXPECT_EQ(m[1].key, "X_DBL");
   EXPECT_EQ(m[1].value, 3.5);

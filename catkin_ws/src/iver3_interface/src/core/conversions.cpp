@@ -211,11 +211,11 @@ double motorCountsToRadPerSec(const Calibration& cal, uint8_t counts) {
   return t.back().second * kRpmToRadPerSec;
 }
 
-uint8_t motorRadPerSecToCounts(const Calibration& cal, double rad_per_sec, bool* saturated) {
+uint8_t motorRadPerSecToCounts(const Calibration& cal, double prop_rad_s, bool* saturated) {
   const auto& t = cal.motor_counts_rpm;
   bool sat = false;
   double counts;
-  const double rpm = std::isfinite(rad_per_sec) ? rad_per_sec / kRpmToRadPerSec : 0.0;
+  const double rpm = std::isfinite(prop_rad_s) ? prop_rad_s / kRpmToRadPerSec : 0.0;
   if (rpm < t.front().second) {
     counts = t.front().first;
     sat = true;

@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
                 << "\n";
       continue;
     }
-    std::cout << toJson(parseLine(l.text, opts), l.stamp_sec) << "\n";
+    std::cout << toJson(parseLine(l.text, opts), l.stamp_s) << "\n";
   }
   return 0;
 }

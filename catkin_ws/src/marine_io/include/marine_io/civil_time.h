@@ -37,13 +37,13 @@ void civilFromDays(int64_t days, int* year, int* month, int* day);
 double civilToEpoch(const CivilTime& c);
 
 /** @brief Epoch seconds to civil time; seconds rounded to whole microseconds. */
-CivilTime epochToCivil(double epoch_sec);
+CivilTime epochToCivil(double epoch_s);
 
 /** @return whether the fields form a real date in 1970-2200 and a time of day. */
 bool isValidCivil(const CivilTime& c);
 
-/** @return UTC midnight at or before @p epoch_sec (s). */
-double startOfDay(double epoch_sec);
+/** @return UTC midnight at or before @p epoch_s (s). */
+double startOfDay(double epoch_s);
 
 /**
  * @brief Attach a date to a time of day, choosing the day that puts it nearest @p ref_epoch.

@@ -10,7 +10,7 @@
  * - a line starting with a digit must start with a time stamp: a strict decimal number of
  *   seconds in [0, kMaxStampSec], then spaces or tabs, then the sentence; anything else
  *   ("12x3 $CACYC", a stamp with nothing after it) is kBadStamp;
- * - any other line is a sentence without a stamp (kSentence, no stamp_sec); whether it is a
+ * - any other line is a sentence without a stamp (kSentence, no stamp_s); whether it is a
  *   valid sentence is for the protocol parser to say.
  */
 #pragma once
@@ -28,11 +28,11 @@ struct LogLine {
   enum class Kind {
     kBlank,     ///< nothing but whitespace
     kComment,   ///< starts with '#'
-    kSentence,  ///< a record: text, with or without stamp_sec
+    kSentence,  ///< a record: text, with or without stamp_s
     kBadStamp,  ///< starts with a digit but not with a valid stamp and a sentence
   };
   Kind kind = Kind::kBlank;
-  std::optional<double> stamp_sec;  ///< UTC epoch (s), when the record is stamped
+  std::optional<double> stamp_s;  ///< UTC epoch (s), when the record is stamped
   std::string text;                 ///< the sentence (trimmed); the whole line for kBadStamp
 };
 
@@ -41,10 +41,10 @@ LogLine parseLogLine(const std::string& line);
 
 /**
  * @brief Write one record in the format parseLogLine() reads.
- * @param stamp_sec UTC epoch (s), printed with microseconds.
+ * @param stamp_s UTC epoch (s), printed with microseconds.
  * @param sentence the line without its line end.
  * @return "<stamp> <sentence>" without a line end.
  */
-std::string formatLogLine(double stamp_sec, const std::string& sentence);
+std::string formatLogLine(double stamp_s, const std::string& sentence);
 
 }  // namespace marine_io

@@ -10,9 +10,9 @@ RawSentencePublisher::RawSentencePublisher(::ros::NodeHandle& nh, const std::str
                                            const std::string& frame_id, uint32_t queue_size)
     : pub_(nh.advertise<can_msgs::RawSentence>(topic, queue_size)), frame_id_(frame_id) {}
 
-void RawSentencePublisher::publish(const std::string& line, bool outgoing, double stamp_sec) const {
+void RawSentencePublisher::publish(const std::string& line, bool outgoing, double stamp_s) const {
   can_msgs::RawSentence::Ptr m(new can_msgs::RawSentence);
-  m->header.stamp = toRosTimeOr(stamp_sec);
+  m->header.stamp = toRosTimeOr(stamp_s);
   m->header.frame_id = frame_id_;
   m->outgoing = outgoing;
   std::string s = line;

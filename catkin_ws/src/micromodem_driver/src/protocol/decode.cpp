@@ -254,10 +254,10 @@ std::string decodeLineToJson(const std::string& in, const DecodeOptions& opt) {
   if (l.kind == marine_io::LogLine::Kind::kBadStamp) {
     return j.add("ok", false).add("error", "bad_timestamp").str();
   }
-  const double ref = l.stamp_sec ? *l.stamp_sec : opt.default_date_s;
+  const double ref = l.stamp_s ? *l.stamp_s : opt.default_date_s;
   auto fail = [&](const std::string& why) {
     j.add("ok", false);
-    if (l.stamp_sec) j.addFixed("log_time", *l.stamp_sec, 6);
+    if (l.stamp_s) j.addFixed("log_time", *l.stamp_s, 6);
     return j.add("error", why).str();
   };
   if (l.kind == marine_io::LogLine::Kind::kComment) return fail("comment");
@@ -272,11 +272,11 @@ std::string decodeLineToJson(const std::string& in, const DecodeOptions& opt) {
   if (!parseLine(l.text, &s, &err, opt.require_checksum, &detail)) {
     if (detail.empty() || detail == err) return fail(err);
     j.add("ok", false);
-    if (l.stamp_sec) j.addFixed("log_time", *l.stamp_sec, 6);
+    if (l.stamp_s) j.addFixed("log_time", *l.stamp_s, 6);
     return j.add("error", err).add("detail", detail).str();
   }
   j.add("ok", true).add("sentence", sentenceId(s));
-  if (l.stamp_sec) j.addFixed("log_time", *l.stamp_sec, 6);
+  if (l.stamp_s) j.addFixed("log_time", *l.stamp_s, 6);
   j.merge(std::visit(JsonVisitor{ref}, s));
   return j.str();
 }

@@ -222,7 +222,7 @@ bool MoosClient::connectAndHandshake(std::string* why) {
   hs.key = "asynchronous";
   hs.text = cfg_.name;
   const double t_hello = now();
-  hs.time_sec = t_hello;
+  hs.time_s = t_hello;
   const std::vector<uint8_t> pkt = encodePacket({hs});
   hello.insert(hello.end(), pkt.begin(), pkt.end());
   if (!sendAll(hello, why)) return false;
@@ -303,7 +303,7 @@ bool MoosClient::serviceLink(std::string* why) {
       tm.type = kTiming;
       tm.key = kTimingKey;
       tm.value = 0.0;
-      tm.time_sec = t;  // local time: the DB answers with its own, for the skew
+      tm.time_s = t;  // local time: the DB answers with its own, for the skew
       tm.source = cfg_.name;
       out.push_back(tm);
       last_timing_sent_ = t;
@@ -352,9 +352,9 @@ bool MoosClient::serviceLink(std::string* why) {
       for (auto& m : msgs) {
         if (m.type == kTiming) {
           // Echo of our heartbeat: time = our send time, value = DB time at receipt.
-          const double rtt = t_rx - m.time_sec;
+          const double rtt = t_rx - m.time_s;
           if (std::isfinite(m.value) && rtt >= 0.0 && rtt < 0.5) {
-            skew_s_ = m.value - 0.5 * (m.time_sec + t_rx);
+            skew_s_ = m.value - 0.5 * (m.time_s + t_rx);
           }
         } else if (m.type == kNotify) {
           mail.push_back(std::move(m));

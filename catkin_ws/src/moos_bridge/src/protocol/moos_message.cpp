@@ -93,7 +93,7 @@ MoosMessage make(char type, char data_type, const std::string& key, double time_
   m.type = type;
   m.data_type = data_type;
   m.key = key;
-  m.time_sec = time_s;
+  m.time_s = time_s;
   return m;
 }
 }  // namespace
@@ -136,7 +136,7 @@ void encodeMessage(const MoosMessage& m, std::vector<uint8_t>* out) {
   putStr(m.source_aux, out);
   putStr(m.community, out);
   putStr(m.key, out);
-  putF64(m.time_sec, out);
+  putF64(m.time_s, out);
   putF64(m.value, out);
   putF64(m.value2, out);
   putStr(m.text, out);
@@ -203,7 +203,7 @@ DecodeStatus decodePacket(const uint8_t* data, std::size_t len, const DecodeLimi
     const bool ok = r.i32(&m.id) && r.ch(&m.type) && r.ch(&m.data_type) &&
                     r.str(&m.source, &too_long) && r.str(&m.source_aux, &too_long) &&
                     r.str(&m.community, &too_long) && r.str(&m.key, &too_long) &&
-                    r.f64(&m.time_sec) && r.f64(&m.value) && r.f64(&m.value2) &&
+                    r.f64(&m.time_s) && r.f64(&m.value) && r.f64(&m.value2) &&
                     r.str(&m.text, &too_long);
     if (!ok) return too_long ? DecodeStatus::kStringTooLong : DecodeStatus::kBadMessage;
     out->push_back(std::move(m));

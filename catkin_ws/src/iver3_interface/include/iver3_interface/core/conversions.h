@@ -114,9 +114,9 @@ uint8_t finRadToCounts(const Calibration& cal, int i, double angle_rad, bool* sa
 double motorCountsToRadPerSec(const Calibration& cal, uint8_t counts);
 /**
  * @brief Propeller speed to motor counts by inverting the table.
- * @param rad_per_sec propeller speed (rad/s); outside the table it saturates.
+ * @param prop_rad_s propeller speed (rad/s); outside the table it saturates.
  * @param saturated set true when clamped (may be null).
  */
-uint8_t motorRadPerSecToCounts(const Calibration& cal, double rad_per_sec, bool* saturated);
+uint8_t motorRadPerSecToCounts(const Calibration& cal, double prop_rad_s, bool* saturated);
 
 }  // namespace iver3_interface

@@ -27,10 +27,10 @@ class RawSentencePublisher {
    * @brief Publish one line.
    * @param line the line without its line end (trailing CR/LF are stripped).
    * @param outgoing true when written to the device.
-   * @param stamp_sec when it was read or written, UTC epoch (s), on the driver's data clock;
+   * @param stamp_s when it was read or written, UTC epoch (s), on the driver's data clock;
    *        a negative or non-finite stamp is published as 0 (unknown).
    */
-  void publish(const std::string& line, bool outgoing, double stamp_sec) const;
+  void publish(const std::string& line, bool outgoing, double stamp_s) const;
 
  private:
   ::ros::Publisher pub_;

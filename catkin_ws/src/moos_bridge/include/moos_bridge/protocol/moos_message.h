@@ -56,7 +56,7 @@ struct MoosMessage {
   std::string source_aux;
   std::string community;   ///< set by the DB
   std::string key;         ///< variable name
-  double time_sec = -1.0;  ///< MOOS time of the posting (s)
+  double time_s = -1.0;  ///< MOOS time of the posting (s)
   double value = -1.0;     ///< double payload
   double value2 = -1.0;    ///< second double (timing messages: the DB's consolidation period)
   std::string text;        ///< string or binary payload
