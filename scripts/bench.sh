@@ -15,9 +15,8 @@ RUNS=${RUNS:-5}
 ID_RUNS=${ID_RUNS:-1}
 REALTIME=${REALTIME:-1}
 REALTIME_S=${REALTIME_S:-300}
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
 # shellcheck source=scripts/lib.sh
-source "$ROOT/scripts/lib.sh"
+source "$(dirname "$0")/lib.sh"
 DIVE="$DATASETS/lawnmower_a"
 require_dive bench "$DIVE" "set DATASETS=/path/to/dives"
 source_ws "$ROOT/$WS"

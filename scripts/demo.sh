@@ -5,9 +5,8 @@ set -euo pipefail
 WS=${1:-catkin_ws}
 DIVE=${2:?dive folder}
 OUT=${3:-out/demo}
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
 # shellcheck source=scripts/lib.sh
-source "$ROOT/scripts/lib.sh"
+source "$(dirname "$0")/lib.sh"
 require_dive demo "$DIVE" "make demo unpacks the shipped dives from data/dives/ into $WS/build/dives; or set DIVE=/path/to/dive or DATASETS=/path/to/dives"
 source_ws "$ROOT/$WS"
 MODEL="$ROOT/$WS/src/can_nav/config/remus_prior_model.yaml"

@@ -1,6 +1,8 @@
 # Sourced by the entry-point scripts (demo, robustness, bench): the one place that says how a
 # script finds Debian's python3, enters the workspace and refuses a missing dive.
-# catkin and the ROS tools need Debian's python3 (with catkin_pkg), not whatever is first on PATH.
+# ROOT: the repository. catkin and the ROS tools need Debian's python3 (with catkin_pkg), not
+# whatever is first on PATH.
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 export PATH=/usr/bin:/bin:$PATH
 
 # source_ws WS_DIR: the workspace's environment (its setup.bash reads unset variables).

@@ -14,9 +14,8 @@ set -euo pipefail
 WS=${1:-catkin_ws}
 DATASETS=${2:?datasets folder}
 OUT=${3:-out/robustness}
-ROOT=$(cd "$(dirname "$0")/.." && pwd)
 # shellcheck source=scripts/lib.sh
-source "$ROOT/scripts/lib.sh"
+source "$(dirname "$0")/lib.sh"
 for d in lawnmower_a lawnmower_current_a undulate_s; do
   require_dive robustness "$DATASETS/$d" "make robustness unpacks the shipped dives from data/dives/; or set DATASETS=/path/to/dives"
 done

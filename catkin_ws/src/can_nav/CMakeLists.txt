@@ -5,18 +5,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  can_msgs
-  diagnostic_msgs
-  geometry_msgs
-  marine_io
-  nav_msgs
-  nodelet
-  pluginlib
-  roscpp
-  sensor_msgs
-  tf2_ros
-  visualization_msgs
-)
+  can_msgs diagnostic_msgs geometry_msgs marine_io nav_msgs nodelet pluginlib roscpp sensor_msgs
+  tf2_ros visualization_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(yaml-cpp REQUIRED)

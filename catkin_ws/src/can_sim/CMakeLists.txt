@@ -9,6 +9,8 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(yaml-cpp REQUIRED)
 find_package(Threads REQUIRED)
 
+# include/ is the core libraries' (marine_io_core_library), a function catkin_lint does not follow.
+#catkin_lint: ignore unused_include_path
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_frontseat ${PROJECT_NAME}_modem ${PROJECT_NAME}_ship
@@ -23,26 +25,22 @@ catkin_package(
 # includes ROS is in src/ros/.
 
 # The Iver3 frontseat (UVC side of Remote Helm) flying can_nav's dynamic model, on a pty.
-add_library(${PROJECT_NAME}_frontseat
-  src/core/can_nav_vehicle_model.cpp
-  src/core/frontseat_pty_server.cpp
-  src/core/frontseat_sim.cpp
-  src/core/frontseat_sim_setup.cpp
-)
-target_include_directories(${PROJECT_NAME}_frontseat PUBLIC include)
+marine_io_core_library(${PROJECT_NAME}_frontseat
+  SOURCES
+    src/core/can_nav_vehicle_model.cpp
+    src/core/frontseat_pty_server.cpp
+    src/core/frontseat_sim.cpp
+    src/core/frontseat_sim_setup.cpp
+  LINK iver3_interface_core marine_io can_nav_core can_nav_config ${YAML_CPP_LIBRARIES}
+    Threads::Threads)
 target_include_directories(${PROJECT_NAME}_frontseat SYSTEM PRIVATE ${YAML_CPP_INCLUDE_DIR})
-target_link_libraries(${PROJECT_NAME}_frontseat iver3_interface_core marine_io can_nav_core
-  can_nav_config ${YAML_CPP_LIBRARIES} Threads::Threads)
 
 # The Micro-Modems and the acoustic channel between them (no I/O: the node puts them on ptys).
-add_library(${PROJECT_NAME}_modem src/core/modem_sim.cpp)
-target_include_directories(${PROJECT_NAME}_modem PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_modem micromodem_driver_protocol)
+marine_io_core_library(${PROJECT_NAME}_modem SOURCES src/core/modem_sim.cpp
+  LINK micromodem_driver_protocol)
 
 # The ship's track and GPS (can_nav's geodetic frame).
-add_library(${PROJECT_NAME}_ship src/core/ship_track.cpp)
-target_include_directories(${PROJECT_NAME}_ship PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_ship can_nav_core)
+marine_io_core_library(${PROJECT_NAME}_ship SOURCES src/core/ship_track.cpp LINK can_nav_core)
 
 # Executables keep their rosrun names (target names are global in a catkin_make workspace).
 # The ROS ones see the catkin include dirs, privately.
@@ -62,17 +60,13 @@ add_dependencies(modem_sim ${catkin_EXPORTED_TARGETS})
 
 add_executable(sim_emit src/tools/sim_emit.cpp)
 target_link_libraries(sim_emit ${PROJECT_NAME}_modem)
-marine_io_ros_free(${PROJECT_NAME}_frontseat ${PROJECT_NAME}_modem ${PROJECT_NAME}_ship sim_emit)
+marine_io_ros_free(sim_emit)
 
 add_executable(ship_sim_node src/ros/ship_sim_node.cpp)
 target_include_directories(ship_sim_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(ship_sim_node ${PROJECT_NAME}_ship ${catkin_LIBRARIES})
 add_dependencies(ship_sim_node ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS ${PROJECT_NAME}_frontseat ${PROJECT_NAME}_modem ${PROJECT_NAME}_ship
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 install(TARGETS frontseat_sim frontseat_sim_node modem_sim ship_sim_node sim_emit
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -92,12 +86,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(${PROJECT_NAME}_test_ship_track ${PROJECT_NAME}_ship)
 
   # The frontseat's vehicle is can_nav's model: flown, checked, and run as the executable.
-  catkin_add_gtest(${PROJECT_NAME}_test_can_nav_model test/test_can_nav_model.cpp)
-  target_include_directories(${PROJECT_NAME}_test_can_nav_model SYSTEM PRIVATE
-    ${catkin_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_test_can_nav_model ${PROJECT_NAME}_frontseat
-    ${catkin_LIBRARIES} gtest_main)
-  add_dependencies(${PROJECT_NAME}_test_can_nav_model frontseat_sim)
+  marine_io_ros_gtest(${PROJECT_NAME}_test_can_nav_model test/test_can_nav_model.cpp
+    LINK ${PROJECT_NAME}_frontseat DEPENDS frontseat_sim)
   target_compile_definitions(${PROJECT_NAME}_test_can_nav_model PRIVATE
     FRONTSEAT_SIM_BIN="$<TARGET_FILE:frontseat_sim>"
     CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
@@ -109,24 +99,14 @@ if(CATKIN_ENABLE_TESTING)
 
   # The Iver3 driver's ROS interface against the simulator: nodelet in a manager, and the real
   # launch file as node and as nodelet.
-  add_rostest_gtest(${PROJECT_NAME}_test_iver3_interface test/iver3_nodelet_interface.test
-    test/test_iver3_interface.cpp)
-  target_include_directories(${PROJECT_NAME}_test_iver3_interface SYSTEM PRIVATE
-    ${catkin_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_test_iver3_interface ${catkin_LIBRARIES})
-  add_dependencies(${PROJECT_NAME}_test_iver3_interface frontseat_sim iver3_interface_nodelet
-    iver3_driver_node ${catkin_EXPORTED_TARGETS})
+  marine_io_ros_gtest(${PROJECT_NAME}_test_iver3_interface ROSTEST test/iver3_nodelet_interface.test
+    test/test_iver3_interface.cpp DEPENDS frontseat_sim iver3_interface_nodelet iver3_driver_node)
   add_rostest(test/iver3_sim_launch_nodelet.test DEPENDENCIES ${PROJECT_NAME}_test_iver3_interface)
   add_rostest(test/iver3_sim_launch_node.test DEPENDENCIES ${PROJECT_NAME}_test_iver3_interface)
 
   # Both Micro-Modem drivers (ship node, vehicle nodelet) against the modem simulator.
-  add_rostest_gtest(${PROJECT_NAME}_test_modem_e2e_pty test/modem_e2e_pty.test
-    test/test_modem_e2e_pty.cpp)
-  target_include_directories(${PROJECT_NAME}_test_modem_e2e_pty SYSTEM PRIVATE
-    ${catkin_INCLUDE_DIRS})
-  target_link_libraries(${PROJECT_NAME}_test_modem_e2e_pty ${catkin_LIBRARIES})
-  add_dependencies(${PROJECT_NAME}_test_modem_e2e_pty micromodem_driver_nodelet micromodem_node
-    modem_sim ${catkin_EXPORTED_TARGETS})
+  marine_io_ros_gtest(${PROJECT_NAME}_test_modem_e2e_pty ROSTEST test/modem_e2e_pty.test
+    test/test_modem_e2e_pty.cpp DEPENDS micromodem_driver_nodelet micromodem_node modem_sim)
 
   # Interop with WHOI pyacomms (PyPI acomms 3.1.1) in a virtualenv kept in the build tree: the
   # simulated modems' sentences, parsed by pyacomms and by micromodem_driver's decode_log.

@@ -13,6 +13,8 @@ find_package(Threads REQUIRED)
 add_message_files(FILES FrontseatStatus.msg)
 generate_messages(DEPENDENCIES std_msgs)
 
+# include/ is the core libraries' (marine_io_core_library), a function catkin_lint does not follow.
+#catkin_lint: ignore unused_include_path
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
@@ -30,34 +32,21 @@ set_directory_properties(PROPERTIES INCLUDE_DIRECTORIES "")
 # calibration conversions and the driver thread. Framing, transports and the line link are
 # marine_io's. It gets only include/ and yaml-cpp (no catkin include dirs), so a stray ROS
 # include fails to compile here, on top of scripts/lint.sh layering.
-add_library(${PROJECT_NAME}_core
-  src/core/conversions.cpp
-  src/driver/frontseat_driver.cpp
-  src/protocol/frontseat_link.cpp
-  src/protocol/helm_safety.cpp
-  src/protocol/json.cpp
-  src/protocol/messages.cpp
-  src/protocol/uvc_log.cpp
-)
-target_include_directories(${PROJECT_NAME}_core PUBLIC include)
+marine_io_core_library(${PROJECT_NAME}_core
+  SOURCES
+    src/core/conversions.cpp
+    src/driver/frontseat_driver.cpp
+    src/protocol/frontseat_link.cpp
+    src/protocol/helm_safety.cpp
+    src/protocol/json.cpp
+    src/protocol/messages.cpp
+    src/protocol/uvc_log.cpp
+  LINK marine_io ${YAML_CPP_LIBRARIES} Threads::Threads)
 target_include_directories(${PROJECT_NAME}_core SYSTEM PUBLIC ${YAML_CPP_INCLUDE_DIR})
-target_link_libraries(${PROJECT_NAME}_core marine_io ${YAML_CPP_LIBRARIES}
-  Threads::Threads)
-marine_io_ros_free(${PROJECT_NAME}_core)
 
 # ROS glue shared by the nodelet and the node: message conversions and Iver3DriverRos.
-add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/iver3_driver_ros.cpp)
-target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-add_dependencies(${PROJECT_NAME}_ros ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_core ${catkin_LIBRARIES})
-
-add_library(${PROJECT_NAME}_nodelet src/ros/nodelet.cpp)
-target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-
-add_executable(iver3_driver_node src/ros/node.cpp)
-target_include_directories(iver3_driver_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(iver3_driver_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
+marine_io_ros_glue(NODE iver3_driver_node
+  SOURCES src/ros/conversions.cpp src/ros/iver3_driver_ros.cpp LINK ${PROJECT_NAME}_core)
 
 # Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
 add_executable(${PROJECT_NAME}_decode_log src/tools/decode_log.cpp)
@@ -65,12 +54,7 @@ set_target_properties(${PROJECT_NAME}_decode_log PROPERTIES OUTPUT_NAME decode_l
 target_link_libraries(${PROJECT_NAME}_decode_log ${PROJECT_NAME}_core)
 marine_io_ros_free(${PROJECT_NAME}_decode_log)
 
-install(TARGETS ${PROJECT_NAME}_core ${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
-install(TARGETS iver3_driver_node ${PROJECT_NAME}_decode_log
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS ${PROJECT_NAME}_decode_log RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -90,9 +74,7 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
 
   # The ROS message conversions (no roscore needed).
-  catkin_add_gtest(test_ros_conversions test/test_ros_conversions.cpp)
-  target_include_directories(test_ros_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_ros_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES} gtest_main)
+  marine_io_ros_gtest(test_ros_conversions test/test_ros_conversions.cpp LINK ${PROJECT_NAME}_ros)
   target_compile_definitions(test_ros_conversions PRIVATE CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config")
 
   catkin_add_gtest(test_decode_log test/test_decode_log.cpp)

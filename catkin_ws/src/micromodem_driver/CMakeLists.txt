@@ -5,17 +5,11 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(catkin REQUIRED COMPONENTS
-  can_msgs
-  diagnostic_msgs
-  marine_io
-  nodelet
-  pluginlib
-  roscpp
-  sensor_msgs
-  std_msgs
-)
+  can_msgs diagnostic_msgs marine_io nodelet pluginlib roscpp sensor_msgs std_msgs)
 find_package(Threads REQUIRED)
 
+# include/ is the core libraries' (marine_io_core_library), a function catkin_lint does not follow.
+#catkin_lint: ignore unused_include_path
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_protocol ${PROJECT_NAME}_driver
@@ -24,27 +18,22 @@ catkin_package(
 
 # ROS-free libraries get only include/ (no catkin include dirs), so a stray ROS include fails
 # to compile here, on top of the CI grep.
-add_library(${PROJECT_NAME}_protocol
-  src/protocol/can_packet.cpp
-  src/protocol/clock_sync.cpp
-  src/protocol/decode.cpp
-  src/protocol/modem_engine.cpp
-  src/protocol/nmea.cpp
-  src/protocol/owtt.cpp
-  src/protocol/sentences.cpp
-  src/protocol/tdma.cpp
-  src/protocol/time_util.cpp
-)
-target_include_directories(${PROJECT_NAME}_protocol PUBLIC include)
-# marine_io's ROS-free library only (its include dir carries no ROS headers).
-target_link_libraries(${PROJECT_NAME}_protocol marine_io Threads::Threads)
-marine_io_ros_free(${PROJECT_NAME}_protocol)
+marine_io_core_library(${PROJECT_NAME}_protocol
+  SOURCES
+    src/protocol/can_packet.cpp
+    src/protocol/clock_sync.cpp
+    src/protocol/decode.cpp
+    src/protocol/modem_engine.cpp
+    src/protocol/nmea.cpp
+    src/protocol/owtt.cpp
+    src/protocol/sentences.cpp
+    src/protocol/tdma.cpp
+    src/protocol/time_util.cpp
+  LINK marine_io Threads::Threads)
 
 # The ROS-free driver: transport, link, TDMA runner and clock threads around the engine.
-add_library(${PROJECT_NAME}_driver src/driver/modem_driver.cpp)
-target_include_directories(${PROJECT_NAME}_driver PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_driver ${PROJECT_NAME}_protocol marine_io Threads::Threads)
-marine_io_ros_free(${PROJECT_NAME}_driver)
+marine_io_core_library(${PROJECT_NAME}_driver SOURCES src/driver/modem_driver.cpp
+  LINK ${PROJECT_NAME}_protocol marine_io Threads::Threads)
 
 # Target names are global in a catkin_make workspace: prefix them, keep the rosrun name.
 add_executable(${PROJECT_NAME}_decode_log src/tools/decode_log.cpp)
@@ -53,36 +42,17 @@ target_link_libraries(${PROJECT_NAME}_decode_log ${PROJECT_NAME}_protocol)
 marine_io_ros_free(${PROJECT_NAME}_decode_log)
 
 # ROS glue: conversions + ModemDriverRos, wrapped by the nodelet and the node.
-add_library(${PROJECT_NAME}_ros src/ros/conversions.cpp src/ros/modem_driver_ros.cpp)
-target_include_directories(${PROJECT_NAME}_ros SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_ros ${PROJECT_NAME}_driver marine_io_ros ${catkin_LIBRARIES})
-add_dependencies(${PROJECT_NAME}_ros ${catkin_EXPORTED_TARGETS})
+marine_io_ros_glue(NODE micromodem_node
+  SOURCES src/ros/conversions.cpp src/ros/modem_driver_ros.cpp LINK ${PROJECT_NAME}_driver)
 
-add_library(${PROJECT_NAME}_nodelet src/ros/nodelet.cpp)
-target_include_directories(${PROJECT_NAME}_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-
-add_executable(micromodem_node src/ros/node.cpp)
-target_include_directories(micromodem_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(micromodem_node ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
-
-install(TARGETS
-  ${PROJECT_NAME}_decode_log
-  ${PROJECT_NAME}_driver
-  ${PROJECT_NAME}_nodelet
-  ${PROJECT_NAME}_protocol
-  ${PROJECT_NAME}_ros
-  micromodem_node
-  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
-  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
-)
+install(TARGETS ${PROJECT_NAME}_decode_log RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(roslaunch REQUIRED)
+  roslaunch_add_file_check(launch)
   find_package(rostest REQUIRED)
 
   catkin_add_gtest(test_protocol
@@ -104,11 +74,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_modem_driver PRIVATE MM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   marine_io_ros_free(test_modem_driver)
 
-  catkin_add_gtest(test_modem_conversions test/test_conversions.cpp)
-  target_include_directories(test_modem_conversions SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  target_link_libraries(test_modem_conversions ${PROJECT_NAME}_ros ${catkin_LIBRARIES} gtest_main)
+  marine_io_ros_gtest(test_modem_conversions test/test_conversions.cpp LINK ${PROJECT_NAME}_ros)
 
-  roslaunch_add_file_check(launch)
 
   add_rostest_gtest(test_replay_nodelet test/replay_nodelet.test test/test_replay_nodelet.cpp)
   target_include_directories(test_replay_nodelet SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

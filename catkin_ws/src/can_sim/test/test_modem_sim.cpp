@@ -54,6 +54,13 @@ struct EngineChain {
   }
 };
 
+// A simulated modem with its id and the defaults otherwise.
+ms::SimModemConfig modem(int id) {
+  ms::SimModemConfig c;
+  c.id = id;
+  return c;
+}
+
 }  // namespace
 
 TEST(SimChannel, GeometryAndRangeRateSign) {
@@ -73,10 +80,8 @@ TEST(SimChannel, GeometryAndRangeRateSign) {
 // Ship engine -> virtual modems + channel -> vehicle engine, in simulated time over one paper
 // Table 2 cycle. Deterministic: no ptys, no wall clock.
 TEST(SimChain, Table2CycleGivesThreeRangesMatchingGeometry) {
-  ms::SimModemConfig sc;
-  sc.id = 1;
-  ms::SimModemConfig vc;
-  vc.id = 2;
+  ms::SimModemConfig sc = modem(1);
+  ms::SimModemConfig vc = modem(2);
   ms::ChannelParams ch;
   ch.range_noise_sd_m = 1.0;
   ch.seed = 42;
@@ -119,10 +124,8 @@ TEST(SimChain, Table2CycleGivesThreeRangesMatchingGeometry) {
 }
 
 TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
-  ms::SimModemConfig sc;
-  sc.id = 1;
-  ms::SimModemConfig vc;
-  vc.id = 2;
+  ms::SimModemConfig sc = modem(1);
+  ms::SimModemConfig vc = modem(2);
   vc.clock_mode = 2;          // PPS-synced, UTC bad ...
   vc.clock_offset_s = -17.0;  // ... and 17 s wrong
   vc.cst_version = 0;
@@ -150,11 +153,9 @@ TEST(SimChain, PpsOnlyClockWithWrongSecondsBeyondOneSecond) {
 }
 
 TEST(SimChannel, PacketLossAndMaxRange) {
-  ms::SimModemConfig a;
-  a.id = 1;
+  ms::SimModemConfig a = modem(1);
   a.snv = false;
-  ms::SimModemConfig b;
-  b.id = 2;
+  ms::SimModemConfig b = modem(2);
   ms::ChannelParams ch;
   ch.loss_probability = 0.5;
   ch.seed = 3;

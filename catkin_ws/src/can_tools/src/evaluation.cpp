@@ -209,14 +209,7 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   r.ship_manoeuvres = nav.shipManoeuvres();
   r.ship_manoeuvre_refilters = nav.shipManoeuvreRefilters();
   r.diverged = nav.diverged();
-  const nc::Estimate e = nav.estimate();
-  r.final_heading_bias = e.heading_bias;
-  r.final_heading_bias_sigma = e.heading_bias_sigma;
-  r.final_current = e.current;
-  r.final_range_scale = e.range_scale;
-  r.final_range_scale_sigma = e.range_scale_sigma;
-  r.final_range_bias = e.range_bias;
-  r.final_range_bias_sigma = e.range_bias_sigma;
+  r.final_estimate = nav.estimate();
   *result = std::move(r);
   return true;
 }
@@ -263,13 +256,13 @@ bool scoreRun(const Dive& dive, const RunResult& run, double surface_depth, Metr
   out.inside_3sigma = inside / n;
   out.nees_mean = nees / n;
   out.range_nis_mean = rangeNis(run).mean;
-  out.heading_bias_deg = run.final_heading_bias * nc::kRadToDeg;
+  out.heading_bias_deg = run.final_estimate.heading_bias * nc::kRadToDeg;
   double cn, ce;
   const double t_last = run.rows.back().t;
   if (run.estimator == "can_dyn" || run.estimator == "can_dyn_dvl") {
     if (interpolate(truth, "current_n_mps", t_last, &cn) &&
         interpolate(truth, "current_e_mps", t_last, &ce)) {
-      out.current_error_final = (run.final_current - Eigen::Vector2d(cn, ce)).norm();
+      out.current_error_final = (run.final_estimate.current - Eigen::Vector2d(cn, ce)).norm();
     }
   }
   // The vehicle's own dead reckoning, when the dive has it: the DR baseline.
@@ -465,14 +458,15 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
          << m->diff_to_vehicle_dr_aligned_rms << ",\n";
     }
   }
-  js << "  \"heading_bias_deg\": " << run.final_heading_bias * nc::kRadToDeg << ",\n";
-  js << "  \"heading_bias_sigma_deg\": " << run.final_heading_bias_sigma * nc::kRadToDeg << ",\n";
-  js << "  \"current_n_mps\": " << run.final_current(0) << ",\n";
-  js << "  \"current_e_mps\": " << run.final_current(1) << ",\n";
-  js << "  \"range_scale\": " << run.final_range_scale << ",\n";
-  js << "  \"range_scale_sigma\": " << run.final_range_scale_sigma << ",\n";
-  js << "  \"range_bias_m\": " << run.final_range_bias << ",\n";
-  js << "  \"range_bias_sigma_m\": " << run.final_range_bias_sigma << ",\n";
+  js << "  \"heading_bias_deg\": " << run.final_estimate.heading_bias * nc::kRadToDeg << ",\n";
+  js << "  \"heading_bias_sigma_deg\": " << run.final_estimate.heading_bias_sigma * nc::kRadToDeg
+     << ",\n";
+  js << "  \"current_n_mps\": " << run.final_estimate.current(0) << ",\n";
+  js << "  \"current_e_mps\": " << run.final_estimate.current(1) << ",\n";
+  js << "  \"range_scale\": " << run.final_estimate.range_scale << ",\n";
+  js << "  \"range_scale_sigma\": " << run.final_estimate.range_scale_sigma << ",\n";
+  js << "  \"range_bias_m\": " << run.final_estimate.range_bias << ",\n";
+  js << "  \"range_bias_sigma_m\": " << run.final_estimate.range_bias_sigma << ",\n";
   const RangeNis nis = rangeNis(run);
   js << "  \"range_nis_mean\": " << nis.mean << ",\n";
   js << "  \"range_nis_mean_accepted\": " << nis.mean_accepted << ",\n";
@@ -515,8 +509,8 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
       md << "| vehicle DR XY RMSE (m) | " << std::setprecision(2) << m->vehicle_dr_xy_rmse
          << " |\n";
   }
-  md << "| heading bias (deg) | " << std::setprecision(2) << run.final_heading_bias * nc::kRadToDeg
-     << " |\n";
+  md << "| heading bias (deg) | " << std::setprecision(2)
+     << run.final_estimate.heading_bias * nc::kRadToDeg << " |\n";
   md << "| mean range NIS, " << nis.tested << " ranges tested (1 when consistent) | "
      << std::setprecision(2) << nis.mean << " |\n";
   md << "| mean range NIS, accepted only | " << nis.mean_accepted << " |\n";

@@ -5,6 +5,7 @@
 
 #include <fstream>
 #include <string>
+#include <tuple>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -16,25 +17,10 @@ using namespace can_tools;
 
 namespace {
 
+// An estimate at (n, e) with covariance [vn cne; cne ve]; lat/lon/depth unused here.
 EstimateRow row(double t, double n, double e, double vn, double ve, double cne) {
   EstimateRow r;
-  r.t = t;
-  r.north_m = n;
-  r.east_m = e;
-  r.var_n = vn;
-  r.var_e = ve;
-  r.cov_ne = cne;
-  return r;
-}
-
-InnovationRow innovation(double t, const std::string& sensor, bool accepted,
-                         const std::string& reason, double nis) {
-  InnovationRow r;
-  r.t = t;
-  r.sensor = sensor;
-  r.accepted = accepted;
-  r.reason = reason;
-  r.nis = nis;
+  std::tie(r.t, r.north_m, r.east_m, r.var_n, r.var_e, r.cov_ne) = std::tie(t, n, e, vn, ve, cne);
   return r;
 }
 
@@ -59,12 +45,12 @@ RunResult handMadeRun() {
       row(7.5, 50.0, 0.0, 1.0, 1.0, 0.0),  // at the surface: not scored
   };
   run.innovations = {
-      innovation(1.5, "range", true, "", 0.5),
-      innovation(2.5, "range", true, "", 1.5),
-      innovation(3.5, "range", false, "gate", 40.0),
-      innovation(4.5, "range", false, "numerical", 0.0),  // never tested: not counted
-      innovation(4.6, "range_rate", true, "", 3.0),       // another sensor
-      innovation(5.5, "vehicle_gps", false, "gate", 99.0),
+      InnovationRow{1.5, "range", true, "", 0.5},
+      InnovationRow{2.5, "range", true, "", 1.5},
+      InnovationRow{3.5, "range", false, "gate", 40.0},
+      InnovationRow{4.5, "range", false, "numerical", 0.0},  // never tested: not counted
+      InnovationRow{4.6, "range_rate", true, "", 3.0},       // another sensor
+      InnovationRow{5.5, "vehicle_gps", false, "gate", 99.0},
   };
   return run;
 }

@@ -46,16 +46,6 @@ EstimateRow offset(double t, double dn, double de, double du, double dv, double 
   return r;
 }
 
-InnovationRow innovation(const std::string& sensor, bool accepted, const std::string& reason,
-                         double nis) {
-  InnovationRow r;
-  r.sensor = sensor;
-  r.accepted = accepted;
-  r.reason = reason;
-  r.nis = nis;
-  return r;
-}
-
 RunResult handMadeRun() {
   RunResult run;
   run.estimator = "can_dyn";
@@ -76,11 +66,14 @@ RunResult handMadeRun() {
       offset(7.5, 50, 0, 5, 5, 1, 1, 0),
   };
   // Current estimated at the end (t = 7.5, truth (0.075, 0.05)): off by (0.03, -0.04), 0.05.
-  run.final_current = Eigen::Vector2d(0.105, 0.01);
+  run.final_estimate.current = Eigen::Vector2d(0.105, 0.01);
   run.innovations = {
-      innovation("range", true, "", 0.2),      innovation("range", true, "", 1.8),
-      innovation("range", false, "gate", 7.0), innovation("range", false, "no_ship_fix", 0.0),
-      innovation("range_rate", true, "", 5.0), innovation("ship_gps", false, "gate", 30.0),
+      InnovationRow{0.0, "range", true, "", 0.2},
+      InnovationRow{0.0, "range", true, "", 1.8},
+      InnovationRow{0.0, "range", false, "gate", 7.0},
+      InnovationRow{0.0, "range", false, "no_ship_fix", 0.0},
+      InnovationRow{0.0, "range_rate", true, "", 5.0},
+      InnovationRow{0.0, "ship_gps", false, "gate", 30.0},
   };
   return run;
 }

@@ -138,7 +138,7 @@ TEST(Workflow, ModelFromLawnmowerANavigatesAllThreeDivesHonestly) {
   std::string err;
   ASSERT_TRUE(readDive(benchmarkDive("lawnmower_current_a"), true, &current_dvl, &err)) << err;
   OpenLoopOptions ol;
-  ol.current = c.run.final_current;
+  ol.current = c.run.final_estimate.current;
   OpenLoopResult r;
   ASSERT_TRUE(openLoopPrediction(current_dvl, id.model, ol, &r, &err)) << err;
   std::printf("lawnmower_current_a open-loop: surge %.4f m/s over %d windows\n", r.surge_rmse,
@@ -183,14 +183,14 @@ TEST(Workflow, ASoundSpeedOnePercentOffIsFoundAndStaysHonest) {
           "%s: RMSE %.2f m (%.2f x), inside 3-sigma %.1f %%, mean NEES %.2f, scale %.4f "
           "+- %.4f\n",
           label.c_str(), n.metrics.xy_rmse, n.metrics.xy_rmse / right.metrics.xy_rmse,
-          100.0 * n.metrics.inside_3sigma, n.metrics.nees_mean, n.run.final_range_scale,
-          n.run.final_range_scale_sigma);
+          100.0 * n.metrics.inside_3sigma, n.metrics.nees_mean, n.run.final_estimate.range_scale,
+          n.run.final_estimate.range_scale_sigma);
       EXPECT_GE(n.metrics.inside_3sigma, 0.95) << label;
       EXPECT_GE(n.metrics.nees_mean, 0.5) << label;
       EXPECT_LE(n.metrics.nees_mean, 3.0) << label;
       EXPECT_LE(n.metrics.xy_rmse, 1.25 * right.metrics.xy_rmse) << label;
       // Its sign at least: told too fast a speed, the ranges read long (s > 0).
-      EXPECT_GT(std::atof(percent) * n.run.final_range_scale, 0.0) << label;
+      EXPECT_GT(std::atof(percent) * n.run.final_estimate.range_scale, 0.0) << label;
     }
   }
 }

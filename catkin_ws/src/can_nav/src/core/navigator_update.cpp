@@ -264,9 +264,9 @@ void Navigator::processRange(const RangeMeasurement& measured) {
   // One launch, one range: unless its range-rate waits for it, nothing uses this clone again,
   // so marginalize it now rather than at clone_max_age. Dropping a Gaussian's rows and columns
   // is exact, and until then every prediction and update carried its 4 rows through P, a
-  // large share of the run's work (docs/can_nav_realtime.md). A second range of the same launch (a duplicate) gets an
-  // extrapolated clone, as an off-schedule one does, unless a waiting range-rate still holds
-  // the real one. A late range re-filters from a checkpoint that still holds it.
+  // large share of the run's work (docs/can_nav_realtime.md). A second range of the same launch (a
+  // duplicate) gets an extrapolated clone, as an off-schedule one does, unless a waiting range-rate
+  // still holds the real one. A late range re-filters from a checkpoint that still holds it.
   releaseClone(clones_[static_cast<size_t>(ci)].id);
   current_ = given;
 }

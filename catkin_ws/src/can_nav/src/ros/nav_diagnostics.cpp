@@ -2,6 +2,7 @@
 
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 #include <marine_io/ros/diagnostics.h>
 
@@ -20,15 +21,25 @@ diagnostic_msgs::DiagnosticStatus filterDiagnostics(const FilterReport& r) {
   }
   filter.add("estimator", r.estimator);
   filter.add("filter_time", r.filter_time);
-  filter.add("ranges_used", r.ranges_used);
-  filter.add("ranges_rejected", r.ranges_rejected);
-  filter.add("ranges_fused_late", r.ranges_fused_late);
-  // Inputs of any kind that came after later-stamped ones and were re-filtered in time order.
-  filter.add("inputs_refiltered", r.inputs_refiltered);
-  // Turns, starts and stops of the ship its fixes showed; each re-filters up to max_input_delay.
-  filter.add("ship_manoeuvres", r.ship_manoeuvres);
-  // A TOA whose whole second came from a wrong host clock: moved back to its real TOA.
-  filter.add("clock_second_repairs", r.clock_second_repairs);
+  // Counters, in full. inputs_refiltered: inputs of any kind that came after later-stamped ones
+  // and were re-filtered in time order. ship_manoeuvres: turns, starts and stops of the ship its
+  // fixes showed, each re-filtering up to max_input_delay. clock_second_repairs: TOAs whose whole
+  // second came from a wrong host clock, moved back to their real TOA. *_skipped: outputs and
+  // markers not published because they were not finite.
+  const std::pair<const char*, uint64_t> counters[] = {
+      {"ranges_used", r.ranges_used},
+      {"ranges_rejected", r.ranges_rejected},
+      {"ranges_fused_late", r.ranges_fused_late},
+      {"inputs_refiltered", r.inputs_refiltered},
+      {"ship_manoeuvres", r.ship_manoeuvres},
+      {"clock_second_repairs", r.clock_second_repairs},
+      {"resets", r.resets},
+      {"nan_outputs_skipped", r.nan_outputs},
+      {"queue_dropped", r.queue_dropped},
+      {"nan_markers_skipped", r.nan_markers},
+      {"range_circles_without_clone", r.range_circles_without_clone},
+  };
+  for (const auto& c : counters) filter.add(c.first, c.second);
   // How far the sound speed the ranges use seems off (0.01: ranges 1 % long), and how sure.
   filter.add("range_scale", r.range_scale);
   filter.add("range_scale_sigma", r.range_scale_sigma);
@@ -42,9 +53,6 @@ diagnostic_msgs::DiagnosticStatus filterDiagnostics(const FilterReport& r) {
     hypotheses << (i ? " " : "") << r.hypothesis_names[i] << " " << std::setprecision(3)
                << r.hypothesis_weights[i];
   filter.add("current_hypotheses", hypotheses.str());
-  filter.add("resets", r.resets);
-  filter.add("nan_outputs_skipped", r.nan_outputs);
-  filter.add("queue_dropped", r.queue_dropped);
   // Wall time from a range's arrival in the subscriber callback to the first ~odom that
   // includes it, over the last ranges.
   const double ms = 1000.0;
@@ -53,8 +61,6 @@ diagnostic_msgs::DiagnosticStatus filterDiagnostics(const FilterReport& r) {
   filter.add("range_to_odom_latency_max_ms", ms * r.latency_max);
   filter.add("range_to_odom_latency_window", r.latency_window);
   filter.add("range_to_odom_latency_count", r.latency_count);
-  filter.add("nan_markers_skipped", r.nan_markers);
-  filter.add("range_circles_without_clone", r.range_circles_without_clone);
   for (const auto& kv : r.rejections) filter.add("rejected/" + kv.first, kv.second);
   return filter.status();
 }

@@ -66,10 +66,9 @@ struct RunResult {
   double wall_s = 0.0;    ///< wall time of the run alone (s)
   double data_s = 0.0;    ///< span of the dive that was navigated (s)
   bool diverged = false;  ///< the divergence monitor's flag at the end
-  double final_heading_bias = 0.0, final_heading_bias_sigma = 0.0;  ///< (rad)
-  double final_range_scale = 0.0, final_range_scale_sigma = 0.0;    ///< (unitless)
-  double final_range_bias = 0.0, final_range_bias_sigma = 0.0;      ///< (m)
-  Eigen::Vector2d final_current = Eigen::Vector2d::Zero();          ///< (m/s)
+  /// The navigator's estimate at the end of the dive: its compass bias, current, range scale
+  /// and bias are what metrics.json and the summary report (units as can_nav::core::Estimate).
+  can_nav::core::Estimate final_estimate;
 };
 
 /// Runs the navigator over a dive. Feeds every input the variant uses, in time order.

@@ -40,14 +40,7 @@ sensor_msgs::NavSatFix fix(const ros::Time& stamp, const std::string& frame, dou
   return f;
 }
 
-// A message of type M with its header filled.
-template <class M>
-M headed(const ros::Time& stamp, const std::string& frame_id) {
-  M m;
-  m.header.stamp = stamp;
-  m.header.frame_id = frame_id;
-  return m;
-}
+using marine_io::stampedMessage;
 
 }  // namespace
 
@@ -78,7 +71,7 @@ bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& to
   try {
     const auto& a = dive.actuators;
     for (size_t i = 0; i < a.rows() && stamp(a.col("t")[i], &s); ++i) {
-      auto m = headed<can_msgs::ActuatorState>(s, "base_link");
+      auto m = stampedMessage<can_msgs::ActuatorState>(s, "base_link");
       m.fin_top = a.col("fin_top_rad")[i];  // already rad: readDive converts
       m.fin_bottom = a.col("fin_bottom_rad")[i];
       m.fin_port = a.col("fin_port_rad")[i];
@@ -89,7 +82,7 @@ bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& to
     }
     const auto& h = dive.ahrs;
     for (size_t i = 0; i < h.rows() && stamp(h.col("t")[i], &s); ++i) {
-      auto m = headed<sensor_msgs::Imu>(s, "base_link");
+      auto m = stampedMessage<sensor_msgs::Imu>(s, "base_link");
       const Eigen::Quaterniond q = cr::rpyNedToQuaternionEnu(
           h.col("roll_rad")[i], h.col("pitch_rad")[i], h.col("heading_rad")[i]);
       m.orientation.w = q.w();
@@ -104,7 +97,7 @@ bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& to
     }
     const auto& d = dive.depth;
     for (size_t i = 0; i < d.rows() && stamp(d.col("t")[i], &s); ++i) {
-      auto m = headed<can_msgs::Depth>(s, "depth_sensor");
+      auto m = stampedMessage<can_msgs::Depth>(s, "depth_sensor");
       m.depth = d.col("depth_m")[i];
       m.variance = 0.0;
       write(topics.depth, s, m);
@@ -112,7 +105,7 @@ bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& to
     if (dive.has_dvl()) {
       const auto& v = dive.dvl;
       for (size_t i = 0; i < v.rows() && stamp(v.col("t")[i], &s); ++i) {
-        auto m = headed<can_msgs::Dvl>(s, "base_link");
+        auto m = stampedMessage<can_msgs::Dvl>(s, "base_link");
         const Eigen::Vector3d flu =
             cr::frdToFlu(Eigen::Vector3d(v.col("u_mps")[i], v.col("v_mps")[i], v.col("w_mps")[i]));
         m.velocity.x = flu(0);
@@ -131,7 +124,7 @@ bool writeDiveBag(const Dive& dive, const std::string& path, const BagTopics& to
       write(topics.ship, s, fix(s, "ship_gps", sh.col("lat_deg")[i], sh.col("lon_deg")[i], 1.5));
     const auto& o = dive.owtt;
     for (size_t i = 0; i < o.rows() && stamp(o.col("toa")[i], &s); ++i) {
-      auto m = headed<can_msgs::OwttRange>(s, "modem");
+      auto m = stampedMessage<can_msgs::OwttRange>(s, "modem");
       ros::Time tol;
       if (!stamp(o.col("tol")[i], &tol)) break;
       m.tol = tol;

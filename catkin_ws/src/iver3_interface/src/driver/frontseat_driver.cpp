@@ -3,7 +3,6 @@
 #include <utility>
 #include <vector>
 
-
 namespace iver3_interface {
 namespace driver {
 

@@ -2,17 +2,10 @@
 
 #include <cmath>
 
+#include "marine_io/ros/time.h"
+
 namespace iver3_interface {
-namespace {
-// A message of type M with its header filled: every published message carries both.
-template <typename M>
-M stamped(const ros::Time& stamp, const std::string& frame_id) {
-  M m;
-  m.header.stamp = stamp;
-  m.header.frame_id = frame_id;
-  return m;
-}
-}  // namespace
+using marine_io::stampedMessage;
 
 const char* modeDescription(const std::string& m) {
   if (m == "N") return "normal (backseat set-points)";
@@ -27,7 +20,7 @@ const char* modeDescription(const std::string& m) {
 
 can_msgs::ActuatorState toActuatorState(const protocol::Osi& o, const Calibration& cal,
                                         const ros::Time& stamp, const std::string& frame_id) {
-  auto a = stamped<can_msgs::ActuatorState>(stamp, frame_id);
+  auto a = stampedMessage<can_msgs::ActuatorState>(stamp, frame_id);
   a.fin_top = finCountsToRad(cal, kFinTop, o.fins_raw[0]);
   a.fin_bottom = finCountsToRad(cal, kFinBottom, o.fins_raw[1]);
   a.fin_port = finCountsToRad(cal, kFinPort, o.fins_raw[2]);
@@ -39,7 +32,7 @@ can_msgs::ActuatorState toActuatorState(const protocol::Osi& o, const Calibratio
 
 can_msgs::Depth toDepth(const protocol::Osi& o, double variance_m2, const ros::Time& stamp,
                         const std::string& frame_id) {
-  auto d = stamped<can_msgs::Depth>(stamp, frame_id);
+  auto d = stampedMessage<can_msgs::Depth>(stamp, frame_id);
   d.depth = o.depth_m;
   d.variance = variance_m2;
   return d;
@@ -47,7 +40,7 @@ can_msgs::Depth toDepth(const protocol::Osi& o, double variance_m2, const ros::T
 
 sensor_msgs::NavSatFix toFrontseatFix(const protocol::Osi& o, const ros::Time& stamp,
                                       const std::string& frame_id) {
-  auto f = stamped<sensor_msgs::NavSatFix>(stamp, frame_id);
+  auto f = stampedMessage<sensor_msgs::NavSatFix>(stamp, frame_id);
   // STATUS_NO_FIX flags this as the UVC's own dead reckoning, not a satellite fix; the GPS fix
   // at the surface is on gps/fix with STATUS_FIX.
   f.status.status = sensor_msgs::NavSatStatus::STATUS_NO_FIX;
@@ -66,7 +59,7 @@ bool toImu(double roll_frd_rad, double pitch_frd_rad, double heading_ned_rad,
   if (!std::isfinite(q.w) || !std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z)) {
     return false;
   }
-  auto m = stamped<sensor_msgs::Imu>(stamp, frame_id);
+  auto m = stampedMessage<sensor_msgs::Imu>(stamp, frame_id);
   m.orientation.w = q.w;
   m.orientation.x = q.x;
   m.orientation.y = q.y;
@@ -81,7 +74,7 @@ bool toImu(double roll_frd_rad, double pitch_frd_rad, double heading_ned_rad,
 
 sensor_msgs::NavSatFix toGpsFix(const protocol::Gprmc& g, double sigma_m, const ros::Time& stamp,
                                 const std::string& frame_id) {
-  auto f = stamped<sensor_msgs::NavSatFix>(stamp, frame_id);
+  auto f = stampedMessage<sensor_msgs::NavSatFix>(stamp, frame_id);
   f.status.status = sensor_msgs::NavSatStatus::STATUS_FIX;
   f.status.service = sensor_msgs::NavSatStatus::SERVICE_GPS;
   f.latitude = g.lat_deg.value_or(NAN);

@@ -33,7 +33,7 @@ struct LogLine {
   };
   Kind kind = Kind::kBlank;
   std::optional<double> stamp_s;  ///< UTC epoch (s), when the record is stamped
-  std::string text;                 ///< the sentence (trimmed); the whole line for kBadStamp
+  std::string text;               ///< the sentence (trimmed); the whole line for kBadStamp
 };
 
 /** @brief Classify and split one line of a log (see the file comment for the rule). */

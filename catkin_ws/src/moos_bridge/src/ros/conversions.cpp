@@ -48,14 +48,13 @@ bool odomToCore(const nav_msgs::Odometry& msg, core::NavMotion* out) {
 }
 
 core::FilterHealth statusToCore(const can_msgs::NavStatus& msg) {
-  core::FilterHealth h;
-  h.known = true;
-  h.estimator = msg.estimator;
-  h.initialized = msg.initialized;
-  h.diverged = msg.diverged;
-  h.ranges_used = msg.ranges_used;
-  h.ranges_rejected = msg.ranges_rejected;
-  return h;
+  // The message's bools are uint8 (ROS msg bool).
+  return core::FilterHealth{true,
+                            msg.estimator,
+                            msg.initialized != 0,
+                            msg.diverged != 0,
+                            msg.ranges_used,
+                            msg.ranges_rejected};
 }
 
 can_msgs::HelmCommand setpointToHelm(const core::HelmSetpoint& sp, double max_pitch_rad) {

@@ -10,6 +10,8 @@
 
 #include <ros/time.h>
 
+#include <string>
+
 namespace marine_io {
 
 /**
@@ -25,6 +27,16 @@ bool toRosTime(double sec, ::ros::Time* t);
 /** @return @p t in seconds (the cores' time). */
 inline double toSec(const ::ros::Time& t) {
   return t.toSec();
+}
+
+/** @return a message of type M (any with a std_msgs/Header `header`) stamped @p stamp in frame
+ * @p frame_id: every message a driver or tool publishes carries both. */
+template <typename M>
+M stampedMessage(const ::ros::Time& stamp, const std::string& frame_id) {
+  M m;
+  m.header.stamp = stamp;
+  m.header.frame_id = frame_id;
+  return m;
 }
 
 }  // namespace marine_io

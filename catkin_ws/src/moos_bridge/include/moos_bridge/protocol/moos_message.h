@@ -54,12 +54,12 @@ struct MoosMessage {
   int32_t id = -1;
   std::string source;  ///< the posting client's name
   std::string source_aux;
-  std::string community;   ///< set by the DB
-  std::string key;         ///< variable name
-  double time_s = -1.0;  ///< MOOS time of the posting (s)
-  double value = -1.0;     ///< double payload
-  double value2 = -1.0;    ///< second double (timing messages: the DB's consolidation period)
-  std::string text;        ///< string or binary payload
+  std::string community;  ///< set by the DB
+  std::string key;        ///< variable name
+  double time_s = -1.0;   ///< MOOS time of the posting (s)
+  double value = -1.0;    ///< double payload
+  double value2 = -1.0;   ///< second double (timing messages: the DB's consolidation period)
+  std::string text;       ///< string or binary payload
 
   bool isDouble() const { return data_type == kDouble; }
   bool isString() const { return data_type == kString || data_type == kBinaryString; }
