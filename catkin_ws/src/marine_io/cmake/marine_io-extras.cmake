@@ -72,7 +72,7 @@ function(marine_io_ros_gtest target)
 endfunction()
 
 # marine_io_core_library(<target> SOURCES <src>... LINK <lib>...): a ROS-free library
-# (CONTRIBUTING.md 6) built one way: only its package's include/ (public) and the ROS-free LINK
+# (CONTRIBUTING.md 7) built one way: only its package's include/ (public) and the ROS-free LINK
 # targets, a ROS header refused at compile time (marine_io_ros_free), installed.
 #catkin_lint: ignore_once literal_project_name
 function(marine_io_core_library target)

@@ -77,27 +77,24 @@ int main(int argc, char** argv) {
   }
   const fs::SimConfig cfg = simulator->config();
 
-  int modem_id = 2;
-  std::string map_frame = "map", child_frame = "sim_base_link";
   // Keys renamed to the unit-suffix convention (CONTRIBUTING.md) are read under their old names
   // too, with a warning naming the new one.
-  const std::string log = "frontseat_sim_node";
-  const double period_s = marine_io::optionalParam<double>(
-      pnh, marine_io::Renamed{"truth_period_s", "truth_rate", marine_io::hertzToPeriod}, 0.1, log);
-  const double origin_lat = marine_io::optionalParam<double>(
-      pnh, marine_io::Renamed{"map_origin/latitude_deg", "map_origin/latitude", {}},
-      cfg.origin_lat_deg, log);
-  const double origin_lon = marine_io::optionalParam<double>(
-      pnh, marine_io::Renamed{"map_origin/longitude_deg", "map_origin/longitude", {}},
-      cfg.origin_lon_deg, log);
-  pnh.param("modem_id", modem_id, modem_id);
-  pnh.param("map_frame_id", map_frame, map_frame);
-  pnh.param("child_frame_id", child_frame, child_frame);
-  if (!(period_s >= 0.001) || !std::isfinite(period_s) || !(std::abs(origin_lat) < 90.0) ||
-      !(std::abs(origin_lon) <= 180.0) || modem_id > 127) {
-    ROS_FATAL(
-        "frontseat_sim_node: ~truth_period_s must be >= 0.001 s, ~map_origin a valid "
-        "latitude_deg/longitude_deg, ~modem_id <= 127 (<= 0: no modem fix)");
+  marine_io::ParamReader r(pnh, "frontseat_sim_node");
+  const double period_s =
+      r.renamed<double>("truth_period_s", "truth_rate", 0.1, marine_io::hertzToPeriod);
+  const double origin_lat =
+      r.renamed<double>("map_origin/latitude_deg", "map_origin/latitude", cfg.origin_lat_deg);
+  const double origin_lon =
+      r.renamed<double>("map_origin/longitude_deg", "map_origin/longitude", cfg.origin_lon_deg);
+  const int modem_id = r.optional<int>("modem_id", 2);
+  const std::string map_frame = r.optional<std::string>("map_frame_id", "map");
+  const std::string child_frame = r.optional<std::string>("child_frame_id", "sim_base_link");
+  r.check(period_s >= 0.001 && std::isfinite(period_s), "truth_period_s", "must be >= 0.001 s");
+  r.check(std::abs(origin_lat) < 90.0 && std::abs(origin_lon) <= 180.0, "map_origin",
+          "must be a valid latitude_deg/longitude_deg");
+  r.check(modem_id <= 127, "modem_id", "must be <= 127 (<= 0: no modem fix)");
+  if (!r.finish(&err)) {
+    ROS_FATAL_STREAM("frontseat_sim_node: " << err);
     return 1;
   }
   const double rate_hz = 1.0 / period_s;
