@@ -247,8 +247,8 @@ struct NavParams {
   /// the same inputs and mixed by the likelihoods of their ranges and range-rates. Fewer than
   /// two = one filter, as configured by the flags above. On a straight first leg a current, a
   /// compass bias and a surge error look alike, and one filter that must allow a current
-  /// invents one in still water (lawnmower_a: 7.7 m max, 1.1 m or less with no current state);
-  /// the bank keeps the still-water filter until the ranges say otherwise (can_nav/README.md).
+  /// invents one in still water; the bank keeps the still-water filter until the ranges say
+  /// otherwise (docs/can_nav_current_bank.md).
   /// Set by the variant: changing, steady, none for can_dyn; none otherwise. Ignored without
   /// estimate_current.
   std::vector<CurrentHypothesis> current_hypotheses;
