@@ -9,6 +9,7 @@ add_message_files(
   Depth.msg
   Dvl.msg
   HelmCommand.msg
+  ModemData.msg
   Innovation.msg
   NavStatus.msg
   OwttRange.msg
