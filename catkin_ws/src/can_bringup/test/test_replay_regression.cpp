@@ -5,7 +5,6 @@
 // RMSE must agree; what can differ is only what ROS adds (transport order, the reorder buffer,
 // output sampling).
 #include <can_msgs/NavStatus.h>
-#include <can_msgs/OwttRange.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
@@ -83,7 +82,6 @@ struct Collected {
   std::mutex mu;
   std::vector<nav_msgs::Odometry::ConstPtr> odom;
   can_msgs::NavStatus::ConstPtr status;
-  size_t owtt = 0;
   size_t non_finite = 0;
 };
 
@@ -199,12 +197,10 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
         std::lock_guard<std::mutex> l(got.mu);
         got.status = m;
       });
-  // Subscribing to a bag topic also makes `rosbag play --wait-for-subscribers` wait for us.
-  ros::Subscriber owtt_sub =
-      nh.subscribe<can_msgs::OwttRange>("/owtt", 1000, [&](const can_msgs::OwttRange::ConstPtr&) {
-        std::lock_guard<std::mutex> l(got.mu);
-        ++got.owtt;
-      });
+  // No subscription to a bag topic here: `rosbag play --wait-for-subscribers` waits for one
+  // subscriber a topic, and on /owtt this node could be that one, so the bag would start before
+  // can_nav's own link was up and its first ranges would never reach the filter (164 of 166
+  // once). can_nav subscribes to every topic of the bag, so the bag waits for it alone.
 
   std::ostringstream origin_lat, origin_lon;
   origin_lat.precision(12);
@@ -262,13 +258,12 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
   char line[1024];
   std::snprintf(
       line, sizeof(line),
-      "[replay] %s at %.1fx, %.0f s of data in %.1f s wall: %zu odometry messages, %zu ranges "
-      "seen by the test node\n"
+      "[replay] %s at %.1fx, %.0f s of data in %.1f s wall: %zu odometry messages\n"
       "[replay] XY RMSE replay %.3f m (1 Hz, %d samples; all %d samples %.3f m), offline %.3f m "
       "(%d samples), |diff| %.3f m (tolerance %.2f m)\n"
       "[replay] XY max replay %.2f m, offline %.2f m; inside 3 sigma replay %.0f %%, offline "
       "%.0f %%; ranges used replay %u, offline %zu\n",
-      dive_name.c_str(), rate, span, wall, got.odom.size(), got.owtt, m_1hz.xy_rmse, m_1hz.samples,
+      dive_name.c_str(), rate, span, wall, got.odom.size(), m_1hz.xy_rmse, m_1hz.samples,
       m_all.samples, m_all.xy_rmse, m_off.xy_rmse, m_off.samples,
       std::abs(m_1hz.xy_rmse - m_off.xy_rmse), tolerance, m_1hz.xy_max, m_off.xy_max,
       100 * m_1hz.inside_3sigma, 100 * m_off.inside_3sigma, got.status->ranges_used,
@@ -293,9 +288,7 @@ TEST(ReplayRegression, ReplayedBagMatchesTheOfflineEvaluator) {
       << "the last replayed output is " << data_end - t_last << " s before the end of the data\n"
       << summary;
   // Every range in the bag reached the filter (used or rejected, by its own count) and the same
-  // number were used. The test's own /owtt count (printed above) is not the measure: rosbag
-  // play waits for the first subscriber only, and at 20x the first ranges can go out before
-  // this node's connection is up (164 of 166 once, on a clean CI run).
+  // number were used.
   if (duration <= 0.0) {
     EXPECT_EQ(static_cast<long>(got.status->ranges_used + got.status->ranges_rejected),
               static_cast<long>(dive.owtt.rows()))
