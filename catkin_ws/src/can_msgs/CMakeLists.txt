@@ -8,6 +8,7 @@ add_message_files(
   ActuatorState.msg
   Depth.msg
   Dvl.msg
+  FleetSummary.msg
   HelmCommand.msg
   ModemData.msg
   Innovation.msg
@@ -15,6 +16,7 @@ add_message_files(
   OwttRange.msg
   RawSentence.msg
   SoundSpeedProfile.msg
+  VehicleReport.msg
 )
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 

@@ -12,7 +12,7 @@ find_package(GeographicLib REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES ${PROJECT_NAME}_protocol ${PROJECT_NAME}_core
+  LIBRARIES ${PROJECT_NAME}_protocol ${PROJECT_NAME}_core ${PROJECT_NAME}_ros
   CATKIN_DEPENDS can_msgs diagnostic_msgs marine_io nav_msgs nodelet pluginlib roscpp
     sensor_msgs std_msgs
   DEPENDS GeographicLib
