@@ -10,8 +10,8 @@ add_message_files(
   Dvl.msg
   FleetSummary.msg
   HelmCommand.msg
-  ModemData.msg
   Innovation.msg
+  ModemData.msg
   NavStatus.msg
   OwttRange.msg
   RawSentence.msg

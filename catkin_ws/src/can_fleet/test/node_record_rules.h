@@ -50,7 +50,7 @@ struct ParsedNodeRecord {
 
 /// string2NodeRecordCSP's reading (no braces in our reports, so a plain split on ',').
 inline ParsedNodeRecord parseNodeRecord(const std::string& report) {
-  static const char* kNumeric[] = {"TIME", "UTC_TIME", "X",   "Y",     "LAT",   "LON",
+  static const char* kNumeric[] = {"TIME", "UTC_TIME", "X",   "Y",       "LAT", "LON",
                                    "SPD",  "SPEED",    "HDG", "HEADING", "DEP", "DEPTH"};
   ParsedNodeRecord r;
   std::stringstream ss(report);

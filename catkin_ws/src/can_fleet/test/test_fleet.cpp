@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
-#include <GeographicLib/LocalCartesian.hpp>
 #include <can_msgs/FleetSummary.h>
 #include <can_msgs/ModemData.h>
 #include <can_msgs/NavStatus.h>
@@ -14,6 +13,7 @@
 #include <nav_msgs/Odometry.h>
 #include <sensor_msgs/NavSatFix.h>
 #include <visualization_msgs/MarkerArray.h>
+#include <GeographicLib/LocalCartesian.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -46,8 +46,8 @@ class Fleet : public ::testing::Test {
   void SetUp() override {
     odom_ = nh_.advertise<nav_msgs::Odometry>("/auv1/can_nav/odom", 10);
     status_ = nh_.advertise<can_msgs::NavStatus>("/auv1/can_nav/status", 10, true);
-    frontseat_ = nh_.advertise<iver3_interface::FrontseatStatus>("/auv1/frontseat/status", 10,
-                                                                 true);
+    frontseat_ =
+        nh_.advertise<iver3_interface::FrontseatStatus>("/auv1/frontseat/status", 10, true);
     uplink_ = nh_.advertise<can_msgs::ModemData>("/ship/modem/uplink", 50);
     subs_.push_back(nh_.subscribe<can_msgs::ModemData>(
         "/auv1/modem/uplink_payload", 10, [this](const can_msgs::ModemData::ConstPtr& m) {

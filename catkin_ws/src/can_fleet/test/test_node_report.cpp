@@ -56,8 +56,8 @@ TEST(NodeReport, EveryFieldParsesByNodeRecordRules) {
   EXPECT_NEAR(r.numbers.at("LAT"), n.lat_deg, 5e-9);
   EXPECT_NEAR(r.numbers.at("LON"), n.lon_deg, 5e-9);
   EXPECT_NEAR(r.numbers.at("TIME"), n.time_s, 5e-4);
-  for (const char* k : {"NAME", "X", "Y", "SPD", "HDG", "DEP", "LAT", "LON", "TYPE", "MODE",
-                        "TIME"}) {
+  for (const char* k :
+       {"NAME", "X", "Y", "SPD", "HDG", "DEP", "LAT", "LON", "TYPE", "MODE", "TIME"}) {
     EXPECT_NE(text.find(std::string(k) + "="), std::string::npos) << k;
   }
 }

@@ -88,8 +88,8 @@ TEST(StatusPacket, LayoutAsDocumented) {
   cf::StatusReport r;
   r.time_s = kNoon + 0.25;  // 12:00:00.250 -> 43200250 ms of the day
   r.position_valid = true;
-  r.east_m = 1.0;     // 10 steps
-  r.north_m = -0.1;   // -1 step: 0xFFFFFF
+  r.east_m = 1.0;    // 10 steps
+  r.north_m = -0.1;  // -1 step: 0xFFFFFF
   r.depth_valid = true;
   r.depth_m = -0.04;  // -2 steps: 0xFFFE
   r.heading_valid = true;
@@ -153,8 +153,8 @@ TEST(StatusPacket, RoundTripKeepsEveryField) {
 // Every value inside its range comes back within half a step.
 TEST(StatusPacket, QuantisationWithinHalfAStep) {
   std::mt19937 rng(22);
-  std::uniform_real_distribution<double> pos(-30000.0, 30000.0), sig(0.0, 600.0),
-      ang(-10.0, 10.0), dep(-600.0, 600.0), spd(0.0, 5.0), tod(0.0, 86399.999);
+  std::uniform_real_distribution<double> pos(-30000.0, 30000.0), sig(0.0, 600.0), ang(-10.0, 10.0),
+      dep(-600.0, 600.0), spd(0.0, 5.0), tod(0.0, 86399.999);
   for (int i = 0; i < 5000; ++i) {
     cf::StatusReport r = fullReport();
     r.time_s = std::floor(kNoon / 86400.0) * 86400.0 + tod(rng);
@@ -346,8 +346,8 @@ TEST(Names, RoundTripAndUnknowns) {
   EXPECT_EQ(cf::helmModeFromCode("Mp"), cf::HelmMode::kManualParking);
   EXPECT_EQ(cf::helmModeFromCode("Z"), cf::HelmMode::kOther);
   EXPECT_EQ(cf::helmModeFromCode(""), cf::HelmMode::kUnknown);
-  for (const char* c : {"N", "Sop", "Stl", "Sle", "Sfp", "Sed", "Sup", "Srp", "Snd", "Snc",
-                        "Spw", "Sti", "E", "Stf"}) {
+  for (const char* c : {"N", "Sop", "Stl", "Sle", "Sfp", "Sed", "Sup", "Srp", "Snd", "Snc", "Spw",
+                        "Sti", "E", "Stf"}) {
     EXPECT_STREQ(cf::faultCode(cf::faultFromCode(c)), c);
   }
   EXPECT_EQ(cf::faultFromCode("Sxx"), cf::kFaultOther);

@@ -34,7 +34,7 @@ TEST(TopsideMoos, NodeReportsParseAndUFldNodeCommsRelaysThem) {
   cfg.name = "can_fleet_topside_checker";
   moos_bridge::protocol::MoosClient client(cfg);
   std::mutex m;
-  std::vector<std::string> reports;                  // NODE_REPORT as posted
+  std::vector<std::string> reports;                      // NODE_REPORT as posted
   std::map<std::string, std::set<std::string>> relayed;  // NODE_REPORT_<X> -> names in it
   std::vector<std::string> relayed_text;
   client.setMailCallback([&](const std::vector<moos_bridge::protocol::MoosMessage>& mail) {

@@ -30,13 +30,13 @@ void number(std::string* out, const char* key, double v, int decimals) {
 bool formatNodeReport(const NodeReport& r, std::string* out, std::string* error) {
   for (const auto* t : {&r.name, &r.type, &r.mode}) {
     if (!textOk(*t)) {
-      *error = "NAME, TYPE and MODE must be non-empty, without ',', '=' or blanks (got '" + *t +
-               "')";
+      *error =
+          "NAME, TYPE and MODE must be non-empty, without ',', '=' or blanks (got '" + *t + "')";
       return false;
     }
   }
-  for (double v : {r.x_m, r.y_m, r.speed_mps, r.heading_deg, r.depth_m, r.lat_deg, r.lon_deg,
-                   r.time_s}) {
+  for (double v :
+       {r.x_m, r.y_m, r.speed_mps, r.heading_deg, r.depth_m, r.lat_deg, r.lon_deg, r.time_s}) {
     if (!std::isfinite(v)) {
       *error = "a number of " + r.name + "'s report is not finite";
       return false;

@@ -25,10 +25,10 @@ enum Flags : uint8_t {
 };
 
 // Byte offsets (docs/can_fleet_status_packet.md).
-constexpr std::size_t kOffTime = 4, kOffEast = 8, kOffNorth = 11, kOffMajor = 14,
-                      kOffMinor = 16, kOffOrient = 18, kOffDepth = 19, kOffHeading = 21,
-                      kOffSpeed = 23, kOffUsed = 24, kOffRejected = 25, kOffBattery = 26,
-                      kOffFault = 27, kOffSeq = 28, kOffClamped = 29, kOffCrc = 30;
+constexpr std::size_t kOffTime = 4, kOffEast = 8, kOffNorth = 11, kOffMajor = 14, kOffMinor = 16,
+                      kOffOrient = 18, kOffDepth = 19, kOffHeading = 21, kOffSpeed = 23,
+                      kOffUsed = 24, kOffRejected = 25, kOffBattery = 26, kOffFault = 27,
+                      kOffSeq = 28, kOffClamped = 29, kOffCrc = 30;
 constexpr uint32_t kMsPerDay = 86400000u;
 
 struct FaultName {
@@ -37,8 +37,8 @@ struct FaultName {
 };
 // A.4's table; the values are the wire's and never change meaning.
 constexpr FaultName kFaults[] = {
-    {"N", 0},    {"Sop", 1},  {"Stl", 2},  {"Sle", 3},  {"Sfp", 4}, {"Sed", 5},  {"Sup", 6},
-    {"Srp", 7},  {"Snd", 8},  {"Snc", 9},  {"Spw", 10}, {"Sti", 11}, {"E", 12}, {"Stf", 13},
+    {"N", 0},   {"Sop", 1}, {"Stl", 2}, {"Sle", 3},  {"Sfp", 4},  {"Sed", 5}, {"Sup", 6},
+    {"Srp", 7}, {"Snd", 8}, {"Snc", 9}, {"Spw", 10}, {"Sti", 11}, {"E", 12},  {"Stf", 13},
 };
 
 void put16(uint8_t* p, uint16_t v) {

@@ -164,8 +164,7 @@ void vehicleMarkers(const can_msgs::VehicleReport& v, int index, const std::stri
 
   Marker label = make("label", Marker::TEXT_VIEW_FACING);
   char text[96];
-  std::snprintf(text, sizeof(text), "%s %.0f s%s", v.name.c_str(), v.age,
-                v.stale ? " STALE" : "");
+  std::snprintf(text, sizeof(text), "%s %.0f s%s", v.name.c_str(), v.age, v.stale ? " STALE" : "");
   label.text = text;
   label.pose.position.z += 4.0;
   label.scale.z = 3.0;

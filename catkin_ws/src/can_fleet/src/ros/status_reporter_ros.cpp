@@ -21,8 +21,7 @@ bool loadReporterParams(const ros::NodeHandle& pnh, ReporterParams* p, std::stri
   p->map_frame = r.optional("map_frame", p->map_frame);
   p->diagnostics_period_s = r.optional("diagnostics_period_s", p->diagnostics_period_s);
   r.check(p->modem_id >= 0 && p->modem_id <= 255, "modem_id", "must be in [0, 255]");
-  r.check(p->dest_modem_id >= 0 && p->dest_modem_id <= 255, "dest_modem_id",
-          "must be in [0, 255]");
+  r.check(p->dest_modem_id >= 0 && p->dest_modem_id <= 255, "dest_modem_id", "must be in [0, 255]");
   r.check(p->period_s > 0.0, "period_s", "must be > 0");
   r.check(p->diagnostics_period_s > 0.0, "diagnostics_period_s", "must be > 0");
   return r.finish(error);

@@ -89,12 +89,12 @@ TopsideRos::TopsideRos(ros::NodeHandle nh, ros::NodeHandle pnh, const std::strin
   sub_uplink_ = nh_.subscribe("modem/uplink", 20, &TopsideRos::onUplink, this);
   summary_timer_ = nh_.createTimer(ros::Duration(p_.summary_period_s),
                                    [this](const ros::TimerEvent&) { publishSummary(); });
-  ROS_INFO_STREAM_NAMED(name_, name_ << ": " << p_.vehicles.size() << " vehicles, cycle "
-                                     << p_.cycle_s << " s, stale after " << p_.stale_cycles
-                                     << " cycles"
-                                     << (p_.moos_enabled ? ", NODE_REPORTs to MOOSDB port " +
-                                                               std::to_string(p_.moos.port)
-                                                         : std::string()));
+  ROS_INFO_STREAM_NAMED(
+      name_,
+      name_ << ": " << p_.vehicles.size() << " vehicles, cycle " << p_.cycle_s << " s, stale after "
+            << p_.stale_cycles << " cycles"
+            << (p_.moos_enabled ? ", NODE_REPORTs to MOOSDB port " + std::to_string(p_.moos.port)
+                                : std::string()));
 }
 
 TopsideRos::~TopsideRos() {
@@ -103,15 +103,15 @@ TopsideRos::~TopsideRos() {
 }
 
 void TopsideRos::onUplink(const can_msgs::ModemData::ConstPtr& msg) {
-  const double rx_s = msg->header.stamp.isZero() ? ros::Time::now().toSec()
-                                                 : msg->header.stamp.toSec();
+  const double rx_s =
+      msg->header.stamp.isZero() ? ros::Time::now().toSec() : msg->header.stamp.toSec();
   std::lock_guard<std::mutex> lk(mutex_);
   const core::UplinkOutcome o =
       tracker_->onUplink(msg->src, msg->data.data(), msg->data.size(), rx_s);
   if (o.kind == core::UplinkOutcome::kMalformed) {
     ROS_WARN_STREAM_THROTTLE_NAMED(10.0, name_,
-                                   name_ << ": uplink from modem " << msg->src << " dropped: "
-                                         << core::statusErrorName(o.error));
+                                   name_ << ": uplink from modem " << msg->src
+                                         << " dropped: " << core::statusErrorName(o.error));
   }
   if (o.kind != core::UplinkOutcome::kAccepted) return;
   const core::VehicleTrack& t = tracker_->vehicles()[o.vehicle];
@@ -195,10 +195,9 @@ void TopsideRos::publishSummary() {
     marine_io::DiagnosticBuilder d(name_ + ": " + v.name, "modem " + std::to_string(v.modem_id));
     d.level(DiagnosticStatus::OK, "reporting");
     if (stale) {
-      d.raise(DiagnosticStatus::WARN,
-              v.received ? "stale: no report for more than " +
-                               std::to_string(p_.stale_cycles) + " cycles"
-                         : "stale: never reported");
+      d.raise(DiagnosticStatus::WARN, v.received ? "stale: no report for more than " +
+                                                       std::to_string(p_.stale_cycles) + " cycles"
+                                                 : "stale: never reported");
     }
     if (v.received && v.diverged) d.raise(DiagnosticStatus::WARN, "filter diverged");
     d.add("stale", stale)

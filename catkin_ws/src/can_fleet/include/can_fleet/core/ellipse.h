@@ -20,8 +20,7 @@ struct Ellipse {
  * @return false (out unchanged) when an entry is not finite or the matrix is not positive
  *         semi-definite; an eigenvalue that rounding made slightly negative counts as 0.
  */
-bool ellipseFromCovariance(double var_east_m2, double cov_en_m2, double var_north_m2,
-                           Ellipse* out);
+bool ellipseFromCovariance(double var_east_m2, double cov_en_m2, double var_north_m2, Ellipse* out);
 
 /// The covariance (m^2, ENU) whose ellipse is @p e.
 void covarianceFromEllipse(const Ellipse& e, double* var_east_m2, double* cov_en_m2,

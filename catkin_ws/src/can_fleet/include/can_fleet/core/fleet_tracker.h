@@ -32,13 +32,13 @@ bool parseVehicleList(const std::string& text, std::vector<VehicleId>* out, std:
 /// One vehicle's state as the ship knows it.
 struct VehicleTrack {
   VehicleId id;
-  bool received = false;  ///< a report decoded at least once
-  StatusReport last;      ///< the last accepted report (time resolved against its reception)
+  bool received = false;   ///< a report decoded at least once
+  StatusReport last;       ///< the last accepted report (time resolved against its reception)
   double last_rx_s = 0.0;  ///< receiver time of the last accepted report (s)
   uint64_t packets_ok = 0;
-  uint64_t packets_bad = 0;  ///< from this vehicle's modem id but refused by the decoder
-  uint64_t duplicates = 0;   ///< the same sequence number as the last accepted: dropped
-  uint64_t missed_cycles = 0;  ///< cycles with no accepted report between two accepted ones
+  uint64_t packets_bad = 0;            ///< from this vehicle's modem id but refused by the decoder
+  uint64_t duplicates = 0;             ///< the same sequence number as the last accepted: dropped
+  uint64_t missed_cycles = 0;          ///< cycles with no accepted report between two accepted ones
   uint32_t ranges_used_since = 0;      ///< between the last two accepted reports
   uint32_t ranges_rejected_since = 0;  ///< between the last two accepted reports
   uint64_t ranges_used_total = 0;      ///< summed over accepted reports since the first

@@ -28,7 +28,7 @@ namespace core {
 struct NodeReport {
   std::string name;  ///< NAME: the vehicle's namespace (auv1, ...)
   std::string type = "UUV";
-  std::string mode;  ///< MODE: the helm state
+  std::string mode;             ///< MODE: the helm state
   double x_m = 0.0, y_m = 0.0;  ///< X, Y on the MOOS local grid (m east, m north)
   double speed_mps = 0.0;       ///< SPD (m/s)
   double heading_deg = 0.0;     ///< HDG: compass heading, clockwise from north, [0, 360) (deg)

@@ -37,8 +37,8 @@ struct NavHealth {
 
 /// The frontseat's state (iver3_interface/FrontseatStatus).
 struct FrontseatState {
-  std::string mode;   ///< UVC mode code (protocols.md A.4)
-  std::string error;  ///< UVC error/safety code
+  std::string mode;               ///< UVC mode code (protocols.md A.4)
+  std::string error;              ///< UVC error/safety code
   double battery_percent = -1.0;  ///< (%), negative when not reported
   bool backseat_commanding = false;
 };
@@ -46,7 +46,7 @@ struct FrontseatState {
 /// Counters of inputs the builder refused.
 struct BuilderCounters {
   uint64_t reports = 0;
-  uint64_t bad_estimates = 0;  ///< a non-finite position or time: ignored
+  uint64_t bad_estimates = 0;    ///< a non-finite position or time: ignored
   uint64_t bad_covariances = 0;  ///< not finite or not PSD: the estimate is kept without it
 };
 

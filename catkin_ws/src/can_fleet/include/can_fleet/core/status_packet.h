@@ -33,8 +33,8 @@ constexpr uint8_t kStatusPacketMagic = 0xC5;
 constexpr uint8_t kStatusPacketVersion = 1;
 
 /// Wire resolutions, the quantisation step of each field.
-constexpr double kPositionStepM = 0.1;        ///< east, north
-constexpr double kSigmaStepM = 0.01;          ///< ellipse semi-axes
+constexpr double kPositionStepM = 0.1;  ///< east, north
+constexpr double kSigmaStepM = 0.01;    ///< ellipse semi-axes
 constexpr double kOrientationStepRad = 3.14159265358979323846 / 256.0;
 constexpr double kDepthStepM = 0.02;
 constexpr double kHeadingStepRad = 2.0 * 3.14159265358979323846 / 65536.0;
@@ -64,15 +64,15 @@ Estimator estimatorFromName(const std::string& name);
 
 /// The frontseat (UVC) mode of $OSI field 2 (protocols.md A.4).
 enum class HelmMode : uint8_t {
-  kUnknown = 0,  ///< no frontseat status received
-  kNormal = 1,   ///< N
-  kStopped = 2,  ///< S
-  kParking = 3,  ///< P
-  kManual = 4,   ///< M
+  kUnknown = 0,        ///< no frontseat status received
+  kNormal = 1,         ///< N
+  kStopped = 2,        ///< S
+  kParking = 3,        ///< P
+  kManual = 4,         ///< M
   kManualParking = 5,  ///< mP
-  kServo = 6,    ///< A
-  kMission = 7,  ///< W
-  kOther = 15,   ///< a code not listed in A.4
+  kServo = 6,          ///< A
+  kMission = 7,        ///< W
+  kOther = 15,         ///< a code not listed in A.4
 };
 /// The UVC code of @p m ("N", ..., "mP"), "" for kUnknown, "?" for kOther.
 const char* helmModeCode(HelmMode m);
@@ -82,9 +82,9 @@ const char* helmModeName(HelmMode m);
 HelmMode helmModeFromCode(const std::string& code);
 
 /// Fault byte: the UVC error/safety code of $OSI field 8 (protocols.md A.4).
-constexpr uint8_t kFaultNone = 0;         ///< "N"
-constexpr uint8_t kFaultOther = 254;      ///< a code not listed in A.4
-constexpr uint8_t kFaultUnknown = 255;    ///< no frontseat status received
+constexpr uint8_t kFaultNone = 0;       ///< "N"
+constexpr uint8_t kFaultOther = 254;    ///< a code not listed in A.4
+constexpr uint8_t kFaultUnknown = 255;  ///< no frontseat status received
 /// The fault byte of a UVC error code ("N" -> 0, "Sop" -> 1, ..., "" -> kFaultUnknown).
 uint8_t faultFromCode(const std::string& code);
 /// The UVC code of a fault byte ("N", "Sle", ...), "" for kFaultUnknown, "?" for kFaultOther
