@@ -46,7 +46,8 @@ install(DIRECTORY launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(roslaunch REQUIRED)
-  roslaunch_add_file_check(launch)
+  # status_reporter.launch requires vehicle_name and modem_id, which have no default by design.
+  roslaunch_add_file_check(launch IGNORE_UNSET_ARGS)
 
   catkin_add_gtest(${PROJECT_NAME}_test_core test/test_status_packet.cpp test/test_ellipse.cpp
     test/test_fleet_tracker.cpp test/test_node_report.cpp test/test_status_builder.cpp)

@@ -95,8 +95,11 @@ TEST(TopsideMoos, NodeReportsParseAndUFldNodeCommsRelaysThem) {
     ros::WallDuration(0.5).sleep();
   }
   client.stop();
+  const bool relayed_all = everyone();
   std::lock_guard<std::mutex> lk(m);
-  EXPECT_TRUE(everyone()) << "relays seen: " << relayed_text.size();
+  EXPECT_TRUE(relayed_all) << "relays seen: " << relayed_text.size() << ", reports seen: "
+                           << reports.size()
+                           << (reports.empty() ? std::string() : ", last: " + reports.back());
   ASSERT_FALSE(reports.empty());
   std::set<std::string> names;
   for (const auto& text : reports) {
