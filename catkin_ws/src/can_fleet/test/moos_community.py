@@ -36,9 +36,7 @@ def main():
     work = tempfile.mkdtemp(prefix="can_fleet_moos_")
     with open(os.path.join(work, "shoreside.moos"), "w") as f:
         f.write(MISSION.format(port=port))
-    procs = [subprocess.Popen(["MOOSDB", "--moos_port=%d" % port], cwd=work)]
-    time.sleep(1.0)
-    procs.append(subprocess.Popen(["uFldNodeComms", "shoreside.moos"], cwd=work))
+    procs = []
 
     def stop(*_):
         for p in procs:
@@ -53,6 +51,13 @@ def main():
 
     signal.signal(signal.SIGINT, stop)
     signal.signal(signal.SIGTERM, stop)
+    try:
+        procs.append(subprocess.Popen(["MOOSDB", "--moos_port=%d" % port], cwd=work))
+        time.sleep(1.0)
+        procs.append(subprocess.Popen(["uFldNodeComms", "shoreside.moos"], cwd=work))
+    except OSError as e:
+        sys.stderr.write("moos_community: %s (MOOS-IvP's bin/ on PATH?)\n" % e)
+        stop()
     while all(p.poll() is None for p in procs):
         time.sleep(0.2)
     # One of them died: say which, and stop the other.
