@@ -53,6 +53,9 @@ if(CATKIN_ENABLE_TESTING)
     test/test_fleet_tracker.cpp test/test_node_report.cpp test/test_status_builder.cpp)
   target_link_libraries(${PROJECT_NAME}_test_core ${PROJECT_NAME}_core gtest_main)
 
+  marine_io_ros_gtest(${PROJECT_NAME}_test_conversions test/test_conversions.cpp
+    LINK ${PROJECT_NAME}_ros)
+
   # Both nodes against a fake uplink and fake vehicle topics.
   marine_io_ros_gtest(${PROJECT_NAME}_test_fleet ROSTEST test/fleet.test test/test_fleet.cpp
     LINK ${PROJECT_NAME}_core DEPENDS ${PROJECT_NAME}_topside ${PROJECT_NAME}_status_reporter)

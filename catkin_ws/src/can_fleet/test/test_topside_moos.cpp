@@ -97,8 +97,8 @@ TEST(TopsideMoos, NodeReportsParseAndUFldNodeCommsRelaysThem) {
   client.stop();
   const bool relayed_all = everyone();
   std::lock_guard<std::mutex> lk(m);
-  EXPECT_TRUE(relayed_all) << "relays seen: " << relayed_text.size() << ", reports seen: "
-                           << reports.size()
+  EXPECT_TRUE(relayed_all) << "relays seen: " << relayed_text.size()
+                           << ", reports seen: " << reports.size()
                            << (reports.empty() ? std::string() : ", last: " + reports.back());
   ASSERT_FALSE(reports.empty());
   std::set<std::string> names;
