@@ -8,13 +8,15 @@ add_message_files(
   ActuatorState.msg
   Depth.msg
   Dvl.msg
+  FleetSummary.msg
   HelmCommand.msg
-  ModemData.msg
   Innovation.msg
+  ModemData.msg
   NavStatus.msg
   OwttRange.msg
   RawSentence.msg
   SoundSpeedProfile.msg
+  VehicleReport.msg
 )
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
