@@ -17,7 +17,7 @@ find_package(Ceres REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}_lib ${PROJECT_NAME}_figures ${PROJECT_NAME}_identification
-    ${PROJECT_NAME}_ros
+    ${PROJECT_NAME}_ros ${PROJECT_NAME}_bound
   CATKIN_DEPENDS can_msgs can_nav rosbag sensor_msgs
   DEPENDS CERES OpenCV YAML_CPP ZLIB
 )
@@ -83,6 +83,22 @@ target_include_directories(${PROJECT_NAME}_import SYSTEM PRIVATE ${catkin_INCLUD
 target_link_libraries(${PROJECT_NAME}_import ${PROJECT_NAME}_ros ${catkin_LIBRARIES})
 add_executable(compare src/compare_main.cpp)
 target_link_libraries(compare ${PROJECT_NAME}_figures yaml-cpp)
+# The posterior Cramer-Rao bound (docs/can_tools_bound.md): ROS-free; `bound` draws with
+# can_tools_figures. Prefixed target, rosrun name `bound`.
+add_library(${PROJECT_NAME}_bound src/bound.cpp src/bound_dive.cpp src/bound_plan.cpp)
+target_link_libraries(${PROJECT_NAME}_bound PUBLIC ${PROJECT_NAME}_lib)
+target_compile_options(${PROJECT_NAME}_bound PRIVATE -Wall -Wextra)
+add_executable(${PROJECT_NAME}_bound_tool src/bound_main.cpp src/bound_figures.cpp)
+set_target_properties(${PROJECT_NAME}_bound_tool PROPERTIES OUTPUT_NAME bound)
+target_link_libraries(${PROJECT_NAME}_bound_tool ${PROJECT_NAME}_bound ${PROJECT_NAME}_figures)
+target_compile_definitions(${PROJECT_NAME}_bound_tool PRIVATE
+  CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
+marine_io_ros_free(${PROJECT_NAME}_bound ${PROJECT_NAME}_bound_tool)
+install(TARGETS ${PROJECT_NAME}_bound ${PROJECT_NAME}_bound_tool
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
 # Every target built from sources outside src/ros/ (evaluate_bag and identify read bags through
 # can_tools_ros, but their own sources are ROS-free).
 marine_io_ros_free(${PROJECT_NAME}_lib ${PROJECT_NAME}_figures ${PROJECT_NAME}_identification
@@ -144,6 +160,13 @@ if(CATKIN_ENABLE_TESTING)
     CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>"
     CAN_TOOLS_IDENTIFY="$<TARGET_FILE:identify>"
     CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
+  # The bound against closed forms, and the tool on dive folders without truth or DVL.
+  catkin_add_gtest(test_${PROJECT_NAME}_bound test/test_bound.cpp TIMEOUT 120)
+  target_link_libraries(test_${PROJECT_NAME}_bound ${PROJECT_NAME}_bound gtest_main)
+  add_dependencies(test_${PROJECT_NAME}_bound ${PROJECT_NAME}_bound_tool)
+  target_compile_definitions(test_${PROJECT_NAME}_bound PRIVATE
+    CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    CAN_TOOLS_BOUND="$<TARGET_FILE:${PROJECT_NAME}_bound_tool>")
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp TIMEOUT 300)
   target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_identification gtest_main)
