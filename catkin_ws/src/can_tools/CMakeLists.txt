@@ -88,7 +88,7 @@ target_link_libraries(compare ${PROJECT_NAME}_figures yaml-cpp)
 add_library(${PROJECT_NAME}_bound src/bound.cpp src/bound_dive.cpp src/bound_plan.cpp)
 target_link_libraries(${PROJECT_NAME}_bound PUBLIC ${PROJECT_NAME}_lib)
 target_compile_options(${PROJECT_NAME}_bound PRIVATE -Wall -Wextra)
-add_executable(${PROJECT_NAME}_bound_tool src/bound_main.cpp src/bound_figures.cpp)
+add_executable(${PROJECT_NAME}_bound_tool src/bound_figures.cpp src/bound_main.cpp)
 set_target_properties(${PROJECT_NAME}_bound_tool PROPERTIES OUTPUT_NAME bound)
 target_link_libraries(${PROJECT_NAME}_bound_tool ${PROJECT_NAME}_bound ${PROJECT_NAME}_figures)
 target_compile_definitions(${PROJECT_NAME}_bound_tool PRIVATE

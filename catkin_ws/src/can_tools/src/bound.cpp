@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -45,6 +46,8 @@ bool boundNoise(const nc::NavParams& params_in, const std::string& hypothesis, b
   n.sigma_range_rate_mps = params.sigma_range_rate;
   n.sigma_vehicle_gps_m = params.sigma_vehicle_gps;
   n.sigma_dvl_mps = params.sigma_dvl;
+  n.sigma_depth_m = params.sigma_depth;
+  n.init_depth_m = params.init_sigma_depth;
   n.init_position_m = params.init_sigma_position;
   n.init_surge_mps = params.init_sigma_surge;
   n.init_sway_mps = params.init_sigma_sway_heave;
@@ -63,13 +66,13 @@ bool boundNoise(const nc::NavParams& params_in, const std::string& hypothesis, b
   return true;
 }
 
-Eigen::Matrix2d modelDamping(const nc::VehicleModel& model, const double* att, const double* nu,
+Eigen::Matrix3d modelDamping(const nc::VehicleModel& model, const double* att, const double* nu,
                              const nc::VehicleInput& in) {
   const nc::FinAxes axes(model.geometry, in);
   nc::BodyAccelerationJacobian jac;
   nc::bodyAccelerationJacobian(model.geometry, model.coeffs.data(), att, nu, in, nullptr, axes,
                                &jac);
-  return jac.nu.topLeftCorner<2, 2>();
+  return jac.nu.topLeftCorner<3, 3>();
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -119,12 +122,12 @@ ShipBound::ShipBound(const std::vector<double>& fix_times, const BoundNoise& noi
 }
 
 ShipVariance ShipBound::at(double t, bool smoothed) const {
-  Eigen::Matrix2d P =
-      Eigen::Vector2d(noise_.init_ship_position_m * noise_.init_ship_position_m,
-                      noise_.init_ship_velocity_mps * noise_.init_ship_velocity_mps)
-          .asDiagonal();
+  Eigen::Matrix2d P = Eigen::Vector2d(noise_.init_ship_position_m * noise_.init_ship_position_m,
+                                      noise_.init_ship_velocity_mps * noise_.init_ship_velocity_mps)
+                          .asDiagonal();
   if (!t_.empty() && t >= t_.front()) {
-    const size_t k = static_cast<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
+    const size_t k =
+        static_cast<size_t>(std::upper_bound(t_.begin(), t_.end(), t) - t_.begin()) - 1;
     P = smoothed ? smoothed_[k] : filtered_[k];
     // Between fixes: predicted from the last one, which overstates a smoothed variance a little.
     if (t > t_[k]) shipPredict(noise_, t - t_[k], &P);
@@ -139,10 +142,13 @@ namespace {
 
 // State columns; -1 when absent.
 struct Layout {
-  int v = -1, c = -1, a = -1, b = -1, s = -1;
+  int v = -1, d = -1, c = -1, a = -1, b = -1, s = -1;
   int n = 2;  // position north, east first
   explicit Layout(const BoundNoise& noise) {
-    if (noise.velocity) v = take(2);
+    if (noise.velocity) {
+      v = take(3);
+      d = take(1);
+    }
     if (noise.current) c = take(2);
     if (noise.current && noise.current_rate) a = take(2);
     if (noise.heading_bias) b = take(1);
@@ -155,34 +161,47 @@ struct Layout {
   }
 };
 
+// Body FRD -> NED for the sample's attitude (Z-Y-X Euler), and its derivative by the yaw.
 struct Rotation {
-  Eigen::Matrix2d R, dR;  // body (surge, sway) -> (north, east), and its derivative by heading
-  explicit Rotation(double heading) {
-    const double c = std::cos(heading), s = std::sin(heading);
-    R << c, -s, s, c;
-    dR << -s, -c, c, -s;
+  Eigen::Matrix3d R, dR;
+  explicit Rotation(const BoundSample& x) {
+    const double cr = std::cos(x.roll_rad), sr = std::sin(x.roll_rad);
+    const double cp = std::cos(x.pitch_rad), sp = std::sin(x.pitch_rad);
+    const double cy = std::cos(x.heading_rad), sy = std::sin(x.heading_rad);
+    Eigen::Matrix3d Rz, Rzd, Ry, Rx;
+    Rz << cy, -sy, 0, sy, cy, 0, 0, 0, 1;
+    Rzd << -sy, -cy, 0, cy, -sy, 0, 0, 0, 0;
+    Ry << cp, 0, sp, 0, 1, 0, -sp, 0, cp;
+    Rx << 1, 0, 0, 0, cr, -sr, 0, sr, cr;
+    R = Rz * Ry * Rx;
+    dR = Rzd * Ry * Rx;
   }
 };
 
+Eigen::Vector3d bodyVelocity(const BoundSample& x) {
+  return Eigen::Vector3d(x.surge_mps, x.sway_mps, x.heave_mps);
+}
+
 Eigen::MatrixXd continuousF(const Layout& L, const BoundSample& x) {
   Eigen::MatrixXd F = Eigen::MatrixXd::Zero(L.n, L.n);
-  const Rotation rot(x.heading_rad);
-  const Eigen::Vector2d nu(x.surge_mps, x.sway_mps);
+  const Rotation rot(x);
   if (L.v >= 0) {
-    F.block<2, 2>(0, L.v) = rot.R;
-    F.block<2, 2>(L.v, L.v) = x.damping;
+    F.block<2, 3>(0, L.v) = rot.R.topRows<2>();
+    F.block<1, 3>(L.d, L.v) = rot.R.row(2);
+    F.block<3, 3>(L.v, L.v) = x.damping;
   }
   if (L.c >= 0) F.block<2, 2>(0, L.c).setIdentity();
   if (L.a >= 0) F.block<2, 2>(L.c, L.a).setIdentity();
   // The heading the kinematics use is the measured one less the bias.
-  if (L.b >= 0) F.block<2, 1>(0, L.b) = -rot.dR * nu;
+  if (L.b >= 0) F.block<2, 1>(0, L.b) = -(rot.dR * bodyVelocity(x)).head<2>();
   return F;
 }
 
 Eigen::VectorXd processDensity(const Layout& L, const BoundNoise& n) {
   Eigen::VectorXd q = Eigen::VectorXd::Zero(L.n);
   q.head<2>().setConstant(n.q_position * n.q_position);
-  if (L.v >= 0) q.segment<2>(L.v) << n.q_surge * n.q_surge, n.q_sway * n.q_sway;
+  if (L.v >= 0)
+    q.segment<3>(L.v) << n.q_surge * n.q_surge, n.q_sway * n.q_sway, n.q_sway * n.q_sway;
   if (L.c >= 0) q.segment<2>(L.c).setConstant(n.q_current * n.q_current);
   if (L.a >= 0) q.segment<2>(L.a).setConstant(n.q_current_rate * n.q_current_rate);
   if (L.b >= 0) q(L.b) = n.q_heading_bias * n.q_heading_bias;
@@ -193,11 +212,13 @@ Eigen::VectorXd processDensity(const Layout& L, const BoundNoise& n) {
 Eigen::MatrixXd prior(const Layout& L, const BoundNoise& n) {
   Eigen::VectorXd d = Eigen::VectorXd::Zero(L.n);
   d.head<2>().setConstant(n.init_position_m * n.init_position_m);
-  if (L.v >= 0) d.segment<2>(L.v) << n.init_surge_mps * n.init_surge_mps,
-      n.init_sway_mps * n.init_sway_mps;
+  if (L.v >= 0) {
+    d.segment<3>(L.v) << n.init_surge_mps * n.init_surge_mps, n.init_sway_mps * n.init_sway_mps,
+        n.init_sway_mps * n.init_sway_mps;
+    d(L.d) = n.init_depth_m * n.init_depth_m;
+  }
   if (L.c >= 0) d.segment<2>(L.c).setConstant(n.init_current_mps * n.init_current_mps);
-  if (L.a >= 0)
-    d.segment<2>(L.a).setConstant(n.init_current_rate_mps2 * n.init_current_rate_mps2);
+  if (L.a >= 0) d.segment<2>(L.a).setConstant(n.init_current_rate_mps2 * n.init_current_rate_mps2);
   if (L.b >= 0) d(L.b) = n.init_heading_bias_rad * n.init_heading_bias_rad;
   if (L.s >= 0) d(L.s) = n.init_range_scale * n.init_range_scale;
   return d.asDiagonal();
@@ -217,9 +238,9 @@ void discretize(const Eigen::MatrixXd& F, const Eigen::VectorXd& qc, double dt,
       Eigen::MatrixXd::Identity(n, n) + F * h + F2 * (h * h / 2.0) + F2 * F * (h * h * h / 6.0);
   const Eigen::MatrixXd Qc = qc.asDiagonal();
   const Eigen::MatrixXd FQ = F * Qc;
-  const Eigen::MatrixXd Q = Qc * h + (FQ + FQ.transpose()) * (h * h / 2.0) +
-                            (F * FQ + 2.0 * FQ * F.transpose() + FQ.transpose() * F.transpose()) *
-                                (h * h * h / 6.0);
+  const Eigen::MatrixXd Q =
+      Qc * h + (FQ + FQ.transpose()) * (h * h / 2.0) +
+      (F * FQ + 2.0 * FQ * F.transpose() + FQ.transpose() * F.transpose()) * (h * h * h / 6.0);
   for (int i = 0; i < steps; ++i) {
     *Phi = A * *Phi;
     *Qd = A * *Qd * A.transpose() + Q;
@@ -247,7 +268,7 @@ BoundSample sampleAt(const std::vector<BoundSample>& s, double t) {
   const size_t k1 = std::min<size_t>(static_cast<size_t>(it - s.begin()), s.size() - 1);
   const size_t k0 = k1 > 0 ? k1 - 1 : 0;
   BoundSample x = s[k0];
-  x.gps = x.dvl = 0;
+  x.gps = x.dvl = x.depth = 0;
   if (k1 != k0 && s[k1].t > s[k0].t) {
     const double w = std::clamp((t - s[k0].t) / (s[k1].t - s[k0].t), 0.0, 1.0);
     x.north_m += w * (s[k1].north_m - s[k0].north_m);
@@ -275,7 +296,8 @@ bool forwardPass(const BoundInput& in, const BoundNoise& noise, const ShipBound&
   ev.reserve(in.samples.size() + in.ranges.size() + in.output_times.size());
   for (size_t i = 0; i < in.samples.size(); ++i) ev.push_back({in.samples[i].t, kSample, i});
   for (size_t i = 0; i < in.ranges.size(); ++i) ev.push_back({in.ranges[i].toa, kRange, i});
-  for (size_t i = 0; i < in.output_times.size(); ++i) ev.push_back({in.output_times[i], kOutput, i});
+  for (size_t i = 0; i < in.output_times.size(); ++i)
+    ev.push_back({in.output_times[i], kOutput, i});
   std::stable_sort(ev.begin(), ev.end(), [](const Event& a, const Event& b) {
     return a.t < b.t || (a.t == b.t && a.kind > b.kind);  // updates before the row they make
   });
@@ -286,6 +308,7 @@ bool forwardPass(const BoundInput& in, const BoundNoise& noise, const ShipBound&
   const double r_rate = noise.sigma_range_rate_mps * noise.sigma_range_rate_mps;
   const double r_gps = noise.sigma_vehicle_gps_m * noise.sigma_vehicle_gps_m;
   const double r_dvl = noise.sigma_dvl_mps * noise.sigma_dvl_mps;
+  const double r_depth = noise.sigma_depth_m * noise.sigma_depth_m;
   int fused = 0, skipped = 0;
   for (size_t e = 0; e < ev.size();) {
     const double t = ev[e].t;
@@ -310,20 +333,24 @@ bool forwardPass(const BoundInput& in, const BoundNoise& noise, const ShipBound&
       }
       if (x.kind == kSample) {
         const BoundSample& s = in.samples[x.index];
-        if (s.gps > 0) {
-          for (int axis = 0; axis < 2; ++axis) {
-            Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(L.n);
-            h(axis) = 1.0;
-            updateScalar(&P, h, r_gps / s.gps);
-          }
+        Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(L.n);
+        for (int axis = 0; axis < 2 && s.gps > 0; ++axis) {
+          h.setZero();
+          h(axis) = 1.0;
+          updateScalar(&P, h, r_gps / s.gps);
+        }
+        if (s.depth > 0 && L.d >= 0) {
+          h.setZero();
+          h(L.d) = 1.0;
+          updateScalar(&P, h, r_depth / s.depth);
         }
         if (s.dvl > 0 && L.v >= 0) {
           // Body velocity over ground: the model's plus its error, plus the current in body axes.
-          const Rotation rot(s.heading_rad);
-          for (int axis = 0; axis < 2; ++axis) {
-            Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(L.n);
+          const Rotation rot(s);
+          for (int axis = 0; axis < 3; ++axis) {
+            h.setZero();
             h(L.v + axis) = 1.0;
-            if (L.c >= 0) h.segment<2>(L.c) = rot.R.col(axis).transpose();
+            if (L.c >= 0) h.segment<2>(L.c) = rot.R.block<2, 1>(0, axis).transpose();
             updateScalar(&P, h, r_dvl / s.dvl);
           }
         }
@@ -331,32 +358,36 @@ bool forwardPass(const BoundInput& in, const BoundNoise& noise, const ShipBound&
       }
       const BoundRange& r = in.ranges[x.index];
       const BoundSample v = sampleAt(in.samples, r.toa);
-      const Eigen::Vector2d dh(v.north_m - r.ship_north_m, v.east_m - r.ship_east_m);
-      const double dz = v.depth_m - r.ship_depth_m;
-      const double slant = std::sqrt(dh.squaredNorm() + dz * dz);
+      const Eigen::Vector3d d(v.north_m - r.ship_north_m, v.east_m - r.ship_east_m,
+                              v.depth_m - r.ship_depth_m);
+      const double slant = d.norm();
       if (!std::isfinite(slant) || slant < 1e-3) {
         ++skipped;
         continue;
       }
-      const Eigen::Vector2d u = dh / slant;
+      const Eigen::Vector3d u = d / slant;
       const ShipVariance sv = ship.at(r.tol, smoothed_ship);
+      const double h2 = u.head<2>().squaredNorm();  // the ship's noise is horizontal
       Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(L.n);
-      h.head<2>() = u.transpose();
+      h.head<2>() = u.head<2>().transpose();
+      if (L.d >= 0) h(L.d) = u(2);
       if (L.s >= 0) h(L.s) = slant;
-      updateScalar(&P, h, r_range + sv.position_m2 * u.squaredNorm());
+      updateScalar(&P, h, r_range + sv.position_m2 * h2);
       ++fused;
       if (!noise.range_rate || !r.has_range_rate) continue;
-      const Rotation rot(v.heading_rad);
-      const Eigen::Vector2d nu(v.surge_mps, v.sway_mps);
-      const Eigen::Vector2d v_rel = rot.R * nu - Eigen::Vector2d(r.ship_vn_mps, r.ship_ve_mps);
+      const Rotation rot(v);
+      const Eigen::Vector3d nu = bodyVelocity(v);
+      const Eigen::Vector3d v_rel = rot.R * nu - Eigen::Vector3d(r.ship_vn_mps, r.ship_ve_mps, 0.0);
       const double rate = u.dot(v_rel);
+      const Eigen::Vector3d by_position = (v_rel - u * rate) / slant;
       h.setZero();
-      h.head<2>() = ((v_rel - u * rate) / slant).transpose();
-      if (L.v >= 0) h.segment<2>(L.v) = u.transpose() * rot.R;
-      if (L.c >= 0) h.segment<2>(L.c) = u.transpose();
+      h.head<2>() = by_position.head<2>().transpose();
+      if (L.d >= 0) h(L.d) = by_position(2);
+      if (L.v >= 0) h.segment<3>(L.v) = u.transpose() * rot.R;
+      if (L.c >= 0) h.segment<2>(L.c) = u.head<2>().transpose();
       if (L.b >= 0) h(L.b) = -u.dot(rot.dR * nu);
       if (L.s >= 0 && noise.range_rate_scaled) h(L.s) = r.range_rate_mps;
-      updateScalar(&P, h, r_rate + sv.velocity_m2s2 * u.squaredNorm());
+      updateScalar(&P, h, r_rate + sv.velocity_m2s2 * h2);
     }
     if (!P.allFinite()) {
       std::ostringstream o;
@@ -383,10 +414,11 @@ bool forwardPass(const BoundInput& in, const BoundNoise& noise, const ShipBound&
 bool sortedFinite(const BoundInput& in, std::string* error) {
   for (size_t i = 0; i < in.samples.size(); ++i) {
     const BoundSample& s = in.samples[i];
-    const bool finite = std::isfinite(s.t) && std::isfinite(s.north_m) &&
-                        std::isfinite(s.east_m) && std::isfinite(s.depth_m) &&
-                        std::isfinite(s.heading_rad) && std::isfinite(s.surge_mps) &&
-                        std::isfinite(s.sway_mps) && s.damping.allFinite();
+    const bool finite = std::isfinite(s.t) && std::isfinite(s.north_m) && std::isfinite(s.east_m) &&
+                        std::isfinite(s.depth_m) && std::isfinite(s.heading_rad) &&
+                        std::isfinite(s.roll_rad) && std::isfinite(s.pitch_rad) &&
+                        std::isfinite(s.surge_mps) && std::isfinite(s.sway_mps) &&
+                        std::isfinite(s.heave_mps) && s.damping.allFinite();
     if (!finite || (i > 0 && !(s.t > in.samples[i - 1].t))) {
       std::ostringstream o;
       o << "track sample " << i << (finite ? " is not after the one before" : " is not finite");

@@ -88,6 +88,30 @@ std::vector<double> acceptedRanges(const RunResult& run) {
   return toa;
 }
 
+std::string mostProbableHypothesis(const RunResult& run) {
+  if (run.rows.empty() || run.hypotheses.size() < 2) return "";
+  const std::vector<double>& w = run.rows.back().hypothesis_weights;
+  if (w.size() != run.hypotheses.size()) return "";
+  return run.hypotheses[static_cast<size_t>(std::max_element(w.begin(), w.end()) - w.begin())];
+}
+
+bool mostProbableHypothesis(const std::string& path, std::string* name, std::string* error) {
+  Table t;
+  if (!readCsv(path, {"t"}, &t, error)) return false;
+  name->clear();
+  double best = -1.0;
+  const std::string prefix = "weight_";
+  for (const std::string& c : t.columns) {
+    if (c.rfind(prefix, 0) != 0 || t.rows() == 0) continue;
+    const double w = t.col(c).back();
+    if (w > best) {
+      best = w;
+      *name = c.substr(prefix.size());
+    }
+  }
+  return true;
+}
+
 namespace {
 
 bool contains(const std::vector<double>& sorted, double t, double tol) {
@@ -134,8 +158,7 @@ bool boundInputFromDive(const Dive& dive, const BoundTrack& track,
   const bool has_act = dive.actuators.rows() > 0;
   static const std::vector<double> kNone;
   const std::vector<double>& g_t = dive.vehicle_gps.rows() ? dive.vehicle_gps.col("t") : kNone;
-  const std::vector<double>& v_t =
-      params.use_dvl && dive.has_dvl() ? dive.dvl.col("t") : kNone;
+  const std::vector<double>& v_t = params.use_dvl && dive.has_dvl() ? dive.dvl.col("t") : kNone;
   for (size_t i = 0; i < track.t.size(); ++i) {
     BoundSample s;
     s.t = track.t[i];
@@ -144,10 +167,13 @@ bool boundInputFromDive(const Dive& dive, const BoundTrack& track,
     s.depth_m = interp(d_t, d_d, s.t);
     const size_t h = holdIndex(h_t, s.t);
     s.heading_rad = h_head[h];
+    s.roll_rad = h_roll[h];
+    s.pitch_rad = h_pitch[h];
     // The velocity over ground stands for the one through the water: the linearization point
-    // of the heading and range-rate terms only.
+    // of the heading, depth and range-rate terms only.
     s.surge_mps = track.u_mps[i];
     s.sway_mps = track.v_mps[i];
+    s.heave_mps = track.w_mps[i];
     if (params.dynamic_model && has_act) {
       const size_t a = holdIndex(dive.actuators.col("t"), s.t);
       nc::VehicleInput vin;
@@ -155,12 +181,13 @@ bool boundInputFromDive(const Dive& dive, const BoundTrack& track,
                   dive.actuators.col("fin_port_rad")[a], dive.actuators.col("fin_stbd_rad")[a]}};
       vin.prop_speed = dive.actuators.col("prop_rad_s")[a];
       const double att[3] = {h_roll[h], h_pitch[h], h_head[h]};
-      const double nu[6] = {s.surge_mps, s.sway_mps, track.w_mps[i], 0.0, 0.0, 0.0};
+      const double nu[6] = {s.surge_mps, s.sway_mps, s.heave_mps, 0.0, 0.0, 0.0};
       s.damping = modelDamping(model, att, nu, vin);
     }
     const double before = i > 0 ? track.t[i - 1] : -1e300;
     if (s.depth_m < params.surface_depth) s.gps = countIn(g_t, before, s.t);
     s.dvl = countIn(v_t, before, s.t);
+    s.depth = countIn(d_t, before, s.t);
     in.samples.push_back(s);
   }
   const double t0 = track.t.front(), t1 = track.t.back();
@@ -214,8 +241,8 @@ bool boundInputFromDive(const Dive& dive, const BoundTrack& track,
       const double e = interp(track.t, track.east_m, r.toa) - r.ship_east_m;
       const double dz = interp(d_t, d_d, r.toa) - r.ship_depth_m;
       const double slant = std::sqrt(n * n + e * e + dz * dz);
-      double var = params.sigma_range * params.sigma_range +
-                   params.sigma_ship_gps * params.sigma_ship_gps;
+      double var =
+          params.sigma_range * params.sigma_range + params.sigma_ship_gps * params.sigma_ship_gps;
       if (!track.var_north_m2.empty() && slant > 0.0) {
         var += (n * n * interp(track.t, track.var_north_m2, r.toa) +
                 e * e * interp(track.t, track.var_east_m2, r.toa)) /

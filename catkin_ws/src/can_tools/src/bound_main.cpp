@@ -62,8 +62,7 @@ bool loadParams(const std::string& estimator, const std::string& model_path,
     if (!can_nav::loadNavParams(overlay, params, error, false, &renamed)) return false;
     std::cerr << "bound: no --model: the built-in prior with its overlay " << overlay << "\n";
   }
-  if (!config_path.empty() &&
-      !can_nav::loadNavParams(config_path, params, error, false, &renamed))
+  if (!config_path.empty() && !can_nav::loadNavParams(config_path, params, error, false, &renamed))
     return false;
   for (const std::string& w : renamed) std::cerr << "bound: warning: " << w << "\n";
   *model = nc::defaultRemusModel();
@@ -90,8 +89,8 @@ int fail(const std::string& why) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string dataset, model_path, estimator = "can_dyn", config_path, track_path, hypothesis,
-                                   out, plan_vehicle, plan_ship;
+  std::string dataset, model_path, estimator = "can_dyn", config_path, track_path, hypothesis, out,
+                                   plan_vehicle, plan_ship;
   bool figures = true;
   can_tools::ReadOptions read_opt;
   can_tools::PlanOptions plan;
@@ -200,7 +199,10 @@ int main(int argc, char** argv) {
     if (!track_path.empty()) {
       if (!can_tools::readBoundTrack(track_path, &track, &err)) return fail(err);
       const std::string dir = track_path.substr(0, track_path.find_last_of('/') + 1);
-      const std::string innovations = dir + "innovations.csv";
+      const std::string innovations = dir + "innovations.csv", state = dir + "state.csv";
+      if (hypothesis.empty() && can_tools::fileExists(state) &&
+          !can_tools::mostProbableHypothesis(state, &hypothesis, &err))
+        return fail(err);
       if (can_tools::fileExists(innovations)) {
         if (!can_tools::readAcceptedRanges(innovations, &accepted, &err)) return fail(err);
         have_accepted = true;
@@ -213,6 +215,7 @@ int main(int argc, char** argv) {
       if (!can_tools::runDive(dive, params, model, 1.0, &run, &err)) return fail(err);
       track = can_tools::boundTrackFromRun(run);
       accepted = can_tools::acceptedRanges(run);
+      if (hypothesis.empty()) hypothesis = can_tools::mostProbableHypothesis(run);
       have_accepted = true;
       source = estimator + "'s own filtered run (no --track), the ranges it accepted";
     }
@@ -222,6 +225,13 @@ int main(int argc, char** argv) {
         !can_tools::boundNoise(params, hypothesis, !dive.sound_speed_profile.depth_m.empty(),
                                &noise, &err))
       return fail(err);
+    if (params.current_hypotheses.size() >= 2) {
+      std::cerr << "bound: current hypothesis: "
+                << (hypothesis.empty() ? nc::currentHypothesisName(params.current_hypotheses[0]) +
+                                             " (the bank's first: no weights beside the track)"
+                                       : hypothesis)
+                << "\n";
+    }
     std::cerr << "bound: track: " << source << "; ranges " << sel.ranges_used << " of "
               << sel.ranges_in_dive << " (" << sel.ranges_refused << " not used by the estimator, "
               << sel.ranges_outside << " outside the track)\n";
@@ -237,10 +247,10 @@ int main(int argc, char** argv) {
                              : can_tools::boundFigure(result, title, out + "/bound.png", &err);
     if (!ok) return fail("figure: " + err);
   }
-  std::printf("%s: %zu rows, RMS bound %.3f m filtering, %.3f m smoothing; %d ranges fused, %d "
-              "skipped -> %s\n",
-              title.c_str(), result.rows.size(), can_tools::boundRms(result, false),
-              can_tools::boundRms(result, true), result.ranges_fused, result.ranges_skipped,
-              out.c_str());
+  std::printf(
+      "%s: %zu rows, RMS bound %.3f m filtering, %.3f m smoothing; %d ranges fused, %d "
+      "skipped -> %s\n",
+      title.c_str(), result.rows.size(), can_tools::boundRms(result, false),
+      can_tools::boundRms(result, true), result.ranges_fused, result.ranges_skipped, out.c_str());
   return 0;
 }

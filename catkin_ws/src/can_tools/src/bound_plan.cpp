@@ -34,13 +34,13 @@ struct Path {
   Path(const std::vector<Waypoint>& wps, double default_speed) : w(wps), t(wps.size(), 0.0) {
     for (size_t k = 1; k < w.size(); ++k) {
       const double speed = w[k].speed_mps > 0.0 ? w[k].speed_mps : default_speed;
-      t[k] = t[k - 1] + std::hypot(w[k].north_m - w[k - 1].north_m,
-                                   w[k].east_m - w[k - 1].east_m) / speed;
+      t[k] = t[k - 1] +
+             std::hypot(w[k].north_m - w[k - 1].north_m, w[k].east_m - w[k - 1].east_m) / speed;
     }
   }
   // Position, the leg's heading (rad) and speed (m/s) at t; held at the last waypoint.
-  void at(double time, double default_depth, double default_speed, double* n, double* e,
-          double* d, double* heading, double* speed) const {
+  void at(double time, double default_depth, double default_speed, double* n, double* e, double* d,
+          double* heading, double* speed) const {
     size_t k = static_cast<size_t>(std::upper_bound(t.begin(), t.end(), time) - t.begin());
     k = std::clamp<size_t>(k, 1, w.size() - 1);
     const Waypoint &a = w[k - 1], &b = w[k];
@@ -150,7 +150,7 @@ bool planInput(const std::vector<Waypoint>& vehicle, const std::vector<Waypoint>
   }
   if (!(opt.speed_mps > 0.0) || !(opt.ship_speed_mps > 0.0) || !(opt.cycle_s > 0.0) ||
       !(opt.sound_speed_mps > 0.0) || !(opt.sample_period_s > 0.0) ||
-      !(opt.ship_fix_period_s > 0.0)) {
+      !(opt.ship_fix_period_s > 0.0) || !(opt.depth_period_s > 0.0)) {
     *error = "speeds, the cycle, the sound speed and the periods must be positive";
     return false;
   }
@@ -168,13 +168,12 @@ bool planInput(const std::vector<Waypoint>& vehicle, const std::vector<Waypoint>
   }
   BoundInput in;
   PlanTracks tr;
-  std::map<double, Eigen::Matrix2d> damping_by_speed;
+  std::map<double, Eigen::Matrix3d> damping_by_speed;
   for (double t = 0.0; t <= t_end + 1e-9; t += opt.sample_period_s) {
     BoundSample s;
     s.t = t;
     double speed;
-    vp.at(t, opt.depth_m, opt.speed_mps, &s.north_m, &s.east_m, &s.depth_m, &s.heading_rad,
-          &speed);
+    vp.at(t, opt.depth_m, opt.speed_mps, &s.north_m, &s.east_m, &s.depth_m, &s.heading_rad, &speed);
     s.surge_mps = speed;
     if (dynamic_model) {
       auto it = damping_by_speed.find(speed);
@@ -186,6 +185,7 @@ bool planInput(const std::vector<Waypoint>& vehicle, const std::vector<Waypoint>
       }
       s.damping = it->second;
     }
+    s.depth = static_cast<int>(std::lround(opt.sample_period_s / opt.depth_period_s));
     in.samples.push_back(s);
     in.output_times.push_back(t);
     double sn, se, sd, sh, ss;

@@ -70,8 +70,8 @@ TEST(Bound, RangesOnACircleMatchTheFisherInformation) {
   const int N = 12;
   const double radius = 100.0, depth = 30.0, ship_depth = 1.0, sigma_r = 1.0, sigma0 = 1e3;
   BoundInput in = staticVehicle(10.0 * N + 5.0, depth);
-  for (int k = 0; k < N; ++k) in.ranges.push_back(rangeFrom(5.0 + 10.0 * k, 2.0 * M_PI * k / N,
-                                                            radius, ship_depth));
+  for (int k = 0; k < N; ++k)
+    in.ranges.push_back(rangeFrom(5.0 + 10.0 * k, 2.0 * M_PI * k / N, radius, ship_depth));
   BoundNoise noise = positionOnly(sigma0);
   noise.sigma_range_m = sigma_r;
   BoundResult r;
@@ -137,7 +137,7 @@ TEST(Bound, OneBearingLeavesTheCrossAxisToThePrior) {
 TEST(Bound, DampedVelocityErrorMatchesTheIntegratedOrnsteinUhlenbeck) {
   const double T = 300.0, tau = 10.0, q_surge = 0.03, q_sway = 0.005;
   BoundInput in = staticVehicle(T, 10.0);
-  for (BoundSample& s : in.samples) s.damping = Eigen::Vector2d(-1.0 / tau, 0.0).asDiagonal();
+  for (BoundSample& s : in.samples) s.damping = Eigen::Vector3d(-1.0 / tau, 0.0, 0.0).asDiagonal();
   BoundNoise noise = positionOnly(0.0);
   noise.velocity = true;
   noise.init_surge_mps = noise.init_sway_mps = 0.0;
@@ -148,9 +148,9 @@ TEST(Bound, DampedVelocityErrorMatchesTheIntegratedOrnsteinUhlenbeck) {
   ASSERT_TRUE(can_tools::computeBound(in, noise, &r, &err)) << err;
   for (double t : {20.0, 100.0, 300.0}) {
     const auto& row = r.rows[static_cast<size_t>(t)];
-    const double ou = q_surge * q_surge * tau * tau *
-                      (t - 2.0 * tau * (1.0 - std::exp(-t / tau)) +
-                       tau / 2.0 * (1.0 - std::exp(-2.0 * t / tau)));
+    const double ou =
+        q_surge * q_surge * tau * tau *
+        (t - 2.0 * tau * (1.0 - std::exp(-t / tau)) + tau / 2.0 * (1.0 - std::exp(-2.0 * t / tau)));
     EXPECT_NEAR(row.sigma_north_m, std::sqrt(ou), 1e-3 * std::sqrt(ou)) << t;  // heading 0: north
     EXPECT_NEAR(row.sigma_east_m, q_sway * std::sqrt(t * t * t / 3.0), 1e-6) << t;
   }
@@ -190,8 +190,7 @@ TEST(Bound, ShipFilterIsTheRegressionLine) {
 TEST(Bound, SmootherBelowFilterMeetingAtTheEnd) {
   const double T = 600.0;
   BoundInput in = staticVehicle(T, 20.0);
-  for (int k = 0; k < 40; ++k)
-    in.ranges.push_back(rangeFrom(10.0 + 15.0 * k, 0.7 * k, 150.0, 1.0));
+  for (int k = 0; k < 40; ++k) in.ranges.push_back(rangeFrom(10.0 + 15.0 * k, 0.7 * k, 150.0, 1.0));
   BoundNoise noise = positionOnly(3.0);
   noise.q_position = 0.05;
   BoundResult r;
@@ -288,8 +287,8 @@ TEST(BoundTool, RefusesBadArgumentsAndBadCsv) {
   const std::string dir = tempDir("bound_bad_csv");
   std::ofstream(dir + "/v.csv") << "north_m,east_m\n0,0\n100,abc\n";
   std::ofstream(dir + "/s.csv") << "north_m,east_m\n0,50\n100,50\n";
-  ToolRun r = runBound("--plan-vehicle " + dir + "/v.csv --plan-ship " + dir + "/s.csv --out " + dir +
-                   "/out --no-figures");
+  ToolRun r = runBound("--plan-vehicle " + dir + "/v.csv --plan-ship " + dir + "/s.csv --out " +
+                       dir + "/out --no-figures");
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.stderr_text.find("v.csv: line 3: 'abc' is not a finite number"), std::string::npos)
       << r.stderr_text;
@@ -305,7 +304,7 @@ TEST(BoundTool, PlansAMission) {
   std::ofstream(dir + "/v.csv") << "north_m,east_m,depth_m\n0,0,15\n400,0,15\n400,60,15\n0,60,\n";
   std::ofstream(dir + "/s.csv") << "north_m,east_m,speed_mps\n200,-100,\n200,160,0.5\n";
   const ToolRun r = runBound("--plan-vehicle " + dir + "/v.csv --plan-ship " + dir +
-                         "/s.csv --speed 1.4 --estimator can_dyn --out " + dir + "/out");
+                             "/s.csv --speed 1.4 --estimator can_dyn --out " + dir + "/out");
   ASSERT_EQ(r.code, 0) << r.stderr_text;
   checkBoundCsv(dir + "/out/bound.csv", 500);  // 860 m at 1.4 m/s
   EXPECT_TRUE(can_tools::fileExists(dir + "/out/bound_plan.png"));
@@ -316,8 +315,8 @@ TEST(BoundTool, RunsWithoutTruthOrDvl) {
   const std::string src = benchmarkDive("lawnmower_a");
   ASSERT_TRUE(can_tools::fileExists(src + "/meta.json")) << src;
   const std::string dive = tempDir("bound_no_truth") + "/dive";
-  ASSERT_EQ(std::system(("cp -r " + src + " " + dive + " && rm -f " + dive + "/truth.csv " +
-                         dive + "/vehicle_dvl.csv " + dive + "/vehicle_dr.csv")
+  ASSERT_EQ(std::system(("cp -r " + src + " " + dive + " && rm -f " + dive + "/truth.csv " + dive +
+                         "/vehicle_dvl.csv " + dive + "/vehicle_dr.csv")
                             .c_str()),
             0);
   const std::string out = dive + "_bound";

@@ -35,6 +35,12 @@ bool readAcceptedRanges(const std::string& innovations_csv, std::vector<double>*
 /// The same from a run's innovation rows.
 std::vector<double> acceptedRanges(const RunResult& run);
 
+/// The bank's most probable current hypothesis at the end of the dive: from a run's last row,
+/// or from the weight_<name> columns of a state.csv (evaluate's). Empty when there is no bank
+/// or no weights. @return false with *error when the state.csv is malformed.
+std::string mostProbableHypothesis(const RunResult& run);
+bool mostProbableHypothesis(const std::string& state_csv, std::string* name, std::string* error);
+
 /// What boundInputFromDive took and left.
 struct BoundSelection {
   int ranges_in_dive = 0;  ///< owtt.csv rows

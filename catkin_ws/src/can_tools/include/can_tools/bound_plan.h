@@ -31,15 +31,16 @@ bool readWaypoints(const std::string& path, bool vehicle, std::vector<Waypoint>*
                    std::string* error);
 
 struct PlanOptions {
-  double depth_m = 10.0;          ///< vehicle depth where the file gives none (m)
-  double speed_mps = 1.5;         ///< vehicle speed through the water (m/s)
-  double ship_speed_mps = 1.0;    ///< (m/s)
-  double cycle_s = 30.0;          ///< TDMA cycle (s)
+  double depth_m = 10.0;                            ///< vehicle depth where the file gives none (m)
+  double speed_mps = 1.5;                           ///< vehicle speed through the water (m/s)
+  double ship_speed_mps = 1.0;                      ///< (m/s)
+  double cycle_s = 30.0;                            ///< TDMA cycle (s)
   std::vector<double> slots_s = {5.0, 10.0, 15.0};  ///< ship CAN launches within it (s)
   double sound_speed_mps = 1500.0;
-  double ship_depth_m = 1.0;      ///< ship transducer depth (m)
-  double sample_period_s = 1.0;   ///< the track's and the rows' period (s)
+  double ship_depth_m = 1.0;       ///< ship transducer depth (m)
+  double sample_period_s = 1.0;    ///< the track's and the rows' period (s)
   double ship_fix_period_s = 1.0;  ///< the ship's GPS fixes (s)
+  double depth_period_s = 0.25;    ///< the vehicle's depth readings (s)
 };
 
 /// The planned tracks, for the figure.
@@ -48,8 +49,8 @@ struct PlanTracks {
 };
 
 /// Builds the input: the vehicle at depth along its path, heading along each leg, its body
-/// velocity (speed, 0) with the model's damping at the propeller speed that holds that speed
-/// (zero damping without a dynamic model); one range per slot (TOA = TOL + slant / sound
+/// velocity (speed, 0, 0), level, with the model's damping at the propeller speed that holds that
+/// speed (zero damping without a dynamic model); one range per slot (TOA = TOL + slant / sound
 /// speed), with a range-rate when params use them. Rows every sample period, all submerged.
 bool planInput(const std::vector<Waypoint>& vehicle, const std::vector<Waypoint>& ship,
                const PlanOptions& options, const can_nav::core::VehicleModel& model,
