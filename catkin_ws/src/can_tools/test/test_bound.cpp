@@ -299,6 +299,17 @@ TEST(BoundTool, RefusesBadArgumentsAndBadCsv) {
   EXPECT_NE(r.stderr_text.find("unknown column 'heading'"), std::string::npos) << r.stderr_text;
 }
 
+TEST(BoundTool, RefusesABadTrack) {
+  const std::string dive = benchmarkDive("lawnmower_a");
+  const std::string dir = tempDir("bound_bad_track");
+  std::ofstream(dir + "/estimate.csv") << "t,north_m,east_m,depth_m,u_mps\n1513004400,0,0,1,1\n";
+  const ToolRun r = runBound("--dataset " + dive + " --track " + dir + "/estimate.csv --out " +
+                             dir + "/out --no-figures");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.stderr_text.find("estimate.csv"), std::string::npos) << r.stderr_text;
+  EXPECT_NE(r.stderr_text.find("v_mps"), std::string::npos) << r.stderr_text;
+}
+
 TEST(BoundTool, PlansAMission) {
   const std::string dir = tempDir("bound_plan");
   std::ofstream(dir + "/v.csv") << "north_m,east_m,depth_m\n0,0,15\n400,0,15\n400,60,15\n0,60,\n";
