@@ -33,6 +33,7 @@ add_library(${PROJECT_NAME}_core
   src/core/observations.cpp
   src/core/params.cpp
   src/core/process_model.cpp
+  src/core/rts_recorder.cpp
   src/core/ship_manoeuvre.cpp
   src/core/vehicle_model.cpp
   src/core/viz_geometry.cpp

@@ -71,6 +71,7 @@ int execSibling(const char* name, const char* what, char** argv) {
 int main(int argc, char** argv) {
   std::string dataset, bag, truth_dir, estimator, model_path, config_path, out;
   bool figures = true;
+  bool smooth = false;  // PROTOTYPE (issue 23): also OUT/smoothed/ from an RTS pass
   can_tools::ReadOptions read_opt;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -93,6 +94,8 @@ int main(int argc, char** argv) {
       if (!value(&config_path)) return usage("--config needs a value");
     } else if (a == "--out") {
       if (!value(&out)) return usage("--out needs a value");
+    } else if (a == "--smooth") {
+      smooth = true;
     } else if (a == "--no-figures") {
       figures = false;
     } else if (a == "--strict") {
@@ -201,10 +204,24 @@ int main(int argc, char** argv) {
   }
   params.default_ship_depth = dive.meta.ship_transducer_depth_m;
 
-  can_tools::RunResult run;
-  if (!can_tools::runDive(dive, params, model, 1.0, &run, &err)) {
+  can_tools::RunResult run, smoothed;
+  double smooth_wall_s = 0.0;
+  if (smooth
+          ? !can_tools::smoothDive(dive, params, model, 1.0, &run, &smoothed, &smooth_wall_s, &err)
+          : !can_tools::runDive(dive, params, model, 1.0, &run, &err)) {
     std::cerr << "evaluate: " << err << "\n";
     return 1;
+  }
+  if (smooth) {
+    const std::string sdir = out + "/smoothed";
+    if (!can_tools::makeDirs(sdir) ||
+        !can_tools::writeEstimateCsv(sdir + "/estimate.csv", smoothed, &err) ||
+        !can_tools::writeStateCsv(sdir + "/state.csv", smoothed, &err)) {
+      std::cerr << "evaluate: smoothed output: " << err << "\n";
+      return 1;
+    }
+    std::printf("smoother: %zu of %zu rows, backward pass %.3f s -> %s\n", smoothed.rows.size(),
+                run.rows.size(), smooth_wall_s, sdir.c_str());
   }
   if (!can_tools::makeDirs(out)) {
     std::cerr << "evaluate: cannot create " << out << "\n";

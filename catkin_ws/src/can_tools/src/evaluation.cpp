@@ -6,10 +6,13 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 
 #include "can_nav/core/geometry.h"
 #include "can_nav/core/local_frame.h"
 #include "can_nav/core/navigator_bank.h"
+#include "can_nav/core/observations.h"
+#include "can_nav/core/rts_recorder.h"
 
 namespace can_tools {
 
@@ -30,9 +33,18 @@ struct Stream {
 
 }  // namespace
 
-bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
-             double output_period, RunResult* result, std::string* error) {
+namespace {
+bool runDiveImpl(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
+                 double output_period, RunResult* result, std::vector<nc::RtsSnapshot>* rts,
+                 nc::StateLayout* rts_layout, std::string* error) {
   nc::NavigatorBank nav(params, model);
+  if (rts) {
+    if (nav.size() != 1) {
+      *error = "the smoother prototype runs one filter: set current_hypotheses: []";
+      return false;
+    }
+    nav.enableRtsRecording(output_period);
+  }
   if (!nav.configError().empty()) {
     *error = "configuration: " + nav.configError();
     return false;
@@ -210,7 +222,85 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   r.ship_manoeuvre_refilters = nav.shipManoeuvreRefilters();
   r.diverged = nav.diverged();
   r.final_estimate = nav.estimate();
+  if (rts) {
+    *rts = nav.best().rtsSnapshots();
+    *rts_layout = nav.best().layout();
+  }
   *result = std::move(r);
+  return true;
+}
+}  // namespace
+
+bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
+             double output_period, RunResult* result, std::string* error) {
+  return runDiveImpl(dive, params, model, output_period, result, nullptr, nullptr, error);
+}
+
+bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
+                double output_period, RunResult* filtered, RunResult* smoothed,
+                double* smooth_wall_s, std::string* error) {
+  std::vector<nc::RtsSnapshot> snaps;
+  nc::StateLayout L;
+  if (!runDiveImpl(dive, params, model, output_period, filtered, &snaps, &L, error)) return false;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<Eigen::VectorXd> xs;
+  std::vector<Eigen::MatrixXd> Ps;
+  if (!nc::rtsSmooth(snaps, nc::kYaw, &xs, &Ps)) {
+    *error = "smoother: a covariance could not be factored";
+    return false;
+  }
+  const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
+  RunResult s = *filtered;
+  // Rows and snapshots are both taken after each advanceTo of an initialized filter; a
+  // re-filter drops the snapshots it invalidated, so match by time.
+  std::map<long long, size_t> by_time;
+  for (size_t i = 0; i < snaps.size(); ++i) by_time[std::llround(snaps[i].t * 1000.0)] = i;
+  std::vector<EstimateRow> rows;
+  for (const EstimateRow& f : filtered->rows) {
+    const auto it = by_time.find(std::llround(f.t * 1000.0));
+    if (it == by_time.end()) continue;  // a row whose snapshot a re-filter dropped
+    const Eigen::VectorXd& x = xs[it->second];
+    const Eigen::MatrixXd& P = Ps[it->second];
+    EstimateRow row = f;
+    row.north_m = x(nc::kPosN);
+    row.east_m = x(nc::kPosE);
+    row.depth_m = x(nc::kPosD);
+    double depth_unused;
+    frame.toGeodetic(Eigen::Vector3d(row.north_m, row.east_m, 0.0), &row.lat_deg, &row.lon_deg,
+                     &depth_unused);
+    row.var_n = P(nc::kPosN, nc::kPosN);
+    row.var_e = P(nc::kPosE, nc::kPosE);
+    row.cov_ne = P(nc::kPosN, nc::kPosE);
+    const nc::Prediction vg = nc::predictDvl(x, L);
+    row.u = vg.h(0);
+    row.v = vg.h(1);
+    row.w = vg.h(2);
+    row.ship_n = x(L.ship() + nc::kShipN);
+    row.ship_e = x(L.ship() + nc::kShipE);
+    if (L.has_bias) {
+      row.heading_bias = x(L.bias());
+      row.heading_bias_sigma = std::sqrt(std::max(0.0, P(L.bias(), L.bias())));
+    }
+    if (L.has_current) {
+      row.current_n = x(nc::kCurrentN);
+      row.current_e = x(nc::kCurrentE);
+      row.current_sigma_n = std::sqrt(std::max(0.0, P(nc::kCurrentN, nc::kCurrentN)));
+      row.current_sigma_e = std::sqrt(std::max(0.0, P(nc::kCurrentE, nc::kCurrentE)));
+    }
+    if (L.has_range_scale) {
+      row.range_scale = x(L.rangeScale());
+      row.range_scale_sigma = std::sqrt(std::max(0.0, P(L.rangeScale(), L.rangeScale())));
+    }
+    if (L.has_range_bias) {
+      row.range_bias = x(L.rangeBias());
+      row.range_bias_sigma = std::sqrt(std::max(0.0, P(L.rangeBias(), L.rangeBias())));
+    }
+    rows.push_back(row);
+  }
+  s.rows = std::move(rows);
+  s.estimator = filtered->estimator + "_rts";
+  *smooth_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  *smoothed = std::move(s);
   return true;
 }
 

@@ -133,6 +133,10 @@ Navigator::Checkpoint Navigator::checkpoint(double t) const {
   c.consecutive_rejects = consecutive_rejects_;
   c.range_nis = range_nis_;
   c.rejections = rejections_;
+  if (rts_on_) {
+    c.rts = rts_;
+    c.rts.snapshots = rts_snaps_.size();
+  }
   return c;
 }
 
@@ -161,6 +165,33 @@ void Navigator::restore(const Checkpoint& c) {
   consecutive_rejects_ = c.consecutive_rejects;
   range_nis_ = c.range_nis;
   rejections_ = c.rejections;
+  if (rts_on_) {
+    // Snapshots taken after the checkpoint saw inputs that are now re-filtered: drop them; the
+    // interval restored with the filter links the last one kept to the next one taken.
+    rts_ = c.rts;
+    if (rts_snaps_.size() > c.rts.snapshots) rts_snaps_.resize(c.rts.snapshots);
+    if (!rts_snaps_.empty()) rts_snaps_.back().linked = false;
+  }
+}
+
+void Navigator::rtsSnapshot() {
+  if (!rts_on_ || !initialized_) return;
+  if (rts_.open && !rts_snaps_.empty()) {
+    RtsSnapshot& last = rts_snaps_.back();
+    last.xa = rts_.xa;
+    last.Pa = rts_.Pa;
+    last.C = rts_.C;
+    last.linked = true;
+  }
+  RtsSnapshot s;
+  s.t = time_;
+  s.x = x_;
+  s.P = P_;
+  rts_snaps_.push_back(std::move(s));
+  rts_.open = true;
+  rts_.C = P_;
+  rts_.xa = x_;
+  rts_.Pa = P_;
 }
 
 bool Navigator::rewindTo(double t) {
@@ -483,6 +514,7 @@ void Navigator::tryInitialize(double t) {
   deferred_.clear();
   time_ = t;
   initialized_ = true;
+  rts_.open = false;  // a new state: the chain restarts at the next snapshot
   initializeVehicle(t);
 }
 
@@ -494,6 +526,7 @@ void Navigator::initializeVehicle(double t) {
   x_.head(nv).setZero();
   P_.topRows(nv).setZero();
   P_.leftCols(nv).setZero();
+  if (rtsActive()) rts_.C.topRows(nv).setZero();  // the new vehicle's error is independent
   x_(kPosN) = last_gps_(0);
   x_(kPosE) = last_gps_(1);
   x_(kPosD) = last_depth_;
@@ -527,6 +560,7 @@ void Navigator::initializeVehicle(double t) {
     P_.row(kYaw) = cross.transpose();
     P_.col(kYaw) = cross;
     P_(kYaw, kYaw) = params_.init_sigma_attitude * params_.init_sigma_attitude + P_(b, b);
+    if (rtsActive()) rts_.C.row(kYaw) = -rts_.C.row(b);  // yaw error = noise - bias error
   }
 }
 

@@ -21,6 +21,11 @@ void Navigator::addClone(double t) {
   P.bottomRightCorner<kShipDim, kShipDim>() = P_.block<kShipDim, kShipDim>(s, s);
   P_.swap(P);
   clones_.push_back({t, CloneKind::kShip, next_clone_id_++});
+  if (rtsActive()) {
+    Eigen::MatrixXd& C = rts_.C;
+    C.conservativeResize(n + kShipDim, Eigen::NoChange);
+    C.bottomRows(kShipDim) = C.middleRows(s, kShipDim);
+  }
 }
 
 uint64_t Navigator::addVehicleClone(double toa, const Prediction& motion,
@@ -42,6 +47,12 @@ uint64_t Navigator::addVehicleClone(double toa, const Prediction& motion,
   P.bottomRightCorner<kShipDim, kShipDim>() = 0.5 * (GPGt + GPGt.transpose());
   P_.swap(P);
   clones_.push_back({toa, CloneKind::kVehicle, next_clone_id_});
+  if (rtsActive()) {
+    Eigen::MatrixXd& C = rts_.C;
+    const Eigen::MatrixXd GC = G * C(cols, Eigen::all);
+    C.conservativeResize(n + kShipDim, Eigen::NoChange);
+    C.bottomRows(kShipDim) = GC;
+  }
   return next_clone_id_++;
 }
 
@@ -57,6 +68,10 @@ void Navigator::addExtrapolatedClone(double tol) {
   x_(c + kShipN) -= dt * x_(c + kShipVn);
   x_(c + kShipE) -= dt * x_(c + kShipVe);
   P_ = J * P_ * J.transpose();
+  if (rtsActive()) {
+    rts_.C.row(c + kShipN) -= dt * rts_.C.row(c + kShipVn);
+    rts_.C.row(c + kShipE) -= dt * rts_.C.row(c + kShipVe);
+  }
   const double q_ship = shipAccelNoise(tol, time_);
   const double q =
       q_ship * q_ship * dt * dt * dt / 3.0 + params_.q_ship_position * params_.q_ship_position * dt;
@@ -78,6 +93,11 @@ void Navigator::removeClone(size_t i) {
   x_.swap(x);
   P_.swap(P);
   clones_.erase(clones_.begin() + static_cast<long>(i));
+  if (rtsActive()) {
+    Eigen::MatrixXd C(n - kShipDim, rts_.C.cols());
+    C << rts_.C.topRows(c), rts_.C.bottomRows(tail);
+    rts_.C.swap(C);
+  }
 }
 
 void Navigator::releaseClone(uint64_t id) {
@@ -165,6 +185,7 @@ bool Navigator::setSoundSpeedProfile(const marine_io::SoundSpeedProfile& profile
     x_(k) = 0.0;
     P_.row(k).setZero();
     P_.col(k).setZero();
+    if (rtsActive()) rts_.C.row(k).setZero();
     P_(k, k) = soundSpeedSigma() * soundSpeedSigma();
   }
   return true;

@@ -2,6 +2,7 @@
 // TDMA slots).
 #include "can_nav/core/navigator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -103,10 +104,17 @@ void Navigator::predictTo(double t) {
   while (time_ < t) {
     const double slot = clones ? nextSlot(time_, params_.tdma_cycle, params_.tol_slots)
                                : std::numeric_limits<double>::infinity();
-    const double stop = std::min(t, slot);
+    // RTS recording: a stop at each snapshot time (none when off).
+    double snap = std::numeric_limits<double>::infinity();
+    if (rts_on_) {
+      snap = (std::floor(time_ / rts_period_) + 1.0) * rts_period_;
+      if (!(snap > time_)) snap += rts_period_;
+    }
+    const double stop = std::min({t, slot, snap});
     propagate(stop - time_);
     time_ = stop;
     if (stop == slot) addClone(slot);
+    if (stop == snap) rtsSnapshot();
   }
   marginalizeOldClones();
 }
@@ -128,6 +136,11 @@ void Navigator::propagate(double dt) {
   // P <- F P F' with F = blockdiag(F_v, I, ...): only the vehicle's rows and columns change.
   // With P symmetric, [F P_vv F', F P_vr; P_rv F', P_rr]: one product F P_v. (nv x n) and one
   // nv x nv, and the lower-left block is the transpose of the upper-right.
+  if (rtsActive()) {
+    // The error's transition, on the recorder's cross-covariance (its rows, as on P's).
+    const Eigen::MatrixXd rows = F_.topLeftCorner(nv, nv) * rts_.C.topRows(nv);
+    rts_.C.topRows(nv) = rows;
+  }
   if (nv == kVehicleWithCurrentDim)
     propagateCovariance<kVehicleWithCurrentDim>(F_, &P_, &FP_);
   else
@@ -139,6 +152,7 @@ void Navigator::propagate(double dt) {
     const int r = layout_.currentRate();
     x_.segment<2>(kCurrentN) += dt * x_.segment<2>(r);
     P_.middleRows<2>(kCurrentN) += dt * P_.middleRows<2>(r);
+    if (rtsActive()) rts_.C.middleRows<2>(kCurrentN) += dt * rts_.C.middleRows<2>(r);
     P_.middleCols<2>(kCurrentN) += dt * P_.middleCols<2>(r);
     const double q = params_.q_current_rate * params_.q_current_rate;
     for (int i = 0; i < 2; ++i) {
@@ -151,6 +165,7 @@ void Navigator::propagate(double dt) {
   const int s = layout_.ship();
   x_.segment<2>(s) += dt * x_.segment<2>(s + 2);
   P_.middleRows(s, 2) += dt * P_.middleRows(s + 2, 2);
+  if (rtsActive()) rts_.C.middleRows(s, 2) += dt * rts_.C.middleRows(s + 2, 2);
   P_.middleCols(s, 2) += dt * P_.middleCols(s + 2, 2);
 
   auto addQ = [&](int i, double q) { P_(i, i) += q * q * dt; };
@@ -223,6 +238,14 @@ void Navigator::propagateModelError(double dt) {
   }
   P_.col(m + kErrU) *= a;
   P_.col(m + kErrV) *= a;
+  if (rtsActive()) {
+    Eigen::MatrixXd& C = rts_.C;
+    for (int i = 0; i < 3; ++i)
+      C.row(kPosN + i) +=
+          gr(i, 0) * C.row(m + kErrU) + gr(i, 1) * C.row(m + kErrV) + by_yaw(i) * C.row(kYaw);
+    C.row(m + kErrU) *= a;
+    C.row(m + kErrV) *= a;
+  }
   // Discrete noise of the pair (position increment, error), per component of variance s^2:
   // Q_ee = s^2 (1 - a^2), Q_pe = (2 s^2 / tau) tau^2 ((1 - a) - (1 - a^2) / 2),
   // Q_pp = (2 s^2 / tau) tau^2 (dt - 2 tau (1 - a) + tau (1 - a^2) / 2).

@@ -428,6 +428,17 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
   // Schmidt update: zero gain on the considered states, the optimal gain on the others.
   for (int i : consider) K.row(i).setZero();
   dx.noalias() = K * y;
+  // RTS recording: this update on the recorder's interval (applied below once the update is
+  // known to be usable).
+  Eigen::MatrixXd rts_hc, rts_khc;
+  if (rtsActive()) {
+    rts_hc = Eigen::MatrixXd::Zero(m, rts_.C.cols());
+    for (int c = 0; c < k; ++c) rts_hc += Hs.col(c) * rts_.C.row(cols[c]);
+    // cov(e_now, e_k) after the update is (I - K H) C - (P H' - K S) S^-1 H C: with the
+    // optimal gain the second term vanishes, with Schmidt's (K's considered rows zero) it
+    // does not, and both together are P H' S^-1 H C on every row.
+    rts_khc = PHt * (Eigen::MatrixXd(s_inv) * rts_hc);
+  }
   // With S = L L' and G = PHt L^-T, the optimal update is P - G G'. Schmidt's
   // P - K PHt' - PHt K' + K S K' is, with W = G without the considered rows (K L) and V = G - W
   // (those rows alone): P - W W' - W V' - V W'. So the considered states' own block stays, their
@@ -450,6 +461,13 @@ bool Navigator::update(Sensor sensor, double t, const Prediction& pred, const Ei
   if (!usable) return finish("numerical");
   x_ += dx;
   symmetricDowndate(W, &P_);
+  if (rtsActive()) {
+    // x_k's gain on this measurement is cov(x_k, x_now) H' S^-1 = (H C)' S^-1.
+    const Eigen::MatrixXd sinv_hc = Eigen::MatrixXd(s_inv) * rts_hc;
+    rts_.xa += sinv_hc.transpose() * Eigen::VectorXd(y);
+    rts_.Pa -= rts_hc.transpose() * sinv_hc;
+    rts_.C -= rts_khc;
+  }
   for (int i : consider) {
     // Row and column i: -V_i W' (zero where W is, so the considered block keeps its values).
     double vi[kMaxMeasurementDim];

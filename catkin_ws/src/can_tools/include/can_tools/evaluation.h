@@ -77,6 +77,14 @@ bool runDive(const Dive& dive, const can_nav::core::NavParams& params,
              const can_nav::core::VehicleModel& model, double output_period, RunResult* result,
              std::string* error);
 
+/// PROTOTYPE (issue 23): runDive with RTS recording on (a snapshot at each output row), then
+/// the backward pass. `filtered` is runDive's result, unchanged; `smoothed` the same rows with
+/// the smoothed vehicle position, covariance, velocity and slow states. One filter only (a
+/// configuration without current_hypotheses). smooth_wall_s: the backward pass alone (s).
+bool smoothDive(const Dive& dive, const can_nav::core::NavParams& params,
+                const can_nav::core::VehicleModel& model, double output_period, RunResult* filtered,
+                RunResult* smoothed, double* smooth_wall_s, std::string* error);
+
 /// The 3-sigma rule for a 2-D position error: NEES d' P^-1 d <= 11.83, the chi-square(2)
 /// quantile at 99.73 % (the share of a 1-D Gaussian within 3 sigma). The same rule as the
 /// independent scorer (shared/tools/score.py).

@@ -22,6 +22,7 @@
 #include "can_nav/core/observations.h"
 #include "can_nav/core/params.h"
 #include "can_nav/core/process_model.h"
+#include "can_nav/core/rts_recorder.h"
 #include "can_nav/core/ship_manoeuvre.h"
 #include "can_nav/core/state.h"
 #include "can_nav/core/vehicle_model.h"
@@ -233,6 +234,16 @@ class Navigator {
     on_update_ = std::move(cb);
   }
 
+  /// PROTOTYPE (issue 23): records what an RTS backward pass needs (rts_recorder.h): a
+  /// snapshot each time the prediction reaches a multiple of period_s (s; 0 = off, the
+  /// default). The prediction stops at those times, which changes the filter's rounding only
+  /// when recording. Call before the first input. A re-filter takes its snapshots again.
+  void enableRtsRecording(double period_s) {
+    rts_on_ = period_s > 0.0;
+    rts_period_ = period_s;
+  }
+  const std::vector<RtsSnapshot>& rtsSnapshots() const { return rts_snaps_; }
+
  private:
   static constexpr size_t kNumSensors = static_cast<size_t>(Sensor::kCount);
   struct Event : Measurement {
@@ -272,6 +283,7 @@ class Navigator {
     std::array<int, kNumSensors> consecutive_rejects;
     std::deque<double> range_nis;
     std::map<std::string, uint64_t> rejections;
+    RtsInterval rts;
   };
 
   /// How one measurement is fused (see update()).
@@ -403,6 +415,14 @@ class Navigator {
   std::map<std::string, uint64_t> input_rejections_;  ///< on entry: never rewound
   std::function<void(const UpdateRecord&)> on_update_;
   std::shared_ptr<const marine_io::SoundSpeedProfile> profile_;
+  // RTS recording (PROTOTYPE): off unless enableRtsRecording.
+  bool rts_on_ = false;
+  RtsInterval rts_;
+  std::vector<RtsSnapshot> rts_snaps_;
+  double rts_period_ = 0.0;
+  bool rtsActive() const { return rts_on_ && rts_.open; }
+  /// Closes the interval since the last snapshot and takes one of the filter as it is now.
+  void rtsSnapshot();
 };
 
 }  // namespace core

@@ -1,0 +1,71 @@
+// The RTS backward pass over RtsSnapshot (PROTOTYPE, issue 23).
+#include "can_nav/core/rts_recorder.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+
+#include "can_nav/core/geometry.h"
+
+namespace can_nav {
+namespace core {
+
+namespace {
+// Eigenvalues of P_{k+1}'s correlation matrix below this are a duplicated block, not information.
+constexpr double kRelativeTolerance = 1e-9;
+}  // namespace
+
+bool rtsSmooth(const std::vector<RtsSnapshot>& snaps, int yaw_index,
+               std::vector<Eigen::VectorXd>* xs, std::vector<Eigen::MatrixXd>* Ps) {
+  const size_t N = snaps.size();
+  xs->assign(N, Eigen::VectorXd());
+  Ps->assign(N, Eigen::MatrixXd());
+  if (N == 0) return true;
+  (*xs)[N - 1] = snaps[N - 1].x;
+  (*Ps)[N - 1] = snaps[N - 1].P;
+  for (size_t k = N - 1; k-- > 0;) {
+    const RtsSnapshot& s = snaps[k];
+    const RtsSnapshot& next = snaps[k + 1];
+    if (!s.linked || s.C.rows() != next.x.size() || s.C.cols() != s.x.size()) {
+      // A break in the chain (a restart): the filtered estimate, as it is.
+      (*xs)[k] = s.linked ? s.xa : s.x;
+      (*Ps)[k] = s.linked ? s.Pa : s.P;
+      continue;
+    }
+    // J = cov(x_k, x_{k+1}) P_{k+1}^-1 = C' P_{k+1}^-1: solve P_{k+1} J' = C.
+    if (!next.P.allFinite() || !s.C.allFinite() || !s.xa.allFinite() || !s.Pa.allFinite()) {
+      if (std::getenv("CAN_RTS_DEBUG"))
+        std::fprintf(stderr, "rts: snapshot %zu (t %.1f) not finite\n", k, s.t);
+      return false;
+    }
+    // J' = P_{k+1}^+ C: the pseudo-inverse of the correlation matrix, scaled back. P is only
+    // semi-definite when a clone was taken at the snapshot (it duplicates the ship block), and
+    // a plain LDLT turned that near-zero pivot into a huge gain on rounding noise.
+    const Eigen::VectorXd d = next.P.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
+    const Eigen::MatrixXd R = d.asDiagonal() * next.P * d.asDiagonal();
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(R);
+    if (es.info() != Eigen::Success) return false;
+    const Eigen::VectorXd ev = es.eigenvalues();
+    Eigen::VectorXd inv = Eigen::VectorXd::Zero(ev.size());
+    for (int i = 0; i < ev.size(); ++i) inv(i) = ev(i) > kRelativeTolerance ? 1.0 / ev(i) : 0.0;
+    const Eigen::MatrixXd Jt =
+        d.asDiagonal() *
+        (es.eigenvectors() * inv.asDiagonal() *
+         (es.eigenvectors().transpose() * (d.asDiagonal() * s.C)));  // n_{k+1} x n_k
+    Eigen::VectorXd dx = (*xs)[k + 1] - next.x;
+    if (yaw_index >= 0 && yaw_index < dx.size()) dx(yaw_index) = wrapAngle(dx(yaw_index));
+    (*xs)[k] = s.xa + Jt.transpose() * dx;
+    if (yaw_index >= 0 && yaw_index < (*xs)[k].size())
+      (*xs)[k](yaw_index) = wrapAngle((*xs)[k](yaw_index));
+    const Eigen::MatrixXd dP = (*Ps)[k + 1] - next.P;
+    Eigen::MatrixXd P = s.Pa + Jt.transpose() * dP * Jt;
+    (*Ps)[k] = 0.5 * (P + P.transpose());
+  }
+  return true;
+}
+
+}  // namespace core
+}  // namespace can_nav
