@@ -35,16 +35,12 @@ struct Stream {
 
 namespace {
 bool runDiveImpl(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
-                 double output_period, RunResult* result, std::vector<nc::RtsSnapshot>* rts,
-                 nc::StateLayout* rts_layout, std::string* error) {
+                 double output_period, RunResult* result,
+                 std::vector<std::vector<nc::RtsSnapshot>>* rts,
+                 std::vector<nc::StateLayout>* rts_layout, std::vector<double>* rts_weights,
+                 std::string* error) {
   nc::NavigatorBank nav(params, model);
-  if (rts) {
-    if (nav.size() != 1) {
-      *error = "the smoother prototype runs one filter: set current_hypotheses: []";
-      return false;
-    }
-    nav.enableRtsRecording(output_period);
-  }
+  if (rts) nav.enableRtsRecording(output_period);
   if (!nav.configError().empty()) {
     *error = "configuration: " + nav.configError();
     return false;
@@ -223,8 +219,16 @@ bool runDiveImpl(const Dive& dive, const nc::NavParams& params, const nc::Vehicl
   r.diverged = nav.diverged();
   r.final_estimate = nav.estimate();
   if (rts) {
-    *rts = nav.best().rtsSnapshots();
-    *rts_layout = nav.best().layout();
+    // Every member's recording, and the bank's final weights: each hypothesis's probability
+    // given the whole dive, what the smoothed members are mixed with.
+    rts->clear();
+    rts_layout->clear();
+    for (int i = 0; i < nav.size(); ++i) {
+      rts->push_back(nav.member(i).rtsSnapshots());
+      rts_layout->push_back(nav.member(i).layout());
+    }
+    *rts_weights = nav.weights();
+    if (rts_weights->size() != rts->size()) rts_weights->assign(rts->size(), 1.0 / rts->size());
   }
   *result = std::move(r);
   return true;
@@ -233,68 +237,124 @@ bool runDiveImpl(const Dive& dive, const nc::NavParams& params, const nc::Vehicl
 
 bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
              double output_period, RunResult* result, std::string* error) {
-  return runDiveImpl(dive, params, model, output_period, result, nullptr, nullptr, error);
+  return runDiveImpl(dive, params, model, output_period, result, nullptr, nullptr, nullptr, error);
 }
 
 bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
                 double output_period, RunResult* filtered, RunResult* smoothed,
                 double* smooth_wall_s, std::string* error) {
-  std::vector<nc::RtsSnapshot> snaps;
-  nc::StateLayout L;
-  if (!runDiveImpl(dive, params, model, output_period, filtered, &snaps, &L, error)) return false;
-  const auto start = std::chrono::steady_clock::now();
-  std::vector<Eigen::VectorXd> xs;
-  std::vector<Eigen::MatrixXd> Ps;
-  if (!nc::rtsSmooth(snaps, nc::kYaw, &xs, &Ps)) {
-    *error = "smoother: a covariance could not be factored";
+  std::vector<std::vector<nc::RtsSnapshot>> members;
+  std::vector<nc::StateLayout> layouts;
+  std::vector<double> weights;
+  if (!runDiveImpl(dive, params, model, output_period, filtered, &members, &layouts, &weights,
+                   error))
     return false;
-  }
+  const auto start = std::chrono::steady_clock::now();
   const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
+  // Each member smoothed on its own, its rows keyed by time (a re-filter takes its snapshots
+  // again, but a row whose snapshot is missing is skipped).
+  std::vector<std::map<long long, EstimateRow>> smoothed_rows(members.size());
+  for (size_t mi = 0; mi < members.size(); ++mi) {
+    const std::vector<nc::RtsSnapshot>& snaps = members[mi];
+    const nc::StateLayout& L = layouts[mi];
+    std::vector<Eigen::VectorXd> xs;
+    std::vector<Eigen::MatrixXd> Ps;
+    if (!nc::rtsSmooth(snaps, nc::kYaw, &xs, &Ps)) {
+      *error = "smoother: a covariance could not be factored";
+      return false;
+    }
+    for (size_t k = 0; k < snaps.size(); ++k) {
+      const Eigen::VectorXd& x = xs[k];
+      const Eigen::MatrixXd& P = Ps[k];
+      EstimateRow row;
+      row.t = snaps[k].t;
+      row.north_m = x(nc::kPosN);
+      row.east_m = x(nc::kPosE);
+      row.depth_m = x(nc::kPosD);
+      row.var_n = P(nc::kPosN, nc::kPosN);
+      row.var_e = P(nc::kPosE, nc::kPosE);
+      row.cov_ne = P(nc::kPosN, nc::kPosE);
+      const nc::Prediction vg = nc::predictDvl(x, L);
+      row.u = vg.h(0);
+      row.v = vg.h(1);
+      row.w = vg.h(2);
+      row.ship_n = x(L.ship() + nc::kShipN);
+      row.ship_e = x(L.ship() + nc::kShipE);
+      if (L.has_bias) {
+        row.heading_bias = x(L.bias());
+        row.heading_bias_sigma = std::sqrt(std::max(0.0, P(L.bias(), L.bias())));
+      }
+      if (L.has_current) {
+        row.current_n = x(nc::kCurrentN);
+        row.current_e = x(nc::kCurrentE);
+        row.current_sigma_n = std::sqrt(std::max(0.0, P(nc::kCurrentN, nc::kCurrentN)));
+        row.current_sigma_e = std::sqrt(std::max(0.0, P(nc::kCurrentE, nc::kCurrentE)));
+      }
+      if (L.has_range_scale) {
+        row.range_scale = x(L.rangeScale());
+        row.range_scale_sigma = std::sqrt(std::max(0.0, P(L.rangeScale(), L.rangeScale())));
+      }
+      if (L.has_range_bias) {
+        row.range_bias = x(L.rangeBias());
+        row.range_bias_sigma = std::sqrt(std::max(0.0, P(L.rangeBias(), L.rangeBias())));
+      }
+      smoothed_rows[mi][std::llround(row.t * 1000.0)] = row;
+    }
+  }
   RunResult s = *filtered;
-  // Rows and snapshots are both taken after each advanceTo of an initialized filter; a
-  // re-filter drops the snapshots it invalidated, so match by time.
-  std::map<long long, size_t> by_time;
-  for (size_t i = 0; i < snaps.size(); ++i) by_time[std::llround(snaps[i].t * 1000.0)] = i;
   std::vector<EstimateRow> rows;
   for (const EstimateRow& f : filtered->rows) {
-    const auto it = by_time.find(std::llround(f.t * 1000.0));
-    if (it == by_time.end()) continue;  // a row whose snapshot a re-filter dropped
-    const Eigen::VectorXd& x = xs[it->second];
-    const Eigen::MatrixXd& P = Ps[it->second];
+    const long long key = std::llround(f.t * 1000.0);
+    // The members with a row at this time, mixed with the final weights (renormalized):
+    // moment-matched, the spread of the members' means in the covariance.
+    double wsum = 0.0;
+    std::vector<std::pair<double, const EstimateRow*>> have;
+    for (size_t mi = 0; mi < smoothed_rows.size(); ++mi) {
+      const auto it = smoothed_rows[mi].find(key);
+      if (it == smoothed_rows[mi].end()) continue;
+      have.emplace_back(weights[mi], &it->second);
+      wsum += weights[mi];
+    }
+    if (have.empty() || !(wsum > 0.0)) continue;
     EstimateRow row = f;
-    row.north_m = x(nc::kPosN);
-    row.east_m = x(nc::kPosE);
-    row.depth_m = x(nc::kPosD);
+    const EstimateRow* best = have.front().second;
+    double wbest = -1.0;
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    double depth = 0.0, u = 0.0, v = 0.0, w = 0.0;
+    for (const auto& h : have) {
+      const double wi = h.first / wsum;
+      mean += wi * Eigen::Vector2d(h.second->north_m, h.second->east_m);
+      depth += wi * h.second->depth_m;
+      u += wi * h.second->u;
+      v += wi * h.second->v;
+      w += wi * h.second->w;
+      if (h.first > wbest) {
+        wbest = h.first;
+        best = h.second;
+      }
+    }
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (const auto& h : have) {
+      const double wi = h.first / wsum;
+      const Eigen::Vector2d d = Eigen::Vector2d(h.second->north_m, h.second->east_m) - mean;
+      Eigen::Matrix2d Pi;
+      Pi << h.second->var_n, h.second->cov_ne, h.second->cov_ne, h.second->var_e;
+      cov += wi * (Pi + d * d.transpose());
+    }
+    row = *best;  // the slow states of the most probable member
+    row.hypothesis_weights = f.hypothesis_weights;
+    row.north_m = mean(0);
+    row.east_m = mean(1);
+    row.depth_m = depth;
+    row.u = u;
+    row.v = v;
+    row.w = w;
+    row.var_n = cov(0, 0);
+    row.var_e = cov(1, 1);
+    row.cov_ne = cov(0, 1);
     double depth_unused;
     frame.toGeodetic(Eigen::Vector3d(row.north_m, row.east_m, 0.0), &row.lat_deg, &row.lon_deg,
                      &depth_unused);
-    row.var_n = P(nc::kPosN, nc::kPosN);
-    row.var_e = P(nc::kPosE, nc::kPosE);
-    row.cov_ne = P(nc::kPosN, nc::kPosE);
-    const nc::Prediction vg = nc::predictDvl(x, L);
-    row.u = vg.h(0);
-    row.v = vg.h(1);
-    row.w = vg.h(2);
-    row.ship_n = x(L.ship() + nc::kShipN);
-    row.ship_e = x(L.ship() + nc::kShipE);
-    if (L.has_bias) {
-      row.heading_bias = x(L.bias());
-      row.heading_bias_sigma = std::sqrt(std::max(0.0, P(L.bias(), L.bias())));
-    }
-    if (L.has_current) {
-      row.current_n = x(nc::kCurrentN);
-      row.current_e = x(nc::kCurrentE);
-      row.current_sigma_n = std::sqrt(std::max(0.0, P(nc::kCurrentN, nc::kCurrentN)));
-      row.current_sigma_e = std::sqrt(std::max(0.0, P(nc::kCurrentE, nc::kCurrentE)));
-    }
-    if (L.has_range_scale) {
-      row.range_scale = x(L.rangeScale());
-      row.range_scale_sigma = std::sqrt(std::max(0.0, P(L.rangeScale(), L.rangeScale())));
-    }
-    if (L.has_range_bias) {
-      row.range_bias = x(L.rangeBias());
-      row.range_bias_sigma = std::sqrt(std::max(0.0, P(L.rangeBias(), L.rangeBias())));
-    }
     rows.push_back(row);
   }
   s.rows = std::move(rows);

@@ -79,8 +79,10 @@ bool runDive(const Dive& dive, const can_nav::core::NavParams& params,
 
 /// PROTOTYPE (issue 23): runDive with RTS recording on (a snapshot at each output row), then
 /// the backward pass. `filtered` is runDive's result, unchanged; `smoothed` the same rows with
-/// the smoothed vehicle position, covariance, velocity and slow states. One filter only (a
-/// configuration without current_hypotheses). smooth_wall_s: the backward pass alone (s).
+/// the smoothed vehicle position, covariance, velocity and slow states. With a bank, each
+/// member is smoothed and the members are mixed with the bank's final weights (position
+/// moment-matched; the slow states are the most probable member's). smooth_wall_s: the
+/// backward passes alone (s).
 bool smoothDive(const Dive& dive, const can_nav::core::NavParams& params,
                 const can_nav::core::VehicleModel& model, double output_period, RunResult* filtered,
                 RunResult* smoothed, double* smooth_wall_s, std::string* error);
