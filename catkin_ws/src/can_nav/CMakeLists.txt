@@ -101,6 +101,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_ship_manoeuvre.cpp
     test/test_config_io.cpp
     test/test_viz_geometry.cpp
+    test/test_rts_recorder.cpp
   )
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core ${PROJECT_NAME}_config
     gtest_main)
