@@ -13,19 +13,19 @@ printf 'nav:\n  current_hypotheses: []\n' >"$OUT/single.yaml"
 "$BIN/identify" --dataset "$DIVES/lawnmower_a" --out "$OUT/model.yaml" --report "$OUT/identification" >"$OUT/identify.log" 2>&1
 printf '| dive | run | XY RMSE m | max m | inside 3σ | mean NEES | whole process s |\n|---|---|---|---|---|---|---|\n'
 for d in lawnmower_a lawnmower_current_a undulate_s; do
-  for run in bank single smooth; do
+  for run in bank smooth_bank single smooth; do
     args=(--dataset "$DIVES/$d" --estimator can_dyn --model "$OUT/model.yaml" --no-figures)
-    [ "$run" != bank ] && args+=(--config "$OUT/single.yaml")
-    [ "$run" = smooth ] && args+=(--smooth)
+    case $run in single | smooth) args+=(--config "$OUT/single.yaml") ;; esac
+    case $run in smooth*) args+=(--smooth) ;; esac
     start=$(date +%s.%N)
     "$BIN/evaluate" "${args[@]}" --out "$OUT/${run}_$d" >"$OUT/${run}_$d.log" 2>&1
     wall=$(echo "$(date +%s.%N) - $start" | bc)
     est="$OUT/${run}_$d/estimate.csv"
-    [ "$run" = smooth ] && est="$OUT/${run}_$d/smoothed/estimate.csv"
+    case $run in smooth*) est="$OUT/${run}_$d/smoothed/estimate.csv" ;; esac
     "$PY" "$SCORE" "$DIVES/$d" "$est" | "$PY" -c "
 import json, sys
 s = json.load(sys.stdin)
-label = {'bank': 'filtered (bank, default)', 'single': 'filtered (one filter)', 'smooth': 'RTS smoothed (one filter)'}['$run']
+label = {'bank': 'filtered (bank, default)', 'smooth_bank': 'RTS smoothed (bank)', 'single': 'filtered (one filter)', 'smooth': 'RTS smoothed (one filter)'}['$run']
 print('| $d | %s | %.3f | %.2f | %.1f %% | %.2f | %.2f |' % (label, s['xy_rmse_m'], s['xy_max_m'], 100 * s['coverage_3sigma'], s['mean_nees'], $wall))"
   done
 done
