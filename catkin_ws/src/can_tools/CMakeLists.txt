@@ -66,9 +66,14 @@ add_executable(evaluate_figures src/evaluate_main.cpp)
 target_link_libraries(evaluate_figures ${PROJECT_NAME}_figures)
 target_compile_definitions(evaluate_figures PRIVATE CAN_TOOLS_EVALUATE_FIGURES)
 add_dependencies(evaluate evaluate_bag evaluate_figures)
+# smooth: the same source, the RTS run by default; it hands --bag and figures to the same two.
+add_executable(smooth src/evaluate_main.cpp)
+target_link_libraries(smooth ${PROJECT_NAME}_lib)
+target_compile_definitions(smooth PRIVATE CAN_TOOLS_SMOOTH_TOOL)
+add_dependencies(smooth evaluate_bag evaluate_figures)
 # Where the prior model's overlay is (evaluate without --model); an install space is searched
 # on CMAKE_PREFIX_PATH.
-foreach(tool evaluate evaluate_bag evaluate_figures)
+foreach(tool evaluate evaluate_bag evaluate_figures smooth)
   target_compile_definitions(${tool} PRIVATE CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
 endforeach()
 add_executable(model_check src/model_check_main.cpp)
@@ -86,11 +91,11 @@ target_link_libraries(compare ${PROJECT_NAME}_figures yaml-cpp)
 # Every target built from sources outside src/ros/ (evaluate_bag and identify read bags through
 # can_tools_ros, but their own sources are ROS-free).
 marine_io_ros_free(${PROJECT_NAME}_lib ${PROJECT_NAME}_figures ${PROJECT_NAME}_identification
-  compare evaluate evaluate_bag evaluate_figures identify model_check)
+  compare evaluate evaluate_bag evaluate_figures identify model_check smooth)
 
 install(TARGETS ${PROJECT_NAME}_figures ${PROJECT_NAME}_identification ${PROJECT_NAME}_import
   ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros compare evaluate evaluate_bag evaluate_figures
-  identify model_check
+  identify model_check smooth
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

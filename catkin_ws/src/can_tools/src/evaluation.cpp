@@ -38,7 +38,7 @@ bool runDiveImpl(const Dive& dive, const nc::NavParams& params, const nc::Vehicl
                  double output_period, RunResult* result,
                  std::vector<std::vector<nc::RtsSnapshot>>* rts,
                  std::vector<nc::StateLayout>* rts_layout, std::vector<double>* rts_weights,
-                 std::string* error) {
+                 std::string* error, const ProgressFn& progress) {
   nc::NavigatorBank nav(params, model);
   if (rts) nav.enableRtsRecording(output_period);
   if (!nav.configError().empty()) {
@@ -204,6 +204,7 @@ bool runDiveImpl(const Dive& dive, const nc::NavParams& params, const nc::Vehicl
       r.rows.push_back(row);
     }
     t_out += output_period;
+    if (progress) progress(std::min(1.0, (t_out - t_begin) / std::max(1e-9, t_end - t_begin)));
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (r.rows.empty()) {
@@ -237,17 +238,22 @@ bool runDiveImpl(const Dive& dive, const nc::NavParams& params, const nc::Vehicl
 
 bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
              double output_period, RunResult* result, std::string* error) {
-  return runDiveImpl(dive, params, model, output_period, result, nullptr, nullptr, nullptr, error);
+  return runDiveImpl(dive, params, model, output_period, result, nullptr, nullptr, nullptr, error,
+                     nullptr);
 }
 
 bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
                 double output_period, RunResult* filtered, RunResult* smoothed,
-                double* smooth_wall_s, std::string* error) {
+                double* smooth_wall_s, std::string* error, const ProgressFn& progress) {
   std::vector<std::vector<nc::RtsSnapshot>> members;
   std::vector<nc::StateLayout> layouts;
   std::vector<double> weights;
+  // The forward pass is most of the time: its progress is the dive's.
+  const ProgressFn forward = [&progress](double f) {
+    if (progress) progress(std::min(f, 0.99));
+  };
   if (!runDiveImpl(dive, params, model, output_period, filtered, &members, &layouts, &weights,
-                   error))
+                   error, forward))
     return false;
   const auto start = std::chrono::steady_clock::now();
   const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
@@ -358,9 +364,64 @@ bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::Vehicle
     rows.push_back(row);
   }
   s.rows = std::move(rows);
-  s.estimator = filtered->estimator + "_rts";
+  s.smoothed = true;
+  // The ellipses of the track figure: the smoothed estimate where the filter fused a range.
+  s.fixes.clear();
+  size_t j = 0;
+  for (const AcousticFix& f : filtered->fixes) {
+    while (j + 1 < s.rows.size() && s.rows[j + 1].t <= f.t) ++j;
+    if (s.rows.empty() || std::abs(s.rows[j].t - f.t) > output_period) continue;
+    const EstimateRow& row = s.rows[j];
+    AcousticFix g = f;
+    g.t = row.t;
+    g.north_m = row.north_m;
+    g.east_m = row.east_m;
+    g.cov << row.var_n, row.cov_ne, row.cov_ne, row.var_e;
+    g.ship_n = row.ship_n;
+    g.ship_e = row.ship_e;
+    s.fixes.push_back(g);
+  }
   *smooth_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.wall_s += *smooth_wall_s;
   *smoothed = std::move(s);
+  if (progress) progress(1.0);
+  return true;
+}
+
+bool readBoundCsv(const std::string& path, BoundTable* bound, std::string* error) {
+  static const std::vector<std::string> kColumns = {
+      "t", "sigma_north_m", "sigma_east_m", "smoothed_sigma_north_m", "smoothed_sigma_east_m"};
+  Table table;
+  if (!readCsv(path, kColumns, &table, error)) return false;
+  if (table.columns != kColumns) {
+    *error = path + ": the header must be exactly t,sigma_north_m,sigma_east_m," +
+             "smoothed_sigma_north_m,smoothed_sigma_east_m";
+    return false;
+  }
+  if (table.rows() == 0) {
+    *error = path + ": no rows";
+    return false;
+  }
+  BoundTable b;
+  double sf = 0.0, ss = 0.0;
+  for (size_t i = 0; i < table.rows(); ++i) {
+    for (size_t c = 1; c < kColumns.size(); ++c) {
+      const double v = table.data[c][i];
+      if (!std::isfinite(v) || v < 0.0) {
+        *error = path + ": row " + std::to_string(i + 2) + ": " + kColumns[c] +
+                 " is not a finite sigma >= 0";
+        return false;
+      }
+    }
+    b.t.push_back(table.data[0][i]);
+    b.filter_sigma_m.push_back(std::hypot(table.data[1][i], table.data[2][i]));
+    b.smoother_sigma_m.push_back(std::hypot(table.data[3][i], table.data[4][i]));
+    sf += b.filter_sigma_m.back() * b.filter_sigma_m.back();
+    ss += b.smoother_sigma_m.back() * b.smoother_sigma_m.back();
+  }
+  b.filter_rms_m = std::sqrt(sf / table.rows());
+  b.smoother_rms_m = std::sqrt(ss / table.rows());
+  *bound = std::move(b);
   return true;
 }
 
@@ -579,7 +640,7 @@ bool writeInnovationCsv(const std::string& path, const RunResult& run, std::stri
 }
 
 bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run, const Metrics* m,
-                  std::string* error) {
+                  std::string* error, double bound_rms_m) {
   std::ofstream js(dir + "/metrics.json");
   if (!js) {
     *error = "cannot write " + dir + "/metrics.json";
@@ -589,6 +650,10 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   js << std::setprecision(6) << "{\n";
   js << "  \"dive\": \"" << dive.meta.name << "\",\n";
   js << "  \"estimator\": \"" << run.estimator << "\",\n";
+  js << "  \"smoothed\": " << (run.smoothed ? "true" : "false") << ",\n";
+  if (bound_rms_m > 0.0) js << "  \"bound_rms_m\": " << bound_rms_m << ",\n";
+  if (m && bound_rms_m > 0.0)
+    js << "  \"xy_rmse_over_bound_rms\": " << m->xy_rmse / bound_rms_m << ",\n";
   if (m) {
     js << "  \"samples\": " << m->samples << ",\n";
     js << "  \"xy_rmse_m\": " << m->xy_rmse << ",\n";
@@ -641,10 +706,14 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
 
   std::ofstream md(dir + "/summary.md");
   md << std::fixed << std::setprecision(2);
-  md << "# " << run.estimator << " on " << dive.meta.name << "\n\n";
+  md << "# " << run.estimator << (run.smoothed ? " (RTS smoothed)" : "") << " on "
+     << dive.meta.name << "\n\n";
   md << "| metric | value |\n|---|---|\n";
   if (m) {
     md << "| XY RMSE (m) | " << m->xy_rmse << " |\n";
+    if (bound_rms_m > 0.0)
+      md << "| bound RMS (m), XY RMSE / bound | " << bound_rms_m << ", " << m->xy_rmse / bound_rms_m
+         << " |\n";
     md << "| XY max (m) | " << m->xy_max << " |\n";
     md << "| XY final (m) | " << m->xy_final << " |\n";
     md << "| surge RMSE (m/s) | " << std::setprecision(3) << m->surge_rmse << " |\n";

@@ -15,18 +15,29 @@ namespace {
 
 // Colours are BGR.
 const cv::Scalar kTruth(30, 30, 30), kEst(200, 90, 20), kEllipse(180, 60, 230),
-    kShip(150, 150, 150), kDr(0, 140, 255), kDvl(60, 60, 60);
+    kShip(150, 150, 150), kDr(0, 140, 255), kDvl(60, 60, 60), kOther(60, 160, 60);
 const std::vector<cv::Scalar> kPalette = {{200, 90, 20}, {40, 40, 220},  {60, 160, 60},
                                           {0, 140, 255}, {160, 60, 160}, {120, 120, 0}};
+
+// "can_dyn smoothed", "can_dyn filtered": the two runs of a smooth figure.
+std::string runLabel(const RunResult& run) {
+  return run.estimator + (run.smoothed ? " smoothed" : run.estimator.empty() ? "" : " filtered");
+}
 
 }  // namespace
 
 bool trackFigure(const Dive& dive, const RunResult& run, const std::string& path,
-                 std::string* error) {
-  std::vector<double> en, ee, sn, se, tn, te, dn, de;
+                 std::string* error, const RunResult* other) {
+  std::vector<double> en, ee, sn, se, tn, te, dn, de, on, oe;
   for (const auto& r : run.rows) {
     en.push_back(r.north_m);
     ee.push_back(r.east_m);
+  }
+  if (other) {
+    for (const auto& r : other->rows) {
+      on.push_back(r.north_m);
+      oe.push_back(r.east_m);
+    }
   }
   const can_nav::core::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
   const auto &slat = dive.ship_gps.col("lat_deg"), &slon = dive.ship_gps.col("lon_deg");
@@ -54,21 +65,24 @@ bool trackFigure(const Dive& dive, const RunResult& run, const std::string& path
       de.push_back(p(1));
     }
   }
-  const auto xr = span({ee, se, te});
-  const auto yr = span({en, sn, tn});
-  Plot plot(1100, 900, run.estimator + " on " + dive.meta.name + ": XY track", "east (m)",
-            "north (m)");
+  const auto xr = span({ee, se, te, oe});
+  const auto yr = span({en, sn, tn, on});
+  const std::string title = other ? runLabel(run) + " and " + runLabel(*other) : run.estimator;
+  Plot plot(1100, 900, title + " on " + dive.meta.name + ": XY track", "east (m)", "north (m)");
   plot.setRange(xr.first, xr.second, yr.first, yr.second, true);
   plot.markers(se, sn, kShip, 2);
   if (!de.empty()) plot.line(de, dn, kDr, 1);
   if (has_truth) plot.line(te, tn, kTruth, 2);
+  if (other) plot.line(oe, on, kOther, 1);
   plot.line(ee, en, kEst, 2);
   for (const auto& f : run.fixes) {
     Eigen::Matrix2d c_xy;  // plot x = east, y = north
     c_xy << f.cov(1, 1), f.cov(0, 1), f.cov(0, 1), f.cov(0, 0);
     plot.ellipse(f.east_m, f.north_m, c_xy, 3.0, kEllipse, 1);
   }
-  std::vector<std::pair<std::string, cv::Scalar>> legend = {{"estimate", kEst}};
+  std::vector<std::pair<std::string, cv::Scalar>> legend = {
+      {other ? runLabel(run) : std::string("estimate"), kEst}};
+  if (other) legend.push_back({runLabel(*other), kOther});
   if (has_truth) legend.push_back({"truth", kTruth});
   legend.push_back({"3-sigma at acoustic updates", kEllipse});
   legend.push_back({"ship GPS", kShip});

@@ -4,6 +4,7 @@
 /// Runs an estimator over a dive as fast as the CPU allows, then scores it against truth.
 /// The run never sees truth.csv; scoring reads it afterwards.
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -54,6 +55,7 @@ struct InnovationRow {
 
 struct RunResult {
   std::string estimator;
+  bool smoothed = false;  ///< rows from the RTS pass (smoothDive), not the filter
   std::vector<std::string> hypotheses;  ///< the current hypotheses of the bank ("single": one)
   std::vector<EstimateRow> rows;
   std::vector<AcousticFix> fixes;
@@ -77,15 +79,35 @@ bool runDive(const Dive& dive, const can_nav::core::NavParams& params,
              const can_nav::core::VehicleModel& model, double output_period, RunResult* result,
              std::string* error);
 
-/// PROTOTYPE (issue 23): runDive with RTS recording on (a snapshot at each output row), then
-/// the backward pass. `filtered` is runDive's result, unchanged; `smoothed` the same rows with
-/// the smoothed vehicle position, covariance, velocity and slow states. With a bank, each
-/// member is smoothed and the members are mixed with the bank's final weights (position
-/// moment-matched; the slow states are the most probable member's). smooth_wall_s: the
-/// backward passes alone (s).
+/// Called while a long run goes: the share of the dive navigated so far (0..1), then 1 once
+/// the backward pass is done.
+using ProgressFn = std::function<void(double fraction)>;
+
+/// runDive with RTS recording on (a snapshot at each output row; can_nav/core/rts_recorder.h),
+/// then the backward pass (docs/can_tools_smoother_design.md). `filtered` is runDive's result,
+/// unchanged; `smoothed` the same rows (less any before the first snapshot) with the smoothed
+/// vehicle position, covariance, velocity and slow states, its fixes the smoothed estimate at
+/// the filtered fixes' times. With a bank, each member is smoothed and the members are mixed
+/// with the bank's final weights (position moment-matched; the slow states are the most
+/// probable member's). smooth_wall_s: the backward passes alone (s). Reads no truth.
 bool smoothDive(const Dive& dive, const can_nav::core::NavParams& params,
                 const can_nav::core::VehicleModel& model, double output_period, RunResult* filtered,
-                RunResult* smoothed, double* smooth_wall_s, std::string* error);
+                RunResult* smoothed, double* smooth_wall_s, std::string* error,
+                const ProgressFn& progress = nullptr);
+
+/// bound.csv (can_tools bound): the posterior Cramer-Rao bound of a dive, one row a second.
+struct BoundTable {
+  std::vector<double> t;  ///< (s, UTC)
+  /// Horizontal 1-sigma bound, sqrt(sigma_north^2 + sigma_east^2), of a filter and of a
+  /// smoother (m).
+  std::vector<double> filter_sigma_m, smoother_sigma_m;
+  double filter_rms_m = 0.0, smoother_rms_m = 0.0;  ///< RMS of those over the rows (m)
+};
+
+/// Reads bound.csv; its header must be exactly
+/// t,sigma_north_m,sigma_east_m,smoothed_sigma_north_m,smoothed_sigma_east_m and every value
+/// finite and the sigmas >= 0 (a file that is not the bound tool's is refused, not guessed).
+bool readBoundCsv(const std::string& path, BoundTable* bound, std::string* error);
 
 /// The 3-sigma rule for a 2-D position error: NEES d' P^-1 d <= 11.83, the chi-square(2)
 /// quantile at 99.73 % (the share of a 1-D Gaussian within 3 sigma). The same rule as the
@@ -142,7 +164,9 @@ bool writeStateCsv(const std::string& path, const RunResult& run, std::string* e
 bool writeInnovationCsv(const std::string& path, const RunResult& run, std::string* error);
 
 /// Writes metrics.json (and summary.md) for one run. Metrics may be null (no truth).
+/// bound_rms_m > 0: the bound's RMS for this run (m; BoundTable's filter or smoother column),
+/// reported beside the XY RMSE with their ratio.
 bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run, const Metrics* m,
-                  std::string* error);
+                  std::string* error, double bound_rms_m = 0.0);
 
 }  // namespace can_tools

@@ -12,9 +12,10 @@
 namespace can_tools {
 
 /// XY track (east right, north up): truth, estimate, 3-sigma ellipses at acoustic updates,
-/// the ship, and the vehicle's own DR when the dive has it.
+/// the ship, and the vehicle's own DR when the dive has it. `other` (may be null): a second
+/// run's track overlaid (smooth draws the filtered run under the smoothed one).
 bool trackFigure(const Dive& dive, const RunResult& run, const std::string& path,
-                 std::string* error);
+                 std::string* error, const RunResult* other = nullptr);
 
 /// One XY error curve per run, against time since the first sample (min).
 struct ErrorSeries {
