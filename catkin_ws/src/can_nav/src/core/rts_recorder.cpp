@@ -6,7 +6,6 @@
 #include <cstdlib>
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 
 #include "can_nav/core/geometry.h"
 
@@ -14,7 +13,7 @@ namespace can_nav {
 namespace core {
 
 namespace {
-// Eigenvalues of P_{k+1}'s correlation matrix below this are a duplicated block, not information.
+// LDLT pivots of P_{k+1}'s correlation matrix below this are a duplicated block, not information.
 constexpr double kRelativeTolerance = 1e-9;
 }  // namespace
 
@@ -41,20 +40,30 @@ bool rtsSmooth(const std::vector<RtsSnapshot>& snaps, int yaw_index,
         std::fprintf(stderr, "rts: snapshot %zu (t %.1f) not finite\n", k, s.t);
       return false;
     }
-    // J' = P_{k+1}^+ C: the pseudo-inverse of the correlation matrix, scaled back. P is only
-    // semi-definite when a clone was taken at the snapshot (it duplicates the ship block), and
-    // a plain LDLT turned that near-zero pivot into a huge gain on rounding noise.
+    // J' = G C with G a generalized inverse of P_{k+1} (P G P = P): P is only semi-definite
+    // when a clone was taken at the snapshot (it duplicates the ship block), and a plain
+    // solve turned that near-zero pivot into a huge gain on rounding noise. Any such G gives
+    // the same J v for every v in P's range, and C's columns, xs - x and Ps - P are all there
+    // (a duplicated state has duplicated rows in each). G: the pivoted LDLT of P's
+    // correlation matrix with the pivots of the duplicated directions (below a relative
+    // tolerance) taken as zero; a third of an eigen-decomposition's cost.
     const Eigen::VectorXd d = next.P.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
     const Eigen::MatrixXd R = d.asDiagonal() * next.P * d.asDiagonal();
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(R);
-    if (es.info() != Eigen::Success) return false;
-    const Eigen::VectorXd ev = es.eigenvalues();
-    Eigen::VectorXd inv = Eigen::VectorXd::Zero(ev.size());
-    for (int i = 0; i < ev.size(); ++i) inv(i) = ev(i) > kRelativeTolerance ? 1.0 / ev(i) : 0.0;
-    const Eigen::MatrixXd Jt =
-        d.asDiagonal() *
-        (es.eigenvectors() * inv.asDiagonal() *
-         (es.eigenvectors().transpose() * (d.asDiagonal() * s.C)));  // n_{k+1} x n_k
+    // Not ldlt.info(): it flags the rounding-negative pivots of a duplicated block, which
+    // are the ones set to zero below.
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(R);
+    Eigen::MatrixXd Jt = ldlt.transpositionsP() * (d.asDiagonal() * s.C);
+    ldlt.matrixL().solveInPlace(Jt);
+    const Eigen::VectorXd D = ldlt.vectorD();
+    for (int i = 0; i < D.size(); ++i) {
+      if (D(i) > kRelativeTolerance)
+        Jt.row(i) /= D(i);
+      else
+        Jt.row(i).setZero();
+    }
+    ldlt.matrixU().solveInPlace(Jt);
+    Jt = d.asDiagonal() * (ldlt.transpositionsP().transpose() * Jt);  // n_{k+1} x n_k
+    if (!Jt.allFinite()) return false;
     Eigen::VectorXd dx = (*xs)[k + 1] - next.x;
     if (yaw_index >= 0 && yaw_index < dx.size()) dx(yaw_index) = wrapAngle(dx(yaw_index));
     (*xs)[k] = s.xa + Jt.transpose() * dx;
