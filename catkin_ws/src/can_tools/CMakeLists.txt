@@ -149,6 +149,14 @@ if(CATKIN_ENABLE_TESTING)
     CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>"
     CAN_TOOLS_IDENTIFY="$<TARGET_FILE:identify>"
     CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
+  # smooth end to end on a short copy of lawnmower_a, with and without truth and DVL.
+  catkin_add_gtest(test_${PROJECT_NAME}_smooth test/test_smooth.cpp TIMEOUT 300)
+  target_link_libraries(test_${PROJECT_NAME}_smooth ${PROJECT_NAME}_lib gtest_main)
+  add_dependencies(test_${PROJECT_NAME}_smooth evaluate evaluate_bag evaluate_figures smooth)
+  target_compile_definitions(test_${PROJECT_NAME}_smooth PRIVATE
+    CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>"
+    CAN_TOOLS_SMOOTH="$<TARGET_FILE:smooth>")
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp TIMEOUT 300)
   target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_identification gtest_main)

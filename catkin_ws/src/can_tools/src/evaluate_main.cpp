@@ -63,8 +63,8 @@ int usage(const char* why) {
 // One run's files in dir: estimate.csv, state.csv, innovations.csv (the filter's), metrics.json,
 // summary.md and, with truth, error.csv. metrics: filled when has_truth.
 bool writeRun(const std::string& dir, const can_tools::Dive& dive, const can_tools::RunResult& run,
-              bool has_truth, double surface_depth, double bound_rms_m,
-              can_tools::Metrics* metrics, std::string* err) {
+              bool has_truth, double surface_depth, double bound_rms_m, can_tools::Metrics* metrics,
+              std::string* err) {
   if (!can_tools::makeDirs(dir)) {
     *err = "cannot create " + dir;
     return false;
@@ -232,7 +232,8 @@ int main(int argc, char** argv) {
       std::cerr << g_tool << ": " << err << "\n";
       return 1;
     } else {
-      std::cerr << g_tool << ": no --model given: the built-in REMUS-class prior, with its filter "
+      std::cerr << g_tool
+                << ": no --model given: the built-in REMUS-class prior, with its filter "
                    "overlay "
                 << overlay << "\n";
     }
@@ -333,11 +334,11 @@ int main(int argc, char** argv) {
     // The smoothed run is the figures' main run, the filtered one overlaid.
     const can_tools::RunResult& main_run = smooth ? smoothed : run;
     const can_tools::Metrics& main_metrics = smooth ? smoothed_metrics : metrics;
-    const std::string name = main_run.estimator + (smooth ? " smoothed" : "") + " on " +
-                             dive.meta.name;
-    bool ok = can_tools::trackFigure(dive, main_run, out + "/track.png", &err,
-                                     smooth ? &run : nullptr) &&
-              can_tools::velocityFigure(dive, main_run, out + "/velocity.png", &err);
+    const std::string name =
+        main_run.estimator + (smooth ? " smoothed" : "") + " on " + dive.meta.name;
+    bool ok =
+        can_tools::trackFigure(dive, main_run, out + "/track.png", &err, smooth ? &run : nullptr) &&
+        can_tools::velocityFigure(dive, main_run, out + "/velocity.png", &err);
     if (ok) {
       ok = can_tools::consistencyFigure(main_run, has_truth ? &main_metrics : nullptr, name,
                                         out + "/consistency.png", &err);
@@ -350,8 +351,8 @@ int main(int argc, char** argv) {
     if (ok && (has_truth || !bound.t.empty())) {
       std::vector<can_tools::ErrorSeries> series;
       if (has_truth) {
-        series.push_back({smooth ? run.estimator + " filtered" : run.estimator, metrics.t,
-                          metrics.err});
+        series.push_back(
+            {smooth ? run.estimator + " filtered" : run.estimator, metrics.t, metrics.err});
         if (smooth)
           series.push_back({run.estimator + " smoothed", smoothed_metrics.t, smoothed_metrics.err});
       }

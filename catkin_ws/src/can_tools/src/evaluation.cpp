@@ -225,7 +225,7 @@ bool runDiveImpl(const Dive& dive, const nc::NavParams& params, const nc::Vehicl
     rts->clear();
     rts_layout->clear();
     for (int i = 0; i < nav.size(); ++i) {
-      rts->push_back(nav.member(i).rtsSnapshots());
+      rts->push_back(nav.takeRtsRecording(i));
       rts_layout->push_back(nav.member(i).layout());
     }
     *rts_weights = nav.weights();
@@ -706,8 +706,8 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
 
   std::ofstream md(dir + "/summary.md");
   md << std::fixed << std::setprecision(2);
-  md << "# " << run.estimator << (run.smoothed ? " (RTS smoothed)" : "") << " on "
-     << dive.meta.name << "\n\n";
+  md << "# " << run.estimator << (run.smoothed ? " (RTS smoothed)" : "") << " on " << dive.meta.name
+     << "\n\n";
   md << "| metric | value |\n|---|---|\n";
   if (m) {
     md << "| XY RMSE (m) | " << m->xy_rmse << " |\n";

@@ -21,6 +21,7 @@
 #include "can_nav/config_io.h"
 #include "can_tools/dataset.h"
 #include "can_tools/identification.h"
+#include "dive_copy.h"
 
 using namespace can_tools;
 namespace nc = can_nav::core;
@@ -28,51 +29,6 @@ namespace nc = can_nav::core;
 namespace {
 
 constexpr double kSeconds = 240.0;  // long enough for a turn and more than 10 segments
-
-const char* const kFiles[] = {"vehicle_actuators.csv", "vehicle_ahrs.csv", "vehicle_depth.csv",
-                              "vehicle_dvl.csv",       "vehicle_gps.csv",  "vehicle_dr.csv",
-                              "ship_gps.csv",          "owtt.csv",         "truth.csv"};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::vector<std::string> lines(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> out;
-  std::string l;
-  while (std::getline(in, l)) out.push_back(l);
-  return out;
-}
-
-void writeLines(const std::string& path, const std::vector<std::string>& ls) {
-  std::ofstream out(path);
-  for (const auto& l : ls) out << l << '\n';
-}
-
-// The first `seconds` of a dive: every row whose time (first column) is before start + seconds.
-bool truncatedCopy(const std::string& src, const std::string& dst, double seconds) {
-  ::mkdir(dst.c_str(), 0755);
-  DiveMeta meta;
-  std::string err;
-  if (!readDiveMeta(src, &meta, &err)) {
-    ADD_FAILURE() << err;
-    return false;
-  }
-  std::ofstream(dst + "/meta.json") << slurp(src + "/meta.json");
-  for (const char* f : kFiles) {
-    const std::vector<std::string> all = lines(src + "/" + f);
-    if (all.empty()) continue;
-    std::vector<std::string> kept = {all[0]};
-    for (size_t i = 1; i < all.size(); ++i)
-      if (std::strtod(all[i].c_str(), nullptr) < meta.start_utc + seconds) kept.push_back(all[i]);
-    writeLines(dst + "/" + f, kept);
-  }
-  return true;
-}
 
 // Inserts `text` after line `after` (1 = the header) of a file; it becomes line after + 1.
 void insertAfter(const std::string& path, size_t after, const std::string& text) {
@@ -88,32 +44,6 @@ std::string field(const std::string& path, size_t n, int i) {
   std::string f;
   for (int k = 0; k <= i; ++k) std::getline(s, f, ',');
   return f;
-}
-
-struct Process {
-  int rc = -1;
-  std::string out, err;
-};
-
-Process runProcess(const std::string& command, const std::string& log) {
-  Process r;
-  const int status = std::system((command + " >" + log + ".out 2>" + log + ".err").c_str());
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(log + ".out");
-  r.err = slurp(log + ".err");
-  return r;
-}
-
-bool finiteCsv(const std::string& path) {
-  const std::vector<std::string> ls = lines(path);
-  if (ls.size() < 2) return false;
-  for (size_t i = 1; i < ls.size(); ++i) {
-    std::stringstream s(ls[i]);
-    std::string f;
-    while (std::getline(s, f, ','))
-      if (!std::isfinite(std::strtod(f.c_str(), nullptr))) return false;
-  }
-  return true;
 }
 
 class CorruptDive : public ::testing::Test {

@@ -194,6 +194,19 @@ void Navigator::rtsSnapshot() {
   rts_.Pa = P_;
 }
 
+std::vector<RtsSnapshot> Navigator::takeRtsRecording() {
+  if (rts_.open && !rts_snaps_.empty() && !rts_snaps_.back().linked) {
+    RtsSnapshot& last = rts_snaps_.back();
+    last.xa = rts_.xa;
+    last.Pa = rts_.Pa;
+    last.closed = true;
+  }
+  rts_ = RtsInterval();
+  std::vector<RtsSnapshot> out;
+  out.swap(rts_snaps_);
+  return out;
+}
+
 bool Navigator::rewindTo(double t) {
   if (processed_until_ - t > params_.max_input_delay) return false;
   auto it = std::find_if(checkpoints_.rbegin(), checkpoints_.rend(),

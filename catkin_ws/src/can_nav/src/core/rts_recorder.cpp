@@ -1,4 +1,4 @@
-// The RTS backward pass over RtsSnapshot (PROTOTYPE, issue 23).
+// The RTS backward pass over RtsSnapshot (issue 23; docs/can_tools_smoother_design.md).
 #include "can_nav/core/rts_recorder.h"
 
 #include <algorithm>
@@ -23,15 +23,16 @@ bool rtsSmooth(const std::vector<RtsSnapshot>& snaps, int yaw_index,
   xs->assign(N, Eigen::VectorXd());
   Ps->assign(N, Eigen::MatrixXd());
   if (N == 0) return true;
-  (*xs)[N - 1] = snaps[N - 1].x;
-  (*Ps)[N - 1] = snaps[N - 1].P;
+  const RtsSnapshot& last = snaps[N - 1];
+  (*xs)[N - 1] = last.closed ? last.xa : last.x;
+  (*Ps)[N - 1] = last.closed ? last.Pa : last.P;
   for (size_t k = N - 1; k-- > 0;) {
     const RtsSnapshot& s = snaps[k];
     const RtsSnapshot& next = snaps[k + 1];
     if (!s.linked || s.C.rows() != next.x.size() || s.C.cols() != s.x.size()) {
       // A break in the chain (a restart): the filtered estimate, as it is.
-      (*xs)[k] = s.linked ? s.xa : s.x;
-      (*Ps)[k] = s.linked ? s.Pa : s.P;
+      (*xs)[k] = s.linked || s.closed ? s.xa : s.x;
+      (*Ps)[k] = s.linked || s.closed ? s.Pa : s.P;
       continue;
     }
     // J = cov(x_k, x_{k+1}) P_{k+1}^-1 = C' P_{k+1}^-1: solve P_{k+1} J' = C.

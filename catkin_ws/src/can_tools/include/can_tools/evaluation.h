@@ -55,7 +55,7 @@ struct InnovationRow {
 
 struct RunResult {
   std::string estimator;
-  bool smoothed = false;  ///< rows from the RTS pass (smoothDive), not the filter
+  bool smoothed = false;                ///< rows from the RTS pass (smoothDive), not the filter
   std::vector<std::string> hypotheses;  ///< the current hypotheses of the bank ("single": one)
   std::vector<EstimateRow> rows;
   std::vector<AcousticFix> fixes;

@@ -234,15 +234,19 @@ class Navigator {
     on_update_ = std::move(cb);
   }
 
-  /// PROTOTYPE (issue 23): records what an RTS backward pass needs (rts_recorder.h): a
-  /// snapshot each time the prediction reaches a multiple of period_s (s; 0 = off, the
-  /// default). The prediction stops at those times, which changes the filter's rounding only
-  /// when recording. Call before the first input. A re-filter takes its snapshots again.
+  /// Records what an RTS backward pass needs (rts_recorder.h; issue 23): a snapshot each time
+  /// the prediction reaches a multiple of period_s (s; 0 = off, the default). The prediction
+  /// stops at those times; the filter's outputs do not change (its arithmetic is untouched
+  /// and the stops fall on a caller's output times). Call before the first input. A
+  /// re-filter takes its snapshots again.
   void enableRtsRecording(double period_s) {
     rts_on_ = period_s > 0.0;
     rts_period_ = period_s;
   }
   const std::vector<RtsSnapshot>& rtsSnapshots() const { return rts_snaps_; }
+  /// Ends the recording and hands it over: the last snapshot closed with the inputs after it
+  /// (RtsSnapshot::closed), the recorder emptied.
+  std::vector<RtsSnapshot> takeRtsRecording();
 
  private:
   static constexpr size_t kNumSensors = static_cast<size_t>(Sensor::kCount);
@@ -415,7 +419,7 @@ class Navigator {
   std::map<std::string, uint64_t> input_rejections_;  ///< on entry: never rewound
   std::function<void(const UpdateRecord&)> on_update_;
   std::shared_ptr<const marine_io::SoundSpeedProfile> profile_;
-  // RTS recording (PROTOTYPE): off unless enableRtsRecording.
+  // RTS recording: off unless enableRtsRecording.
   bool rts_on_ = false;
   RtsInterval rts_;
   std::vector<RtsSnapshot> rts_snaps_;

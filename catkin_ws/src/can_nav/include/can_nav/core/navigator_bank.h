@@ -59,10 +59,12 @@ class NavigatorBank {
   const Navigator& best() const { return *members_[best_].nav; }
   int size() const { return static_cast<int>(members_.size()); }
   const Navigator& member(int i) const { return *members_[i].nav; }
-  /// PROTOTYPE (issue 23): Navigator::enableRtsRecording on every member.
+  /// Navigator::enableRtsRecording on every member.
   void enableRtsRecording(double period_s) {
     for (auto& m : members_) m.nav->enableRtsRecording(period_s);
   }
+  /// Navigator::takeRtsRecording of member i.
+  std::vector<RtsSnapshot> takeRtsRecording(int i) { return members_[i].nav->takeRtsRecording(); }
   /// "changing", "steady", "none"; "single" for a bank of one.
   const std::string& hypothesisName(int i) const { return members_[i].name; }
   /// Posterior probabilities, summing to 1 (unitless).

@@ -2,8 +2,7 @@
 
 /// @file
 /// What a Rauch-Tung-Striebel pass over the Navigator needs, recorded while it filters (off by
-/// default: Navigator::enableRtsRecording). PROTOTYPE (issue 23;
-/// docs/can_tools_smoother_design.md).
+/// default: Navigator::enableRtsRecording; issue 23, docs/can_tools_smoother_design.md).
 ///
 /// Snapshots are taken by the caller (e.g. at each output time). Between two snapshots k and
 /// k+1 the filter applies many linear(ized) maps to its error: predictions (F), clone additions
@@ -27,9 +26,12 @@ struct RtsSnapshot {
   Eigen::VectorXd x;    ///< filtered state at t (inputs up to t)
   Eigen::MatrixXd P;    ///< its covariance
   bool linked = false;  ///< xa, Pa and C hold the link to the next snapshot
-  Eigen::VectorXd xa;   ///< E[x_t | inputs up to the next snapshot]
-  Eigen::MatrixXd Pa;   ///< its covariance
-  Eigen::MatrixXd C;    ///< cov(x_next, x_t | the same inputs): n_next x n_t
+  /// The last snapshot, closed: xa, Pa hold E[x_t | every input] (the inputs at t and after
+  /// it; x, P are the prediction to t, before the inputs stamped t).
+  bool closed = false;
+  Eigen::VectorXd xa;  ///< E[x_t | inputs up to the next snapshot]
+  Eigen::MatrixXd Pa;  ///< its covariance
+  Eigen::MatrixXd C;   ///< cov(x_next, x_t | the same inputs): n_next x n_t
 };
 
 /// The open interval since the last snapshot (copied into the Navigator's checkpoints, so a
