@@ -266,7 +266,8 @@ bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::Vehicle
     std::vector<Eigen::VectorXd> xs;
     std::vector<Eigen::MatrixXd> Ps;
     if (!nc::rtsSmooth(snaps, nc::kYaw, &xs, &Ps)) {
-      *error = "smoother: a covariance could not be factored";
+      *error = "smoother: a snapshot's covariance or gain is not finite (hypothesis " +
+               std::to_string(mi) + ")";
       return false;
     }
     for (size_t k = 0; k < snaps.size(); ++k) {

@@ -2,8 +2,6 @@
 #include "can_nav/core/rts_recorder.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 #include <Eigen/Cholesky>
 
@@ -36,18 +34,15 @@ bool rtsSmooth(const std::vector<RtsSnapshot>& snaps, int yaw_index,
       continue;
     }
     // J = cov(x_k, x_{k+1}) P_{k+1}^-1 = C' P_{k+1}^-1: solve P_{k+1} J' = C.
-    if (!next.P.allFinite() || !s.C.allFinite() || !s.xa.allFinite() || !s.Pa.allFinite()) {
-      if (std::getenv("CAN_RTS_DEBUG"))
-        std::fprintf(stderr, "rts: snapshot %zu (t %.1f) not finite\n", k, s.t);
+    if (!next.P.allFinite() || !s.C.allFinite() || !s.xa.allFinite() || !s.Pa.allFinite())
       return false;
-    }
     // J' = G C with G a generalized inverse of P_{k+1} (P G P = P): P is only semi-definite
     // when a clone was taken at the snapshot (it duplicates the ship block), and a plain
     // solve turned that near-zero pivot into a huge gain on rounding noise. Any such G gives
     // the same J v for every v in P's range, and C's columns, xs - x and Ps - P are all there
     // (a duplicated state has duplicated rows in each). G: the pivoted LDLT of P's
     // correlation matrix with the pivots of the duplicated directions (below a relative
-    // tolerance) taken as zero; a third of an eigen-decomposition's cost.
+    // tolerance) taken as zero: one factorization, cheaper than an eigen-decomposition.
     const Eigen::VectorXd d = next.P.diagonal().cwiseMax(1e-300).cwiseSqrt().cwiseInverse();
     const Eigen::MatrixXd R = d.asDiagonal() * next.P * d.asDiagonal();
     // Not ldlt.info(): it flags the rounding-negative pivots of a duplicated block, which

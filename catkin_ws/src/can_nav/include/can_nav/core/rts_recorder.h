@@ -45,7 +45,8 @@ struct RtsInterval {
 };
 
 /// The backward pass. @param yaw_index a state wrapped to (-pi, pi] in differences (-1: none).
-/// @return false when a snapshot's covariance cannot be inverted. xs, Ps: one per snapshot.
+/// @return false when a snapshot's covariance, cross-covariance or gain is not finite. xs, Ps: one
+/// per snapshot.
 bool rtsSmooth(const std::vector<RtsSnapshot>& snaps, int yaw_index,
                std::vector<Eigen::VectorXd>* xs, std::vector<Eigen::MatrixXd>* Ps);
 
