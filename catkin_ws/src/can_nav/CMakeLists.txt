@@ -33,6 +33,7 @@ add_library(${PROJECT_NAME}_core
   src/core/observations.cpp
   src/core/params.cpp
   src/core/process_model.cpp
+  src/core/rts_recorder.cpp
   src/core/ship_manoeuvre.cpp
   src/core/vehicle_model.cpp
   src/core/viz_geometry.cpp
@@ -100,6 +101,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_ship_manoeuvre.cpp
     test/test_config_io.cpp
     test/test_viz_geometry.cpp
+    test/test_rts_recorder.cpp
   )
   target_link_libraries(test_${PROJECT_NAME}_core ${PROJECT_NAME}_core ${PROJECT_NAME}_config
     gtest_main)

@@ -66,9 +66,14 @@ add_executable(evaluate_figures src/evaluate_main.cpp)
 target_link_libraries(evaluate_figures ${PROJECT_NAME}_figures)
 target_compile_definitions(evaluate_figures PRIVATE CAN_TOOLS_EVALUATE_FIGURES)
 add_dependencies(evaluate evaluate_bag evaluate_figures)
+# smooth: the same source, the RTS run by default; it hands --bag and figures to the same two.
+add_executable(smooth src/evaluate_main.cpp)
+target_link_libraries(smooth ${PROJECT_NAME}_lib)
+target_compile_definitions(smooth PRIVATE CAN_TOOLS_SMOOTH_TOOL)
+add_dependencies(smooth evaluate_bag evaluate_figures)
 # Where the prior model's overlay is (evaluate without --model); an install space is searched
 # on CMAKE_PREFIX_PATH.
-foreach(tool evaluate evaluate_bag evaluate_figures)
+foreach(tool evaluate evaluate_bag evaluate_figures smooth)
   target_compile_definitions(${tool} PRIVATE CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
 endforeach()
 add_executable(model_check src/model_check_main.cpp)
@@ -102,11 +107,11 @@ install(TARGETS ${PROJECT_NAME}_bound ${PROJECT_NAME}_bound_tool
 # Every target built from sources outside src/ros/ (evaluate_bag and identify read bags through
 # can_tools_ros, but their own sources are ROS-free).
 marine_io_ros_free(${PROJECT_NAME}_lib ${PROJECT_NAME}_figures ${PROJECT_NAME}_identification
-  compare evaluate evaluate_bag evaluate_figures identify model_check)
+  compare evaluate evaluate_bag evaluate_figures identify model_check smooth)
 
 install(TARGETS ${PROJECT_NAME}_figures ${PROJECT_NAME}_identification ${PROJECT_NAME}_import
   ${PROJECT_NAME}_lib ${PROJECT_NAME}_ros compare evaluate evaluate_bag evaluate_figures
-  identify model_check
+  identify model_check smooth
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -167,6 +172,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_${PROJECT_NAME}_bound PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_TOOLS_BOUND="$<TARGET_FILE:${PROJECT_NAME}_bound_tool>")
+  # smooth end to end on a short copy of lawnmower_a, with and without truth and DVL.
+  catkin_add_gtest(test_${PROJECT_NAME}_smooth test/test_smooth.cpp TIMEOUT 300)
+  target_link_libraries(test_${PROJECT_NAME}_smooth ${PROJECT_NAME}_lib gtest_main)
+  add_dependencies(test_${PROJECT_NAME}_smooth evaluate evaluate_bag evaluate_figures smooth)
+  target_compile_definitions(test_${PROJECT_NAME}_smooth PRIVATE
+    CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
+    CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>"
+    CAN_TOOLS_SMOOTH="$<TARGET_FILE:smooth>")
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp TIMEOUT 300)
   target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_identification gtest_main)

@@ -6,10 +6,13 @@
 #include <fstream>
 #include <iomanip>
 #include <limits>
+#include <map>
 
 #include "can_nav/core/geometry.h"
 #include "can_nav/core/local_frame.h"
 #include "can_nav/core/navigator_bank.h"
+#include "can_nav/core/observations.h"
+#include "can_nav/core/rts_recorder.h"
 
 namespace can_tools {
 
@@ -30,9 +33,14 @@ struct Stream {
 
 }  // namespace
 
-bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
-             double output_period, RunResult* result, std::string* error) {
+namespace {
+bool runDiveImpl(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
+                 double output_period, RunResult* result,
+                 std::vector<std::vector<nc::RtsSnapshot>>* rts,
+                 std::vector<nc::StateLayout>* rts_layout, std::vector<double>* rts_weights,
+                 std::string* error, const ProgressFn& progress) {
   nc::NavigatorBank nav(params, model);
+  if (rts) nav.enableRtsRecording(output_period);
   if (!nav.configError().empty()) {
     *error = "configuration: " + nav.configError();
     return false;
@@ -196,6 +204,7 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
       r.rows.push_back(row);
     }
     t_out += output_period;
+    if (progress) progress(std::min(1.0, (t_out - t_begin) / std::max(1e-9, t_end - t_begin)));
   }
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (r.rows.empty()) {
@@ -210,7 +219,210 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
   r.ship_manoeuvre_refilters = nav.shipManoeuvreRefilters();
   r.diverged = nav.diverged();
   r.final_estimate = nav.estimate();
+  if (rts) {
+    // Every member's recording, and the bank's final weights: each hypothesis's probability
+    // given the whole dive, what the smoothed members are mixed with.
+    rts->clear();
+    rts_layout->clear();
+    for (int i = 0; i < nav.size(); ++i) {
+      rts->push_back(nav.takeRtsRecording(i));
+      rts_layout->push_back(nav.member(i).layout());
+    }
+    *rts_weights = nav.weights();
+    if (rts_weights->size() != rts->size()) rts_weights->assign(rts->size(), 1.0 / rts->size());
+  }
   *result = std::move(r);
+  return true;
+}
+}  // namespace
+
+bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
+             double output_period, RunResult* result, std::string* error) {
+  return runDiveImpl(dive, params, model, output_period, result, nullptr, nullptr, nullptr, error,
+                     nullptr);
+}
+
+bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
+                double output_period, RunResult* filtered, RunResult* smoothed,
+                double* smooth_wall_s, std::string* error, const ProgressFn& progress) {
+  std::vector<std::vector<nc::RtsSnapshot>> members;
+  std::vector<nc::StateLayout> layouts;
+  std::vector<double> weights;
+  // The forward pass is most of the time: its progress is the dive's.
+  const ProgressFn forward = [&progress](double f) {
+    if (progress) progress(std::min(f, 0.99));
+  };
+  if (!runDiveImpl(dive, params, model, output_period, filtered, &members, &layouts, &weights,
+                   error, forward))
+    return false;
+  const auto start = std::chrono::steady_clock::now();
+  const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
+  // Each member smoothed on its own, its rows keyed by time (a re-filter takes its snapshots
+  // again, but a row whose snapshot is missing is skipped).
+  std::vector<std::map<long long, EstimateRow>> smoothed_rows(members.size());
+  for (size_t mi = 0; mi < members.size(); ++mi) {
+    const std::vector<nc::RtsSnapshot>& snaps = members[mi];
+    const nc::StateLayout& L = layouts[mi];
+    std::vector<Eigen::VectorXd> xs;
+    std::vector<Eigen::MatrixXd> Ps;
+    if (!nc::rtsSmooth(snaps, nc::kYaw, &xs, &Ps)) {
+      *error = "smoother: a snapshot's covariance or gain is not finite (hypothesis " +
+               std::to_string(mi) + ")";
+      return false;
+    }
+    for (size_t k = 0; k < snaps.size(); ++k) {
+      const Eigen::VectorXd& x = xs[k];
+      const Eigen::MatrixXd& P = Ps[k];
+      EstimateRow row;
+      row.t = snaps[k].t;
+      row.north_m = x(nc::kPosN);
+      row.east_m = x(nc::kPosE);
+      row.depth_m = x(nc::kPosD);
+      row.var_n = P(nc::kPosN, nc::kPosN);
+      row.var_e = P(nc::kPosE, nc::kPosE);
+      row.cov_ne = P(nc::kPosN, nc::kPosE);
+      const nc::Prediction vg = nc::predictDvl(x, L);
+      row.u = vg.h(0);
+      row.v = vg.h(1);
+      row.w = vg.h(2);
+      row.ship_n = x(L.ship() + nc::kShipN);
+      row.ship_e = x(L.ship() + nc::kShipE);
+      if (L.has_bias) {
+        row.heading_bias = x(L.bias());
+        row.heading_bias_sigma = std::sqrt(std::max(0.0, P(L.bias(), L.bias())));
+      }
+      if (L.has_current) {
+        row.current_n = x(nc::kCurrentN);
+        row.current_e = x(nc::kCurrentE);
+        row.current_sigma_n = std::sqrt(std::max(0.0, P(nc::kCurrentN, nc::kCurrentN)));
+        row.current_sigma_e = std::sqrt(std::max(0.0, P(nc::kCurrentE, nc::kCurrentE)));
+      }
+      if (L.has_range_scale) {
+        row.range_scale = x(L.rangeScale());
+        row.range_scale_sigma = std::sqrt(std::max(0.0, P(L.rangeScale(), L.rangeScale())));
+      }
+      if (L.has_range_bias) {
+        row.range_bias = x(L.rangeBias());
+        row.range_bias_sigma = std::sqrt(std::max(0.0, P(L.rangeBias(), L.rangeBias())));
+      }
+      smoothed_rows[mi][std::llround(row.t * 1000.0)] = row;
+    }
+  }
+  RunResult s = *filtered;
+  std::vector<EstimateRow> rows;
+  for (const EstimateRow& f : filtered->rows) {
+    const long long key = std::llround(f.t * 1000.0);
+    // The members with a row at this time, mixed with the final weights (renormalized):
+    // moment-matched, the spread of the members' means in the covariance.
+    double wsum = 0.0;
+    std::vector<std::pair<double, const EstimateRow*>> have;
+    for (size_t mi = 0; mi < smoothed_rows.size(); ++mi) {
+      const auto it = smoothed_rows[mi].find(key);
+      if (it == smoothed_rows[mi].end()) continue;
+      have.emplace_back(weights[mi], &it->second);
+      wsum += weights[mi];
+    }
+    if (have.empty() || !(wsum > 0.0)) continue;
+    EstimateRow row = f;
+    const EstimateRow* best = have.front().second;
+    double wbest = -1.0;
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    double depth = 0.0, u = 0.0, v = 0.0, w = 0.0;
+    for (const auto& h : have) {
+      const double wi = h.first / wsum;
+      mean += wi * Eigen::Vector2d(h.second->north_m, h.second->east_m);
+      depth += wi * h.second->depth_m;
+      u += wi * h.second->u;
+      v += wi * h.second->v;
+      w += wi * h.second->w;
+      if (h.first > wbest) {
+        wbest = h.first;
+        best = h.second;
+      }
+    }
+    Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+    for (const auto& h : have) {
+      const double wi = h.first / wsum;
+      const Eigen::Vector2d d = Eigen::Vector2d(h.second->north_m, h.second->east_m) - mean;
+      Eigen::Matrix2d Pi;
+      Pi << h.second->var_n, h.second->cov_ne, h.second->cov_ne, h.second->var_e;
+      cov += wi * (Pi + d * d.transpose());
+    }
+    row = *best;  // the slow states of the most probable member
+    row.hypothesis_weights = f.hypothesis_weights;
+    row.north_m = mean(0);
+    row.east_m = mean(1);
+    row.depth_m = depth;
+    row.u = u;
+    row.v = v;
+    row.w = w;
+    row.var_n = cov(0, 0);
+    row.var_e = cov(1, 1);
+    row.cov_ne = cov(0, 1);
+    double depth_unused;
+    frame.toGeodetic(Eigen::Vector3d(row.north_m, row.east_m, 0.0), &row.lat_deg, &row.lon_deg,
+                     &depth_unused);
+    rows.push_back(row);
+  }
+  s.rows = std::move(rows);
+  s.smoothed = true;
+  // The ellipses of the track figure: the smoothed estimate where the filter fused a range.
+  s.fixes.clear();
+  size_t j = 0;
+  for (const AcousticFix& f : filtered->fixes) {
+    while (j + 1 < s.rows.size() && s.rows[j + 1].t <= f.t) ++j;
+    if (s.rows.empty() || std::abs(s.rows[j].t - f.t) > output_period) continue;
+    const EstimateRow& row = s.rows[j];
+    AcousticFix g = f;
+    g.t = row.t;
+    g.north_m = row.north_m;
+    g.east_m = row.east_m;
+    g.cov << row.var_n, row.cov_ne, row.cov_ne, row.var_e;
+    g.ship_n = row.ship_n;
+    g.ship_e = row.ship_e;
+    s.fixes.push_back(g);
+  }
+  *smooth_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.wall_s += *smooth_wall_s;
+  *smoothed = std::move(s);
+  if (progress) progress(1.0);
+  return true;
+}
+
+bool readBoundCsv(const std::string& path, BoundTable* bound, std::string* error) {
+  static const std::vector<std::string> kColumns = {
+      "t", "sigma_north_m", "sigma_east_m", "smoothed_sigma_north_m", "smoothed_sigma_east_m"};
+  Table table;
+  if (!readCsv(path, kColumns, &table, error)) return false;
+  if (table.columns != kColumns) {
+    *error = path + ": the header must be exactly t,sigma_north_m,sigma_east_m," +
+             "smoothed_sigma_north_m,smoothed_sigma_east_m";
+    return false;
+  }
+  if (table.rows() == 0) {
+    *error = path + ": no rows";
+    return false;
+  }
+  BoundTable b;
+  double sf = 0.0, ss = 0.0;
+  for (size_t i = 0; i < table.rows(); ++i) {
+    for (size_t c = 1; c < kColumns.size(); ++c) {
+      const double v = table.data[c][i];
+      if (!std::isfinite(v) || v < 0.0) {
+        *error = path + ": row " + std::to_string(i + 2) + ": " + kColumns[c] +
+                 " is not a finite sigma >= 0";
+        return false;
+      }
+    }
+    b.t.push_back(table.data[0][i]);
+    b.filter_sigma_m.push_back(std::hypot(table.data[1][i], table.data[2][i]));
+    b.smoother_sigma_m.push_back(std::hypot(table.data[3][i], table.data[4][i]));
+    sf += b.filter_sigma_m.back() * b.filter_sigma_m.back();
+    ss += b.smoother_sigma_m.back() * b.smoother_sigma_m.back();
+  }
+  b.filter_rms_m = std::sqrt(sf / table.rows());
+  b.smoother_rms_m = std::sqrt(ss / table.rows());
+  *bound = std::move(b);
   return true;
 }
 
@@ -429,7 +641,7 @@ bool writeInnovationCsv(const std::string& path, const RunResult& run, std::stri
 }
 
 bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run, const Metrics* m,
-                  std::string* error) {
+                  std::string* error, double bound_rms_m) {
   std::ofstream js(dir + "/metrics.json");
   if (!js) {
     *error = "cannot write " + dir + "/metrics.json";
@@ -439,6 +651,10 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   js << std::setprecision(6) << "{\n";
   js << "  \"dive\": \"" << dive.meta.name << "\",\n";
   js << "  \"estimator\": \"" << run.estimator << "\",\n";
+  js << "  \"smoothed\": " << (run.smoothed ? "true" : "false") << ",\n";
+  if (bound_rms_m > 0.0) js << "  \"bound_rms_m\": " << bound_rms_m << ",\n";
+  if (m && bound_rms_m > 0.0)
+    js << "  \"xy_rmse_over_bound_rms\": " << m->xy_rmse / bound_rms_m << ",\n";
   if (m) {
     js << "  \"samples\": " << m->samples << ",\n";
     js << "  \"xy_rmse_m\": " << m->xy_rmse << ",\n";
@@ -491,10 +707,14 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
 
   std::ofstream md(dir + "/summary.md");
   md << std::fixed << std::setprecision(2);
-  md << "# " << run.estimator << " on " << dive.meta.name << "\n\n";
+  md << "# " << run.estimator << (run.smoothed ? " (RTS smoothed)" : "") << " on " << dive.meta.name
+     << "\n\n";
   md << "| metric | value |\n|---|---|\n";
   if (m) {
     md << "| XY RMSE (m) | " << m->xy_rmse << " |\n";
+    if (bound_rms_m > 0.0)
+      md << "| bound RMS (m), XY RMSE / bound | " << bound_rms_m << ", " << m->xy_rmse / bound_rms_m
+         << " |\n";
     md << "| XY max (m) | " << m->xy_max << " |\n";
     md << "| XY final (m) | " << m->xy_final << " |\n";
     md << "| surge RMSE (m/s) | " << std::setprecision(3) << m->surge_rmse << " |\n";
