@@ -4,7 +4,7 @@
 #   The model is identified from lawnmower_a (as make demo does); each dive (default: the three
 #   shared dives in catkin_ws/build/dives; give make robustness's copies to check those) is
 #   smoothed with can_dyn, no DVL, and both runs are scored by score.py (SCORE, PY: numpy and
-#   pymap3d, default /work/venv/bin/python). Whole-process wall time and peak memory of
+#   pymap3d, default python3; SCORE defaults to ../shared/tools/score.py beside the repository). Whole-process wall time and peak memory of
 #   `smooth --no-figures` by /usr/bin/time. FIGURES=DIR copies each dive's error.png (filtered
 #   and smoothed) there as smooth_<dive>_error.png. BOUND=DIR: DIR/<dive>/bound.csv is passed
 #   as --bound when present.
@@ -13,8 +13,8 @@ set -euo pipefail
 source "$(dirname "$0")/lib.sh"
 OUT=$(mkdir -p "${1:?output folder}" && cd "$1" && pwd)
 shift
-PY=${PY:-/work/venv/bin/python}
-SCORE=${SCORE:-/work/shared/tools/score.py}
+PY=${PY:-python3}
+SCORE=${SCORE:-$ROOT/../shared/tools/score.py}
 source_ws "$ROOT/catkin_ws"
 BIN=$ROOT/catkin_ws/devel/lib/can_tools
 DIVES=$ROOT/catkin_ws/build/dives

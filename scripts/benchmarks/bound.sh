@@ -12,8 +12,8 @@ OUT=${3:-out/bound}
 # shellcheck source=scripts/lib.sh
 source "$(dirname "$0")/../lib.sh"
 source_ws "$ROOT/$WS"
-SCORE=${SCORE:-/work/shared/tools/score.py}
-PY=${PY:-/work/venv/bin/python}
+SCORE=${SCORE:-$ROOT/../shared/tools/score.py}
+PY=${PY:-python3}
 mkdir -p "$OUT"
 MODEL=${4:-$OUT/model_lawnmower_a.yaml}
 require_dive bound "$DIVES/lawnmower_a" "the model is identified from it"
