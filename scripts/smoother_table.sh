@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# The filtered-vs-smoothed table of docs/can_tools_smoother_design.md and the README's figures.
+# Filtered, smoothed and bound, side by side (issue 23): the table of
+# docs/can_tools_smoother_design.md and the README's figures.
 # Usage: scripts/smoother_table.sh OUT [DIVE_DIR...]
 #   The model is identified from lawnmower_a (as make demo does); each dive (default: the three
 #   shared dives in catkin_ws/build/dives; give make robustness's copies to check those) is
-#   smoothed with can_dyn, no DVL, and both runs are scored by score.py (SCORE, PY: numpy and
-#   pymap3d, default python3; SCORE defaults to ../shared/tools/score.py beside the repository). Whole-process wall time and peak memory of
-#   `smooth --no-figures` by /usr/bin/time. FIGURES=DIR copies each dive's error.png (filtered
-#   and smoothed) there as smooth_<dive>_error.png. BOUND=DIR: DIR/<dive>/bound.csv is passed
-#   as --bound when present.
+#   smoothed with can_dyn, no DVL; the bound is computed along the smoothed track (bound
+#   --track, as at sea, where there is no truth); both runs are scored by score.py (SCORE,
+#   default ../shared/tools/score.py beside the repository; PY, default python3, needs numpy
+#   and pymap3d). Whole-process wall time and peak memory of `smooth --no-figures` and of
+#   `bound` by /usr/bin/time. FIGURES=DIR copies each dive's error figure (filtered, smoothed
+#   and both bounds) there as smooth_<dive>_error.png.
 set -euo pipefail
 # shellcheck source=scripts/lib.sh
 source "$(dirname "$0")/lib.sh"
@@ -29,24 +31,33 @@ import json, sys
 s = json.load(sys.stdin)
 print('%.3f %.2f %.1f %.2f' % (s['xy_rmse_m'], s['xy_max_m'], 100 * s['coverage_3sigma'], s['mean_nees']))"
 }
-printf '| dive | filtered RMSE m | smoothed RMSE m | ratio | smoothed max m | inside 3σ | mean NEES | smooth --no-figures s | peak MB |\n'
-printf '|---|---|---|---|---|---|---|---|---|\n'
+bound_rms() {  # bound.csv -> "filtering smoothing" RMS of the horizontal sigma (m)
+  awk -F, 'NR > 1 { f += $2 * $2 + $3 * $3; s += $4 * $4 + $5 * $5; n++ }
+    END { printf "%.3f %.3f\n", sqrt(f / n), sqrt(s / n) }' "$1"
+}
+printf '| dive | filtered RMSE m | its bound RMS m | smoothed RMSE m | its bound RMS m | ratio | smoothed max m | inside 3σ | mean NEES | smooth s | peak MB | bound s |\n'
+printf '|---|---|---|---|---|---|---|---|---|---|---|---|\n'
 for dive in "${dives[@]}"; do
   require_dive smoother_table "$dive" "a dive folder"
   name=$(basename "$dive")
   args=(--dataset "$dive" --model "$OUT/model.yaml")
-  [ -n "${BOUND:-}" ] && [ -f "$BOUND/$name/bound.csv" ] && args+=(--bound "$BOUND/$name/bound.csv")
   /usr/bin/time -f '%e %M' -o "$OUT/$name.time" "$BIN/smooth" "${args[@]}" --no-figures \
     --out "$OUT/$name" >"$OUT/$name.log" 2>&1
+  /usr/bin/time -f '%e' -o "$OUT/$name.bound_time" "$BIN/bound" "${args[@]}" \
+    --estimator can_dyn --track "$OUT/$name/estimate.csv" --out "$OUT/$name.bound" \
+    >"$OUT/$name.bound.log" 2>&1
   read -r wall kb <"$OUT/$name.time"
+  read -r bwall <"$OUT/$name.bound_time"
+  read -r fbound sbound < <(bound_rms "$OUT/$name.bound/bound.csv")
   read -r frmse _ _ _ < <(score "$dive" "$OUT/$name/filtered/estimate.csv")
   read -r srmse smax sin snees < <(score "$dive" "$OUT/$name/estimate.csv")
   ratio=$(awk -v s="$srmse" -v f="$frmse" 'BEGIN { printf "%.2f", s / f }')
-  printf '| %s | %s | **%s** | %s | %s | %s %% | %s | %s | %d |\n' "$name" "$frmse" "$srmse" \
-    "$ratio" "$smax" "$sin" "$snees" "$wall" $((kb / 1024))
+  printf '| %s | %s | %s | **%s** | %s | %s | %s | %s %% | %s | %s | %d | %s |\n' "$name" "$frmse" \
+    "$fbound" "$srmse" "$sbound" "$ratio" "$smax" "$sin" "$snees" "$wall" $((kb / 1024)) "$bwall"
   if [ -n "${FIGURES:-}" ]; then
     mkdir -p "$FIGURES"
-    "$BIN/smooth" "${args[@]}" --out "$OUT/$name.figures" >/dev/null 2>&1
+    "$BIN/smooth" "${args[@]}" --bound "$OUT/$name.bound/bound.csv" --out "$OUT/$name.figures" \
+      >/dev/null 2>&1
     cp "$OUT/$name.figures/error.png" "$FIGURES/smooth_${name}_error.png"
   fi
 done

@@ -357,10 +357,10 @@ int main(int argc, char** argv) {
           series.push_back({run.estimator + " smoothed", smoothed_metrics.t, smoothed_metrics.err});
       }
       if (!bound.t.empty()) {
-        series.push_back({"filter bound (horizontal 1-sigma)", bound.t, bound.filter_sigma_m});
+        series.push_back({"filter bound (1-sigma)", bound.t, bound.filter_sigma_m});
         if (smooth)
           series.push_back(
-              {"smoother bound (horizontal 1-sigma)", bound.t, bound.smoother_sigma_m});
+              {"smoother bound (1-sigma)", bound.t, bound.smoother_sigma_m});
       }
       ok = can_tools::errorFigure(series, name + ": XY error", out + "/error.png", &err);
     }
