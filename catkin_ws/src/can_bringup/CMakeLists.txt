@@ -47,4 +47,19 @@ if(CATKIN_ENABLE_TESTING)
 --results-dir ${CATKIN_TEST_RESULTS_DIR} \
 --junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/moos-system-setup.xml"
     DEPENDENCIES frontseat_sim_node modem_sim ship_sim_node)
+
+  # A real MOOS-IvP helm (pHelmIvP) drives sim.launch's vehicle through the MOOS bridge.
+  # run_moos_ivp_test.py builds MOOS-IvP from ../shared/third_party once into the top build
+  # tree (${CMAKE_BINARY_DIR}/moos_ivp, shared with any other package's MOOS-IvP test) and
+  # reuses moos_system's pymoos2 virtualenv; the same skip / CI=true rule as moos_system.
+  catkin_install_python(PROGRAMS test/moos_ivp/test_moos_helm.py
+    DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  catkin_run_tests_target(moos_ivp helm moos-ivp-helm-setup.xml
+    COMMAND "${PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/test/moos_ivp/run_moos_ivp_test.py \
+--repo-root ${_repo_root} --build-dir ${CMAKE_BINARY_DIR}/moos_ivp \
+--results-dir ${CATKIN_TEST_RESULTS_DIR} \
+--junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/moos-ivp-helm-setup.xml \
+--pymoos2 --venv ${CMAKE_CURRENT_BINARY_DIR}/moos_system/pymoos2_venv \
+--rostest ${PROJECT_NAME} moos_helm.test"
+    DEPENDENCIES frontseat_sim_node modem_sim ship_sim_node)
 endif()

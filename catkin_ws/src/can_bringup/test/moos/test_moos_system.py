@@ -10,7 +10,6 @@ and, like pHelmIvP, posts IVPHELM_STATE=DRIVE and DESIRED_HEADING/SPEED/DEPTH at
   3. MOOSDB killed: helm/release within helm_timeout_s and no helm command after it; MOOSDB
      restarted: the bridge reconnects.
 """
-import json
 import math
 import os
 import signal
@@ -29,31 +28,8 @@ from iver3_interface.msg import FrontseatStatus
 from nav_msgs.msg import Odometry
 from std_msgs.msg import Empty
 
-# Runs in the venv: pymoos2 client; JSON lines out (mail), JSON lines in (postings).
-CHILD = r'''
-import json, sys, threading, time
-from pymoos2 import MOOSCommClient
-c = MOOSCommClient("127.0.0.1", int(sys.argv[1]), "moos_system_test", comm_tick=20.0)
-for v in ("NAV_X", "NAV_Y", "NAV_LAT", "NAV_LONG", "NAV_DEPTH", "NAV_HEADING", "NAV_YAW",
-          "NAV_SPEED", "CAN_NAV_STATUS"):
-    c.register(v, 0.0)
-c.start()
-def reader():
-    for line in sys.stdin:
-        d = json.loads(line)
-        c.notify(d["key"], d["value"])
-threading.Thread(target=reader, daemon=True).start()
-while True:
-    for m in c.fetch():
-        out = {"key": m.key, "t": m.time, "rx": time.time(), "src": m.src}
-        if m.is_double():
-            out["v"] = m.double()
-        else:
-            out["s"] = m.string()
-        sys.stdout.write(json.dumps(out) + "\n")
-    sys.stdout.flush()
-    time.sleep(0.02)
-'''
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from moos_child import MoosChild, wait_until  # noqa: E402
 
 
 def heading_from_quat(q):
@@ -87,13 +63,14 @@ class MoosSystem(unittest.TestCase):
         rospy.Subscriber("/diagnostics", DiagnosticArray, self.on_diag)
         rospy.Subscriber("/frontseat/status", FrontseatStatus, self.on_fs)
         self.start_db()
-        self.child = subprocess.Popen([self.py, "-c", CHILD, str(self.port)],
-                                      stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True,
-                                      bufsize=1)
-        threading.Thread(target=self.read_child, daemon=True).start()
+        self.moos = MoosChild(self.py, self.port, "moos_system_test",
+                              ["NAV_X", "NAV_Y", "NAV_LAT", "NAV_LONG", "NAV_DEPTH",
+                               "NAV_HEADING", "NAV_YAW", "NAV_SPEED", "CAN_NAV_STATUS"],
+                              lock=self.lock)
+        self.mail = self.moos.mail
 
     def tearDown(self):
-        self.child.kill()
+        self.moos.close()
         self.stop_db()
 
     def start_db(self):
@@ -105,15 +82,6 @@ class MoosSystem(unittest.TestCase):
         if self.db and self.db.poll() is None:
             self.db.send_signal(signal.SIGKILL)
             self.db.wait()
-
-    def read_child(self):
-        for line in self.child.stdout:
-            try:
-                d = json.loads(line)
-            except ValueError:
-                continue
-            with self.lock:
-                self.mail.append(d)
 
     def on_truth(self, m):
         p = m.pose.pose.position
@@ -145,15 +113,10 @@ class MoosSystem(unittest.TestCase):
                     self.diag = {kv.key: kv.value for kv in s.values}
 
     def post(self, key, value):
-        self.child.stdin.write(json.dumps({"key": key, "value": value}) + "\n")
-        self.child.stdin.flush()
+        self.moos.post(key, value)
 
     def latest(self, key):
-        with self.lock:
-            for d in reversed(self.mail):
-                if d["key"] == key:
-                    return d
-        return None
+        return self.moos.latest(key)
 
     def truth_at(self, t):
         with self.lock:
@@ -162,12 +125,7 @@ class MoosSystem(unittest.TestCase):
         return best if best and abs(best[0] - t) < 0.2 else None
 
     def wait(self, pred, timeout):
-        end = time.time() + timeout
-        while time.time() < end and not rospy.is_shutdown():
-            if pred():
-                return True
-            time.sleep(0.05)
-        return pred()
+        return wait_until(pred, timeout, rospy.is_shutdown)
 
     def test_moos_bridge(self):
         # --- 1. navigation out --------------------------------------------------------------
