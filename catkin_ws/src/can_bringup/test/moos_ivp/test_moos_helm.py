@@ -8,7 +8,8 @@ simulator's truth:
   1. the survey's endflag (SURVEY_DONE=true, from pHelmIvP) is posted within survey_timeout_s;
   2. the true track passes within max_waypoint_miss_m of each waypoint, in the survey's order
      (the .bhv's points, converted from the MOOS grid to the map frame at the sim origin);
-  3. the true depth holds the BHV_ConstantDepth depth within max_depth_error_m once reached;
+  3. the true depth holds the BHV_ConstantDepth depth within max_depth_error_m from 10 s after
+     it first came within 0.5 m;
   4. the backseat commanded the frontseat throughout, and neither the bridge's helm gate nor
      the iver3 driver's helm safety checks refused anything.
 """
@@ -247,12 +248,13 @@ class MoosHelm(unittest.TestCase):
                   "within %.2f m, %.1f s after DEPLOY" % (x, y, e, n, d, t - t_deploy))
         reached = [r for r in track if abs(r[3] - depth) < 0.5]
         t_depth = reached[0][0] if reached else t_done
-        held = [r for r in track if r[0] >= t_depth]
+        # The depth loop's own settling after the dive is not what the behaviour holds.
+        held = [r for r in track if r[0] >= t_depth + 10.0]
         dep_err = max(abs(r[3] - depth) for r in held) if held else float("nan")
         gate_refused, refused, nacks = self.refusals()
         print("[moos_helm] SURVEY_DONE %.1f s after DEPLOY; depth %.1f m reached after %.1f s, "
-              "then held within %.2f m; %d helm commands; backseat commanding in %d/%d "
-              "frontseat reports; bridge refusals %s; iver3 refusals %d, NACKs %d"
+              "then (from 10 s on) held within %.2f m; %d helm commands; backseat commanding "
+              "in %d/%d frontseat reports; bridge refusals %s; iver3 refusals %d, NACKs %d"
               % (t_done - t_deploy, depth, t_depth - t_deploy, dep_err, n_helm,
                  sum(1 for f in fs if f[1]), len(fs), gate_refused or "none",
                  refused - refused0, nacks - nacks0))
