@@ -60,12 +60,23 @@ if(CATKIN_ENABLE_TESTING)
   marine_io_ros_gtest(${PROJECT_NAME}_test_fleet ROSTEST test/fleet.test test/test_fleet.cpp
     LINK ${PROJECT_NAME}_core DEPENDS ${PROJECT_NAME}_topside ${PROJECT_NAME}_status_reporter)
 
-  # Needs MOOS-IvP's MOOSDB and uFldNodeComms on PATH: not in make test; its runner builds
-  # MOOS-IvP, picks a free port and runs it (test/topside_moos.test).
+  # The topside's NODE_REPORTs in a real MOOS-IvP community (MOOSDB, uFldNodeComms).
+  # can_bringup's run_moos_ivp_test.py builds MOOS-IvP from ../shared/third_party once into the
+  # top build tree (shared with can_bringup's moos_helm test), puts it on PATH, picks a free port
+  # and runs test/topside_moos.test; without ../shared it is skipped, under CI=true it must run.
   add_executable(${PROJECT_NAME}_test_topside_moos EXCLUDE_FROM_ALL test/test_topside_moos.cpp)
   target_include_directories(${PROJECT_NAME}_test_topside_moos SYSTEM PRIVATE
     ${catkin_INCLUDE_DIRS} ${GTEST_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_topside_moos ${PROJECT_NAME}_core
     moos_bridge_protocol ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   add_dependencies(tests ${PROJECT_NAME}_test_topside_moos)
+  get_filename_component(_repo_root "${PROJECT_SOURCE_DIR}/../../.." ABSOLUTE)
+  catkin_run_tests_target(moos_ivp topside moos-ivp-topside-setup.xml
+    COMMAND "${PYTHON_EXECUTABLE} \
+${PROJECT_SOURCE_DIR}/../can_bringup/test/moos_ivp/run_moos_ivp_test.py \
+--repo-root ${_repo_root} --build-dir ${CMAKE_BINARY_DIR}/moos_ivp \
+--results-dir ${CATKIN_TEST_RESULTS_DIR} \
+--junit ${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/moos-ivp-topside-setup.xml \
+--rostest ${PROJECT_NAME} topside_moos.test"
+    DEPENDENCIES ${PROJECT_NAME}_test_topside_moos ${PROJECT_NAME}_topside)
 endif()
