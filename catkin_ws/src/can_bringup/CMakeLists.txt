@@ -10,6 +10,8 @@ catkin_package(CATKIN_DEPENDS can_msgs can_nav can_tools nav_msgs roscpp sensor_
 
 # The simulators sim.launch runs (frontseat, modems, ship) are can_sim's.
 install(PROGRAMS scripts/play_bag DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/fleet_resources.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -34,6 +36,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(${PROJECT_NAME}_test_sim_system SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(${PROJECT_NAME}_test_sim_system ${catkin_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_test_sim_system frontseat_sim_node modem_sim ship_sim_node)
+
+  # fleet_sim.launch with 3 vehicles against each vehicle's truth (a python checker).
+  add_rostest(test/fleet_system.test DEPENDENCIES frontseat_sim_node modem_sim ship_sim_node)
 
   # sim.launch with the MOOS bridge against a real MOOSDB, built from the repository root's
   # ../shared/third_party into the build tree, and pymoos2 (PyPI) in a build-tree virtualenv.

@@ -64,6 +64,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_owtt.cpp
     test/test_sentences.cpp
     test/test_tdma.cpp
+    test/test_uplink.cpp
     test/test_time_util.cpp
   )
   target_link_libraries(test_protocol ${PROJECT_NAME}_protocol gtest_main)

@@ -237,3 +237,44 @@ TEST(Sim, ReportsTheDeclinationInDegreesOnTheWire) {
   ASSERT_TRUE(osi.ok) << osi.error;
   EXPECT_NEAR(*std::get<Osi>(osi.data).magdec_rad, cfg.magdec_rad, 1e-9);
 }
+
+// WGS-84 meridian and prime-vertical radii at @p lat_deg: metres per radian north and east.
+static void wgs84Radii(double lat_deg, double* m_north, double* m_east) {
+  const double a = 6378137.0, f = 1.0 / 298.257223563, e2 = f * (2.0 - f);
+  const double s = std::sin(lat_deg * M_PI / 180.0);
+  const double w = 1.0 - e2 * s * s;
+  *m_north = a * (1.0 - e2) / std::pow(w, 1.5);
+  *m_east = a / std::sqrt(w) * std::cos(lat_deg * M_PI / 180.0);
+}
+
+TEST(SimConfigShift, MovesStartAndEveryWaypointByTheOffset) {
+  SimConfig c;
+  c.origin_lat_deg = 41.5;
+  c.origin_lon_deg = -70.6;
+  c.mission = {{41.5009, -70.6, 3.0, 1.3}, {41.5, -70.5988, 3.0, 1.3}};
+  const SimConfig before = c;
+  shiftSimConfig(-40.0, 300.0, &c);
+  auto check = [](double lat0, double lon0, double lat1, double lon1) {
+    double mn, me;
+    wgs84Radii(lat0, &mn, &me);
+    // Over 300 m the radii change by far less than the centimetre asked for.
+    EXPECT_NEAR(-40.0, (lat1 - lat0) * M_PI / 180.0 * mn, 0.01);
+    EXPECT_NEAR(300.0, (lon1 - lon0) * M_PI / 180.0 * me, 0.01);
+  };
+  check(before.origin_lat_deg, before.origin_lon_deg, c.origin_lat_deg, c.origin_lon_deg);
+  for (std::size_t i = 0; i < c.mission.size(); ++i) {
+    check(before.mission[i].lat_deg, before.mission[i].lon_deg, c.mission[i].lat_deg,
+          c.mission[i].lon_deg);
+    EXPECT_DOUBLE_EQ(before.mission[i].depth_m, c.mission[i].depth_m);
+  }
+}
+
+TEST(SimCommandLineOffsets, ParsedAndRefusedWhenNotNumbers) {
+  const char* ok[] = {"sim", "--offset-north-m", "12.5", "--offset-east-m", "-300"};
+  SimCommandLine cl;
+  ASSERT_TRUE(parseSimCommandLine(5, ok, &cl));
+  EXPECT_DOUBLE_EQ(12.5, cl.offset_north_m);
+  EXPECT_DOUBLE_EQ(-300.0, cl.offset_east_m);
+  const char* bad[] = {"sim", "--offset-east-m", "150m"};
+  EXPECT_FALSE(parseSimCommandLine(3, bad, &cl));
+}

@@ -186,3 +186,112 @@ TEST(SimChannel, PacketLossAndMaxRange) {
   sim2.onHostLine(0, "$CCMPC,1,2*5D", kT0);
   for (const auto& e : sim2.poll(kT0 + 10.0)) EXPECT_NE(1u, e.modem) << e.line;
 }
+
+// The fleet plan's cycle through the channel: one ship and three vehicle engines. Every CAN
+// broadcast reaches every vehicle at its own range; every vehicle's status payload reaches the
+// ship's engine as a frame from that vehicle.
+TEST(SimFleet, BroadcastReachesEveryVehicleAndEachUplinkTheShip) {
+  FleetPlanParams fp;
+  fp.vehicle_ids = {2, 3, 4};
+  TdmaConfig plan;
+  std::string err;
+  ASSERT_TRUE(fleetPlan(fp, &plan, &err)) << err;
+  ms::ChannelParams ch;
+  ch.range_noise_sd_m = 1.0;
+  ch.seed = 9;
+  ms::SimCore sim({modem(1), modem(2), modem(3), modem(4)}, ch);
+  const ms::NodeState ship{true, 39.0, -76.0, 1.0, 0, 0, 0};
+  const std::vector<ms::NodeState> veh = {{true, 39.004, -76.0, 5.0, 0, 0, 0},
+                                          {true, 39.0, -76.01, 5.0, 0, 0, 0},
+                                          {true, 38.99, -75.99, 5.0, 0, 0, 0}};
+  sim.setState(0, ship);
+  for (std::size_t k = 0; k < veh.size(); ++k) sim.setState(k + 1, veh[k]);
+
+  std::vector<std::pair<std::size_t, std::string>> to_modems;
+  std::vector<UplinkFrame> frames;
+  std::vector<std::vector<OwttResult>> ranges(3);
+  std::vector<std::unique_ptr<ModemEngine>> engines;
+  EngineParams sp;
+  sp.role = Role::kShip;
+  sp.modem_id = 1;
+  sp.uplink_accepted_src = {2, 3, 4};
+  engines.emplace_back(new ModemEngine(
+      sp, {[&](const std::string& l) { to_modems.emplace_back(0, l); }, nullptr, nullptr,
+           [&](const UplinkFrame& f) { frames.push_back(f); }}));
+  for (std::size_t k = 0; k < 3; ++k) {
+    EngineParams vp;
+    vp.modem_id = static_cast<int>(k) + 2;
+    vp.accepted_src = {1};
+    engines.emplace_back(new ModemEngine(
+        vp, {[&, k](const std::string& l) { to_modems.emplace_back(k + 1, l); },
+             [&, k](const OwttResult& r) { ranges[k].push_back(r); }, nullptr}));
+    // Each vehicle's payload names it, so the ship's frames can be told apart.
+    engines.back()->setUplinkPayload({std::vector<uint8_t>(32, static_cast<uint8_t>(0x10 + k)),
+                                      kT0});
+  }
+  TdmaScheduler sched{TdmaSchedule(plan)};
+  for (double t = kT0 - 0.5; t < kT0 + 30.0; t += 0.01) {
+    engines[0]->setShipFix({true, t, ship.lat_deg, ship.lon_deg});
+    if (auto ev = sched.poll(t)) {
+      for (auto& e : engines) e->onSlot(plan.slots[ev->index], *ev, t);
+    }
+    for (const auto& e : sim.poll(t)) engines[e.modem]->onLine(e.line, e.due_s);
+    for (const auto& m : to_modems) sim.onHostLine(m.first, m.second, t);
+    to_modems.clear();
+  }
+  for (std::size_t k = 0; k < 3; ++k) {
+    ASSERT_EQ(3u, ranges[k].size()) << "vehicle " << k;
+    for (const OwttResult& r : ranges[k]) {
+      EXPECT_NEAR(ms::slantRange(ship, veh[k]), r.range_m, 5.0);  // 5 sigma of the TOA noise
+    }
+    EXPECT_EQ(1u, engines[k + 1]->stats().uplink_tx);
+    EXPECT_EQ(0u, engines[k + 1]->stats().can_wrong_src);  // others' uplinks are not CAN
+  }
+  ASSERT_EQ(3u, frames.size());
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(static_cast<int>(k) + 2, frames[k].src);
+    EXPECT_EQ(0, frames[k].rate);
+    EXPECT_EQ(std::vector<uint8_t>(32, static_cast<uint8_t>(0x10 + k)), frames[k].data);
+    // Heard inside the sender's own slot (15 + 5k to 20 + 5k s).
+    EXPECT_GE(frames[k].host_s, kT0 + 15.0 + 5.0 * k);
+    EXPECT_LT(frames[k].host_s, kT0 + 20.0 + 5.0 * k);
+  }
+  EXPECT_EQ(0u, engines[0]->stats().uplink_foreign);
+}
+
+// The loss and noise of one link are its own: adding vehicles leaves the ship -> modem 2 link's
+// outcomes exactly as they were, and two links with the same geometry do not share outcomes.
+TEST(SimFleet, EachLinkHasItsOwnRandomStream) {
+  auto heard = [](std::size_t n_modems) {
+    ms::SimModemConfig a = modem(1);
+    a.snv = false;
+    std::vector<ms::SimModemConfig> cfgs = {a};
+    for (std::size_t k = 2; k <= n_modems; ++k) cfgs.push_back(modem(static_cast<int>(k)));
+    ms::ChannelParams ch;
+    ch.loss_probability = 0.5;
+    ch.range_noise_sd_m = 1.0;
+    ch.seed = 5;
+    ms::SimCore sim(cfgs, ch);
+    sim.setState(0, {true, 39.0, -76.0, 1.0, 0, 0, 0});
+    for (std::size_t k = 1; k < n_modems; ++k) sim.setState(k, {true, 39.005, -76.0, 1.0, 0, 0, 0});
+    // Per receiver: the $CACST time of each packet heard, or 0 when lost.
+    std::vector<std::vector<double>> out(n_modems);
+    const std::string hex(64, 'B');
+    for (int p = 0; p < 100; ++p) {
+      const double t = kT0 + 10.0 * p;
+      sim.onHostLine(0, "$CCCYC,0,1,0,1,0,1*58", t);
+      sim.onHostLine(0, marine_io::frame("CCTXD,1,0,0," + hex), t + 0.1);
+      for (auto& o : out) o.push_back(0.0);
+      for (const auto& e : sim.poll(t + 5.0)) {
+        if (e.line.rfind("$CARXD", 0) == 0) out[e.modem].back() = e.due_s;
+      }
+    }
+    return out;
+  };
+  const auto two = heard(2), four = heard(4);
+  EXPECT_EQ(two[1], four[1]);   // the ship -> 2 link, with or without modems 3 and 4
+  EXPECT_NE(four[2], four[3]);  // same range, own losses and noise
+  int both = 0;
+  for (std::size_t p = 0; p < 100; ++p) both += four[2][p] > 0.0 && four[3][p] > 0.0;
+  EXPECT_NEAR(25, both, 20);  // independent halves: binomial(100, 0.25), > 4 sigma
+}

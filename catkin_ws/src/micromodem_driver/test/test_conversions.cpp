@@ -122,3 +122,42 @@ TEST(Conversions, DiagnosticLevels) {
   in.engine.last_toa_host_s = 0.0;
   EXPECT_EQ(diagnostic_msgs::DiagnosticStatus::OK, toDiagnostic(in).level);  // ship: no TOA needed
 }
+
+TEST(Conversions, UplinkFramesAndPayloads) {
+  protocol::UplinkFrame f;
+  f.src = 3;
+  f.dest = 1;
+  f.rate = 0;
+  f.data = {0x01, 0xFE, 0x00};
+  f.host_s = 1797076822.25;
+  const can_msgs::ModemData m = toMsg(f, "ship_modem");
+  EXPECT_EQ(1797076822u, m.header.stamp.sec);
+  EXPECT_NEAR(250000000u, m.header.stamp.nsec, 1000u);
+  EXPECT_EQ("ship_modem", m.header.frame_id);
+  EXPECT_EQ(3, m.src);
+  EXPECT_EQ(1, m.dest);
+  EXPECT_EQ(0, m.rate);
+  EXPECT_EQ(f.data, m.data);
+  f.host_s = std::nan("");
+  EXPECT_TRUE(toMsg(f, "x").header.stamp.isZero());
+
+  can_msgs::ModemData in;
+  in.data = {9, 8, 7};
+  EXPECT_DOUBLE_EQ(50.0, fromModemData(in, 50.0).stamp_s);  // unstamped: receive time
+  in.header.stamp = ros::Time(40.5);
+  const protocol::UplinkPayload p = fromModemData(in, 50.0);
+  EXPECT_DOUBLE_EQ(40.5, p.stamp_s);
+  EXPECT_EQ(in.data, p.data);
+
+  DiagInput d;
+  d.engine.uplink_tx = 5;
+  d.engine.uplink_stale = 2;
+  d.engine.uplink_foreign = 7;
+  int seen = 0;
+  for (const auto& kv : toDiagnostic(d).values) {
+    if (kv.key == "uplink_tx") seen += kv.value == "5";
+    if (kv.key == "uplink_stale") seen += kv.value == "2";
+    if (kv.key == "uplink_foreign") seen += kv.value == "7";
+  }
+  EXPECT_EQ(3, seen);
+}

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <set>
 #include <thread>
 
 #include "marine_io/civil_time.h"
@@ -152,4 +153,81 @@ TEST(TdmaRunner, RunsOnItsOwnThreadAgainstTheClock) {
     EXPECT_GE(p.second, p.first - 1e-3);
     EXPECT_LT(p.second - p.first, 0.2);
   }
+}
+
+TEST(FleetPlan, ThreeVehiclesFitTheThirtySecondCycle) {
+  FleetPlanParams p;
+  p.vehicle_ids = {2, 3, 4};
+  TdmaConfig c;
+  std::string err;
+  ASSERT_TRUE(fleetPlan(p, &c, &err)) << err;
+  ASSERT_TRUE(validateTdma(c, &err)) << err;
+  EXPECT_DOUBLE_EQ(30.0, c.cycle_s);
+  ASSERT_EQ(6u, c.slots.size());
+  // The paper's three CAN broadcasts from the ship, to everyone.
+  for (std::size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(SlotType::kCanDownlink, c.slots[i].type);
+    EXPECT_EQ(1, c.slots[i].src);
+    EXPECT_EQ(0, c.slots[i].dest);
+  }
+  // One uplink per vehicle, each its own, to the ship, at the 32-byte rate.
+  std::set<int> senders;
+  for (std::size_t i = 3; i < 6; ++i) {
+    EXPECT_EQ(SlotType::kAuvStatus, c.slots[i].type);
+    EXPECT_EQ(static_cast<int>(i) - 1, c.slots[i].src);
+    EXPECT_EQ(1, c.slots[i].dest);
+    EXPECT_EQ(0, c.slots[i].rate);
+    senders.insert(c.slots[i].src);
+  }
+  EXPECT_EQ(3u, senders.size());
+  // Back to back and inside the cycle: the slot at any time is exactly one.
+  for (std::size_t i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(5.0 * i, c.slots[i].offset_s);
+  const TdmaSchedule s(c);
+  auto in = s.slotAt(kNoon + 22.0);
+  ASSERT_TRUE(in.has_value());
+  EXPECT_EQ(4u, in->index);  // auv2's uplink, 20-25 s
+}
+
+TEST(FleetPlan, EightVehiclesNeedALongerCycle) {
+  FleetPlanParams p;
+  p.vehicle_ids = {2, 3, 4, 5, 6, 7, 8, 9};
+  TdmaConfig c;
+  std::string err;
+  // 3 + 8 slots of 5 s = 55 s.
+  EXPECT_FALSE(fleetPlan(p, &c, &err));
+  EXPECT_NE(std::string::npos, err.find("55 s")) << err;
+  EXPECT_NE(std::string::npos, err.find("30 s cycle")) << err;
+  EXPECT_TRUE(c.slots.empty());  // untouched
+  p.cycle_s = 55.0;
+  ASSERT_TRUE(fleetPlan(p, &c, &err)) << err;
+  ASSERT_EQ(11u, c.slots.size());
+  EXPECT_DOUBLE_EQ(50.0, c.slots.back().offset_s);
+  EXPECT_EQ(9, c.slots.back().src);
+  p.cycle_s = 60.0;
+  ASSERT_TRUE(fleetPlan(p, &c, &err)) << err;
+  EXPECT_DOUBLE_EQ(60.0, c.cycle_s);
+}
+
+TEST(FleetPlan, RefusesBadFleets) {
+  FleetPlanParams p;
+  TdmaConfig c;
+  std::string err;
+  EXPECT_FALSE(fleetPlan(p, &c, &err));  // no vehicle
+  EXPECT_NE(std::string::npos, err.find("0 vehicles")) << err;
+  p.vehicle_ids = {2, 3, 4, 5, 6, 7, 8, 9, 10};
+  p.cycle_s = 120.0;
+  EXPECT_FALSE(fleetPlan(p, &c, &err));
+  EXPECT_NE(std::string::npos, err.find("9 vehicles")) << err;
+  p.vehicle_ids = {2, 3, 2};
+  EXPECT_FALSE(fleetPlan(p, &c, &err));
+  EXPECT_NE(std::string::npos, err.find("repeats")) << err;
+  p.vehicle_ids = {2, 1};
+  EXPECT_FALSE(fleetPlan(p, &c, &err));
+  EXPECT_NE(std::string::npos, err.find("ship")) << err;
+  p.vehicle_ids = {2, 200};
+  EXPECT_FALSE(fleetPlan(p, &c, &err));
+  p.vehicle_ids = {2};
+  p.status_rate = 9;
+  EXPECT_FALSE(fleetPlan(p, &c, &err));
+  EXPECT_NE(std::string::npos, err.find("rate")) << err;
 }

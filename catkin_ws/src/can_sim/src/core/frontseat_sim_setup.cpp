@@ -3,9 +3,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "can_nav/core/geometry.h"
+#include "can_nav/core/local_frame.h"
 #include "iver3_interface/protocol/messages.h"
 
 namespace can_sim {
@@ -15,9 +18,11 @@ std::string simUsage(const std::string& program) {
   return "usage: " + program +
          " [--link PATH] [--config FILE] [--calibration FILE]\n"
          "       [--model FILE] [--remote-helm N] [--autostart [true|false]]\n"
+         "       [--offset-north-m M] [--offset-east-m M]\n"
          "  Serves the simulated UVC on a pty linked at PATH (default /tmp/iver3_sim).\n"
          "  --model: can_nav vehicle model file (default: can_nav's\n"
-         "  config/remus_prior_model.yaml).\n";
+         "  config/remus_prior_model.yaml).\n"
+         "  --offset-north-m/--offset-east-m: move the start and the mission (m).\n";
 }
 
 bool parseSimCommandLine(int argc, const char* const* argv, SimCommandLine* out) {
@@ -34,6 +39,11 @@ bool parseSimCommandLine(int argc, const char* const* argv, SimCommandLine* out)
       out->model_file = argv[++i];
     } else if (a == "--remote-helm" && has_value) {
       out->remote_helm = std::atoi(argv[++i]);
+    } else if ((a == "--offset-north-m" || a == "--offset-east-m") && has_value) {
+      char* end = nullptr;
+      const double v = std::strtod(argv[++i], &end);
+      if (end == argv[i] || *end != '\0' || !std::isfinite(v)) return false;
+      (a == "--offset-north-m" ? out->offset_north_m : out->offset_east_m) = v;
     } else if (a == "--autostart") {
       // Optional value so that a launch file can pass $(arg autostart).
       out->autostart = true;
@@ -94,6 +104,17 @@ bool loadSimConfigFile(const std::string& path, SimConfig* c, CanNavModelOptions
   return true;
 }
 
+void shiftSimConfig(double north_m, double east_m, SimConfig* c) {
+  const Eigen::Vector3d d(north_m, east_m, 0.0);
+  auto shift = [&](double* lat, double* lon) {
+    const can_nav::core::LocalFrame f(*lat, *lon);
+    double depth_m = 0.0;
+    f.toGeodetic(d, lat, lon, &depth_m);
+  };
+  shift(&c->origin_lat_deg, &c->origin_lon_deg);
+  for (SimWaypoint& w : c->mission) shift(&w.lat_deg, &w.lon_deg);
+}
+
 std::unique_ptr<FrontseatSim> makeFrontseatSim(const SimCommandLine& cl, CanNavModelOptions* mo,
                                                std::string* err,
                                                std::vector<std::string>* warnings) {
@@ -102,6 +123,9 @@ std::unique_ptr<FrontseatSim> makeFrontseatSim(const SimCommandLine& cl, CanNavM
     return nullptr;
   }
   if (cl.remote_helm >= 0) cfg.proto.remote_helm_version = cl.remote_helm;
+  if (cl.offset_north_m != 0.0 || cl.offset_east_m != 0.0) {
+    shiftSimConfig(cl.offset_north_m, cl.offset_east_m, &cfg);
+  }
   if (!cl.calibration.empty() && !loadCalibrationFile(cl.calibration, &cfg.calibration, err))
     return nullptr;
   auto vehicle = CanNavVehicleModel::fromFile(cl.model_file, *mo, err);

@@ -23,9 +23,10 @@ void toLocal(const NodeState& ref, const NodeState& p, double* n, double* e, dou
   *d = p.depth_m - ref.depth_m;
 }
 
+// An unknown rate gets the smallest frame a modem has.
 int bytesPerFrame(int rate) {
-  static const int kBytes[] = {32, 64, 64, 256, 256, 256, 32};
-  return (rate >= 0 && rate <= 6) ? kBytes[rate] : 32;
+  const int n = frameBytesForRate(rate);
+  return n > 0 ? n : frameBytesForRate(0);
 }
 }  // namespace
 
@@ -47,7 +48,7 @@ double rangeRate(const NodeState& a, const NodeState& b) {
 }
 
 SimCore::SimCore(std::vector<SimModemConfig> modems, ChannelParams channel)
-    : ch_(channel), rng_(channel.seed) {
+    : ch_(channel) {
   for (auto& c : modems) {
     Modem m;
     m.cfg = c;
@@ -189,12 +190,19 @@ std::string SimCore::cstLine(std::size_t rx, double toa_utc, const Launch& l, do
   return serialize(c);
 }
 
+std::mt19937& SimCore::linkRng(int src_id, int rx_id) {
+  const auto key = std::make_pair(src_id, rx_id);
+  auto it = link_rng_.find(key);
+  if (it == link_rng_.end()) {
+    std::seed_seq seq{ch_.seed, static_cast<uint32_t>(src_id), static_cast<uint32_t>(rx_id)};
+    it = link_rng_.emplace(key, std::mt19937(seq)).first;
+  }
+  return it->second;
+}
+
 void SimCore::launch(const Launch& l) {
   ++stats_.packets_sent;
   const Modem& tx = modems_[l.modem];
-  std::normal_distribution<double> noise(0.0, ch_.range_noise_sd_m / ch_.sound_speed_mps);
-  std::normal_distribution<double> dnoise(0.0, ch_.doppler_noise_sd_mps);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   if (!l.ping) {
     Xst x;
     x.version_number = 6;
@@ -217,13 +225,18 @@ void SimCore::launch(const Launch& l) {
   }
   for (std::size_t r = 0; r < modems_.size(); ++r) {
     if (r == l.modem || !tx.state.valid || !modems_[r].state.valid) continue;
+    std::mt19937& rng = linkRng(tx.cfg.id, modems_[r].cfg.id);
+    // Fresh distributions per link: none carries a cached draw from another link's stream.
+    std::normal_distribution<double> noise(0.0, ch_.range_noise_sd_m / ch_.sound_speed_mps);
+    std::normal_distribution<double> dnoise(0.0, ch_.doppler_noise_sd_mps);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
     const double range = slantRange(tx.state, modems_[r].state);
-    if (range > ch_.max_range_m || u(rng_) < ch_.loss_probability) {
+    if (range > ch_.max_range_m || u(rng) < ch_.loss_probability) {
       ++stats_.packets_lost;
       continue;
     }
     ++stats_.packets_delivered;
-    const double tt = std::max(0.0, range / ch_.sound_speed_mps + noise(rng_));
+    const double tt = std::max(0.0, range / ch_.sound_speed_mps + noise(rng));
     const double toa = l.at_s + tt;
     if (l.ping) {
       if (modems_[r].cfg.id != l.dest) continue;
@@ -233,7 +246,7 @@ void SimCore::launch(const Launch& l) {
       continue;
     }
     // Acoustic convention: positive Doppler while closing (README "Doppler sign").
-    const double dop = -rangeRate(tx.state, modems_[r].state) + dnoise(rng_);
+    const double dop = -rangeRate(tx.state, modems_[r].state) + dnoise(rng);
     const double due = toa + ch_.processing_delay_s;
     emit(r, due, serialize(Cyc{true, 0, l.src, l.dest, l.rate, l.ack, l.frames}));
     for (std::size_t f = 0; f < l.data.size(); ++f) {

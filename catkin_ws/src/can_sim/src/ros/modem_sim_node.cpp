@@ -4,6 +4,7 @@
 #include <ros/ros.h>
 #include <sensor_msgs/NavSatFix.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -45,29 +46,45 @@ struct SimParams {
 bool loadSimParams(const ros::NodeHandle& pnh, SimParams* out, std::string* error) {
   marine_io::ParamReader r(pnh, kLog);
   SimParams p;
-  XmlRpc::XmlRpcValue list = r.required<XmlRpc::XmlRpcValue>("modems");
-  if (r.check(list.getType() == XmlRpc::XmlRpcValue::TypeArray, "modems",
-              "a list of {id, link, ...} is required")) {
-    for (int i = 0; i < list.size(); ++i) {
-      ms::SimModemConfig c;
-      c.id = static_cast<int>(num(list[i], "id", i + 1));
-      c.link = "/tmp/micromodem_sim_" + std::to_string(c.id);
-      if (list[i].getType() == XmlRpc::XmlRpcValue::TypeStruct && list[i].hasMember("link") &&
-          list[i]["link"].getType() == XmlRpc::XmlRpcValue::TypeString) {
-        c.link = static_cast<std::string>(list[i]["link"]);
-      }
-      c.clock_mode = static_cast<int>(num(list[i], "clock_mode", 3));
-      // Members renamed to the unit-suffix convention are read under their old names too.
-      const std::string where = pnh.resolveName("modems") + "[" + std::to_string(i) + "]";
-      c.clock_offset_s = 0.0;
-      marine_io::xmlRenamedNumber(list[i], "clock_offset_s", "clock_offset", where, kLog,
-                                  &c.clock_offset_s);
-      c.cst_version = static_cast<int>(num(list[i], "cst_version", 6));
-      c.launch_latency_s = 0.0;
-      marine_io::xmlRenamedNumber(list[i], "launch_latency_s", "launch_latency", where, kLog,
-                                  &c.launch_latency_s);
-      p.modems.push_back(c);
+  // A list, or a map of name -> modem (a launch file adding one modem per include), taken in
+  // id order.
+  XmlRpc::XmlRpcValue modems = r.required<XmlRpc::XmlRpcValue>("modems");
+  std::vector<std::pair<std::string, XmlRpc::XmlRpcValue>> entries;
+  if (modems.getType() == XmlRpc::XmlRpcValue::TypeArray) {
+    for (int i = 0; i < modems.size(); ++i) {
+      entries.emplace_back("[" + std::to_string(i) + "]", modems[i]);
     }
+  } else if (modems.getType() == XmlRpc::XmlRpcValue::TypeStruct) {
+    for (auto& kv : modems) entries.emplace_back("/" + kv.first, kv.second);
+  } else {
+    r.fail(pnh.resolveName("modems") + ": a list or map of {id, link, ...} is required");
+  }
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    XmlRpc::XmlRpcValue& m = entries[i].second;
+    ms::SimModemConfig c;
+    c.id = static_cast<int>(num(m, "id", static_cast<double>(i + 1)));
+    c.link = "/tmp/micromodem_sim_" + std::to_string(c.id);
+    if (m.getType() == XmlRpc::XmlRpcValue::TypeStruct && m.hasMember("link") &&
+        m["link"].getType() == XmlRpc::XmlRpcValue::TypeString) {
+      c.link = static_cast<std::string>(m["link"]);
+    }
+    c.clock_mode = static_cast<int>(num(m, "clock_mode", 3));
+    // Members renamed to the unit-suffix convention are read under their old names too.
+    const std::string where = pnh.resolveName("modems") + entries[i].first;
+    c.clock_offset_s = 0.0;
+    marine_io::xmlRenamedNumber(m, "clock_offset_s", "clock_offset", where, kLog,
+                                &c.clock_offset_s);
+    c.cst_version = static_cast<int>(num(m, "cst_version", 6));
+    c.launch_latency_s = 0.0;
+    marine_io::xmlRenamedNumber(m, "launch_latency_s", "launch_latency", where, kLog,
+                                &c.launch_latency_s);
+    p.modems.push_back(c);
+  }
+  std::sort(p.modems.begin(), p.modems.end(),
+            [](const ms::SimModemConfig& a, const ms::SimModemConfig& b) { return a.id < b.id; });
+  for (std::size_t i = 1; i < p.modems.size(); ++i) {
+    r.check(p.modems[i].id != p.modems[i - 1].id, "modems",
+            "modem id " + std::to_string(p.modems[i].id) + " appears twice");
   }
   ms::ChannelParams& ch = p.channel;
   ch.sound_speed_mps = r.renamed("sound_speed_mps", "sound_speed", ch.sound_speed_mps);

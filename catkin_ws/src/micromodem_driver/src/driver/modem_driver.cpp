@@ -69,11 +69,14 @@ ModemDriver::ModemDriver(const ModemDriverOptions& options,
   // reaches a callback waits in pending_ until the lock is released.
   out.send = [this](const std::string& l) { sendLine(l); };
   out.range = [this](const OwttResult& r) {
-    Output o{Output::Kind::kRange, {}, {}, r};
+    Output o{Output::Kind::kRange, {}, {}, r, {}};
     pending_.push_back(std::move(o));
   };
+  out.uplink = [this](const UplinkFrame& f) {
+    pending_.push_back(Output{Output::Kind::kUplink, {}, {}, {}, f});
+  };
   out.status = [this](const std::string& level, const std::string& text) {
-    pending_.push_back(Output{Output::Kind::kStatus, text, level, {}});
+    pending_.push_back(Output{Output::Kind::kStatus, text, level, {}, {}});
   };
   engine_ = std::make_unique<ModemEngine>(opt_.engine, out);
   marine_io::LineLinkOptions lo;
@@ -131,6 +134,9 @@ void ModemDriver::flush(std::vector<Output>* out) {
       case Output::Kind::kStatus:
         if (cb_.on_status) cb_.on_status(o.level, o.text);
         break;
+      case Output::Kind::kUplink:
+        if (cb_.on_uplink) cb_.on_uplink(o.uplink);
+        break;
     }
   }
   out->clear();
@@ -139,7 +145,7 @@ void ModemDriver::flush(std::vector<Output>* out) {
 void ModemDriver::sendLine(const std::string& line) {
   ++tx_lines_;
   link_->writeLine(line);
-  pending_.push_back(Output{Output::Kind::kSend, line, {}, {}});
+  pending_.push_back(Output{Output::Kind::kSend, line, {}, {}, {}});
 }
 
 void ModemDriver::sendStartup() {
@@ -252,6 +258,11 @@ void ModemDriver::clockLoop() {
 void ModemDriver::setShipFix(const ShipFix& fix) {
   std::lock_guard<std::mutex> lk(engine_mtx_);
   engine_->setShipFix(fix);
+}
+
+void ModemDriver::setUplinkPayload(const UplinkPayload& payload) {
+  std::lock_guard<std::mutex> lk(engine_mtx_);
+  engine_->setUplinkPayload(payload);
 }
 
 bool ModemDriver::setSoundSpeed(double c_mps) {

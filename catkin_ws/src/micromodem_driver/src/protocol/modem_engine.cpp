@@ -92,6 +92,7 @@ void ModemEngine::onLine(const std::string& line, double host_s) {
   if (pe != SentenceError::kOk) {
     ++stats_.parse_errors;
     ++stats_.parse_error_reasons[sentenceErrorName(pe)];
+    if (p_.role == Role::kShip && ns.id() == "CARXD") ++stats_.uplink_bad;
     if (out_.status)
       out_.status("warn", std::string("parse error ") + sentenceErrorName(pe) + ": " + detail);
     return;
@@ -106,6 +107,8 @@ void ModemEngine::handle(const Sentence& s, double host_s) {
     onCst(*c, host_s);
   } else if (const auto* d = std::get_if<Drq>(&s)) {
     onDrq(*d, host_s);
+  } else if (const auto* y = std::get_if<Cyc>(&s)) {
+    if (y->from_modem && y->src != p_.modem_id) rx_cyc_ = std::make_pair(*y, host_s);
   } else if (const auto* x = std::get_if<Xst>(&s)) {
     if (x->src == p_.modem_id) {
       observeOwnClock(x->toa_mode, host_s);
@@ -199,12 +202,68 @@ void ModemEngine::onDrq(const Drq& d, double host_s) {
       ++stats_.can_tx;
     }
   }
-  // The vehicle's status uplink carries nothing the ship needs yet; an empty TXD answers the DRQ.
+  // The vehicle's only transmission is its status slot's.
+  if (p_.role == Role::kVehicle) t.data = uplinkFrameData(d, host_s);
   send(serialize(t));
 }
 
+std::vector<uint8_t> ModemEngine::uplinkFrameData(const Drq& d, double host_s) {
+  // Whatever cannot go answers the DRQ with an empty frame: the modem still expects one.
+  if (!uplink_ || uplink_->data.empty()) {
+    ++stats_.uplink_none;
+    return {};
+  }
+  const double age_s = host_s - uplink_->stamp_s;
+  if (!(age_s <= p_.uplink_max_age_s)) {
+    ++stats_.uplink_stale;
+    return {};
+  }
+  if (d.num_bytes > 0 && static_cast<int>(uplink_->data.size()) > d.num_bytes) {
+    ++stats_.uplink_too_big;
+    if (out_.status) {
+      out_.status("warn", fmt("status payload of %.0f bytes does not fit the %.0f-byte frame",
+                              static_cast<double>(uplink_->data.size()), d.num_bytes));
+    }
+    return {};
+  }
+  ++stats_.uplink_tx;
+  return uplink_->data;
+}
+
+void ModemEngine::onUplinkRxd(const Rxd& r, double host_s) {
+  if (r.dest != p_.modem_id && r.dest != 0) return;
+  if (p_.uplink_accepted_src.count(r.src) == 0) {
+    ++stats_.uplink_foreign;
+    return;
+  }
+  UplinkFrame f;
+  f.src = r.src;
+  f.dest = r.dest;
+  // The $CACYC the modem prints ahead of the packet it is receiving names its rate.
+  if (rx_cyc_ && rx_cyc_->first.src == r.src &&
+      std::fabs(host_s - rx_cyc_->second) <= p_.pair_timeout_s) {
+    f.rate = rx_cyc_->first.rate_num;
+  }
+  const int max_bytes = f.rate >= 0 ? frameBytesForRate(f.rate) : frameBytesForRate(3);
+  if (static_cast<int>(r.data.size()) > max_bytes) {
+    ++stats_.uplink_bad;
+    return;
+  }
+  if (r.data.empty()) {
+    ++stats_.uplink_empty;
+    return;
+  }
+  f.data = r.data;
+  f.host_s = host_s;
+  ++stats_.uplink_rx;
+  if (out_.uplink) out_.uplink(f);
+}
+
 void ModemEngine::onRxd(const Rxd& r, double host_s) {
-  if (p_.role != Role::kVehicle) return;
+  if (p_.role == Role::kShip) {
+    onUplinkRxd(r, host_s);
+    return;
+  }
   if (r.dest != p_.modem_id && r.dest != 0) return;
   if (p_.accepted_src.count(r.src) == 0) {
     ++stats_.can_wrong_src;

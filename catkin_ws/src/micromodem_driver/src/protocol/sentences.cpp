@@ -11,6 +11,11 @@
 namespace micromodem_driver {
 namespace protocol {
 
+int frameBytesForRate(int rate) {
+  static const int kBytes[] = {32, 64, 64, 256, 256, 256, 32};
+  return (rate >= 0 && rate <= 6) ? kBytes[rate] : 0;
+}
+
 namespace {
 
 // Thrown inside this file only; parseSentence() turns it into a SentenceError and a detail.

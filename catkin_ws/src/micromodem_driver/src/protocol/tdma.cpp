@@ -1,8 +1,10 @@
 #include "micromodem_driver/protocol/tdma.h"
 
 #include <chrono>
+#include <cstdio>
 #include <cmath>
 #include <limits>
+#include <set>
 
 #include "micromodem_driver/protocol/time_util.h"
 
@@ -56,6 +58,51 @@ TdmaConfig paperTable2(int ship_id, int auv_id) {
       {25.0, 5.0, SlotType::kReserved, ship_id, auv_id, 1},
   };
   return c;
+}
+
+bool fleetPlan(const FleetPlanParams& p, TdmaConfig* out, std::string* error) {
+  auto fail = [&](const std::string& m) {
+    if (error) *error = "fleet plan: " + m;
+    return false;
+  };
+  const std::size_t n = p.vehicle_ids.size();
+  if (n < 1 || n > kMaxFleetVehicles) {
+    return fail(std::to_string(n) + " vehicles; 1 to " + std::to_string(kMaxFleetVehicles) +
+                " are supported");
+  }
+  if (p.ship_id < 1 || p.ship_id > 127) return fail("ship id " + std::to_string(p.ship_id));
+  std::set<int> seen;
+  for (int id : p.vehicle_ids) {
+    if (id < 1 || id > 127) return fail("vehicle id " + std::to_string(id) + " is not 1-127");
+    if (id == p.ship_id) return fail("vehicle id " + std::to_string(id) + " is the ship's");
+    if (!seen.insert(id).second) return fail("vehicle id " + std::to_string(id) + " repeats");
+  }
+  if (p.can_slots < 1) return fail("can_slots " + std::to_string(p.can_slots) + " < 1");
+  if (!(p.slot_s > 0.0)) return fail("slot_s must be > 0");
+  const std::size_t slots = static_cast<std::size_t>(p.can_slots) + n;
+  const double need_s = static_cast<double>(slots) * p.slot_s;
+  if (need_s > p.cycle_s + kEps) {
+    char buf[200];
+    std::snprintf(buf, sizeof(buf),
+                  "%d CAN + %zu status slots of %g s need %g s, more than the %g s cycle", p.can_slots,
+                  n, p.slot_s, need_s, p.cycle_s);
+    return fail(buf);
+  }
+  TdmaConfig c;
+  c.cycle_s = p.cycle_s;
+  c.max_skew_s = p.max_skew_s;
+  double offset = 0.0;
+  for (int i = 0; i < p.can_slots; ++i, offset += p.slot_s) {
+    c.slots.push_back({offset, p.slot_s, SlotType::kCanDownlink, p.ship_id, 0, p.can_rate});
+  }
+  for (int id : p.vehicle_ids) {
+    c.slots.push_back({offset, p.slot_s, SlotType::kAuvStatus, id, p.ship_id, p.status_rate});
+    offset += p.slot_s;
+  }
+  std::string why;
+  if (!validateTdma(c, &why)) return fail(why);
+  *out = std::move(c);
+  return true;
 }
 
 bool validateTdma(const TdmaConfig& c, std::string* error) {

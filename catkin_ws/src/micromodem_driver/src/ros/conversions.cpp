@@ -50,6 +50,23 @@ protocol::ShipFix fromNavSatFix(const sensor_msgs::NavSatFix& f, double receive_
   return s;
 }
 
+can_msgs::ModemData toMsg(const protocol::UplinkFrame& f, const std::string& frame_id) {
+  auto m = marine_io::stampedMessage<can_msgs::ModemData>(marine_io::toRosTimeOr(f.host_s),
+                                                          frame_id);
+  m.src = f.src;
+  m.dest = f.dest;
+  m.rate = f.rate;
+  m.data = f.data;
+  return m;
+}
+
+protocol::UplinkPayload fromModemData(const can_msgs::ModemData& m, double receive_s) {
+  protocol::UplinkPayload p;
+  p.data = m.data;
+  p.stamp_s = m.header.stamp.isZero() ? receive_s : m.header.stamp.toSec();
+  return p;
+}
+
 diagnostic_msgs::DiagnosticStatus toDiagnostic(const DiagInput& in) {
   using diagnostic_msgs::DiagnosticStatus;
   marine_io::DiagnosticBuilder d(in.name, "micromodem");
@@ -90,6 +107,14 @@ diagnostic_msgs::DiagnosticStatus toDiagnostic(const DiagInput& in) {
       {"tol_mismatch", e.tol_mismatch},
       {"modem_errors", e.modem_errors},
       {"modem_reboots", e.reboots},
+      {"uplink_tx", e.uplink_tx},
+      {"uplink_none", e.uplink_none},
+      {"uplink_stale", e.uplink_stale},
+      {"uplink_too_big", e.uplink_too_big},
+      {"uplink_rx", e.uplink_rx},
+      {"uplink_empty", e.uplink_empty},
+      {"uplink_foreign", e.uplink_foreign},
+      {"uplink_bad", e.uplink_bad},
   };
   for (const auto& c : counters) d.add(c.first, c.second);
   d.add("clock_mode", e.last_clock_mode);

@@ -189,6 +189,8 @@ void readSoundSpeed(ParamReader& r, GlueParams* p) {
           "out of range 1300-1700 m/s");
 }
 
+// ~tdma/vehicle_ids makes the fleet plan; without it, paper Table 2 for one vehicle. An explicit
+// ~tdma/slots list replaces either.
 void readTdma(ParamReader& r, GlueParams* p) {
   TdmaConfig& t = p->driver.tdma;
   p->driver.tdma_enabled = r.optional<bool>("tdma/enabled", p->driver.tdma_enabled);
@@ -197,9 +199,43 @@ void readTdma(ParamReader& r, GlueParams* p) {
   t = paperTable2(ship_id, auv_id);
   t.cycle_s = r.renamed("tdma/cycle_s", "tdma/cycle", t.cycle_s);
   t.max_skew_s = r.renamed("tdma/max_skew_s", "tdma/max_skew", t.max_skew_s);
+  std::vector<int> fleet;
+  if (r.handle().getParam("tdma/vehicle_ids", fleet)) {
+    FleetPlanParams fp;
+    fp.ship_id = ship_id;
+    fp.vehicle_ids = fleet;
+    fp.cycle_s = t.cycle_s;
+    fp.max_skew_s = t.max_skew_s;
+    fp.slot_s = r.optional<double>("tdma/slot_s", fp.slot_s);
+    fp.can_slots = r.optional<int>("tdma/can_slots", fp.can_slots);
+    fp.can_rate = r.optional<int>("tdma/can_rate", fp.can_rate);
+    fp.status_rate = r.optional<int>("tdma/status_rate", fp.status_rate);
+    std::string why;
+    if (!fleetPlan(fp, &t, &why)) {
+      r.fail(r.handle().resolveName("tdma") + ": " + why);
+      return;
+    }
+  }
   if (!loadSlots(r, &t)) return;
   std::string why;
   if (!validateTdma(t, &why)) r.fail("tdma: " + why);
+}
+
+// Read after the TDMA plan: the defaults come from it.
+void readUplink(ParamReader& r, GlueParams* p) {
+  EngineParams& e = p->driver.engine;
+  e.uplink_max_age_s = r.optional<double>("vehicle/uplink_max_age_s", p->driver.tdma.cycle_s);
+  r.check(e.uplink_max_age_s > 0.0, "vehicle/uplink_max_age_s", "must be > 0 (s)");
+  std::vector<int> acc;
+  if (r.handle().getParam("ship/uplink_accepted_src", acc)) {
+    e.uplink_accepted_src = std::set<int>(acc.begin(), acc.end());
+  } else {
+    // Whoever has a status slot addressed to this modem.
+    e.uplink_accepted_src.clear();
+    for (const Slot& s : p->driver.tdma.slots) {
+      if (s.type == SlotType::kAuvStatus && s.dest == e.modem_id) e.uplink_accepted_src.insert(s.src);
+    }
+  }
 }
 
 }  // namespace
@@ -226,6 +262,7 @@ bool loadParams(const ros::NodeHandle& pnh, const std::string& log_name, GluePar
           "reconnect_period_s", "periods must be > 0");
   readSoundSpeed(r, &p);
   readTdma(r, &p);
+  readUplink(r, &p);
   if (!r.finish(error)) return false;
   *out = p;
   return true;
@@ -241,12 +278,14 @@ ModemDriverRos::ModemDriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
   status_pub_ = nh_.advertise<std_msgs::String>("modem/status", 20);
   diag_pub_ = nh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   if (vehicle) owtt_pub_ = nh_.advertise<can_msgs::OwttRange>("owtt", 20);
+  if (!vehicle) uplink_pub_ = nh_.advertise<can_msgs::ModemData>("modem/uplink", 20);
   if (p_.replay_wait_for_subscribers && vehicle) {
     p_.driver.transport.replay.start_gate = [this] { return owtt_pub_.getNumSubscribers() > 0; };
   }
 
   driver::ModemDriver::Callbacks cb;
   cb.on_range = [this](const OwttResult& r) { onRange(r); };
+  cb.on_uplink = [this](const UplinkFrame& f) { onUplink(f); };
   cb.on_status = [this](const std::string& level, const std::string& text) {
     onStatus(level, text);
   };
@@ -258,6 +297,10 @@ ModemDriverRos::ModemDriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
 
   // Subscribe only now: nodelet callbacks may run as soon as subscribe() returns.
   if (!vehicle) fix_sub_ = nh_.subscribe("gps/fix", 10, &ModemDriverRos::onFix, this);
+  if (vehicle) {
+    payload_sub_ =
+        nh_.subscribe("modem/uplink_payload", 10, &ModemDriverRos::onUplinkPayload, this);
+  }
   if (p_.sound_speed_source == "topic") {
     sound_speed_sub_ = nh_.subscribe("sound_speed", 10, &ModemDriverRos::onSoundSpeed, this);
   }
@@ -273,6 +316,7 @@ ModemDriverRos::ModemDriverRos(ros::NodeHandle nh, ros::NodeHandle pnh, const st
 
 ModemDriverRos::~ModemDriverRos() {
   fix_sub_.shutdown();
+  payload_sub_.shutdown();
   sound_speed_sub_.shutdown();
   diag_timer_.stop();
   // The driver threads call into the publishers: stop them while they still exist.
@@ -286,6 +330,15 @@ void ModemDriverRos::onRange(const OwttResult& r) {
     return;
   }
   owtt_pub_.publish(m);
+}
+
+void ModemDriverRos::onUplink(const UplinkFrame& f) {
+  can_msgs::ModemData::Ptr m(new can_msgs::ModemData(toMsg(f, p_.frame_id)));
+  uplink_pub_.publish(m);
+}
+
+void ModemDriverRos::onUplinkPayload(const can_msgs::ModemDataConstPtr& msg) {
+  driver_->setUplinkPayload(fromModemData(*msg, marine_io::wallNow()));
 }
 
 void ModemDriverRos::onStatus(const std::string& level, const std::string& text) {

@@ -27,6 +27,10 @@ struct SimCommandLine {
   std::string model_file;               ///< can_nav vehicle model (empty: caller's default)
   int remote_helm = -1;                 ///< overrides the config's version when >= 0
   bool autostart = false;               ///< start the waypoint mission at once
+  /// Shift of the start and of every waypoint (m, north and east of where the config puts
+  /// them), so several vehicles can fly the same mission side by side.
+  double offset_north_m = 0.0;
+  double offset_east_m = 0.0;
 };
 
 /** Usage text of the simulator command line. */
@@ -46,6 +50,12 @@ bool parseSimCommandLine(int argc, const char* const* argv, SimCommandLine* out)
  */
 bool loadSimConfigFile(const std::string& path, SimConfig* cfg, CanNavModelOptions* model_options,
                        std::string* error, std::vector<std::string>* warnings = nullptr);
+
+/**
+ * @brief Move the start (origin_lat_deg/origin_lon_deg) and every waypoint of @p cfg by
+ * @p north_m, @p east_m (m) on the ellipsoid, each in its own local tangent plane.
+ */
+void shiftSimConfig(double north_m, double east_m, SimConfig* cfg);
 
 /**
  * @brief Build the simulator from a parsed command line (model_file must be set), with the

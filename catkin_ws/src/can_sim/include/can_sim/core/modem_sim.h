@@ -11,6 +11,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace can_sim {
@@ -35,6 +36,8 @@ struct ChannelParams {
   double max_range_m = 10000.0;   ///< beyond this nothing is heard
   double doppler_noise_sd_mps = 0.0;
   double processing_delay_s = 0.15;  ///< TOA to the modem printing $CACST (s)
+  /// Each link (sender id, receiver id) draws its noise and losses from its own generator,
+  /// seeded from this and the two ids: adding a modem changes no other link's draws.
   uint32_t seed = 1;
 };
 
@@ -119,10 +122,11 @@ class SimCore {
     return utc + modems_[idx].cfg.clock_offset_s;
   }
   std::string cstLine(std::size_t rx, double toa_utc, const Launch& l, double dop) const;
+  std::mt19937& linkRng(int src_id, int rx_id);
 
   std::vector<Modem> modems_;
   ChannelParams ch_;
-  std::mt19937 rng_;
+  std::map<std::pair<int, int>, std::mt19937> link_rng_;  // by (sender id, receiver id)
   std::vector<Emitted> out_;
   std::vector<Launch> launches_;
   SimStats stats_;

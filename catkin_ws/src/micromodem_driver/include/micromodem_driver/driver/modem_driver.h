@@ -72,6 +72,8 @@ class ModemDriver {
   struct Callbacks {
     /** A range the engine accepted (vehicle role). */
     std::function<void(const protocol::OwttResult&)> on_range;
+    /** A vehicle's status uplink frame the ship heard (ship role). */
+    std::function<void(const protocol::UplinkFrame&)> on_uplink;
     /** An engine status message; level "warn" or "error". */
     std::function<void(const std::string& level, const std::string& text)> on_status;
     /** Every line read from the modem, with its stamp (data clock, UTC epoch s). */
@@ -104,6 +106,8 @@ class ModemDriver {
 
   /** @brief The ship's GPS fix (ship role), stamped UTC epoch (s). */
   void setShipFix(const protocol::ShipFix& fix);
+  /** @brief The status payload the vehicle's slots send while fresh (vehicle role). */
+  void setUplinkPayload(const protocol::UplinkPayload& payload);
   /** @brief The sound speed (m/s). @return false when implausible (kept the old one). */
   bool setSoundSpeed(double c_mps);
 
@@ -118,10 +122,11 @@ class ModemDriver {
 
   /** What the engine asked for while the lock was held, handed out once it is released. */
   struct Output {
-    enum class Kind { kSend, kRange, kStatus } kind;
+    enum class Kind { kSend, kRange, kStatus, kUplink } kind;
     std::string text;  // line to send, or status text
     std::string level;
     protocol::OwttResult range;
+    protocol::UplinkFrame uplink;
   };
 
   void onLine(const std::string& line, double stamp_s);

@@ -46,6 +46,8 @@ struct EngineParams {
   double tol_check_tolerance_s = 0.01;  ///< $CAXST vs predicted TOL before counting a mismatch
   double transducer_depth_m = 1.0;      ///< ship transducer depth, positive down (m)
   double max_fix_age_s = 2.0;           ///< older GPS fixes are sent flagged invalid (s)
+  /// Vehicles whose data packets are status uplinks; others are counted foreign and dropped.
+  std::set<int> uplink_accepted_src;
 
   // Vehicle role.
   std::set<int> accepted_src;  ///< CAN packets from other ids are dropped; empty = none
@@ -59,6 +61,8 @@ struct EngineParams {
   double range_rate_sigma_mps = 0.0;     ///< published range-rate SD (m/s); 0 = estimator default
   double pair_timeout_s = 3.0;           ///< max gap between $CARXD and its $CACST (s)
   double sound_speed_mps = 1500.0;       ///< initial sound speed (m/s)
+  /// A status payload older than this at its slot is not sent (s); one cycle by default.
+  double uplink_max_age_s = 30.0;
 
   /// Base range SD (m) under the clock term of a range from an unsynced clock when
   /// range_sigma_m is 0: "estimator default" (variance 0) cannot be added to. Keep it equal to
@@ -97,6 +101,21 @@ struct ShipFix {
   double lon_deg = 0.0;
 };
 
+/// The vehicle's latest status payload, from the glue (opaque bytes: can_fleet encodes them).
+struct UplinkPayload {
+  std::vector<uint8_t> data;
+  double stamp_s = 0.0;  ///< host UTC (s) the payload was made
+};
+
+/// One data frame the ship heard from a vehicle (the payload is not decoded here).
+struct UplinkFrame {
+  int src = 0;
+  int dest = 0;
+  int rate = -1;  ///< from the $CACYC announcing the packet, -1 when none did
+  std::vector<uint8_t> data;
+  double host_s = 0.0;  ///< host UTC (s) the frame was read
+};
+
 /// Everything counted; published as diagnostics.
 struct EngineStats {
   uint64_t rx_lines = 0;
@@ -120,6 +139,16 @@ struct EngineStats {
   uint64_t tol_mismatch = 0;    ///< ship: $CAXST time != predicted TOL
   uint64_t modem_errors = 0;    ///< $CAERR
   uint64_t reboots = 0;         ///< $CAREV,INIT
+  // Status uplink, vehicle: what went into its slot's frame.
+  uint64_t uplink_tx = 0;       ///< payloads sent
+  uint64_t uplink_none = 0;     ///< slots with no payload queued yet (an empty frame went)
+  uint64_t uplink_stale = 0;    ///< payload older than uplink_max_age_s (an empty frame went)
+  uint64_t uplink_too_big = 0;  ///< payload larger than the slot's frame (an empty frame went)
+  // Status uplink, ship: data packets heard.
+  uint64_t uplink_rx = 0;       ///< frames from accepted vehicles, handed out
+  uint64_t uplink_empty = 0;    ///< empty frames from accepted vehicles (nothing to report)
+  uint64_t uplink_foreign = 0;  ///< frames from ids not in uplink_accepted_src, dropped
+  uint64_t uplink_bad = 0;      ///< $CARXD that does not parse or overflows its rate's frame
   int last_clock_mode = -1;
   double last_toa_host_s = 0.0;  ///< host time of the last TOA used (0 = never)
   double last_xst_tol_error_s = 0.0;
@@ -139,6 +168,7 @@ struct EngineStats {
 struct EngineOutput {
   std::function<void(const std::string&)> send;  ///< write one line (no CR/LF) to the modem
   std::function<void(const OwttResult&)> range;  ///< publish a range
+  std::function<void(const UplinkFrame&)> uplink;  ///< ship: publish a vehicle's data frame
   std::function<void(const std::string& level, const std::string&)> status;  ///< log/status
 };
 
@@ -175,6 +205,9 @@ class ModemEngine {
   /// Handle a slot start; @p host_s is the current host UTC time (s).
   void onSlot(const Slot& slot, const SlotEvent& ev, double host_s);
 
+  /// Vehicle: the payload its next status slots send while it is fresh.
+  void setUplinkPayload(const UplinkPayload& p) { uplink_ = p; }
+
   /// Update the ship GPS fix.
   void setShipFix(const ShipFix& f) { fix_ = f; }
 
@@ -192,6 +225,8 @@ class ModemEngine {
   void onCst(const Cst& c, double host_s);
   void tryPair();
   void onDrq(const Drq& d, double host_s);
+  std::vector<uint8_t> uplinkFrameData(const Drq& d, double host_s);
+  void onUplinkRxd(const Rxd& r, double host_s);
 
   void observeOwnClock(int raw_mode, double host_s);
 
@@ -218,6 +253,8 @@ class ModemEngine {
   std::optional<PendingPacket> pending_pkt_;
   std::optional<PendingCst> pending_cst_;
   std::optional<double> predicted_tol_;  // ship: TOL of the packet in flight
+  std::optional<UplinkPayload> uplink_;  // vehicle: latest status payload
+  std::optional<std::pair<Cyc, double>> rx_cyc_;  // ship: last packet announced, host time
   int own_clock_mode_ = -1;              // last clock mode of this modem ($CAXST/$CACST/$CATOA)
   ClockSyncTracker own_clock_;
   std::map<int, ClockSyncTracker> sender_clocks_;  // by sender id

@@ -73,6 +73,12 @@ struct Cyc {
   int num_frames = 1;
 };
 
+/**
+ * @return the bytes in one data frame at Micro-Modem packet rate @p rate (protocols.md B.3:
+ * rates 0 and 6 carry 32 bytes, 1 and 2 64, 3-5 256), or 0 for a rate outside 0-6.
+ */
+int frameBytesForRate(int rate);
+
 /// `$CADRQ`: modem asks the host for one data frame.
 struct Drq {
   double time_sod = 0.0;  ///< seconds of day, modem clock

@@ -57,6 +57,32 @@ struct TdmaConfig {
  */
 TdmaConfig paperTable2(int ship_id, int auv_id);
 
+/// A fleet's cycle: the ship's CAN broadcasts, then one status uplink slot per vehicle.
+struct FleetPlanParams {
+  int ship_id = 1;               ///< modem id of the ship
+  std::vector<int> vehicle_ids;  ///< modem ids of the vehicles, 1-8 of them, in slot order
+  double cycle_s = 30.0;         ///< cycle length (s)
+  double slot_s = 5.0;           ///< length of every slot (s)
+  int can_slots = 3;             ///< CAN broadcasts per cycle (paper Table 2: three)
+  int can_rate = 1;              ///< Micro-Modem rate of the CAN slots (64-byte frame)
+  /// Rate of the status slots: 0, the smallest data frame (32 bytes, protocols.md B.3), the
+  /// most robust one and all the status packet needs.
+  int status_rate = 0;
+  double max_skew_s = 2.0;  ///< as TdmaConfig::max_skew_s (s)
+};
+
+/// Most vehicles a fleet plan serves.
+constexpr std::size_t kMaxFleetVehicles = 8;
+
+/**
+ * @brief The fleet's cycle: can_slots CAN downlinks from the ship (src ship, dest broadcast)
+ * from offset 0, then one status slot per vehicle in @p p.vehicle_ids order (src the vehicle,
+ * dest the ship), each slot_s long, back to back; whatever is left of the cycle stays silent.
+ * @return false with @p error naming the numbers when the ids are bad (count, range, repeats,
+ * the ship's) or the slots do not fit the cycle; @p out is unchanged then.
+ */
+bool fleetPlan(const FleetPlanParams& p, TdmaConfig* out, std::string* error);
+
 /// Check ordering, overlap and bounds. @return false with @p error on the first problem.
 bool validateTdma(const TdmaConfig& c, std::string* error);
 

@@ -4,6 +4,7 @@
  */
 #pragma once
 
+#include <can_msgs/ModemData.h>
 #include <can_msgs/OwttRange.h>
 #include <diagnostic_msgs/DiagnosticStatus.h>
 #include <sensor_msgs/NavSatFix.h>
@@ -29,6 +30,16 @@ bool allFinite(const can_msgs::OwttRange& m);
  * @return fix flagged invalid for STATUS_NO_FIX or non-finite lat/lon
  */
 protocol::ShipFix fromNavSatFix(const sensor_msgs::NavSatFix& f, double receive_s);
+
+/// A received uplink frame to its message, stamped with the host receive time.
+/// @param frame_id frame of the receiving modem's transducer
+can_msgs::ModemData toMsg(const protocol::UplinkFrame& f, const std::string& frame_id);
+
+/**
+ * @brief A status payload to send. Its stamp is the message's, or @p receive_s (host UTC, s)
+ * when the message stamp is zero; the slot refuses the payload once that is too old.
+ */
+protocol::UplinkPayload fromModemData(const can_msgs::ModemData& m, double receive_s);
 
 /// Everything the diagnostics need, gathered under the driver's lock.
 struct DiagInput {

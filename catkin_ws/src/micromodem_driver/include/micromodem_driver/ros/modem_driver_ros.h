@@ -9,6 +9,7 @@
  */
 #pragma once
 
+#include <can_msgs/ModemData.h>
 #include <diagnostic_msgs/DiagnosticArray.h>
 #include <ros/ros.h>
 #include <sensor_msgs/NavSatFix.h>
@@ -59,6 +60,8 @@ class ModemDriverRos {
 
  private:
   void onRange(const protocol::OwttResult& r);
+  void onUplink(const protocol::UplinkFrame& f);
+  void onUplinkPayload(const can_msgs::ModemDataConstPtr& msg);
   void onStatus(const std::string& level, const std::string& text);
   void onLink(bool up, const std::string& detail);
   void onFix(const sensor_msgs::NavSatFixConstPtr& msg);
@@ -69,9 +72,9 @@ class ModemDriverRos {
   ros::NodeHandle nh_;
   GlueParams p_;
 
-  ros::Publisher owtt_pub_, status_pub_, diag_pub_;
+  ros::Publisher owtt_pub_, uplink_pub_, status_pub_, diag_pub_;
   marine_io::RawSentencePublisher raw_rx_pub_, raw_tx_pub_;
-  ros::Subscriber fix_sub_, sound_speed_sub_;
+  ros::Subscriber fix_sub_, payload_sub_, sound_speed_sub_;
   ros::WallTimer diag_timer_;
   std::unique_ptr<driver::ModemDriver> driver_;  // last: destroyed first
 };

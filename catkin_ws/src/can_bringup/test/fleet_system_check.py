@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""fleet_system.test's checker: fleet_sim.launch with N vehicles against the simulator's truth.
+
+For each vehicle auvK it interpolates /auvK/sim/vehicle/truth at the stamp of every
+/auvK/can_nav/odom message and takes the XY RMSE over [window_start_s, window_end_s] after the
+first truth message. Real time is judged on the simulators' own output: each frontseat
+simulator's truth keeps its rate with no long gap, and the ship modem's TDMA slots fire on time
+(no re-sync). The figures go to stdout and, as JSON, to ~results_file.
+"""
+import bisect
+import json
+import math
+import sys
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from diagnostic_msgs.msg import DiagnosticArray
+from nav_msgs.msg import Odometry
+
+PKG = 'can_bringup'
+
+
+class Vehicle(object):
+    def __init__(self, name):
+        self.name = name
+        self.lock = threading.Lock()
+        self.truth_t, self.truth_x, self.truth_y = [], [], []
+        self.odom = []  # (stamp s, x, y)
+        self.non_finite = 0
+        self.wrong_frame = 0
+        rospy.Subscriber('/%s/sim/vehicle/truth' % name, Odometry, self.on_truth, queue_size=200)
+        rospy.Subscriber('/%s/can_nav/odom' % name, Odometry, self.on_odom, queue_size=200)
+
+    def on_truth(self, m):
+        with self.lock:
+            self.truth_t.append(m.header.stamp.to_sec())
+            self.truth_x.append(m.pose.pose.position.x)
+            self.truth_y.append(m.pose.pose.position.y)
+
+    def on_odom(self, m):
+        p = m.pose.pose.position
+        if not all(math.isfinite(v) for v in (p.x, p.y, p.z)):
+            self.non_finite += 1
+            return
+        if m.header.frame_id != 'map':
+            self.wrong_frame += 1
+        with self.lock:
+            self.odom.append((m.header.stamp.to_sec(), p.x, p.y))
+
+    def truth_at(self, t):
+        i = bisect.bisect_left(self.truth_t, t)
+        if i == 0 or i >= len(self.truth_t):
+            return None
+        t0, t1 = self.truth_t[i - 1], self.truth_t[i]
+        f = (t - t0) / (t1 - t0) if t1 > t0 else 0.0
+        return (self.truth_x[i - 1] + f * (self.truth_x[i] - self.truth_x[i - 1]),
+                self.truth_y[i - 1] + f * (self.truth_y[i] - self.truth_y[i - 1]))
+
+    def score(self, start, end):
+        with self.lock:
+            se, n, worst = 0.0, 0, 0.0
+            for t, x, y in self.odom:
+                if t < start or t > end:
+                    continue
+                tr = self.truth_at(t)
+                if tr is None:
+                    continue
+                e2 = (x - tr[0]) ** 2 + (y - tr[1]) ** 2
+                se += e2
+                worst = max(worst, math.sqrt(e2))
+                n += 1
+            ts = [t for t in self.truth_t if start <= t <= end]
+            gaps = [b - a for a, b in zip(ts, ts[1:])]
+        return {
+            'samples': n,
+            'rmse_m': math.sqrt(se / n) if n else float('nan'),
+            'max_error_m': worst,
+            'truth_rate_hz': (len(ts) - 1) / (ts[-1] - ts[0]) if len(ts) > 1 else 0.0,
+            'truth_max_gap_s': max(gaps) if gaps else float('inf'),
+        }
+
+
+class ShipDiagnostics(object):
+    """The ship modem's TDMA counters, from its /diagnostics status."""
+
+    def __init__(self):
+        self.values = {}
+        rospy.Subscriber('/diagnostics', DiagnosticArray, self.on_diag, queue_size=50)
+
+    def on_diag(self, m):
+        for s in m.status:
+            if s.name.endswith('ship_modem'):
+                self.values = {kv.key: kv.value for kv in s.values}
+
+
+class FleetSystem(unittest.TestCase):
+    def test_fleet_navigates_each_vehicle(self):
+        n = rospy.get_param('~vehicles', 3)
+        duration = rospy.get_param('~duration_s', 330.0)
+        w0 = rospy.get_param('~window_start_s', 60.0)
+        w1 = rospy.get_param('~window_end_s', 300.0)
+        max_rmse = rospy.get_param('~max_rmse_m', 5.0)
+        one_vehicle_rmse = rospy.get_param('~one_vehicle_rmse_m', 0.0)
+        max_ratio = rospy.get_param('~max_ratio_to_one_vehicle', 1.5)
+        min_rate = rospy.get_param('~min_truth_rate_hz', 9.0)
+        max_gap = rospy.get_param('~max_truth_gap_s', 0.5)
+        results_file = rospy.get_param('~results_file', '')
+        vehicles = [Vehicle('auv%d' % k) for k in range(1, n + 1)]
+        ship = ShipDiagnostics()
+        wall0 = time.time()
+        while not rospy.is_shutdown() and time.time() - wall0 < duration:
+            time.sleep(0.5)
+        t0 = min((v.truth_t[0] for v in vehicles if v.truth_t), default=None)
+        self.assertIsNotNone(t0, 'no truth from any vehicle')
+        res = {'vehicles': n, 'window_s': [w0, w1], 'wall_s': time.time() - wall0,
+               'per_vehicle': {}, 'ship_modem': dict(ship.values)}
+        for v in vehicles:
+            res['per_vehicle'][v.name] = v.score(t0 + w0, t0 + w1)
+        rmses = [r['rmse_m'] for r in res['per_vehicle'].values()]
+        res['worst_rmse_m'] = max(rmses)
+        if one_vehicle_rmse > 0.0:
+            res['ratio_to_one_vehicle'] = res['worst_rmse_m'] / one_vehicle_rmse
+        text = json.dumps(res, indent=2, sort_keys=True)
+        print('[fleet] ' + text.replace('\n', '\n[fleet] '))
+        sys.stdout.flush()
+        if results_file:
+            with open(results_file, 'w') as f:
+                f.write(text + '\n')
+        for v in vehicles:
+            r = res['per_vehicle'][v.name]
+            self.assertEqual(0, v.non_finite, '%s published non-finite odometry' % v.name)
+            self.assertEqual(0, v.wrong_frame, '%s odometry not in map' % v.name)
+            self.assertGreater(r['samples'], 100, '%s: too few scored samples' % v.name)
+            self.assertLessEqual(r['rmse_m'], max_rmse, '%s XY RMSE' % v.name)
+            self.assertGreaterEqual(r['truth_rate_hz'], min_rate, '%s simulator slow' % v.name)
+            self.assertLessEqual(r['truth_max_gap_s'], max_gap, '%s simulator stalled' % v.name)
+        if one_vehicle_rmse > 0.0:
+            self.assertLessEqual(res['ratio_to_one_vehicle'], max_ratio)
+        self.assertEqual('0', ship.values.get('tdma_resyncs'), 'ship TDMA slots ran late')
+        self.assertGreater(int(ship.values.get('tdma_slots_fired', '0')), 0)
+
+
+if __name__ == '__main__':
+    rospy.init_node('fleet_system_check')
+    rostest.rosrun(PKG, 'fleet_system', FleetSystem, sys.argv)
