@@ -215,19 +215,19 @@ TEST(SimFleet, BroadcastReachesEveryVehicleAndEachUplinkTheShip) {
   sp.role = Role::kShip;
   sp.modem_id = 1;
   sp.uplink_accepted_src = {2, 3, 4};
-  engines.emplace_back(new ModemEngine(
-      sp, {[&](const std::string& l) { to_modems.emplace_back(0, l); }, nullptr, nullptr,
-           [&](const UplinkFrame& f) { frames.push_back(f); }}));
+  engines.emplace_back(
+      new ModemEngine(sp, {[&](const std::string& l) { to_modems.emplace_back(0, l); }, nullptr,
+                           nullptr, [&](const UplinkFrame& f) { frames.push_back(f); }}));
   for (std::size_t k = 0; k < 3; ++k) {
     EngineParams vp;
     vp.modem_id = static_cast<int>(k) + 2;
     vp.accepted_src = {1};
-    engines.emplace_back(new ModemEngine(
-        vp, {[&, k](const std::string& l) { to_modems.emplace_back(k + 1, l); },
-             [&, k](const OwttResult& r) { ranges[k].push_back(r); }, nullptr}));
+    engines.emplace_back(
+        new ModemEngine(vp, {[&, k](const std::string& l) { to_modems.emplace_back(k + 1, l); },
+                             [&, k](const OwttResult& r) { ranges[k].push_back(r); }, nullptr}));
     // Each vehicle's payload names it, so the ship's frames can be told apart.
-    engines.back()->setUplinkPayload({std::vector<uint8_t>(32, static_cast<uint8_t>(0x10 + k)),
-                                      kT0});
+    engines.back()->setUplinkPayload(
+        {std::vector<uint8_t>(32, static_cast<uint8_t>(0x10 + k)), kT0});
   }
   TdmaScheduler sched{TdmaSchedule(plan)};
   for (double t = kT0 - 0.5; t < kT0 + 30.0; t += 0.01) {

@@ -22,9 +22,11 @@ ship:
   tol_check_tolerance_s: 0.01 # s; $CAXST time vs sent TOL beyond this counts tol_mismatch
   transducer_depth_m: 1.0     # m, positive down
   max_fix_age_s: 2.0          # s; older GPS fixes go out flagged invalid
+  # uplink_accepted_src: [2, 3, 4]  # vehicles whose data frames go to modem/uplink (default: the status slots' senders)
 tdma:
   enabled: true
   ship_id: 1
   vehicle_id: 2
   cycle_s: 30.0               # s
   max_skew_s: 2.0             # s
+  # vehicle_ids: [2, 3, 4]    # fleet plan, as in the vehicle file (slot_s, can_slots, can_rate, status_rate)

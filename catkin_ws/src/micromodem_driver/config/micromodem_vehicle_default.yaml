@@ -38,6 +38,7 @@ vehicle:
   range_sigma_m: 0.0          # m, published range SD; 0 = let the estimator decide
   range_rate_sigma_mps: 0.0   # m/s, published range-rate SD; 0 = let the estimator decide
   pair_timeout_s: 3.0         # s, max gap between $CARXD and its $CACST
+  # uplink_max_age_s: 30.0    # s; an older modem/uplink_payload is not sent (default: tdma/cycle_s)
 sound_speed:
   source: param               # param | topic (std_msgs/Float64 on sound_speed) | ts
   value_mps: 1500.0           # m/s, for source param (and the start value for topic)
@@ -52,6 +53,13 @@ tdma:
   vehicle_id: 2
   cycle_s: 30.0               # s; cycles start at UTC midnight + k * cycle (:00 and :30)
   max_skew_s: 2.0             # s; a slot later than this (or a clock jump) re-syncs
+  # Fleet plan (README "TDMA"): set vehicle_ids for can_slots CAN slots, then one status slot per
+  # vehicle, each slot_s long; it must fit cycle_s. The same list on every modem of the fleet.
+  # vehicle_ids: [2, 3, 4]    # modem ids, 1-8 of them, in slot order
+  # slot_s: 5.0               # s
+  # can_slots: 3
+  # can_rate: 1               # CAN slots' rate (64-byte frame)
+  # status_rate: 0            # status slots' rate (0: 32-byte frame)
   # slots: omit for paper Table 2. Each: offset_s (s), duration_s (s), type can|status|ping|reserved,
   # src, dest (0 = broadcast), rate (0-6). Example = Table 2:
   # slots:

@@ -145,7 +145,7 @@ TEST(Uplink, ShipDropsForeignBadAndEmptyFrames) {
   EXPECT_EQ(1u, f.ship.stats().uplink_foreign);
   f.shipHears(2, {}, kNoon + 16.0);  // a vehicle with nothing to report
   EXPECT_EQ(1u, f.ship.stats().uplink_empty);
-  f.shipHears(2, bytes(40, 0), kNoon + 16.0);  // more than a rate-0 frame holds
+  f.shipHears(2, bytes(40, 0), kNoon + 16.0);                  // more than a rate-0 frame holds
   f.ship.onLine(withCs("$CARXD,2,1,0,1,ZZ12"), kNoon + 16.1);  // not hex
   EXPECT_EQ(2u, f.ship.stats().uplink_bad);
   // A packet addressed to another modem is not the ship's to hand out, nor to count.

@@ -47,8 +47,7 @@ double rangeRate(const NodeState& a, const NodeState& b) {
   return (n * vn + e * ve + d * vd) / r;
 }
 
-SimCore::SimCore(std::vector<SimModemConfig> modems, ChannelParams channel)
-    : ch_(channel) {
+SimCore::SimCore(std::vector<SimModemConfig> modems, ChannelParams channel) : ch_(channel) {
   for (auto& c : modems) {
     Modem m;
     m.cfg = c;

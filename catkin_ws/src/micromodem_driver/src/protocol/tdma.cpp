@@ -1,8 +1,8 @@
 #include "micromodem_driver/protocol/tdma.h"
 
 #include <chrono>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 
@@ -84,8 +84,8 @@ bool fleetPlan(const FleetPlanParams& p, TdmaConfig* out, std::string* error) {
   if (need_s > p.cycle_s + kEps) {
     char buf[200];
     std::snprintf(buf, sizeof(buf),
-                  "%d CAN + %zu status slots of %g s need %g s, more than the %g s cycle", p.can_slots,
-                  n, p.slot_s, need_s, p.cycle_s);
+                  "%d CAN + %zu status slots of %g s need %g s, more than the %g s cycle",
+                  p.can_slots, n, p.slot_s, need_s, p.cycle_s);
     return fail(buf);
   }
   TdmaConfig c;

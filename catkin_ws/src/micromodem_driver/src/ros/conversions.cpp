@@ -51,8 +51,8 @@ protocol::ShipFix fromNavSatFix(const sensor_msgs::NavSatFix& f, double receive_
 }
 
 can_msgs::ModemData toMsg(const protocol::UplinkFrame& f, const std::string& frame_id) {
-  auto m = marine_io::stampedMessage<can_msgs::ModemData>(marine_io::toRosTimeOr(f.host_s),
-                                                          frame_id);
+  auto m =
+      marine_io::stampedMessage<can_msgs::ModemData>(marine_io::toRosTimeOr(f.host_s), frame_id);
   m.src = f.src;
   m.dest = f.dest;
   m.rate = f.rate;

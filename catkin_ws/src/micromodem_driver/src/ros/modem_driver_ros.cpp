@@ -233,7 +233,8 @@ void readUplink(ParamReader& r, GlueParams* p) {
     // Whoever has a status slot addressed to this modem.
     e.uplink_accepted_src.clear();
     for (const Slot& s : p->driver.tdma.slots) {
-      if (s.type == SlotType::kAuvStatus && s.dest == e.modem_id) e.uplink_accepted_src.insert(s.src);
+      if (s.type == SlotType::kAuvStatus && s.dest == e.modem_id)
+        e.uplink_accepted_src.insert(s.src);
     }
   }
 }

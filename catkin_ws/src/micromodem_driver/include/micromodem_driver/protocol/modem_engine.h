@@ -166,8 +166,8 @@ struct EngineStats {
 
 /// Callbacks the engine uses.
 struct EngineOutput {
-  std::function<void(const std::string&)> send;  ///< write one line (no CR/LF) to the modem
-  std::function<void(const OwttResult&)> range;  ///< publish a range
+  std::function<void(const std::string&)> send;    ///< write one line (no CR/LF) to the modem
+  std::function<void(const OwttResult&)> range;    ///< publish a range
   std::function<void(const UplinkFrame&)> uplink;  ///< ship: publish a vehicle's data frame
   std::function<void(const std::string& level, const std::string&)> status;  ///< log/status
 };
@@ -252,10 +252,10 @@ class ModemEngine {
   uint16_t seq_ = 0;
   std::optional<PendingPacket> pending_pkt_;
   std::optional<PendingCst> pending_cst_;
-  std::optional<double> predicted_tol_;  // ship: TOL of the packet in flight
-  std::optional<UplinkPayload> uplink_;  // vehicle: latest status payload
+  std::optional<double> predicted_tol_;           // ship: TOL of the packet in flight
+  std::optional<UplinkPayload> uplink_;           // vehicle: latest status payload
   std::optional<std::pair<Cyc, double>> rx_cyc_;  // ship: last packet announced, host time
-  int own_clock_mode_ = -1;              // last clock mode of this modem ($CAXST/$CACST/$CATOA)
+  int own_clock_mode_ = -1;  // last clock mode of this modem ($CAXST/$CACST/$CATOA)
   ClockSyncTracker own_clock_;
   std::map<int, ClockSyncTracker> sender_clocks_;  // by sender id
 };
