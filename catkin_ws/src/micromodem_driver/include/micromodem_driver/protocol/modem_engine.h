@@ -168,8 +168,8 @@ struct EngineStats {
 struct EngineOutput {
   std::function<void(const std::string&)> send;    ///< write one line (no CR/LF) to the modem
   std::function<void(const OwttResult&)> range;    ///< publish a range
-  std::function<void(const UplinkFrame&)> uplink;  ///< ship: publish a vehicle's data frame
   std::function<void(const std::string& level, const std::string&)> status;  ///< log/status
+  std::function<void(const UplinkFrame&)> uplink = nullptr;  ///< ship: a vehicle's data frame
 };
 
 /// The protocol state machine of one modem.
