@@ -229,8 +229,10 @@ TEST(SimFleet, BroadcastReachesEveryVehicleAndEachUplinkTheShip) {
     engines.back()->setUplinkPayload(
         {std::vector<uint8_t>(32, static_cast<uint8_t>(0x10 + k)), kT0});
   }
+  // Two cycles, scored on the second: the ship's modem learns its clock mode from its first
+  // launch's $CAXST, so its very first packet cannot claim PPS sync yet.
   TdmaScheduler sched{TdmaSchedule(plan)};
-  for (double t = kT0 - 0.5; t < kT0 + 30.0; t += 0.01) {
+  for (double t = kT0 - 30.5; t < kT0 + 30.0; t += 0.01) {
     engines[0]->setShipFix({true, t, ship.lat_deg, ship.lon_deg});
     if (auto ev = sched.poll(t)) {
       for (auto& e : engines) e->onSlot(plan.slots[ev->index], *ev, t);
@@ -240,21 +242,24 @@ TEST(SimFleet, BroadcastReachesEveryVehicleAndEachUplinkTheShip) {
     to_modems.clear();
   }
   for (std::size_t k = 0; k < 3; ++k) {
-    ASSERT_EQ(3u, ranges[k].size()) << "vehicle " << k;
+    std::size_t second_cycle = 0;
     for (const OwttResult& r : ranges[k]) {
       EXPECT_NEAR(ms::slantRange(ship, veh[k]), r.range_m, 5.0);  // 5 sigma of the TOA noise
+      second_cycle += r.tol_s >= kT0;
     }
-    EXPECT_EQ(1u, engines[k + 1]->stats().uplink_tx);
+    EXPECT_EQ(3u, second_cycle) << "vehicle " << k;
+    EXPECT_EQ(2u, engines[k + 1]->stats().uplink_tx);      // once per cycle
     EXPECT_EQ(0u, engines[k + 1]->stats().can_wrong_src);  // others' uplinks are not CAN
   }
-  ASSERT_EQ(3u, frames.size());
-  for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_EQ(static_cast<int>(k) + 2, frames[k].src);
-    EXPECT_EQ(0, frames[k].rate);
-    EXPECT_EQ(std::vector<uint8_t>(32, static_cast<uint8_t>(0x10 + k)), frames[k].data);
+  ASSERT_EQ(6u, frames.size());
+  for (std::size_t i = 3; i < 6; ++i) {
+    const std::size_t k = i - 3;
+    EXPECT_EQ(static_cast<int>(k) + 2, frames[i].src);
+    EXPECT_EQ(0, frames[i].rate);
+    EXPECT_EQ(std::vector<uint8_t>(32, static_cast<uint8_t>(0x10 + k)), frames[i].data);
     // Heard inside the sender's own slot (15 + 5k to 20 + 5k s).
-    EXPECT_GE(frames[k].host_s, kT0 + 15.0 + 5.0 * k);
-    EXPECT_LT(frames[k].host_s, kT0 + 20.0 + 5.0 * k);
+    EXPECT_GE(frames[i].host_s, kT0 + 15.0 + 5.0 * k);
+    EXPECT_LT(frames[i].host_s, kT0 + 20.0 + 5.0 * k);
   }
   EXPECT_EQ(0u, engines[0]->stats().uplink_foreign);
 }
