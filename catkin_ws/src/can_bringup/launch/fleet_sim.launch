@@ -4,7 +4,7 @@
        every ship broadcast reaches every vehicle with its own travel time and losses;
      - ship_sim: the ship on its track (/sim/modem_1/fix, GPS on /ship/gps/fix);
      - /ship: the ship's modem driver (ship.launch), uplinks on /ship/modem/uplink;
-     - auvK (fleet_vehicle.launch, K = 1..N): frontseat simulator, drivers and can_nav; outputs
+     - auvK (include/fleet_vehicle.launch.xml, K = 1..N): frontseat simulator, drivers and can_nav; outputs
        /auvK/can_nav/odom and /auvK/can_nav/fix, truth /auvK/sim/vehicle/truth, all in the
        shared map frame at the simulator's origin. auvK flies the default mission moved
        (K - 1) * offset_east_step_m east, so the tracks differ and never cross.
@@ -86,12 +86,12 @@
   </group>
 
   <!-- roslaunch has no loop: one guarded include per possible vehicle. -->
-  <include if="$(eval int(vehicles) &gt;= 1)" file="$(find can_bringup)/launch/fleet_vehicle.launch" pass_all_args="true"><arg name="k" value="1"/></include>
-  <include if="$(eval int(vehicles) &gt;= 2)" file="$(find can_bringup)/launch/fleet_vehicle.launch" pass_all_args="true"><arg name="k" value="2"/></include>
-  <include if="$(eval int(vehicles) &gt;= 3)" file="$(find can_bringup)/launch/fleet_vehicle.launch" pass_all_args="true"><arg name="k" value="3"/></include>
-  <include if="$(eval int(vehicles) &gt;= 4)" file="$(find can_bringup)/launch/fleet_vehicle.launch" pass_all_args="true"><arg name="k" value="4"/></include>
-  <include if="$(eval int(vehicles) &gt;= 5)" file="$(find can_bringup)/launch/fleet_vehicle.launch" pass_all_args="true"><arg name="k" value="5"/></include>
-  <include if="$(eval int(vehicles) &gt;= 6)" file="$(find can_bringup)/launch/fleet_vehicle.launch" pass_all_args="true"><arg name="k" value="6"/></include>
-  <include if="$(eval int(vehicles) &gt;= 7)" file="$(find can_bringup)/launch/fleet_vehicle.launch" pass_all_args="true"><arg name="k" value="7"/></include>
-  <include if="$(eval int(vehicles) &gt;= 8)" file="$(find can_bringup)/launch/fleet_vehicle.launch" pass_all_args="true"><arg name="k" value="8"/></include>
+  <include if="$(eval int(vehicles) &gt;= 1)" file="$(find can_bringup)/launch/include/fleet_vehicle.launch.xml" pass_all_args="true"><arg name="k" value="1"/></include>
+  <include if="$(eval int(vehicles) &gt;= 2)" file="$(find can_bringup)/launch/include/fleet_vehicle.launch.xml" pass_all_args="true"><arg name="k" value="2"/></include>
+  <include if="$(eval int(vehicles) &gt;= 3)" file="$(find can_bringup)/launch/include/fleet_vehicle.launch.xml" pass_all_args="true"><arg name="k" value="3"/></include>
+  <include if="$(eval int(vehicles) &gt;= 4)" file="$(find can_bringup)/launch/include/fleet_vehicle.launch.xml" pass_all_args="true"><arg name="k" value="4"/></include>
+  <include if="$(eval int(vehicles) &gt;= 5)" file="$(find can_bringup)/launch/include/fleet_vehicle.launch.xml" pass_all_args="true"><arg name="k" value="5"/></include>
+  <include if="$(eval int(vehicles) &gt;= 6)" file="$(find can_bringup)/launch/include/fleet_vehicle.launch.xml" pass_all_args="true"><arg name="k" value="6"/></include>
+  <include if="$(eval int(vehicles) &gt;= 7)" file="$(find can_bringup)/launch/include/fleet_vehicle.launch.xml" pass_all_args="true"><arg name="k" value="7"/></include>
+  <include if="$(eval int(vehicles) &gt;= 8)" file="$(find can_bringup)/launch/include/fleet_vehicle.launch.xml" pass_all_args="true"><arg name="k" value="8"/></include>
 </launch>

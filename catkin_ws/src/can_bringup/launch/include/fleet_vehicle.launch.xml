@@ -3,7 +3,9 @@
      on auvK/sim/vehicle/truth in the shared map frame, its modem's true position on
      /sim/modem_<id>/fix for modem_sim), its modem in modem_sim's map of modems, and its stack
      (vehicle.launch: drivers and can_nav, outputs auvK/can_nav/odom and auvK/can_nav/fix).
-     fleet_sim.launch includes it with pass_all_args; every argument below comes from there. -->
+     fleet_sim.launch includes it with pass_all_args; every argument below comes from there. It
+     is not a .launch file since it cannot be launched (nor checked) alone: the check of
+     fleet_sim.launch goes through it. -->
 <launch>
   <arg name="k"/>
   <arg name="fleet_ids"/>
