@@ -166,8 +166,8 @@ struct EngineStats {
 
 /// Callbacks the engine uses.
 struct EngineOutput {
-  std::function<void(const std::string&)> send;    ///< write one line (no CR/LF) to the modem
-  std::function<void(const OwttResult&)> range;    ///< publish a range
+  std::function<void(const std::string&)> send;  ///< write one line (no CR/LF) to the modem
+  std::function<void(const OwttResult&)> range;  ///< publish a range
   std::function<void(const std::string& level, const std::string&)> status;  ///< log/status
   std::function<void(const UplinkFrame&)> uplink = nullptr;  ///< ship: a vehicle's data frame
 };
