@@ -13,6 +13,7 @@
   <depend>nav_msgs</depend>
   <depend>roscpp</depend>
   <depend>sensor_msgs</depend>
+  <exec_depend>can_fleet</exec_depend>
   <exec_depend>can_sim</exec_depend>
   <exec_depend>iver3_interface</exec_depend>
   <exec_depend>micromodem_driver</exec_depend>

@@ -10,7 +10,8 @@
        (K - 1) * offset_east_step_m east, so the tracks differ and never cross.
      The TDMA plan (micromodem_driver README, "Fleet plan"): 3 CAN slots and one 5 s status
      uplink slot per vehicle. cycle_s defaults to 30 s up to 3 vehicles, else 5 s per slot.
-     topside:=true adds can_fleet's status reporter per vehicle and its topside in /ship. -->
+     can_fleet: a status reporter per vehicle and the topside in /ship (topside:=false leaves
+     them out; topside_moos:=true topside_moos_port:=P posts NODE_REPORTs to the ship MOOSDB). -->
 <launch>
   <arg name="vehicles" default="3"/>
   <arg name="cycle_s" default="$(eval 30 if int(vehicles) &lt;= 3 else 5 * (3 + int(vehicles)))"/>
@@ -34,7 +35,7 @@
   <arg name="model" default="$(find can_nav)/config/remus_prior_model.yaml"/>
   <arg name="nav_overlay" default="$(find can_bringup)/config/can_nav_vehicle.yaml"/>
   <!-- The ship's view of the fleet (package can_fleet). -->
-  <arg name="topside" default="false"/>
+  <arg name="topside" default="true"/>
   <arg name="topside_moos" default="false"/>
   <arg name="topside_moos_port" default="9000"/>
   <arg name="gui" default="false"/>

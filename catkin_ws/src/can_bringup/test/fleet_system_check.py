@@ -5,7 +5,10 @@ For each vehicle auvK it interpolates /auvK/sim/vehicle/truth at the stamp of ev
 /auvK/can_nav/odom message and takes the XY RMSE over [window_start_s, window_end_s] after the
 first truth message. Real time is judged on the simulators' own output: each frontseat
 simulator's truth keeps its rate with no long gap, and the ship modem's TDMA slots fire on time
-(no re-sync). The figures go to stdout and, as JSON, to ~results_file.
+(no re-sync). With can_fleet's uplink on (~check_topside), each vehicle's status reports must
+reach the ship's topside: a fix at least every 2 cycles after the first minute, each within
+1 m of the vehicle's own /auvK/can_nav/fix at the fix's stamp, and at most one cycle + 5 s old
+on arrival. The figures go to stdout and, as JSON, to ~results_file.
 """
 import bisect
 import json
@@ -20,6 +23,7 @@ import rostest
 from diagnostic_msgs.msg import DiagnosticArray
 from can_msgs.msg import ModemData
 from nav_msgs.msg import Odometry
+from sensor_msgs.msg import NavSatFix
 
 PKG = 'can_bringup'
 
@@ -126,6 +130,67 @@ class Uplink(object):
                                time.time()))
 
 
+# WGS-84, for metres between two nearby fixes (the local radii; centimetres over a dive).
+_A, _F = 6378137.0, 1.0 / 298.257223563
+_E2 = _F * (2.0 - _F)
+
+
+def metres_between(lat0, lon0, lat1, lon1):
+    phi = math.radians(lat0)
+    w = 1.0 - _E2 * math.sin(phi) ** 2
+    meridian = _A * (1.0 - _E2) / w ** 1.5
+    normal = _A / math.sqrt(w)
+    dn = math.radians(lat1 - lat0) * meridian
+    de = math.radians(lon1 - lon0) * normal * math.cos(phi)
+    return math.hypot(dn, de)
+
+
+class Topside(object):
+    """What the ship's topside reports of a vehicle, beside the vehicle's own fix."""
+
+    def __init__(self, name):
+        self.name = name
+        self.lock = threading.Lock()
+        self.own = []      # (stamp s, lat, lon) of /auvK/can_nav/fix
+        self.reports = []  # (stamp s, lat, lon, arrival wall s) of /ship/topside/auvK/fix
+        rospy.Subscriber('/%s/can_nav/fix' % name, NavSatFix, self.on_own, queue_size=200)
+        rospy.Subscriber('/ship/topside/%s/fix' % name, NavSatFix, self.on_report, queue_size=20)
+
+    def on_own(self, m):
+        with self.lock:
+            self.own.append((m.header.stamp.to_sec(), m.latitude, m.longitude))
+
+    def on_report(self, m):
+        with self.lock:
+            self.reports.append((m.header.stamp.to_sec(), m.latitude, m.longitude, time.time()))
+
+    def own_at(self, t):
+        ts = [o[0] for o in self.own]
+        i = bisect.bisect_left(ts, t)
+        if i == 0 or i >= len(ts):
+            return None
+        (t0, a0, b0), (t1, a1, b1) = self.own[i - 1], self.own[i]
+        f = (t - t0) / (t1 - t0) if t1 > t0 else 0.0
+        return a0 + f * (a1 - a0), b0 + f * (b1 - b0)
+
+    def summary(self, wall_first_minute, wall_end):
+        with self.lock:
+            reps = list(self.reports)
+        offsets, ages = [], []
+        for stamp, lat, lon, wall in reps:
+            own = self.own_at(stamp)
+            if own is not None:
+                offsets.append(metres_between(own[0], own[1], lat, lon))
+            ages.append(wall - stamp)
+        arrivals = [wall_first_minute] + [r[3] for r in reps if r[3] > wall_first_minute] + \
+            [wall_end]
+        gaps = [b - a for a, b in zip(arrivals, arrivals[1:])]
+        return {'reports': len(reps), 'matched': len(offsets),
+                'max_offset_from_own_m': max(offsets) if offsets else float('nan'),
+                'max_age_on_arrival_s': max(ages) if ages else float('nan'),
+                'max_gap_after_first_minute_s': max(gaps) if gaps else float('inf')}
+
+
 class FleetSystem(unittest.TestCase):
     def test_fleet_navigates_each_vehicle(self):
         n = rospy.get_param('~vehicles', 3)
@@ -143,6 +208,8 @@ class FleetSystem(unittest.TestCase):
         check_uplink = rospy.get_param('~check_uplink', True)
         cycle = rospy.get_param('~cycle_s', 30.0)
         uplink = Uplink(n) if check_uplink else None
+        check_topside = rospy.get_param('~check_topside', False)
+        topsides = [Topside('auv%d' % k) for k in range(1, n + 1)] if check_topside else []
         wall0 = time.time()
         next_payload = wall0
         while not rospy.is_shutdown() and time.time() - wall0 < duration:
@@ -156,6 +223,10 @@ class FleetSystem(unittest.TestCase):
                'per_vehicle': {}, 'ship_modem': dict(ship.values)}
         for v in vehicles:
             res['per_vehicle'][v.name] = v.score(t0 + w0, t0 + w1)
+        # truth stamps are wall-clock UTC (the simulators run in wall time), so the first
+        # minute ends at t0 + 60 s on the arrival clock too.
+        for ts in topsides:
+            res['per_vehicle'][ts.name]['topside'] = ts.summary(t0 + 60.0, time.time())
         rmses = [r['rmse_m'] for r in res['per_vehicle'].values()]
         res['worst_rmse_m'] = max(rmses)
         if one_vehicle_rmse > 0.0:
@@ -178,6 +249,15 @@ class FleetSystem(unittest.TestCase):
             self.assertLessEqual(res['ratio_to_one_vehicle'], max_ratio)
         if uplink:
             self.check_uplink(uplink, n, cycle, time.time() - wall0)
+        for ts in topsides:
+            r = res['per_vehicle'][ts.name]['topside']
+            self.assertGreater(r['matched'], 0, '%s: no topside fix matched its own' % ts.name)
+            self.assertLessEqual(r['max_gap_after_first_minute_s'], 2.0 * cycle,
+                                 '%s: topside fixes more than 2 cycles apart' % ts.name)
+            self.assertLessEqual(r['max_offset_from_own_m'], 1.0,
+                                 '%s: topside fix off its own estimate' % ts.name)
+            self.assertLessEqual(r['max_age_on_arrival_s'], cycle + 5.0,
+                                 '%s: topside fix too old on arrival' % ts.name)
         self.assertEqual('0', ship.values.get('tdma_resyncs'), 'ship TDMA slots ran late')
         self.assertGreater(int(ship.values.get('tdma_slots_fired', '0')), 0)
 
