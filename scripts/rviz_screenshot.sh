@@ -37,13 +37,7 @@ while [ $# -gt 0 ]; do
   esac
 done
 dataset=$(bench_dataset "$root" "$dataset") || exit 2
-for tool in Xvfb import rviz; do
-  command -v "$tool" >/dev/null || { echo "$tool missing: run scripts/install_deps.sh" >&2; exit 2; }
-done
-if [ -e "/tmp/.X11-unix/X$display" ] || [ -e "/tmp/.X$display-lock" ]; then
-  echo "display :$display is in use; pick another with --display" >&2
-  exit 2
-fi
+bench_require_display "$display" || exit 2
 
 set +u
 # shellcheck disable=SC1091
@@ -91,16 +85,7 @@ roslaunch can_nav can_nav.launch use_nodelets:=true overlay:="$work/overlay.yaml
   >"$work/launch.log" 2>&1 &
 pids+=($!)
 
-Xvfb ":$display" -screen 0 1100x1000x24 -nolisten tcp >"$work/xvfb.log" 2>&1 &
-pids+=($!)
-export DISPLAY=:$display
-for _ in $(seq 50); do [ -e "/tmp/.X11-unix/X$display" ] && break; sleep 0.1; done
-# Xvfb has no GPU: Mesa's software renderer draws rviz's OpenGL. Full screen: the 3-D view
-# alone, without the panels.
-LIBGL_ALWAYS_SOFTWARE=1 rviz --fullscreen -d "$work/can_nav.rviz" \
-  >"$work/rviz.log" 2>&1 &
-pids+=($!)
-disown $!  # rviz 1.14 may crash on its way out; that is not this script's failure
+bench_rviz "$display" 1100x1000 "$work/can_nav.rviz" "$work"
 
 # rviz subscribed to the markers and can_nav to its inputs before any data flows.
 connected=0
@@ -114,8 +99,5 @@ echo "[rviz_screenshot] playing the dive at x$rate"
 rosbag play --clock --quiet -r "$rate" "$bag" >"$work/play.log" 2>&1
 # The idle flush processes the last reorder window, then a marker period and a few frames.
 sleep 5
-mkdir -p "$(dirname "$out")"
-import -window root "$work/shot.png"
-# A palette PNG keeps the file small; the picture has few colours.
-convert "$work/shot.png" -colors 128 "PNG8:$out"
+bench_capture "$out" "$work"
 echo "[rviz_screenshot] wrote $out ($(du -k "$out" | cut -f1) KB)"

@@ -283,6 +283,8 @@ TEST_F(Fleet, CountersMarkersAndStaleWarning) {
         label = true;
         EXPECT_EQ(m.text.rfind("auv2 ", 0), 0u) << m.text;
         EXPECT_NE(m.text.find(" s"), std::string::npos) << m.text;
+        // North of the disc (semi-major 12 m), clear of it.
+        EXPECT_GT(m.pose.position.y, 150.0 + 12.0);
       }
     }
     EXPECT_TRUE(sphere && disc && label);

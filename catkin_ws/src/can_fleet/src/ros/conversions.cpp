@@ -129,6 +129,7 @@ can_msgs::VehicleReport trackToMsg(const core::VehicleTrack& t, double lat_deg, 
 
 void vehicleMarkers(const can_msgs::VehicleReport& v, int index, const std::string& frame_id,
                     visualization_msgs::MarkerArray* out) {
+  constexpr double kLabelHeightM = 8.0;
   using visualization_msgs::Marker;
   const bool show = v.received && v.position_valid;
   auto make = [&](const char* ns, int type) {
@@ -148,7 +149,7 @@ void vehicleMarkers(const can_msgs::VehicleReport& v, int index, const std::stri
     return m;
   };
   Marker dot = make("position", Marker::SPHERE);
-  dot.scale.x = dot.scale.y = dot.scale.z = 2.0;
+  dot.scale.x = dot.scale.y = dot.scale.z = 3.0;
   out->markers.push_back(dot);
 
   Marker ell = make("ellipse_3sigma", Marker::CYLINDER);
@@ -166,8 +167,10 @@ void vehicleMarkers(const can_msgs::VehicleReport& v, int index, const std::stri
   char text[96];
   std::snprintf(text, sizeof(text), "%s %.0f s%s", v.name.c_str(), v.age, v.stale ? " STALE" : "");
   label.text = text;
-  label.pose.position.z += 4.0;
-  label.scale.z = 3.0;
+  // Read from a ship's view of a fleet hundreds of metres across: text about the height of a
+  // small ellipse, north of the vehicle's 3-sigma disc, not on it.
+  label.scale.z = kLabelHeightM;
+  label.pose.position.y += (v.ellipse_valid ? 3.0 * v.sigma_major : 0.0) + kLabelHeightM;
   out->markers.push_back(label);
 }
 
