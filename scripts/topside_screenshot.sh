@@ -78,8 +78,5 @@ if ! kill -0 "${pids[1]}" 2>/dev/null; then
   echo "[topside_screenshot] fleet_sim.launch ended early: $work/launch.log" >&2
   exit 1
 fi
-if ! rostopic info /ship/topside/markers 2>/dev/null | grep -q '/rviz'; then
-  echo "[topside_screenshot] warning: rviz is not subscribed to /ship/topside/markers" >&2
-fi
 bench_capture "$out" "$work"
 echo "[topside_screenshot] wrote $out"
