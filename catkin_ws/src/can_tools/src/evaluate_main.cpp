@@ -358,9 +358,7 @@ int main(int argc, char** argv) {
       }
       if (!bound.t.empty()) {
         series.push_back({"filter bound (1-sigma)", bound.t, bound.filter_sigma_m});
-        if (smooth)
-          series.push_back(
-              {"smoother bound (1-sigma)", bound.t, bound.smoother_sigma_m});
+        if (smooth) series.push_back({"smoother bound (1-sigma)", bound.t, bound.smoother_sigma_m});
       }
       ok = can_tools::errorFigure(series, name + ": XY error", out + "/error.png", &err);
     }
