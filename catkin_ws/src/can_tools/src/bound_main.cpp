@@ -37,38 +37,6 @@ int usage(const std::string& why) {
   return 2;
 }
 
-// The estimator's parameters as evaluate loads them: the variant, the prior model's overlay
-// when no model is given to a no-DVL dynamic variant, then --config.
-bool loadParams(const std::string& estimator, const std::string& model_path,
-                const std::string& config_path, nc::NavParams* params, nc::VehicleModel* model,
-                std::string* error) {
-  nc::Variant variant;
-  if (!nc::parseVariant(estimator, &variant)) {
-    *error = "unknown estimator " + estimator;
-    return false;
-  }
-  params->applyVariant(variant);
-  std::vector<std::string> renamed;
-  if (model_path.empty() && params->dynamic_model && !params->use_dvl) {
-    std::string overlay = std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml";
-    const char* prefixes = std::getenv("CMAKE_PREFIX_PATH");
-    std::stringstream dirs(prefixes ? prefixes : "");
-    for (std::string dir; !can_tools::fileExists(overlay) && std::getline(dirs, dir, ':');)
-      if (!dir.empty()) overlay = dir + "/share/can_nav/config/nav_prior_model.yaml";
-    if (!can_tools::fileExists(overlay)) {
-      *error = "no " + overlay + " for the prior model (is the workspace sourced?)";
-      return false;
-    }
-    if (!can_nav::loadNavParams(overlay, params, error, false, &renamed)) return false;
-    std::cerr << "bound: no --model: the built-in prior with its overlay " << overlay << "\n";
-  }
-  if (!config_path.empty() && !can_nav::loadNavParams(config_path, params, error, false, &renamed))
-    return false;
-  for (const std::string& w : renamed) std::cerr << "bound: warning: " << w << "\n";
-  *model = nc::defaultRemusModel();
-  return model_path.empty() || can_nav::loadVehicleModel(model_path, model, error);
-}
-
 bool parseList(const std::string& s, std::vector<double>* out) {
   out->clear();
   std::stringstream ss(s);
@@ -163,7 +131,11 @@ int main(int argc, char** argv) {
   std::string err;
   nc::NavParams params;
   nc::VehicleModel model;
-  if (!loadParams(estimator, model_path, config_path, &params, &model, &err)) return fail(err);
+  std::vector<std::string> notes;
+  if (!can_tools::loadEstimatorParams(estimator, model_path, config_path, CAN_NAV_CONFIG_DIR,
+                                      &params, &model, &notes, &err))
+    return fail(err);
+  for (const std::string& n : notes) std::cerr << "bound: " << n << "\n";
   can_tools::BoundNoise noise;
   can_tools::BoundInput input;
   can_tools::PlanTracks tracks;

@@ -207,54 +207,15 @@ int main(int argc, char** argv) {
 
   namespace nc = can_nav::core;
   nc::NavParams params;
-  nc::Variant variant;
-  if (!nc::parseVariant(estimator, &variant))
-    return usage(("unknown estimator " + estimator).c_str());
-  params.applyVariant(variant);
-  std::vector<std::string> renamed;  // keys of a config read under their old names
-  if (model_path.empty() && params.dynamic_model && !params.use_dvl) {
-    // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
-    // it the filter trusts a model whose surge is known to be off and is confidently wrong
-    // (config/nav_prior_model.yaml, docs/can_nav_smaller_choices.md).
-    // Where can_nav's sources were at build time, else in an installed workspace on
-    // CMAKE_PREFIX_PATH (share/can_nav/config). Not rospack: its crawl cost 25 ms, a tenth of a
-    // whole run, and this tool is ROS-free.
-    std::string overlay = std::string(CAN_NAV_CONFIG_DIR) + "/nav_prior_model.yaml";
-    const char* prefixes = std::getenv("CMAKE_PREFIX_PATH");
-    std::stringstream search(prefixes ? prefixes : "");
-    for (std::string prefix; !can_tools::fileExists(overlay) && std::getline(search, prefix, ':');)
-      if (!prefix.empty()) overlay = prefix + "/share/can_nav/config/nav_prior_model.yaml";
-    if (!can_tools::fileExists(overlay)) {
-      std::cerr << g_tool << ": warning: no " << overlay
-                << " (is the workspace sourced?); the prior model runs without its overlay\n";
-    } else if (!can_nav::loadNavParams(overlay, &params, &err, /*apply_estimator_key=*/false,
-                                       &renamed)) {
-      std::cerr << g_tool << ": " << err << "\n";
-      return 1;
-    } else {
-      std::cerr << g_tool
-                << ": no --model given: the built-in REMUS-class prior, with its filter "
-                   "overlay "
-                << overlay << "\n";
-    }
-  }
-  if (!config_path.empty()) {
-    // The command line names the variant; the file only tunes it.
-    if (!can_nav::loadNavParams(config_path, &params, &err, /*apply_estimator_key=*/false,
-                                &renamed)) {
-      std::cerr << g_tool << ": " << err << "\n";
-      return 1;
-    }
-  }
-  for (const std::string& w : renamed) std::cerr << g_tool << ": warning: " << w << "\n";
-  nc::VehicleModel model = nc::defaultRemusModel();
-  if (!model_path.empty() && !can_nav::loadVehicleModel(model_path, &model, &err)) {
+  nc::VehicleModel model;
+  std::vector<std::string> notes;
+  if (!can_tools::loadEstimatorParams(estimator, model_path, config_path, CAN_NAV_CONFIG_DIR,
+                                      &params, &model, &notes, &err)) {
+    if (err.rfind("unknown estimator", 0) == 0) return usage(err.c_str());
     std::cerr << g_tool << ": " << err << "\n";
     return 1;
   }
-  if (model_path.empty() && params.dynamic_model && params.use_dvl) {
-    std::cerr << g_tool << ": no --model given; using the built-in REMUS-class prior\n";
-  }
+  for (const std::string& n : notes) std::cerr << g_tool << ": " << n << "\n";
 
   can_tools::Dive dive;
 #ifdef CAN_TOOLS_EVALUATE_BAGS

@@ -3,11 +3,14 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <sstream>
 
+#include "can_nav/config_io.h"
 #include "can_nav/core/geometry.h"
 #include "can_nav/core/local_frame.h"
 #include "can_nav/core/navigator_bank.h"
@@ -741,6 +744,52 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   md << "| wall time (s) | " << std::setprecision(3) << run.wall_s << " |\n";
   md << "| real-time factor | " << std::setprecision(0) << rtf << " |\n";
   return static_cast<bool>(js) && static_cast<bool>(md);
+}
+
+bool loadEstimatorParams(const std::string& estimator, const std::string& model_path,
+                         const std::string& config_path, const std::string& can_nav_config_dir,
+                         can_nav::core::NavParams* params, can_nav::core::VehicleModel* model,
+                         std::vector<std::string>* notes, std::string* error) {
+  namespace nc = can_nav::core;
+  nc::Variant variant;
+  if (!nc::parseVariant(estimator, &variant)) {
+    *error = "unknown estimator " + estimator;
+    return false;
+  }
+  params->applyVariant(variant);
+  std::vector<std::string> renamed;  // keys of a config read under their old names
+  if (model_path.empty() && params->dynamic_model && !params->use_dvl) {
+    // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
+    // it the filter trusts a model whose surge is known to be off and is confidently wrong
+    // (config/nav_prior_model.yaml, docs/can_nav_smaller_choices.md).
+    // Where can_nav's sources were at build time, else in an installed workspace on
+    // CMAKE_PREFIX_PATH (share/can_nav/config). Not rospack: its crawl cost 25 ms, a tenth of a
+    // whole run, and these tools are ROS-free.
+    std::string overlay = can_nav_config_dir + "/nav_prior_model.yaml";
+    const char* prefixes = std::getenv("CMAKE_PREFIX_PATH");
+    std::stringstream search(prefixes ? prefixes : "");
+    for (std::string prefix; !fileExists(overlay) && std::getline(search, prefix, ':');)
+      if (!prefix.empty()) overlay = prefix + "/share/can_nav/config/nav_prior_model.yaml";
+    if (!fileExists(overlay)) {
+      notes->push_back("warning: no " + overlay +
+                       " (is the workspace sourced?); the prior model runs without its overlay");
+    } else if (!can_nav::loadNavParams(overlay, params, error, /*apply_estimator_key=*/false,
+                                       &renamed)) {
+      return false;
+    } else {
+      notes->push_back(
+          "no --model given: the built-in REMUS-class prior, with its filter overlay " + overlay);
+    }
+  }
+  if (!config_path.empty() && !can_nav::loadNavParams(config_path, params, error,
+                                                      /*apply_estimator_key=*/false, &renamed))
+    return false;
+  for (const std::string& w : renamed) notes->push_back("warning: " + w);
+  *model = nc::defaultRemusModel();
+  if (!model_path.empty()) return can_nav::loadVehicleModel(model_path, model, error);
+  if (params->dynamic_model && params->use_dvl)
+    notes->push_back("no --model given; using the built-in REMUS-class prior");
+  return true;
 }
 
 }  // namespace can_tools

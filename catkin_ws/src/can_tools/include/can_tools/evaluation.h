@@ -73,6 +73,22 @@ struct RunResult {
   can_nav::core::Estimate final_estimate;
 };
 
+/**
+ * @brief The estimator's parameters and model as every offline tool (evaluate, smooth, bound)
+ * loads them: the variant named @p estimator; without @p model_path, a no-DVL dynamic variant
+ * adds the prior model's overlay (nav_prior_model.yaml, from @p can_nav_config_dir, else
+ * share/can_nav/config on CMAKE_PREFIX_PATH), as can_nav.launch does; then @p config_path
+ * (which tunes, never picks, the variant); then the model file, or the built-in REMUS-class
+ * prior.
+ * @param notes what the user should be told (the overlay used or missing, keys read under
+ *        their old names), one line each, without the tool's name
+ * @return false with @p error on an unknown estimator or an unreadable file
+ */
+bool loadEstimatorParams(const std::string& estimator, const std::string& model_path,
+                         const std::string& config_path, const std::string& can_nav_config_dir,
+                         can_nav::core::NavParams* params, can_nav::core::VehicleModel* model,
+                         std::vector<std::string>* notes, std::string* error);
+
 /// Runs the navigator over a dive. Feeds every input the variant uses, in time order.
 /// @param output_period estimate rows every this many seconds (s).
 bool runDive(const Dive& dive, const can_nav::core::NavParams& params,
