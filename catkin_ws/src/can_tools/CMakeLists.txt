@@ -13,6 +13,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(ZLIB REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(Ceres REQUIRED)
+find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -32,7 +33,7 @@ add_library(${PROJECT_NAME}_lib
   src/model_check.cpp
 )
 target_include_directories(${PROJECT_NAME}_lib PUBLIC include)
-target_link_libraries(${PROJECT_NAME}_lib PUBLIC can_nav_core can_nav_config yaml-cpp)
+target_link_libraries(${PROJECT_NAME}_lib PUBLIC can_nav_core can_nav_config yaml-cpp Threads::Threads)
 target_compile_options(${PROJECT_NAME}_lib PRIVATE -Wall -Wextra)
 # Figures (OpenCV drawing, our PNG writer) apart: mapping OpenCV and the BLAS, TBB and X11
 # libraries behind it was 8 of evaluate's 13 ms of start-up, paid by every --no-figures run.

@@ -766,6 +766,44 @@ TEST(Navigator, ModelErrorIsGaussMarkovAndMovesTheVehicle) {
   EXPECT_TRUE(isSymmetricPositiveDefinite(P));
 }
 
+// The level frame puts the error along and across the heading in the horizontal plane: on a
+// pitched vehicle the body frame's surge error climbs with it (depth sees sin(pitch) of it),
+// the level one never reaches the depth, and moves the horizontal position by all of it.
+TEST(Navigator, LevelModelErrorNeverMovesTheDepth) {
+  const double pitch = 0.25, T = 60.0, tau = 100.0, s = 0.04;
+  auto covariance = [&](bool level) {
+    NavParams p;
+    p.applyVariant(Variant::kCanDyn);
+    p.estimate_model_error = true;
+    p.model_error_level = level;
+    p.model_error_sigma_surge = s;
+    p.model_error_tau = tau;
+    Navigator nav(p, defaultRemusModel());
+    nav.add(Measurement::attitude(kT0, 0.0, pitch, 0.0));
+    nav.add(Measurement::depth(kT0, 0.0));
+    nav.add(Measurement::vehicleGps(kT0, 0.0, 0.0));
+    nav.processUntil(kT0);
+    // The compass holds the pitch against the model's righting moment.
+    for (int k = 1; k <= static_cast<int>(T); ++k) {
+      nav.add(Measurement::attitude(kT0 + k, 0.0, pitch, 0.0));
+      nav.processUntil(kT0 + k);
+    }
+    return std::make_pair(Eigen::MatrixXd(nav.covariance()), nav.layout().modelError());
+  };
+  const auto body = covariance(false), level = covariance(true);
+  const int mb = body.second, ml = level.second;
+  ASSERT_GE(mb, 0);
+  ASSERT_EQ(mb, ml);
+  // cov(position, e) = R [s^2 tau (1 - exp(-T / tau)), 0] for a north-heading vehicle.
+  const double cross = s * s * tau * (1.0 - std::exp(-T / tau));
+  // The body frame's depth share: of the sign and size of -sin(pitch) (the pitch sags between
+  // the compass's updates, so not all of it).
+  EXPECT_LT(body.first(kPosD, mb + kErrU), -0.4 * std::sin(pitch) * cross);
+  EXPECT_EQ(level.first(kPosD, ml + kErrU), 0.0);
+  EXPECT_NEAR(level.first(kPosN, ml + kErrU), cross, 0.02 * cross);
+  EXPECT_TRUE(isSymmetricPositiveDefinite(level.first));
+}
+
 // A modem reports a range once the packet is decoded, seconds after its TOA. Fused late, the
 // vehicle is moved back along its velocity: the result must match the range fused on time.
 TEST(Navigator, RangeDecodedSecondsLateIsFusedAsIfOnTime) {

@@ -78,6 +78,36 @@ TEST(Observations, JacobiansMatchNumeric) {
   }
 }
 
+TEST(Observations, LevelModelErrorJacobiansMatchNumeric) {
+  Fixture f(true, true, true, true, true, true);
+  f.layout.model_error_level = true;
+  const StateLayout L = f.layout;
+  const int c1 = L.clone(1);
+  expectJacobian([&](const Eigen::VectorXd& x) { return predictRangeRate(x, L, c1, 1.0); }, f.x);
+  expectJacobian([&](const Eigen::VectorXd& x) { return predictDvl(x, L); }, f.x);
+  expectJacobian([&](const Eigen::VectorXd& x) { return predictVehicleMotion(x, L); }, f.x);
+}
+
+TEST(Observations, LevelModelErrorIsHorizontalInTheWorld) {
+  // The ground velocity the DVL sees, with and without the error, rotated to the world: the
+  // level error adds Rz(yaw) [e_u e_v 0], nothing vertical, whatever the roll and pitch.
+  for (bool level : {false, true}) {
+    Fixture with(true, true, true), without(true, true, false);
+    with.layout.model_error_level = level;
+    const Eigen::Vector3d att = with.x.segment<3>(kRoll);
+    const Eigen::Matrix3d R = bodyToWorld(att(0), att(1), att(2));
+    const Eigen::Vector3d d =
+        R * (predictDvl(with.x, with.layout).h - predictDvl(without.x, without.layout).h);
+    const Eigen::Vector2d e = with.x.segment<2>(with.layout.modelError());
+    const Eigen::Vector3d expected =
+        level ? Eigen::Vector3d(bodyToWorld(0.0, 0.0, att(2)).leftCols<2>() * e)
+              : Eigen::Vector3d(R.leftCols<2>() * e);
+    EXPECT_LT((d - expected).norm(), 1e-12) << "level " << level;
+    if (level) EXPECT_NEAR(d(2), 0.0, 1e-15);
+    else EXPECT_GT(std::abs(d(2)), 1e-3);  // the fixture is pitched by -0.05 rad
+  }
+}
+
 TEST(Observations, TheRangeScaleStretchesRangesAndDopplerRangeRates) {
   // A range reads (1 + s) times the distance; so does a range-rate from a Doppler shift turned
   // into m/s with the same sound speed, and a d(range)/dt that is not one does not.

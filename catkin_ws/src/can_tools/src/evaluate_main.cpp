@@ -216,6 +216,22 @@ int main(int argc, char** argv) {
     return 1;
   }
   for (const std::string& n : notes) std::cerr << g_tool << ": " << n << "\n";
+  // The smoother's own model (config/nav_smoother.yaml), when it differs from the filter's.
+  nc::NavParams smoother_params;
+  bool own_model = false;
+  if (smooth && params.dynamic_model && !params.use_dvl && !params.estimate_model_error) {
+    nc::VehicleModel unused;
+    notes.clear();
+    if (!can_tools::loadEstimatorParams(estimator, model_path, config_path, CAN_NAV_CONFIG_DIR,
+                                        &smoother_params, &unused, &notes, &err,
+                                        /*smoother=*/true)) {
+      std::cerr << g_tool << ": " << err << "\n";
+      return 1;
+    }
+    for (const std::string& n : notes)
+      if (n.find("nav_smoother") != std::string::npos) std::cerr << g_tool << ": " << n << "\n";
+    own_model = smoother_params.estimate_model_error;
+  }
 
   can_tools::Dive dive;
 #ifdef CAN_TOOLS_EVALUATE_BAGS
@@ -254,6 +270,9 @@ int main(int argc, char** argv) {
     params.tdma_cycle = dive.meta.cycle_s;
   }
   params.default_ship_depth = dive.meta.ship_transducer_depth_m;
+  smoother_params.tol_slots = params.tol_slots;
+  smoother_params.tdma_cycle = params.tdma_cycle;
+  smoother_params.default_ship_depth = params.default_ship_depth;
 
   can_tools::RunResult run, smoothed;
   double smooth_wall_s = 0.0;
@@ -270,7 +289,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "smooth: %d %% of the dive\n", 10 * tenth);
     };
     if (!can_tools::smoothDive(dive, params, model, 1.0, &run, &smoothed, &smooth_wall_s, &err,
-                               progress)) {
+                               progress, own_model ? &smoother_params : nullptr)) {
       std::cerr << g_tool << ": " << err << "\n";
       return 1;
     }

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <chrono>
+#include <thread>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -247,7 +248,8 @@ bool runDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleMod
 
 bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::VehicleModel& model,
                 double output_period, RunResult* filtered, RunResult* smoothed,
-                double* smooth_wall_s, std::string* error, const ProgressFn& progress) {
+                double* smooth_wall_s, std::string* error, const ProgressFn& progress,
+                const nc::NavParams* smoother_params) {
   std::vector<std::vector<nc::RtsSnapshot>> members;
   std::vector<nc::StateLayout> layouts;
   std::vector<double> weights;
@@ -255,9 +257,27 @@ bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::Vehicle
   const ProgressFn forward = [&progress](double f) {
     if (progress) progress(std::min(f, 0.99));
   };
-  if (!runDiveImpl(dive, params, model, output_period, filtered, &members, &layouts, &weights,
-                   error, forward))
+  // With a model of its own the smoother records its own forward pass; the filter's run, which
+  // `filtered` reports, goes beside it on the other core (the two share only const inputs).
+  RunResult own_pass;
+  RunResult* pass = smoother_params ? &own_pass : filtered;
+  bool filter_ok = true;
+  std::string filter_error;
+  std::thread filter_thread;
+  if (smoother_params) {
+    filter_thread = std::thread([&] {
+      filter_ok = runDive(dive, params, model, output_period, filtered, &filter_error);
+    });
+  }
+  const bool pass_ok = runDiveImpl(dive, smoother_params ? *smoother_params : params, model,
+                                   output_period, pass, &members, &layouts, &weights, error,
+                                   forward);
+  if (filter_thread.joinable()) filter_thread.join();
+  if (!pass_ok) return false;
+  if (!filter_ok) {
+    *error = filter_error;
     return false;
+  }
   const auto start = std::chrono::steady_clock::now();
   const nc::LocalFrame frame(dive.meta.origin_lat_deg, dive.meta.origin_lon_deg);
   // Each member smoothed on its own, its rows keyed by time (a re-filter takes its snapshots
@@ -311,9 +331,9 @@ bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::Vehicle
       smoothed_rows[mi][std::llround(row.t * 1000.0)] = row;
     }
   }
-  RunResult s = *filtered;
+  RunResult s = *pass;
   std::vector<EstimateRow> rows;
-  for (const EstimateRow& f : filtered->rows) {
+  for (const EstimateRow& f : pass->rows) {
     const long long key = std::llround(f.t * 1000.0);
     // The members with a row at this time, mixed with the final weights (renormalized):
     // moment-matched, the spread of the members' means in the covariance.
@@ -372,7 +392,7 @@ bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::Vehicle
   // The ellipses of the track figure: the smoothed estimate where the filter fused a range.
   s.fixes.clear();
   size_t j = 0;
-  for (const AcousticFix& f : filtered->fixes) {
+  for (const AcousticFix& f : pass->fixes) {
     while (j + 1 < s.rows.size() && s.rows[j + 1].t <= f.t) ++j;
     if (s.rows.empty() || std::abs(s.rows[j].t - f.t) > output_period) continue;
     const EstimateRow& row = s.rows[j];
@@ -746,10 +766,26 @@ bool writeMetrics(const std::string& dir, const Dive& dive, const RunResult& run
   return static_cast<bool>(js) && static_cast<bool>(md);
 }
 
+namespace {
+
+// can_nav's config/NAME where its sources were at build time, else in an installed workspace
+// on CMAKE_PREFIX_PATH (share/can_nav/config). Not rospack: its crawl cost 25 ms, a tenth of a
+// whole run, and these tools are ROS-free. The first candidate when none exists.
+std::string findNavConfig(const std::string& can_nav_config_dir, const std::string& name) {
+  std::string path = can_nav_config_dir + "/" + name;
+  const char* prefixes = std::getenv("CMAKE_PREFIX_PATH");
+  std::stringstream search(prefixes ? prefixes : "");
+  for (std::string prefix; !fileExists(path) && std::getline(search, prefix, ':');)
+    if (!prefix.empty()) path = prefix + "/share/can_nav/config/" + name;
+  return fileExists(path) ? path : can_nav_config_dir + "/" + name;
+}
+
+}  // namespace
+
 bool loadEstimatorParams(const std::string& estimator, const std::string& model_path,
                          const std::string& config_path, const std::string& can_nav_config_dir,
                          can_nav::core::NavParams* params, can_nav::core::VehicleModel* model,
-                         std::vector<std::string>* notes, std::string* error) {
+                         std::vector<std::string>* notes, std::string* error, bool smoother) {
   namespace nc = can_nav::core;
   nc::Variant variant;
   if (!nc::parseVariant(estimator, &variant)) {
@@ -762,14 +798,7 @@ bool loadEstimatorParams(const std::string& estimator, const std::string& model_
     // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
     // it the filter trusts a model whose surge is known to be off and is confidently wrong
     // (config/nav_prior_model.yaml, docs/can_nav_smaller_choices.md).
-    // Where can_nav's sources were at build time, else in an installed workspace on
-    // CMAKE_PREFIX_PATH (share/can_nav/config). Not rospack: its crawl cost 25 ms, a tenth of a
-    // whole run, and these tools are ROS-free.
-    std::string overlay = can_nav_config_dir + "/nav_prior_model.yaml";
-    const char* prefixes = std::getenv("CMAKE_PREFIX_PATH");
-    std::stringstream search(prefixes ? prefixes : "");
-    for (std::string prefix; !fileExists(overlay) && std::getline(search, prefix, ':');)
-      if (!prefix.empty()) overlay = prefix + "/share/can_nav/config/nav_prior_model.yaml";
+    const std::string overlay = findNavConfig(can_nav_config_dir, "nav_prior_model.yaml");
     if (!fileExists(overlay)) {
       notes->push_back("warning: no " + overlay +
                        " (is the workspace sourced?); the prior model runs without its overlay");
@@ -779,6 +808,19 @@ bool loadEstimatorParams(const std::string& estimator, const std::string& model_
     } else {
       notes->push_back(
           "no --model given: the built-in REMUS-class prior, with its filter overlay " + overlay);
+    }
+  }
+  if (smoother && params->dynamic_model && !params->use_dvl && !params->estimate_model_error) {
+    // The smoother's model: a lasting error of the model's speed is what the whole dive's
+    // ranges observe and the filter's fast process noise cannot carry
+    // (config/nav_smoother.yaml, docs/can_tools_smoother_design.md).
+    const std::string overlay = findNavConfig(can_nav_config_dir, "nav_smoother.yaml");
+    if (!fileExists(overlay)) {
+      notes->push_back("warning: no " + overlay +
+                       " (is the workspace sourced?); the smoother runs the filter's model");
+    } else if (!can_nav::loadNavParams(overlay, params, error, /*apply_estimator_key=*/false,
+                                       &renamed)) {
+      return false;
     }
   }
   if (!config_path.empty() && !can_nav::loadNavParams(config_path, params, error,

@@ -283,6 +283,7 @@ ParamFields paramFields(core::NavParams& p) {
       {"estimate_heading_bias", &p.estimate_heading_bias},
       {"estimate_current", &p.estimate_current},
       {"estimate_model_error", &p.estimate_model_error},
+      {"model_error_level", &p.model_error_level},
       {"estimate_current_rate", &p.estimate_current_rate},
       {"estimate_range_scale", &p.estimate_range_scale},
       {"estimate_range_bias", &p.estimate_range_bias},

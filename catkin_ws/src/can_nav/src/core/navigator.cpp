@@ -47,6 +47,7 @@ Navigator::Navigator(const NavParams& params, const VehicleModel& model)
   layout_.has_current = params_.estimate_current;
   layout_.has_bias = params_.estimate_heading_bias;
   layout_.has_model_error = params_.estimate_model_error;
+  layout_.model_error_level = params_.model_error_level;
   layout_.has_current_rate = params_.estimate_current && params_.estimate_current_rate;
   layout_.has_range_scale = params_.estimate_range_scale && params_.use_ranges;
   layout_.has_range_bias = params_.estimate_range_bias && params_.use_ranges;
@@ -598,7 +599,9 @@ Estimate Navigator::estimate() const {
   e.position_cov = P_.block<3, 3>(kPosN, kPosN);
   e.attitude = x_.segment<3>(kRoll);
   e.velocity_water = x_.segment<3>(kVelU);
-  if (L.has_model_error) e.velocity_water.head<2>() += x_.segment<2>(L.modelError());
+  if (L.has_model_error)
+    e.velocity_water += modelErrorBody(x_(kRoll), x_(kPitch), x_(L.modelError() + kErrU),
+                                       x_(L.modelError() + kErrV), L.model_error_level);
   const Prediction ground_velocity = predictDvl(x_, L);
   e.velocity_ground = ground_velocity.h;
   e.rates = x_.segment<3>(kRateP);

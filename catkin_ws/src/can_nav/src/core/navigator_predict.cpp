@@ -201,14 +201,17 @@ void Navigator::propagateModelError(double dt) {
   // The error e decays as a first-order Gauss-Markov process, e' = -e / tau + w with
   // E[w w'] = 2 s^2 / tau, and moves the vehicle by R [e 0] beyond what the model says. Exact
   // discretization over dt (the filter may predict several seconds in one step), with the
-  // attitude held: a = exp(-dt / tau), position += tau (1 - a) R e. The transition touches
+  // attitude held: a = exp(-dt / tau), position += tau (1 - a) R e, R the body's rotation or,
+  // in the level frame, the heading's alone (no depth row). The transition touches
   // the position rows (through the error and, at first order, the yaw that rotates it) and
   // the error rows only.
   const int m = layout_.modelError();
   const double tau = params_.model_error_tau;
   const double a = std::exp(-dt / tau);
   const double g = tau * (1.0 - a);
-  const Eigen::Matrix<double, 3, 2> R2 = bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw)).leftCols<2>();
+  const Eigen::Matrix<double, 3, 2> R2 =
+      layout_.model_error_level ? bodyToWorld(0.0, 0.0, x_(kYaw)).leftCols<2>().eval()
+                                : bodyToWorld(x_(kRoll), x_(kPitch), x_(kYaw)).leftCols<2>().eval();
   const Eigen::Vector3d moved = g * R2 * x_.segment<2>(m);
   x_.segment<3>(kPosN) += moved;
   x_.segment<2>(m) *= a;

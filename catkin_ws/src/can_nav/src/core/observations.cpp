@@ -68,14 +68,12 @@ T rangeBias(const T* l, size_t n, const StateLayout& layout) {
   return layout.has_range_bias ? l[n - 1] : T(0.0);
 }
 
-// Body velocity through the water, the model's plus its error when estimated.
+// Body velocity through the water, the model's plus its error when estimated (in its frame:
+// modelErrorBody), from the roll and pitch at rp.
 template <typename T>
-Eigen::Matrix<T, 3, 1> waterVelocity(const T* uvw, const T* err) {
+Eigen::Matrix<T, 3, 1> waterVelocity(const T* rp, const T* uvw, const T* err, bool level) {
   Eigen::Matrix<T, 3, 1> v(uvw[0], uvw[1], uvw[2]);
-  if (err) {
-    v(0) += err[0];
-    v(1) += err[1];
-  }
+  if (err) v += modelErrorBody(rp[0], rp[1], err[0], err[1], level);
   return v;
 }
 
@@ -83,8 +81,9 @@ Eigen::Matrix<T, 3, 1> waterVelocity(const T* uvw, const T* err) {
 template <typename T>
 Eigen::Matrix<T, 3, 1> worldVelocity(const T* l, const StateLayout& layout) {
   const int err = 13 + (layout.has_current ? 2 : 0);
-  Eigen::Matrix<T, 3, 1> v = bodyToWorld(l[3], l[4], l[5]) *
-                             waterVelocity(l + 6, layout.has_model_error ? l + err : nullptr);
+  Eigen::Matrix<T, 3, 1> v =
+      bodyToWorld(l[3], l[4], l[5]) * waterVelocity(l + 3, l + 6, layout.has_model_error ? l + err : nullptr,
+                                                    layout.model_error_level);
   if (layout.has_current) {
     v(0) += l[13];
     v(1) += l[14];
@@ -183,8 +182,9 @@ Prediction predictDvl(const Eigen::VectorXd& x, const StateLayout& layout) {
     idx.push_back(layout.modelError() + kErrV);
   }
   const bool cur = layout.has_current, has_err = layout.has_model_error;
-  return evaluate<3>(x, idx, [cur, has_err, err](const Jet* l, Jet* out) {
-    Eigen::Matrix<Jet, 3, 1> v = waterVelocity(l + 3, has_err ? l + err : nullptr);
+  const bool level = layout.model_error_level;
+  return evaluate<3>(x, idx, [cur, has_err, err, level](const Jet* l, Jet* out) {
+    Eigen::Matrix<Jet, 3, 1> v = waterVelocity(l, l + 3, has_err ? l + err : nullptr, level);
     if (cur) {
       v += bodyToWorld(l[0], l[1], l[2]).transpose() * Eigen::Matrix<Jet, 3, 1>(l[6], l[7], Jet(0));
     }

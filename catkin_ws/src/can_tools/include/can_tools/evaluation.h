@@ -80,6 +80,10 @@ struct RunResult {
  * share/can_nav/config on CMAKE_PREFIX_PATH), as can_nav.launch does; then @p config_path
  * (which tunes, never picks, the variant); then the model file, or the built-in REMUS-class
  * prior.
+ * @param smoother the smoother's model: a no-DVL dynamic variant without a model-error state of
+ *        its own adds nav_smoother.yaml (found as nav_prior_model.yaml is) before
+ *        @p config_path: a level, lasting error of the model's speed (smooth and bound's
+ *        smoothing bound use it; the online filter never does)
  * @param notes what the user should be told (the overlay used or missing, keys read under
  *        their old names), one line each, without the tool's name
  * @return false with @p error on an unknown estimator or an unreadable file
@@ -87,7 +91,8 @@ struct RunResult {
 bool loadEstimatorParams(const std::string& estimator, const std::string& model_path,
                          const std::string& config_path, const std::string& can_nav_config_dir,
                          can_nav::core::NavParams* params, can_nav::core::VehicleModel* model,
-                         std::vector<std::string>* notes, std::string* error);
+                         std::vector<std::string>* notes, std::string* error,
+                         bool smoother = false);
 
 /// Runs the navigator over a dive. Feeds every input the variant uses, in time order.
 /// @param output_period estimate rows every this many seconds (s).
@@ -106,10 +111,14 @@ using ProgressFn = std::function<void(double fraction)>;
 /// the filtered fixes' times. With a bank, each member is smoothed and the members are mixed
 /// with the bank's final weights (position moment-matched; the slow states are the most
 /// probable member's). smooth_wall_s: the backward passes alone (s). Reads no truth.
+/// @param smoother_params the smoother's own model (loadEstimatorParams with smoother): its
+///        forward pass is recorded and smoothed, while `filtered` is still runDive with
+///        @p params (the two run in parallel); nullptr: the smoother smooths the filter's run.
 bool smoothDive(const Dive& dive, const can_nav::core::NavParams& params,
                 const can_nav::core::VehicleModel& model, double output_period, RunResult* filtered,
                 RunResult* smoothed, double* smooth_wall_s, std::string* error,
-                const ProgressFn& progress = nullptr);
+                const ProgressFn& progress = nullptr,
+                const can_nav::core::NavParams* smoother_params = nullptr);
 
 /// bound.csv (can_tools bound): the posterior Cramer-Rao bound of a dive, one row a second.
 struct BoundTable {

@@ -69,6 +69,18 @@ Eigen::Matrix<T, 3, 3> bodyToWorld(const T& roll, const T& pitch, const T& yaw) 
   return bodyToWorld(EulerTrig<T>(roll, pitch, yaw));
 }
 
+/// The dynamic model's velocity error in the body frame (m/s, FRD), from its two estimated
+/// components e_u, e_v (m/s). Body frame: [e_u e_v 0]. Level frame (along the heading and
+/// across it, horizontal): R' Rz(yaw) [e_u e_v 0] = (Rz Ry Rx)' Rz [..] = (Ry Rx)' [..], so
+/// only roll and pitch (rad) enter.
+template <typename T>
+Eigen::Matrix<T, 3, 1> modelErrorBody(const T& roll, const T& pitch, const T& e_u, const T& e_v,
+                                      bool level) {
+  const Eigen::Matrix<T, 3, 1> e(e_u, e_v, T(0.0));
+  if (!level) return e;
+  return bodyToWorld(roll, pitch, T(0.0)).transpose() * e;
+}
+
 /// Minimum |cos(pitch)| used in L(phi): eq. (13) is singular at pitch = +-90 deg.
 constexpr double kMinCosPitch = 1e-3;
 

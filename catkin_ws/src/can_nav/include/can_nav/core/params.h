@@ -130,6 +130,12 @@ struct NavParams {
   double model_error_sigma_surge = 0.03;
   double model_error_sigma_sway = 0.02;
   double model_error_tau = 300.0;
+  /// Its frame. false: body axes, the error of the model's surge and sway as the DVL sees it.
+  /// true: level, along the heading and across it in the horizontal plane. Level suits an
+  /// error that lasts the dive without a DVL: a body surge error moves depth by sin(pitch)
+  /// times it, so on an undulating dive the depth readings (4 Hz, 0.1 m) and the model's own
+  /// heave error drag a slow surge state around; the level one reaches only north and east.
+  bool model_error_level = false;
 
   // Measurement standard deviations, Table 1 unless noted.
   double sigma_range = 1.0;         ///< (m)

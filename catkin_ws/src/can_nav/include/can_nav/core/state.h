@@ -32,6 +32,10 @@ struct StateLayout {
   bool has_current = false;
   bool has_bias = false;
   bool has_model_error = false;
+  /// The model error's frame: false, body surge and sway (so a pitched vehicle's surge error
+  /// also moves its depth); true, level (along the heading and across it, in the horizontal
+  /// plane: depth never sees it). See NavParams::model_error_level.
+  bool model_error_level = false;
   bool has_current_rate = false;  ///< only with has_current
   /// The ranges' scale error s: a range measures (1 + s) times the distance (a sound speed
   /// that is wrong by -s c), and a range-rate (1 + s) times the range's rate of change.
