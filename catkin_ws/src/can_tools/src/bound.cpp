@@ -521,6 +521,30 @@ bool writeBoundCsv(const std::string& path, const BoundResult& result, std::stri
   return true;
 }
 
+void knowSlowStates(BoundNoise* noise) {
+  noise->init_current_mps = 0.0;
+  noise->init_current_rate_mps2 = 0.0;
+  noise->init_heading_bias_rad = 0.0;
+  noise->init_range_scale = 0.0;
+}
+
+bool takeSmoothedColumns(const BoundResult& from, BoundResult* to, std::string* error) {
+  if (from.rows.size() != to->rows.size()) {
+    *error = "the smoother's bound has " + std::to_string(from.rows.size()) + " rows, the filter's " +
+             std::to_string(to->rows.size());
+    return false;
+  }
+  for (size_t i = 0; i < from.rows.size(); ++i) {
+    if (from.rows[i].t != to->rows[i].t) {
+      *error = "the smoother's bound and the filter's differ at row " + std::to_string(i);
+      return false;
+    }
+    to->rows[i].smoothed_sigma_north_m = from.rows[i].smoothed_sigma_north_m;
+    to->rows[i].smoothed_sigma_east_m = from.rows[i].smoothed_sigma_east_m;
+  }
+  return true;
+}
+
 double boundRms(const BoundResult& result, bool smoothed) {
   if (result.rows.empty()) return 0.0;
   double sum = 0.0;

@@ -1,6 +1,6 @@
 // rosrun can_tools bound --dataset DIR [--model M] [--estimator E] [--config NAV.yaml]
-//                        [--track ESTIMATE.csv] [--hypothesis H] --out OUT [--no-figures]
-//                        [--strict]
+//                        [--track ESTIMATE.csv] [--hypothesis H] --out OUT
+//                        [--slow-states known|random] [--no-figures] [--strict]
 // rosrun can_tools bound --plan-vehicle V.csv --plan-ship S.csv [--depth D] [--speed U]
 //                        [--ship-speed U] [--cycle-s C] [--slots A,B,C] [--model M]
 //                        [--estimator E] [--config NAV.yaml] --out OUT [--no-figures]
@@ -30,10 +30,11 @@ int usage(const std::string& why) {
   std::cerr
       << "usage: bound --dataset DIR [--model M] [--estimator E] [--config NAV.yaml]\n"
          "             [--track ESTIMATE.csv] [--hypothesis changing|steady|none] --out OUT\n"
-         "             [--no-figures] [--strict]\n"
+         "             [--slow-states known|random] [--no-figures] [--strict]\n"
          "       bound --plan-vehicle V.csv --plan-ship S.csv [--depth D] [--speed U]\n"
          "             [--ship-speed U] [--cycle-s C] [--slots A,B,C] [--sound-speed C]\n"
-         "             [--model M] [--estimator E] [--config NAV.yaml] --out OUT [--no-figures]\n";
+         "             [--model M] [--estimator E] [--config NAV.yaml] --out OUT\n"
+         "             [--slow-states known|random] [--no-figures]\n";
   return 2;
 }
 
@@ -58,7 +59,7 @@ int fail(const std::string& why) {
 
 int main(int argc, char** argv) {
   std::string dataset, model_path, estimator = "can_dyn", config_path, track_path, hypothesis, out,
-                                   plan_vehicle, plan_ship;
+                                   plan_vehicle, plan_ship, slow_states;
   bool figures = true;
   can_tools::ReadOptions read_opt;
   can_tools::PlanOptions plan;
@@ -111,6 +112,8 @@ int main(int argc, char** argv) {
       std::string s;
       ok = text(&s) && parseList(s, &plan.slots_s);
       slots_given = true;
+    } else if (a == "--slow-states") {
+      ok = text(&slow_states) && (slow_states == "known" || slow_states == "random");
     } else if (a == "--no-figures") {
       figures = false;
     } else if (a == "--strict") {
@@ -136,6 +139,22 @@ int main(int argc, char** argv) {
                                       &params, &model, &notes, &err))
     return fail(err);
   for (const std::string& n : notes) std::cerr << "bound: " << n << "\n";
+  // The smoothing bound is the smoother's: its own model's noise (config/nav_smoother.yaml).
+  nc::NavParams smoother_params;
+  {
+    nc::VehicleModel unused;
+    notes.clear();
+    if (!can_tools::loadEstimatorParams(estimator, model_path, config_path, CAN_NAV_CONFIG_DIR,
+                                        &smoother_params, &unused, &notes, &err,
+                                        /*smoother=*/true))
+      return fail(err);
+    for (const std::string& n : notes)
+      if (n.find("nav_smoother") != std::string::npos) std::cerr << "bound: " << n << "\n";
+  }
+  // A dive's bound takes its slow states as known (a dive is one draw of them); a plan's
+  // averages over their priors (docs/can_tools_bound.md, "Slow states").
+  if (slow_states.empty()) slow_states = planning ? "random" : "known";
+  can_tools::BoundNoise smoother_noise;
   can_tools::BoundNoise noise;
   can_tools::BoundInput input;
   can_tools::PlanTracks tracks;
@@ -148,7 +167,8 @@ int main(int argc, char** argv) {
     if (!can_tools::readWaypoints(plan_vehicle, true, &vw, &err) ||
         !can_tools::readWaypoints(plan_ship, false, &sw, &err) ||
         !can_tools::planInput(vw, sw, plan, model, params.dynamic_model, &input, &tracks, &err) ||
-        !can_tools::boundNoise(params, hypothesis, false, &noise, &err))
+        !can_tools::boundNoise(params, hypothesis, false, &noise, &err) ||
+        !can_tools::boundNoise(smoother_params, hypothesis, false, &smoother_noise, &err))
       return fail(err);
     title = estimator + ", planned mission: PCRB";
   } else {
@@ -195,7 +215,9 @@ int main(int argc, char** argv) {
     if (!can_tools::boundInputFromDive(dive, track, have_accepted ? &accepted : nullptr, model,
                                        params, &input, &sel, &err) ||
         !can_tools::boundNoise(params, hypothesis, !dive.sound_speed_profile.depth_m.empty(),
-                               &noise, &err))
+                               &noise, &err) ||
+        !can_tools::boundNoise(smoother_params, hypothesis,
+                               !dive.sound_speed_profile.depth_m.empty(), &smoother_noise, &err))
       return fail(err);
     if (params.current_hypotheses.size() >= 2) {
       std::cerr << "bound: current hypothesis: "
@@ -209,8 +231,17 @@ int main(int argc, char** argv) {
               << sel.ranges_outside << " outside the track)\n";
     title = estimator + " on " + dive.meta.name + ": PCRB";
   }
-  can_tools::BoundResult result;
-  if (!can_tools::computeBound(input, noise, &result, &err)) return fail(err);
+  if (slow_states == "known") {
+    can_tools::knowSlowStates(&noise);
+    can_tools::knowSlowStates(&smoother_noise);
+  }
+  std::cerr << "bound: slow states (compass bias, current, range scale) " << slow_states
+            << "\n";
+  can_tools::BoundResult result, smoother_result;
+  if (!can_tools::computeBound(input, noise, &result, &err) ||
+      !can_tools::computeBound(input, smoother_noise, &smoother_result, &err))
+    return fail(err);
+  if (!can_tools::takeSmoothedColumns(smoother_result, &result, &err)) return fail(err);
   if (!can_tools::makeDirs(out)) return fail("cannot create " + out);
   if (!can_tools::writeBoundCsv(out + "/bound.csv", result, &err)) return fail(err);
   if (figures) {

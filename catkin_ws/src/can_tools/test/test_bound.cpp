@@ -205,6 +205,40 @@ TEST(Bound, SmootherBelowFilterMeetingAtTheEnd) {
   EXPECT_LT(mid.smoothed_sigma_north_m, 0.9 * mid.sigma_north_m);
 }
 
+// A dive's bound with its slow states known: a state with no prior and no random walk carries
+// nothing, so knowing a still current is the bound without one; not knowing it costs.
+TEST(Bound, KnownSlowStatesAreTheBoundWithoutThem) {
+  BoundInput in = staticVehicle(600.0, 20.0);
+  for (int k = 0; k < 40; ++k) in.ranges.push_back(rangeFrom(10.0 + 15.0 * k, 0.7 * k, 150.0, 1.0));
+  BoundNoise none = positionOnly(3.0);
+  none.q_position = 0.05;
+  BoundNoise unknown = none;
+  unknown.current = true;
+  unknown.init_current_mps = 0.05;
+  unknown.q_current = 0.0;
+  BoundNoise known = unknown;
+  can_tools::knowSlowStates(&known);
+  BoundResult r_none, r_unknown, r_known;
+  std::string err;
+  ASSERT_TRUE(can_tools::computeBound(in, none, &r_none, &err)) << err;
+  ASSERT_TRUE(can_tools::computeBound(in, unknown, &r_unknown, &err)) << err;
+  ASSERT_TRUE(can_tools::computeBound(in, known, &r_known, &err)) << err;
+  ASSERT_EQ(r_known.rows.size(), r_none.rows.size());
+  for (size_t i = 0; i < r_none.rows.size(); ++i) {
+    EXPECT_NEAR(r_known.rows[i].sigma_north_m, r_none.rows[i].sigma_north_m, 1e-9);
+    EXPECT_NEAR(r_known.rows[i].smoothed_sigma_east_m, r_none.rows[i].smoothed_sigma_east_m, 1e-9);
+    EXPECT_GE(r_unknown.rows[i].sigma_north_m, r_none.rows[i].sigma_north_m - 1e-12);
+  }
+  EXPECT_GT(can_tools::boundRms(r_unknown, false), 1.05 * can_tools::boundRms(r_none, false));
+  // The smoothed columns of one run into another's, only over the same rows.
+  BoundResult merged = r_unknown;
+  ASSERT_TRUE(can_tools::takeSmoothedColumns(r_none, &merged, &err)) << err;
+  EXPECT_EQ(merged.rows[300].smoothed_sigma_north_m, r_none.rows[300].smoothed_sigma_north_m);
+  EXPECT_EQ(merged.rows[300].sigma_north_m, r_unknown.rows[300].sigma_north_m);
+  r_none.rows.pop_back();
+  EXPECT_FALSE(can_tools::takeSmoothedColumns(r_none, &merged, &err));
+}
+
 TEST(Bound, RefusesUnsortedOrNonFiniteInput) {
   BoundInput in = staticVehicle(10.0, 5.0);
   in.samples[3].t = in.samples[2].t;

@@ -124,6 +124,16 @@ class ShipBound {
   BoundNoise noise_;
 };
 
+/// The slow states (compass bias, current and its rate, range scale) known at the start: their
+/// priors zero, their random walks kept (the estimator's belief that they drift). What one dive
+/// allows once its constants are told: a genie's bound, still below the error of any estimator,
+/// which has to learn them.
+void knowSlowStates(BoundNoise* noise);
+
+/// Copies the smoothed columns of `from` (another noise's run over the same input) into `to`.
+/// @return false with *error when the two runs' rows differ.
+bool takeSmoothedColumns(const BoundResult& from, BoundResult* to, std::string* error);
+
 /// Runs the bound. @return false with *error on an input that cannot give a finite bound
 /// (no samples, unsorted times, a non-finite value).
 bool computeBound(const BoundInput& input, const BoundNoise& noise, BoundResult* result,
