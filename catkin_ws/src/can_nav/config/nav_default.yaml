@@ -55,10 +55,11 @@ q_range_scale: 1.0e-5              # its random walk (1/sqrt(s)): ~1 m/s of drif
 estimate_range_bias: false         # a constant range error (a clock offset, an unmeasured modem latency); true for uncalibrated modems
 sigma_range_bias_m: 1.5            # its prior sigma (m): 1 ms of sound
 q_range_bias: 0.0                  # its random walk (m/sqrt(s)); 0: constant
-# Model velocity error (estimate_model_error): first-order Gauss-Markov, body frame.
+# Model velocity error (estimate_model_error): first-order Gauss-Markov.
 model_error_sigma_surge_mps: 0.03  # stationary standard deviation of the surge error (m/s)
 model_error_sigma_sway_mps: 0.02   # the same for sway (m/s)
 model_error_tau_s: 300.0      # its correlation time (s)
+model_error_level: false      # its frame: false body (surge, sway), true level (along/across the heading, horizontal: never moves depth)
 
 # Measurement standard deviations (paper Table 1).
 sigma_range_m: 1.0            # (m)

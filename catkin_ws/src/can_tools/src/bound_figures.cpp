@@ -29,7 +29,9 @@ Plot sigmaPlot(const BoundResult& r, const std::string& title, int width, int he
   Plot plot(width, height, title, "time (min)", "bound, 1 sigma (m)");
   const auto xr = span({t}, 0.0);
   const auto yr = span({fn, fe, sn, se});
-  plot.setRange(xr.first, std::max(xr.second, xr.first + 1e-3), 0.0, std::max(yr.second, 1e-3));
+  // A quarter of headroom: the legend sits in the top right corner, over the lines otherwise.
+  plot.setRange(xr.first, std::max(xr.second, xr.first + 1e-3), 0.0,
+                1.25 * std::max(yr.second, 1e-3));
   plot.line(t, sn, kSmoothN, 2);
   plot.line(t, se, kSmoothE, 2);
   plot.line(t, fn, kFilterN, 2);
