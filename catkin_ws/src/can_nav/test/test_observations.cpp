@@ -103,8 +103,10 @@ TEST(Observations, LevelModelErrorIsHorizontalInTheWorld) {
         level ? Eigen::Vector3d(bodyToWorld(0.0, 0.0, att(2)).leftCols<2>() * e)
               : Eigen::Vector3d(R.leftCols<2>() * e);
     EXPECT_LT((d - expected).norm(), 1e-12) << "level " << level;
-    if (level) EXPECT_NEAR(d(2), 0.0, 1e-15);
-    else EXPECT_GT(std::abs(d(2)), 1e-3);  // the fixture is pitched by -0.05 rad
+    if (level)
+      EXPECT_NEAR(d(2), 0.0, 1e-15);
+    else
+      EXPECT_GT(std::abs(d(2)), 1e-3);  // the fixture is pitched by -0.05 rad
   }
 }
 

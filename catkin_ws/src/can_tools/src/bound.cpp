@@ -530,8 +530,8 @@ void knowSlowStates(BoundNoise* noise) {
 
 bool takeSmoothedColumns(const BoundResult& from, BoundResult* to, std::string* error) {
   if (from.rows.size() != to->rows.size()) {
-    *error = "the smoother's bound has " + std::to_string(from.rows.size()) + " rows, the filter's " +
-             std::to_string(to->rows.size());
+    *error = "the smoother's bound has " + std::to_string(from.rows.size()) +
+             " rows, the filter's " + std::to_string(to->rows.size());
     return false;
   }
   for (size_t i = 0; i < from.rows.size(); ++i) {

@@ -27,14 +27,13 @@ namespace nc = can_nav::core;
 
 int usage(const std::string& why) {
   if (!why.empty()) std::cerr << "bound: " << why << "\n";
-  std::cerr
-      << "usage: bound --dataset DIR [--model M] [--estimator E] [--config NAV.yaml]\n"
-         "             [--track ESTIMATE.csv] [--hypothesis changing|steady|none] --out OUT\n"
-         "             [--slow-states known|random] [--no-figures] [--strict]\n"
-         "       bound --plan-vehicle V.csv --plan-ship S.csv [--depth D] [--speed U]\n"
-         "             [--ship-speed U] [--cycle-s C] [--slots A,B,C] [--sound-speed C]\n"
-         "             [--model M] [--estimator E] [--config NAV.yaml] --out OUT\n"
-         "             [--slow-states known|random] [--no-figures]\n";
+  std::cerr << "usage: bound --dataset DIR [--model M] [--estimator E] [--config NAV.yaml]\n"
+               "             [--track ESTIMATE.csv] [--hypothesis changing|steady|none] --out OUT\n"
+               "             [--slow-states known|random] [--no-figures] [--strict]\n"
+               "       bound --plan-vehicle V.csv --plan-ship S.csv [--depth D] [--speed U]\n"
+               "             [--ship-speed U] [--cycle-s C] [--slots A,B,C] [--sound-speed C]\n"
+               "             [--model M] [--estimator E] [--config NAV.yaml] --out OUT\n"
+               "             [--slow-states known|random] [--no-figures]\n";
   return 2;
 }
 
@@ -141,16 +140,10 @@ int main(int argc, char** argv) {
   for (const std::string& n : notes) std::cerr << "bound: " << n << "\n";
   // The smoothing bound is the smoother's: its own model's noise (config/nav_smoother.yaml).
   nc::NavParams smoother_params;
-  {
-    nc::VehicleModel unused;
-    notes.clear();
-    if (!can_tools::loadEstimatorParams(estimator, model_path, config_path, CAN_NAV_CONFIG_DIR,
-                                        &smoother_params, &unused, &notes, &err,
-                                        /*smoother=*/true))
-      return fail(err);
-    for (const std::string& n : notes)
-      if (n.find("nav_smoother") != std::string::npos) std::cerr << "bound: " << n << "\n";
-  }
+  if (!can_tools::loadSmootherParams(estimator, model_path, config_path, CAN_NAV_CONFIG_DIR,
+                                     &smoother_params, &notes, &err))
+    return fail(err);
+  for (const std::string& n : notes) std::cerr << "bound: " << n << "\n";
   // A dive's bound takes its slow states as known (a dive is one draw of them); a plan's
   // averages over their priors (docs/can_tools_bound.md, "Slow states").
   if (slow_states.empty()) slow_states = planning ? "random" : "known";
@@ -235,8 +228,7 @@ int main(int argc, char** argv) {
     can_tools::knowSlowStates(&noise);
     can_tools::knowSlowStates(&smoother_noise);
   }
-  std::cerr << "bound: slow states (compass bias, current, range scale) " << slow_states
-            << "\n";
+  std::cerr << "bound: slow states (compass bias, current, range scale) " << slow_states << "\n";
   can_tools::BoundResult result, smoother_result;
   if (!can_tools::computeBound(input, noise, &result, &err) ||
       !can_tools::computeBound(input, smoother_noise, &smoother_result, &err))

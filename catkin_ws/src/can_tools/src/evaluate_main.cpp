@@ -220,16 +220,12 @@ int main(int argc, char** argv) {
   nc::NavParams smoother_params;
   bool own_model = false;
   if (smooth && params.dynamic_model && !params.use_dvl && !params.estimate_model_error) {
-    nc::VehicleModel unused;
-    notes.clear();
-    if (!can_tools::loadEstimatorParams(estimator, model_path, config_path, CAN_NAV_CONFIG_DIR,
-                                        &smoother_params, &unused, &notes, &err,
-                                        /*smoother=*/true)) {
+    if (!can_tools::loadSmootherParams(estimator, model_path, config_path, CAN_NAV_CONFIG_DIR,
+                                       &smoother_params, &notes, &err)) {
       std::cerr << g_tool << ": " << err << "\n";
       return 1;
     }
-    for (const std::string& n : notes)
-      if (n.find("nav_smoother") != std::string::npos) std::cerr << g_tool << ": " << n << "\n";
+    for (const std::string& n : notes) std::cerr << g_tool << ": " << n << "\n";
     own_model = smoother_params.estimate_model_error;
   }
 

@@ -2,7 +2,6 @@
 
 #include <charconv>
 #include <chrono>
-#include <thread>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -10,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <thread>
 
 #include "can_nav/config_io.h"
 #include "can_nav/core/geometry.h"
@@ -265,13 +265,12 @@ bool smoothDive(const Dive& dive, const nc::NavParams& params, const nc::Vehicle
   std::string filter_error;
   std::thread filter_thread;
   if (smoother_params) {
-    filter_thread = std::thread([&] {
-      filter_ok = runDive(dive, params, model, output_period, filtered, &filter_error);
-    });
+    filter_thread = std::thread(
+        [&] { filter_ok = runDive(dive, params, model, output_period, filtered, &filter_error); });
   }
-  const bool pass_ok = runDiveImpl(dive, smoother_params ? *smoother_params : params, model,
-                                   output_period, pass, &members, &layouts, &weights, error,
-                                   forward);
+  const bool pass_ok =
+      runDiveImpl(dive, smoother_params ? *smoother_params : params, model, output_period, pass,
+                  &members, &layouts, &weights, error, forward);
   if (filter_thread.joinable()) filter_thread.join();
   if (!pass_ok) return false;
   if (!filter_ok) {
@@ -831,6 +830,21 @@ bool loadEstimatorParams(const std::string& estimator, const std::string& model_
   if (!model_path.empty()) return can_nav::loadVehicleModel(model_path, model, error);
   if (params->dynamic_model && params->use_dvl)
     notes->push_back("no --model given; using the built-in REMUS-class prior");
+  return true;
+}
+
+bool loadSmootherParams(const std::string& estimator, const std::string& model_path,
+                        const std::string& config_path, const std::string& can_nav_config_dir,
+                        can_nav::core::NavParams* params, std::vector<std::string>* notes,
+                        std::string* error) {
+  can_nav::core::VehicleModel unused;
+  std::vector<std::string> all;
+  if (!loadEstimatorParams(estimator, model_path, config_path, can_nav_config_dir, params, &unused,
+                           &all, error, /*smoother=*/true))
+    return false;
+  notes->clear();
+  for (const std::string& n : all)
+    if (n.find("nav_smoother") != std::string::npos) notes->push_back(n);
   return true;
 }
 

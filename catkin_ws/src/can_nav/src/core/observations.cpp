@@ -81,9 +81,9 @@ Eigen::Matrix<T, 3, 1> waterVelocity(const T* rp, const T* uvw, const T* err, bo
 template <typename T>
 Eigen::Matrix<T, 3, 1> worldVelocity(const T* l, const StateLayout& layout) {
   const int err = 13 + (layout.has_current ? 2 : 0);
-  Eigen::Matrix<T, 3, 1> v =
-      bodyToWorld(l[3], l[4], l[5]) * waterVelocity(l + 3, l + 6, layout.has_model_error ? l + err : nullptr,
-                                                    layout.model_error_level);
+  Eigen::Matrix<T, 3, 1> v = bodyToWorld(l[3], l[4], l[5]) *
+                             waterVelocity(l + 3, l + 6, layout.has_model_error ? l + err : nullptr,
+                                           layout.model_error_level);
   if (layout.has_current) {
     v(0) += l[13];
     v(1) += l[14];

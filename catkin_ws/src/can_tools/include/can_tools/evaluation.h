@@ -94,6 +94,13 @@ bool loadEstimatorParams(const std::string& estimator, const std::string& model_
                          std::vector<std::string>* notes, std::string* error,
                          bool smoother = false);
 
+/// The smoother's parameters: loadEstimatorParams with `smoother`, keeping only the notes about
+/// nav_smoother.yaml (the others were the filter's load's, already told).
+bool loadSmootherParams(const std::string& estimator, const std::string& model_path,
+                        const std::string& config_path, const std::string& can_nav_config_dir,
+                        can_nav::core::NavParams* params, std::vector<std::string>* notes,
+                        std::string* error);
+
 /// Runs the navigator over a dive. Feeds every input the variant uses, in time order.
 /// @param output_period estimate rows every this many seconds (s).
 bool runDive(const Dive& dive, const can_nav::core::NavParams& params,
