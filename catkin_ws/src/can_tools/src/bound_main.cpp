@@ -172,11 +172,8 @@ int main(int argc, char** argv) {
     if (!can_tools::readDive(dataset, params.use_dvl, read_opt, &dive, &skipped, &err))
       return fail(err);
     for (const auto& s : skipped) std::cerr << "bound: warning: " << s.describe() << "\n";
-    if (!dive.meta.can_slots_s.empty()) {
-      params.tol_slots = dive.meta.can_slots_s;
-      params.tdma_cycle = dive.meta.cycle_s;
-    }
-    params.default_ship_depth = dive.meta.ship_transducer_depth_m;
+    can_tools::applyDiveMeta(dive, &params);
+    can_tools::applyDiveMeta(dive, &smoother_params);
     can_tools::BoundTrack track;
     std::vector<double> accepted;
     bool have_accepted = false;

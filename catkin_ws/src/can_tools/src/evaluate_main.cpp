@@ -219,14 +219,14 @@ int main(int argc, char** argv) {
   // The smoother's own model (config/nav_smoother.yaml), when it differs from the filter's.
   nc::NavParams smoother_params;
   bool own_model = false;
-  if (smooth && params.dynamic_model && !params.use_dvl && !params.estimate_model_error) {
+  if (smooth) {
     if (!can_tools::loadSmootherParams(estimator, model_path, config_path, CAN_NAV_CONFIG_DIR,
                                        &smoother_params, &notes, &err)) {
       std::cerr << g_tool << ": " << err << "\n";
       return 1;
     }
     for (const std::string& n : notes) std::cerr << g_tool << ": " << n << "\n";
-    own_model = smoother_params.estimate_model_error;
+    own_model = smoother_params.estimate_model_error && !params.estimate_model_error;
   }
 
   can_tools::Dive dive;
@@ -261,14 +261,8 @@ int main(int argc, char** argv) {
                 << " m/s with the prior of a constant speed\n";
     }
   }
-  if (!dive.meta.can_slots_s.empty()) {
-    params.tol_slots = dive.meta.can_slots_s;
-    params.tdma_cycle = dive.meta.cycle_s;
-  }
-  params.default_ship_depth = dive.meta.ship_transducer_depth_m;
-  smoother_params.tol_slots = params.tol_slots;
-  smoother_params.tdma_cycle = params.tdma_cycle;
-  smoother_params.default_ship_depth = params.default_ship_depth;
+  can_tools::applyDiveMeta(dive, &params);
+  can_tools::applyDiveMeta(dive, &smoother_params);
 
   can_tools::RunResult run, smoothed;
   double smooth_wall_s = 0.0;

@@ -793,35 +793,32 @@ bool loadEstimatorParams(const std::string& estimator, const std::string& model_
   }
   params->applyVariant(variant);
   std::vector<std::string> renamed;  // keys of a config read under their old names
-  if (model_path.empty() && params->dynamic_model && !params->use_dvl) {
-    // The un-identified prior navigates with its own overlay, as can_nav.launch does: without
-    // it the filter trusts a model whose surge is known to be off and is confidently wrong
-    // (config/nav_prior_model.yaml, docs/can_nav_smaller_choices.md).
-    const std::string overlay = findNavConfig(can_nav_config_dir, "nav_prior_model.yaml");
-    if (!fileExists(overlay)) {
-      notes->push_back("warning: no " + overlay +
-                       " (is the workspace sourced?); the prior model runs without its overlay");
-    } else if (!can_nav::loadNavParams(overlay, params, error, /*apply_estimator_key=*/false,
-                                       &renamed)) {
-      return false;
-    } else {
-      notes->push_back(
-          "no --model given: the built-in REMUS-class prior, with its filter overlay " + overlay);
+  // An overlay of can_nav's config/: false on a file that cannot be read; a missing one is a
+  // warning (`without`: what runs instead), a used one a note when `used` is given.
+  auto overlay = [&](const std::string& name, const std::string& without, const std::string& used) {
+    const std::string path = findNavConfig(can_nav_config_dir, name);
+    if (!fileExists(path)) {
+      notes->push_back("warning: no " + path + " (is the workspace sourced?); " + without);
+      return true;
     }
-  }
-  if (smoother && params->dynamic_model && !params->use_dvl && !params->estimate_model_error) {
-    // The smoother's model: a lasting error of the model's speed is what the whole dive's
-    // ranges observe and the filter's fast process noise cannot carry
-    // (config/nav_smoother.yaml, docs/can_tools_smoother_design.md).
-    const std::string overlay = findNavConfig(can_nav_config_dir, "nav_smoother.yaml");
-    if (!fileExists(overlay)) {
-      notes->push_back("warning: no " + overlay +
-                       " (is the workspace sourced?); the smoother runs the filter's model");
-    } else if (!can_nav::loadNavParams(overlay, params, error, /*apply_estimator_key=*/false,
-                                       &renamed)) {
+    if (!can_nav::loadNavParams(path, params, error, /*apply_estimator_key=*/false, &renamed))
       return false;
-    }
-  }
+    if (!used.empty()) notes->push_back(used + path);
+    return true;
+  };
+  // The un-identified prior navigates with its own overlay, as can_nav.launch does: without it
+  // the filter trusts a model whose surge is known to be off and is confidently wrong
+  // (config/nav_prior_model.yaml, docs/can_nav_smaller_choices.md).
+  if (model_path.empty() && params->dynamic_model && !params->use_dvl &&
+      !overlay("nav_prior_model.yaml", "the prior model runs without its overlay",
+               "no --model given: the built-in REMUS-class prior, with its filter overlay "))
+    return false;
+  // The smoother's model: a lasting error of the model's speed is what the whole dive's ranges
+  // observe and the filter's fast process noise cannot carry (config/nav_smoother.yaml,
+  // docs/can_tools_smoother_design.md).
+  if (smoother && params->dynamic_model && !params->use_dvl && !params->estimate_model_error &&
+      !overlay("nav_smoother.yaml", "the smoother runs the filter's model", ""))
+    return false;
   if (!config_path.empty() && !can_nav::loadNavParams(config_path, params, error,
                                                       /*apply_estimator_key=*/false, &renamed))
     return false;
@@ -831,6 +828,14 @@ bool loadEstimatorParams(const std::string& estimator, const std::string& model_
   if (params->dynamic_model && params->use_dvl)
     notes->push_back("no --model given; using the built-in REMUS-class prior");
   return true;
+}
+
+void applyDiveMeta(const Dive& dive, nc::NavParams* params) {
+  if (!dive.meta.can_slots_s.empty()) {
+    params->tol_slots = dive.meta.can_slots_s;
+    params->tdma_cycle = dive.meta.cycle_s;
+  }
+  params->default_ship_depth = dive.meta.ship_transducer_depth_m;
 }
 
 bool loadSmootherParams(const std::string& estimator, const std::string& model_path,

@@ -94,6 +94,10 @@ bool loadEstimatorParams(const std::string& estimator, const std::string& model_
                          std::vector<std::string>* notes, std::string* error,
                          bool smoother = false);
 
+/// What the dive's meta.json says of the acoustics: its TDMA launch slots and cycle (when it
+/// lists them) and the ship transducer's depth (m), into @p params.
+void applyDiveMeta(const Dive& dive, can_nav::core::NavParams* params);
+
 /// The smoother's parameters: loadEstimatorParams with `smoother`, keeping only the notes about
 /// nav_smoother.yaml (the others were the filter's load's, already told).
 bool loadSmootherParams(const std::string& estimator, const std::string& model_path,
