@@ -448,7 +448,7 @@ bool sortedFinite(const BoundInput& in, std::string* error) {
 }  // namespace
 
 bool computeBound(const BoundInput& input, const BoundNoise& noise, BoundResult* result,
-                  std::string* error) {
+                  std::string* error, const BoundNoise* smoother_noise) {
   if (input.samples.empty()) {
     *error = "no track to evaluate the bound along";
     return false;
@@ -457,10 +457,13 @@ bool computeBound(const BoundInput& input, const BoundNoise& noise, BoundResult*
   BoundResult out;
   out.rows.resize(input.output_times.size());
   for (size_t i = 0; i < out.rows.size(); ++i) out.rows[i].t = input.output_times[i];
-  const ShipBound ship(input.ship_fix_times, noise);
+  // The filter's columns from its noise; the smoother's pass (the ship smoothed, every step
+  // kept for RTS) from the smoother's.
+  const BoundNoise& sn = smoother_noise ? *smoother_noise : noise;
   std::vector<Step> steps;
-  if (!forwardPass(input, noise, ship, false, nullptr, &out, error) ||
-      !forwardPass(input, noise, ship, true, &steps, &out, error))
+  if (!forwardPass(input, noise, ShipBound(input.ship_fix_times, noise), false, nullptr, &out,
+                   error) ||
+      !forwardPass(input, sn, ShipBound(input.ship_fix_times, sn), true, &steps, &out, error))
     return false;
   // Rauch-Tung-Striebel: the smoothed covariance of the linear-Gaussian system, the inverse of
   // the whole dive's information about each state.
@@ -487,9 +490,8 @@ bool computeBound(const BoundInput& input, const BoundNoise& noise, BoundResult*
     }
     if (steps[k].output >= 0) {
       BoundRow& row = out.rows[static_cast<size_t>(steps[k].output)];
-      // Never above the filter's: a round-off guard, not a model.
-      row.smoothed_sigma_north_m = std::min(row.sigma_north_m, std::sqrt(std::max(0.0, Ps(0, 0))));
-      row.smoothed_sigma_east_m = std::min(row.sigma_east_m, std::sqrt(std::max(0.0, Ps(1, 1))));
+      row.smoothed_sigma_north_m = std::sqrt(std::max(0.0, Ps(0, 0)));
+      row.smoothed_sigma_east_m = std::sqrt(std::max(0.0, Ps(1, 1)));
     }
   }
   // Rows outside the track were never reached: drop them rather than write zeros.
@@ -526,23 +528,6 @@ void knowSlowStates(BoundNoise* noise) {
   noise->init_current_rate_mps2 = 0.0;
   noise->init_heading_bias_rad = 0.0;
   noise->init_range_scale = 0.0;
-}
-
-bool takeSmoothedColumns(const BoundResult& from, BoundResult* to, std::string* error) {
-  if (from.rows.size() != to->rows.size()) {
-    *error = "the smoother's bound has " + std::to_string(from.rows.size()) +
-             " rows, the filter's " + std::to_string(to->rows.size());
-    return false;
-  }
-  for (size_t i = 0; i < from.rows.size(); ++i) {
-    if (from.rows[i].t != to->rows[i].t) {
-      *error = "the smoother's bound and the filter's differ at row " + std::to_string(i);
-      return false;
-    }
-    to->rows[i].smoothed_sigma_north_m = from.rows[i].smoothed_sigma_north_m;
-    to->rows[i].smoothed_sigma_east_m = from.rows[i].smoothed_sigma_east_m;
-  }
-  return true;
 }
 
 double boundRms(const BoundResult& result, bool smoothed) {

@@ -173,7 +173,6 @@ int main(int argc, char** argv) {
       return fail(err);
     for (const auto& s : skipped) std::cerr << "bound: warning: " << s.describe() << "\n";
     can_tools::applyDiveMeta(dive, &params);
-    can_tools::applyDiveMeta(dive, &smoother_params);
     can_tools::BoundTrack track;
     std::vector<double> accepted;
     bool have_accepted = false;
@@ -226,11 +225,8 @@ int main(int argc, char** argv) {
     can_tools::knowSlowStates(&smoother_noise);
   }
   std::cerr << "bound: slow states (compass bias, current, range scale) " << slow_states << "\n";
-  can_tools::BoundResult result, smoother_result;
-  if (!can_tools::computeBound(input, noise, &result, &err) ||
-      !can_tools::computeBound(input, smoother_noise, &smoother_result, &err))
-    return fail(err);
-  if (!can_tools::takeSmoothedColumns(smoother_result, &result, &err)) return fail(err);
+  can_tools::BoundResult result;
+  if (!can_tools::computeBound(input, noise, &result, &err, &smoother_noise)) return fail(err);
   if (!can_tools::makeDirs(out)) return fail("cannot create " + out);
   if (!can_tools::writeBoundCsv(out + "/bound.csv", result, &err)) return fail(err);
   if (figures) {

@@ -230,13 +230,14 @@ TEST(Bound, KnownSlowStatesAreTheBoundWithoutThem) {
     EXPECT_GE(r_unknown.rows[i].sigma_north_m, r_none.rows[i].sigma_north_m - 1e-12);
   }
   EXPECT_GT(can_tools::boundRms(r_unknown, false), 1.05 * can_tools::boundRms(r_none, false));
-  // The smoothed columns of one run into another's, only over the same rows.
-  BoundResult merged = r_unknown;
-  ASSERT_TRUE(can_tools::takeSmoothedColumns(r_none, &merged, &err)) << err;
-  EXPECT_EQ(merged.rows[300].smoothed_sigma_north_m, r_none.rows[300].smoothed_sigma_north_m);
-  EXPECT_EQ(merged.rows[300].sigma_north_m, r_unknown.rows[300].sigma_north_m);
-  r_none.rows.pop_back();
-  EXPECT_FALSE(can_tools::takeSmoothedColumns(r_none, &merged, &err));
+  // One noise for the filter's columns and another for the smoother's: each as its own run.
+  BoundResult merged;
+  ASSERT_TRUE(can_tools::computeBound(in, unknown, &merged, &err, &none)) << err;
+  ASSERT_EQ(merged.rows.size(), r_none.rows.size());
+  for (size_t i = 0; i < merged.rows.size(); ++i) {
+    EXPECT_EQ(merged.rows[i].smoothed_sigma_north_m, r_none.rows[i].smoothed_sigma_north_m);
+    EXPECT_EQ(merged.rows[i].sigma_north_m, r_unknown.rows[i].sigma_north_m);
+  }
 }
 
 TEST(Bound, RefusesUnsortedOrNonFiniteInput) {

@@ -130,14 +130,11 @@ class ShipBound {
 /// which has to learn them.
 void knowSlowStates(BoundNoise* noise);
 
-/// Copies the smoothed columns of `from` (another noise's run over the same input) into `to`.
-/// @return false with *error when the two runs' rows differ.
-bool takeSmoothedColumns(const BoundResult& from, BoundResult* to, std::string* error);
-
-/// Runs the bound. @return false with *error on an input that cannot give a finite bound
-/// (no samples, unsorted times, a non-finite value).
+/// Runs the bound. @param smoother_noise the smoother's own noise for the smoothing columns
+/// (nullptr: @p noise, the filter's, for both). @return false with *error on an input that
+/// cannot give a finite bound (no samples, unsorted times, a non-finite value).
 bool computeBound(const BoundInput& input, const BoundNoise& noise, BoundResult* result,
-                  std::string* error);
+                  std::string* error, const BoundNoise* smoother_noise = nullptr);
 
 /// Writes bound.csv: t,sigma_north_m,sigma_east_m,smoothed_sigma_north_m,smoothed_sigma_east_m.
 bool writeBoundCsv(const std::string& path, const BoundResult& result, std::string* error);
