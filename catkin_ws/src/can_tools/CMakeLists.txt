@@ -180,7 +180,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_${PROJECT_NAME}_smooth PRIVATE
     CAN_TOOLS_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data"
     CAN_TOOLS_EVALUATE="$<TARGET_FILE:evaluate>"
-    CAN_TOOLS_SMOOTH="$<TARGET_FILE:smooth>")
+    CAN_TOOLS_SMOOTH="$<TARGET_FILE:smooth>"
+    CAN_NAV_CONFIG_DIR="${can_nav_SOURCE_PREFIX}/config")
   # Identifies a model (about 40 s): the paper's workflow, issue 3's acceptance figures.
   catkin_add_gtest(test_${PROJECT_NAME}_workflow test/test_workflow.cpp TIMEOUT 300)
   target_link_libraries(test_${PROJECT_NAME}_workflow ${PROJECT_NAME}_identification gtest_main)

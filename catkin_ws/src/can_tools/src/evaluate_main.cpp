@@ -60,8 +60,9 @@ int usage(const char* why) {
   return 2;
 }
 
-// One run's files in dir: estimate.csv, state.csv, innovations.csv (the filter's), metrics.json,
-// summary.md and, with truth, error.csv. metrics: filled when has_truth.
+// One run's files in dir: estimate.csv, state.csv, innovations.csv (the forward pass's: the
+// filter's, or for the smoothed run the pass it smoothed), metrics.json, summary.md and, with
+// truth, error.csv. metrics: filled when has_truth.
 bool writeRun(const std::string& dir, const can_tools::Dive& dive, const can_tools::RunResult& run,
               bool has_truth, double surface_depth, double bound_rms_m, can_tools::Metrics* metrics,
               std::string* err) {

@@ -6,12 +6,9 @@
 // coefficient for identify's model. --strict refuses the dive at the first corrupt row.
 
 #include <gtest/gtest.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -116,6 +117,38 @@ TEST_F(Smooth, RunsWithoutTruthOrDvlAndKeepsTheFilter) {
   EXPECT_EQ(metrics.find("xy_rmse_m"), std::string::npos) << metrics;
   EXPECT_NE(slurp(dir + "/filtered/metrics.json").find("\"smoothed\": false"), std::string::npos);
   EXPECT_NE(s.out.find("can_dyn smoothed on lawnmower_a"), std::string::npos) << s.out;
+}
+
+// With a model file the smoother runs its own model (config/nav_smoother.yaml) beside the filter:
+// filtered/ is still evaluate's run byte for byte, the smoothed rows are finite, and they are
+// not the smoothing of the filter's own run (the overlay turned off by --config).
+TEST_F(Smooth, RunsItsOwnModelBesideTheFilter) {
+  ASSERT_TRUE(ok_);
+  const std::string model = std::string(CAN_NAV_CONFIG_DIR) + "/remus_prior_model.yaml";
+  const std::string args = "--dataset " + with_truth_ + " --model " + model + " --no-figures";
+  const Process s = run(CAN_TOOLS_SMOOTH, args, "own");
+  ASSERT_EQ(s.rc, 0) << s.err;
+  const Process e = run(CAN_TOOLS_EVALUATE, args + " --estimator can_dyn", "own_eval");
+  ASSERT_EQ(e.rc, 0) << e.err;
+  EXPECT_EQ(slurp(tmp_ + "/own/filtered/estimate.csv"), slurp(tmp_ + "/own_eval/estimate.csv"));
+  EXPECT_TRUE(finiteCsv(tmp_ + "/own/estimate.csv"));
+  EXPECT_TRUE(finiteCsv(tmp_ + "/own/state.csv"));
+  const std::string off = tmp_ + "/no_model_error.yaml";
+  FILE* f = std::fopen(off.c_str(), "w");
+  ASSERT_NE(f, nullptr);
+  std::fputs("nav:\n  estimate_model_error: false\n  q_accel_linear: 0.03\n", f);
+  std::fclose(f);
+  const Process p = run(CAN_TOOLS_SMOOTH, args + " --config " + off, "filter_model");
+  ASSERT_EQ(p.rc, 0) << p.err;
+  EXPECT_EQ(slurp(tmp_ + "/filter_model/filtered/estimate.csv"),
+            slurp(tmp_ + "/own_eval/estimate.csv"));
+  const Rows own = estimate(tmp_ + "/own/estimate.csv");
+  const Rows plain = estimate(tmp_ + "/filter_model/estimate.csv");
+  ASSERT_EQ(own.t.size(), plain.t.size());
+  double largest = 0.0;
+  for (size_t i = 0; i < own.t.size(); ++i)
+    largest = std::max(largest, std::hypot(own.n[i] - plain.n[i], own.e[i] - plain.e[i]));
+  EXPECT_GT(largest, 0.01) << "the smoother's own model changed nothing";
 }
 
 TEST_F(Smooth, SmoothedCovarianceIsNeverLargerAndEndsAtTheFilter) {
