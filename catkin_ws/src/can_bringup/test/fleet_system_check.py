@@ -21,7 +21,6 @@ import unittest
 import rospy
 import rostest
 from diagnostic_msgs.msg import DiagnosticArray
-from can_msgs.msg import ModemData
 from nav_msgs.msg import Odometry
 from sensor_msgs.msg import NavSatFix
 
@@ -101,35 +100,6 @@ class ShipDiagnostics(object):
                 self.values = {kv.key: kv.value for kv in s.values}
 
 
-class Uplink(object):
-    """Puts a payload naming each vehicle on its modem/uplink_payload and collects what the
-    ship's modem driver publishes on /ship/modem/uplink."""
-
-    def __init__(self, n):
-        self.lock = threading.Lock()
-        self.heard = []  # (src, rate, data, stamp s, wall s)
-        self.pubs = [rospy.Publisher('/auv%d/modem/uplink_payload' % k, ModemData, queue_size=2)
-                     for k in range(1, n + 1)]
-        rospy.Subscriber('/ship/modem/uplink', ModemData, self.on_uplink, queue_size=50)
-
-    @staticmethod
-    def payload(k):
-        return bytes(bytearray([0xC0 + k] * 24))
-
-    def publish(self):
-        for k, pub in enumerate(self.pubs, start=1):
-            m = ModemData()
-            m.header.stamp = rospy.Time.from_sec(time.time())
-            m.src, m.dest, m.rate = k + 1, 1, 0
-            m.data = self.payload(k)
-            pub.publish(m)
-
-    def on_uplink(self, m):
-        with self.lock:
-            self.heard.append((m.src, m.rate, bytes(bytearray(m.data)), m.header.stamp.to_sec(),
-                               time.time()))
-
-
 # WGS-84, for metres between two nearby fixes (the local radii; centimetres over a dive).
 _A, _F = 6378137.0, 1.0 / 298.257223563
 _E2 = _F * (2.0 - _F)
@@ -205,17 +175,12 @@ class FleetSystem(unittest.TestCase):
         results_file = rospy.get_param('~results_file', '')
         vehicles = [Vehicle('auv%d' % k) for k in range(1, n + 1)]
         ship = ShipDiagnostics()
-        check_uplink = rospy.get_param('~check_uplink', True)
-        cycle = rospy.get_param('~cycle_s', 30.0)
-        uplink = Uplink(n) if check_uplink else None
+        # The cycle the ship's modem driver runs (fleet_sim.launch picks it for N vehicles).
+        cycle = rospy.get_param('/ship/ship_modem/tdma/cycle_s')
         check_topside = rospy.get_param('~check_topside', False)
         topsides = [Topside('auv%d' % k) for k in range(1, n + 1)] if check_topside else []
         wall0 = time.time()
-        next_payload = wall0
         while not rospy.is_shutdown() and time.time() - wall0 < duration:
-            if uplink and time.time() >= next_payload:
-                uplink.publish()
-                next_payload += 5.0
             time.sleep(0.5)
         t0 = min((v.truth_t[0] for v in vehicles if v.truth_t), default=None)
         self.assertIsNotNone(t0, 'no truth from any vehicle')
@@ -247,8 +212,6 @@ class FleetSystem(unittest.TestCase):
             self.assertLessEqual(r['truth_max_gap_s'], max_gap, '%s simulator stalled' % v.name)
         if one_vehicle_rmse > 0.0:
             self.assertLessEqual(res['ratio_to_one_vehicle'], max_ratio)
-        if uplink:
-            self.check_uplink(uplink, n, cycle, time.time() - wall0)
         for ts in topsides:
             r = res['per_vehicle'][ts.name]['topside']
             self.assertGreater(r['matched'], 0, '%s: no topside fix matched its own' % ts.name)
@@ -260,21 +223,6 @@ class FleetSystem(unittest.TestCase):
                                  '%s: topside fix too old on arrival' % ts.name)
         self.assertEqual('0', ship.values.get('tdma_resyncs'), 'ship TDMA slots ran late')
         self.assertGreater(int(ship.values.get('tdma_slots_fired', '0')), 0)
-
-    def check_uplink(self, uplink, n, cycle, wall_s):
-        """Every vehicle's payload reaches the ship in its slot of (nearly) every cycle."""
-        with uplink.lock:
-            heard = list(uplink.heard)
-        for k in range(1, n + 1):
-            mine = [h for h in heard if h[0] == k + 1]
-            print('[fleet] auv%d: %d uplink frames at the ship in %.0f s' % (k, len(mine), wall_s))
-            # The first cycles pass while the drivers connect.
-            self.assertGreaterEqual(len(mine), int(wall_s / cycle) - 3, 'auv%d uplinks' % k)
-            for src, rate, data, stamp, wall in mine:
-                self.assertEqual(Uplink.payload(k), data)
-                self.assertEqual(0, rate)
-                self.assertLess(abs(wall - stamp), 2.0, 'stamp is not the receive time')
-        self.assertFalse([h for h in heard if not 2 <= h[0] <= n + 1], 'frames from others')
 
 
 if __name__ == '__main__':

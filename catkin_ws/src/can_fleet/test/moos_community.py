@@ -57,7 +57,9 @@ def main():
         procs.append(subprocess.Popen(["uFldNodeComms", "shoreside.moos"], cwd=work))
     except OSError as e:
         sys.stderr.write("moos_community: %s (MOOS-IvP's bin/ on PATH?)\n" % e)
-        stop()
+        for p in procs:
+            p.terminate()
+        sys.exit(1)
     while all(p.poll() is None for p in procs):
         time.sleep(0.2)
     # One of them died: say which, and stop the other.

@@ -283,8 +283,11 @@ TEST_F(Fleet, CountersMarkersAndStaleWarning) {
         label = true;
         EXPECT_EQ(m.text.rfind("auv2 ", 0), 0u) << m.text;
         EXPECT_NE(m.text.find(" s"), std::string::npos) << m.text;
-        // North of the disc (semi-major 12 m), clear of it.
+        // North of the disc (semi-major 12 m), clear of it: the text's lower edge (it is
+        // centred on its position, scale.z high) above the disc's edge.
         EXPECT_GT(m.pose.position.y, 150.0 + 12.0);
+        EXPECT_GT(m.scale.z, 0.0);
+        EXPECT_GE(m.pose.position.y - 0.5 * m.scale.z, 150.0 + 12.0);
       }
     }
     EXPECT_TRUE(sphere && disc && label);

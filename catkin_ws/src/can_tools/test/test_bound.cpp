@@ -83,9 +83,10 @@ TEST(Bound, RangesOnACircleMatchTheFisherInformation) {
   const double horizontal2 = radius * radius / (radius * radius + dz * dz);  // |u_h|^2
   const double J = 1.0 / (sigma0 * sigma0) + N * horizontal2 / (2.0 * sigma_r * sigma_r);
   const double expected = 1.0 / std::sqrt(J);
-  // With a vague prior: sigma_r sqrt(2 / N) slant / R.
-  EXPECT_NEAR(expected, sigma_r * std::sqrt(2.0 / N) / std::sqrt(horizontal2), 1e-5);
   EXPECT_NEAR(r.rows.back().sigma_north_m, expected, 1e-9);
+  // With a vague prior: sigma_r sqrt(2 / N) slant / R.
+  EXPECT_NEAR(r.rows.back().sigma_north_m, sigma_r * std::sqrt(2.0 / N) / std::sqrt(horizontal2),
+              1e-5);
   EXPECT_NEAR(r.rows.back().sigma_east_m, expected, 1e-9);
   // Nothing moves, so the whole dive's information holds at every time for the smoother.
   EXPECT_NEAR(r.rows.front().smoothed_sigma_north_m, expected, 1e-6);
@@ -180,8 +181,9 @@ TEST(Bound, ShipFilterIsTheRegressionLine) {
     EXPECT_NEAR(v.position_m2, pos, 1e-5 * pos) << x;
     EXPECT_NEAR(v.velocity_m2s2, s2 / sxx, 1e-5 * s2 / sxx) << x;
   }
-  // The filter at the last fix has seen every fix: the same as the smoother there.
-  EXPECT_NEAR(ship.at(20.0, false).position_m2, ship.at(20.0, true).position_m2, 1e-9);
+  // The filter at the last fix has seen every fix: the regression line's variance there too.
+  const double last = s2 * (1.0 / N + (20.0 - tbar) * (20.0 - tbar) / sxx);
+  EXPECT_NEAR(ship.at(20.0, false).position_m2, last, 1e-5 * last);
   EXPECT_GT(ship.at(5.0, false).position_m2, ship.at(5.0, true).position_m2);
 }
 

@@ -199,6 +199,29 @@ TEST(LoadParams, SlotsRequiredKeysAndRanges) {
   pnh.deleteParam("/load_params_test");
 }
 
+// A vehicle outside its fleet plan would never get a status slot: refused, naming the key.
+TEST(LoadParams, VehicleOutsideItsFleetIsRefused) {
+  using micromodem_driver::loadParams;
+  ros::NodeHandle pnh("/load_params_fleet_test");
+  micromodem_driver::GlueParams p;
+  std::string err;
+  pnh.setParam("role", "vehicle");
+  pnh.setParam("modem_id", 5);
+  pnh.setParam("tdma/vehicle_ids", std::vector<int>{2, 3, 4});
+  EXPECT_FALSE(loadParams(pnh, "test", &p, &err));
+  EXPECT_NE(std::string::npos, err.find("vehicle_ids")) << err;
+  EXPECT_NE(std::string::npos, err.find("modem_id 5")) << err;
+  pnh.setParam("modem_id", 3);
+  p = micromodem_driver::GlueParams();
+  ASSERT_TRUE(loadParams(pnh, "test", &p, &err)) << err;
+  // The ship is in no vehicle list.
+  pnh.setParam("role", "ship");
+  pnh.setParam("modem_id", 1);
+  p = micromodem_driver::GlueParams();
+  EXPECT_TRUE(loadParams(pnh, "test", &p, &err)) << err;
+  pnh.deleteParam("/load_params_fleet_test");
+}
+
 // Keys renamed to the unit-suffix convention (CONTRIBUTING.md) still work under their old
 // names, slot members included: launch files written before the rename keep their meaning.
 TEST(LoadParams, OldKeyNamesAreStillRead) {

@@ -2,6 +2,7 @@
 
 #include <std_msgs/String.h>
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 #include <vector>
@@ -213,6 +214,14 @@ void readTdma(ParamReader& r, GlueParams* p) {
     std::string why;
     if (!fleetPlan(fp, &t, &why)) {
       r.fail(r.handle().resolveName("tdma") + ": " + why);
+      return;
+    }
+    // A vehicle the plan leaves out would never get a status slot, and never say why.
+    const EngineParams& e = p->driver.engine;
+    if (e.role == Role::kVehicle &&
+        std::find(fleet.begin(), fleet.end(), e.modem_id) == fleet.end()) {
+      r.fail(r.handle().resolveName("tdma/vehicle_ids") + ": this vehicle's modem_id " +
+             std::to_string(e.modem_id) + " is not in the fleet");
       return;
     }
   }
