@@ -143,14 +143,24 @@ class Topside(object):
         f = (t - t0) / (t1 - t0) if t1 > t0 else 0.0
         return a0 + f * (a1 - a0), b0 + f * (b1 - b0)
 
+    def own_same_time(self, t, tol=0.002):
+        """The vehicle's own fixes stamped within tol of t (the packet keeps 1 ms). can_nav
+        may publish two at one stamp, before and after a range it fuses at once."""
+        return [(a, b) for ts, a, b in self.own if abs(ts - t) <= tol]
+
     def summary(self, wall_first_minute, wall_end):
         with self.lock:
             reps = list(self.reports)
         offsets, ages = [], []
         for stamp, lat, lon, wall in reps:
-            own = self.own_at(stamp)
-            if own is not None:
-                offsets.append(metres_between(own[0], own[1], lat, lon))
+            same = self.own_same_time(stamp)
+            if same:
+                # The report is one of them: the nearest.
+                offsets.append(min(metres_between(a, b, lat, lon) for a, b in same))
+            else:
+                own = self.own_at(stamp)
+                if own is not None:
+                    offsets.append(metres_between(own[0], own[1], lat, lon))
             ages.append(wall - stamp)
         arrivals = [wall_first_minute] + [r[3] for r in reps if r[3] > wall_first_minute] + \
             [wall_end]
